@@ -1,0 +1,74 @@
+#ifndef CSC3D_CSC_SOLVER_H
+#define CSC3D_CSC_SOLVER_H
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/RadiusModel.h"
+
+#include <array>
+
+namespace csc3d
+{
+    /** \brief Tuning of the CSC solver. The defaults reach a closure residual near machine
+        precision on all pairs tested. */
+    struct SolverOptions
+    {
+        /** \brief Closure tolerance, relative to max(1 m, |pf - p0|). */
+        double relativeTolerance{1e-13};
+        /** \brief Newton iterations per start before giving up on it. */
+        int maxIterations{40};
+        /** \brief When |pf - p0| is below this many times the largest radius, the solver tries
+            several starting directions per variant and keeps the shortest valid root (several
+            roots exist only for close pairs). 0 disables the extra starts. */
+        double multiStartSeparation{4.0};
+    };
+
+    /** \brief The four CSC variants between two configurations. */
+    struct CSCSolution
+    {
+        /** \brief Indexed by static_cast<int>(CSCVariant). */
+        std::array<CSCPath, 4> variants;
+        /** \brief Index of the shortest ok variant, or -1 when none is ok. */
+        int shortestIndex{-1};
+
+        /** \brief True when at least one variant is ok. */
+        bool ok() const { return shortestIndex >= 0; }
+        /** \brief The shortest ok variant; when none is ok, variant 0 (whose status says why). */
+        const CSCPath &shortest() const { return variants[shortestIndex >= 0 ? shortestIndex : 0]; }
+    };
+
+    /** \brief Solves the variable-radius 3D CSC problem of SPEC section 3: finds the direction x
+        of the straight segment with X(x) = S x, S > 0, by Newton's method on q = S x with an
+        analytic Jacobian and a backtracking line search (falling back to a damped fixed-point
+        iteration). Thread-safe: solve() does not change the solver. */
+    class CSCSolver
+    {
+    public:
+        /** \brief A solver whose arc radii come from \e model. */
+        explicit CSCSolver(const RadiusModel &model, const SolverOptions &options = SolverOptions());
+
+        /** \brief The radius model. */
+        const RadiusModel &radiusModel() const { return model_; }
+        /** \brief The options. */
+        const SolverOptions &options() const { return options_; }
+
+        /** \brief All four variants from \e start to \e goal. Never throws for valid
+            configurations; no NaN in any field. */
+        CSCSolution solve(const Configuration &start, const Configuration &goal) const;
+
+        /** \brief One variant from \e start to \e goal. */
+        CSCPath solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
+
+        /** \brief Builds the path of \e variant whose straight segment has direction \e x (unit),
+            whatever the closure: its residual field tells how far it misses the goal. Exposed
+            for tests and for independent checks. */
+        CSCPath pathForDirection(const Configuration &start, const Configuration &goal, CSCVariant variant,
+                                 const Eigen::Vector3d &x) const;
+
+    private:
+        RadiusModel model_;
+        SolverOptions options_;
+    };
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,1 @@
+# The csc3d command-line program (see src/cli).

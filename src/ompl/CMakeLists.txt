@@ -1,0 +1,1 @@
+# csc3d::ompl (the OMPL state space plugin).

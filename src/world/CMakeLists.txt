@@ -1,0 +1,1 @@
+# csc3d::world (FCL cylinders, mission files).
