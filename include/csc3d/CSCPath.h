@@ -4,6 +4,7 @@
 #include "csc3d/Configuration.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
 #include <vector>

@@ -1,0 +1,117 @@
+#include "csc3d/CSCPath.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace csc3d
+{
+    const char *variantName(CSCVariant v)
+    {
+        switch (v)
+        {
+            case CSCVariant::ShortShort:
+                return "short-short";
+            case CSCVariant::ShortLong:
+                return "short-long";
+            case CSCVariant::LongShort:
+                return "long-short";
+            case CSCVariant::LongLong:
+                return "long-long";
+        }
+        return "unknown";
+    }
+
+    const char *arcSenseName(ArcSense s)
+    {
+        return s == ArcSense::Short ? "short" : "long";
+    }
+
+    const char *statusName(CSCStatus s)
+    {
+        switch (s)
+        {
+            case CSCStatus::Ok:
+                return "ok";
+            case CSCStatus::NotConverged:
+                return "did not converge";
+            case CSCStatus::StraightReversed:
+                return "straight segment reversed";
+            case CSCStatus::Degenerate:
+                return "degenerate";
+            case CSCStatus::Unsolved:
+                return "unsolved";
+        }
+        return "unknown";
+    }
+
+    PathPoint CircularArc::at(double s) const
+    {
+        if (!(radius > 0.0))
+            return {centre, startTangent};
+        const double phi = s / radius;
+        const double c = std::cos(phi), sn = std::sin(phi);
+        PathPoint p;
+        p.position = centre + radius * (c * radial + sn * startTangent);
+        p.tangent = (c * startTangent - sn * radial).normalized();
+        return p;
+    }
+
+    double CSCPath::length() const
+    {
+        if (!ok())
+            return std::numeric_limits<double>::infinity();
+        return arc1.length() + straight + arc2.length();
+    }
+
+    std::array<double, 4> CSCPath::pieceBoundaries() const
+    {
+        const double a1 = arc1.length();
+        const double s = a1 + straight;
+        return {0.0, a1, s, s + arc2.length()};
+    }
+
+    int CSCPath::pieceAt(double s) const
+    {
+        const auto b = pieceBoundaries();
+        if (s < b[1])
+            return 0;
+        if (s < b[2])
+            return 1;
+        return 2;
+    }
+
+    PathPoint CSCPath::sample(double s) const
+    {
+        const auto b = pieceBoundaries();
+        if (!(s > 0.0))  // also catches NaN
+            return {start.position, start.direction};
+        if (s >= b[3])
+            return arc2.at(arc2.length());
+        if (s < b[1])
+            return arc1.at(s);
+        if (s < b[2])
+        {
+            const Eigen::Vector3d p1 = arc1.at(b[1]).position;
+            return {p1 + (s - b[1]) * direction, direction};
+        }
+        return arc2.at(s - b[2]);
+    }
+
+    std::vector<PathPoint> CSCPath::sample(std::size_t n) const
+    {
+        std::vector<PathPoint> out;
+        if (n == 0)
+            return out;
+        out.reserve(n);
+        if (n == 1)
+        {
+            out.push_back(sample(0.0));
+            return out;
+        }
+        const double L = pieceBoundaries()[3];
+        for (std::size_t i = 0; i < n; ++i)
+            out.push_back(sample(L * static_cast<double>(i) / static_cast<double>(n - 1)));
+        return out;
+    }
+}  // namespace csc3d

@@ -1,0 +1,71 @@
+#include "csc3d/Vehicle.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace csc3d
+{
+    namespace
+    {
+        void require(bool ok, const char *name, double value, const char *why)
+        {
+            if (!ok)
+            {
+                std::ostringstream os;
+                os.precision(17);
+                os << name << " = " << value << " is not a vehicle: " << why;
+                throw std::invalid_argument(os.str());
+            }
+        }
+    }  // namespace
+
+    Vehicle::Vehicle(double airspeed, double loadFactor, double gravity)
+      : va_(airspeed), eta_(loadFactor), g_(gravity)
+    {
+        require(std::isfinite(airspeed) && airspeed > 0.0, "airspeed", airspeed, "it must be finite and > 0 m/s");
+        require(std::isfinite(loadFactor) && loadFactor > 1.0, "load factor", loadFactor,
+                "it must be finite and > 1 (at or below 1 the vehicle cannot turn)");
+        require(std::isfinite(gravity) && gravity > 0.0, "gravity", gravity, "it must be finite and > 0 m/s^2");
+        e2m1_ = (eta_ - 1.0) * (eta_ + 1.0);
+        root_ = std::sqrt(e2m1_);
+        k_ = va_ * va_ / (g_ * e2m1_);
+        require(std::isfinite(k_) && k_ > 0.0 && std::isfinite(rv()), "airspeed", airspeed,
+                "the turn radius it implies is not a finite positive number");
+    }
+
+    // r(psi) = va^2 / (g (-sin psi + sqrt(eta^2 + sin^2 psi - 1))); multiplying numerator and
+    // denominator by (sin psi + sqrt(...)) gives k (sigma + sqrt(eta^2 - 1 + sigma^2)), free of
+    // cancellation, with sigma = sin psi and k = va^2 / (g (eta^2 - 1)).
+    double Vehicle::turnRadiusFromSinPsi(double sigma) const
+    {
+        sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
+        return k_ * (sigma + std::sqrt(e2m1_ + sigma * sigma));
+    }
+
+    double Vehicle::turnRadiusDerivative(double sigma) const
+    {
+        sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
+        return k_ * (1.0 + sigma / std::sqrt(e2m1_ + sigma * sigma));
+    }
+
+    double Vehicle::turnRadius(double psi) const
+    {
+        if (!std::isfinite(psi))
+            throw std::invalid_argument("turnRadius: psi is not finite");
+        return turnRadiusFromSinPsi(std::abs(std::sin(psi)));
+    }
+
+    double Vehicle::turnRadiusForNormal(const Eigen::Vector3d &n) const
+    {
+        const double norm = n.norm();
+        if (!(norm > 0.0) || !std::isfinite(norm))
+            return rh();
+        return turnRadiusFromSinPsi(std::hypot(n.x(), n.y()) / norm);
+    }
+
+    double Vehicle::rv() const
+    {
+        return k_ * (1.0 + eta_);
+    }
+}  // namespace csc3d

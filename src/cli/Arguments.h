@@ -1,0 +1,121 @@
+#ifndef CSC3D_CLI_ARGUMENTS_H
+#define CSC3D_CLI_ARGUMENTS_H
+
+#include "csc3d/Configuration.h"
+#include "csc3d/RadiusModel.h"
+#include "csc3d/Vehicle.h"
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace csc3d::cli
+{
+    /** \brief A bad command line: which argument is wrong and what is wrong with it.
+        The program reports it as one line "csc3d: <argument>: <message>" and exits with 2. */
+    class ArgumentError : public std::runtime_error
+    {
+    public:
+        /** \brief An error in \e argument (an option such as "--start", or a subcommand name)
+            described by \e message. */
+        ArgumentError(std::string argument, std::string message);
+
+        /** \brief The argument at fault, e.g. "--start". */
+        const std::string &argument() const { return argument_; }
+        /** \brief What is wrong with it, e.g. "direction is zero". */
+        const std::string &message() const { return message_; }
+
+    private:
+        std::string argument_;
+        std::string message_;
+    };
+
+    /** \brief Parses one decimal number strictly: the whole of \e text must be consumed, no
+        leading or trailing blanks, no hexadecimal, and the value must be finite ("nan", "inf"
+        and overflowing values are rejected).
+        \param text the number as written.
+        \param argument the option the number belongs to, used in the error.
+        \throws ArgumentError naming \e argument if \e text is not such a number. */
+    double parseNumber(const std::string &text, const std::string &argument);
+
+    /** \brief Parses a comma-separated list of exactly \e count numbers (see parseNumber()),
+        e.g. "0,0,100,1,0,0". Empty items ("1,,2", a trailing comma) are errors.
+        \param text the list as written.
+        \param count how many numbers are expected.
+        \param argument the option the list belongs to, used in the error.
+        \param what a short description of the expected list for the error, e.g. "X,Y,Z,VX,VY,VZ".
+        \throws ArgumentError naming \e argument if the list is malformed or has the wrong length. */
+    std::vector<double> parseNumberList(const std::string &text, std::size_t count, const std::string &argument,
+                                        const std::string &what);
+
+    /** \brief Parses a configuration "X,Y,Z,VX,VY,VZ": position and a direction of flight that
+        need not be unit length (it is normalised).
+        \throws ArgumentError naming \e argument if the list is malformed, or if the direction is
+        zero (the message of the core's std::invalid_argument is passed on). */
+    Configuration parseConfiguration(const std::string &text, const std::string &argument);
+
+    /** \brief Parses a sample count: a plain decimal integer N >= 2 (at most maxSamples).
+        \throws ArgumentError naming \e argument otherwise. */
+    std::size_t parseSampleCount(const std::string &text, const std::string &argument);
+
+    /** \brief The largest sample count accepted by --samples. */
+    constexpr std::size_t maxSamples = 10000000;
+
+    /** \brief Where the turn radii of a solve come from (the --fixed-radius / --radii choice). */
+    enum class RadiusChoice
+    {
+        /** \brief r(psi) of the vehicle in each arc's plane (the default). */
+        PlaneDependent,
+        /** \brief --fixed-radius R: one radius in every plane. */
+        Fixed,
+        /** \brief --radii R1,R2: one radius per arc. */
+        Given
+    };
+
+    /** \brief The parsed and validated arguments of "csc3d solve". */
+    struct SolveArguments
+    {
+        /** \brief True when --help was given: print the usage of solve and nothing else. When
+            set, the other fields are defaults and meaningless. */
+        bool help{false};
+        /** \brief --start, with the direction normalised. */
+        Configuration start;
+        /** \brief --goal, with the direction normalised. */
+        Configuration goal;
+        /** \brief The vehicle of --airspeed, --load-factor, --gravity. */
+        Vehicle vehicle;
+        /** \brief Which radius model was asked for. */
+        RadiusChoice radiusChoice{RadiusChoice::PlaneDependent};
+        /** \brief The radius of --fixed-radius (meaningful for RadiusChoice::Fixed). */
+        double fixedRadius{0.0};
+        /** \brief The radii of --radii (meaningful for RadiusChoice::Given). */
+        std::array<double, 2> radii{{0.0, 0.0}};
+        /** \brief --samples N, if given. */
+        std::optional<std::size_t> samples;
+        /** \brief --json: print one JSON object instead of a table. */
+        bool json{false};
+
+        /** \brief The radius model these arguments ask for. Does not throw for arguments that
+            parseSolveArguments() returned. */
+        RadiusModel radiusModel() const;
+    };
+
+    /** \brief Parses the arguments of "csc3d solve" (those after the word "solve"). Options take
+        their value either as the next word ("--start 0,0,0,1,0,0") or after '='
+        ("--start=0,0,0,1,0,0"). "--help" or "-h" anywhere makes the result a help request.
+        \throws ArgumentError naming the argument at fault: unknown option, missing value,
+        repeated option, missing --start or --goal, malformed or wrong-length number list, zero
+        direction, airspeed <= 0, load factor <= 1, gravity <= 0, both --fixed-radius and
+        --radii, non-positive radius, bad --samples. */
+    SolveArguments parseSolveArguments(const std::vector<std::string> &args);
+
+    /** \brief The usage text of the program (for "csc3d --help"). */
+    std::string programUsage();
+    /** \brief The usage text of "csc3d solve" (for "csc3d solve --help"). */
+    std::string solveUsage();
+}  // namespace csc3d::cli
+
+#endif
