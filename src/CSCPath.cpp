@@ -98,7 +98,7 @@ namespace csc3d
         return arc2.at(s - b[2]);
     }
 
-    std::vector<PathPoint> CSCPath::sample(std::size_t n) const
+    std::vector<PathPoint> CSCPath::samples(std::size_t n) const
     {
         std::vector<PathPoint> out;
         if (n == 0)

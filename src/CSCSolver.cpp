@@ -22,92 +22,101 @@ namespace csc3d
             return e / n;
         }
 
-        /** Geometry of one arc for a given straight direction x: everything X(x) needs. */
+        /** Geometry of one arc for a given straight direction x: everything X(x) needs, and
+            what its derivative needs. */
         struct ArcTerm
         {
-            double c;            // cos theta = v . x
-            double sn;           // sin theta = |x x v|
-            double t;            // tan(theta / 2)
-            double r;            // radius of the arc's plane
-            Eigen::Vector3d e;   // unit (x - c v) / sn: in-plane perpendicular to v, toward x
-            Eigen::Vector3d gt;  // gradient of t on the sphere (tangential)
-            Eigen::Vector3d gr;  // gradient of r on the sphere (tangential)
+            double c;           // cos theta = v . x
+            double sn;          // sin theta = |x x v|
+            double t;           // tan(theta / 2)
+            double r;           // radius of the arc's plane
+            double sigma;       // sin psi of the arc's plane
+            double drds;        // d r / d sigma
+            double nz;          // z component of the normal x x v
+            bool planeDefined;  // false at theta = 0 or pi exactly
+            Eigen::Vector3d e;  // unit (x - c v) / sn: in-plane perpendicular to v, toward x
+        };
+
+        /** The fixed data of one variant's equation. */
+        struct Problem
+        {
+            const RadiusModel *model;
+            Eigen::Vector3d D, v1, v2;
+            double s1, s2;
         };
 
         /** Evaluates arc \e arc (0 or 1) whose fixed tangent is \e v. */
         void evaluateArc(const RadiusModel &model, int arc, const Eigen::Vector3d &v, const Eigen::Vector3d &x,
-                         bool gradients, ArcTerm &a)
+                         ArcTerm &a)
         {
             a.c = std::max(-1.0, std::min(1.0, v.dot(x)));
             const Eigen::Vector3d n = x.cross(v);
-            a.sn = n.norm();
-            const bool planeDefined = a.sn > 1e-300;
-            if (planeDefined)
+            const double h2 = n.x() * n.x() + n.y() * n.y();
+            a.nz = n.z();
+            a.sn = std::sqrt(h2 + a.nz * a.nz);
+            a.planeDefined = a.sn > 1e-300;
+            if (a.planeDefined)
+            {
                 a.e = (x - a.c * v) / a.sn;
+                a.sigma = std::min(1.0, std::sqrt(h2) / a.sn);
+            }
             else
+            {
                 a.e = leastTiltPerpendicular(v);
+                a.sigma = std::min(1.0, std::abs(v.z()));
+            }
             // tan(theta/2) in the form that is accurate on each side of a quarter turn
             if (a.c >= 0.0)
                 a.t = a.sn / (1.0 + a.c);
             else
-                a.t = planeDefined ? (1.0 - a.c) / a.sn : std::numeric_limits<double>::infinity();
-
-            double sigma;
-            if (planeDefined)
-                sigma = std::min(1.0, std::hypot(n.x(), n.y()) / a.sn);
-            else
-                sigma = std::min(1.0, std::abs(v.z()));
-            double drds = 0.0;
-            a.r = model.radius(arc, sigma, gradients ? &drds : nullptr);
-
-            if (!gradients)
-                return;
-            if (!planeDefined)
-            {
-                a.gt.setZero();
-                a.gr.setZero();
-                return;
-            }
-            // grad theta = (c x - v) / sn on the sphere, and d tan(theta/2)/d theta = (1 + t^2) / 2
-            a.gt = (0.5 * (1.0 + a.t * a.t) / a.sn) * (a.c * x - v);
-            if (drds != 0.0 && sigma > 1e-12 && sigma < 1.0)
-            {
-                // sigma = sqrt(1 - uz^2), uz = nz / sn; grad nz = v x ez, grad sn = (x - c v) / sn = e
-                const double uz = n.z() / a.sn;
-                const Eigen::Vector3d gnz(v.y(), -v.x(), 0.0);
-                const Eigen::Vector3d guz = (gnz - uz * a.e) / a.sn;
-                a.gr = (-drds * uz / sigma) * guz;
-            }
-            else
-                a.gr.setZero();
+                a.t = a.planeDefined ? (1.0 - a.c) / a.sn : std::numeric_limits<double>::infinity();
+            a.r = model.radius(arc, a.sigma, &a.drds);
         }
 
-        /** X(x) of SPEC section 3 and, optionally, its derivative M = dX/dx (tangential part). */
+        /** Tangential gradient of r tan(theta/2) on the sphere at x (for the Jacobian). */
+        Eigen::Vector3d chordScaleGradient(const ArcTerm &a, const Eigen::Vector3d &v, const Eigen::Vector3d &x)
+        {
+            if (!a.planeDefined)
+                return Eigen::Vector3d::Zero();
+            // grad theta = (c x - v) / sn on the sphere, and d tan(theta/2)/d theta = (1 + t^2) / 2
+            Eigen::Vector3d g = (a.r * 0.5 * (1.0 + a.t * a.t) / a.sn) * (a.c * x - v);
+            if (a.drds != 0.0 && a.sigma > 1e-12 && a.sigma < 1.0)
+            {
+                // sigma = sqrt(1 - uz^2), uz = nz / sn; grad nz = v x ez, grad sn = (x - c v) / sn = e.
+                // At sigma = 0 (a horizontal plane) r has a kink; the zero subgradient is used.
+                const double uz = a.nz / a.sn;
+                const Eigen::Vector3d gnz(v.y(), -v.x(), 0.0);
+                g += (a.t * -a.drds * uz / (a.sigma * a.sn)) * (gnz - uz * a.e);
+            }
+            return g;
+        }
+
+        /** X(x) of SPEC section 3, with its two arcs. */
         struct Evaluation
         {
             ArcTerm a1, a2;
             Eigen::Vector3d X;
-            Eigen::Matrix3d M;
         };
 
-        void evaluate(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
-                      const Eigen::Vector3d &v2, double s1, double s2, const Eigen::Vector3d &x, bool jacobian,
-                      Evaluation &ev)
+        void evaluate(const Problem &pb, const Eigen::Vector3d &x, Evaluation &ev)
         {
-            evaluateArc(model, 0, v1, x, jacobian, ev.a1);
-            evaluateArc(model, 1, v2, x, jacobian, ev.a2);
+            evaluateArc(*pb.model, 0, pb.v1, x, ev.a1);
+            evaluateArc(*pb.model, 1, pb.v2, x, ev.a2);
             // chord of an arc from v to x: r tan(theta/2) (v + x) = r (sn v + (1 - c) e)
-            const Eigen::Vector3d ch1 = ev.a1.sn * v1 + (1.0 - ev.a1.c) * ev.a1.e;
-            const Eigen::Vector3d ch2 = ev.a2.sn * v2 + (1.0 - ev.a2.c) * ev.a2.e;
-            ev.X = D - s1 * ev.a1.r * ch1 - s2 * ev.a2.r * ch2;
-            if (!jacobian)
-                return;
-            // d/dx [r t (v + x)] = r t I + (v + x) (r grad t + t grad r)^T
-            const Eigen::Vector3d g1 = ev.a1.r * ev.a1.gt + ev.a1.t * ev.a1.gr;
-            const Eigen::Vector3d g2 = ev.a2.r * ev.a2.gt + ev.a2.t * ev.a2.gr;
-            ev.M = -(s1 * ev.a1.r * ev.a1.t + s2 * ev.a2.r * ev.a2.t) * Eigen::Matrix3d::Identity();
-            ev.M.noalias() -= s1 * (v1 + x) * g1.transpose();
-            ev.M.noalias() -= s2 * (x + v2) * g2.transpose();
+            ev.X = pb.D - (pb.s1 * ev.a1.r) * (ev.a1.sn * pb.v1 + (1.0 - ev.a1.c) * ev.a1.e) -
+                   (pb.s2 * ev.a2.r) * (ev.a2.sn * pb.v2 + (1.0 - ev.a2.c) * ev.a2.e);
+        }
+
+        /** M = dX/dx at x (only its action on the tangent plane matters):
+            d/dx [r t (v + x)] = r t I + (v + x) grad(r t)^T. */
+        Eigen::Matrix3d jacobianOfX(const Problem &pb, const Eigen::Vector3d &x, const Evaluation &ev)
+        {
+            const Eigen::Vector3d g1 = chordScaleGradient(ev.a1, pb.v1, x);
+            const Eigen::Vector3d g2 = chordScaleGradient(ev.a2, pb.v2, x);
+            Eigen::Matrix3d M = -(pb.s1 * ev.a1.r * ev.a1.t + pb.s2 * ev.a2.r * ev.a2.t) * Eigen::Matrix3d::Identity();
+            M.noalias() -= (pb.s1 * (pb.v1 + x)) * g1.transpose();
+            M.noalias() -= (pb.s2 * (x + pb.v2)) * g2.transpose();
+            return M;
         }
 
         bool finite(const Eigen::Vector3d &v)
@@ -127,64 +136,88 @@ namespace csc3d
             return x;
         }
 
+        /** Length a1 + S + a2 of the path of an evaluation at x. */
+        double lengthOf(const Problem &pb, const Evaluation &ev, const Eigen::Vector3d &x)
+        {
+            const double th1 = std::atan2(ev.a1.sn, ev.a1.c), th2 = std::atan2(ev.a2.sn, ev.a2.c);
+            return ev.a1.r * (pb.s1 > 0 ? th1 : 2.0 * kPi - th1) + ev.X.dot(x) +
+                   ev.a2.r * (pb.s2 > 0 ? th2 : 2.0 * kPi - th2);
+        }
+
         struct Root
         {
             bool converged{false};
             Eigen::Vector3d x{Eigen::Vector3d::UnitX()};
             double S{0.0};
-            double residual{std::numeric_limits<double>::infinity()};
+            double length{std::numeric_limits<double>::infinity()};
             int iterations{0};
         };
 
-        /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0. */
-        Root newton(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
-                    const Eigen::Vector3d &v2, double s1, double s2, const Eigen::Vector3d &x0, double tol,
-                    double minStraight, int maxIterations)
+        struct NewtonLimits
+        {
+            double tol, minStraight;
+            int maxIterations, lineSearchSteps;
+        };
+
+        /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
+            a trust region and a backtracking line search on |H|; a damped fixed-point step
+            where no step descends. */
+        Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim)
         {
             Root root;
             Evaluation ev;
-            evaluate(model, D, v1, v2, s1, s2, x0, false, ev);
-            Eigen::Vector3d q = ev.X;  // one fixed-point step from x0
+            // the primary start takes one fixed-point step, q = X(x0); the other starts keep
+            // their direction, so that each explores its own basin, with S = X(x0) . x0
+            evaluate(pb, x0, ev);
+            Eigen::Vector3d q = x0 * std::max(pb.D.norm(), 1.0);
+            if (fixedPointStart && ev.X.norm() > lim.minStraight && finite(ev.X))
+                q = ev.X;
+            else if (!fixedPointStart && std::isfinite(ev.X.dot(x0)))
+                q = x0 * std::max(ev.X.dot(x0), 0.05 * std::max(pb.D.norm(), 1.0));
             double qn = q.norm();
-            if (!(qn > minStraight) || !finite(q))
-            {
-                q = x0 * std::max(D.norm(), 1.0);
-                qn = q.norm();
-            }
-            Eigen::Vector3d x = q / qn;
-            evaluate(model, D, v1, v2, s1, s2, x, true, ev);
+            Eigen::Vector3d x = offSingular(q / qn, pb.v1, pb.v2);
+            q = x * qn;
+            evaluate(pb, x, ev);
             Eigen::Vector3d H = q - ev.X;
             double hn = H.norm();
             int it = 0;
-            for (; it < maxIterations && hn > tol; ++it)
+            Evaluation trial;
+            for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
                 // J = I - M (I - x x^T) / |q|
-                const Eigen::Matrix3d P = (Eigen::Matrix3d::Identity() - x * x.transpose()) / qn;
-                const Eigen::Matrix3d J = Eigen::Matrix3d::Identity() - ev.M * P;
+                const Eigen::Matrix3d M = jacobianOfX(pb, x, ev);
+                const Eigen::Matrix3d J =
+                    Eigen::Matrix3d::Identity() - (M - (M * x) * x.transpose()) * (1.0 / qn);
                 bool invertible = false;
                 Eigen::Matrix3d Jinv;
                 double det;
                 J.computeInverseAndDetWithCheck(Jinv, det, invertible, 1e-14);
-                Eigen::Vector3d delta;
-                if (invertible && finite(Jinv.col(0)) && finite(Jinv.col(1)) && finite(Jinv.col(2)))
-                    delta = -Jinv * H;
-                else
-                    delta = -H;  // a fixed-point step
-                // backtracking line search on |H|
+                Eigen::Vector3d delta = -H;  // a fixed-point step, where J is singular
+                if (invertible)
+                {
+                    const Eigen::Vector3d nd = -(Jinv * H);
+                    if (finite(nd))
+                        delta = nd;
+                }
+                // a trust region: steps of more than a fraction of |q| leap between the basins
+                // of different roots
+                const double maxStep = 0.3 * qn;
+                const double dn = delta.norm();
+                if (dn > maxStep)
+                    delta *= maxStep / dn;
                 double alpha = 1.0;
                 bool accepted = false;
-                Evaluation trial;
                 Eigen::Vector3d qt, Ht;
                 double qtn = 0.0, htn = 0.0;
-                for (int ls = 0; ls < 12; ++ls, alpha *= 0.5)
+                for (int ls = 0; ls < lim.lineSearchSteps; ++ls, alpha *= 0.5)
                 {
                     qt = q + alpha * delta;
                     qtn = qt.norm();
-                    if (!(qtn > minStraight) || !std::isfinite(qtn))
+                    if (!(qtn > lim.minStraight) || !std::isfinite(qtn))
                         continue;
-                    const Eigen::Vector3d xt = offSingular(qt / qtn, v1, v2);
+                    const Eigen::Vector3d xt = offSingular(qt / qtn, pb.v1, pb.v2);
                     qt = xt * qtn;
-                    evaluate(model, D, v1, v2, s1, s2, xt, true, trial);
+                    evaluate(pb, xt, trial);
                     Ht = qt - trial.X;
                     htn = Ht.norm();
                     if (std::isfinite(htn) && htn < (1.0 - 1e-4 * alpha) * hn)
@@ -198,17 +231,17 @@ namespace csc3d
                     // no descent: a damped fixed-point step x <- unit(x + unit(X)) keeps the
                     // iteration moving (SPEC's method), Newton resumes from there
                     const double Xn = ev.X.norm();
-                    if (!(Xn > minStraight) || !finite(ev.X))
+                    if (!(Xn > lim.minStraight) || !finite(ev.X))
                         break;
                     Eigen::Vector3d xt = (x + ev.X / Xn).normalized();
                     if (!finite(xt))
                         break;
-                    xt = offSingular(xt, v1, v2);
-                    evaluate(model, D, v1, v2, s1, s2, xt, true, trial);
-                    qt = trial.X.norm() * xt;
-                    qtn = qt.norm();
-                    if (!(qtn > minStraight))
+                    xt = offSingular(xt, pb.v1, pb.v2);
+                    evaluate(pb, xt, trial);
+                    qtn = trial.X.norm();
+                    if (!(qtn > lim.minStraight) || !std::isfinite(qtn))
                         break;
+                    qt = qtn * xt;
                     Ht = qt - trial.X;
                     htn = Ht.norm();
                 }
@@ -223,26 +256,96 @@ namespace csc3d
             root.iterations = it;
             // closure residual of SPEC: |X(x) - S x| with S = X . x
             root.S = ev.X.dot(x);
-            root.residual = (ev.X - root.S * x).norm();
-            root.converged = hn <= tol && root.residual <= tol && root.S > minStraight && finite(x);
+            const double residual = (ev.X - root.S * x).norm();
+            root.converged = hn <= lim.tol && residual <= lim.tol && root.S > lim.minStraight && finite(x);
+            if (root.converged)
+                root.length = lengthOf(pb, ev, x);
             return root;
         }
 
-        /** Deterministic directions spread over the sphere (a Fibonacci lattice). */
-        const std::array<Eigen::Vector3d, 24> &sphereDirections()
+        /** Starting directions for the roots that lie near a half turn of arc \e i (x close to
+            -v_i), where X(x) swings quickly and the root's basin is narrow. There the chord of
+            arc i tends to 2 s_i r_i e with e the unit perpendicular part of x, so X_perp = m -
+            2 s_i r_i e with m the part of D - (other chord) perpendicular to v_i; a root needs
+            X_perp = S eps e with eps > 0 small, which fixes e = +-unit(m) and eps. */
+        int halfTurnSeeds(const Problem &pb, int i, Eigen::Vector3d *out)
         {
-            static const std::array<Eigen::Vector3d, 24> dirs = [] {
-                std::array<Eigen::Vector3d, 24> d;
+            const Eigen::Vector3d &vi = i == 0 ? pb.v1 : pb.v2;
+            const Eigen::Vector3d &vo = i == 0 ? pb.v2 : pb.v1;
+            const double si = i == 0 ? pb.s1 : pb.s2, so = i == 0 ? pb.s2 : pb.s1;
+            const Eigen::Vector3d x = -vi;
+            ArcTerm other;
+            evaluateArc(*pb.model, 1 - i, vo, x, other);
+            if (!std::isfinite(other.t))
+                return 0;
+            const Eigen::Vector3d rest = pb.D - so * other.r * (other.sn * vo + (1.0 - other.c) * other.e);
+            const Eigen::Vector3d m = rest - rest.dot(vi) * vi;
+            const double mn = m.norm();
+            const double S = std::max(1.0, std::abs(rest.dot(vi)));
+            if (!(mn > 0.0))
+                return 0;
+            const Eigen::Vector3d e = si * m / mn;
+            const double ri = pb.model->radius(i, vi.cross(e).normalized());
+            // short arc: |m| = 2 r + S eps; long arc: |m| = 2 r - S eps
+            const double eps = (si > 0 ? mn - 2.0 * ri : 2.0 * ri - mn) / S;
+            int n = 0;
+            for (double scale : {1.0, 0.3, 3.0})
+            {
+                const double t = std::max(1e-6, std::min(0.5, scale * std::abs(eps)));
+                out[n++] = (x + t * e).normalized();
+            }
+            return n;
+        }
+
+        /** Deterministic directions spread over the sphere (a Fibonacci lattice). */
+        constexpr int kSphereStarts = 64;
+        const std::array<Eigen::Vector3d, kSphereStarts> &sphereDirections()
+        {
+            static const std::array<Eigen::Vector3d, kSphereStarts> dirs = [] {
+                std::array<Eigen::Vector3d, kSphereStarts> d;
                 const double golden = kPi * (3.0 - std::sqrt(5.0));
-                for (int i = 0; i < 24; ++i)
+                for (int i = 0; i < kSphereStarts; ++i)
                 {
-                    const double z = 1.0 - (2.0 * i + 1.0) / 24.0;
+                    const double z = 1.0 - (2.0 * i + 1.0) / kSphereStarts;
                     const double rr = std::sqrt(1.0 - z * z);
                     d[i] = Eigen::Vector3d(rr * std::cos(golden * i), rr * std::sin(golden * i), z);
                 }
                 return d;
             }();
             return dirs;
+        }
+
+        constexpr std::size_t kMaxScreenedStarts = 12;
+
+        /** Starting directions from all over the sphere: X(x) is evaluated on the Fibonacci
+            lattice, and the few mutually distant directions where X(x) is most nearly parallel
+            to x are kept (a root's basin holds such a direction). Returns how many. */
+        std::size_t screenedStarts(const Problem &pb, Eigen::Vector3d *out)
+        {
+            std::array<std::pair<double, int>, kSphereStarts> misfit;
+            const auto &dirs = sphereDirections();
+            Evaluation ev;
+            for (int k = 0; k < kSphereStarts; ++k)
+            {
+                evaluate(pb, offSingular(dirs[k], pb.v1, pb.v2), ev);
+                const double Xn = ev.X.norm();
+                const double cosAngle = Xn > 0.0 ? ev.X.dot(dirs[k]) / Xn : -1.0;
+                misfit[k] = {std::isfinite(cosAngle) ? -cosAngle : 2.0, k};
+            }
+            std::sort(misfit.begin(), misfit.end());
+            std::size_t n = 0;
+            for (const auto &m : misfit)
+            {
+                if (n >= kMaxScreenedStarts || m.first > 0.5)
+                    break;
+                const Eigen::Vector3d &e = dirs[m.second];
+                bool distinct = true;
+                for (std::size_t j = 0; j < n && distinct; ++j)
+                    distinct = e.dot(out[j]) < 0.98;
+                if (distinct)
+                    out[n++] = e;
+            }
+            return n;
         }
     }  // namespace
 
@@ -261,10 +364,13 @@ namespace csc3d
         const double s2 = static_cast<double>(secondArcSense(variant));
         const Eigen::Vector3d &v1 = start.direction, &v2 = goal.direction;
         const Eigen::Vector3d x = xIn.normalized();
-        const Eigen::Vector3d D = goal.position - start.position;
+        const Problem pb{&model_, goal.position - start.position, v1, v2, s1, s2};
         Evaluation ev;
-        evaluate(model_, D, v1, v2, s1, s2, x, false, ev);
-        const ArcTerm &a1 = ev.a1, &a2 = ev.a2;
+        evaluate(pb, x, ev);
+        ArcTerm a1 = ev.a1, a2 = ev.a2;
+        // e = (x - c v) / sn loses accuracy as theta -> 0; the path's frames are made unit again
+        a1.e.normalize();
+        a2.e.normalize();
 
         path.direction = x;
         path.theta1 = std::atan2(a1.sn, a1.c);
@@ -328,43 +434,58 @@ namespace csc3d
             return p;
         }
 
-        std::array<Eigen::Vector3d, 32> starts;
+        const Problem pb{&model_, D, v1, v2, s1, s2};
+        std::array<Eigen::Vector3d, kMaxScreenedStarts + 8> starts;
         std::size_t nStarts = 0;
-        starts[nStarts++] = offSingular(d > 0.0 ? Eigen::Vector3d(D / d) : v1, v1, v2);
+        starts[nStarts++] = d > 0.0 ? Eigen::Vector3d(D / d) : v1;
+        // several roots exist only for close pairs: there, Newton also starts from screened
+        // directions over the whole sphere
         const bool close = d < options_.multiStartSeparation * model_.maxRadius();
         if (close)
+            nStarts += screenedStarts(pb, &starts[nStarts]);
+        // roots near a half turn of either arc sit in narrow basins; for a well-separated pair
+        // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
+        const double cone = d > 0.0 ? std::asin(std::min(1.0, 4.0 * model_.maxRadius() / d)) + 0.15 : kPi;
+        const double cosCone = close || cone >= kPi ? -1.0 : std::cos(cone);
+        for (int i = 0; i < 2; ++i)
         {
-            for (const Eigen::Vector3d &e : {v1, v2, Eigen::Vector3d((v1 + v2).normalized())})
-                if (finite(e))
-                    starts[nStarts++] = offSingular(e, v1, v2);
-            for (const Eigen::Vector3d &e : sphereDirections())
-                if (nStarts < starts.size())
-                    starts[nStarts++] = offSingular(e, v1, v2);
+            const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
+            if (d > 0.0 && (-vi).dot(D) / d >= cosCone)
+                nStarts += halfTurnSeeds(pb, i, &starts[nStarts]);
         }
 
+        const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12};
+        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3};
         Root best;
-        double bestLength = std::numeric_limits<double>::infinity();
         bool anyReversed = false;
         int totalIterations = 0;
         for (std::size_t i = 0; i < nStarts; ++i)
         {
-            const Root r = newton(model_, D, v1, v2, s1, s2, starts[i], tol, minStraight, options_.maxIterations);
+            const Root r = newton(pb, starts[i], i == 0, i == 0 ? primary : extra);
             totalIterations += r.iterations;
             if (!r.converged)
             {
-                if (!(r.S > minStraight))
-                    anyReversed = true;
+                anyReversed = anyReversed || !(r.S > minStraight);
                 continue;
             }
-            const CSCPath p = pathForDirection(start, goal, variant, r.x);
-            const double L = p.arc1.length() + p.straight + p.arc2.length();
-            if (L < bestLength - 1e-9 * scale)
-            {
-                bestLength = L;
+            if (r.length < best.length - 1e-9 * scale)
                 best = r;
+        }
+        if (!best.converged && !close)
+        {
+            // the usual starts failed (a local minimum of |H| can trap them next to a half
+            // turn): screen the whole sphere, as for a close pair
+            nStarts = screenedStarts(pb, starts.data());
+            for (std::size_t i = 0; i < nStarts; ++i)
+            {
+                const Root r = newton(pb, starts[i], false, extra);
+                totalIterations += r.iterations;
+                anyReversed = anyReversed || (!r.converged && !(r.S > minStraight));
+                if (r.converged && r.length < best.length - 1e-9 * scale)
+                    best = r;
             }
         }
-        if (!std::isfinite(bestLength))
+        if (!best.converged)
             return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
         CSCPath p = pathForDirection(start, goal, variant, best.x);
         p.iterations = totalIterations;

@@ -9,19 +9,17 @@ namespace csc3d
     {
         if (!v.allFinite())
             throw std::invalid_argument(what + ": a component is not finite");
-        const double n = v.norm();
-        if (!(n > 0.0))
-            throw std::invalid_argument(what + ": direction is zero");
-        if (!std::isfinite(n))  // huge components: scale first
-        {
-            const Eigen::Vector3d s = v / v.cwiseAbs().maxCoeff();
-            return s.normalized();
-        }
-        return v / n;
+        // scale by the largest component first, so that neither tiny nor huge components
+        // underflow or overflow the norm
+        const double m = v.cwiseAbs().maxCoeff();
+        if (!(m > 0.0))
+            throw std::invalid_argument(what + " is zero");
+        const Eigen::Vector3d s = v / m;
+        return s / s.norm();
     }
 
     Configuration::Configuration(const Eigen::Vector3d &p, const Eigen::Vector3d &d)
-      : position(p), direction(normalizedDirection(d, "direction"))
+      : position(p), direction(normalizedDirection(d))
     {
         if (!p.allFinite())
             throw std::invalid_argument("position: a component is not finite");

@@ -56,13 +56,16 @@ namespace csc3d
     /** \brief Outcome of solving one variant. */
     enum class CSCStatus : int
     {
-        /** \brief A valid path: closes on the goal to the solver tolerance, S > 0. */
+        /** \brief A valid path: closes on the goal to the solver tolerance, S > 0. The one
+            exception is the empty path from a configuration to itself: short-short, every
+            piece of length 0. */
         Ok = 0,
         /** \brief The iteration did not reach the closure tolerance. */
         NotConverged,
         /** \brief The straight segment vanished or points backwards (X . x <= 0). */
         StraightReversed,
-        /** \brief The input is degenerate for this variant (start equals goal, ...). */
+        /** \brief The input is degenerate for this variant: a non-finite input, or start equal
+            to goal for any variant but short-short. */
         Degenerate,
         /** \brief Not solved yet (a default-constructed path). */
         Unsolved
@@ -154,7 +157,7 @@ namespace csc3d
         PathPoint sample(double s) const;
         /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1 gives
             the start). */
-        std::vector<PathPoint> sample(std::size_t n) const;
+        std::vector<PathPoint> samples(std::size_t n) const;
     };
 }  // namespace csc3d
 

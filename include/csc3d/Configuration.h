@@ -32,8 +32,9 @@ namespace csc3d
         double pitch() const;
     };
 
-    /** \brief Checks that \e v is finite and nonzero and returns it normalised.
-        \throws std::invalid_argument whose message starts with \e what. */
+    /** \brief Checks that \e v is finite and nonzero and returns it normalised (tiny and huge
+        components alike).
+        \throws std::invalid_argument "<what>: a component is not finite" or "<what> is zero". */
     Eigen::Vector3d normalizedDirection(const Eigen::Vector3d &v, const std::string &what = "direction");
 }  // namespace csc3d
 

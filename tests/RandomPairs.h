@@ -1,0 +1,38 @@
+// Random configuration pairs for the property tests (fixed seeds: the runs are repeatable).
+#ifndef CSC3D_TESTS_RANDOM_PAIRS_H
+#define CSC3D_TESTS_RANDOM_PAIRS_H
+
+#include "csc3d/Configuration.h"
+
+#include <random>
+#include <utility>
+
+namespace csc3d_test
+{
+    /** A direction with heading uniform in [-pi, pi) and flight-path angle uniform in
+        [-maxPitch, maxPitch]. */
+    inline Eigen::Vector3d randomDirection(std::mt19937_64 &rng, double maxPitch)
+    {
+        std::uniform_real_distribution<double> h(-3.14159265358979323846, 3.14159265358979323846);
+        std::uniform_real_distribution<double> g(-maxPitch, maxPitch);
+        const double chi = h(rng), gamma = g(rng);
+        return {std::cos(gamma) * std::cos(chi), std::cos(gamma) * std::sin(chi), std::sin(gamma)};
+    }
+
+    /** A pair whose separation lies in [minSep, maxSep]. */
+    inline std::pair<csc3d::Configuration, csc3d::Configuration> randomPair(std::mt19937_64 &rng, double minSep,
+                                                                              double maxSep, double maxPitch)
+    {
+        std::uniform_real_distribution<double> u(-1000.0, 1000.0), sep(minSep, maxSep);
+        const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
+        Eigen::Vector3d d = randomDirection(rng, 1.5707963267948966);  // any direction of separation
+        std::uniform_real_distribution<double> sgn(-1.0, 1.0);
+        d.z() = sgn(rng);  // uniform on the sphere in z
+        d.normalize();
+        const Eigen::Vector3d pf = p0 + sep(rng) * d;
+        return {csc3d::Configuration(p0, randomDirection(rng, maxPitch)),
+                csc3d::Configuration(pf, randomDirection(rng, maxPitch))};
+    }
+}  // namespace csc3d_test
+
+#endif

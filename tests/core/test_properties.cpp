@@ -1,0 +1,163 @@
+// Property tests over many random pairs: every ok variant must close on the goal, be tangent
+// continuous, keep each arc in its plane with that plane's radius, and have the length of its
+// parts. A second set checks, against the independent many-start search of ReferenceSolver.h,
+// that the solver never misses a shorter root of a variant.
+#include "PathProperties.h"
+#include "RandomPairs.h"
+#include "ReferenceSolver.h"
+#include "csc3d/CSCSolver.h"
+
+#include <gtest/gtest.h>
+#include <map>
+
+using namespace csc3d;
+
+namespace
+{
+    const double kPitch60 = 60.0 * 3.14159265358979323846 / 180.0;
+
+    // Beyond 4 rv SPEC section 4 assures a common tangent, but not one of every variant: near a
+    // half turn (x close to -v) the short and the long arc swap roles, and a pair can have a
+    // short-short path and no short-long one, or the reverse. So: every pair has an ok variant,
+    // and a variant refused is checked against the independent search, which must find no root
+    // for it either.
+    void propertiesOverRandomPairs(const RadiusModel &model, int pairs, std::uint64_t seed, double rv)
+    {
+        std::mt19937_64 rng(seed);
+        const CSCSolver solver(model);
+        int failures = 0, refusedChecked = 0;
+        for (int i = 0; i < pairs; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, 4.0 * rv * 1.0001, 2500.0, kPitch60);
+            const CSCSolution sol = solver.solve(pr.first, pr.second);
+            for (const CSCPath &p : sol.variants)
+            {
+                ASSERT_TRUE(csc3d_test::noNaN(p));
+                if (!p.ok())
+                {
+                    if (refusedChecked++ < 40)
+                    {
+                        const auto roots = csc3d_test::referenceRoots(model, pr.first, pr.second, p.variant);
+                        EXPECT_TRUE(roots.empty()) << "pair " << i << " " << variantName(p.variant) << " refused ("
+                                                   << statusName(p.status) << ") but has a root of length "
+                                                   << roots.front();
+                    }
+                    continue;
+                }
+                const std::string why = csc3d_test::checkPath(p, model, 1e-6, 200);
+                if (!why.empty() && failures++ < 5)
+                    ADD_FAILURE() << "pair " << i << " " << variantName(p.variant) << ": " << why
+                                  << "\n p0 " << pr.first.position.transpose() << " v1 "
+                                  << pr.first.direction.transpose() << "\n pf " << pr.second.position.transpose()
+                                  << " v2 " << pr.second.direction.transpose();
+                EXPECT_LE(p.residual, 1e-9);
+            }
+            ASSERT_TRUE(sol.ok()) << "no variant at all for a pair separated by more than 4 rv";
+        }
+        EXPECT_EQ(failures, 0);
+    }
+}  // namespace
+
+TEST(Properties, PlaneDependentTenThousandWellSeparatedPairs)
+{
+    const Vehicle v;
+    propertiesOverRandomPairs(RadiusModel::planeDependent(v), 10000, 1, v.rv());
+}
+
+TEST(Properties, FixedRadiusTenThousandWellSeparatedPairs)
+{
+    const Vehicle v;
+    propertiesOverRandomPairs(RadiusModel::fixed(v.rv()), 10000, 2, v.rv());
+}
+
+TEST(Properties, GivenRadiiAndWidenedTurns)
+{
+    const Vehicle v;
+    propertiesOverRandomPairs(RadiusModel::given(40.0, 90.0), 3000, 3, 90.0);
+    propertiesOverRandomPairs(RadiusModel::planeDependent(v, 1.7), 2000, 4, 1.7 * v.rv());
+}
+
+TEST(Properties, AnotherVehicle)
+{
+    const Vehicle v(25.0, 2.0, 9.81);
+    propertiesOverRandomPairs(RadiusModel::planeDependent(v), 3000, 5, v.rv());
+}
+
+TEST(Properties, LengthMatchesFineSamplingOnAFewPairs)
+{
+    const Vehicle v;
+    const RadiusModel m = RadiusModel::planeDependent(v);
+    const CSCSolver solver(m);
+    std::mt19937_64 rng(6);
+    for (int i = 0; i < 50; ++i)
+    {
+        const auto pr = csc3d_test::randomPair(rng, 4.0 * v.rv() * 1.0001, 2500.0, kPitch60);
+        for (const CSCPath &p : solver.solve(pr.first, pr.second).variants)
+            if (p.ok())
+            {
+                EXPECT_EQ(csc3d_test::checkPath(p, m, 1e-6, 20000), "");
+            }
+    }
+}
+
+// How we know no shorter root is missed: for each pair and variant, the independent search of
+// ReferenceSolver.h (SPEC formulas, finite-difference Gauss-Newton from 96 directions over the
+// whole sphere; 200 directions for close pairs) lists the roots it can find; the solver's answer must be ok whenever that search
+// finds a root, and no longer than the shortest of them.
+namespace
+{
+    void noShorterRoot(const RadiusModel &model, double minSep, double maxSep, int pairs, std::uint64_t seed,
+                       int referenceStarts = 96)
+    {
+        std::mt19937_64 rng(seed);
+        const CSCSolver solver(model);
+        int compared = 0, misses = 0;
+        for (int i = 0; i < pairs; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, minSep, maxSep, kPitch60);
+            for (CSCVariant var : allVariants)
+            {
+                const std::vector<double> roots = csc3d_test::referenceRoots(model, pr.first, pr.second, var, referenceStarts);
+                const CSCPath p = solver.solve(pr.first, pr.second, var);
+                if (p.ok())
+                {
+                    EXPECT_EQ(csc3d_test::checkPath(p, model, 1e-6, 200), "");
+                }
+                if (roots.empty())
+                    continue;
+                ++compared;
+                const double best = *std::min_element(roots.begin(), roots.end());
+                if (!p.ok() || p.length() > best + 1e-6 * std::max(1.0, best))
+                {
+                    if (misses++ < 5)
+                        ADD_FAILURE() << "pair " << i << " " << variantName(var) << ": solver "
+                                      << (p.ok() ? std::to_string(p.length()) : statusName(p.status))
+                                      << " but a root of length " << best << " exists\n p0 "
+                                      << pr.first.position.transpose() << " v1 " << pr.first.direction.transpose()
+                                      << "\n pf " << pr.second.position.transpose() << " v2 "
+                                      << pr.second.direction.transpose();
+                }
+            }
+        }
+        EXPECT_EQ(misses, 0);
+        EXPECT_GT(compared, pairs);  // the search itself must have found roots to compare with
+    }
+}  // namespace
+
+TEST(ShortestRoot, WellSeparatedPlaneDependent)
+{
+    const Vehicle v;
+    noShorterRoot(RadiusModel::planeDependent(v), 4.0 * v.rv() * 1.0001, 2500.0, 150, 11);
+}
+
+TEST(ShortestRoot, ClosePairsPlaneDependent)
+{
+    const Vehicle v;
+    noShorterRoot(RadiusModel::planeDependent(v), 0.5 * v.rv(), 4.0 * v.rv(), 150, 12, 200);
+}
+
+TEST(ShortestRoot, FixedRadius)
+{
+    const Vehicle v;
+    noShorterRoot(RadiusModel::fixed(v.rv()), 0.5 * v.rv(), 2500.0, 100, 13);
+}

@@ -1,0 +1,210 @@
+// Degenerate geometry (SPEC section 3, last point) and hostile input: no NaN ever, and every path
+// reported ok is a valid path.
+#include "PathProperties.h"
+#include "RandomPairs.h"
+#include "csc3d/CSCSolver.h"
+
+#include <gtest/gtest.h>
+
+using namespace csc3d;
+
+namespace
+{
+    const double kPi = 3.14159265358979323846;
+
+    struct Fixture : ::testing::Test
+    {
+        Vehicle vehicle;
+        RadiusModel model = RadiusModel::planeDependent(vehicle);
+        CSCSolver solver{model};
+
+        CSCSolution solveChecked(const Configuration &a, const Configuration &b)
+        {
+            const CSCSolution sol = solver.solve(a, b);
+            for (const CSCPath &p : sol.variants)
+            {
+                EXPECT_TRUE(csc3d_test::noNaN(p)) << variantName(p.variant);
+                if (p.ok())
+                {
+                    EXPECT_EQ(csc3d_test::checkPath(p, model), "") << variantName(p.variant);
+                }
+            }
+            return sol;
+        }
+    };
+}  // namespace
+
+TEST_F(Fixture, GoalStraightAheadOnTheStartLine)
+{
+    for (const Eigen::Vector3d &d : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 2, 1.5).normalized(),
+                                     Eigen::Vector3d(0, 0, 1)})
+    {
+        const Configuration a(Eigen::Vector3d(10, 20, 30), d), b(Eigen::Vector3d(10, 20, 30) + 1000 * d, d);
+        const CSCSolution sol = solveChecked(a, b);
+        ASSERT_TRUE(sol.variants[0].ok());
+        EXPECT_NEAR(sol.variants[0].length(), 1000.0, 1e-9);
+        EXPECT_NEAR(sol.variants[0].theta1, 0.0, 1e-9);
+        EXPECT_EQ(sol.shortestIndex, 0);
+        // a long arc of zero theta is a full loop
+        for (int i = 1; i < 4; ++i)
+            if (sol.variants[i].ok())
+            {
+                EXPECT_GT(sol.variants[i].length(), 1000.0 + 2 * kPi * vehicle.rh() - 1e-6);
+            }
+    }
+}
+
+TEST_F(Fixture, GoalAheadButTurnedAway)
+{
+    const Configuration a({0, 0, 0}, {1, 0, 0}), b({1000, 0, 0}, {0, 1, 0});
+    const CSCSolution sol = solveChecked(a, b);
+    EXPECT_TRUE(sol.ok());
+    EXPECT_EQ(sol.shortestIndex, 0);
+}
+
+TEST_F(Fixture, HalfTurns)
+{
+    // goal behind, flying back: the first arc turns through nearly pi
+    const Configuration a({0, 0, 100}, {1, 0, 0});
+    for (const Configuration &b : {Configuration({-1000, 0, 100}, {-1, 0, 0}), Configuration({-1000, 0, 100}, {1, 0, 0}),
+                                   Configuration({-1000, 0, 400}, {-1, 0, 0})})
+    {
+        const CSCSolution sol = solveChecked(a, b);
+        ASSERT_TRUE(sol.ok());
+        const CSCPath &p = sol.shortest();
+        EXPECT_GT(p.theta1, 2.5);
+        // the level half turn is flown in the horizontal plane, at rh
+        if (b.position.z() == 100 && b.direction.x() < 0)
+        {
+            EXPECT_NEAR(p.r1(), vehicle.rh(), 1e-6);
+        }
+    }
+    // exactly opposite directions on one line, side by side
+    const CSCSolution side = solveChecked(Configuration({0, 0, 0}, {0, 1, 0}), Configuration({600, 0, 0}, {0, -1, 0}));
+    EXPECT_TRUE(side.ok());
+}
+
+TEST_F(Fixture, VerticalPlanesUseRv)
+{
+    // climbing S-bend in the x-z plane: both arcs lie in vertical planes
+    const Configuration a({0, 0, 0}, {1, 0, 0}), b({1000, 0, 600}, {1, 0, 0});
+    const CSCSolution sol = solveChecked(a, b);
+    ASSERT_TRUE(sol.variants[0].ok());
+    EXPECT_NEAR(sol.variants[0].r1(), vehicle.rv(), 1e-6);
+    EXPECT_NEAR(sol.variants[0].r2(), vehicle.rv(), 1e-6);
+    EXPECT_NEAR(std::abs(sol.variants[0].arc1.normal().z()), 0.0, 1e-9);
+}
+
+TEST_F(Fixture, LevelProblemsStayInTheHorizontalPlane)
+{
+    std::mt19937_64 rng(21);
+    for (int i = 0; i < 200; ++i)
+    {
+        auto pr = csc3d_test::randomPair(rng, 500, 2000, 0.0);
+        pr.second.position.z() = pr.first.position.z();
+        const CSCSolution sol = solveChecked(pr.first, pr.second);
+        ASSERT_TRUE(sol.ok());
+        for (const CSCPath &p : sol.variants)
+            if (p.ok())
+            {
+                EXPECT_NEAR(p.r1(), vehicle.rh(), 1e-9);
+                EXPECT_NEAR(p.r2(), vehicle.rh(), 1e-9);
+                EXPECT_NEAR(std::abs(p.arc1.normal().normalized().z()), 1.0, 1e-12);
+                EXPECT_NEAR(std::abs(p.arc2.normal().normalized().z()), 1.0, 1e-12);
+            }
+    }
+}
+
+TEST_F(Fixture, VerticalDirections)
+{
+    const Configuration up({0, 0, 0}, {0, 0, 1}), down({800, 0, 0}, {0, 0, -1});
+    solveChecked(up, down);
+    solveChecked(down, up);
+    const CSCSolution sol = solveChecked(up, Configuration({0, 0, 1000}, {0, 0, 1}));
+    ASSERT_TRUE(sol.variants[0].ok());
+    EXPECT_NEAR(sol.variants[0].length(), 1000.0, 1e-9);
+    EXPECT_TRUE(solveChecked(up, Configuration({700, 300, 500}, {1, 0, 0})).ok());
+}
+
+TEST_F(Fixture, StartEqualToGoal)
+{
+    const Configuration a({5, 6, 7}, {1, 1, 0});
+    const CSCSolution sol = solveChecked(a, a);
+    ASSERT_TRUE(sol.ok());
+    EXPECT_EQ(sol.shortestIndex, 0);
+    EXPECT_EQ(sol.shortest().length(), 0.0);
+    for (int i = 1; i < 4; ++i)
+        EXPECT_EQ(sol.variants[i].status, CSCStatus::Degenerate);
+    // same place, other direction: whatever is found is valid, nothing is NaN
+    solveChecked(a, Configuration({5, 6, 7}, {-1, 0, 0}));
+    solveChecked(a, Configuration({5, 6, 7}, {-1, -1, 0}));
+}
+
+TEST_F(Fixture, CloseAndSnappedPairsNeverGiveNaNOrBadPaths)
+{
+    std::mt19937_64 rng(22);
+    const Eigen::Vector3d axes[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    std::uniform_int_distribution<int> pick(0, 5), mode(0, 5);
+    int ok = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+        auto pr = csc3d_test::randomPair(rng, 0.0, 6 * vehicle.rv(), 1.5);
+        switch (mode(rng))
+        {
+            case 0:  // axis-aligned directions
+                pr.first.direction = axes[pick(rng)];
+                pr.second.direction = axes[pick(rng)];
+                break;
+            case 1:  // the same direction
+                pr.second.direction = pr.first.direction;
+                break;
+            case 2:  // opposite directions
+                pr.second.direction = -pr.first.direction;
+                break;
+            case 3:  // goal on the start's line
+                pr.second.position = pr.first.position + 300.0 * pr.first.direction;
+                break;
+            case 4:  // coincident positions
+                pr.second.position = pr.first.position;
+                break;
+            default:
+                break;
+        }
+        ok += solveChecked(pr.first, pr.second).ok();
+    }
+    EXPECT_GT(ok, 1500);
+}
+
+TEST(Solver, FixedAndGivenModelsShareTheGeometry)
+{
+    // given radii equal to a fixed radius reproduce the fixed-radius paths exactly
+    const CSCSolver f(RadiusModel::fixed(80.0)), g(RadiusModel::given(80.0, 80.0));
+    const Configuration a({0, 0, 0}, {1, 0, 0.2}), b({700, -400, 150}, {0, -1, 0});
+    const CSCSolution sf = f.solve(a, b), sg = g.solve(a, b);
+    for (int i = 0; i < 4; ++i)
+    {
+        ASSERT_TRUE(sf.variants[i].ok());
+        EXPECT_NEAR(sf.variants[i].length(), sg.variants[i].length(), 1e-9);
+    }
+    // different given radii end up on the arcs they were given to
+    const CSCSolution s2 = CSCSolver(RadiusModel::given(30.0, 120.0)).solve(a, b);
+    ASSERT_TRUE(s2.variants[0].ok());
+    EXPECT_EQ(s2.variants[0].r1(), 30.0);
+    EXPECT_EQ(s2.variants[0].r2(), 120.0);
+}
+
+TEST(Solver, ReportsWhyAVariantHasNoPath)
+{
+    // goal a few metres ahead but pointing back: no short-short path closes
+    const CSCSolver s(RadiusModel::planeDependent(Vehicle()));
+    const CSCSolution sol = s.solve(Configuration({0, 0, 0}, {1, 0, 0}), Configuration({5, 0, 0}, {-1, 0, 0}));
+    for (const CSCPath &p : sol.variants)
+    {
+        EXPECT_TRUE(csc3d_test::noNaN(p));
+        if (!p.ok())
+        {
+            EXPECT_NE(std::string(statusName(p.status)), "ok");
+            EXPECT_FALSE(std::isfinite(p.length()));
+        }
+    }
+}
