@@ -62,7 +62,7 @@ namespace csc3d::cli
     std::size_t parseSampleCount(const std::string &text, const std::string &argument);
 
     /** \brief The largest sample count accepted by --samples. */
-    constexpr std::size_t maxSamples = 10000000;
+    constexpr std::size_t maxSamples = 1000000;
 
     /** \brief Where the turn radii of a solve come from (the --fixed-radius / --radii choice). */
     enum class RadiusChoice

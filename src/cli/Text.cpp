@@ -1,0 +1,131 @@
+#include "Text.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace csc3d::cli
+{
+    std::string exactNumber(double value)
+    {
+        if (std::isnan(value))
+            return "nan";
+        if (std::isinf(value))
+            return value > 0 ? "inf" : "-inf";
+        char buffer[64];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+        return std::string(buffer, result.ptr);
+    }
+
+    namespace
+    {
+        /** printf-style formatting of one finite number; "-" when not finite. */
+        std::string fixed(double value, int decimals)
+        {
+            if (!std::isfinite(value))
+                return "-";
+            char buffer[64];
+            std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+            return buffer;
+        }
+
+        std::string vectorText(const Eigen::Vector3d &v)
+        {
+            return "(" + exactNumber(v.x()) + ", " + exactNumber(v.y()) + ", " + exactNumber(v.z()) + ")";
+        }
+
+        std::string padLeft(const std::string &s, std::size_t width)
+        {
+            return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+        }
+
+        std::string padRight(const std::string &s, std::size_t width)
+        {
+            return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+        }
+
+        std::string modelText(const RadiusModel &model)
+        {
+            switch (model.kind())
+            {
+                case RadiusModel::Kind::Fixed:
+                    return model.name() + " (R = " + exactNumber(model.maxRadius()) + " m in every plane)";
+                case RadiusModel::Kind::Given:
+                    return model.name() + " (R1 = " + exactNumber(model.radius(0, 0.0, nullptr)) +
+                           " m, R2 = " + exactNumber(model.radius(1, 0.0, nullptr)) + " m)";
+                case RadiusModel::Kind::PlaneDependent:
+                    break;
+            }
+            std::string text = model.name() + " (r(psi) of the vehicle in each arc's plane";
+            if (model.scale() != 1.0)
+                text += ", scaled by " + exactNumber(model.scale());
+            return text + ")";
+        }
+
+        constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
+    }  // namespace
+
+    void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
+                         const CSCSolution &solution)
+    {
+        const Vehicle &vehicle = arguments.vehicle;
+        out << "vehicle: airspeed " << exactNumber(vehicle.airspeed()) << " m/s, load factor "
+            << exactNumber(vehicle.loadFactor()) << ", gravity " << exactNumber(vehicle.gravity())
+            << " m/s^2; rh " << fixed(vehicle.rh(), 3) << " m, rv " << fixed(vehicle.rv(), 3) << " m\n";
+        out << "radius model: " << modelText(model) << "\n";
+        out << "start: position " << vectorText(arguments.start.position) << ", direction "
+            << vectorText(arguments.start.direction) << "\n";
+        out << "goal:  position " << vectorText(arguments.goal.position) << ", direction "
+            << vectorText(arguments.goal.direction) << "\n";
+        const double separation = (arguments.goal.position - arguments.start.position).norm();
+        const double bound = 4.0 * model.maxRadius();
+        out << "separation: " << fixed(separation, 3) << " m; 4 x largest radius = " << fixed(bound, 3) << " m";
+        if (separation > bound)
+            out << " (a path of some variant is assured)\n";
+        else
+            out << " (closer than that: a path is not assured)\n";
+        out << "\n";
+
+        const std::size_t widths[] = {13, 12, 10, 10, 12, 12, 12};
+        const char *headers[] = {"variant", "length [m]", "r1 [m]", "r2 [m]", "theta1 [deg]", "theta2 [deg]",
+                                 "straight [m]"};
+        std::string header = "  " + padRight(headers[0], widths[0]);
+        for (int c = 1; c < 7; ++c)
+            header += " " + padLeft(headers[c], widths[c]);
+        out << header << "  status\n";
+        for (std::size_t i = 0; i < solution.variants.size(); ++i)
+        {
+            const CSCPath &p = solution.variants[i];
+            const bool shortest = static_cast<int>(i) == solution.shortestIndex;
+            std::string line = shortest ? "* " : "  ";
+            line += padRight(variantName(p.variant), widths[0]);
+            // A variant that is not ok has no path: its numbers mean nothing, print none.
+            const double nothing = std::numeric_limits<double>::quiet_NaN();
+            const bool ok = p.ok();
+            const std::string cells[] = {fixed(ok ? p.length() : nothing, 4),
+                                         fixed(ok ? p.r1() : nothing, 3),
+                                         fixed(ok ? p.r2() : nothing, 3),
+                                         fixed(ok ? p.theta1 * degreesPerRadian : nothing, 3),
+                                         fixed(ok ? p.theta2 * degreesPerRadian : nothing, 3),
+                                         fixed(ok ? p.straight : nothing, 3)};
+            for (int c = 1; c < 7; ++c)
+                line += " " + padLeft(cells[c - 1], widths[c]);
+            out << line << "  " << statusName(p.status) << "\n";
+        }
+        if (solution.ok())
+            out << "\n* shortest: " << variantName(solution.shortest().variant) << ", "
+                << fixed(solution.shortest().length(), 4) << " m\n";
+        else
+            out << "\nno variant has a valid path\n";
+    }
+
+    void printSamplesCsv(std::ostream &out, const std::vector<PathPoint> &samples)
+    {
+        out << "x,y,z,tx,ty,tz\n";
+        for (const PathPoint &p : samples)
+            out << exactNumber(p.position.x()) << ',' << exactNumber(p.position.y()) << ','
+                << exactNumber(p.position.z()) << ',' << exactNumber(p.tangent.x()) << ','
+                << exactNumber(p.tangent.y()) << ',' << exactNumber(p.tangent.z()) << '\n';
+    }
+}  // namespace csc3d::cli

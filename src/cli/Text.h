@@ -1,0 +1,33 @@
+#ifndef CSC3D_CLI_TEXT_H
+#define CSC3D_CLI_TEXT_H
+
+#include "Arguments.h"
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/RadiusModel.h"
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace csc3d::cli
+{
+    /** \brief A number in the shortest form that reads back to the same double ("nan",
+        "inf" or "-inf" when not finite). */
+    std::string exactNumber(double value);
+
+    /** \brief Prints the readable report of "csc3d solve": the vehicle (with rh and rv), the
+        radius model, the two configurations, their separation against the 4 r_max bound of
+        SPEC section 4, and a table of the four variants (length, r1, r2, theta1 and theta2 in
+        degrees, straight segment, status) with the shortest valid one marked '*'; the numbers
+        of a variant that is not ok are printed as '-'. */
+    void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
+                         const CSCSolution &solution);
+
+    /** \brief Prints points as CSV: a header line "x,y,z,tx,ty,tz", then one line per point,
+        numbers at full round-trip precision. */
+    void printSamplesCsv(std::ostream &out, const std::vector<PathPoint> &samples);
+}  // namespace csc3d::cli
+
+#endif
