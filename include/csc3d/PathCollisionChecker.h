@@ -1,0 +1,76 @@
+#ifndef CSC3D_PATH_COLLISION_CHECKER_H
+#define CSC3D_PATH_COLLISION_CHECKER_H
+
+/** \file
+    \brief The exact tests behind World::checkPath(): where a straight segment or a circular arc
+    first enters a (grown) vertical cylinder, or first crosses a coordinate plane.
+
+    How exactness is guaranteed.
+    - Segment against cylinder: closed form. The horizontal distance to the axis is a
+      quadratic in the segment parameter t and z is linear in t, so the set of t where the
+      point lies in the cylinder grown by g (radius + g, -g <= z <= height + g) is one interval,
+      computed directly; its lower end is the first hit. The closest approach is computed from
+      the perpendicular vector itself, so rounding is of the order of 1e-16 times the
+      coordinates (about 1e-12 m in a city kilometres wide), far below World::kTolerance.
+    - Arc against cylinder: branch and bound on the turning angle. A sub-arc of angle w <= pi/2
+      lies within its sagitta s = r (1 - cos(w / 2)) of its chord, so if the chord misses the
+      cylinder grown by g + s (the segment test above) the sub-arc misses the cylinder grown by
+      g: such a sub-arc is proven free. Otherwise the sub-arc is halved, left half first,
+      until its start point is inside (a witness) or its sagitta is below kArcLeafSagitta
+      (1e-10 m), where it is reported as a hit. Hence "free" is a proof (no point of the arc is
+      in the cylinder grown by g), and "hit" means some point of the arc is in the cylinder
+      grown by g + 2e-10 m. The search depth is logarithmic: a grazing pass costs a few dozen
+      segment tests, a clear miss one or two.
+    - Arc against a plane z = level (floor, bounds): the coordinate is c + a cos(phi) + b sin(phi);
+      its minimum over the arc (end points and the interior critical point) decides, and acos
+      locates the first crossing.
+
+    The first hit reported on an arc is located on the chord of its leaf (a leaf spans an arc
+    length of about sqrt(8 r 1e-10), 0.3 mm for r = 100 m): every point of the arc before it
+    is outside the cylinder grown by g, to rounding, and the point reported is in the cylinder
+    grown by g + 2 kArcLeafSagitta. */
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/World.h"
+
+#include <Eigen/Core>
+#include <limits>
+
+namespace csc3d
+{
+    /** \brief A sub-arc whose sagitta is below this (metres) and which may touch the grown
+        cylinder is reported as a hit (see the file description). */
+    constexpr double kArcLeafSagitta = 1e-10;
+
+    /** \brief Point of \e arc after turning through \e angle radians:
+        centre + radius (cos(angle) radial + sin(angle) startTangent). */
+    Eigen::Vector3d arcPoint(const CircularArc &arc, double angle);
+
+    /** \brief The tight axis-aligned bounding box [lo, hi] of \e arc (end points and the
+        interior extremes of each coordinate). */
+    void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi);
+
+    /** \brief First parameter t in [0, min(length, limit)] at which a + t d lies in
+        \e obstacle grown by \e grow (Obstacle::contains), or +infinity when there is none.
+        \e d should be a unit vector (then t is a length); a zero \e length tests the point a. */
+    double firstSegmentHit(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double length,
+                           const Obstacle &obstacle, double grow,
+                           double limit = std::numeric_limits<double>::infinity());
+
+    /** \brief First arc length s in [0, min(arc.length(), limit)] at which \e arc lies in
+        \e obstacle grown by \e grow, or +infinity when there is none (branch and bound, see the
+        file description). \e tests, when given, is increased by the number of segment tests
+        made. A degenerate arc (radius or angle 0) is its start point. */
+    double firstArcHit(const CircularArc &arc, const Obstacle &obstacle, double grow,
+                       double limit = std::numeric_limits<double>::infinity(), long *tests = nullptr);
+
+    /** \brief First arc length at which coordinate \e axis (0, 1, 2) of \e arc is below
+        \e level (strictly), or +infinity. */
+    double firstArcBelow(const CircularArc &arc, int axis, double level);
+
+    /** \brief First arc length at which coordinate \e axis (0, 1, 2) of \e arc is above
+        \e level (strictly), or +infinity. */
+    double firstArcAbove(const CircularArc &arc, int axis, double level);
+}  // namespace csc3d
+
+#endif

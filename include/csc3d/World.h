@@ -1,0 +1,187 @@
+#ifndef CSC3D_WORLD_H
+#define CSC3D_WORLD_H
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/PathCheck.h"
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace csc3d
+{
+    /** \brief One obstacle of a World: a solid vertical cylinder standing on the ground
+        (SPEC section 6). A building of square side \e a is enclosed by the cylinder of radius
+        a / sqrt(2) + margin; a plain cylinder is taken as given. */
+    struct Obstacle
+    {
+        /** \brief Where the obstacle came from. */
+        enum class Kind
+        {
+            /** \brief A building with a square base, enclosed by its circumscribed cylinder. */
+            Building,
+            /** \brief A plain vertical cylinder. */
+            Cylinder
+        };
+
+        /** \brief Building or plain cylinder. */
+        Kind kind{Kind::Cylinder};
+        /** \brief Name, as reported by path checks ("tower-a"). */
+        std::string name;
+        /** \brief Centre (x, y) of the base on the ground. */
+        Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
+        /** \brief Radius of the (enclosing) cylinder, metres. */
+        double radius{0.0};
+        /** \brief Height: the cylinder spans z in [0, height]. */
+        double height{0.0};
+        /** \brief Side of the square base of a building (0 for a plain cylinder). */
+        double side{0.0};
+        /** \brief Safety margin added to a building's half diagonal (0 for a plain cylinder). */
+        double margin{0.0};
+
+        /** \brief True when \e p lies in the closed cylinder grown by \e grow in radius and at
+            top and bottom (horizontal distance to the axis <= radius + grow and
+            -grow <= z <= height + grow). */
+        bool contains(const Eigen::Vector3d &p, double grow = 0.0) const;
+
+        /** \brief Signed Euclidean distance from \e p to the solid cylinder: the distance when
+            outside, minus the depth of penetration (distance to the nearest face) when inside. */
+        double signedDistance(const Eigen::Vector3d &p) const;
+    };
+
+    /** \brief The world a vehicle flies in: the ground at z = 0 with an optional minimum
+        altitude, optional axis-aligned workspace bounds, and vertical cylinders (buildings and
+        plain cylinders) kept as fcl::Cylinder objects in an FCL dynamic AABB tree broad phase.
+
+        Validity, precisely. With tol = kTolerance (1e-9 m):
+        - obstacles are closed and grown by tol: a point collides with an obstacle when
+          Obstacle::contains(p, tol) holds, so touching a cylinder counts as a collision;
+        - the floor, max(0, minAltitude()), and the bounds are closed sets checked with a slack
+          of tol: a point is valid when z >= floor - tol and it lies in the bounds grown by tol
+          (so that a waypoint placed exactly on the floor or on a face of the bounds is valid
+          despite rounding).
+
+        isStateValid() and checkPath() apply the same rule; checkPath() tests every point of a
+        CSC path, not samples (see PathCollisionChecker.h for how). Queries are const and
+        thread-safe; adding obstacles is not safe concurrently with queries. */
+    class World
+    {
+    public:
+        /** \brief Contact tolerance in metres (see the class description). */
+        static constexpr double kTolerance = 1e-9;
+
+        /** \brief An empty world: ground at z = 0, no minimum altitude, unbounded. */
+        World();
+        /** \brief Copy (rebuilds the broad phase). */
+        World(const World &other);
+        /** \brief Move. */
+        World(World &&other) noexcept;
+        /** \brief Copy assignment (rebuilds the broad phase). */
+        World &operator=(const World &other);
+        /** \brief Move assignment. */
+        World &operator=(World &&other) noexcept;
+        /** \brief Destructor. */
+        ~World();
+
+        /** \brief Sets the workspace bounds to the box [lo, hi].
+            \throws std::invalid_argument unless every component is finite and lo < hi. */
+        void setBounds(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+        /** \brief Removes the bounds (an unbounded workspace). */
+        void clearBounds();
+        /** \brief True when bounds are set. */
+        bool hasBounds() const { return hasBounds_; }
+        /** \brief Lower corner of the bounds (-infinity when unbounded). */
+        const Eigen::Vector3d &boundsMin() const { return lo_; }
+        /** \brief Upper corner of the bounds (+infinity when unbounded). */
+        const Eigen::Vector3d &boundsMax() const { return hi_; }
+
+        /** \brief Sets the minimum altitude (0 by default: the ground itself).
+            \throws std::invalid_argument unless finite and >= 0. */
+        void setMinAltitude(double altitude);
+        /** \brief The minimum altitude. */
+        double minAltitude() const { return minAltitude_; }
+        /** \brief The lowest valid z: max(0, minAltitude()). */
+        double floor() const { return minAltitude_ > 0.0 ? minAltitude_ : 0.0; }
+        /** \brief What a path below the floor hits: "min_altitude" when a positive minimum
+            altitude is set, "ground" otherwise. */
+        const char *floorName() const { return minAltitude_ > 0.0 ? "min_altitude" : "ground"; }
+
+        /** \brief Adds a building with a square base of side \e side centred at \e centre,
+            \e height tall, enclosed by a cylinder of radius side / sqrt(2) + margin. Returns its
+            index in obstacles().
+            \throws std::invalid_argument naming the building unless side > 0, height > 0,
+            margin >= 0, all finite, and the name is not empty. */
+        std::size_t addBuilding(const std::string &name, const Eigen::Vector2d &centre, double side,
+                                double height, double margin = 0.0);
+        /** \brief Adds a vertical cylinder of radius \e radius from z = 0 to \e height. Returns
+            its index in obstacles().
+            \throws std::invalid_argument naming the cylinder unless radius > 0, height > 0, all
+            finite, and the name is not empty. */
+        std::size_t addCylinder(const std::string &name, const Eigen::Vector2d &centre, double radius,
+                                double height);
+
+        /** \brief All obstacles, in the order added. */
+        const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+        /** \brief Number of obstacles. */
+        std::size_t size() const { return obstacles_.size(); }
+        /** \brief The obstacle called \e name, or nullptr. */
+        const Obstacle *findObstacle(const std::string &name) const;
+
+        /** \brief True when \e p is valid: not in (or touching) an obstacle, not below the
+            floor, inside the bounds. */
+        bool isStateValid(const Eigen::Vector3d &p) const;
+        /** \brief Why \e p is invalid: an obstacle's name, "ground", "min_altitude" or
+            "bounds"; empty when \e p is valid. */
+        std::string collidingWith(const Eigen::Vector3d &p) const;
+        /** \brief Signed clearance of \e p: the Euclidean distance to the nearest invalid
+            region (obstacles, the floor, the faces of the bounds), computed analytically for the
+            candidates found by the FCL broad phase; negative inside an obstacle, below the floor
+            or outside the bounds (minus the depth of penetration). +infinity in an empty
+            unbounded world. */
+        double clearance(const Eigen::Vector3d &p) const;
+        /** \brief Signed distance from \e p to the nearest obstacle only (+infinity when there
+            are none); \e nearest, when given, receives its index (or -1). An obstacle containing
+            \e p gives minus its penetration depth. */
+        double obstacleDistance(const Eigen::Vector3d &p, int *nearest = nullptr) const;
+
+        /** \brief Exact check of every point of \e path (both arcs and the straight segment),
+            piece by piece; the answer gives the first invalid arc length, its piece and what is
+            hit. Guarantees: a path with any point inside or touching an obstacle, below the
+            floor by more than kTolerance or outside the bounds by more than kTolerance is
+            invalid; a path reported invalid has a point in an obstacle grown by
+            kTolerance + 2e-10 m (or beyond the floor or bounds by kTolerance). Candidates come
+            from the FCL broad phase (the bounding box of each piece); the tests are analytic
+            (PathCollisionChecker.h). A path that is not ok() is reported invalid at length 0,
+            piece 0, with obstacle "unsolved path"; one with non-finite fields with
+            "non-finite path". */
+        PathCheckResult checkPath(const CSCPath &path) const;
+        /** \brief Exact check of every point of one arc; lengths are measured along the arc and
+            the piece is 0. */
+        PathCheckResult checkArc(const CircularArc &arc) const;
+        /** \brief Exact check of every point of the segment from \e a to \e b; lengths are
+            measured from \e a and the piece is 0. */
+        PathCheckResult checkSegment(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+
+        /** \brief Indices of the obstacles whose axis-aligned bounding box overlaps the box
+            [lo, hi], found through the FCL broad phase (in no particular order). */
+        std::vector<int> candidates(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi) const;
+
+    private:
+        struct BroadPhase;
+        void rebuild();
+        void registerLast();
+        void checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r) const;
+        void checkSegmentPiece(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double len, int piece,
+                               double offset, PathCheckResult &r) const;
+
+        std::vector<Obstacle> obstacles_;
+        std::unique_ptr<BroadPhase> broad_;
+        bool hasBounds_{false};
+        Eigen::Vector3d lo_, hi_;
+        double minAltitude_{0.0};
+    };
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,439 @@
+#include "csc3d/Mission.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace csc3d
+{
+    namespace
+    {
+        std::string location(const std::string &file, int line, int column)
+        {
+            std::ostringstream s;
+            s << file;
+            if (line > 0)
+            {
+                s << ':' << line;
+                if (column > 0)
+                    s << ':' << column;
+            }
+            return s.str();
+        }
+
+        /** Optimal string alignment distance (edits, with adjacent transpositions), case-blind. */
+        int editDistance(const std::string &a0, const std::string &b0)
+        {
+            std::string a = a0, b = b0;
+            std::transform(a.begin(), a.end(), a.begin(), [](unsigned char c) { return std::tolower(c); });
+            std::transform(b.begin(), b.end(), b.begin(), [](unsigned char c) { return std::tolower(c); });
+            const std::size_t n = a.size(), m = b.size();
+            std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
+            for (std::size_t i = 0; i <= n; ++i)
+                d[i][0] = static_cast<int>(i);
+            for (std::size_t j = 0; j <= m; ++j)
+                d[0][j] = static_cast<int>(j);
+            for (std::size_t i = 1; i <= n; ++i)
+                for (std::size_t j = 1; j <= m; ++j)
+                {
+                    const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+                    d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+                    if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+                }
+            return d[n][m];
+        }
+
+        /** The known key closest to \e key, if it is close enough to be a misspelling. */
+        std::string closest(const std::string &key, const std::vector<std::string> &known)
+        {
+            std::string best;
+            int bestDistance = 1 << 30;
+            for (const std::string &k : known)
+            {
+                const int d = editDistance(key, k);
+                if (d < bestDistance)
+                {
+                    bestDistance = d;
+                    best = k;
+                }
+            }
+            const int allowed = std::max(1, std::min(2, static_cast<int>(key.size()) / 3));
+            return bestDistance <= allowed ? best : std::string();
+        }
+
+        std::string joined(const std::vector<std::string> &v)
+        {
+            std::string s;
+            for (const std::string &k : v)
+                s += (s.empty() ? "" : ", ") + k;
+            return s;
+        }
+
+        class Parser
+        {
+        public:
+            explicit Parser(std::string file) : file_(std::move(file)) {}
+
+            [[noreturn]] void fail(const YAML::Node &at, const std::string &message) const
+            {
+                const YAML::Mark m = at.Mark();
+                throw MissionError(file_, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, message);
+            }
+
+            /** Checks that \e node is a map, with no duplicate keys and no keys outside \e known. */
+            void checkMap(const YAML::Node &node, const std::string &context, const std::vector<std::string> &known,
+                          bool allowUnknown = false) const
+            {
+                if (!node.IsMap())
+                    fail(node, context + ": must be a map of keys (" + joined(known) + ")");
+                std::set<std::string> seen;
+                for (auto it = node.begin(); it != node.end(); ++it)
+                {
+                    if (!it->first.IsScalar())
+                        fail(it->first, context + ": a key must be a plain name");
+                    const std::string key = it->first.Scalar();
+                    if (!seen.insert(key).second)
+                        fail(it->first, context + ": duplicate key '" + key + "'");
+                    if (std::find(known.begin(), known.end(), key) != known.end())
+                        continue;
+                    const std::string hint = closest(key, known);
+                    if (allowUnknown && hint.empty())
+                        continue;
+                    fail(it->first, context + ": unknown key '" + key + "'" +
+                                        (hint.empty() ? " (known keys: " + joined(known) + ")"
+                                                      : " (did you mean '" + hint + "'?)"));
+                }
+            }
+
+            YAML::Node require(const YAML::Node &map, const std::string &key, const std::string &context) const
+            {
+                const YAML::Node n = map[key];
+                if (!n.IsDefined() || n.IsNull())
+                    fail(map, context + ": missing field '" + key + "'");
+                return n;
+            }
+
+            double number(const YAML::Node &n, const std::string &key, const std::string &context) const
+            {
+                const std::string what = context + ": field '" + key + "' must be a number";
+                if (!n.IsScalar())
+                    fail(n, what);
+                double v = 0.0;
+                try
+                {
+                    v = n.as<double>();
+                }
+                catch (const YAML::Exception &)
+                {
+                    fail(n, what + ", got '" + n.Scalar() + "'");
+                }
+                if (!std::isfinite(v))
+                    fail(n, what + " (finite), got '" + n.Scalar() + "'");
+                return v;
+            }
+
+            double positive(const YAML::Node &n, const std::string &key, const std::string &context) const
+            {
+                const double v = number(n, key, context);
+                if (!(v > 0.0))
+                    fail(n, context + ": field '" + key + "' must be positive, got " + n.Scalar());
+                return v;
+            }
+
+            double nonNegative(const YAML::Node &n, const std::string &key, const std::string &context) const
+            {
+                const double v = number(n, key, context);
+                if (v < 0.0)
+                    fail(n, context + ": field '" + key + "' must not be negative, got " + n.Scalar());
+                return v;
+            }
+
+            template <int N>
+            Eigen::Matrix<double, N, 1> vector(const YAML::Node &n, const std::string &key,
+                                               const std::string &context, const char *shape) const
+            {
+                const std::string what =
+                    context + ": field '" + key + "' must be a list of " + std::to_string(N) + " numbers " + shape;
+                if (!n.IsSequence() || n.size() != static_cast<std::size_t>(N))
+                    fail(n, what);
+                Eigen::Matrix<double, N, 1> v;
+                for (int i = 0; i < N; ++i)
+                {
+                    const YAML::Node e = n[static_cast<std::size_t>(i)];
+                    if (!e.IsScalar())
+                        fail(e, what);
+                    try
+                    {
+                        v[i] = e.as<double>();
+                    }
+                    catch (const YAML::Exception &)
+                    {
+                        fail(e, what + ", got '" + e.Scalar() + "'");
+                    }
+                    if (!std::isfinite(v[i]))
+                        fail(e, what + " (finite), got '" + e.Scalar() + "'");
+                }
+                return v;
+            }
+
+            std::string name(const YAML::Node &map, const std::string &context) const
+            {
+                const YAML::Node n = require(map, "name", context);
+                if (!n.IsScalar() || n.Scalar().empty())
+                    fail(n, context + ": field 'name' must be a non-empty name");
+                return n.Scalar();
+            }
+
+            /** "building 'tower-a'" when the entry has a usable name, else "building #3". */
+            static std::string entryName(const YAML::Node &e, const std::string &kind, std::size_t index)
+            {
+                if (e.IsMap())
+                {
+                    const YAML::Node n = e["name"];
+                    if (n.IsDefined() && n.IsScalar() && !n.Scalar().empty())
+                        return kind + " '" + n.Scalar() + "'";
+                }
+                return kind + " #" + std::to_string(index + 1);
+            }
+
+            /** The key node \e key of \e map (for its position), or the map itself. */
+            static YAML::Node keyNode(const YAML::Node &map, const std::string &key)
+            {
+                if (map.IsMap())
+                    for (auto it = map.begin(); it != map.end(); ++it)
+                        if (it->first.IsScalar() && it->first.Scalar() == key)
+                            return it->first;
+                return map;
+            }
+
+            /** A sequence, or an empty list for a missing or null node. */
+            std::vector<YAML::Node> list(const YAML::Node &n, const std::string &context) const
+            {
+                std::vector<YAML::Node> out;
+                if (!n.IsDefined() || n.IsNull())
+                    return out;
+                if (!n.IsSequence())
+                    fail(n, context + ": must be a list");
+                for (std::size_t i = 0; i < n.size(); ++i)
+                    out.push_back(n[i]);
+                return out;
+            }
+
+            void vehicle(const YAML::Node &n, Mission &m) const
+            {
+                const std::string ctx = "vehicle";
+                checkMap(n, ctx, {"airspeed", "load_factor", "gravity"});
+                const double va = number(require(n, "airspeed", ctx), "airspeed", ctx);
+                const double eta = number(require(n, "load_factor", ctx), "load_factor", ctx);
+                const YAML::Node gn = n["gravity"];
+                const double g = gn.IsDefined() && !gn.IsNull() ? number(gn, "gravity", ctx) : 9.81;
+                try
+                {
+                    m.vehicle = Vehicle(va, eta, g);
+                }
+                catch (const std::exception &e)
+                {
+                    fail(n, ctx + ": " + e.what());
+                }
+            }
+
+            void world(const YAML::Node &n, Mission &m, std::set<std::string> &names) const
+            {
+                const std::string ctx = "world";
+                checkMap(n, ctx, {"bounds", "min_altitude", "safety_margin", "buildings", "cylinders"});
+                const YAML::Node b = n["bounds"];
+                if (b.IsDefined() && !b.IsNull())
+                {
+                    const std::string bctx = "world bounds";
+                    checkMap(b, bctx, {"min", "max"});
+                    const Eigen::Vector3d lo = vector<3>(require(b, "min", bctx), "min", bctx, "[x, y, z]");
+                    const Eigen::Vector3d hi = vector<3>(require(b, "max", bctx), "max", bctx, "[x, y, z]");
+                    for (int k = 0; k < 3; ++k)
+                        if (!(lo[k] < hi[k]))
+                            fail(b, bctx + ": min must be below max on every axis (axis " + std::string(1, "xyz"[k]) +
+                                        ")");
+                    m.world.setBounds(lo, hi);
+                }
+                const YAML::Node alt = n["min_altitude"];
+                if (alt.IsDefined() && !alt.IsNull())
+                    m.world.setMinAltitude(nonNegative(alt, "min_altitude", ctx));
+                const YAML::Node margin = n["safety_margin"];
+                if (margin.IsDefined() && !margin.IsNull())
+                    m.safetyMargin = nonNegative(margin, "safety_margin", ctx);
+
+                const std::vector<YAML::Node> buildings = list(n["buildings"], "world buildings");
+                for (std::size_t i = 0; i < buildings.size(); ++i)
+                {
+                    const YAML::Node &e = buildings[i];
+                    const std::string c = entryName(e, "building", i);
+                    checkMap(e, c, {"name", "center", "side", "height"});
+                    const std::string nm = name(e, c);
+                    if (!names.insert(nm).second)
+                        fail(e["name"], c + ": duplicate obstacle name");
+                    const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
+                    const double side = positive(require(e, "side", c), "side", c);
+                    const double height = positive(require(e, "height", c), "height", c);
+                    m.world.addBuilding(nm, centre, side, height, m.safetyMargin);
+                }
+                const std::vector<YAML::Node> cylinders = list(n["cylinders"], "world cylinders");
+                for (std::size_t i = 0; i < cylinders.size(); ++i)
+                {
+                    const YAML::Node &e = cylinders[i];
+                    const std::string c = entryName(e, "cylinder", i);
+                    checkMap(e, c, {"name", "center", "radius", "height"});
+                    const std::string nm = name(e, c);
+                    if (!names.insert(nm).second)
+                        fail(e["name"], c + ": duplicate obstacle name");
+                    const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
+                    const double radius = positive(require(e, "radius", c), "radius", c);
+                    const double height = positive(require(e, "height", c), "height", c);
+                    m.world.addCylinder(nm, centre, radius, height);
+                }
+            }
+
+            void waypoints(const YAML::Node &root, Mission &m) const
+            {
+                const YAML::Node n = require(root, "waypoints", "mission");
+                const std::vector<YAML::Node> items = list(n, "waypoints");
+                if (items.size() < 2)
+                    fail(keyNode(root, "waypoints"),
+                         "waypoints: a mission needs at least two waypoints, got " + std::to_string(items.size()));
+                std::set<std::string> names;
+                for (std::size_t i = 0; i < items.size(); ++i)
+                {
+                    const YAML::Node &e = items[i];
+                    const std::string c = entryName(e, "waypoint", i);
+                    checkMap(e, c, {"name", "position", "heading", "pitch", "direction"});
+                    Waypoint w;
+                    w.name = name(e, c);
+                    w.line = e.Mark().is_null() ? 0 : e.Mark().line + 1;
+                    if (!names.insert(w.name).second)
+                        fail(e["name"], c + ": duplicate waypoint name");
+                    const YAML::Node pn = require(e, "position", c);
+                    const Eigen::Vector3d p = vector<3>(pn, "position", c, "[x, y, z]");
+                    const YAML::Node hn = e["heading"], pin = e["pitch"], dn = e["direction"];
+                    const bool hasHeading = hn.IsDefined() && !hn.IsNull();
+                    const bool hasPitch = pin.IsDefined() && !pin.IsNull();
+                    const bool hasDirection = dn.IsDefined() && !dn.IsNull();
+                    if (hasDirection && (hasHeading || hasPitch))
+                        fail(dn, c + ": give either 'heading'/'pitch' or 'direction', not both");
+                    if (hasDirection)
+                    {
+                        const Eigen::Vector3d d = vector<3>(dn, "direction", c, "[x, y, z]");
+                        if (!(d.norm() > 0.0))
+                            fail(dn, c + ": field 'direction' must not be the zero vector");
+                        w.configuration = Configuration(p, d);
+                    }
+                    else
+                    {
+                        if (!hasHeading)
+                            fail(e, c + ": missing field 'heading' (or 'direction')");
+                        const double heading = number(hn, "heading", c);
+                        const double pitch = hasPitch ? number(pin, "pitch", c) : 0.0;
+                        if (pitch < -90.0 || pitch > 90.0)
+                            fail(pin, c + ": field 'pitch' must be in [-90, 90] degrees, got " + pin.Scalar());
+                        const double deg = M_PI / 180.0;
+                        w.configuration = Configuration::fromHeadingPitch(p, heading * deg, pitch * deg);
+                    }
+                    const std::string hit = m.world.collidingWith(p);
+                    if (!hit.empty())
+                    {
+                        std::ostringstream s;
+                        s << c << ": position (" << p.x() << ", " << p.y() << ", " << p.z() << ") ";
+                        if (hit == "ground")
+                            s << "is below the ground";
+                        else if (hit == "min_altitude")
+                            s << "is below the minimum altitude " << m.world.minAltitude() << " m";
+                        else if (hit == "bounds")
+                            s << "is outside the world bounds";
+                        else
+                        {
+                            const Obstacle *o = m.world.findObstacle(hit);
+                            s << "is inside "
+                              << (o && o->kind == Obstacle::Kind::Building ? "building '" : "cylinder '") << hit
+                              << "'";
+                        }
+                        fail(pn, s.str());
+                    }
+                    m.waypoints.push_back(std::move(w));
+                }
+            }
+
+            Mission mission(const YAML::Node &root) const
+            {
+                Mission m;
+                m.file = file_;
+                if (!root.IsDefined() || root.IsNull())
+                    throw MissionError(file_, 0, 0, "the mission is empty");
+                checkMap(root, "mission", {"vehicle", "world", "waypoints"}, true);
+                vehicle(require(root, "vehicle", "mission"), m);
+                std::set<std::string> names;
+                const YAML::Node w = root["world"];
+                if (w.IsDefined() && !w.IsNull())
+                    world(w, m, names);
+                waypoints(root, m);
+                return m;
+            }
+
+        private:
+            std::string file_;
+        };
+    }  // namespace
+
+    MissionError::MissionError(const std::string &file, int line, int column, const std::string &message)
+      : std::runtime_error(location(file, line, column) + ": " + message)
+      , file_(file)
+      , line_(line)
+      , column_(column)
+      , message_(message)
+    {
+    }
+
+    Mission Mission::parse(const std::string &yaml, const std::string &sourceName)
+    {
+        YAML::Node root;
+        try
+        {
+            root = YAML::Load(yaml);
+        }
+        catch (const YAML::Exception &e)
+        {
+            const bool known = !e.mark.is_null();
+            throw MissionError(sourceName, known ? e.mark.line + 1 : 0, known ? e.mark.column + 1 : 0,
+                               "malformed YAML: " + e.msg);
+        }
+        return Parser(sourceName).mission(root);
+    }
+
+    Mission Mission::load(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw MissionError(path, 0, 0, "cannot open the mission file");
+        std::ostringstream s;
+        s << in.rdbuf();
+        return parse(s.str(), path);
+    }
+
+    const Waypoint *Mission::findWaypoint(const std::string &name) const
+    {
+        for (const Waypoint &w : waypoints)
+            if (w.name == name)
+                return &w;
+        return nullptr;
+    }
+
+    std::vector<Configuration> Mission::configurations() const
+    {
+        std::vector<Configuration> out;
+        out.reserve(waypoints.size());
+        for (const Waypoint &w : waypoints)
+            out.push_back(w.configuration);
+        return out;
+    }
+}  // namespace csc3d

@@ -1,0 +1,225 @@
+#include "csc3d/PathCollisionChecker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace csc3d
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kTwoPi = 6.283185307179586476925286766559;
+        constexpr double kQuarterTurn = 1.5707963267948966192313216916398;
+        constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+        /** The interval of t in which a scalar a + t d lies in [lo, hi]; false when empty. */
+        bool linearInterval(double a, double d, double lo, double hi, double &t0, double &t1)
+        {
+            if (d == 0.0)
+            {
+                if (a < lo || a > hi)
+                    return false;
+                t0 = -kInf;
+                t1 = kInf;
+                return true;
+            }
+            double u = (lo - a) / d, v = (hi - a) / d;
+            if (u > v)
+                std::swap(u, v);
+            t0 = u;
+            t1 = v;
+            return true;
+        }
+
+        struct ArcFrame
+        {
+            const CircularArc *arc;
+            const Obstacle *obstacle;
+            double grow;
+            double guard;  // rounding allowance on the sagitta
+            long tests{0};
+
+            Eigen::Vector3d point(double phi) const { return arcPoint(*arc, phi); }
+
+            /** First angle in [phi0, phi1] (w <= pi/2) where the arc is in the grown
+                obstacle, or +infinity. */
+            double search(double phi0, double phi1, const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, int depth)
+            {
+                if (obstacle->contains(p0, grow))
+                    return phi0;
+                const double w = phi1 - phi0;
+                const double sq = std::sin(0.25 * w);
+                const double sagitta = 2.0 * arc->radius * sq * sq + guard;
+                const Eigen::Vector3d chord = p1 - p0;
+                const double len = chord.norm();
+                const Eigen::Vector3d d = len > 0.0 ? Eigen::Vector3d(chord / len) : Eigen::Vector3d::UnitX();
+                ++tests;
+                const double t = firstSegmentHit(p0, d, len, *obstacle, grow + sagitta);
+                if (t == kInf)
+                    return kInf;
+                if (sagitta <= kArcLeafSagitta + guard || depth >= 60 || w <= 4.0 * kEps * (1.0 + phi1))
+                {
+                    // Within 1e-10 m of the chord: a hit. The arc point at the chord's entry
+                    // fraction is within the sagitta of the chord's entry point, and the arc
+                    // before it is outside the cylinder grown by g (to rounding).
+                    const double f = len > 0.0 ? std::min(1.0, std::max(0.0, t / len)) : 0.0;
+                    return phi0 + f * w;
+                }
+                const double mid = 0.5 * (phi0 + phi1);
+                const Eigen::Vector3d pm = point(mid);
+                const double left = search(phi0, mid, p0, pm, depth + 1);
+                if (left != kInf)
+                    return left;
+                return search(mid, phi1, pm, p1, depth + 1);
+            }
+        };
+
+        /** Smallest phi in [0, theta] with c + a cos(phi) + b sin(phi) < level, or +infinity. */
+        double firstBelow(double c, double a, double b, double level, double theta)
+        {
+            if (c + a < level)
+                return 0.0;
+            const double rho = std::hypot(a, b);
+            if (c - rho >= level || theta <= 0.0)
+                return kInf;
+            const double alpha = std::atan2(b, a);
+            // Decide from the minimum over [0, theta].
+            double m = std::min(c + a, c + a * std::cos(theta) + b * std::sin(theta));
+            double phiMin = std::fmod(alpha + M_PI + kTwoPi, kTwoPi);
+            if (phiMin <= theta)
+                m = std::min(m, c - rho);
+            if (m >= level)
+                return kInf;
+            // Locate the first crossing: f decreases through level at phi - alpha = beta.
+            const double kappa = std::max(-1.0, std::min(1.0, (level - c) / rho));
+            double phi = std::fmod(alpha + std::acos(kappa) + 2.0 * kTwoPi, kTwoPi);
+            if (phi > theta)
+                phi = (kTwoPi - phi < 1e-9) ? 0.0 : theta;
+            return phi;
+        }
+    }  // namespace
+
+    Eigen::Vector3d arcPoint(const CircularArc &arc, double angle)
+    {
+        return arc.centre + arc.radius * (std::cos(angle) * arc.radial + std::sin(angle) * arc.startTangent);
+    }
+
+    void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
+    {
+        const Eigen::Vector3d p0 = arcPoint(arc, 0.0);
+        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
+        const Eigen::Vector3d p1 = arcPoint(arc, theta);
+        lo = p0.cwiseMin(p1);
+        hi = p0.cwiseMax(p1);
+        for (int k = 0; k < 3; ++k)
+        {
+            const double a = arc.radius * arc.radial[k], b = arc.radius * arc.startTangent[k];
+            const double rho = std::hypot(a, b);
+            if (rho == 0.0)
+                continue;
+            const double alpha = std::fmod(std::atan2(b, a) + kTwoPi, kTwoPi);  // maximum
+            const double beta = std::fmod(alpha + M_PI, kTwoPi);               // minimum
+            // Be generous near the ends: an extreme just outside the range still bounds.
+            if (alpha <= theta + 1e-12)
+                hi[k] = std::max(hi[k], arc.centre[k] + rho);
+            if (beta <= theta + 1e-12)
+                lo[k] = std::min(lo[k], arc.centre[k] - rho);
+        }
+    }
+
+    double firstSegmentHit(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double length,
+                           const Obstacle &obstacle, double grow, double limit)
+    {
+        const double len = std::min(length, limit);
+        if (!(len >= 0.0))
+            return kInf;
+        const double R = obstacle.radius + grow;
+        // Vertical range.
+        double t0 = 0.0, t1 = len;
+        double z0, z1;
+        if (!linearInterval(a.z(), d.z(), -grow, obstacle.height + grow, z0, z1))
+            return kInf;
+        t0 = std::max(t0, z0);
+        t1 = std::min(t1, z1);
+        if (t0 > t1)
+            return kInf;
+        // Horizontal range: |q + t e| <= R, q = a_xy - c, e = d_xy.
+        const double qx = a.x() - obstacle.centre.x(), qy = a.y() - obstacle.centre.y();
+        const double ex = d.x(), ey = d.y();
+        const double A = ex * ex + ey * ey;
+        if (A <= 1e-30)
+        {
+            if (qx * qx + qy * qy > R * R)
+                return kInf;
+            return t0;
+        }
+        const double tc = -(qx * ex + qy * ey) / A;
+        const double mx = qx + tc * ex, my = qy + tc * ey;
+        const double m = std::sqrt(mx * mx + my * my);
+        if (m > R)
+            return kInf;
+        const double half = std::sqrt((R - m) * (R + m) / A);
+        t0 = std::max(t0, tc - half);
+        t1 = std::min(t1, tc + half);
+        if (t0 > t1)
+            return kInf;
+        return t0;
+    }
+
+    double firstArcHit(const CircularArc &arc, const Obstacle &obstacle, double grow, double limit, long *tests)
+    {
+        if (!(arc.radius > 0.0) || !(arc.angle > 0.0))
+        {
+            if (tests)
+                ++*tests;
+            return (limit >= 0.0 && obstacle.contains(arcPoint(arc, 0.0), grow)) ? 0.0 : kInf;
+        }
+        const double theta = std::min(arc.angle, limit / arc.radius);
+        if (!(theta >= 0.0))
+            return kInf;
+        // Cheap rejection: the whole circle is farther from the axis than radius + grow.
+        const double dx = arc.centre.x() - obstacle.centre.x(), dy = arc.centre.y() - obstacle.centre.y();
+        const double reach = obstacle.radius + grow + arc.radius;
+        if (dx * dx + dy * dy > reach * reach)
+            return kInf;
+
+        ArcFrame f{&arc, &obstacle, grow, 0.0};
+        f.guard = 8.0 * kEps * (arc.centre.cwiseAbs().maxCoeff() + arc.radius);
+        const int n = std::max(1, static_cast<int>(std::ceil(theta / kQuarterTurn)));
+        double result = kInf;
+        Eigen::Vector3d p0 = f.point(0.0);
+        for (int i = 0; i < n; ++i)
+        {
+            const double phi0 = theta * i / n, phi1 = (i + 1 == n) ? theta : theta * (i + 1) / n;
+            const Eigen::Vector3d p1 = f.point(phi1);
+            const double phi = f.search(phi0, phi1, p0, p1, 0);
+            if (phi != kInf)
+            {
+                result = phi * arc.radius;
+                break;
+            }
+            p0 = p1;
+        }
+        if (result == kInf && obstacle.contains(p0, grow))  // the end point itself
+            result = theta * arc.radius;
+        if (tests)
+            *tests += f.tests;
+        return result;
+    }
+
+    double firstArcBelow(const CircularArc &arc, int axis, double level)
+    {
+        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
+        const double phi = firstBelow(arc.centre[axis], arc.radius * arc.radial[axis],
+                                      arc.radius * arc.startTangent[axis], level, theta);
+        return phi == kInf ? kInf : phi * arc.radius;
+    }
+
+    double firstArcAbove(const CircularArc &arc, int axis, double level)
+    {
+        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
+        const double phi = firstBelow(-arc.centre[axis], -arc.radius * arc.radial[axis],
+                                      -arc.radius * arc.startTangent[axis], -level, theta);
+        return phi == kInf ? kInf : phi * arc.radius;
+    }
+}  // namespace csc3d

@@ -1,0 +1,211 @@
+// Mission files: the good ones load, each kind of bad one gives one message with the file, the
+// line and the field or the name at fault.
+#include "csc3d/Mission.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+using namespace csc3d;
+
+namespace
+{
+    const std::string kData = CSC3D_WORLD_TEST_DATA;
+    const std::string kMissions = CSC3D_MISSIONS_DIR;
+
+    /** The error loading \e file (fails the test when it loads). */
+    MissionError errorOf(const std::string &file)
+    {
+        try
+        {
+            Mission::load(file);
+        }
+        catch (const MissionError &e)
+        {
+            return e;
+        }
+        ADD_FAILURE() << file << " loaded";
+        return MissionError(file, 0, 0, "");
+    }
+
+    MissionError errorOfText(const std::string &text)
+    {
+        try
+        {
+            Mission::parse(text, "inline.yaml");
+        }
+        catch (const MissionError &e)
+        {
+            return e;
+        }
+        ADD_FAILURE() << "loaded:\n" << text;
+        return MissionError("inline.yaml", 0, 0, "");
+    }
+
+    bool contains(const std::string &s, const std::string &part) { return s.find(part) != std::string::npos; }
+
+    const std::string kHead = "vehicle: {airspeed: 15, load_factor: 1.2002}\n";
+    const std::string kTwoWaypoints = "waypoints:\n"
+                                      "  - {name: W1, position: [0, 0, 100], heading: 90}\n"
+                                      "  - {name: W2, position: [600, 400, 300], heading: 0}\n";
+}  // namespace
+
+TEST(Mission, GoodFileLoads)
+{
+    const Mission m = Mission::load(kData + "/good.yaml");
+    EXPECT_EQ(m.file, kData + "/good.yaml");
+    EXPECT_EQ(m.vehicle.airspeed(), 18);
+    EXPECT_EQ(m.vehicle.loadFactor(), 1.5);
+    EXPECT_EQ(m.vehicle.gravity(), 9.81);
+    EXPECT_TRUE(m.world.hasBounds());
+    EXPECT_EQ(m.world.boundsMin(), Eigen::Vector3d(-500, -500, 0));
+    EXPECT_EQ(m.world.boundsMax(), Eigen::Vector3d(1500, 1500, 1200));
+    EXPECT_EQ(m.world.minAltitude(), 20);
+    EXPECT_EQ(m.safetyMargin, 5);
+    ASSERT_EQ(m.world.size(), 2u);
+    const Obstacle *t = m.world.findObstacle("tower-a");
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(t->kind, Obstacle::Kind::Building);
+    EXPECT_NEAR(t->radius, 60 / std::sqrt(2.0) + 5, 1e-12);
+    EXPECT_EQ(t->height, 500);
+    const Obstacle *mast = m.world.findObstacle("mast");
+    ASSERT_NE(mast, nullptr);
+    EXPECT_EQ(mast->kind, Obstacle::Kind::Cylinder);
+    EXPECT_EQ(mast->radius, 10);  // plain cylinders: no margin
+    ASSERT_EQ(m.waypoints.size(), 3u);
+    EXPECT_EQ(m.waypoints[0].name, "W1");
+    EXPECT_EQ(m.waypoints[0].line, 15);
+    EXPECT_NEAR((m.waypoints[0].configuration.direction - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR((m.waypoints[1].configuration.direction - Eigen::Vector3d(1, 0, 0.2).normalized()).norm(), 0, 1e-12);
+    EXPECT_NEAR((m.waypoints[2].configuration.direction - Eigen::Vector3d(1, -1, 0).normalized()).norm(), 0, 1e-12);
+    EXPECT_EQ(m.waypoints[2].configuration.position, Eigen::Vector3d(1000, 1000, 200));
+    EXPECT_EQ(m.findWaypoint("W2"), &m.waypoints[1]);
+    EXPECT_EQ(m.findWaypoint("W9"), nullptr);
+    EXPECT_EQ(m.configurations().size(), 3u);
+}
+
+TEST(Mission, DemoMissionsLoad)
+{
+    for (const char *name : {"city.yaml", "downtown.yaml"})
+    {
+        const Mission m = Mission::load(kMissions + "/" + name);
+        EXPECT_GE(m.waypoints.size(), 2u) << name;
+        EXPECT_GT(m.world.size(), 0u) << name;
+        for (const Waypoint &w : m.waypoints)
+            EXPECT_TRUE(m.world.isStateValid(w.configuration.position)) << name << " " << w.name;
+    }
+}
+
+TEST(Mission, BadFilesNameTheFileLineAndField)
+{
+    struct Case
+    {
+        const char *file;
+        int line;
+        std::vector<std::string> parts;
+    };
+    const std::vector<Case> cases = {
+        {"bad_hieght.yaml", 5, {"building 'tower-b'", "unknown key 'hieght'", "did you mean 'height'?"}},
+        {"bad_postion.yaml", 7, {"waypoint 'W2'", "unknown key 'postion'", "did you mean 'position'?"}},
+        {"bad_missing_height.yaml", 4, {"cylinder 'mast'", "missing field 'height'"}},
+        {"bad_negative_side.yaml", 4, {"building 'shed'", "field 'side' must be positive", "-6"}},
+        {"bad_not_a_number.yaml", 6, {"building 'tower-b'", "field 'center'", "numbers", "'north'"}},
+        {"bad_waypoint_inside.yaml", 8, {"waypoint 'W2'", "inside building 'tower-a'"}},
+        {"bad_below_min_altitude.yaml", 6, {"waypoint 'low'", "below the minimum altitude 20 m"}},
+        {"bad_outside_bounds.yaml", 6, {"waypoint 'far'", "outside the world bounds"}},
+        {"bad_vehicle.yaml", 2, {"vehicle"}},
+    };
+    for (const Case &c : cases)
+    {
+        const std::string path = kData + "/" + c.file;
+        const MissionError e = errorOf(path);
+        const std::string what = e.what();
+        EXPECT_EQ(e.file(), path);
+        EXPECT_EQ(e.line(), c.line) << what;
+        EXPECT_TRUE(contains(what, path + ":" + std::to_string(c.line) + ":")) << what;
+        for (const std::string &part : c.parts)
+            EXPECT_TRUE(contains(what, part)) << c.file << ": '" << part << "' not in: " << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+    }
+}
+
+TEST(Mission, MalformedYamlAndMissingFile)
+{
+    const MissionError e = errorOf(kData + "/bad_malformed.yaml");
+    EXPECT_TRUE(contains(e.what(), "malformed YAML")) << e.what();
+    EXPECT_GE(e.line(), 4) << e.what();
+    const MissionError f = errorOf(kData + "/no_such_file.yaml");
+    EXPECT_TRUE(contains(f.what(), "no_such_file.yaml")) << f.what();
+    EXPECT_TRUE(contains(f.what(), "cannot open")) << f.what();
+    // MissionError is a std::runtime_error
+    EXPECT_THROW(Mission::load(kData + "/no_such_file.yaml"), std::runtime_error);
+}
+
+TEST(Mission, InlineMistakes)
+{
+    struct Case
+    {
+        std::string text;
+        int line;
+        std::vector<std::string> parts;
+    };
+    const std::vector<Case> cases = {
+        {kHead + "waypoint:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n", 2,
+         {"unknown key 'waypoint'", "did you mean 'waypoints'?"}},
+        {kHead + "world:\n  buildings:\n    - {name: a, centre: [0, 0], side: 5, height: 5}\n" + kTwoWaypoints, 4,
+         {"building 'a'", "unknown key 'centre'", "did you mean 'center'?"}},
+        {kHead + "world:\n  buildings:\n    - {name: a, center: [0, 0], side: 5, height: 5, color: red}\n" +
+             kTwoWaypoints,
+         4, {"building 'a'", "unknown key 'color'", "known keys: name, center, side, height"}},
+        {kHead + "world:\n  buildings:\n    - {name: a, center: [0, 0], side: 5, height: 5}\n"
+                 "  cylinders:\n    - {name: a, center: [50, 0], radius: 5, height: 5}\n" +
+             kTwoWaypoints,
+         6, {"cylinder 'a'", "duplicate obstacle name"}},
+        {kHead + "world:\n  min_altitude: 10\n  min_altitude: 20\n" + kTwoWaypoints, 4,
+         {"duplicate key 'min_altitude'"}},
+        {kHead + "world:\n  safety_margin: -2\n" + kTwoWaypoints, 3, {"safety_margin", "must not be negative"}},
+        {kHead + "world:\n  bounds: {min: [0, 0, 0], max: [10, 10]}\n" + kTwoWaypoints, 3,
+         {"world bounds", "'max'", "3 numbers"}},
+        {kHead + "world:\n  bounds: {min: [0, 0, 0], max: [10, -10, 10]}\n" + kTwoWaypoints, 3,
+         {"world bounds", "min must be below max", "axis y"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90, direction: [1, 0, 0]}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "not both"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100]}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "missing field 'heading'"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90, pitch: 95}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "'pitch'", "[-90, 90]"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], direction: [0, 0, 0]}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "zero vector"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n"
+                 "  - {name: W1, position: [600, 400, 300], heading: 0}\n",
+         4, {"waypoint 'W1'", "duplicate waypoint name"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: ninety}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "field 'heading' must be a number", "'ninety'"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n", 2,
+         {"at least two waypoints"}},
+        {kHead + "waypoints:\n  - {position: [0, 0, 100], heading: 90}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint #1", "missing field 'name'"}},
+        {kHead + "waypoints:\n  - {name: W1, position: [0, 0, -3], heading: 90}\n"
+                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n",
+         3, {"waypoint 'W1'", "below the ground"}},
+        {"vehicle: {airspeed: 15}\n" + kTwoWaypoints, 1, {"vehicle", "missing field 'load_factor'"}},
+        {"vehicle: {airspeed: -15, load_factor: 1.2}\n" + kTwoWaypoints, 1, {"vehicle"}},
+        {kTwoWaypoints, 1, {"missing field 'vehicle'"}},
+        {"- just\n- a list\n", 1, {"must be a map"}},
+    };
+    for (const Case &c : cases)
+    {
+        const MissionError e = errorOfText(c.text);
+        const std::string what = e.what();
+        EXPECT_EQ(e.line(), c.line) << what;
+        EXPECT_TRUE(contains(what, "inline.yaml:" + std::to_string(c.line) + ":")) << what;
+        for (const std::string &part : c.parts)
+            EXPECT_TRUE(contains(what, part)) << "'" << part << "' not in: " << what;
+    }
+    EXPECT_TRUE(contains(errorOfText("").what(), "empty"));
+}

@@ -1,0 +1,125 @@
+// Speed of the exact path check in a city of 500 (and 2000) buildings. Prints the time per CSC
+// path; asserts only a loose bound (the machine may be shared), in optimised builds.
+#include "WorldTestUtil.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/World.h"
+
+#include <gtest/gtest.h>
+#include <chrono>
+#include <random>
+
+using namespace csc3d;
+using namespace csc3d_world_test;
+
+namespace
+{
+    World city(int buildings, double extent, std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+        World w;
+        w.setMinAltitude(20);
+        w.setBounds({-extent - 1000, -extent - 1000, 0}, {extent + 1000, extent + 1000, 1500});
+        for (int i = 0; i < buildings; ++i)
+            w.addBuilding("b" + std::to_string(i), {extent * u(rng), extent * u(rng)}, 15 + 35 * unit(rng),
+                          20 + 230 * unit(rng), 5);
+        return w;
+    }
+
+    std::vector<CSCPath> paths(int n, double extent, std::mt19937_64 &rng)
+    {
+        const CSCSolver solver(RadiusModel::planeDependent(Vehicle()));
+        std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+        std::vector<CSCPath> out;
+        while (static_cast<int>(out.size()) < n)
+        {
+            const Eigen::Vector3d p0(extent * u(rng), extent * u(rng), 100 + 200 * unit(rng));
+            const Eigen::Vector3d pf = p0 + (500 + 1000 * unit(rng)) * direction(kPi * u(rng), 0.15 * u(rng));
+            const Configuration a(p0, direction(kPi * u(rng), 0.2 * u(rng)));
+            const Configuration b(pf, direction(kPi * u(rng), 0.2 * u(rng)));
+            for (const CSCPath &p : solver.solve(a, b).variants)
+                if (p.ok())
+                    out.push_back(p);
+        }
+        return out;
+    }
+
+    double microsecondsPerPath(const World &w, const std::vector<CSCPath> &ps, int &valid)
+    {
+        valid = 0;
+        for (const CSCPath &p : ps)  // warm up
+            valid += w.checkPath(p).valid ? 1 : 0;
+        int rounds = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        double elapsed = 0.0;
+        volatile int sink = 0;
+        do
+        {
+            for (const CSCPath &p : ps)
+                sink += w.checkPath(p).valid ? 1 : 0;
+            ++rounds;
+            elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        } while (elapsed < 0.5);
+        (void)sink;
+        return 1e6 * elapsed / (static_cast<double>(rounds) * static_cast<double>(ps.size()));
+    }
+}  // namespace
+
+TEST(Speed, FiveHundredBuildings)
+{
+    std::mt19937_64 rng(1);
+    const World w = city(500, 1000, rng);
+    const std::vector<CSCPath> ps = paths(2000, 1000, rng);
+    int valid = 0;
+    const double us = microsecondsPerPath(w, ps, valid);
+    std::printf("500 buildings: %.2f us per CSC path (%zu paths, %d valid)\n", us, ps.size(), valid);
+    RecordProperty("us_per_path_500", std::to_string(us));
+    // the valid paths alone: every piece is checked to the end
+    std::vector<CSCPath> free;
+    for (const CSCPath &p : ps)
+        if (w.checkPath(p).valid)
+            free.push_back(p);
+    int dummy = 0;
+    const double usFree = microsecondsPerPath(w, free, dummy);
+    std::printf("500 buildings: %.2f us per collision-free CSC path (%zu paths)\n", usFree, free.size());
+#ifdef NDEBUG
+    EXPECT_LT(usFree, 200.0);
+#endif
+#ifdef NDEBUG
+    EXPECT_LT(us, 200.0);
+#endif
+}
+
+TEST(Speed, TwoThousandBuildings)
+{
+    std::mt19937_64 rng(2);
+    const World w = city(2000, 2000, rng);
+    const std::vector<CSCPath> ps = paths(2000, 2000, rng);
+    int valid = 0;
+    const double us = microsecondsPerPath(w, ps, valid);
+    std::printf("2000 buildings: %.2f us per CSC path (%zu paths, %d valid)\n", us, ps.size(), valid);
+    RecordProperty("us_per_path_2000", std::to_string(us));
+#ifdef NDEBUG
+    EXPECT_LT(us, 400.0);
+#endif
+}
+
+TEST(Speed, PointQueries)
+{
+    std::mt19937_64 rng(3);
+    const World w = city(500, 1000, rng);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+    std::vector<Eigen::Vector3d> pts;
+    for (int i = 0; i < 10000; ++i)
+        pts.emplace_back(1000 * u(rng), 1000 * u(rng), 300 * unit(rng));
+    const auto t0 = std::chrono::steady_clock::now();
+    int valid = 0;
+    double sum = 0;
+    for (const auto &p : pts)
+    {
+        valid += w.isStateValid(p) ? 1 : 0;
+        sum += w.clearance(p);
+    }
+    const double us = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / pts.size();
+    std::printf("500 buildings: %.2f us per isStateValid + clearance (%d valid, mean clearance %.1f)\n", us, valid,
+                sum / pts.size());
+}
