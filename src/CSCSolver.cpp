@@ -182,8 +182,13 @@ namespace csc3d
             double hn = H.norm();
             int it = 0;
             Evaluation trial;
+            int stalled = 0;  // consecutive iterations in which no Newton step descended
             for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
+                // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
+                // a half turn, typically): give it up rather than creep with fixed-point steps
+                if (stalled >= 4)
+                    break;
                 // J = I - M (I - x x^T) / |q|
                 const Eigen::Matrix3d M = jacobianOfX(pb, x, ev);
                 const Eigen::Matrix3d J =
@@ -215,8 +220,8 @@ namespace csc3d
                     qtn = qt.norm();
                     if (!(qtn > lim.minStraight) || !std::isfinite(qtn))
                         continue;
-                    const Eigen::Vector3d xt = offSingular(qt / qtn, pb.v1, pb.v2);
-                    qt = xt * qtn;
+                    // an exact half turn (x = -v) evaluates to infinity and is refused here
+                    const Eigen::Vector3d xt = qt / qtn;
                     evaluate(pb, xt, trial);
                     Ht = qt - trial.X;
                     htn = Ht.norm();
@@ -226,6 +231,7 @@ namespace csc3d
                         break;
                     }
                 }
+                stalled = accepted ? 0 : stalled + 1;
                 if (!accepted)
                 {
                     // no descent: a damped fixed-point step x <- unit(x + unit(X)) keeps the
@@ -268,7 +274,7 @@ namespace csc3d
             arc i tends to 2 s_i r_i e with e the unit perpendicular part of x, so X_perp = m -
             2 s_i r_i e with m the part of D - (other chord) perpendicular to v_i; a root needs
             X_perp = S eps e with eps > 0 small, which fixes e = +-unit(m) and eps. */
-        int halfTurnSeeds(const Problem &pb, int i, Eigen::Vector3d *out)
+        int halfTurnSeeds(const Problem &pb, int i, bool wellSeparated, Eigen::Vector3d *out)
         {
             const Eigen::Vector3d &vi = i == 0 ? pb.v1 : pb.v2;
             const Eigen::Vector3d &vo = i == 0 ? pb.v2 : pb.v1;
@@ -288,6 +294,10 @@ namespace csc3d
             const double ri = pb.model->radius(i, vi.cross(e).normalized());
             // short arc: |m| = 2 r + S eps; long arc: |m| = 2 r - S eps
             const double eps = (si > 0 ? mn - 2.0 * ri : 2.0 * ri - mn) / S;
+            // eps well below zero: this sense of the arc has no root next to the half turn (a
+            // first-order argument, trusted only where the straight segment is long)
+            if (wellSeparated && eps < -0.05)
+                return 0;
             int n = 0;
             for (double scale : {1.0, 0.3, 3.0})
             {
@@ -451,7 +461,7 @@ namespace csc3d
         {
             const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
             if (d > 0.0 && (-vi).dot(D) / d >= cosCone)
-                nStarts += halfTurnSeeds(pb, i, &starts[nStarts]);
+                nStarts += halfTurnSeeds(pb, i, !close, &starts[nStarts]);
         }
 
         const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12};

@@ -34,21 +34,6 @@ namespace csc3d
                 "the turn radius it implies is not a finite positive number");
     }
 
-    // r(psi) = va^2 / (g (-sin psi + sqrt(eta^2 + sin^2 psi - 1))); multiplying numerator and
-    // denominator by (sin psi + sqrt(...)) gives k (sigma + sqrt(eta^2 - 1 + sigma^2)), free of
-    // cancellation, with sigma = sin psi and k = va^2 / (g (eta^2 - 1)).
-    double Vehicle::turnRadiusFromSinPsi(double sigma) const
-    {
-        sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
-        return k_ * (sigma + std::sqrt(e2m1_ + sigma * sigma));
-    }
-
-    double Vehicle::turnRadiusDerivative(double sigma) const
-    {
-        sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
-        return k_ * (1.0 + sigma / std::sqrt(e2m1_ + sigma * sigma));
-    }
-
     double Vehicle::turnRadius(double psi) const
     {
         if (!std::isfinite(psi))

@@ -53,9 +53,11 @@ namespace csc3d
         {
             if (kind_ == Kind::PlaneDependent)
             {
-                if (dr_dsigma)
-                    *dr_dsigma = scale_ * vehicle_.turnRadiusDerivative(sigma);
-                return scale_ * vehicle_.turnRadiusFromSinPsi(sigma);
+                if (!dr_dsigma)
+                    return scale_ * vehicle_.turnRadiusFromSinPsi(sigma);
+                const double r = scale_ * vehicle_.turnRadiusFromSinPsi(sigma, *dr_dsigma);
+                *dr_dsigma *= scale_;
+                return r;
             }
             if (dr_dsigma)
                 *dr_dsigma = 0.0;

@@ -2,6 +2,7 @@
 #define CSC3D_VEHICLE_H
 
 #include <Eigen/Core>
+#include <cmath>
 
 namespace csc3d
 {
@@ -27,11 +28,31 @@ namespace csc3d
             with the vertical. Values of psi outside that range are folded into it. */
         double turnRadius(double psi) const;
 
-        /** \brief r(psi) given sigma = sin(psi) in [0, 1] (clamped). No trigonometry. */
-        double turnRadiusFromSinPsi(double sigma) const;
+        /** \brief r(psi) given sigma = sin(psi) in [0, 1] (clamped). No trigonometry:
+            r = va^2 (sigma + sqrt(eta^2 - 1 + sigma^2)) / (g (eta^2 - 1)), the spec's formula
+            with its denominator rationalised (free of cancellation). */
+        double turnRadiusFromSinPsi(double sigma) const
+        {
+            sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
+            return k_ * (sigma + std::sqrt(e2m1_ + sigma * sigma));
+        }
+
+        /** \brief r(sigma) as turnRadiusFromSinPsi(), and d r / d sigma in \e derivative. */
+        double turnRadiusFromSinPsi(double sigma, double &derivative) const
+        {
+            sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);
+            const double root = std::sqrt(e2m1_ + sigma * sigma);
+            derivative = k_ * (1.0 + sigma / root);
+            return k_ * (sigma + root);
+        }
 
         /** \brief d r / d sigma at sigma = sin(psi). */
-        double turnRadiusDerivative(double sigma) const;
+        double turnRadiusDerivative(double sigma) const
+        {
+            double d;
+            turnRadiusFromSinPsi(sigma, d);
+            return d;
+        }
 
         /** \brief Minimum turn radius in the plane with (not necessarily unit) normal \e n.
             A zero normal is treated as a horizontal plane. */
