@@ -55,6 +55,22 @@ namespace
         return v;
     }
 
+    void shortestLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
+    {
+        const csc3d::CSCSolver solver(model);
+        const std::vector<Pose> p = poses(7, 60.0 * kPi / 180.0, minSep, maxSep);
+        std::vector<csc3d::Configuration> c;
+        for (const Pose &q : p)
+            c.push_back(config(q));
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const csc3d::CSCPath s = solver.solveShortest(c[2 * i], c[2 * i + 1]);
+            benchmark::DoNotOptimize(s.straight);
+            i = (i + 1) % kPairs;
+        }
+    }
+
     void solveLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
     {
         const csc3d::CSCSolver solver(model);
@@ -90,6 +106,20 @@ namespace
     void BM_Solve_PlaneDependent_Close(benchmark::State &state)
     {
         solveLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
+    }
+
+    // the shortest variant only, as CSCStateSpace::distance needs it
+    void BM_SolveShortest_PlaneDependent(benchmark::State &state)
+    {
+        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 4.0 * vehicle().rv(), 2000.0);
+    }
+    void BM_SolveShortest_Fixed(benchmark::State &state)
+    {
+        shortestLoop(state, csc3d::RadiusModel::fixed(vehicle().rv()), 4.0 * vehicle().rv(), 2000.0);
+    }
+    void BM_SolveShortest_PlaneDependent_Close(benchmark::State &state)
+    {
+        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
     }
 
     // the baseline: OMPL's 2D Dubins distance, with rh, on the same poses' (x, y, heading)
@@ -136,6 +166,9 @@ BENCHMARK(BM_Solve_PlaneDependent);
 BENCHMARK(BM_Solve_Fixed);
 BENCHMARK(BM_Solve_Given);
 BENCHMARK(BM_Solve_PlaneDependent_Close);
+BENCHMARK(BM_SolveShortest_PlaneDependent);
+BENCHMARK(BM_SolveShortest_Fixed);
+BENCHMARK(BM_SolveShortest_PlaneDependent_Close);
 
 int main(int argc, char **argv)
 {

@@ -524,4 +524,25 @@ namespace csc3d
         }
         return sol;
     }
+
+    CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal) const
+    {
+        // A path with arcs turning phi_i on radii r_i has |D| <= sum 2 r_i sin(phi_i / 2) + S, so
+        // L >= |D| + sum r_i (phi_i - 2 sin(phi_i / 2)); a long arc turns phi >= pi, where that
+        // term is at least (pi - 2) r_min.
+        const double d = (goal.position - start.position).norm();
+        const double perLongArc = (kPi - 2.0) * model_.minRadius();
+        CSCPath best = solve(start, goal, CSCVariant::ShortShort);
+        const CSCPath first = best;
+        for (CSCVariant v : {CSCVariant::ShortLong, CSCVariant::LongShort, CSCVariant::LongLong})
+        {
+            const int longArcs = (firstArcSense(v) == ArcSense::Long) + (secondArcSense(v) == ArcSense::Long);
+            if (best.ok() && d + longArcs * perLongArc >= best.length())
+                continue;
+            CSCPath p = solve(start, goal, v);
+            if (p.ok() && (!best.ok() || p.length() < best.length()))
+                best = p;
+        }
+        return best.ok() ? best : first;
+    }
 }  // namespace csc3d

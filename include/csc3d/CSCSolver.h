@@ -56,6 +56,13 @@ namespace csc3d
             configurations; no NaN in any field. */
         CSCSolution solve(const Configuration &start, const Configuration &goal) const;
 
+        /** \brief The shortest ok variant from \e start to \e goal (what a planner's distance
+            needs), or, when none is ok, the short-short variant whose status says why. Same
+            answer as solve(start, goal).shortest(), faster: a variant is skipped where a lower
+            bound on its length, |pf - p0| + (pi - 2) rmin for each long arc, cannot beat the
+            best found. */
+        CSCPath solveShortest(const Configuration &start, const Configuration &goal) const;
+
         /** \brief One variant from \e start to \e goal. */
         CSCPath solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
 

@@ -208,3 +208,36 @@ TEST(Solver, ReportsWhyAVariantHasNoPath)
         }
     }
 }
+
+TEST(Solver, SolveShortestAgreesWithTheFourVariants)
+{
+    const Vehicle v;
+    std::mt19937_64 rng(31);
+    for (const RadiusModel &m : {RadiusModel::planeDependent(v), RadiusModel::fixed(v.rv())})
+    {
+        const CSCSolver s(m);
+        int pruned = 0;
+        for (int i = 0; i < 2000; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, i % 2 ? 0.0 : 4 * v.rv(), 2000, 1.0);
+            const CSCSolution all = s.solve(pr.first, pr.second);
+            const CSCPath one = s.solveShortest(pr.first, pr.second);
+            ASSERT_EQ(all.ok(), one.ok());
+            if (!all.ok())
+                continue;
+            EXPECT_EQ(one.variant, all.shortest().variant);
+            EXPECT_NEAR(one.length(), all.shortest().length(), 1e-9);
+            // the bound it prunes with holds for every variant
+            const double d = (pr.second.position - pr.first.position).norm();
+            for (const CSCPath &p : all.variants)
+                if (p.ok())
+                {
+                    const int longArcs = (firstArcSense(p.variant) == ArcSense::Long) +
+                                         (secondArcSense(p.variant) == ArcSense::Long);
+                    EXPECT_GE(p.length(), d + longArcs * (kPi - 2.0) * m.minRadius() - 1e-9);
+                    pruned += longArcs > 0 && d + longArcs * (kPi - 2.0) * m.minRadius() >= all.shortest().length();
+                }
+        }
+        EXPECT_GT(pruned, 0);
+    }
+}
