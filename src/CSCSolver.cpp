@@ -269,12 +269,12 @@ namespace csc3d
             return root;
         }
 
-        /** Starting directions for the roots that lie near a half turn of arc \e i (x close to
+        /** A starting direction for the roots that lie near a half turn of arc \e i (x close to
             -v_i), where X(x) swings quickly and the root's basin is narrow. There the chord of
             arc i tends to 2 s_i r_i e with e the unit perpendicular part of x, so X_perp = m -
             2 s_i r_i e with m the part of D - (other chord) perpendicular to v_i; a root needs
             X_perp = S eps e with eps > 0 small, which fixes e = +-unit(m) and eps. */
-        int halfTurnSeeds(const Problem &pb, int i, bool wellSeparated, Eigen::Vector3d *out)
+        bool halfTurnSeed(const Problem &pb, int i, bool wellSeparated, Eigen::Vector3d &out)
         {
             const Eigen::Vector3d &vi = i == 0 ? pb.v1 : pb.v2;
             const Eigen::Vector3d &vo = i == 0 ? pb.v2 : pb.v1;
@@ -283,13 +283,13 @@ namespace csc3d
             ArcTerm other;
             evaluateArc(*pb.model, 1 - i, vo, x, other);
             if (!std::isfinite(other.t))
-                return 0;
+                return false;
             const Eigen::Vector3d rest = pb.D - so * other.r * (other.sn * vo + (1.0 - other.c) * other.e);
             const Eigen::Vector3d m = rest - rest.dot(vi) * vi;
             const double mn = m.norm();
             const double S = std::max(1.0, std::abs(rest.dot(vi)));
             if (!(mn > 0.0))
-                return 0;
+                return false;
             const Eigen::Vector3d e = si * m / mn;
             const double ri = pb.model->radius(i, vi.cross(e).normalized());
             // short arc: |m| = 2 r + S eps; long arc: |m| = 2 r - S eps
@@ -297,14 +297,10 @@ namespace csc3d
             // eps well below zero: this sense of the arc has no root next to the half turn (a
             // first-order argument, trusted only where the straight segment is long)
             if (wellSeparated && eps < -0.05)
-                return 0;
-            int n = 0;
-            for (double scale : {1.0, 0.3, 3.0})
-            {
-                const double t = std::max(1e-6, std::min(0.5, scale * std::abs(eps)));
-                out[n++] = (x + t * e).normalized();
-            }
-            return n;
+                return false;
+            const double t = std::max(1e-6, std::min(0.5, std::abs(eps)));
+            out = (x + t * e).normalized();
+            return true;
         }
 
         /** Deterministic directions spread over the sphere (a Fibonacci lattice). */
@@ -445,55 +441,57 @@ namespace csc3d
         }
 
         const Problem pb{&model_, D, v1, v2, s1, s2};
-        std::array<Eigen::Vector3d, kMaxScreenedStarts + 8> starts;
-        std::size_t nStarts = 0;
-        starts[nStarts++] = d > 0.0 ? Eigen::Vector3d(D / d) : v1;
-        // several roots exist only for close pairs: there, Newton also starts from screened
-        // directions over the whole sphere
-        const bool close = d < options_.multiStartSeparation * model_.maxRadius();
-        if (close)
-            nStarts += screenedStarts(pb, &starts[nStarts]);
-        // roots near a half turn of either arc sit in narrow basins; for a well-separated pair
-        // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
-        const double cone = d > 0.0 ? std::asin(std::min(1.0, 4.0 * model_.maxRadius() / d)) + 0.15 : kPi;
-        const double cosCone = close || cone >= kPi ? -1.0 : std::cos(cone);
-        for (int i = 0; i < 2; ++i)
-        {
-            const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
-            if (d > 0.0 && (-vi).dot(D) / d >= cosCone)
-                nStarts += halfTurnSeeds(pb, i, !close, &starts[nStarts]);
-        }
-
         const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12};
         const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3};
         Root best;
         bool anyReversed = false;
         int totalIterations = 0;
-        for (std::size_t i = 0; i < nStarts; ++i)
-        {
-            const Root r = newton(pb, starts[i], i == 0, i == 0 ? primary : extra);
+        auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary) {
+            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra);
             totalIterations += r.iterations;
-            if (!r.converged)
-            {
-                anyReversed = anyReversed || !(r.S > minStraight);
-                continue;
-            }
-            if (r.length < best.length - 1e-9 * scale)
+            anyReversed = anyReversed || (!r.converged && !(r.S > minStraight));
+            if (r.converged && r.length < best.length - 1e-9 * scale)
                 best = r;
+        };
+        std::array<Eigen::Vector3d, kMaxScreenedStarts> starts;
+
+        tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
+        // several roots exist only for close pairs: there, Newton also starts from screened
+        // directions over the whole sphere
+        const bool close = d < options_.multiStartSeparation * model_.maxRadius();
+        if (close)
+        {
+            const std::size_t n = screenedStarts(pb, starts.data());
+            for (std::size_t i = 0; i < n; ++i)
+                tryStart(starts[i], false);
+        }
+        // Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair
+        // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
+        // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, so
+        // its length is at least |D| + 0.6 rmin (plus (pi - 2) rmin if the other arc is long):
+        // a root already shorter than that needs no seeds.
+        const double a = d > 0.0 ? std::min(1.0, 4.0 * model_.maxRadius() / d) : 1.0;
+        const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
+        for (int i = 0; i < 2; ++i)
+        {
+            const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
+            if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
+                continue;
+            const bool otherLong = (i == 0 ? s2 : s1) < 0.0;
+            const double bound = d + model_.minRadius() * (0.6 + (otherLong ? kPi - 2.0 : 0.0));
+            if (best.converged && best.length <= bound)
+                continue;
+            Eigen::Vector3d seed;
+            if (halfTurnSeed(pb, i, !close, seed))
+                tryStart(seed, false);
         }
         if (!best.converged && !close)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
             // turn): screen the whole sphere, as for a close pair
-            nStarts = screenedStarts(pb, starts.data());
-            for (std::size_t i = 0; i < nStarts; ++i)
-            {
-                const Root r = newton(pb, starts[i], false, extra);
-                totalIterations += r.iterations;
-                anyReversed = anyReversed || (!r.converged && !(r.S > minStraight));
-                if (r.converged && r.length < best.length - 1e-9 * scale)
-                    best = r;
-            }
+            const std::size_t n = screenedStarts(pb, starts.data());
+            for (std::size_t i = 0; i < n; ++i)
+                tryStart(starts[i], false);
         }
         if (!best.converged)
             return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
