@@ -269,12 +269,14 @@ namespace csc3d
             return root;
         }
 
-        /** A starting direction for the roots that lie near a half turn of arc \e i (x close to
+        constexpr double kSeedScales[3] = {1.0, 0.3, 3.0};
+
+        /** Starting directions (three; returns how many) for the roots that lie near a half turn of arc \e i (x close to
             -v_i), where X(x) swings quickly and the root's basin is narrow. There the chord of
             arc i tends to 2 s_i r_i e with e the unit perpendicular part of x, so X_perp = m -
             2 s_i r_i e with m the part of D - (other chord) perpendicular to v_i; a root needs
             X_perp = S eps e with eps > 0 small, which fixes e = +-unit(m) and eps. */
-        bool halfTurnSeed(const Problem &pb, int i, bool wellSeparated, Eigen::Vector3d &out)
+        int halfTurnSeeds(const Problem &pb, int i, bool wellSeparated, Eigen::Vector3d *out)
         {
             const Eigen::Vector3d &vi = i == 0 ? pb.v1 : pb.v2;
             const Eigen::Vector3d &vo = i == 0 ? pb.v2 : pb.v1;
@@ -283,13 +285,13 @@ namespace csc3d
             ArcTerm other;
             evaluateArc(*pb.model, 1 - i, vo, x, other);
             if (!std::isfinite(other.t))
-                return false;
+                return 0;
             const Eigen::Vector3d rest = pb.D - so * other.r * (other.sn * vo + (1.0 - other.c) * other.e);
             const Eigen::Vector3d m = rest - rest.dot(vi) * vi;
             const double mn = m.norm();
             const double S = std::max(1.0, std::abs(rest.dot(vi)));
             if (!(mn > 0.0))
-                return false;
+                return 0;
             const Eigen::Vector3d e = si * m / mn;
             const double ri = pb.model->radius(i, vi.cross(e).normalized());
             // short arc: |m| = 2 r + S eps; long arc: |m| = 2 r - S eps
@@ -297,10 +299,14 @@ namespace csc3d
             // eps well below zero: this sense of the arc has no root next to the half turn (a
             // first-order argument, trusted only where the straight segment is long)
             if (wellSeparated && eps < -0.05)
-                return false;
-            const double t = std::max(1e-6, std::min(0.5, std::abs(eps)));
-            out = (x + t * e).normalized();
-            return true;
+                return 0;
+            // the estimate is first-order: a few distances around it
+            for (int k = 0; k < 3; ++k)
+            {
+                const double t = std::max(1e-6, std::min(0.5, kSeedScales[k] * std::abs(eps)));
+                out[k] = (x + t * e).normalized();
+            }
+            return 3;
         }
 
         /** Deterministic directions spread over the sphere (a Fibonacci lattice). */
@@ -481,9 +487,10 @@ namespace csc3d
             const double bound = d + model_.minRadius() * (0.6 + (otherLong ? kPi - 2.0 : 0.0));
             if (best.converged && best.length <= bound)
                 continue;
-            Eigen::Vector3d seed;
-            if (halfTurnSeed(pb, i, !close, seed))
-                tryStart(seed, false);
+            std::array<Eigen::Vector3d, 3> seeds;
+            const int n = halfTurnSeeds(pb, i, !close, seeds.data());
+            for (int k = 0; k < n; ++k)
+                tryStart(seeds[k], false);
         }
         if (!best.converged && !close)
         {

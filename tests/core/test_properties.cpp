@@ -147,7 +147,7 @@ namespace
 TEST(ShortestRoot, WellSeparatedPlaneDependent)
 {
     const Vehicle v;
-    noShorterRoot(RadiusModel::planeDependent(v), 4.0 * v.rv() * 1.0001, 2500.0, 150, 11);
+    noShorterRoot(RadiusModel::planeDependent(v), 4.0 * v.rv() * 1.0001, 2500.0, 400, 11);
 }
 
 TEST(ShortestRoot, ClosePairsPlaneDependent)
@@ -160,4 +160,24 @@ TEST(ShortestRoot, FixedRadius)
 {
     const Vehicle v;
     noShorterRoot(RadiusModel::fixed(v.rv()), 0.5 * v.rv(), 2500.0, 100, 13);
+}
+
+// A well-separated pair whose shortest short-long root lies next to the second arc's half turn
+// and is found only from a seed at a third of the first-order distance (found by comparing
+// solver versions over many random pairs).
+TEST(ShortestRoot, HalfTurnRootNeedsSeveralSeedDistances)
+{
+    const Vehicle v;
+    const RadiusModel m = RadiusModel::planeDependent(v);
+    const Configuration a({-254.51740115128689, 179.40007694710607, -667.20959779913665},
+                          {0.55357086813720591, -0.8308997815306054, 0.056256972920806489});
+    const Configuration b({-676.91487931583424, 512.78226327656944, -325.40260205785631},
+                          {0.62184591391699484, -0.78123685570708012, -0.05455854314085299});
+    const std::vector<double> roots = csc3d_test::referenceRoots(m, a, b, CSCVariant::ShortLong, 200);
+    ASSERT_FALSE(roots.empty());
+    const double best = *std::min_element(roots.begin(), roots.end());
+    const CSCPath p = CSCSolver(m).solve(a, b, CSCVariant::ShortLong);
+    ASSERT_TRUE(p.ok());
+    EXPECT_LE(p.length(), best + 1e-6 * best);
+    EXPECT_EQ(csc3d_test::checkPath(p, m), "");
 }
