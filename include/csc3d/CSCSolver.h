@@ -17,10 +17,12 @@ namespace csc3d
         double relativeTolerance{1e-13};
         /** \brief Newton iterations per start before giving up on it. */
         int maxIterations{40};
-        /** \brief When |pf - p0| is below this many times the largest radius, the solver tries
-            several starting directions per variant and keeps the shortest valid root (several
-            roots exist only for close pairs). 0 disables the extra starts. */
-        double multiStartSeparation{4.0};
+        /** \brief When |pf - p0| is below this many times the largest radius, the solver also
+            starts from directions screened over the whole sphere and keeps the shortest valid
+            root: several roots far apart are common for close pairs and still occur just beyond
+            4 rv. Farther pairs get seeds next to the half turns only (and the screening when
+            those fail). 0 disables the screening. */
+        double multiStartSeparation{5.0};
     };
 
     /** \brief The four CSC variants between two configurations. */

@@ -150,6 +150,14 @@ TEST(ShortestRoot, WellSeparatedPlaneDependent)
     noShorterRoot(RadiusModel::planeDependent(v), 4.0 * v.rv() * 1.0001, 2500.0, 400, 11);
 }
 
+// Just beyond 4 rv a variant can still have several roots: the solver screens the sphere up to
+// SolverOptions::multiStartSeparation (5 rv); this covers the band on both sides of that.
+TEST(ShortestRoot, JustBeyondFourRvPlaneDependent)
+{
+    const Vehicle v;
+    noShorterRoot(RadiusModel::planeDependent(v), 4.0 * v.rv(), 7.0 * v.rv(), 200, 14, 200);
+}
+
 TEST(ShortestRoot, ClosePairsPlaneDependent)
 {
     const Vehicle v;
@@ -180,4 +188,22 @@ TEST(ShortestRoot, HalfTurnRootNeedsSeveralSeedDistances)
     ASSERT_TRUE(p.ok());
     EXPECT_LE(p.length(), best + 1e-6 * best);
     EXPECT_EQ(csc3d_test::checkPath(p, m), "");
+}
+
+// A pair 460.6 m apart, just beyond 4 rv (458.3 m), whose long-short variant has a root of
+// 767.08 m beside the 814.76 m one the first start converges to.
+TEST(ShortestRoot, PairJustBeyondFourRv)
+{
+    const Vehicle v;
+    const RadiusModel m = RadiusModel::planeDependent(v);
+    const Configuration a({1460.8878976061158, 399.66302079911981, 779.57272588662408},
+                          {0.4581596820571075, -0.57523070570510682, 0.67764248756356404});
+    const Configuration b({1258.5339974526089, 681.74242423427552, 476.80013609053873},
+                          {-0.043334228929477289, 0.9431762137770886, -0.32945526914621209});
+    const std::vector<double> roots = csc3d_test::referenceRoots(m, a, b, CSCVariant::LongShort, 200);
+    ASSERT_FALSE(roots.empty());
+    const double best = *std::min_element(roots.begin(), roots.end());
+    const CSCPath p = CSCSolver(m).solve(a, b, CSCVariant::LongShort);
+    ASSERT_TRUE(p.ok());
+    EXPECT_LE(p.length(), best + 1e-6 * best);
 }
