@@ -1,1 +1,31 @@
-# csc3d::ompl (the OMPL state space plugin).
+# csc3d::ompl (the OMPL state space plugin): CSCStateSpace, CSCMotionValidator,
+# CSCPathLengthObjective and the setup helpers. Written against OMPL 1.5; builds with 1.6 - 2.0
+# (version-specific code: include/csc3d/ompl/Compat.h and cmake/csc3dOMPLTarget.cmake).
+option(CSC3D_WITH_OMPL "Build the OMPL plugin csc3d::ompl" ON)
+if(NOT CSC3D_WITH_OMPL)
+  return()
+endif()
+
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake)
+csc3d_ompl_link_target(CSC3D_OMPL_LINK GLOBAL)
+message(STATUS "csc3d::ompl: OMPL ${OMPL_VERSION} (linked as ${CSC3D_OMPL_LINK})")
+
+add_library(csc3d_ompl
+  CSCStateSpace.cpp
+  CSCMotionValidator.cpp
+  CSCPathLengthObjective.cpp
+  Setup.cpp
+)
+add_library(csc3d::ompl ALIAS csc3d_ompl)
+set_target_properties(csc3d_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME csc3d_ompl)
+target_include_directories(csc3d_ompl PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(csc3d_ompl PUBLIC csc3d::core ${CSC3D_OMPL_LINK})
+
+install(TARGETS csc3d_ompl EXPORT csc3dTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

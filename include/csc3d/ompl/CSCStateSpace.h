@@ -1,0 +1,383 @@
+#ifndef CSC3D_OMPL_CSC_STATE_SPACE_H
+#define CSC3D_OMPL_CSC_STATE_SPACE_H
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/RadiusModel.h"
+
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+
+namespace csc3d
+{
+    /** \brief The OMPL plugin: a state space whose distance and interpolation are CSC paths, its
+        motion validator, and the helpers that set OMPL up to plan in it. */
+    namespace ompl
+    {
+        /** \brief How the space joins one state to another. */
+        struct CSCConnection
+        {
+            /** \brief The three cases. */
+            enum class Kind
+            {
+                /** \brief The two states are the same configuration: a motion of length 0. */
+                Identical,
+                /** \brief An ok CSC path joins them (the \e path member). */
+                Path,
+                /** \brief No CSC variant is ok (or, with pitch-limited paths, none stays within
+                    the flight-path angle bound): there is no motion between them. */
+                NoPath
+            };
+
+            /** \brief Which case this is. */
+            Kind kind{Kind::NoPath};
+            /** \brief The path; meaningful only when kind == Kind::Path. */
+            CSCPath path;
+
+            /** \brief True unless kind == Kind::NoPath. */
+            bool connected() const { return kind != Kind::NoPath; }
+            /** \brief 0 when identical, the path's length when there is a path, infinity otherwise. */
+            double length() const;
+        };
+
+        /** \brief The configuration space of a fixed-wing MAV (SPEC section 2) as an OMPL state
+            space, with distance and interpolation given by variable-radius 3D CSC paths.
+
+            A state is a position (x, y, z) in metres (a bounded RealVectorStateSpace(3), subspace
+            0), a heading chi in radians (an SO2StateSpace, subspace 1) and a flight-path angle
+            gamma in radians (a RealVectorStateSpace(1) bounded to [-maxPitch, maxPitch], subspace
+            2); the direction of flight is v = (cos gamma cos chi, cos gamma sin chi, sin gamma).
+            The default bound on |gamma| is defaultMaxPitch (60 degrees); setMaxPitch() changes it.
+
+            The space is built from a csc3d::RadiusModel: RadiusModel::planeDependent(vehicle)
+            gives the paper's variable-radius space, RadiusModel::fixed(vehicle.rv()) the
+            conventional fixed-radius one, with the same class and the same planner code.
+
+            <b>The path between two states</b> (connect()) is the shortest CSC variant that the
+            core solver reports ok (or single arc, below) and, when pitch-limited paths are on (the
+            default), whose flight-path angle stays within [-maxPitch, maxPitch] at every point
+            (checked exactly on the arcs and the straight segment). Two states that are the same
+            configuration are joined by a motion of length 0.
+
+            - distance(a, b) is the length of that path from \e a to \e b. It is <b>not
+              symmetric</b> and not a metric (no triangle inequality): isMetricSpace(),
+              hasSymmetricDistance() and hasSymmetricInterpolate() are false, as for OMPL's
+              DubinsStateSpace, and sanityChecks() leaves out the same checks DubinsStateSpace
+              leaves out.
+            - interpolate(a, b, t, out) is the state at arc length t L along that path (position
+              and tangent); t <= 0 gives exactly \e a and t >= 1 exactly \e b.
+            - Besides the four CSC variants of the core solver, a single circular arc at the
+              model's radius for its plane (the limit S -> 0 of a CSC path, which the solver does
+              not report because it requires S > 0) is considered, so that the path from a point
+              on the last arc of a path to its end is the rest of that path. Without it the rest
+              is a long loop, and RRTConnect's connect loop, which steps along such paths without
+              checking its time limit, may never end.
+
+            <b>Pairs with no path</b> (every ok variant too steep, or, rarely, no ok variant):
+            - distance() returns noPathDistance(), a finite penalty (twice getMaximumExtent(), so
+              larger than the length of any path between states within the bounds; never NaN or
+              infinity): nearest-neighbour queries rank such pairs last, and a planner's cost for
+              such a motion could never beat a real path;
+            - interpolate(a, b, t) returns \e b for every t > 0 (and \e a for t <= 0): a planner
+              extending from \e a toward \e b then forms exactly the motion a -> b, which the
+              validator rejects, so it makes no partial progress and adds no copy of \e a.
+              (Moving part of the way component-wise instead would let a planner creep toward a
+              state it cannot reach in ever smaller steps, which keeps RRTConnect's connect loop
+              running; returning \e a makes RRT and RRT* add copies of it);
+            - validSegmentCount() returns the valid segment count factor (one segment);
+            - CSCMotionValidator rejects the motion.
+            Planners therefore never accept a motion that is not a flyable CSC path.
+
+            <b>Sub-paths</b>: with the single arcs, the path from a point of a path to its end is
+            the rest of that path, and the path from its start to a point is the part before it
+            (up to rare roots the core solver misses: about 0.2 % of the points on an arc). This
+            is what makes RRTConnect and KPIECE1-style partial motions progress; planners stay
+            correct either way, since every motion they keep is checked as its own path.
+
+            <b>Caching</b>: the last few solved pairs are kept per thread (thread_local, keyed by
+            the two states' values and by this space's settings), so that distance() followed by
+            interpolate() on the same pair, or a motion validator sampling a motion, solve the
+            pair once. Changing the radius model, the solver options or the pitch settings
+            invalidates the cache. Settings must not be changed while a planner is running.
+
+            <b>Bounds</b>: setBounds() sets the position bounds (finite, required before setup()).
+            satisfiesBounds() checks position, heading and pitch of a state; enforceBounds() clamps
+            position and pitch and wraps the heading. Points of a path between two states may leave
+            the position box (the arcs bulge); CSCMotionValidator rejects such motions.
+
+            A default projection onto (x, y, z) is registered, so projection-based planners
+            (KPIECE1, ProjEST, SBL, ...) run. */
+        class CSCStateSpace : public ::ompl::base::CompoundStateSpace
+        {
+        public:
+            /** \brief A state of the space: position, heading and flight-path angle. */
+            class StateType : public ::ompl::base::CompoundStateSpace::StateType
+            {
+            public:
+                /** \brief An uninitialised state (allocate states with CSCStateSpace::allocState()). */
+                StateType() = default;
+
+                /** \brief x in metres. */
+                double getX() const { return position()[0]; }
+                /** \brief y in metres. */
+                double getY() const { return position()[1]; }
+                /** \brief z in metres. */
+                double getZ() const { return position()[2]; }
+                /** \brief Heading chi in radians, in [-pi, pi). */
+                double getHeading() const
+                {
+                    return as<::ompl::base::SO2StateSpace::StateType>(1)->value;
+                }
+                /** \brief Flight-path angle gamma in radians (positive climbing). */
+                double getPitch() const
+                {
+                    return as<::ompl::base::RealVectorStateSpace::StateType>(2)->values[0];
+                }
+                /** \brief The position as a vector. */
+                Eigen::Vector3d getPosition() const
+                {
+                    const double *p = position();
+                    return {p[0], p[1], p[2]};
+                }
+
+                /** \brief Sets the position. */
+                void setXYZ(double x, double y, double z)
+                {
+                    double *p = position();
+                    p[0] = x;
+                    p[1] = y;
+                    p[2] = z;
+                }
+                /** \brief Sets the position. */
+                void setPosition(const Eigen::Vector3d &p) { setXYZ(p.x(), p.y(), p.z()); }
+                /** \brief Sets the heading chi in radians (not wrapped: call enforceBounds() on
+                    the space to bring it into [-pi, pi)). */
+                void setHeading(double heading)
+                {
+                    as<::ompl::base::SO2StateSpace::StateType>(1)->value = heading;
+                }
+                /** \brief Sets the flight-path angle gamma in radians (not clamped). */
+                void setPitch(double pitch)
+                {
+                    as<::ompl::base::RealVectorStateSpace::StateType>(2)->values[0] = pitch;
+                }
+                /** \brief Sets position, heading and pitch from a configuration (heading and
+                    pitch as Configuration::heading() and Configuration::pitch() give them). */
+                void setConfiguration(const Configuration &c);
+
+                /** \brief The unit direction of flight (cos g cos h, cos g sin h, sin g). */
+                Eigen::Vector3d direction() const;
+                /** \brief The state as a core configuration (position and direction). */
+                Configuration configuration() const;
+
+            private:
+                const double *position() const
+                {
+                    return as<::ompl::base::RealVectorStateSpace::StateType>(0)->values;
+                }
+                double *position() { return as<::ompl::base::RealVectorStateSpace::StateType>(0)->values; }
+            };
+
+            /** \brief Default bound on |flight-path angle|: 60 degrees, in radians. */
+            static constexpr double defaultMaxPitch = 1.0471975511965976;
+
+            /** \brief A space whose paths use the arc radii of \e model, solved with \e options.
+                Position bounds are all zero until setBounds() is called. */
+            explicit CSCStateSpace(const RadiusModel &model, const SolverOptions &options = SolverOptions());
+
+            /** \brief Destructor. */
+            ~CSCStateSpace() override = default;
+
+            /** @name Settings
+                @{ */
+
+            /** \brief Sets the position bounds (3 dimensions).
+                \throws ompl::Exception if they are not 3-dimensional, not finite or low > high. */
+            void setBounds(const ::ompl::base::RealVectorBounds &bounds);
+            /** \brief Sets the position bounds to the box [low, high]. */
+            void setBounds(const Eigen::Vector3d &low, const Eigen::Vector3d &high);
+            /** \brief The position bounds. */
+            const ::ompl::base::RealVectorBounds &getBounds() const;
+
+            /** \brief Sets the bound on |flight-path angle| to \e maxPitch radians, in (0, pi/2].
+                It bounds the states (sampling, satisfiesBounds, enforceBounds) and, when
+                pitch-limited paths are on, every point of a path.
+                \throws ompl::Exception if maxPitch is outside (0, pi/2]. */
+            void setMaxPitch(double maxPitch);
+            /** \brief The bound on |flight-path angle| in radians. */
+            double getMaxPitch() const { return maxPitch_; }
+
+            /** \brief When on (the default), the path between two states is the shortest ok
+                variant whose flight-path angle stays within the bound at every point; when off,
+                it is the shortest ok variant whatever its flight-path angle. */
+            void setPitchLimitedPaths(bool on);
+            /** \brief Whether paths are pitch-limited. */
+            bool getPitchLimitedPaths() const { return pitchLimited_; }
+
+            /** \brief Replaces the radius model (and so the solver). */
+            void setRadiusModel(const RadiusModel &model);
+            /** \brief The radius model. */
+            const RadiusModel &radiusModel() const { return solver_->radiusModel(); }
+            /** \brief Replaces the solver options. */
+            void setSolverOptions(const SolverOptions &options);
+            /** \brief The solver used for every pair. */
+            const CSCSolver &solver() const { return *solver_; }
+
+            /** @} */
+
+            /** @name CSC paths between states
+                @{ */
+
+            /** \brief How \e from is joined to \e to (cached per thread; see the class comment).
+                Never throws; a state with a non-finite value has no path to or from it. */
+            CSCConnection connect(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
+
+            /** \brief The path chosen among the four variants of \e solution with the settings
+                of this space: the index of the shortest ok (and, when pitch-limited, pitch-
+                feasible) variant, or -1. */
+            int choose(const CSCSolution &solution) const;
+
+            /** \brief The value distance() reports for a pair with no path: 2 getMaximumExtent(). */
+            double noPathDistance() const { return 2.0 * getMaximumExtent(); }
+
+            /** \brief The largest |sin(flight-path angle)| over every point of \e path (exact:
+                the extremes of each arc are found in closed form). */
+            static double maxAbsSinPitch(const CSCPath &path);
+
+            /** \brief The arc length of the first point of \e path that lies outside the
+                position bounds (by more than a micrometre), or infinity when the whole path is
+                inside. Exact: each arc coordinate is a sinusoid and is solved in closed form. */
+            double firstBoundsExit(const CSCPath &path) const;
+
+            /** \brief Writes the point of \e path at arc length \e s into \e state. */
+            void setStateFromPath(::ompl::base::State *state, const CSCPath &path, double s) const;
+
+            /** \brief Writes position and direction into \e state (heading wrapped into [-pi, pi)). */
+            void setState(::ompl::base::State *state, const Eigen::Vector3d &position,
+                          const Eigen::Vector3d &direction) const;
+
+            /** @} */
+
+            /** @name ompl::base::StateSpace interface
+                @{ */
+
+            /** \brief False: a CSC length is not a metric. */
+            bool isMetricSpace() const override { return false; }
+            /** \brief False: the path from a to b is not the path from b to a. */
+            bool hasSymmetricDistance() const override { return false; }
+            /** \brief False: interpolate(a, b, t) is not interpolate(b, a, 1 - t). */
+            bool hasSymmetricInterpolate() const override { return false; }
+
+            /** \brief Length of the path from \e state1 to \e state2 (see the class comment for
+                pairs with no path). */
+            double distance(const ::ompl::base::State *state1, const ::ompl::base::State *state2) const override;
+
+            /** \brief The state at arc length t L of the path from \e from to \e to. \e state may
+                be the same memory as \e from or \e to. */
+            void interpolate(const ::ompl::base::State *from, const ::ompl::base::State *to, double t,
+                             ::ompl::base::State *state) const override;
+
+            /** \brief Number of segments of getLongestValidSegmentLength() on the path (times the
+                valid segment count factor); 0 for identical states, 1 for a pair with no path. */
+            unsigned int validSegmentCount(const ::ompl::base::State *state1,
+                                           const ::ompl::base::State *state2) const override;
+
+            /** \brief An upper bound on the length of any ok CSC path between two states within the
+                bounds: the diagonal D of the position box plus (4 + 4 pi) times the largest radius
+                (|S| <= D + 2 r1 + 2 r2 and each arc is at most 2 pi r). */
+            double getMaximumExtent() const override;
+
+            /** \brief Sampler: positions uniform in the bounds, directions uniform over the part of
+                the unit sphere with |gamma| <= maxPitch. */
+            ::ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+
+            /** \brief Allocates a StateType. */
+            ::ompl::base::State *allocState() const override;
+
+            /** \brief Prints position, heading and pitch (degrees) of \e state. */
+            void printState(const ::ompl::base::State *state, std::ostream &out) const override;
+
+            /** \brief Prints the settings of the space. */
+            void printSettings(std::ostream &out) const override;
+
+            /** \brief Registers the default projection, onto (x, y, z). */
+            void registerProjections() override;
+
+            /** \brief Checks that the bounds are finite, then sets up the components. */
+            void setup() override;
+
+            /** \brief OMPL's checks minus those an asymmetric path-length space cannot pass (the set
+                DubinsStateSpace uses). */
+            void sanityChecks() const override;
+
+            /** \brief OMPL's sanityChecks(zero, eps, flags), for checks with other flags. */
+            using ::ompl::base::CompoundStateSpace::sanityChecks;
+
+            /** @} */
+
+        private:
+            void invalidateCache();
+            CSCConnection solvePair(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
+
+            std::unique_ptr<CSCSolver> solver_;
+            double maxPitch_{defaultMaxPitch};
+            bool pitchLimited_{true};
+            std::uint64_t cacheKey_{0};
+        };
+
+        /** \brief Shared pointer to a CSCStateSpace. */
+        using CSCStateSpacePtr = std::shared_ptr<CSCStateSpace>;
+
+        /** \brief The default projection of a CSCStateSpace: the position (x, y, z). Cells are a
+            twentieth of the position box in each axis. */
+        class CSCPositionProjection : public ::ompl::base::ProjectionEvaluator
+        {
+        public:
+            /** \brief The projection for \e space. */
+            explicit CSCPositionProjection(const CSCStateSpace *space);
+            /** \brief 3. */
+            unsigned int getDimension() const override { return 3; }
+            /** \brief Copies x, y, z. */
+            void project(const ::ompl::base::State *state, Eigen::Ref<Eigen::VectorXd> projection) const override;
+            /** \brief A twentieth of the position box per axis; the projection bounds are the box. */
+            void defaultCellSizes() override;
+
+        private:
+            const CSCStateSpace *space_;
+        };
+
+        /** \brief The default sampler of a CSCStateSpace. Uniform: position uniform in the box,
+            heading uniform, sin(gamma) uniform in [-sin maxPitch, sin maxPitch] (directions
+            uniform by area). Near and Gaussian: the position within \e distance (per axis) or
+            with standard deviation \e stdDev, the heading and pitch within distance / rmin
+            radians (the most a path of that length can turn), clamped to the bounds. */
+        class CSCStateSampler : public ::ompl::base::StateSampler
+        {
+        public:
+            /** \brief A sampler for \e space. */
+            explicit CSCStateSampler(const CSCStateSpace *space);
+            /** \brief Uniform over the bounds. */
+            void sampleUniform(::ompl::base::State *state) override;
+            /** \brief Uniform near \e near (see the class comment). */
+            void sampleUniformNear(::ompl::base::State *state, const ::ompl::base::State *near,
+                                   double distance) override;
+            /** \brief Gaussian around \e mean (see the class comment). */
+            void sampleGaussian(::ompl::base::State *state, const ::ompl::base::State *mean, double stdDev) override;
+
+        private:
+            const CSCStateSpace *cscSpace_;
+        };
+    }  // namespace ompl
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,45 @@
+#ifndef CSC3D_OMPL_SETUP_H
+#define CSC3D_OMPL_SETUP_H
+
+#include "csc3d/ompl/CSCMotionValidator.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <memory>
+#include <string>
+
+namespace csc3d
+{
+    namespace ompl
+    {
+        /** \brief The motion directions \e plannerName (Planner::getName()) needs in a
+            CSCStateSpace. Both for the planners that build an undirected roadmap and use an edge
+            in either direction after checking it once (PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS,
+            SPARStwo) and for the bidirectional planners that check the edges of their goal tree
+            away from the goal although the path flies them toward it (BiEST, SBL, pSBL, BKPIECE1,
+            LBKPIECE1); Forward for all others. docs/ompl.md lists which planners are valid in
+            this asymmetric space and which are not at all. */
+        MotionDirections requiredMotionDirections(const std::string &plannerName);
+
+        /** \brief Installs a CSCMotionValidator on \e si (whose space must be a CSCStateSpace).
+            OMPL would otherwise use its DiscreteMotionValidator, which interpolates along the
+            CSC path but accepts motions between pairs that have no path. */
+        std::shared_ptr<CSCMotionValidator> installMotionValidator(const ::ompl::base::SpaceInformationPtr &si,
+                                                                   MotionDirections directions = MotionDirections::Forward);
+
+        /** \brief Sets \e ss up for a CSCStateSpace: a CSCMotionValidator checking \e directions
+            and a CSCPathLengthObjective as the optimization objective. Call it after creating the
+            SimpleSetup and before solve(); the state validity checker may be set before or after. */
+        std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
+                                                      MotionDirections directions = MotionDirections::Forward);
+
+        /** \brief Sets \e planner on \e ss and configures \e ss with the motion directions that
+            planner needs (requiredMotionDirections(planner->getName())). */
+        std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
+                                                      const ::ompl::base::PlannerPtr &planner);
+    }  // namespace ompl
+}  // namespace csc3d
+
+#endif

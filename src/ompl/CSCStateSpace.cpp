@@ -1,0 +1,684 @@
+#include "csc3d/ompl/CSCStateSpace.h"
+
+#include "csc3d/ompl/Compat.h"
+#include "Sinusoid.h"
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+namespace ob = ompl::base;
+
+namespace csc3d
+{
+    namespace ompl
+    {
+        namespace
+        {
+            constexpr double pi = 3.14159265358979323846264338327950288;
+
+            // Tolerances: two states are the same configuration when their positions agree to
+            // within a nanometre and their directions to 1e-12; a path point is outside the box
+            // when it is more than a micrometre outside; a path is too steep when |sin gamma|
+            // exceeds sin(maxPitch) by more than 1e-9.
+            constexpr double identicalPositionTolerance = 1e-9;
+            constexpr double identicalDirectionTolerance = 1e-12;
+            constexpr double boundsTolerance = 1e-6;
+            constexpr double pitchTolerance = 1e-9;
+            // A single arc (see singleArc) is accepted when the goal direction matches the arc's
+            // end tangent to 1e-8 and its radius is the model's to a relative 1e-7.
+            constexpr double singleArcDirectionTolerance = 1e-8;
+            constexpr double singleArcRadiusTolerance = 1e-7;
+
+            std::atomic<std::uint64_t> nextCacheKey{1};
+
+            // A state flattened to the five numbers that define it.
+            using StateValues = std::array<double, 5>;
+
+            StateValues valuesOf(const ob::State *s)
+            {
+                const auto *st = s->as<CSCStateSpace::StateType>();
+                return {st->getX(), st->getY(), st->getZ(), st->getHeading(), st->getPitch()};
+            }
+
+            bool allFinite(const StateValues &v)
+            {
+                for (double x : v)
+                    if (!std::isfinite(x))
+                        return false;
+                return true;
+            }
+
+            Eigen::Vector3d directionOf(double heading, double pitch)
+            {
+                const double cg = std::cos(pitch);
+                return {cg * std::cos(heading), cg * std::sin(heading), std::sin(pitch)};
+            }
+
+            // The per-thread cache of solved pairs: a small ring, searched linearly.
+            struct CacheEntry
+            {
+                std::uint64_t key{0};
+                StateValues from{};
+                StateValues to{};
+                CSCConnection connection;
+            };
+
+            constexpr std::size_t cacheSize = 8;
+
+            struct PairCache
+            {
+                std::array<CacheEntry, cacheSize> entries;
+                std::size_t next{0};
+
+                const CSCConnection *find(std::uint64_t key, const StateValues &a, const StateValues &b) const
+                {
+                    for (const auto &e : entries)
+                        if (e.key == key && e.from == a && e.to == b)
+                            return &e.connection;
+                    return nullptr;
+                }
+
+                void insert(std::uint64_t key, const StateValues &a, const StateValues &b, const CSCConnection &c)
+                {
+                    auto &e = entries[next];
+                    next = (next + 1) % cacheSize;
+                    e.key = key;
+                    e.from = a;
+                    e.to = b;
+                    e.connection = c;
+                }
+            };
+
+            PairCache &threadCache()
+            {
+                thread_local PairCache cache;
+                return cache;
+            }
+
+            // First arc length on the straight segment from p (direction x, length S) where a
+            // coordinate leaves [lo, hi].
+            double firstExitStraight(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S,
+                                     const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+            {
+                double first = std::numeric_limits<double>::infinity();
+                for (int k = 0; k < 3; ++k)
+                {
+                    if (!(p[k] >= lo[k] && p[k] <= hi[k]))
+                        return 0.0;
+                    if (x[k] > 0.0)
+                        first = std::min(first, (hi[k] - p[k]) / x[k]);
+                    else if (x[k] < 0.0)
+                        first = std::min(first, (lo[k] - p[k]) / x[k]);
+                }
+                return first <= S ? first : std::numeric_limits<double>::infinity();
+            }
+
+            double firstExitArc(const CircularArc &arc, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+            {
+                double first = std::numeric_limits<double>::infinity();
+                if (!(arc.radius > 0.0))
+                    return first;
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double phi = detail::firstExit(arc.centre[k], arc.radius * arc.radial[k],
+                                                         arc.radius * arc.startTangent[k], arc.angle, lo[k], hi[k]);
+                    first = std::min(first, phi * arc.radius);
+                }
+                return first;
+            }
+
+            // A single circular arc from (p0, v1) to (pf, v2) flown at the model's radius for its
+            // plane: the limit S -> 0 of a CSC path (arc, straight of length 0, arc), which the
+            // core solver does not report (it requires S > 0). The tail of a path from a point
+            // on its second arc, and its prefix up to a point on its first arc, are such arcs.
+            // Returns false unless pf and v2 lie on that arc to within the tolerances.
+            bool singleArc(const RadiusModel &model, const Configuration &a, const Configuration &b, CSCPath &out)
+            {
+                const Eigen::Vector3d chord = b.position - a.position;
+                const double D = chord.norm();
+                if (!(D > 0.0))
+                    return false;
+                const Eigen::Vector3d c = chord / D;
+                const Eigen::Vector3d &v1 = a.direction;
+                const Eigen::Vector3d n = v1.cross(c);  // normal of the arc's plane
+                const double sinAlpha = n.norm(), cosAlpha = v1.dot(c);
+                const double alpha = std::atan2(sinAlpha, cosAlpha);  // half the turn angle
+                if (!(sinAlpha > 1e-9))
+                    return false;  // along the chord: a straight line, which the solver handles
+                // The end tangent of an arc is the start tangent mirrored about the chord.
+                const Eigen::Vector3d v2 = 2.0 * cosAlpha * c - v1;
+                if ((v2 - b.direction).norm() > singleArcDirectionTolerance)
+                    return false;
+                const double r = D / (2.0 * sinAlpha);
+                const Eigen::Vector3d un = n / sinAlpha;
+                int arc = -1;
+                for (int k : {1, 0})  // as the end of a path's last arc, or the start of a first arc
+                {
+                    const double rk = model.radius(k, un);
+                    if (std::fabs(r - rk) <= singleArcRadiusTolerance * rk)
+                    {
+                        arc = k;
+                        break;
+                    }
+                }
+                if (arc < 0)
+                    return false;
+                const Eigen::Vector3d w = un.cross(v1);  // from the start toward the centre
+                CircularArc full;
+                full.centre = a.position + r * w;
+                full.radial = -w;
+                full.startTangent = v1;
+                full.radius = r;
+                full.angle = 2.0 * alpha;
+                CircularArc empty = full;
+                empty.angle = 0.0;
+
+                out = CSCPath();
+                out.start = a;
+                out.goal = b;
+                out.status = CSCStatus::Ok;
+                out.straight = 0.0;
+                out.iterations = 0;
+                if (arc == 1)
+                {
+                    out.arc1 = empty;
+                    out.arc2 = full;
+                    out.direction = v1;
+                    out.theta1 = 0.0;
+                    out.theta2 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
+                    out.variant = makeVariant(ArcSense::Short, full.angle <= pi ? ArcSense::Short : ArcSense::Long);
+                }
+                else
+                {
+                    out.arc1 = full;
+                    empty.centre = full.centre;
+                    empty.radial = full.at(full.length()).position - full.centre;
+                    empty.radial.normalize();
+                    empty.startTangent = v2;
+                    out.arc2 = empty;
+                    out.direction = v2;
+                    out.theta1 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
+                    out.theta2 = 0.0;
+                    out.variant = makeVariant(full.angle <= pi ? ArcSense::Short : ArcSense::Long, ArcSense::Short);
+                }
+                out.residual = (out.sample(out.length()).position - b.position).norm();
+                return out.residual <= 1e-6 * std::max(1.0, D);
+            }
+        }  // namespace
+
+        double CSCConnection::length() const
+        {
+            switch (kind)
+            {
+                case Kind::Identical:
+                    return 0.0;
+                case Kind::Path:
+                    return path.length();
+                case Kind::NoPath:
+                    break;
+            }
+            return std::numeric_limits<double>::infinity();
+        }
+
+        // ---------------------------------------------------------------- StateType
+
+        void CSCStateSpace::StateType::setConfiguration(const Configuration &c)
+        {
+            setPosition(c.position);
+            setHeading(c.heading());
+            setPitch(c.pitch());
+        }
+
+        Eigen::Vector3d CSCStateSpace::StateType::direction() const
+        {
+            return directionOf(getHeading(), getPitch());
+        }
+
+        Configuration CSCStateSpace::StateType::configuration() const
+        {
+            return Configuration(getPosition(), direction());
+        }
+
+        // ---------------------------------------------------------------- the space
+
+        CSCStateSpace::CSCStateSpace(const RadiusModel &model, const SolverOptions &options)
+          : solver_(std::make_unique<CSCSolver>(model, options))
+        {
+            setName("CSC" + getName());
+            type_ = ob::STATE_SPACE_UNKNOWN;
+
+            auto position = std::make_shared<ob::RealVectorStateSpace>(3);
+            position->setName(getName() + ":position");
+            position->setDimensionName(0, "x");
+            position->setDimensionName(1, "y");
+            position->setDimensionName(2, "z");
+            auto heading = std::make_shared<ob::SO2StateSpace>();
+            heading->setName(getName() + ":heading");
+            auto pitch = std::make_shared<ob::RealVectorStateSpace>(1);
+            pitch->setName(getName() + ":pitch");
+            pitch->setDimensionName(0, "pitch");
+
+            // The weights matter only for what this class does not override (getMeasure and
+            // the component-wise fallback interpolation, which ignores them).
+            addSubspace(position, 1.0);
+            addSubspace(heading, 1.0);
+            addSubspace(pitch, 1.0);
+            lock();
+
+            setMaxPitch(defaultMaxPitch);
+            invalidateCache();
+        }
+
+        void CSCStateSpace::invalidateCache()
+        {
+            cacheKey_ = nextCacheKey.fetch_add(1, std::memory_order_relaxed);
+        }
+
+        void CSCStateSpace::setBounds(const ob::RealVectorBounds &bounds)
+        {
+            if (bounds.low.size() != 3 || bounds.high.size() != 3)
+                throw ::ompl::Exception("CSCStateSpace::setBounds: the position bounds must be 3-dimensional");
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+                if (!std::isfinite(bounds.low[i]) || !std::isfinite(bounds.high[i]))
+                    throw ::ompl::Exception("CSCStateSpace::setBounds: the position bounds must be finite");
+                if (bounds.low[i] > bounds.high[i])
+                    throw ::ompl::Exception("CSCStateSpace::setBounds: a lower bound is above its upper bound");
+            }
+            as<ob::RealVectorStateSpace>(0)->setBounds(bounds);
+        }
+
+        void CSCStateSpace::setBounds(const Eigen::Vector3d &low, const Eigen::Vector3d &high)
+        {
+            ob::RealVectorBounds b(3);
+            for (int i = 0; i < 3; ++i)
+            {
+                b.low[i] = low[i];
+                b.high[i] = high[i];
+            }
+            setBounds(b);
+        }
+
+        const ob::RealVectorBounds &CSCStateSpace::getBounds() const
+        {
+            return as<ob::RealVectorStateSpace>(0)->getBounds();
+        }
+
+        void CSCStateSpace::setMaxPitch(double maxPitch)
+        {
+            if (!(maxPitch > 0.0 && maxPitch <= pi / 2.0))
+                throw ::ompl::Exception("CSCStateSpace::setMaxPitch: the bound must be in (0, pi/2] radians");
+            maxPitch_ = maxPitch;
+            ob::RealVectorBounds b(1);
+            b.setLow(-maxPitch);
+            b.setHigh(maxPitch);
+            as<ob::RealVectorStateSpace>(2)->setBounds(b);
+            invalidateCache();
+        }
+
+        void CSCStateSpace::setPitchLimitedPaths(bool on)
+        {
+            pitchLimited_ = on;
+            invalidateCache();
+        }
+
+        void CSCStateSpace::setRadiusModel(const RadiusModel &model)
+        {
+            solver_ = std::make_unique<CSCSolver>(model, solver_->options());
+            invalidateCache();
+        }
+
+        void CSCStateSpace::setSolverOptions(const SolverOptions &options)
+        {
+            solver_ = std::make_unique<CSCSolver>(solver_->radiusModel(), options);
+            invalidateCache();
+        }
+
+        // ---------------------------------------------------------------- paths
+
+        double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)
+        {
+            double m = std::fabs(path.direction.z());
+            for (const CircularArc *arc : {&path.arc1, &path.arc2})
+            {
+                // T(phi) = cos(phi) t0 - sin(phi) radial
+                m = std::max(m, detail::maxAbs(0.0, arc->startTangent.z(), -arc->radial.z(), arc->angle));
+            }
+            return m;
+        }
+
+        int CSCStateSpace::choose(const CSCSolution &solution) const
+        {
+            const double limit = std::sin(maxPitch_) + pitchTolerance;
+            int best = -1;
+            double bestLength = std::numeric_limits<double>::infinity();
+            for (int i = 0; i < 4; ++i)
+            {
+                const CSCPath &p = solution.variants[static_cast<std::size_t>(i)];
+                if (!p.ok())
+                    continue;
+                const double len = p.length();
+                if (!(len < bestLength))
+                    continue;
+                if (pitchLimited_ && maxAbsSinPitch(p) > limit)
+                    continue;
+                best = i;
+                bestLength = len;
+            }
+            return best;
+        }
+
+        CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to) const
+        {
+            CSCConnection c;
+            const auto *a = from->as<StateType>();
+            const auto *b = to->as<StateType>();
+            const Eigen::Vector3d pa = a->getPosition(), pb = b->getPosition();
+            const Eigen::Vector3d va = a->direction(), vb = b->direction();
+            const double scale = std::max({1.0, pa.cwiseAbs().maxCoeff(), pb.cwiseAbs().maxCoeff()});
+            if ((pa - pb).norm() <= identicalPositionTolerance * scale && (va - vb).norm() <= identicalDirectionTolerance)
+            {
+                c.kind = CSCConnection::Kind::Identical;
+                return c;
+            }
+            try
+            {
+                const Configuration ca(pa, va), cb(pb, vb);
+                const CSCSolution sol = solver_->solve(ca, cb);
+                const int i = choose(sol);
+                if (i >= 0 && std::isfinite(sol.variants[static_cast<std::size_t>(i)].length()))
+                {
+                    c.kind = CSCConnection::Kind::Path;
+                    c.path = sol.variants[static_cast<std::size_t>(i)];
+                }
+                CSCPath arc;
+                if (singleArc(solver_->radiusModel(), ca, cb, arc) &&
+                    (c.kind != CSCConnection::Kind::Path || arc.length() < c.path.length()) &&
+                    (!pitchLimited_ || maxAbsSinPitch(arc) <= std::sin(maxPitch_) + pitchTolerance))
+                {
+                    c.kind = CSCConnection::Kind::Path;
+                    c.path = arc;
+                }
+            }
+            catch (const std::exception &)
+            {
+                c.kind = CSCConnection::Kind::NoPath;
+            }
+            return c;
+        }
+
+        CSCConnection CSCStateSpace::connect(const ob::State *from, const ob::State *to) const
+        {
+            const StateValues a = valuesOf(from), b = valuesOf(to);
+            if (!allFinite(a) || !allFinite(b))
+                return CSCConnection{};
+            PairCache &cache = threadCache();
+            if (const CSCConnection *hit = cache.find(cacheKey_, a, b))
+                return *hit;
+            CSCConnection c = solvePair(from, to);
+            cache.insert(cacheKey_, a, b, c);
+            return c;
+        }
+
+        double CSCStateSpace::firstBoundsExit(const CSCPath &path) const
+        {
+            const ob::RealVectorBounds &b = getBounds();
+            const Eigen::Vector3d lo(b.low[0] - boundsTolerance, b.low[1] - boundsTolerance, b.low[2] - boundsTolerance);
+            const Eigen::Vector3d hi(b.high[0] + boundsTolerance, b.high[1] + boundsTolerance,
+                                     b.high[2] + boundsTolerance);
+            const auto pieces = path.pieceBoundaries();
+            const double e1 = firstExitArc(path.arc1, lo, hi);
+            if (std::isfinite(e1))
+                return e1;
+            const double e2 = firstExitStraight(path.tangentPoint1(), path.direction, path.straight, lo, hi);
+            if (std::isfinite(e2))
+                return pieces[1] + e2;
+            const double e3 = firstExitArc(path.arc2, lo, hi);
+            if (std::isfinite(e3))
+                return pieces[2] + e3;
+            return std::numeric_limits<double>::infinity();
+        }
+
+        void CSCStateSpace::setState(ob::State *state, const Eigen::Vector3d &position,
+                                     const Eigen::Vector3d &direction) const
+        {
+            auto *s = state->as<StateType>();
+            s->setPosition(position);
+            const Eigen::Vector3d v = direction.normalized();
+            const double heading = (v.x() == 0.0 && v.y() == 0.0) ? 0.0 : std::atan2(v.y(), v.x());
+            s->setHeading(heading);
+            s->setPitch(std::asin(std::max(-1.0, std::min(1.0, v.z()))));
+            getSubspace(1)->enforceBounds(s->components[1]);
+        }
+
+        void CSCStateSpace::setStateFromPath(ob::State *state, const CSCPath &path, double s) const
+        {
+            const PathPoint p = path.sample(s);
+            setState(state, p.position, p.tangent);
+        }
+
+        // ---------------------------------------------------------------- StateSpace interface
+
+        double CSCStateSpace::distance(const ob::State *state1, const ob::State *state2) const
+        {
+            const CSCConnection c = connect(state1, state2);
+            switch (c.kind)
+            {
+                case CSCConnection::Kind::Identical:
+                    return 0.0;
+                case CSCConnection::Kind::Path:
+                    return c.path.length();
+                case CSCConnection::Kind::NoPath:
+                    break;
+            }
+            return noPathDistance();
+        }
+
+        void CSCStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
+        {
+            if (!(t > 0.0))  // also NaN
+            {
+                if (state != from)
+                    copyState(state, from);
+                return;
+            }
+            if (t >= 1.0)
+            {
+                if (state != to)
+                    copyState(state, to);
+                return;
+            }
+            const CSCConnection c = connect(from, to);  // a copy: state may alias from or to
+            switch (c.kind)
+            {
+                case CSCConnection::Kind::Identical:
+                    if (state != from)
+                        copyState(state, from);
+                    return;
+                case CSCConnection::Kind::Path:
+                    setStateFromPath(state, c.path, t * c.path.length());
+                    return;
+                case CSCConnection::Kind::NoPath:
+                    break;
+            }
+            // No path: the target itself. A planner extending from \e from toward \e to then
+            // forms exactly the motion from -> to, which CSCMotionValidator rejects: no partial
+            // progress and no copy of \e from. (Moving part of the way component-wise instead
+            // lets a planner creep toward a state it cannot reach in ever smaller steps, which
+            // keeps RRTConnect's connect loop running; returning \e from makes RRT and RRT* add
+            // copies of it.)
+            if (state != to)
+                copyState(state, to);
+        }
+
+        unsigned int CSCStateSpace::validSegmentCount(const ob::State *state1, const ob::State *state2) const
+        {
+            const CSCConnection c = connect(state1, state2);
+            const unsigned int factor = getValidSegmentCountFactor();
+            switch (c.kind)
+            {
+                case CSCConnection::Kind::Identical:
+                    return 0;
+                case CSCConnection::Kind::Path:
+                {
+                    const double seg = getLongestValidSegmentLength();
+                    const double n = seg > 0.0 ? std::ceil(c.path.length() / seg) : 1.0;
+                    const double capped = std::min(std::max(n, 1.0), 1e7);
+                    return factor * static_cast<unsigned int>(capped);
+                }
+                case CSCConnection::Kind::NoPath:
+                    break;
+            }
+            return factor;
+        }
+
+        double CSCStateSpace::getMaximumExtent() const
+        {
+            const ob::RealVectorBounds &b = getBounds();
+            double d2 = 0.0;
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+                const double d = b.high[i] - b.low[i];
+                d2 += d * d;
+            }
+            return std::sqrt(d2) + (4.0 + 4.0 * pi) * radiusModel().maxRadius();
+        }
+
+        ob::StateSamplerPtr CSCStateSpace::allocDefaultStateSampler() const
+        {
+            return std::make_shared<CSCStateSampler>(this);
+        }
+
+        ob::State *CSCStateSpace::allocState() const
+        {
+            auto *state = new StateType();
+            allocStateComponents(state);
+            return state;
+        }
+
+        void CSCStateSpace::printState(const ob::State *state, std::ostream &out) const
+        {
+            if (state == nullptr)
+            {
+                out << "CSCState [null]" << std::endl;
+                return;
+            }
+            const auto *s = state->as<StateType>();
+            out << "CSCState [x " << s->getX() << " y " << s->getY() << " z " << s->getZ() << " heading "
+                << s->getHeading() * 180.0 / pi << " deg pitch " << s->getPitch() * 180.0 / pi << " deg]" << std::endl;
+        }
+
+        void CSCStateSpace::printSettings(std::ostream &out) const
+        {
+            const ob::RealVectorBounds &b = getBounds();
+            out << "CSC state space '" << getName() << "' (OMPL " << compat::omplVersionString() << ")" << std::endl
+                << "  radius model: " << radiusModel().name() << ", radii " << radiusModel().minRadius() << " .. "
+                << radiusModel().maxRadius() << " m" << std::endl
+                << "  position bounds: [" << b.low[0] << ", " << b.high[0] << "] x [" << b.low[1] << ", "
+                << b.high[1] << "] x [" << b.low[2] << ", " << b.high[2] << "] m" << std::endl
+                << "  |pitch| <= " << maxPitch_ * 180.0 / pi << " deg"
+                << (pitchLimited_ ? ", also along every path" : ", at states only") << std::endl
+                << "  maximum extent " << getMaximumExtent() << " m, no-path distance " << noPathDistance() << " m"
+                << std::endl;
+        }
+
+        void CSCStateSpace::registerProjections()
+        {
+            registerDefaultProjection(std::make_shared<CSCPositionProjection>(this));
+        }
+
+        void CSCStateSpace::setup()
+        {
+            const ob::RealVectorBounds &b = getBounds();
+            for (std::size_t i = 0; i < 3; ++i)
+                if (!std::isfinite(b.low[i]) || !std::isfinite(b.high[i]) || !(b.low[i] < b.high[i]))
+                    throw ::ompl::Exception("CSCStateSpace::setup: set finite position bounds with low < high first");
+            ob::CompoundStateSpace::setup();
+        }
+
+        void CSCStateSpace::sanityChecks() const
+        {
+            const double zero = std::numeric_limits<double>::epsilon();
+            const double eps = std::numeric_limits<float>::epsilon();
+            ob::StateSpace::sanityChecks(zero, eps, compat::asymmetricPathLengthSanityFlags());
+        }
+
+        // ---------------------------------------------------------------- projection
+
+        CSCPositionProjection::CSCPositionProjection(const CSCStateSpace *space)
+          : ob::ProjectionEvaluator(space), space_(space)
+        {
+        }
+
+        void CSCPositionProjection::project(const ob::State *state, Eigen::Ref<Eigen::VectorXd> projection) const
+        {
+            const auto *s = state->as<CSCStateSpace::StateType>();
+            projection[0] = s->getX();
+            projection[1] = s->getY();
+            projection[2] = s->getZ();
+        }
+
+        void CSCPositionProjection::defaultCellSizes()
+        {
+            const ob::RealVectorBounds &b = space_->getBounds();
+            bounds_ = b;
+            cellSizes_.resize(3);
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+                const double d = b.high[i] - b.low[i];
+                cellSizes_[i] = d > 0.0 ? d / 20.0 : 1.0;
+            }
+        }
+
+        // ---------------------------------------------------------------- sampler
+
+        CSCStateSampler::CSCStateSampler(const CSCStateSpace *space) : ob::StateSampler(space), cscSpace_(space)
+        {
+        }
+
+        void CSCStateSampler::sampleUniform(ob::State *state)
+        {
+            const ob::RealVectorBounds &b = cscSpace_->getBounds();
+            auto *s = state->as<CSCStateSpace::StateType>();
+            s->setXYZ(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]),
+                      rng_.uniformReal(b.low[2], b.high[2]));
+            s->setHeading(rng_.uniformReal(-pi, pi));
+            const double sm = std::sin(cscSpace_->getMaxPitch());
+            const double g = std::asin(std::max(-1.0, std::min(1.0, rng_.uniformReal(-sm, sm))));
+            s->setPitch(std::max(-cscSpace_->getMaxPitch(), std::min(cscSpace_->getMaxPitch(), g)));
+            cscSpace_->enforceBounds(state);
+        }
+
+        void CSCStateSampler::sampleUniformNear(ob::State *state, const ob::State *near, double distance)
+        {
+            const auto *n = near->as<CSCStateSpace::StateType>();
+            const double x = n->getX(), y = n->getY(), z = n->getZ(), h = n->getHeading(), g = n->getPitch();
+            const double d = std::max(0.0, distance);
+            const double turn = std::min(pi, d / cscSpace_->radiusModel().minRadius());
+            auto *s = state->as<CSCStateSpace::StateType>();
+            s->setXYZ(rng_.uniformReal(x - d, x + d), rng_.uniformReal(y - d, y + d), rng_.uniformReal(z - d, z + d));
+            s->setHeading(h + rng_.uniformReal(-turn, turn));
+            s->setPitch(g + rng_.uniformReal(-turn, turn));
+            cscSpace_->enforceBounds(state);
+        }
+
+        void CSCStateSampler::sampleGaussian(ob::State *state, const ob::State *mean, double stdDev)
+        {
+            const auto *m = mean->as<CSCStateSpace::StateType>();
+            const double x = m->getX(), y = m->getY(), z = m->getZ(), h = m->getHeading(), g = m->getPitch();
+            const double sd = std::max(0.0, stdDev);
+            const double turn = std::min(pi, sd / cscSpace_->radiusModel().minRadius());
+            auto *s = state->as<CSCStateSpace::StateType>();
+            s->setXYZ(rng_.gaussian(x, sd), rng_.gaussian(y, sd), rng_.gaussian(z, sd));
+            s->setHeading(rng_.gaussian(h, turn));
+            s->setPitch(rng_.gaussian(g, turn));
+            cscSpace_->enforceBounds(state);
+        }
+    }  // namespace ompl
+}  // namespace csc3d

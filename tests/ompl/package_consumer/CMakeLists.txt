@@ -1,0 +1,10 @@
+# A project that uses the installed csc3d package: the README example (docs/ompl.md).
+cmake_minimum_required(VERSION 3.16)
+project(csc3d_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(csc3d CONFIG REQUIRED COMPONENTS core ompl)
+
+add_executable(csc3d_consumer main.cpp)
+target_link_libraries(csc3d_consumer PRIVATE csc3d::ompl)

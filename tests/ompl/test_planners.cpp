@@ -1,0 +1,356 @@
+// Stock OMPL planners in the CSC state space: each solves a start/goal pair in an empty 2 km box,
+// and the returned path is re-validated edge by edge, independently of the planner. A second
+// group of tests shows which planners use an edge in a direction that was never checked.
+#include "OmplTestUtil.h"
+
+#include "csc3d/ompl/CSCPathLengthObjective.h"
+#include "csc3d/ompl/Setup.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/util/Console.h>
+
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <string>
+
+using namespace csc3d_ompl_test;
+namespace og = ::ompl::geometric;
+using csc3d::ompl::MotionDirections;
+
+namespace
+{
+    class Quiet : public ::testing::Environment
+    {
+    public:
+        void SetUp() override { ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN); }
+    };
+    const auto *const quiet = ::testing::AddGlobalTestEnvironment(new Quiet);
+
+    using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
+
+    struct PlannerCase
+    {
+        std::string name;
+        PlannerFactory make;
+        double seconds{1.0};  // time limit (the issue allows 2 s)
+    };
+
+    // How gtest shows a case (instead of its bytes).
+    void PrintTo(const PlannerCase &c, std::ostream *os)
+    {
+        *os << c.name;
+    }
+
+    template <class P>
+    PlannerCase plannerCase(const std::string &name, double seconds = 1.0)
+    {
+        return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }, seconds};
+    }
+
+    std::vector<PlannerCase> requiredPlanners()
+    {
+        return {plannerCase<og::RRT>("RRT"),         plannerCase<og::RRTConnect>("RRTConnect"),
+                plannerCase<og::RRTstar>("RRTstar"), plannerCase<og::PRMstar>("PRMstar"),
+                plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1"),
+                plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar")};
+    }
+
+    // Bidirectional planners that check goal-tree edges away from the goal: valid with the
+    // MotionDirections::Both that configure() picks for them (which makes them slower: 2 s).
+    std::vector<PlannerCase> bidirectionalPlanners()
+    {
+        return {plannerCase<og::BiEST>("BiEST", 2.0), plannerCase<og::SBL>("SBL", 2.0),
+                plannerCase<og::BKPIECE1>("BKPIECE1", 2.0)};
+    }
+
+    constexpr double kTimeLimit = 1.0;  // seconds per run in the audits and the survey
+    constexpr double kStart[3] = {300.0, 300.0, 200.0};
+    constexpr double kGoal[3] = {500.0, 400.0, 1400.0};
+
+    // A planning problem in the empty 2 km box, with a recording validator.
+    struct Problem
+    {
+        std::shared_ptr<CSCStateSpace> space = variableSpace();
+        og::SimpleSetup ss{space};
+        std::shared_ptr<RecordingMotionValidator> recorder;
+        MotionDirections directions{MotionDirections::Forward};
+
+        Problem(const PlannerCase &pc, bool autoDirections)
+        {
+            ss.setStateValidityChecker([](const ob::State *) { return true; });
+            ob::ScopedState<CSCStateSpace> start(space), goal(space);
+            // The goal is 1200 m above the start but only 224 m away horizontally: the direct
+            // CSC path would climb at more than 60 degrees, so every path needs several edges.
+            setState(start.get(), kStart[0], kStart[1], kStart[2], 0.0, 0.0);
+            setState(goal.get(), kGoal[0], kGoal[1], kGoal[2], -180.0, 0.0);
+            ss.setStartAndGoalStates(start, goal);
+            auto planner = pc.make(ss.getSpaceInformation());
+            csc3d::ompl::configure(ss, planner);  // objective, validator, directions
+            directions = autoDirections ? csc3d::ompl::requiredMotionDirections(planner->getName())
+                                        : MotionDirections::Forward;
+            recorder = std::make_shared<RecordingMotionValidator>(ss.getSpaceInformation(), directions);
+            ss.getSpaceInformation()->setMotionValidator(recorder);
+        }
+
+        bool solve(double seconds)
+        {
+            ss.setup();
+            const ob::PlannerStatus st = ss.solve(seconds);
+            return st == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
+        }
+    };
+
+    struct EdgeAudit
+    {
+        std::size_t edges{0};
+        std::size_t flownUnchecked{0};  // accepted only in the other direction (or never)
+        std::size_t invalidForward{0};  // not a valid forward motion at all
+    };
+
+    // Re-validates the solution path of p independently: a fresh space information with a fresh
+    // forward CSCMotionValidator, lengths from the core solver. Returns the audit of directions.
+    EdgeAudit revalidate(Problem &p, bool expectValid)
+    {
+        EdgeAudit audit;
+        const og::PathGeometric &path = p.ss.getSolutionPath();
+        auto si = std::make_shared<ob::SpaceInformation>(p.space);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        auto fresh = std::make_shared<csc3d::ompl::CSCMotionValidator>(si);
+        si->setMotionValidator(fresh);
+        si->setup();
+
+        double sum = 0.0;
+        int singleArcs = 0;
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        {
+            const ob::State *a = path.getState(i), *b = path.getState(i + 1);
+            ++audit.edges;
+            const bool forwardOk = fresh->checkMotion(a, b);
+            if (!forwardOk)
+                ++audit.invalidForward;
+            const bool checked = p.recorder->accepted(a, b) ||
+                                 (p.directions == MotionDirections::Both && p.recorder->accepted(b, a));
+            if (!checked)
+                ++audit.flownUnchecked;
+            if (!expectValid)
+                continue;
+
+            EXPECT_TRUE(forwardOk) << "edge " << i << " is not a valid CSC motion";
+            EXPECT_TRUE(checked) << "edge " << i << " was never checked in the direction it is flown";
+            const auto *sa = a->as<CSCStateSpace::StateType>();
+            const auto *sb = b->as<CSCStateSpace::StateType>();
+            const double d = p.space->distance(a, b);
+            if (p.space->equalStates(a, b))
+                continue;
+            const ReferencePath ref = referencePath(*p.space, sa->configuration(), sb->configuration());
+            if (!ref.ambiguous)
+            {
+                EXPECT_TRUE(ref.found) << "edge " << i << " has no ok CSC path";
+                if (ref.found)
+                {
+                    EXPECT_NEAR(d, ref.length, 1e-7 * std::max(1.0, d)) << "edge " << i;
+                }
+                if (ref.singleArc)
+                    ++singleArcs;
+            }
+            sum += ref.found ? ref.length : d;
+        }
+        if (expectValid)
+        {
+            EXPECT_NEAR(path.length(), sum, 1e-6 * std::max(1.0, sum));
+            if (singleArcs > 0)
+                std::cout << "  (" << singleArcs << " edges are single arcs)" << std::endl;
+            // Start and goal are the requested ones.
+            const ob::State *goal = p.ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+            EXPECT_TRUE(p.space->equalStates(path.getState(path.getStateCount() - 1), goal));
+            EXPECT_TRUE(p.space->equalStates(path.getState(0), p.ss.getProblemDefinition()->getStartState(0)));
+        }
+        return audit;
+    }
+
+    class RequiredPlanner : public ::testing::TestWithParam<PlannerCase>
+    {
+    };
+}  // namespace
+
+// Every required planner, set up with csc3d::ompl::configure(ss, planner): an exact solution
+// whose every edge is an ok CSC motion the validator accepts (and was checked in the direction it
+// is flown), with the path length equal to the sum of the CSC lengths.
+TEST_P(RequiredPlanner, SolvesAndEveryEdgeIsAValidCSCMotion)
+{
+    Problem p(GetParam(), true);
+    ASSERT_TRUE(p.solve(GetParam().seconds))
+        << GetParam().name << " found no exact solution in " << GetParam().seconds << " s";
+    const EdgeAudit audit = revalidate(p, true);
+    EXPECT_GE(audit.edges, 1u);
+    std::cout << "[ " << GetParam().name << " ] " << audit.edges << " edges, length "
+              << p.ss.getSolutionPath().length() << " m (straight line "
+              << (Eigen::Vector3d(kGoal[0], kGoal[1], kGoal[2]) - Eigen::Vector3d(kStart[0], kStart[1], kStart[2])).norm()
+              << " m)"
+              << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(CSCStateSpace, RequiredPlanner, ::testing::ValuesIn(requiredPlanners()),
+                         [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Bidirectional, RequiredPlanner, ::testing::ValuesIn(bidirectionalPlanners()),
+                         [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
+
+// The reason PRM-family planners need MotionDirections::Both: with forward-only checks, PRM*
+// flies some roadmap edges in the direction opposite to the one it checked.
+TEST(DirectionAudit, PRMstarFliesEdgesAgainstTheCheckedDirection)
+{
+    std::size_t unchecked = 0, invalid = 0, edges = 0;
+    for (int attempt = 0; attempt < 6 && unchecked == 0; ++attempt)
+    {
+        Problem p(plannerCase<og::PRMstar>("PRMstar"), false);
+        ASSERT_EQ(p.directions, MotionDirections::Forward);
+        if (!p.solve(kTimeLimit))
+            continue;
+        const EdgeAudit a = revalidate(p, false);
+        unchecked += a.flownUnchecked;
+        invalid += a.invalidForward;
+        edges += a.edges;
+    }
+    std::cout << "[ PRMstar, forward-only checks ] " << unchecked << " of " << edges
+              << " path edges were checked only in the opposite direction; " << invalid
+              << " of them are not valid forward motions" << std::endl;
+    EXPECT_GT(unchecked, 0u);
+}
+
+// The same for a bidirectional planner that grows its goal tree away from the goal: with
+// forward-only checks BKPIECE1 returns paths whose goal-side edges were checked backwards.
+TEST(DirectionAudit, BKPIECE1FliesGoalTreeEdgesAgainstTheCheckedDirection)
+{
+    std::size_t unchecked = 0, invalid = 0, edges = 0;
+    for (int attempt = 0; attempt < 4 && unchecked == 0; ++attempt)
+    {
+        Problem p(plannerCase<og::BKPIECE1>("BKPIECE1"), false);
+        if (!p.solve(kTimeLimit))
+            continue;
+        const EdgeAudit a = revalidate(p, false);
+        unchecked += a.flownUnchecked;
+        invalid += a.invalidForward;
+        edges += a.edges;
+    }
+    std::cout << "[ BKPIECE1, forward-only checks ] " << unchecked << " of " << edges
+              << " path edges were checked only in the opposite direction; " << invalid
+              << " of them are not valid forward motions" << std::endl;
+    EXPECT_GT(unchecked, 0u);
+}
+
+// Tree planners check every edge in the direction it is flown, even with forward-only checks:
+// RRTConnect checks goal-tree edges from child to parent; RRT* (with its default delayed
+// collision checking) re-checks a rewired edge in the new direction.
+TEST(DirectionAudit, TreePlannersCheckTheDirectionTheyFly)
+{
+    for (const auto &pc : {plannerCase<og::RRTConnect>("RRTConnect"), plannerCase<og::RRTstar>("RRTstar"),
+                           plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1")})
+    {
+        Problem p(pc, false);
+        ASSERT_TRUE(p.solve(kTimeLimit)) << pc.name;
+        const EdgeAudit a = revalidate(p, false);
+        EXPECT_EQ(a.flownUnchecked, 0u) << pc.name;
+        EXPECT_EQ(a.invalidForward, 0u) << pc.name;
+    }
+}
+
+// A survey of more planners, for the table in docs/ompl.md. Not run by default (about a minute):
+//   test_ompl_planners --gtest_also_run_disabled_tests --gtest_filter='*Survey*'
+// For each planner: 3 runs of 1 s with forward-only checks (MotionDirections::Forward), and 3
+// with the directions csc3d::ompl::configure() picks; counts of exact solutions, path edges,
+// edges flown in a direction that was never checked, and edges that are not valid motions.
+TEST(DirectionAudit, DISABLED_Survey)
+{
+    std::vector<PlannerCase> planners = {
+        plannerCase<og::RRT>("RRT"), plannerCase<og::RRTConnect>("RRTConnect"), plannerCase<og::RRTstar>("RRTstar"),
+        {"RRTstar(delayCC=false)",
+         [](const ob::SpaceInformationPtr &si) {
+             auto p = std::make_shared<og::RRTstar>(si);
+             p->setDelayCC(false);
+             return p;
+         }},
+        plannerCase<og::LazyRRT>("LazyRRT"), plannerCase<og::TRRT>("TRRT"), plannerCase<og::BiTRRT>("BiTRRT"),
+        // LBTRRT is left out: OMPL 1.5's LBTRRT aborts on an assertion in DynamicSSSP::addEdge
+        // in this space (its lower-bound graph assumes a symmetric metric).
+        plannerCase<og::RRTsharp>("RRTsharp"),
+        plannerCase<og::RRTXstatic>("RRTXstatic"), plannerCase<og::InformedRRTstar>("InformedRRTstar"),
+        plannerCase<og::SORRTstar>("SORRTstar"), plannerCase<og::BITstar>("BITstar"),
+        plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), plannerCase<og::FMT>("FMT"),
+        plannerCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
+        plannerCase<og::LazyPRM>("LazyPRM"), plannerCase<og::LazyPRMstar>("LazyPRMstar"),
+        plannerCase<og::SPARS>("SPARS"), plannerCase<og::SPARStwo>("SPARStwo"), plannerCase<og::EST>("EST"),
+        plannerCase<og::BiEST>("BiEST"), plannerCase<og::ProjEST>("ProjEST"), plannerCase<og::SBL>("SBL"),
+        plannerCase<og::KPIECE1>("KPIECE1"), plannerCase<og::BKPIECE1>("BKPIECE1"),
+        plannerCase<og::LBKPIECE1>("LBKPIECE1"), plannerCase<og::STRIDE>("STRIDE"), plannerCase<og::PDST>("PDST"),
+        plannerCase<og::SST>("SST")};
+    // CSC3D_SURVEY=name1,name2 restricts the survey to those planners.
+    const char *only = std::getenv("CSC3D_SURVEY");
+    for (const auto &pc : planners)
+        for (bool autoDirections : {false, true})
+        {
+            if (only != nullptr && ("," + std::string(only) + ",").find("," + pc.name + ",") == std::string::npos)
+                continue;
+            int solved = 0;
+            EdgeAudit total;
+            std::string error;
+            for (int run = 0; run < 3; ++run)
+            {
+                try
+                {
+                    Problem p(pc, autoDirections);
+                    if (!p.solve(kTimeLimit))
+                        continue;
+                    ++solved;
+                    const EdgeAudit a = revalidate(p, false);
+                    total.edges += a.edges;
+                    total.flownUnchecked += a.flownUnchecked;
+                    total.invalidForward += a.invalidForward;
+                }
+                catch (const std::exception &e)
+                {
+                    error = e.what();
+                    break;
+                }
+            }
+            std::cout << "[ survey ] " << pc.name << (autoDirections ? " (configure)" : " (forward)") << ": solved "
+                      << solved << "/3, edges " << total.edges << ", flown unchecked " << total.flownUnchecked
+                      << ", invalid " << total.invalidForward << (error.empty() ? "" : ", exception: " + error)
+                      << std::endl;
+        }
+}
