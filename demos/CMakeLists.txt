@@ -4,3 +4,27 @@
 add_executable(demo_01_variable_vs_fixed_radius 01_variable_vs_fixed_radius.cpp)
 target_link_libraries(demo_01_variable_vs_fixed_radius PRIVATE csc3d::core)
 set_target_properties(demo_01_variable_vs_fixed_radius PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# --- csc3d::ompl demo (OMPL plugin) -------------------------------------------------------------
+# demo_02_ompl_variable_vs_fixed: a stock planner in the variable-radius and the fixed-radius (rv)
+# CSC state spaces, same start and goal; prints both lengths and the saving.
+if(TARGET csc3d_ompl)
+  add_executable(demo_02_ompl_variable_vs_fixed 02_ompl_variable_vs_fixed.cpp)
+  target_link_libraries(demo_02_ompl_variable_vs_fixed PRIVATE csc3d::ompl)
+  set_target_properties(demo_02_ompl_variable_vs_fixed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+# --- end of the csc3d::ompl demo ----------------------------------------------------------------
+
+# --- csc3d::mission demos (waypoint missions) ---------------------------------------------------
+# demo_03_mission_compare: the shipped missions (a)-(e) and the tour, variable against fixed radius.
+# demo_04_mission_statistics: the saving over 10,000 random pairs (well separated and close).
+# demo_05_mission_planners: which stock planner the last fallback uses, by measurement.
+if(TARGET csc3d_mission)
+  foreach(_csc3d_demo 03_mission_compare 04_mission_statistics 05_mission_planners)
+    add_executable(demo_${_csc3d_demo} ${_csc3d_demo}.cpp)
+    target_link_libraries(demo_${_csc3d_demo} PRIVATE csc3d::mission)
+    target_compile_definitions(demo_${_csc3d_demo} PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+    set_target_properties(demo_${_csc3d_demo} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  endforeach()
+endif()
+# --- end of the csc3d::mission demos ------------------------------------------------------------

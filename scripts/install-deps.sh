@@ -5,6 +5,8 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libompl-dev libfcl-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev
+  gnuplot-nox
+  ompl-demos
 )
 missing=()
 for p in "${packages[@]}"; do

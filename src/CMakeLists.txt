@@ -12,6 +12,10 @@ target_include_directories(csc3d_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(csc3d_core PUBLIC Eigen3::Eigen)
+# The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(csc3d_core PRIVATE -fno-math-errno)
+endif()
 
 install(TARGETS csc3d_core EXPORT csc3dTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -27,3 +31,5 @@ add_subdirectory(cli)
 add_subdirectory(world)
 # The OMPL plugin: see src/ompl.
 add_subdirectory(ompl)
+# Waypoint missions (the planner and its reports): see src/mission.
+add_subdirectory(mission)

@@ -1,7 +1,8 @@
 // csc3d: the command-line program. Dispatches on the subcommand; see Arguments.h for the
-// options and Solve.h for "solve".
+// options, Solve.h for "solve" and Plan.h for "plan".
 
 #include "Arguments.h"
+#include "Plan.h"
 #include "Solve.h"
 
 #include <exception>
@@ -25,7 +26,19 @@ namespace
 
     const Subcommand subcommands[] = {
         {"solve", &csc3d::cli::solveCommand},
+        {"plan", &csc3d::cli::planCommand},
     };
+
+    /** The program's usage with "plan" listed after "solve". */
+    std::string usage()
+    {
+        std::string u = csc3d::cli::programUsage();
+        const std::size_t solve = u.find("  solve ");
+        const std::size_t end = solve == std::string::npos ? solve : u.find('\n', solve);
+        if (end != std::string::npos && u.find("  plan ") == std::string::npos)
+            u.insert(end + 1, csc3d::cli::planCommandLine());
+        return u;
+    }
 
     /** Makes \e text safe to print as (part of) one line: control characters become '?'. */
     std::string oneLine(std::string text)
@@ -45,7 +58,7 @@ namespace
         const std::string &first = args[0];
         if (first == "--help" || first == "-h" || first == "help")
         {
-            out << csc3d::cli::programUsage();
+            out << usage();
             return 0;
         }
         if (first == "--version")

@@ -1,0 +1,97 @@
+#ifndef CSC3D_MISSION_OUTPUT_H
+#define CSC3D_MISSION_OUTPUT_H
+
+/** \file
+    \brief Reports of a planned mission for people: the per-segment table, the comparison of the
+    variable- and fixed-radius paths, points along the path as CSV, and a gnuplot picture.
+    Part of csc3d::mission. */
+
+#include "csc3d/Mission.h"
+#include "csc3d/MissionPlanner.h"
+#include "csc3d/World.h"
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace csc3d
+{
+    /** \brief Saving of \e variable over \e fixed in percent, 100 (fixed - variable) / fixed
+        (NaN when fixed is not positive). */
+    double savingPercent(double variable, double fixed);
+
+    /** \brief Prints the per-segment table of \e report (like the paper's Table 3): #, from, to,
+        method, variant (or the number of pieces of a planner segment), k, radii (r1 / r2 of a
+        single piece; the smallest .. largest of a planner chain), length, compute time and
+        notes (flags); then the totals, and one line per failed segment with its message. */
+    void printMissionTable(std::ostream &out, const MissionReport &report);
+
+    /** \brief Prints the lengths of \e variable and \e fixed (two reports of the same
+        waypoints) side by side per segment, each with its method, and the saving of variable
+        over fixed in percent; totals over the segments planned in both. */
+    void printComparisonTable(std::ostream &out, const MissionReport &variable, const MissionReport &fixed);
+
+    /** \brief Writes points along the planned segments as CSV: a header
+        "s,x,y,z,tx,ty,tz,segment,piece", then one line per point: the start of the mission, the
+        arc lengths spacing, 2 spacing, ... of the whole mission, and the end of every segment
+        (and the start of a segment that follows a failed one). s is the arc length from the
+        start of the mission counting planned segments only; segment and piece are 1-based
+        (segment as in the table). Failed segments have no points.
+        \throws std::invalid_argument unless spacing is finite and positive. */
+    void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing);
+
+    /** \brief Failure to draw a picture: gnuplot missing or failing. what() says what to do
+        (how to install gnuplot, or gnuplot's own error). */
+    class PlotError : public std::runtime_error
+    {
+    public:
+        /** \brief An error with the message \e message. */
+        explicit PlotError(const std::string &message) : std::runtime_error(message) {}
+    };
+
+    /** \brief What the picture of a mission shows. */
+    struct PlotOptions
+    {
+        /** \brief Title above the picture (empty: none). */
+        std::string title;
+        /** \brief Size in pixels. */
+        int width{1400};
+        /** \brief Size in pixels. */
+        int height{780};
+        /** \brief A second report of the same waypoints (the fixed-radius one) drawn beside
+            the first as a dashed grey line; null for none. */
+        const MissionReport *compare{nullptr};
+        /** \brief Label of the compared path in the key. */
+        std::string compareLabel{"fixed radius rv"};
+    };
+
+    /** \brief The gnuplot script that draws \e report flying through \e waypoints in \e world
+        into the PNG file \e png: a 3D view beside a top view and a side view (x-z), the
+        waypoints as points with direction arrows and names, obstacles as cylinders, the path
+        coloured by method (variant, wider-turn, planner; a failed segment as a red dashed
+        line) and, with PlotOptions::compare, the other path dashed beside it. Uses the
+        pngcairo terminal when gnuplot has it, png otherwise. The data are inline. */
+    std::string missionPlotScript(const World &world, const std::vector<Waypoint> &waypoints,
+                                  const MissionReport &report, const std::string &png,
+                                  const PlotOptions &options = PlotOptions());
+
+    /** \brief The gnuplot program: $CSC3D_GNUPLOT when set, else "gnuplot" found on PATH;
+        empty when there is none. */
+    std::string findGnuplot();
+
+    /** \brief How to install gnuplot (one line). */
+    std::string gnuplotInstallHint();
+
+    /** \brief Runs gnuplot on \e script (written to a temporary file).
+        \throws PlotError when gnuplot is not installed (with gnuplotInstallHint()) or fails
+        (with its error output). */
+    void runGnuplot(const std::string &script);
+
+    /** \brief Draws the picture of missionPlotScript() into \e png.
+        \throws PlotError as runGnuplot(). */
+    void plotMission(const World &world, const std::vector<Waypoint> &waypoints, const MissionReport &report,
+                     const std::string &png, const PlotOptions &options = PlotOptions());
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,285 @@
+#ifndef CSC3D_MISSION_PLANNER_H
+#define CSC3D_MISSION_PLANNER_H
+
+/** \file
+    \brief Waypoint missions (SPEC section 7): one collision-free path through a sequence of
+    waypoints, segment by segment, with the paper's fallbacks and a sampling planner beyond
+    them, and a report of what was done for every segment. Link csc3d::mission. */
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/Mission.h"
+#include "csc3d/RadiusModel.h"
+#include "csc3d/Vehicle.h"
+#include "csc3d/World.h"
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace csc3d
+{
+    /** \brief How a segment of a mission was joined. */
+    enum class SegmentMethod
+    {
+        /** \brief A CSC variant at the vehicle's own radii: the shortest one, or when that
+            collides the next in order of length that clears. */
+        Variant,
+        /** \brief The shortest CSC variant with both arcs widened to k r(psi), k > 1. */
+        WiderTurn,
+        /** \brief A chain of CSC pieces found by a sampling planner in the CSC state space. */
+        Planner,
+        /** \brief No path was found: see SegmentReport::failure. */
+        Failed
+    };
+
+    /** \brief "variant", "wider-turn", "planner" or "failed". */
+    const char *methodName(SegmentMethod method);
+
+    /** \brief Which turn radii the whole mission is planned with. */
+    enum class RadiusMode
+    {
+        /** \brief The paper's method: each arc has the radius r(psi) of its own plane. */
+        PlaneDependent,
+        /** \brief The conventional baseline: rv, the only radius flyable in every plane, in
+            every plane (SPEC section 5). */
+        Fixed
+    };
+
+    /** \brief "plane-dependent" or "fixed". */
+    const char *radiusModeName(RadiusMode mode);
+
+    /** \brief Settings of a MissionPlanner. The defaults are those of `csc3d plan`. */
+    struct MissionPlannerOptions
+    {
+        /** \brief Which radii the mission is planned with. */
+        RadiusMode radii{RadiusMode::PlaneDependent};
+        /** \brief Solver settings for every CSC path. */
+        SolverOptions solver{};
+
+        /** \brief Try the other CSC variants, in order of length, when the shortest collides. */
+        bool tryOtherVariants{true};
+
+        /** \brief Try widening the turns (k > 1) when no variant at the vehicle's radii clears. */
+        bool tryWiderTurn{true};
+        /** \brief Largest turn-radius scale k tried. */
+        double maxScale{3.0};
+        /** \brief Step of the scan over k from 1 to maxScale; the first step that clears is then
+            refined by bisection. */
+        double scaleStep{0.05};
+        /** \brief Tolerance of the bisection on k: the k reported clears, and some k less than
+            this below it does not. */
+        double scaleTolerance{1e-3};
+
+        /** \brief Run the sampling planner when neither of the fallbacks above clears. */
+        bool tryPlanner{true};
+        /** \brief The stock OMPL planner: one of availablePlanners(). RRTConnect, collecting
+            plannerSolutions solutions, was chosen by measurement: as short as the optimizing
+            planners given 1 s, in a tenth of the time (demos/05_mission_planners.cpp,
+            docs/mission.md). */
+        std::string planner{"RRTConnect"};
+        /** \brief Wall-clock limit of one planner run, seconds. */
+        double plannerTimeLimit{5.0};
+        /** \brief The planner keeps searching for other solutions until this many have been
+            found or the time limit is reached, and the shortest (after shortcutting) is kept.
+            1 returns the first solution found. */
+        int plannerSolutions{4};
+        /** \brief Bound on the flight-path angle of the states the planner samples and of every
+            point of its pieces, radians (60 degrees; raised to the steeper of the two waypoints
+            of a segment when they are steeper). */
+        double plannerMaxPitch{1.0471975511965976};
+        /** \brief Margin around the two waypoints of a segment that bounds the planner's
+            search, in multiples of rv, when the world has no bounds (a world's bounds are used
+            as they are). */
+        double plannerMarginRv{6.0};
+        /** \brief Shortcut the planner's chain: the shortest chain through a subsequence of its
+            states whose CSC pieces all clear (an exact shortest path over the states). */
+        bool shortcut{true};
+        /** \brief Then refine it: nodes every refineStepRv * rv along the chain, and the
+            shortest chain over them whose pieces clear (never longer than before; 0: no
+            refinement). */
+        double refineStepRv{0.5};
+
+        /** \brief Bound on the flight-path angle at every point of every path, radians; pi/2
+            (the default) is no bound, as in the paper. Paths steeper than this are treated as
+            colliding. */
+        double maxPitch{1.5707963267948966};
+
+        /** \brief Silence OMPL's console messages other than errors while the planner runs
+            (its log level is raised for the run, then restored). */
+        bool quietPlanner{true};
+
+        /** \brief Called with a one-line message when a planner run has taken more than a
+            second, and once a second after that (for a progress line on stderr). May be
+            empty. */
+        std::function<void(const std::string &)> progress;
+    };
+
+    /** \brief What was done for one segment (a consecutive pair of waypoints). */
+    struct SegmentReport
+    {
+        /** \brief 0-based index of the segment in the mission. */
+        std::size_t index{0};
+        /** \brief Name of the start waypoint. */
+        std::string from;
+        /** \brief Name of the goal waypoint. */
+        std::string to;
+        /** \brief The start waypoint's configuration. */
+        Configuration start;
+        /** \brief The goal waypoint's configuration. */
+        Configuration goal;
+        /** \brief How the segment was joined (SegmentMethod::Failed when it was not). */
+        SegmentMethod method{SegmentMethod::Failed};
+        /** \brief The variant of the single piece of a variant or wider-turn segment. */
+        CSCVariant variant{CSCVariant::ShortShort};
+        /** \brief True when that variant is the shortest of the four (at its k). */
+        bool shortestVariant{false};
+        /** \brief The turn-radius scale k (1 unless the method is wider-turn). */
+        double scale{1.0};
+        /** \brief The CSC pieces, start to goal: one for variant and wider-turn, one or more
+            for planner, none when failed. Piece i ends exactly where piece i + 1 starts. */
+        std::vector<CSCPath> pieces;
+        /** \brief Total length of the pieces, metres (0 when failed). */
+        double length{0.0};
+        /** \brief Wall-clock time spent on the segment, milliseconds. */
+        double timeMs{0.0};
+        /** \brief Distance between the two waypoints. */
+        double separation{0.0};
+        /** \brief True when the waypoints are closer than 4 rv, where a CSC path is not
+            assured (SPEC section 4). */
+        bool closerThan4rv{false};
+        /** \brief Largest |flight-path angle| over every point of the pieces, radians. */
+        double maxPitch{0.0};
+        /** \brief The planner that was run (empty when none ran). */
+        std::string planner;
+        /** \brief States of the planner's solution before shortcutting (0 when none ran). */
+        std::size_t plannerStates{0};
+        /** \brief Short remarks for the table, e.g. "closer than 4 rv", "shortest short-short
+            hits tower-a". */
+        std::vector<std::string> flags;
+        /** \brief One line per thing tried that did not clear, in order ("short-short hits
+            tower-a at s = 412.3 m", "k up to 3: the shortest variant still hits tower-a"). */
+        std::vector<std::string> attempts;
+        /** \brief When failed: "W3 -> W4: " and why (empty otherwise). */
+        std::string failure;
+
+        /** \brief True unless the method is SegmentMethod::Failed. */
+        bool ok() const { return method != SegmentMethod::Failed; }
+        /** \brief Smallest arc radius over the pieces (0 when failed). */
+        double minRadius() const;
+        /** \brief Largest arc radius over the pieces (0 when failed). */
+        double maxRadius() const;
+        /** \brief Position and tangent at arc length \e s from the segment's start, clamped to
+            [0, length]; \e piece, when given, receives the index of the piece. Requires ok(). */
+        PathPoint sample(double s, std::size_t *piece = nullptr) const;
+    };
+
+    /** \brief The whole mission: one report per segment, and totals. */
+    struct MissionReport
+    {
+        /** \brief The vehicle. */
+        Vehicle vehicle;
+        /** \brief Which radii were used. */
+        RadiusMode radii{RadiusMode::PlaneDependent};
+        /** \brief One per consecutive pair of waypoints, in order. */
+        std::vector<SegmentReport> segments;
+        /** \brief Sum of the lengths of the segments that were planned. */
+        double totalLength{0.0};
+        /** \brief Wall-clock time of the whole mission, milliseconds. */
+        double totalTimeMs{0.0};
+
+        /** \brief True when every segment was planned. */
+        bool ok() const;
+        /** \brief Number of segments that failed. */
+        std::size_t failures() const;
+        /** \brief Number of segments joined with \e method. */
+        std::size_t count(SegmentMethod method) const;
+        /** \brief "plane-dependent" or "fixed". */
+        const char *radiusModelName() const { return radiusModeName(radii); }
+    };
+
+    /** \brief Plans paths through waypoints (SPEC section 7). For each consecutive pair, in
+        this order, the first that clears the world (World::checkPath(), every point):
+        1. the shortest CSC variant; then the other variants in order of length;
+        2. the smallest turn-radius scale k in (1, maxScale] (both arcs k r(psi), or k rv
+           with RadiusMode::Fixed) whose shortest variant clears, found by a scan in steps of
+           scaleStep and a bisection to scaleTolerance;
+        3. a stock OMPL planner in the CSC state space (csc3d::ompl::CSCStateSpace with the
+           world's FCLValidityChecker and the exact CSCMotionValidator) within a time limit;
+           its solution is shortcut and rebuilt as a chain of CSC pieces, each re-checked.
+        Pairs closer than 4 rv go through the same steps (the solver tries several starts
+        for them, and the planner joins pairs that have no CSC path at all) and are flagged.
+        Every segment starts exactly at its first waypoint's configuration and ends exactly
+        at the next one's, so the path is continuous in position and direction. A segment
+        that cannot be joined is reported with a message naming its waypoints and why; the
+        other segments are planned all the same.
+
+        plan() and planSegment() are const; concurrent calls are safe, except that with
+        MissionPlannerOptions::quietPlanner each planner run sets OMPL's global log level and
+        restores it afterwards. */
+    class MissionPlanner
+    {
+    public:
+        /** \brief A planner for \e vehicle flying in \e world.
+            \throws std::invalid_argument when an option is out of range (maxScale < 1,
+            scaleStep or scaleTolerance not positive, plannerTimeLimit not positive,
+            plannerSolutions < 1, a pitch bound outside (0, pi/2], an unknown planner). */
+        MissionPlanner(const Vehicle &vehicle, World world, MissionPlannerOptions options = {});
+        /** \brief A planner for the vehicle and world of \e mission. */
+        explicit MissionPlanner(const Mission &mission, MissionPlannerOptions options = {});
+        /** \brief Destructor. */
+        ~MissionPlanner();
+        /** \brief Move constructor. */
+        MissionPlanner(MissionPlanner &&) noexcept;
+        /** \brief Move assignment. */
+        MissionPlanner &operator=(MissionPlanner &&) noexcept;
+
+        /** \brief The vehicle. */
+        const Vehicle &vehicle() const { return vehicle_; }
+        /** \brief The world. */
+        const World &world() const { return *world_; }
+        /** \brief The options. */
+        const MissionPlannerOptions &options() const { return options_; }
+
+        /** \brief The radius model of turn-radius scale \e k: k r(psi) of the vehicle, or k rv
+            in every plane with RadiusMode::Fixed. */
+        RadiusModel radiusModel(double k = 1.0) const;
+
+        /** \brief Plans every segment of \e waypoints (at least two).
+            \throws std::invalid_argument with fewer than two waypoints. */
+        MissionReport plan(const std::vector<Waypoint> &waypoints) const;
+        /** \brief Plans the waypoints of \e mission (its vehicle and world must be this
+            planner's). */
+        MissionReport plan(const Mission &mission) const { return plan(mission.waypoints); }
+
+        /** \brief Plans one segment from \e from to \e to; \e index goes into the report. */
+        SegmentReport planSegment(const Waypoint &from, const Waypoint &to, std::size_t index = 0) const;
+
+    private:
+        struct Impl;  // the steps of planSegment()
+        Vehicle vehicle_;
+        std::shared_ptr<const World> world_;
+        MissionPlannerOptions options_;
+    };
+
+    /** \brief The stock OMPL planners MissionPlannerOptions::planner accepts (empty when the
+        library was built without OMPL). */
+    std::vector<std::string> availablePlanners();
+
+    /** \brief True when the library was built with the OMPL planner fallback. */
+    bool hasPlannerFallback();
+
+    /** \brief Seeds the random numbers of the planner fallback (OMPL's global seed), so that a
+        program planning the same missions in the same order gets the same paths. Takes effect
+        only before the first planner run of the process (OMPL's rule); later calls, and a seed
+        of 0, are ignored. Returns true when the seed was set. */
+    bool setPlannerSeed(unsigned long seed);
+
+    /** \brief The largest |flight-path angle| over every point of \e path, radians (exact). */
+    double maxAbsPitch(const CSCPath &path);
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,452 @@
+// "csc3d plan": a mission file in; the per-segment table (or JSON), CSV samples and a picture out.
+#include "Plan.h"
+
+#include "Arguments.h"
+#include "Json.h"
+
+#include "csc3d/MissionOutput.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace csc3d::cli
+{
+    namespace
+    {
+        constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+        const std::set<std::string> &flagOptions()
+        {
+            static const std::set<std::string> names{"--fixed-radius", "--compare", "--json", "--no-planner"};
+            return names;
+        }
+
+        const std::set<std::string> &valuedOptions()
+        {
+            static const std::set<std::string> names{"--csv",       "--spacing",   "--plot", "--planner",
+                                                     "--time-limit", "--max-scale", "--seed"};
+            return names;
+        }
+
+        nlohmann::json configurationArray(const Configuration &c)
+        {
+            return nlohmann::json::array({jsonNumber(c.position.x()), jsonNumber(c.position.y()),
+                                          jsonNumber(c.position.z()), jsonNumber(c.direction.x()),
+                                          jsonNumber(c.direction.y()), jsonNumber(c.direction.z())});
+        }
+
+        std::string fixed(double v, int decimals)
+        {
+            std::ostringstream o;
+            o << std::fixed << std::setprecision(decimals) << v;
+            return o.str();
+        }
+
+        void printHeader(std::ostream &out, const PlanArguments &arguments, const Mission &mission)
+        {
+            const Vehicle &v = mission.vehicle;
+            const World &w = mission.world;
+            out << "mission: " << arguments.mission << '\n';
+            out << "vehicle: airspeed " << v.airspeed() << " m/s, load factor " << v.loadFactor() << ", g "
+                << v.gravity() << " m/s^2; rh " << fixed(v.rh(), 3) << " m, rv " << fixed(v.rv(), 3) << " m\n";
+            out << "world: " << w.size() << (w.size() == 1 ? " obstacle" : " obstacles");
+            if (w.hasBounds())
+                out << ", bounds [" << w.boundsMin().x() << ", " << w.boundsMin().y() << ", " << w.boundsMin().z()
+                    << "] .. [" << w.boundsMax().x() << ", " << w.boundsMax().y() << ", " << w.boundsMax().z() << "]";
+            if (w.minAltitude() > 0.0)
+                out << ", minimum altitude " << w.minAltitude() << " m";
+            if (mission.safetyMargin > 0.0)
+                out << ", safety margin " << mission.safetyMargin << " m";
+            out << '\n';
+            const std::size_t segments = mission.waypoints.size() - 1;
+            out << "waypoints: " << mission.waypoints.size() << " (" << segments
+                << (segments == 1 ? " segment)\n" : " segments)\n");
+        }
+
+        void printReport(std::ostream &out, const MissionReport &report)
+        {
+            out << '\n'
+                << "radius model: " << report.radiusModelName()
+                << (report.radii == RadiusMode::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
+                << '\n';
+            printMissionTable(out, report);
+        }
+    }  // namespace
+
+    MissionPlannerOptions PlanArguments::plannerOptions() const
+    {
+        MissionPlannerOptions o;
+        o.radii = fixedRadius ? RadiusMode::Fixed : RadiusMode::PlaneDependent;
+        o.planner = planner;
+        o.plannerTimeLimit = timeLimit;
+        o.maxScale = maxScale;
+        o.tryPlanner = !noPlanner;
+        return o;
+    }
+
+    PlanArguments parsePlanArguments(const std::vector<std::string> &args)
+    {
+        PlanArguments result;
+        for (const std::string &a : args)
+            if (a == "--help" || a == "-h")
+            {
+                result.help = true;
+                return result;
+            }
+        std::map<std::string, std::string> values;
+        std::set<std::string> flags;
+        std::vector<std::string> positional;
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &arg = args[i];
+            if (arg.size() < 2 || arg[0] != '-')
+            {
+                positional.push_back(arg);
+                continue;
+            }
+            if (arg.compare(0, 2, "--") != 0)
+                throw ArgumentError(arg, "unknown option");
+            std::string name = arg, value;
+            bool inlineValue = false;
+            if (const std::size_t eq = arg.find('='); eq != std::string::npos)
+            {
+                name = arg.substr(0, eq);
+                value = arg.substr(eq + 1);
+                inlineValue = true;
+            }
+            if (flagOptions().count(name))
+            {
+                if (inlineValue)
+                    throw ArgumentError(name, "takes no value");
+                if (!flags.insert(name).second)
+                    throw ArgumentError(name, "given more than once");
+                continue;
+            }
+            if (!valuedOptions().count(name))
+                throw ArgumentError(name, "unknown option");
+            if (!inlineValue)
+            {
+                if (i + 1 >= args.size() || args[i + 1].compare(0, 2, "--") == 0)
+                    throw ArgumentError(name, "missing value");
+                value = args[++i];
+            }
+            if (values.count(name))
+                throw ArgumentError(name, "given more than once");
+            values[name] = value;
+        }
+        if (positional.empty())
+            throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
+        if (positional.size() > 1)
+            throw ArgumentError(positional[1], "unexpected argument (one mission file only)");
+        result.mission = positional[0];
+        result.fixedRadius = flags.count("--fixed-radius") != 0;
+        result.compare = flags.count("--compare") != 0;
+        result.json = flags.count("--json") != 0;
+        result.noPlanner = flags.count("--no-planner") != 0;
+        if (result.fixedRadius && result.compare)
+            throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which plans both)");
+
+        if (auto it = values.find("--csv"); it != values.end())
+        {
+            if (it->second.empty())
+                throw ArgumentError("--csv", "value is empty; expected a file name");
+            result.csv = it->second;
+        }
+        if (auto it = values.find("--plot"); it != values.end())
+        {
+            if (it->second.empty())
+                throw ArgumentError("--plot", "value is empty; expected a file name FILE.png");
+            result.plot = it->second;
+        }
+        if (auto it = values.find("--spacing"); it != values.end())
+        {
+            if (!result.csv)
+                throw ArgumentError("--spacing", "needs --csv");
+            result.spacing = parseNumber(it->second, it->first);
+            if (!(result.spacing > 0.0))
+                throw ArgumentError("--spacing", "must be positive");
+        }
+        if (auto it = values.find("--time-limit"); it != values.end())
+        {
+            result.timeLimit = parseNumber(it->second, it->first);
+            if (!(result.timeLimit > 0.0))
+                throw ArgumentError("--time-limit", "must be positive (seconds)");
+        }
+        if (auto it = values.find("--max-scale"); it != values.end())
+        {
+            result.maxScale = parseNumber(it->second, it->first);
+            if (!(result.maxScale >= 1.0))
+                throw ArgumentError("--max-scale", "must be at least 1 (1: no wider turn)");
+        }
+        if (auto it = values.find("--seed"); it != values.end())
+        {
+            const std::string &t = it->second;
+            bool digits = !t.empty() && t.size() <= 9;
+            for (char c : t)
+                digits = digits && c >= '0' && c <= '9';
+            if (!digits || std::stoul(t) == 0)
+                throw ArgumentError("--seed", "expected an integer from 1 to 999999999");
+            result.seed = std::stoul(t);
+        }
+        if (auto it = values.find("--planner"); it != values.end())
+        {
+            if (result.noPlanner)
+                throw ArgumentError("--planner", "cannot be combined with --no-planner");
+            const std::vector<std::string> names = availablePlanners();
+            bool known = false;
+            std::string list;
+            for (const std::string &n : names)
+            {
+                known = known || n == it->second;
+                list += (list.empty() ? "" : ", ") + n;
+            }
+            if (names.empty())
+                throw ArgumentError("--planner", "unknown planner '" + it->second +
+                                                     "': this build has no planner fallback (built without OMPL)");
+            if (!known)
+                throw ArgumentError("--planner", "unknown planner '" + it->second + "' (available: " + list + ")");
+            result.planner = it->second;
+        }
+        return result;
+    }
+
+    std::string planCommandLine()
+    {
+        return "  plan         a collision-free path through the waypoints of a mission file\n";
+    }
+
+    std::string planUsage()
+    {
+        std::string planners;
+        for (const std::string &n : availablePlanners())
+            planners += (planners.empty() ? "" : ", ") + n;
+        if (planners.empty())
+            planners = "none: built without OMPL";
+        const MissionPlannerOptions d;
+        std::ostringstream o;
+        o << "Usage: csc3d plan MISSION.yaml [options]\n"
+             "\n"
+             "Plans a path through the waypoints of a mission file (vehicle, buildings and\n"
+             "waypoints; see docs/mission.md). For each pair of consecutive waypoints, the\n"
+             "first of these that clears every obstacle: the shortest CSC variant, the other\n"
+             "variants in order of length, the smallest wider turn k r(psi) (k > 1), and a\n"
+             "sampling planner in the CSC state space. Prints one line per segment: method,\n"
+             "variant, k, radii, length and compute time.\n"
+             "\n"
+             "Radius model (default: r(psi) of each arc's plane, the vehicle's own):\n"
+             "  --fixed-radius       plan with rv, the vertical-plane radius, in every plane\n"
+             "                       (the conventional, fixed-radius path)\n"
+             "  --compare            plan with both and print the lengths side by side with\n"
+             "                       the saving of the variable-radius path in %\n"
+             "\n"
+             "Fallbacks:\n"
+             "  --max-scale K        largest turn-radius scale tried (default "
+          << d.maxScale
+          << "; 1: none)\n"
+             "  --planner NAME       the sampling planner (default "
+          << d.planner << ")\n                       one of: " << planners
+          << "\n"
+             "  --time-limit S       seconds per planner run (default "
+          << d.plannerTimeLimit
+          << ")\n"
+             "  --no-planner         stop after the wider turn\n"
+             "  --seed N             seed of the planner's random numbers (default 1)\n"
+             "\n"
+             "Output:\n"
+             "  --json               print one JSON object instead of the tables\n"
+             "  --csv FILE           write points s,x,y,z,tx,ty,tz,segment,piece along the\n"
+             "                       path to FILE\n"
+             "  --spacing M          spacing of those points in m (default 1)\n"
+             "  --plot FILE.png      draw the mission with gnuplot: a 3D view, a top and a\n"
+             "                       side view; with --compare the fixed-radius path beside\n"
+             "  -h, --help           show this help and exit\n"
+             "\n"
+             "The JSON object: {\"mission\", \"vehicle\", \"radius_model\", \"segments\": [{\"segment\",\n"
+             "\"from\", \"to\", \"method\", \"variant\", \"k\", \"length\", \"time_ms\", \"separation\",\n"
+             "\"closer_than_4rv\", \"max_pitch_deg\", \"planner\", \"flags\", \"attempts\", \"failure\",\n"
+             "\"pieces\"}], \"total_length\", \"total_time_ms\", \"ok\", \"failures\"}; with --compare\n"
+             "also \"compare\" (the fixed-radius report) and \"saving_percent\". Each piece is a\n"
+             "CSC path as 'csc3d solve --json' writes it, with \"start\" and \"goal\" as\n"
+             "[x, y, z, vx, vy, vz]: enough to rebuild it.\n"
+             "\n"
+             "A progress line goes to stderr when a planner runs for more than a second.\n"
+             "\n"
+             "Exit status: 0 when every segment was planned, 3 when some segment has no path\n"
+             "(the report names it and says why), 2 on a bad command line or mission file,\n"
+             "1 when the picture cannot be drawn or on an internal error.\n";
+        return o.str();
+    }
+
+    nlohmann::json pieceJson(const CSCPath &path)
+    {
+        nlohmann::json j = pathJson(path);
+        j["start"] = configurationArray(path.start);
+        j["goal"] = configurationArray(path.goal);
+        return j;
+    }
+
+    nlohmann::json segmentJson(const SegmentReport &s)
+    {
+        nlohmann::json j;
+        j["segment"] = s.index + 1;
+        j["from"] = s.from;
+        j["to"] = s.to;
+        j["method"] = methodName(s.method);
+        if (s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn)
+            j["variant"] = variantName(s.variant);
+        else
+            j["variant"] = nullptr;
+        j["k"] = jsonNumber(s.scale);
+        j["length"] = s.ok() ? jsonNumber(s.length) : nlohmann::json(nullptr);
+        j["time_ms"] = jsonNumber(s.timeMs);
+        j["separation"] = jsonNumber(s.separation);
+        j["closer_than_4rv"] = s.closerThan4rv;
+        j["max_pitch_deg"] = s.ok() ? jsonNumber(s.maxPitch * kDegrees) : nlohmann::json(nullptr);
+        j["planner"] = s.planner.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.planner);
+        j["flags"] = s.flags;
+        j["attempts"] = s.attempts;
+        j["failure"] = s.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure);
+        nlohmann::json pieces = nlohmann::json::array();
+        for (const CSCPath &p : s.pieces)
+            pieces.push_back(pieceJson(p));
+        j["pieces"] = std::move(pieces);
+        return j;
+    }
+
+    nlohmann::json reportJson(const MissionReport &report)
+    {
+        nlohmann::json j;
+        j["radius_model"] = report.radiusModelName();
+        nlohmann::json segments = nlohmann::json::array();
+        for (const SegmentReport &s : report.segments)
+            segments.push_back(segmentJson(s));
+        j["segments"] = std::move(segments);
+        j["total_length"] = jsonNumber(report.totalLength);
+        j["total_time_ms"] = jsonNumber(report.totalTimeMs);
+        j["ok"] = report.ok();
+        j["failures"] = report.failures();
+        return j;
+    }
+
+    int runPlan(const PlanArguments &arguments, const Mission &mission, std::ostream &out)
+    {
+        // Fail before planning when an output cannot be made.
+        if (arguments.plot && findGnuplot().empty())
+            throw ArgumentError("--plot", gnuplotInstallHint());
+        std::ofstream csv;
+        if (arguments.csv)
+        {
+            csv.open(*arguments.csv);
+            if (!csv)
+                throw ArgumentError("--csv", "cannot write '" + *arguments.csv + "'");
+        }
+
+        setPlannerSeed(arguments.seed);
+        MissionPlannerOptions options = arguments.plannerOptions();
+        options.progress = [](const std::string &message) { std::cerr << "csc3d: " << message << std::endl; };
+        const MissionPlanner planner(mission, options);
+        const MissionReport report = planner.plan(mission);
+        MissionReport fixedReport;
+        if (arguments.compare)
+        {
+            MissionPlannerOptions f = options;
+            f.radii = RadiusMode::Fixed;
+            fixedReport = MissionPlanner(mission, f).plan(mission);
+        }
+
+        if (arguments.json)
+        {
+            nlohmann::json j;
+            j["mission"] = arguments.mission;
+            j["vehicle"] = vehicleJson(mission.vehicle);
+            const nlohmann::json r = reportJson(report);
+            for (auto it = r.begin(); it != r.end(); ++it)
+                j[it.key()] = it.value();
+            if (arguments.compare)
+            {
+                j["compare"] = reportJson(fixedReport);
+                double v = 0.0, f = 0.0;
+                bool all = true;
+                for (std::size_t i = 0; i < report.segments.size(); ++i)
+                {
+                    all = all && report.segments[i].ok() && fixedReport.segments[i].ok();
+                    v += report.segments[i].length;
+                    f += fixedReport.segments[i].length;
+                }
+                j["saving_percent"] = all ? jsonNumber(savingPercent(v, f)) : nlohmann::json(nullptr);
+            }
+            out << j.dump(2) << '\n';
+        }
+        else
+        {
+            printHeader(out, arguments, mission);
+            printReport(out, report);
+            if (arguments.compare)
+            {
+                printReport(out, fixedReport);
+                out << "\nvariable radius r(psi) against fixed radius rv:\n";
+                printComparisonTable(out, report, fixedReport);
+            }
+        }
+
+        if (arguments.csv)
+        {
+            writeSamplesCsv(csv, report, arguments.spacing);
+            csv.close();
+            if (!csv)
+                throw ArgumentError("--csv", "error writing '" + *arguments.csv + "'");
+        }
+
+        int status = report.ok() && (!arguments.compare || fixedReport.ok()) ? 0 : 3;
+        if (arguments.plot)
+        {
+            PlotOptions p;
+            std::ostringstream title;
+            title << mission.file << ": " << std::fixed << std::setprecision(1) << report.totalLength << " m ("
+                  << report.radiusModelName() << ")";
+            if (arguments.compare)
+                title << " against " << fixedReport.totalLength << " m (fixed rv)";
+            p.title = title.str();
+            if (arguments.compare)
+                p.compare = &fixedReport;
+            try
+            {
+                plotMission(mission.world, mission.waypoints, report, *arguments.plot, p);
+            }
+            catch (const PlotError &e)
+            {
+                std::cerr << "csc3d: --plot: " << e.what() << std::endl;
+                status = 1;
+            }
+        }
+        return status;
+    }
+
+    int planCommand(const std::vector<std::string> &args, std::ostream &out)
+    {
+        const PlanArguments arguments = parsePlanArguments(args);
+        if (arguments.help)
+        {
+            out << planUsage();
+            return 0;
+        }
+        Mission mission;
+        try
+        {
+            mission = Mission::load(arguments.mission);
+        }
+        catch (const MissionError &e)
+        {
+            const std::string what = e.what();
+            const std::size_t cut = what.size() >= e.message().size() + 2 ? what.size() - e.message().size() - 2 : 0;
+            throw ArgumentError(cut > 0 ? what.substr(0, cut) : arguments.mission, e.message());
+        }
+        return runPlan(arguments, mission, out);
+    }
+}  // namespace csc3d::cli

@@ -1,0 +1,91 @@
+#ifndef CSC3D_CLI_PLAN_H
+#define CSC3D_CLI_PLAN_H
+
+#include "csc3d/Mission.h"
+#include "csc3d/MissionPlanner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace csc3d::cli
+{
+    /** \brief The parsed and validated arguments of "csc3d plan". */
+    struct PlanArguments
+    {
+        /** \brief --help was given: print planUsage() and nothing else (the other fields are
+            then defaults). */
+        bool help{false};
+        /** \brief The mission file. */
+        std::string mission;
+        /** \brief --fixed-radius: plan with rv in every plane. */
+        bool fixedRadius{false};
+        /** \brief --compare: plan with both radius models and compare the lengths. */
+        bool compare{false};
+        /** \brief --json: print one JSON object instead of the tables. */
+        bool json{false};
+        /** \brief --csv FILE: write points along the path to FILE. */
+        std::optional<std::string> csv;
+        /** \brief --spacing M: spacing of the CSV points in metres (default 1). */
+        double spacing{1.0};
+        /** \brief --plot FILE.png: draw the picture with gnuplot. */
+        std::optional<std::string> plot;
+        /** \brief --planner NAME. */
+        std::string planner{MissionPlannerOptions().planner};
+        /** \brief --time-limit S: seconds per planner run. */
+        double timeLimit{MissionPlannerOptions().plannerTimeLimit};
+        /** \brief --max-scale K: largest turn-radius scale tried. */
+        double maxScale{MissionPlannerOptions().maxScale};
+        /** \brief --no-planner: stop after the wider turn. */
+        bool noPlanner{false};
+        /** \brief --seed N: seed of the planner's random numbers (default 1, so that runs
+            repeat). */
+        unsigned long seed{1};
+
+        /** \brief The planner options these arguments ask for (the radius mode of the main
+            report: fixed with --fixed-radius, plane-dependent otherwise). */
+        MissionPlannerOptions plannerOptions() const;
+    };
+
+    /** \brief Parses the words after "plan". Options take their value as the next word or
+        after '='.
+        \throws ArgumentError naming the argument at fault: no mission file or more than one,
+        unknown option, missing value, repeated option, --fixed-radius with --compare, a bad
+        number, an unknown planner. */
+    PlanArguments parsePlanArguments(const std::vector<std::string> &args);
+
+    /** \brief The usage text of "csc3d plan". */
+    std::string planUsage();
+
+    /** \brief The line of "plan" in the program's list of commands. */
+    std::string planCommandLine();
+
+    /** \brief One CSC piece of a planned segment: the core's path object (pathJson()) with
+        "start" and "goal" as [x, y, z, vx, vy, vz]. */
+    nlohmann::json pieceJson(const CSCPath &path);
+
+    /** \brief One segment: {"segment" (1-based), "from", "to", "method", "variant" (null for
+        planner and failed segments), "k", "length", "time_ms", "separation",
+        "closer_than_4rv", "max_pitch_deg", "planner", "flags", "attempts", "failure",
+        "pieces"}. */
+    nlohmann::json segmentJson(const SegmentReport &segment);
+
+    /** \brief A whole report: {"radius_model", "segments", "total_length", "total_time_ms",
+        "ok", "failures"}. */
+    nlohmann::json reportJson(const MissionReport &report);
+
+    /** \brief Runs "csc3d plan" with validated \e arguments on the loaded \e mission.
+        \returns 0 when every segment was planned, 3 when some segment was not (the report is
+        written all the same), 1 when the picture could not be drawn. */
+    int runPlan(const PlanArguments &arguments, const Mission &mission, std::ostream &out);
+
+    /** \brief Parses \e args (the words after "plan"), loads the mission and runs it.
+        \throws ArgumentError on a bad command line or mission file ("file:line:column" and
+        the message), other std::exception on an internal error. */
+    int planCommand(const std::vector<std::string> &args, std::ostream &out);
+}  // namespace csc3d::cli
+
+#endif

@@ -1,0 +1,374 @@
+// The gnuplot picture of a mission: a 3D view, a top view and a side view.
+#include "csc3d/MissionOutput.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace csc3d
+{
+    namespace
+    {
+        constexpr double kPi = 3.14159265358979323846;
+
+        /** Colours and key labels of the methods (a failed segment is drawn as a straight
+            dashed line between its waypoints). */
+        struct MethodStyle
+        {
+            SegmentMethod method;
+            const char *block;
+            const char *colour;
+            const char *label;
+        };
+        const MethodStyle kStyles[] = {
+            {SegmentMethod::Variant, "$PATH_VARIANT", "#1f77b4", "CSC variant"},
+            {SegmentMethod::WiderTurn, "$PATH_WIDER", "#ff7f0e", "wider turn"},
+            {SegmentMethod::Planner, "$PATH_PLANNER", "#2ca02c", "planner"},
+            {SegmentMethod::Failed, "$PATH_FAILED", "#d62728", "failed (no path)"},
+        };
+
+        /** Escapes \e text for a gnuplot string in double quotes. */
+        std::string quoted(const std::string &text)
+        {
+            std::string q = "\"";
+            for (char c : text)
+            {
+                if (c == '"' || c == '\\')
+                    q += '\\';
+                if (static_cast<unsigned char>(c) >= 0x20)
+                    q += c;
+            }
+            return q + "\"";
+        }
+
+        /** Escapes \e text for a single-quoted shell word. */
+        std::string shellQuoted(const std::string &text)
+        {
+            std::string q = "'";
+            for (char c : text)
+            {
+                if (c == '\'')
+                    q += "'\\''";
+                else
+                    q += c;
+            }
+            return q + "'";
+        }
+
+        /** Points along the segments of \e report joined by \e method, one block per segment
+            (separated by blank lines): x y z. */
+        std::string pathBlock(const MissionReport &report, SegmentMethod method, double step)
+        {
+            std::ostringstream o;
+            o << std::setprecision(8);
+            for (const SegmentReport &s : report.segments)
+            {
+                if (s.method != method)
+                    continue;
+                if (!s.ok())
+                {
+                    o << s.start.position.x() << ' ' << s.start.position.y() << ' ' << s.start.position.z() << '\n'
+                      << s.goal.position.x() << ' ' << s.goal.position.y() << ' ' << s.goal.position.z() << "\n\n";
+                    continue;
+                }
+                const int n = std::max(2, static_cast<int>(std::ceil(s.length / step)) + 1);
+                for (int i = 0; i < n; ++i)
+                {
+                    const Eigen::Vector3d p = s.sample(s.length * i / (n - 1)).position;
+                    o << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+                }
+                o << '\n';
+            }
+            return o.str();
+        }
+
+        std::string allPathsBlock(const MissionReport &report, double step)
+        {
+            std::string all;
+            for (const MethodStyle &m : kStyles)
+                if (m.method != SegmentMethod::Failed)
+                    all += pathBlock(report, m.method, step);
+            return all;
+        }
+
+        /** A tic spacing of 1, 2 or 5 times a power of ten giving at most \e count intervals
+            over \e range. */
+        double ticStep(double range, int count)
+        {
+            const double raw = std::max(range, 1e-9) / count;
+            const double p = std::pow(10.0, std::floor(std::log10(raw)));
+            for (double m : {1.0, 2.0, 5.0, 10.0})
+                if (m * p >= raw)
+                    return m * p;
+            return 10.0 * p;
+        }
+
+        void datablock(std::ostream &o, const std::string &name, const std::string &data)
+        {
+            o << name << " << EOD\n" << data << "EOD\n";
+        }
+    }  // namespace
+
+    std::string missionPlotScript(const World &world, const std::vector<Waypoint> &waypoints,
+                                  const MissionReport &report, const std::string &png, const PlotOptions &options)
+    {
+        // The extent of the scene: waypoints and paths (and the obstacles near them).
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+        Eigen::Vector3d hi = -lo;
+        auto grow = [&](const Eigen::Vector3d &p) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        };
+        for (const Waypoint &w : waypoints)
+            grow(w.configuration.position);
+        std::vector<const MissionReport *> reports{&report};
+        if (options.compare)
+            reports.push_back(options.compare);
+        for (const MissionReport *r : reports)
+            for (const SegmentReport &s : r->segments)
+                for (const CSCPath &p : s.pieces)
+                    for (const PathPoint &q : p.samples(64))
+                        grow(q.position);
+        if (!(lo.x() <= hi.x()))
+        {
+            lo.setZero();
+            hi.setConstant(1.0);
+        }
+        const double extent = std::max(1.0, (hi - lo).head<2>().norm());
+        const double step = std::max(0.5, extent / 1500.0);  // sample spacing of the drawn paths
+        const double arrow = 0.05 * extent;                    // length of the direction arrows
+        for (const Waypoint &w : waypoints)
+            grow(w.configuration.position + arrow * w.configuration.direction);
+        const double pad = 0.04 * extent;
+        lo.head<2>() -= Eigen::Vector2d::Constant(pad);
+        hi.head<2>() += Eigen::Vector2d::Constant(pad);
+        // Obstacles that reach into the scene are drawn whole.
+        double top = hi.z();
+        const Eigen::Vector2d sceneLo = lo.head<2>(), sceneHi = hi.head<2>();
+        std::vector<const Obstacle *> shown;
+        for (const Obstacle &o : world.obstacles())
+            if (o.centre.x() + o.radius > sceneLo.x() && o.centre.x() - o.radius < sceneHi.x() &&
+                o.centre.y() + o.radius > sceneLo.y() && o.centre.y() - o.radius < sceneHi.y())
+            {
+                shown.push_back(&o);
+                top = std::max(top, o.height);
+                lo.head<2>() = lo.head<2>().cwiseMin(o.centre - Eigen::Vector2d::Constant(o.radius));
+                hi.head<2>() = hi.head<2>().cwiseMax(o.centre + Eigen::Vector2d::Constant(o.radius));
+            }
+        if (world.hasBounds())
+            top = std::min(top, world.boundsMax().z());
+        const double zlo = 0.0, zhi = top + 0.05 * std::max(1.0, top);
+
+        std::ostringstream o;
+        o << std::setprecision(8);
+        o << "# csc3d: picture of a mission (gnuplot 5)\n";
+        o << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
+          << "  set terminal pngcairo size " << options.width << "," << options.height
+          << " font \"Sans,10\" noenhanced\n"
+          << "} else {\n"
+          << "  set terminal png size " << options.width << "," << options.height << " noenhanced\n"
+          << "}\n";
+        o << "set output " << quoted(png) << "\n";
+
+        // Obstacles within the scene: walls (3D), discs (top view), rectangles (side view).
+        std::ostringstream walls, discs, sides;
+        walls << std::setprecision(7);
+        discs << std::setprecision(7);
+        sides << std::setprecision(7);
+        for (const Obstacle *shownObstacle : shown)
+        {
+            const Obstacle &ob = *shownObstacle;
+            const double h = std::min(ob.height, zhi);
+            const int n = 24;
+            for (double z : {0.0, h})
+            {
+                for (int i = 0; i <= n; ++i)
+                {
+                    const double a = 2.0 * kPi * i / n;
+                    walls << ob.centre.x() + ob.radius * std::cos(a) << ' ' << ob.centre.y() + ob.radius * std::sin(a)
+                          << ' ' << z << '\n';
+                }
+                walls << '\n';
+            }
+            for (int i = 0; i < 8; ++i)
+            {
+                const double a = 2.0 * kPi * i / 8 + kPi / 8;
+                const double x = ob.centre.x() + ob.radius * std::cos(a), y = ob.centre.y() + ob.radius * std::sin(a);
+                walls << x << ' ' << y << " 0\n" << x << ' ' << y << ' ' << h << "\n\n";
+            }
+            discs << ob.centre.x() << ' ' << ob.centre.y() << ' ' << ob.radius << '\n';
+            sides << ob.centre.x() << ' ' << 0.5 * h << ' ' << ob.radius << ' ' << 0.5 * h << '\n';
+        }
+        datablock(o, "$WALLS", walls.str());
+        datablock(o, "$DISCS", discs.str());
+        datablock(o, "$SIDES", sides.str());
+
+        std::ostringstream wp;
+        wp << std::setprecision(8);
+        for (const Waypoint &w : waypoints)
+        {
+            const Configuration &c = w.configuration;
+            std::string name = w.name;
+            std::replace(name.begin(), name.end(), ' ', '_');
+            wp << c.position.x() << ' ' << c.position.y() << ' ' << c.position.z() << ' ' << c.direction.x() << ' '
+               << c.direction.y() << ' ' << c.direction.z() << ' ' << quoted(name) << '\n';
+        }
+        datablock(o, "$WAYPOINTS", wp.str());
+
+        std::vector<const MethodStyle *> drawn;
+        for (const MethodStyle &m : kStyles)
+        {
+            const std::string data = pathBlock(report, m.method, step);
+            if (data.empty())
+                continue;
+            datablock(o, m.block, data);
+            drawn.push_back(&m);
+        }
+        const bool compare = options.compare && !allPathsBlock(*options.compare, step).empty();
+        if (compare)
+            datablock(o, "$PATH_COMPARE", allPathsBlock(*options.compare, step));
+
+        // The layers of every view, in drawing order: obstacles, compared path, path, waypoints.
+        // using: 3D "1:2:3", top "1:2", side "1:3".
+        auto layers = [&](const std::string &columns, bool key) {
+            std::ostringstream l;
+            if (compare)
+                l << ", $PATH_COMPARE using " << columns << " with lines dt 2 lw 1.5 lc rgb \"#7f7f7f\" "
+                  << (key ? "title " + quoted(options.compareLabel) : std::string("notitle"));
+            for (const MethodStyle *m : drawn)
+                l << ", " << m->block << " using " << columns << " with lines lw 2.2 lc rgb \"" << m->colour << "\""
+                  << (m->method == SegmentMethod::Failed ? " dt 3" : "") << ' '
+                  << (key ? "title " + quoted(m->label) : std::string("notitle"));
+            return l.str();
+        };
+
+        o << "set multiplot title " << quoted(options.title) << "\n";
+        o << "set style fill transparent solid 0.35 noborder\n";
+        o << "set grid\n";
+
+        // 3D view (left).
+        o << "set origin 0, 0\nset size 0.58, 0.97\n";
+        // True proportions unless the scene is flat (a city kilometres wide and a few hundred
+        // metres tall): then heights are stretched to a third of the width.
+        const bool flat = zhi - zlo < 0.2 * std::max(hi.x() - lo.x(), hi.y() - lo.y());
+        o << "set view 58, 32, 1.35" << (flat ? ", 0.6" : "") << "\nset view equal " << (flat ? "xy" : "xyz")
+          << "\nset xyplane at 0\n";
+        o << "set xrange [" << lo.x() << ":" << hi.x() << "]\nset yrange [" << lo.y() << ":" << hi.y() << "]\n";
+        o << "set zrange [" << zlo << ":" << zhi << "]\n";
+        o << "set xlabel \"x (m)\"\nset ylabel \"y (m)\"\nset zlabel \"z (m)\" rotate parallel\n";
+        o << "set xtics offset 0,-0.5\nset ytics offset 0.5,0\nset ticslevel 0\n";
+        o << "set key at screen 0.02, 0.96 left top box opaque\n";
+        o << "splot $WALLS using 1:2:3 with lines lw 0.8 lc rgb \"#8c8c8c\" title \"obstacles\"" << layers("1:2:3", true)
+          << ", $WAYPOINTS using 1:2:3:($4*" << arrow << "):($5*" << arrow << "):($6*" << arrow
+          << ") with vectors head filled size screen 0.012,20 lw 1.5 lc rgb \"black\" title \"waypoints\""
+          << ", $WAYPOINTS using 1:2:3:7 with labels offset 1.2,1.2 font \",9\" notitle\n";
+        o << "unset view\nunset zlabel\nunset key\n";
+
+        // Top view (upper right).
+        o << "set origin 0.58, 0.49\nset size 0.42, 0.48\nset size ratio -1\n";
+        o << "set title \"top view\"\nset xlabel \"x (m)\"\nset ylabel \"y (m)\"\n";
+        o << "set xtics " << ticStep(hi.x() - lo.x(), 5) << " offset 0,0\nset ytics " << ticStep(hi.y() - lo.y(), 6)
+          << " offset 0,0\n";
+        o << "set xrange [" << lo.x() << ":" << hi.x() << "]\nset yrange [" << lo.y() << ":" << hi.y() << "]\n";
+        o << "plot $DISCS using 1:2:3 with circles lc rgb \"#8c8c8c\" notitle" << layers("1:2", false)
+          << ", $WAYPOINTS using 1:2:($4*" << arrow << "):($5*" << arrow
+          << ") with vectors head filled size screen 0.01,20 lw 1.5 lc rgb \"black\" notitle"
+          << ", $WAYPOINTS using 1:2:7 with labels offset 1,1 font \",8\" notitle\n";
+
+        // Side view (lower right), looking along +y.
+        o << "set origin 0.58, 0.0\nset size 0.42, 0.48\nset size noratio\n";
+        o << "set title \"side view (x-z)\"\nset xlabel \"x (m)\"\nset ylabel \"z (m)\"\n";
+        o << "set xtics " << ticStep(hi.x() - lo.x(), 8) << "\nset ytics " << ticStep(zhi - zlo, 6) << "\n";
+        o << "set xrange [" << lo.x() << ":" << hi.x() << "]\nset yrange [" << zlo << ":" << zhi << "]\n";
+        o << "plot $SIDES using 1:2:3:4 with boxxyerror lc rgb \"#8c8c8c\" notitle" << layers("1:3", false)
+          << ", $WAYPOINTS using 1:3:($4*" << arrow << "):($6*" << arrow
+          << ") with vectors head filled size screen 0.01,20 lw 1.5 lc rgb \"black\" notitle"
+          << ", $WAYPOINTS using 1:3:7 with labels offset 1,1 font \",8\" notitle\n";
+        o << "unset multiplot\nset output\n";
+        return o.str();
+    }
+
+    std::string findGnuplot()
+    {
+        if (const char *env = std::getenv("CSC3D_GNUPLOT"); env && *env)
+            return access(env, X_OK) == 0 ? std::string(env) : std::string();
+        const char *path = std::getenv("PATH");
+        if (!path)
+            return std::string();
+        std::string dirs = path;
+        std::size_t from = 0;
+        while (from <= dirs.size())
+        {
+            const std::size_t colon = dirs.find(':', from);
+            std::string dir = dirs.substr(from, colon == std::string::npos ? std::string::npos : colon - from);
+            if (dir.empty())
+                dir = ".";
+            const std::string candidate = dir + "/gnuplot";
+            if (access(candidate.c_str(), X_OK) == 0)
+                return candidate;
+            if (colon == std::string::npos)
+                break;
+            from = colon + 1;
+        }
+        return std::string();
+    }
+
+    std::string gnuplotInstallHint()
+    {
+        return "gnuplot is not installed; install it with 'sudo apt-get install gnuplot-nox' (Debian/Ubuntu) "
+               "or run scripts/install-deps.sh";
+    }
+
+    void runGnuplot(const std::string &script)
+    {
+        const std::string gnuplot = findGnuplot();
+        if (gnuplot.empty())
+            throw PlotError(gnuplotInstallHint());
+        char scriptName[] = "/tmp/csc3d-plot-XXXXXX";
+        const int fd = mkstemp(scriptName);
+        if (fd < 0)
+            throw PlotError("cannot create a temporary file for the gnuplot script");
+        close(fd);
+        const std::string errorName = std::string(scriptName) + ".err";
+        {
+            std::ofstream f(scriptName);
+            f << script;
+            if (!f)
+            {
+                std::remove(scriptName);
+                throw PlotError(std::string("cannot write the gnuplot script to ") + scriptName);
+            }
+        }
+        const std::string command =
+            shellQuoted(gnuplot) + " " + shellQuoted(scriptName) + " </dev/null >/dev/null 2>" + shellQuoted(errorName);
+        const int status = std::system(command.c_str());
+        std::string errors;
+        {
+            std::ifstream e(errorName);
+            std::ostringstream all;
+            all << e.rdbuf();
+            errors = all.str();
+        }
+        std::remove(scriptName);
+        std::remove(errorName.c_str());
+        if (status != 0)
+        {
+            while (!errors.empty() && (errors.back() == '\n' || errors.back() == ' '))
+                errors.pop_back();
+            throw PlotError("gnuplot failed" + (errors.empty() ? std::string() : ": " + errors));
+        }
+    }
+
+    void plotMission(const World &world, const std::vector<Waypoint> &waypoints, const MissionReport &report,
+                     const std::string &png, const PlotOptions &options)
+    {
+        runGnuplot(missionPlotScript(world, waypoints, report, png, options));
+    }
+}  // namespace csc3d

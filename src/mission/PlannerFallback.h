@@ -1,0 +1,108 @@
+// The third fallback of a mission segment: a stock OMPL planner in the CSC state space.
+// Internal to csc3d::mission (PlannerFallback.cpp is built only with OMPL).
+#ifndef CSC3D_MISSION_PLANNER_FALLBACK_H
+#define CSC3D_MISSION_PLANNER_FALLBACK_H
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/RadiusModel.h"
+#include "csc3d/World.h"
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace csc3d
+{
+    namespace mission_detail
+    {
+        /** The best collision-free CSC path between two configurations, as the mission needs it:
+            the shortest ok variant whose flight-path angle stays within a bound and which clears
+            the world. */
+        struct PieceFinder
+        {
+            /** The world checked against. */
+            const World *world{nullptr};
+            /** The solver (its radius model). */
+            const CSCSolver *solver{nullptr};
+            /** sin of the pitch bound (1: no bound). */
+            double sinMaxPitch{1.0};
+
+            /** The shortest acceptable variant from \e a to \e b, or a path that is not ok. */
+            CSCPath find(const Configuration &a, const Configuration &b) const;
+        };
+
+        /** What the planner fallback is asked to do. */
+        struct FallbackRequest
+        {
+            /** The world, shared with the validity checker. */
+            std::shared_ptr<const World> world;
+            /** Radii of every piece. */
+            RadiusModel model{RadiusModel::fixed(1.0)};
+            /** Solver settings. */
+            SolverOptions solverOptions;
+            /** The two waypoints. */
+            Configuration start, goal;
+            /** "W3 -> W4", for progress messages. */
+            std::string label;
+            /** Planner name (one of plannerNames()). */
+            std::string planner;
+            /** Seconds. */
+            double timeLimit{5.0};
+            /** Solutions to collect before keeping the shortest. */
+            int solutions{4};
+            /** Pitch bound of states and pieces, radians. */
+            double maxPitch{1.0471975511965976};
+            /** Search box margin around the waypoints when the world is unbounded, metres. */
+            double margin{700.0};
+            /** Shortcut the chain. */
+            bool shortcut{true};
+            /** Node spacing of the refinement of each solution, metres (0: no refinement). */
+            double refineStep{0.0};
+            /** Raise OMPL's log level to errors during the run. */
+            bool quiet{true};
+            /** Progress callback (may be empty). */
+            std::function<void(const std::string &)> progress;
+        };
+
+        /** What the planner fallback found. */
+        struct FallbackResult
+        {
+            /** True when pieces holds a chain from start to goal. */
+            bool ok{false};
+            /** The chain of CSC pieces, each checked exactly. */
+            std::vector<CSCPath> pieces;
+            /** States of the planner's solution before shortcutting. */
+            std::size_t states{0};
+            /** Why not, when not ok. */
+            std::string message;
+        };
+
+        /** Runs the planner. Never throws for valid requests. */
+        FallbackResult runPlanner(const FallbackRequest &request);
+
+        /** Sets OMPL's seed once, before any planner ran; false when too late or seed is 0. */
+        bool setSeed(unsigned long seed);
+
+        /** The planners runPlanner() accepts. */
+        std::vector<std::string> plannerNames();
+
+        /** The shortest chain through a subsequence of \e states (first and last always kept)
+            whose consecutive pairs \e finder joins: a shortest path over the states. Empty when
+            the first and last cannot be joined at all. */
+        std::vector<CSCPath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
+                                           bool shortcut);
+        /** Improves a chain of pieces locally: nodes at the piece boundaries and every \e step
+            metres along the pieces, then the shortest chain over those nodes whose edges are
+            either \e finder's pieces or the original pieces between consecutive boundaries (so
+            the result is never longer than \e chain). Repeated up to \e rounds times while it
+            shortens the chain by more than 0.1 %. */
+        std::vector<CSCPath> refineChain(std::vector<CSCPath> chain, const PieceFinder &finder, double step,
+                                         int rounds);
+    }  // namespace mission_detail
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,264 @@
+// "csc3d plan" end to end: run the built program (CSC3D_CLI_PATH) on mission files and check its
+// exit status, output and files; rebuild every --json piece from its printed numbers.
+#include "csc3d/CSCSolver.h"
+#include "csc3d/MissionPlanner.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef CSC3D_CLI_PATH
+#error "CSC3D_CLI_PATH must name the csc3d program"
+#endif
+
+using nlohmann::json;
+
+namespace
+{
+    struct CliRun
+    {
+        int status{-1};
+        std::string out, err;
+    };
+
+    std::string quote(const std::string &s)
+    {
+        std::string q = "'";
+        for (char c : s)
+            q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return q + "'";
+    }
+
+    std::string tempName(const char *suffix)
+    {
+        char name[] = "/tmp/csc3d-plan-test-XXXXXX";
+        const int fd = mkstemp(name);
+        if (fd >= 0)
+            close(fd);
+        std::remove(name);
+        return std::string(name) + suffix;
+    }
+
+    std::string slurp(const std::string &path)
+    {
+        std::ifstream f(path);
+        std::ostringstream o;
+        o << f.rdbuf();
+        return o.str();
+    }
+
+    /** Runs "csc3d plan ARGS" with \e env prepended to the command (e.g. "PATH=/x"). */
+    CliRun plan(const std::vector<std::string> &args, const std::string &env = "")
+    {
+        const std::string err = tempName(".err");
+        std::string command = env.empty() ? "" : env + " ";
+        command += quote(CSC3D_CLI_PATH) + " plan";
+        for (const std::string &a : args)
+            command += " " + quote(a);
+        command += " 2>" + quote(err);
+        CliRun r;
+        FILE *pipe = popen(command.c_str(), "r");
+        if (!pipe)
+            return r;
+        char buffer[4096];
+        std::size_t n;
+        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+            r.out.append(buffer, n);
+        const int status = pclose(pipe);
+        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.err = slurp(err);
+        std::remove(err.c_str());
+        return r;
+    }
+
+    std::string data(const std::string &name) { return std::string(CSC3D_MISSION_TEST_DATA) + "/" + name; }
+    std::string shipped(const std::string &name) { return std::string(CSC3D_MISSIONS_DIR) + "/" + name; }
+    std::string worldData(const std::string &name) { return std::string(CSC3D_WORLD_TEST_DATA) + "/" + name; }
+    bool contains(const std::string &s, const std::string &part) { return s.find(part) != std::string::npos; }
+
+    csc3d::Configuration configuration(const json &six)
+    {
+        return csc3d::Configuration(Eigen::Vector3d(six[0].get<double>(), six[1].get<double>(), six[2].get<double>()),
+                                    Eigen::Vector3d(six[3].get<double>(), six[4].get<double>(), six[5].get<double>()));
+    }
+
+    csc3d::ArcSense sense(const std::string &s)
+    {
+        return s == "long" ? csc3d::ArcSense::Long : csc3d::ArcSense::Short;
+    }
+}  // namespace
+
+// Every piece of --json rebuilds, from its start, goal, arcs, radii and direction alone, into a
+// CSC path of the reported length that closes on its goal; lengths add up to the segments and
+// the total.
+TEST(PlanCli, JsonPiecesRebuildToTheReportedLengths)
+{
+    if (!csc3d::hasPlannerFallback())
+        GTEST_SKIP() << "built without the planner fallback (no OMPL)";
+    for (const char *mission : {"tour.yaml", "c_wider_turn.yaml", "d_planner.yaml"})
+    {
+        const CliRun r = plan({shipped(mission), "--json", "--time-limit", "2"});
+        ASSERT_EQ(r.status, 0) << mission << ": " << r.err;
+        const json j = json::parse(r.out);
+        EXPECT_EQ(j["radius_model"], "plane-dependent");
+        ASSERT_TRUE(j["segments"].is_array());
+        double total = 0.0;
+        int pieces = 0;
+        for (const json &s : j["segments"])
+        {
+            ASSERT_NE(s["method"], "failed") << s.dump();
+            double sum = 0.0;
+            for (const json &p : s["pieces"])
+            {
+                const csc3d::Configuration a = configuration(p["start"]), b = configuration(p["goal"]);
+                const csc3d::CSCVariant variant =
+                    csc3d::makeVariant(sense(p["arcs"][0].get<std::string>()), sense(p["arcs"][1].get<std::string>()));
+                EXPECT_EQ(p["variant"].get<std::string>(), csc3d::variantName(variant));
+                const double r1 = p["r1"].get<double>(), r2 = p["r2"].get<double>();
+                const Eigen::Vector3d x(p["direction"][0].get<double>(), p["direction"][1].get<double>(),
+                                        p["direction"][2].get<double>());
+                const csc3d::CSCSolver given(csc3d::RadiusModel::given(r1, r2));
+                const csc3d::CSCPath rebuilt = given.pathForDirection(a, b, variant, x.normalized());
+                const double length = p["length"].get<double>();
+                // (pathForDirection() leaves the status to the caller: the residual says it closes)
+                const double rebuiltLength = rebuilt.arc1.length() + rebuilt.straight + rebuilt.arc2.length();
+                EXPECT_NEAR(rebuiltLength, length, 1e-9 * length) << mission << " " << s["from"];
+                EXPECT_LT(rebuilt.residual, 1e-6) << mission << " " << s["from"];
+                EXPECT_NEAR(rebuilt.theta1, p["theta1"].get<double>(), 1e-9);
+                EXPECT_NEAR(rebuilt.theta2, p["theta2"].get<double>(), 1e-9);
+                EXPECT_NEAR(rebuilt.straight, p["straight"].get<double>(), 1e-6);
+                // Solving again with the given radii finds the same path.
+                const csc3d::CSCPath solved = given.solve(a, b, variant);
+                EXPECT_TRUE(solved.ok());
+                EXPECT_NEAR(solved.length(), length, 1e-6 * length);
+                sum += length;
+                ++pieces;
+            }
+            EXPECT_NEAR(sum, s["length"].get<double>(), 1e-9 * sum);
+            total += sum;
+        }
+        EXPECT_NEAR(total, j["total_length"].get<double>(), 1e-9 * total);
+        EXPECT_GE(pieces, static_cast<int>(j["segments"].size()));
+    }
+}
+
+TEST(PlanCli, TableCompareCsvAndProgress)
+{
+    if (!csc3d::hasPlannerFallback())
+        GTEST_SKIP() << "built without the planner fallback (no OMPL)";
+    const std::string csv = tempName(".csv");
+    const CliRun r = plan({shipped("tour.yaml"), "--compare", "--csv", csv, "--spacing", "5"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char *part : {"mission: ", "radius model: plane-dependent", "radius model: fixed", "wider-turn",
+                             "planner", "closer than 4 rv", "variable (m)", "fixed rv (m)", "saving"})
+        EXPECT_TRUE(contains(r.out, part)) << part << "\n" << r.out;
+    const std::string text = slurp(csv);
+    EXPECT_EQ(text.substr(0, text.find('\n')), "s,x,y,z,tx,ty,tz,segment,piece");
+    EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 800);
+    std::remove(csv.c_str());
+}
+
+TEST(PlanCli, UnsolvableSegmentExitsWith3AndSaysWhich)
+{
+    if (!csc3d::hasPlannerFallback())
+        GTEST_SKIP() << "built without the planner fallback (no OMPL)";
+    const CliRun r = plan({data("unsolvable.yaml"), "--time-limit", "0.5"});
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_TRUE(contains(r.out, "failed: B -> C: no collision-free path")) << r.out;
+    EXPECT_TRUE(contains(r.out, "2 of 3 segments planned")) << r.out;
+    const CliRun j = plan({data("unsolvable.yaml"), "--no-planner", "--json"});
+    EXPECT_EQ(j.status, 3);
+    const json o = json::parse(j.out);
+    EXPECT_FALSE(o["ok"].get<bool>());
+    EXPECT_EQ(o["failures"], 1);
+    EXPECT_EQ(o["segments"][1]["method"], "failed");
+    EXPECT_TRUE(o["segments"][1]["length"].is_null());
+    EXPECT_TRUE(contains(o["segments"][1]["failure"].get<std::string>(), "B -> C"));
+}
+
+// Malformed missions: exit status 2 and one line naming the file, the line and what is wrong.
+TEST(PlanCli, MalformedMissionsGiveClearErrors)
+{
+    struct Case
+    {
+        const char *file;
+        const char *says;
+    };
+    for (const Case &c : {Case{"bad_malformed.yaml", ""}, Case{"bad_hieght.yaml", "did you mean"},
+                          Case{"bad_missing_height.yaml", "height"}, Case{"bad_not_a_number.yaml", ""},
+                          Case{"bad_waypoint_inside.yaml", ""}, Case{"bad_vehicle.yaml", ""}})
+    {
+        const std::string file = worldData(c.file);
+        const CliRun r = plan({file});
+        EXPECT_EQ(r.status, 2) << c.file;
+        EXPECT_EQ(r.out, "") << c.file;
+        EXPECT_EQ(r.err.rfind("csc3d: " + file + ":", 0), 0u) << r.err;
+        EXPECT_TRUE(contains(r.err, c.says)) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    const CliRun missing = plan({"/nonexistent/mission.yaml"});
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_TRUE(contains(missing.err, "cannot open the mission file")) << missing.err;
+}
+
+TEST(PlanCli, BadCommandLines)
+{
+    struct Case
+    {
+        std::vector<std::string> args;
+        const char *says;
+    };
+    const std::string m = shipped("a_free_space.yaml");
+    for (const Case &c : {Case{{}, "missing the mission file"},
+                          Case{{m, m}, "unexpected argument"},
+                          Case{{m, "--bogus"}, "unknown option"},
+                          Case{{m, "--fixed-radius", "--compare"}, "cannot be combined"},
+                          Case{{m, "--time-limit", "0"}, "must be positive"},
+                          Case{{m, "--max-scale", "0.5"}, "at least 1"},
+                          Case{{m, "--planner", "Nope"}, "unknown planner"},
+                          Case{{m, "--spacing", "2"}, "needs --csv"},
+                          Case{{m, "--csv"}, "missing value"},
+                          Case{{m, "--json=1"}, "takes no value"},
+                          Case{{m, "--seed", "x"}, "expected an integer"}})
+    {
+        const CliRun r = plan(c.args);
+        EXPECT_EQ(r.status, 2) << c.says;
+        EXPECT_TRUE(contains(r.err, c.says)) << r.err;
+        EXPECT_EQ(r.out, "");
+    }
+    const CliRun help = plan({"--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_TRUE(contains(help.out, "Usage: csc3d plan MISSION.yaml")) << help.out;
+}
+
+TEST(PlanCli, PlotWithoutGnuplotSaysHowToInstallIt)
+{
+    const std::string png = tempName(".png");
+    const CliRun r = plan({shipped("a_free_space.yaml"), "--plot", png}, "CSC3D_GNUPLOT=/nonexistent/gnuplot");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "apt-get install gnuplot-nox")) << r.err;
+    EXPECT_EQ(r.out, "");
+}
+
+TEST(PlanCli, PlotWritesAPicture)
+{
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "gnuplot is not installed";
+    const std::string png = tempName(".png");
+    const CliRun r = plan({shipped("c_wider_turn.yaml"), "--compare", "--plot", png});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::string bytes = slurp(png);
+    ASSERT_GT(bytes.size(), 1000u);
+    EXPECT_EQ(bytes.substr(1, 3), "PNG");
+    std::remove(png.c_str());
+}
