@@ -404,7 +404,10 @@ namespace csc3d
         path.arc2.angle = s2 > 0 ? path.theta2 : 2.0 * kPi - path.theta2;
         // a short arc of zero angle has an undefined plane; a long one is a full loop in the
         // least-tilted plane through the tangent (see leastTiltPerpendicular)
-        path.status = CSCStatus::NotConverged;
+        const double scale = std::max(1.0, pb.D.norm());
+        const bool closes = path.residual <= 10.0 * options_.relativeTolerance * scale && path.straight > 1e-9 * scale &&
+                            path.arc1.centre.allFinite() && path.arc2.centre.allFinite();
+        path.status = closes ? CSCStatus::Ok : CSCStatus::NotConverged;
         return path;
     }
 

@@ -68,9 +68,10 @@ namespace csc3d
         /** \brief One variant from \e start to \e goal. */
         CSCPath solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
 
-        /** \brief Builds the path of \e variant whose straight segment has direction \e x (unit),
-            whatever the closure: its residual field tells how far it misses the goal. Exposed
-            for tests and for independent checks. */
+        /** \brief Builds the path of \e variant whose straight segment has direction \e x,
+            whatever the closure: its residual field tells how far it misses the goal, and its
+            status is Ok only when that is within the solver's tolerance with S > 0
+            (NotConverged otherwise). For rebuilding a reported path and for independent checks. */
         CSCPath pathForDirection(const Configuration &start, const Configuration &goal, CSCVariant variant,
                                  const Eigen::Vector3d &x) const;
 
