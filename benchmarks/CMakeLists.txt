@@ -1,10 +1,54 @@
 # Benchmarks (Google Benchmark). Each binary prints its rows' ratios to a baseline measured in
-# the same run.
+# the same run (OMPL's DubinsStateSpace::distance), the targets of the benchmark issue, and the
+# growth of its scaling families as a fitted exponent. scripts/benchmark.sh builds and runs
+# them; scripts/ompl-benchmark.sh runs bench_ompl_planners (ompl::tools::Benchmark).
+#
+#   bench_solver          the core solver (four variants, shortest only; three radius models)
+#   bench_space           CSCStateSpace::distance and interpolate, cold and warm   (csc3d::ompl)
+#   bench_world           World::checkPath in 20 and 500 buildings; scaling to 5,000
+#   bench_mission         whole missions of demos/missions; scaling in buildings and waypoints
+#                                                                                (csc3d::mission)
+#   bench_ompl_planners   stock planners in the variable- and fixed-radius spaces, OMPL .log files
+#                                                                    (csc3d::ompl, csc3d::world)
+#
+# The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver and bench_world build
+# whenever OMPL is installed, even while the plugin does not.
 find_package(benchmark REQUIRED)
+find_package(ompl QUIET)
+if(NOT ompl_FOUND AND NOT OMPL_FOUND)
+  message(STATUS "benchmarks: OMPL not found, no benchmarks (their baseline is OMPL's DubinsStateSpace)")
+  return()
+endif()
+find_package(Boost REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake)
+csc3d_ompl_link_target(CSC3D_BENCH_OMPL)
+
+function(csc3d_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} ${CSC3D_BENCH_OMPL} benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endfunction()
 
 # --- the solver beside OMPL's DubinsStateSpace ---------------------------------------------
+csc3d_benchmark(bench_solver csc3d::core)
+
+# --- the exact path check and its scaling ----------------------------------------------------
+if(TARGET csc3d_world)
+  csc3d_benchmark(bench_world csc3d::world csc3d::core)
+endif()
+
+# --- the state space, and the planner benchmark ----------------------------------------------
 if(TARGET csc3d_ompl)
-  add_executable(bench_solver bench_solver.cpp)
-  target_link_libraries(bench_solver PRIVATE csc3d::core csc3d::ompl benchmark::benchmark)
-  set_target_properties(bench_solver PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  csc3d_benchmark(bench_space csc3d::ompl csc3d::core)
+  if(TARGET csc3d_world)
+    csc3d_benchmark(bench_ompl_planners csc3d::ompl csc3d::world csc3d::core)
+    target_compile_definitions(bench_ompl_planners PRIVATE
+      CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+  endif()
+endif()
+
+# --- whole missions and their scaling --------------------------------------------------------
+if(TARGET csc3d_mission)
+  csc3d_benchmark(bench_mission csc3d::mission csc3d::world csc3d::core)
+  target_compile_definitions(bench_mission PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
 endif()

@@ -1,92 +1,60 @@
-// Nanoseconds per four-variant CSC solve, beside OMPL's 2D DubinsStateSpace::distance on random
-// pairs in the same binary and the same run (the baseline: these machines are shared and noisy,
-// so only ratios measured together mean anything). After the usual Google Benchmark table it
-// prints each row's ratio to the Dubins row.
+// Nanoseconds per CSC solve, beside OMPL's 2D DubinsStateSpace::distance on random pairs in the
+// same binary and the same run (the baseline: these machines are shared and noisy, so only
+// ratios measured together mean anything). After the usual Google Benchmark table it prints
+// each row's ratio to the Dubins row and the solver's target.
 //
 //   bench_solver [--benchmark_filter=...] [--benchmark_repetitions=N]
+//
+// Rows: BM_Solve_<model> (the four variants, CSCSolver::solve), BM_SolveShortest_<model> (the
+// shortest variant only, CSCSolver::solveShortest), models PlaneDependent (r(psi), the paper's),
+// Fixed (rv in every plane), Given (rh, rv). Pairs 4 rv to 2 km apart (the paper's assumption),
+// except: _Far, pairs beyond the solver's multi-start range (SolverOptions::multiStartSeparation
+// times the largest radius, 5 rv by default; closer pairs get several starts per variant);
+// _Close, pairs 0.5 rv to 4 rv apart. Counters: found (share of pairs with a path), iters (Newton iterations
+// per variant, all starts).
+#include "BenchCommon.h"
+#include "BenchDubins.h"
+
 #include "csc3d/CSCSolver.h"
 
-#include <benchmark/benchmark.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
-
-#include <cmath>
-#include <cstdio>
-#include <map>
-#include <random>
-#include <string>
 #include <vector>
+
+using namespace csc3d_bench;
 
 namespace
 {
-    constexpr int kPairs = 4096;
-    const double kPi = 3.14159265358979323846;
-
-    struct Pose
-    {
-        double x, y, z, heading, pitch;
-    };
-
-    /** Random poses in a 2 km box; pitch up to +-maxPitch; consecutive poses form the pairs. */
-    std::vector<Pose> poses(std::uint64_t seed, double maxPitch, double minSep, double maxSep)
-    {
-        std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> u(-1000, 1000), h(-kPi, kPi), g(-maxPitch, maxPitch),
-            s(minSep, maxSep), z(-1, 1);
-        std::vector<Pose> out;
-        for (int i = 0; i < kPairs; ++i)
-        {
-            const Pose a{u(rng), u(rng), u(rng), h(rng), g(rng)};
-            // the goal at a chosen separation, in a random direction
-            const double zz = z(rng), phi = h(rng), r = std::sqrt(1 - zz * zz), d = s(rng);
-            out.push_back(a);
-            out.push_back({a.x + d * r * std::cos(phi), a.y + d * r * std::sin(phi), a.z + d * zz, h(rng), g(rng)});
-        }
-        return out;
-    }
-
-    csc3d::Configuration config(const Pose &p)
-    {
-        return csc3d::Configuration::fromHeadingPitch({p.x, p.y, p.z}, p.heading, p.pitch);
-    }
-
-    const csc3d::Vehicle &vehicle()
-    {
-        static const csc3d::Vehicle v;
-        return v;
-    }
-
     void shortestLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
     {
         const csc3d::CSCSolver solver(model);
-        const std::vector<Pose> p = poses(7, 60.0 * kPi / 180.0, minSep, maxSep);
-        std::vector<csc3d::Configuration> c;
-        for (const Pose &q : p)
-            c.push_back(config(q));
-        std::size_t i = 0;
+        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, minSep, maxSep));
+        std::size_t i = 0, ok = 0;
         for (auto _ : state)
         {
             const csc3d::CSCPath s = solver.solveShortest(c[2 * i], c[2 * i + 1]);
+            ok += s.ok();
             benchmark::DoNotOptimize(s.straight);
             i = (i + 1) % kPairs;
         }
+        state.counters["found"] = benchmark::Counter(static_cast<double>(ok) / state.iterations());
     }
 
     void solveLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
     {
         const csc3d::CSCSolver solver(model);
-        const std::vector<Pose> p = poses(7, 60.0 * kPi / 180.0, minSep, maxSep);
-        std::vector<csc3d::Configuration> c;
-        for (const Pose &q : p)
-            c.push_back(config(q));
-        std::size_t i = 0, ok = 0;
+        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, minSep, maxSep));
+        std::size_t i = 0, ok = 0, iterations = 0;
         for (auto _ : state)
         {
             const csc3d::CSCSolution s = solver.solve(c[2 * i], c[2 * i + 1]);
             ok += s.ok();
+            for (const csc3d::CSCPath &p : s.variants)
+                iterations += static_cast<std::size_t>(p.iterations);
             benchmark::DoNotOptimize(s.shortestIndex);
             i = (i + 1) % kPairs;
         }
         state.counters["found"] = benchmark::Counter(static_cast<double>(ok) / state.iterations());
+        // Newton iterations per variant (all starts), mean over the solves
+        state.counters["iters"] = benchmark::Counter(static_cast<double>(iterations) / (4.0 * state.iterations()));
     }
 
     // pairs beyond 4 rv (458 m) up to the box size, as a planner's long edges
@@ -101,6 +69,17 @@ namespace
     void BM_Solve_Given(benchmark::State &state)
     {
         solveLoop(state, csc3d::RadiusModel::given(vehicle().rh(), vehicle().rv()), 4.0 * vehicle().rv(), 2000.0);
+    }
+    // pairs beyond the solver's multi-start range (SolverOptions::multiStartSeparation times
+    // the largest radius, 5 rv by default): one start per variant
+    double farSeparation() { return csc3d::SolverOptions().multiStartSeparation * vehicle().rv(); }
+    void BM_Solve_PlaneDependent_Far(benchmark::State &state)
+    {
+        solveLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), farSeparation(), 2000.0);
+    }
+    void BM_SolveShortest_PlaneDependent_Far(benchmark::State &state)
+    {
+        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), farSeparation(), 2000.0);
     }
     // pairs closer than 4 rv, where the solver screens the sphere for several roots
     void BM_Solve_PlaneDependent_Close(benchmark::State &state)
@@ -121,69 +100,32 @@ namespace
     {
         shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
     }
-
-    // the baseline: OMPL's 2D Dubins distance, with rh, on the same poses' (x, y, heading)
-    void BM_OMPL_Dubins_Distance(benchmark::State &state)
-    {
-        auto space = std::make_shared<ompl::base::DubinsStateSpace>(vehicle().rh());
-        const std::vector<Pose> p = poses(7, 0.0, 4.0 * vehicle().rv(), 2000.0);
-        std::vector<ompl::base::State *> s;
-        for (const Pose &q : p)
-        {
-            ompl::base::State *st = space->allocState();
-            auto *se2 = st->as<ompl::base::SE2StateSpace::StateType>();
-            se2->setXY(q.x, q.y);
-            se2->setYaw(q.heading);
-            s.push_back(st);
-        }
-        std::size_t i = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(space->distance(s[2 * i], s[2 * i + 1]));
-            i = (i + 1) % kPairs;
-        }
-        for (ompl::base::State *st : s)
-            space->freeState(st);
-    }
-
-    /** Console output as usual, and the mean time of each row kept for the ratio table. */
-    class RatioReporter : public benchmark::ConsoleReporter
-    {
-    public:
-        std::map<std::string, double> ns;
-        void ReportRuns(const std::vector<Run> &runs) override
-        {
-            for (const Run &r : runs)
-                if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
-                    ns[r.run_name.function_name] = r.GetAdjustedRealTime();
-            ConsoleReporter::ReportRuns(runs);
-        }
-    };
 }  // namespace
 
 BENCHMARK(BM_OMPL_Dubins_Distance);
 BENCHMARK(BM_Solve_PlaneDependent);
 BENCHMARK(BM_Solve_Fixed);
 BENCHMARK(BM_Solve_Given);
+BENCHMARK(BM_Solve_PlaneDependent_Far);
 BENCHMARK(BM_Solve_PlaneDependent_Close);
 BENCHMARK(BM_SolveShortest_PlaneDependent);
 BENCHMARK(BM_SolveShortest_Fixed);
+BENCHMARK(BM_SolveShortest_PlaneDependent_Far);
 BENCHMARK(BM_SolveShortest_PlaneDependent_Close);
 
 int main(int argc, char **argv)
 {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    RatioReporter reporter;
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    const auto base = reporter.ns.find("BM_OMPL_Dubins_Distance");
-    if (base != reporter.ns.end() && base->second > 0)
-    {
-        std::printf("\nratio to OMPL DubinsStateSpace::distance (%.1f ns), same run:\n", base->second);
-        for (const auto &kv : reporter.ns)
-            std::printf("  %-34s %10.1f ns  %7.2fx\n", kv.first.c_str(), kv.second, kv.second / base->second);
-    }
-    benchmark::Shutdown();
-    return 0;
+    return runMain(argc, argv, [](const RatioReporter &r) {
+        r.printRatiosTo("BM_OMPL_Dubins_Distance", "OMPL DubinsStateSpace::distance");
+        r.printRatios({{"BM_Solve_PlaneDependent", "BM_Solve_Fixed"},
+                       {"BM_SolveShortest_PlaneDependent", "BM_Solve_PlaneDependent"},
+                       {"BM_SolveShortest_Fixed", "BM_Solve_Fixed"},
+                       {"BM_Solve_PlaneDependent", "BM_Solve_PlaneDependent_Far"},
+                       {"BM_Solve_PlaneDependent_Close", "BM_Solve_PlaneDependent"}},
+                      "other ratios, same run");
+        r.printTargets({{"four-variant plane-dependent solve / Dubins distance", "BM_Solve_PlaneDependent",
+                         "BM_OMPL_Dubins_Distance", 1.5},
+                        {"  the same, pairs beyond the multi-start range only", "BM_Solve_PlaneDependent_Far",
+                         "BM_OMPL_Dubins_Distance", 1.5}});
+    });
 }
