@@ -50,14 +50,18 @@ namespace csc3d
                          ArcTerm &a)
         {
             a.c = std::max(-1.0, std::min(1.0, v.dot(x)));
-            const Eigen::Vector3d n = x.cross(v);
+            Eigen::Vector3d n = x.cross(v);
+            n -= n.dot(v) * v;  // exactly normal to v, even where n is rounding noise
             const double h2 = n.x() * n.x() + n.y() * n.y();
             a.nz = n.z();
             a.sn = std::sqrt(h2 + a.nz * a.nz);
             a.planeDefined = a.sn > 1e-300;
             if (a.planeDefined)
             {
-                a.e = (x - a.c * v) / a.sn;
+                // e = v x n / |n| (= (x - c v) / sn for unit v): perpendicular to v and to the
+                // normal n by construction, so that the arc's plane, its radius (from n) and its
+                // centre stay consistent even where n is rounding noise (x within 1e-16 of +-v)
+                a.e = v.cross(n) / a.sn;
                 a.sigma = std::min(1.0, std::sqrt(h2) / a.sn);
             }
             else
@@ -432,7 +436,8 @@ namespace csc3d
             p.residual = std::numeric_limits<double>::infinity();
             return p;
         };
-        if (!D.allFinite() || !v1.allFinite() || !v2.allFinite())
+        if (!D.allFinite() || !v1.allFinite() || !v2.allFinite() || !std::isfinite(d) ||
+            !std::isfinite(start.position.norm()))
             return fail(CSCStatus::Degenerate);
 
         // identical configurations: the empty path (all three pieces of zero length)

@@ -11,11 +11,11 @@ namespace csc3d
     {
         void requirePositive(double r, const char *name)
         {
-            if (!(std::isfinite(r) && r > 0.0))
+            if (!(std::isfinite(r) && r >= 1e-6))
             {
                 std::ostringstream os;
                 os.precision(17);
-                os << name << " = " << r << ": a turn radius must be finite and > 0";
+                os << name << " = " << r << ": a turn radius must be finite and at least 1e-6 m";
                 throw std::invalid_argument(os.str());
             }
         }
@@ -27,6 +27,12 @@ namespace csc3d
         {
             std::ostringstream os;
             os << "radius scale k = " << scale << ": it must be finite and >= 1";
+            throw std::invalid_argument(os.str());
+        }
+        if (!std::isfinite(scale * vehicle.rv()))
+        {
+            std::ostringstream os;
+            os << "radius scale k = " << scale << ": k * rv overflows";
             throw std::invalid_argument(os.str());
         }
         RadiusModel m;

@@ -26,13 +26,13 @@ namespace csc3d
         };
 
         /** \brief Plane-dependent radii k * r(psi) of \e vehicle.
-            \throws std::invalid_argument if scale is not finite or below 1. */
+            \throws std::invalid_argument if scale is not finite, below 1, or k * rv overflows. */
         static RadiusModel planeDependent(const Vehicle &vehicle, double scale = 1.0);
         /** \brief The same radius \e radius in every plane.
-            \throws std::invalid_argument if radius is not finite and positive. */
+            \throws std::invalid_argument unless radius is finite and at least 1e-6 m. */
         static RadiusModel fixed(double radius);
         /** \brief Radius \e r1 for the first arc, \e r2 for the second.
-            \throws std::invalid_argument if either is not finite and positive. */
+            \throws std::invalid_argument unless both are finite and at least 1e-6 m. */
         static RadiusModel given(double r1, double r2);
 
         /** \brief The kind of this model. */

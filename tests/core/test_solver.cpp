@@ -241,3 +241,19 @@ TEST(Solver, SolveShortestAgreesWithTheFourVariants)
         EXPECT_GT(pruned, 0);
     }
 }
+
+// Goal straight ahead or straight behind along a random direction: x is then within rounding of
+// +-v, where the arc's plane is rounding noise. Every ok variant must still be a consistent
+// circle of its plane's radius (full loops and half turns included).
+TEST_F(Fixture, RoundingNoiseAtStraightAheadAndHalfTurns)
+{
+    std::mt19937_64 rng(41);
+    for (int i = 0; i < 300; ++i)
+    {
+        const Eigen::Vector3d v = csc3d_test::randomDirection(rng, 1.2);
+        const Eigen::Vector3d p0(100.0 * i, -37.0, 250.0);
+        solveChecked(Configuration(p0, v), Configuration(p0 + 900.0 * v, v));
+        solveChecked(Configuration(p0, v), Configuration(p0 - 900.0 * v, -v));
+        solveChecked(Configuration(p0, v), Configuration(p0 - 900.0 * v, v));
+    }
+}
