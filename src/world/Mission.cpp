@@ -12,6 +12,23 @@ namespace csc3d
 {
     namespace
     {
+        /** The message as one line: line breaks quoted from the file are written as \n, \r. */
+        std::string oneLine(const std::string &text)
+        {
+            std::string out;
+            out.reserve(text.size());
+            for (char c : text)
+            {
+                if (c == '\n')
+                    out += "\\n";
+                else if (c == '\r')
+                    out += "\\r";
+                else
+                    out += c;
+            }
+            return out;
+        }
+
         std::string location(const std::string &file, int line, int column)
         {
             std::ostringstream s;
@@ -386,7 +403,7 @@ namespace csc3d
     }  // namespace
 
     MissionError::MissionError(const std::string &file, int line, int column, const std::string &message)
-      : std::runtime_error(location(file, line, column) + ": " + message)
+      : std::runtime_error(oneLine(location(file, line, column) + ": " + message))
       , file_(file)
       , line_(line)
       , column_(column)

@@ -255,6 +255,8 @@ namespace csc3d
         o.side = side;
         o.margin = margin;
         o.radius = side / std::sqrt(2.0) + margin;
+        if (!finite(o.radius))
+            throw std::invalid_argument(what + "side / sqrt(2) + safety margin overflows");
         o.height = height;
         obstacles_.push_back(std::move(o));
         registerLast();
