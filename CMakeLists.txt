@@ -42,3 +42,9 @@ if(CSC3D_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()
 include(cmake/Packaging.cmake)
+
+# libFuzzer harnesses (Clang only): see tests/fuzz and scripts/fuzz.sh.
+option(CSC3D_BUILD_FUZZERS "Build the libFuzzer harnesses in tests/fuzz (needs Clang)" OFF)
+if(CSC3D_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
