@@ -295,7 +295,14 @@ namespace csc3d
                     const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
                     const double side = positive(require(e, "side", c), "side", c);
                     const double height = positive(require(e, "height", c), "height", c);
-                    m.world.addBuilding(nm, centre, side, height, m.safetyMargin);
+                    try
+                    {
+                        m.world.addBuilding(nm, centre, side, height, m.safetyMargin);
+                    }
+                    catch (const std::invalid_argument &err)
+                    {
+                        fail(e, err.what());  // e.g. side / sqrt(2) + margin overflows
+                    }
                 }
                 const std::vector<YAML::Node> cylinders = list(n["cylinders"], "world cylinders");
                 for (std::size_t i = 0; i < cylinders.size(); ++i)
