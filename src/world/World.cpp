@@ -234,14 +234,24 @@ namespace csc3d
         minAltitude_ = altitude;
     }
 
+    namespace
+    {
+        /** Checks the name and centre every obstacle has; returns the "<kind> '<name>': " prefix. */
+        std::string checkObstacle(const char *kind, const std::string &name, const Eigen::Vector2d &centre)
+        {
+            if (name.empty())
+                throw std::invalid_argument(std::string(kind) + ": the name must not be empty");
+            const std::string what = std::string(kind) + " '" + name + "': ";
+            if (!centre.allFinite())
+                throw std::invalid_argument(what + "center must be finite");
+            return what;
+        }
+    }  // namespace
+
     std::size_t World::addBuilding(const std::string &name, const Eigen::Vector2d &centre, double side, double height,
                                    double margin)
     {
-        const std::string what = "building '" + name + "': ";
-        if (name.empty())
-            throw std::invalid_argument("building: the name must not be empty");
-        if (!centre.allFinite())
-            throw std::invalid_argument(what + "center must be finite");
+        const std::string what = checkObstacle("building", name, centre);
         if (!finite(side) || side <= 0.0)
             throw std::invalid_argument(what + "side must be a positive number");
         if (!finite(height) || height <= 0.0)
@@ -265,11 +275,7 @@ namespace csc3d
 
     std::size_t World::addCylinder(const std::string &name, const Eigen::Vector2d &centre, double radius, double height)
     {
-        const std::string what = "cylinder '" + name + "': ";
-        if (name.empty())
-            throw std::invalid_argument("cylinder: the name must not be empty");
-        if (!centre.allFinite())
-            throw std::invalid_argument(what + "center must be finite");
+        const std::string what = checkObstacle("cylinder", name, centre);
         if (!finite(radius) || radius <= 0.0)
             throw std::invalid_argument(what + "radius must be a positive number");
         if (!finite(height) || height <= 0.0)
