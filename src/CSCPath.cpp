@@ -41,6 +41,10 @@ namespace csc3d
                 return "degenerate";
             case CSCStatus::Unsolved:
                 return "unsolved";
+            case CSCStatus::BeyondBound:
+                return "beyond bound";
+            case CSCStatus::Refused:
+                return "refused";
         }
         return "unknown";
     }

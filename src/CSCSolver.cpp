@@ -166,7 +166,31 @@ namespace csc3d
         /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
             a trust region and a backtracking line search on |H|; a damped fixed-point step
             where no step descends. */
-        Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim)
+        /** Roots of one variant found so far: a start whose iterate comes within kSameRoot
+            (radians) of one of them is converging to it, and is given up. */
+        struct KnownRoots
+        {
+            static constexpr int capacity = 24;
+            std::array<Eigen::Vector3d, capacity> x;
+            int n{0};
+
+            void add(const Eigen::Vector3d &r)
+            {
+                if (n < capacity)
+                    x[n++] = r;
+            }
+            bool near(const Eigen::Vector3d &r) const
+            {
+                constexpr double kSameRoot = 1e-4;
+                for (int i = 0; i < n; ++i)
+                    if ((x[i] - r).squaredNorm() < kSameRoot * kSameRoot)
+                        return true;
+                return false;
+            }
+        };
+
+        Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim,
+                    const KnownRoots &known)
         {
             Root root;
             Evaluation ev;
@@ -261,13 +285,19 @@ namespace csc3d
                 ev = trial;
                 H = Ht;
                 hn = htn;
+                if (known.near(x))
+                {
+                    ++it;
+                    break;
+                }
             }
             root.x = x;
             root.iterations = it;
             // closure residual of SPEC: |X(x) - S x| with S = X . x
             root.S = ev.X.dot(x);
             const double residual = (ev.X - root.S * x).norm();
-            root.converged = hn <= lim.tol && residual <= lim.tol && root.S > lim.minStraight && finite(x);
+            root.converged = hn <= lim.tol && residual <= lim.tol && root.S > lim.minStraight && finite(x) &&
+                             !known.near(x);
             if (root.converged)
                 root.length = lengthOf(pb, ev, x);
             return root;
@@ -333,34 +363,176 @@ namespace csc3d
 
         constexpr std::size_t kMaxScreenedStarts = 12;
 
-        /** Starting directions from all over the sphere: X(x) is evaluated on the Fibonacci
-            lattice, and the few mutually distant directions where X(x) is most nearly parallel
-            to x are kept (a root's basin holds such a direction). Returns how many. */
-        std::size_t screenedStarts(const Problem &pb, Eigen::Vector3d *out)
+        /** The largest angle from a point of the sphere to its nearest lattice direction (the
+            lattice's covering radius), measured once on a much finer lattice, with a margin. */
+        double latticeCellRadius()
         {
-            std::array<std::pair<double, int>, kSphereStarts> misfit;
+            static const double radius = [] {
+                const auto &dirs = sphereDirections();
+                constexpr int fine = 20000;
+                const double golden = kPi * (3.0 - std::sqrt(5.0));
+                double worst = 1.0;
+                for (int i = 0; i < fine; ++i)
+                {
+                    const double z = 1.0 - (2.0 * i + 1.0) / fine;
+                    const double rr = std::sqrt(1.0 - z * z);
+                    const Eigen::Vector3d p(rr * std::cos(golden * i), rr * std::sin(golden * i), z);
+                    double nearest = -1.0;
+                    for (const Eigen::Vector3d &d : dirs)
+                        nearest = std::max(nearest, p.dot(d));
+                    worst = std::min(worst, nearest);
+                }
+                return 1.25 * std::acos(worst);
+            }();
+            return radius;
+        }
+
+        /** f(phi) = phi - 2 sin(phi / 2): how much an arc turning phi is longer than its chord
+            (increasing and convex on [0, 2 pi]). */
+        double turnExcess(double phi) { return phi - 2.0 * std::sin(0.5 * phi); }
+
+        /** A lower bound on the length of a path |D| = d apart whose arcs, of radius at least
+            r1 and r2, turn at least phi1 and phi2, and together at least minTotal (docs/method.md,
+            "Lower bounds"): L >= d + sum r_i f(phi_i) and L >= sum r_i phi_i. */
+        double boundFromTurns(double d, double r1, double r2, double phi1, double phi2, double minTotal)
+        {
+            const double rmin = std::min(r1, r2);
+            const double byChord = d + std::max(r1 * turnExcess(phi1) + r2 * turnExcess(phi2),
+                                                2.0 * rmin * turnExcess(0.5 * minTotal));
+            const double byTurn = std::max(r1 * phi1 + r2 * phi2, rmin * minTotal);
+            // a margin for rounding: the bound must never exceed a length the solver reports
+            return std::max(byChord, byTurn) * (1.0 - 1e-12) - 1e-9;
+        }
+
+        /** The smallest radius arc \e arc can have in a plane tilted by at least psiLow: the
+            plane holds the arc's tangents, so it is tilted at least as steeply as each of them
+            climbs (docs/method.md, "Lower bounds"), and r(psi) grows with psi. */
+        double leastRadius(const RadiusModel &model, int arc, double psiLow)
+        {
+            const double sigma = psiLow > 0.0 ? std::sin(std::min(psiLow, 0.5 * kPi)) : 0.0;
+            return model.radius(arc, sigma, nullptr);
+        }
+
+        /** asin(|z|) of a unit vector: how steeply it climbs or dives. */
+        double steepness(const Eigen::Vector3d &u) { return std::asin(std::min(1.0, std::abs(u.z()))); }
+
+        /** The turn of an arc whose tangent turns through at least thetaLow and at most
+            thetaHigh (both in [0, pi]), in sense \e s: short arcs turn theta, long arcs 2 pi - theta. */
+        double leastTurn(double s, double thetaLow, double thetaHigh)
+        {
+            return s > 0 ? std::max(0.0, thetaLow) : 2.0 * kPi - std::min(kPi, thetaHigh);
+        }
+        /** What every path of one variant must do, from the pair alone: its arcs' least radii
+            and least turns, and the least turn of both together. */
+        struct TurnBounds
+        {
+            double r1, r2, phi1, phi2, together;
+        };
+
+        TurnBounds turnBounds(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
+                              const Eigen::Vector3d &v2, CSCVariant variant)
+        {
+            const double d = D.norm();
+            // x lies within beta of unit(D): |D - S x| is at most the two chords, 4 rmax
+            const double rmax = model.maxRadius();
+            const double beta = d > 4.0 * rmax ? std::asin(4.0 * rmax / d) : kPi;
+            auto angle = [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
+                return std::atan2(a.cross(b).norm(), a.dot(b));
+            };
+            const double alpha1 = d > 0.0 ? angle(v1, D) : 0.0, alpha2 = d > 0.0 ? angle(v2, D) : 0.0;
+            const double s1 = static_cast<double>(firstArcSense(variant));
+            const double s2 = static_cast<double>(secondArcSense(variant));
+            // each arc's plane holds its end tangent and x, which climbs at least steepness(D) - beta
+            const double climb = d > 0.0 ? steepness(D / d) - beta : 0.0;
+            TurnBounds b;
+            b.r1 = leastRadius(model, 0, std::max(steepness(v1), climb));
+            b.r2 = leastRadius(model, 1, std::max(steepness(v2), climb));
+            b.phi1 = leastTurn(s1, alpha1 - beta, alpha1 + beta);
+            b.phi2 = leastTurn(s2, alpha2 - beta, alpha2 + beta);
+            // the short-short arcs turn v1 into v2 between them: theta1 + theta2 >= angle(v1, v2)
+            b.together = variant == CSCVariant::ShortShort ? angle(v1, v2) : 0.0;
+            return b;
+        }
+
+    }  // namespace
+
+    /** The lattice directions of one pair with each arc's chord there (for a short arc: the
+        chord of a long arc is its negative), computed once and shared by the four variants:
+        X(x) = D - s1 C1(x) - s2 C2(x). */
+    struct CSCSolver::PairScreen
+    {
+        bool ready{false};
+        std::array<Eigen::Vector3d, kSphereStarts> x, c1, c2;
+        std::array<double, kSphereStarts> theta1, theta2;
+
+        void prepare(const RadiusModel &model, const Eigen::Vector3d &v1, const Eigen::Vector3d &v2)
+        {
+            if (ready)
+                return;
             const auto &dirs = sphereDirections();
-            Evaluation ev;
+            ArcTerm a;
             for (int k = 0; k < kSphereStarts; ++k)
             {
-                evaluate(pb, offSingular(dirs[k], pb.v1, pb.v2), ev);
-                const double Xn = ev.X.norm();
-                const double cosAngle = Xn > 0.0 ? ev.X.dot(dirs[k]) / Xn : -1.0;
+                x[k] = offSingular(dirs[k], v1, v2);
+                evaluateArc(model, 0, v1, x[k], a);
+                c1[k] = a.r * (a.sn * v1 + (1.0 - a.c) * a.e);
+                theta1[k] = std::atan2(a.sn, a.c);
+                evaluateArc(model, 1, v2, x[k], a);
+                c2[k] = a.r * (a.sn * v2 + (1.0 - a.c) * a.e);
+                theta2[k] = std::atan2(a.sn, a.c);
+            }
+            ready = true;
+        }
+    };
+
+    namespace
+    {
+        /** A screened start and a lower bound on the length of any root of its variant in the
+            lattice cell around it. */
+        struct ScreenedStart
+        {
+            Eigen::Vector3d x;
+            double bound;
+        };
+
+        /** Starting directions from all over the sphere: X(x) is evaluated on the Fibonacci
+            lattice, and the few mutually distant directions where X(x) is most nearly parallel
+            to x are kept (a root's basin holds such a direction), in increasing order of the
+            lower bound on the length of a root in their lattice cell. Returns how many. */
+        template <class Screen>
+        std::size_t screenedStarts(const Problem &pb, const Screen &screen, ScreenedStart *out)
+        {
+            std::array<std::pair<double, int>, kSphereStarts> misfit;
+            for (int k = 0; k < kSphereStarts; ++k)
+            {
+                const Eigen::Vector3d X = pb.D - pb.s1 * screen.c1[k] - pb.s2 * screen.c2[k];
+                const double Xn = X.norm();
+                const double cosAngle = Xn > 0.0 ? X.dot(screen.x[k]) / Xn : -1.0;
                 misfit[k] = {std::isfinite(cosAngle) ? -cosAngle : 2.0, k};
             }
             std::sort(misfit.begin(), misfit.end());
+            const double cell = latticeCellRadius();
+            const double d = pb.D.norm();
             std::size_t n = 0;
             for (const auto &m : misfit)
             {
                 if (n >= kMaxScreenedStarts || m.first > 0.5)
                     break;
-                const Eigen::Vector3d &e = dirs[m.second];
+                const int k = m.second;
+                const Eigen::Vector3d &e = screen.x[k];
                 bool distinct = true;
                 for (std::size_t j = 0; j < n && distinct; ++j)
-                    distinct = e.dot(out[j]) < 0.98;
-                if (distinct)
-                    out[n++] = e;
+                    distinct = e.dot(out[j].x) < 0.98;
+                if (!distinct)
+                    continue;
+                const double t1 = screen.theta1[k], t2 = screen.theta2[k];
+                const double climb = steepness(e) - cell;
+                const double r1 = leastRadius(*pb.model, 0, std::max(steepness(pb.v1), climb));
+                const double r2 = leastRadius(*pb.model, 1, std::max(steepness(pb.v2), climb));
+                out[n++] = {e, boundFromTurns(d, r1, r2, leastTurn(pb.s1, t1 - cell, t1 + cell),
+                                              leastTurn(pb.s2, t2 - cell, t2 + cell), 0.0)};
             }
+            std::sort(out, out + n, [](const ScreenedStart &a, const ScreenedStart &b) { return a.bound < b.bound; });
             return n;
         }
     }  // namespace
@@ -417,6 +589,13 @@ namespace csc3d
 
     CSCPath CSCSolver::solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const
     {
+        PairScreen screen;
+        return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity());
+    }
+
+    CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
+                                    PairScreen &screen, double cutoff) const
+    {
         const double s1 = static_cast<double>(firstArcSense(variant));
         const double s2 = static_cast<double>(secondArcSense(variant));
         const Eigen::Vector3d &v1 = start.direction, &v2 = goal.direction;
@@ -460,30 +639,43 @@ namespace csc3d
         Root best;
         bool anyReversed = false;
         int totalIterations = 0;
+        KnownRoots known;
         auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary) {
-            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra);
+            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra, known);
             totalIterations += r.iterations;
-            anyReversed = anyReversed || (!r.converged && !(r.S > minStraight));
+            anyReversed = anyReversed || (!r.converged && !(r.S > minStraight) && !known.near(r.x));
+            if (r.converged)
+                known.add(r.x);
             if (r.converged && r.length < best.length - 1e-9 * scale)
                 best = r;
         };
-        std::array<Eigen::Vector3d, kMaxScreenedStarts> starts;
+        std::array<ScreenedStart, kMaxScreenedStarts> starts;
+        // Screened starts, in increasing order of the lower bound on a root in their lattice
+        // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
+        // is not tried, for every root it could lead to is no shorter.
+        auto tryScreened = [&] {
+            screen.prepare(model_, v1, v2);
+            const std::size_t n = screenedStarts(pb, screen, starts.data());
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (starts[i].bound >= std::min(best.length, cutoff))
+                    break;
+                tryStart(starts[i].x, false);
+            }
+        };
 
         tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
         // directions over the whole sphere
         const bool close = d < options_.multiStartSeparation * model_.maxRadius();
         if (close)
-        {
-            const std::size_t n = screenedStarts(pb, starts.data());
-            for (std::size_t i = 0; i < n; ++i)
-                tryStart(starts[i], false);
-        }
+            tryScreened();
         // Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair
         // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
-        // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, so
-        // its length is at least |D| + 0.6 rmin (plus (pi - 2) rmin if the other arc is long):
-        // a root already shorter than that needs no seeds.
+        // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, which
+        // bounds its length from below (boundFromTurns): a root already shorter than that, or a
+        // caller's cutoff below it, needs no seeds.
+        const TurnBounds turns = turnBounds(model_, D, v1, v2, variant);
         const double a = d > 0.0 ? std::min(1.0, 4.0 * model_.maxRadius() / d) : 1.0;
         const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
         for (int i = 0; i < 2; ++i)
@@ -491,9 +683,10 @@ namespace csc3d
             const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
             if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
                 continue;
-            const bool otherLong = (i == 0 ? s2 : s1) < 0.0;
-            const double bound = d + model_.minRadius() * (0.6 + (otherLong ? kPi - 2.0 : 0.0));
-            if (best.converged && best.length <= bound)
+            const double halfTurn = kPi - 0.6;
+            const double bound = boundFromTurns(d, turns.r1, turns.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
+                                                i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0);
+            if ((best.converged && best.length <= bound) || cutoff <= bound)
                 continue;
             std::array<Eigen::Vector3d, 3> seeds;
             const int n = halfTurnSeeds(pb, i, !close, seeds.data());
@@ -504,9 +697,7 @@ namespace csc3d
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
             // turn): screen the whole sphere, as for a close pair
-            const std::size_t n = screenedStarts(pb, starts.data());
-            for (std::size_t i = 0; i < n; ++i)
-                tryStart(starts[i], false);
+            tryScreened();
         }
         if (!best.converged)
             return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
@@ -524,11 +715,12 @@ namespace csc3d
     CSCSolution CSCSolver::solve(const Configuration &start, const Configuration &goal) const
     {
         CSCSolution sol;
+        PairScreen screen;
         double best = std::numeric_limits<double>::infinity();
         for (CSCVariant v : allVariants)
         {
             CSCPath &p = sol.variants[static_cast<int>(v)];
-            p = solve(start, goal, v);
+            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity());
             if (p.ok() && p.length() < best)
             {
                 best = p.length();
@@ -538,24 +730,86 @@ namespace csc3d
         return sol;
     }
 
+    double CSCSolver::lengthLowerBound(const Configuration &start, const Configuration &goal, CSCVariant variant) const
+    {
+        const Eigen::Vector3d D = goal.position - start.position;
+        if (!D.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite())
+            return 0.0;
+        const TurnBounds b = turnBounds(model_, D, start.direction, goal.direction, variant);
+        return std::max(0.0, boundFromTurns(D.norm(), b.r1, b.r2, b.phi1, b.phi2, b.together));
+    }
+
+    double CSCSolver::lengthLowerBound(const Configuration &start, const Configuration &goal) const
+    {
+        double b = std::numeric_limits<double>::infinity();
+        for (CSCVariant v : allVariants)
+            b = std::min(b, lengthLowerBound(start, goal, v));
+        return b;
+    }
+
     CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal) const
     {
-        // A path with arcs turning phi_i on radii r_i has |D| <= sum 2 r_i sin(phi_i / 2) + S, so
-        // L >= |D| + sum r_i (phi_i - 2 sin(phi_i / 2)); a long arc turns phi >= pi, where that
-        // term is at least (pi - 2) r_min.
-        const double d = (goal.position - start.position).norm();
-        const double perLongArc = (kPi - 2.0) * model_.minRadius();
-        CSCPath best = solve(start, goal, CSCVariant::ShortShort);
-        const CSCPath first = best;
-        for (CSCVariant v : {CSCVariant::ShortLong, CSCVariant::LongShort, CSCVariant::LongLong})
+        return solveShortest(start, goal, PathFilter());
+    }
+
+    CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal, const PathFilter &accept,
+                                     double bound) const
+    {
+        // the variants in increasing order of their lower bounds
+        std::array<std::pair<double, CSCVariant>, 4> order;
+        for (int i = 0; i < 4; ++i)
+            order[i] = {lengthLowerBound(start, goal, allVariants[i]), allVariants[i]};
+        std::sort(order.begin(), order.end(),
+                  [](const auto &a, const auto &b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
+
+        PairScreen screen;
+        std::array<CSCPath, 4> candidates;  // solved, ok, shorter than bound, not yet asked
+        std::size_t nCandidates = 0, next = 0;
+        bool refused = false, longerThanBound = false;
+        CSCPath shortShort;
+        shortShort.status = CSCStatus::Unsolved;
+        for (;;)
         {
-            const int longArcs = (firstArcSense(v) == ArcSense::Long) + (secondArcSense(v) == ArcSense::Long);
-            if (best.ok() && d + longArcs * perLongArc >= best.length())
+            const double nextBound = next < order.size() ? order[next].first : std::numeric_limits<double>::infinity();
+            // the shortest candidate left
+            std::size_t k = nCandidates;
+            for (std::size_t i = 0; i < nCandidates; ++i)
+                if (k == nCandidates || candidates[i].length() < candidates[k].length())
+                    k = i;
+            if (k < nCandidates && candidates[k].length() <= nextBound)
+            {
+                // no variant left unsolved can be shorter: ask the filter
+                if (!accept || accept(candidates[k]))
+                    return candidates[k];
+                refused = true;
+                candidates[k] = candidates[--nCandidates];
                 continue;
-            CSCPath p = solve(start, goal, v);
-            if (p.ok() && (!best.ok() || p.length() < best.length()))
-                best = p;
+            }
+            if (!(nextBound < bound))
+                break;
+            // without a filter the shortest candidate is the answer unless a variant beats it
+            const double cutoff =
+                std::min(bound, !accept && k < nCandidates ? candidates[k].length() : std::numeric_limits<double>::infinity());
+            const CSCVariant v = order[next++].second;
+            CSCPath p = solveVariant(start, goal, v, screen, cutoff);
+            if (v == CSCVariant::ShortShort)
+                shortShort = p;
+            if (p.ok() && p.length() < bound)
+                candidates[nCandidates++] = p;
+            else if (p.ok())
+                longerThanBound = true;
         }
-        return best.ok() ? best : first;
+        // nothing qualifies: say why
+        const bool unsolvedLeft = next < order.size();
+        if (refused || unsolvedLeft || longerThanBound)
+        {
+            CSCPath none = shortShort.status == CSCStatus::Unsolved ? CSCPath() : shortShort;
+            none.variant = CSCVariant::ShortShort;
+            none.start = start;
+            none.goal = goal;
+            none.status = refused ? CSCStatus::Refused : CSCStatus::BeyondBound;
+            return none;
+        }
+        return shortShort;  // every variant solved and none ok: its status says why
     }
 }  // namespace csc3d

@@ -68,10 +68,17 @@ namespace csc3d
             to goal for any variant but short-short. */
         Degenerate,
         /** \brief Not solved yet (a default-constructed path). */
-        Unsolved
+        Unsolved,
+        /** \brief No path shorter than the bound the caller gave exists
+            (CSCSolver::solveShortest with a bound). */
+        BeyondBound,
+        /** \brief Ok paths exist, and the caller's filter refused each of them
+            (CSCSolver::solveShortest with a filter). */
+        Refused
     };
 
-    /** \brief "ok", "did not converge", "straight segment reversed", "degenerate", "unsolved". */
+    /** \brief "ok", "did not converge", "straight segment reversed", "degenerate", "unsolved",
+        "beyond bound", "refused". */
     const char *statusName(CSCStatus s);
 
     /** \brief A point of a path: position and unit tangent. */

@@ -6,6 +6,8 @@
 #include "csc3d/RadiusModel.h"
 
 #include <array>
+#include <functional>
+#include <limits>
 
 namespace csc3d
 {
@@ -60,10 +62,36 @@ namespace csc3d
 
         /** \brief The shortest ok variant from \e start to \e goal (what a planner's distance
             needs), or, when none is ok, the short-short variant whose status says why. Same
-            answer as solve(start, goal).shortest(), faster: a variant is skipped where a lower
-            bound on its length, |pf - p0| + (pi - 2) rmin for each long arc, cannot beat the
-            best found. */
+            answer as solve(start, goal).shortest(), faster: variants are solved in the order of
+            lengthLowerBound(), and one whose bound cannot beat the best found is not solved. */
         CSCPath solveShortest(const Configuration &start, const Configuration &goal) const;
+
+        /** \brief A caller's test of a path (a pitch bound, a collision check): true to accept. */
+        using PathFilter = std::function<bool(const CSCPath &)>;
+
+        /** \brief The shortest ok variant that \e accept accepts and that is shorter than
+            \e bound: what every "shortest acceptable variant" of the library is (the state space's
+            pitch-limited paths, the mission's collision-free paths, a nearest-neighbour query
+            that only needs paths beating a bound). Variants are solved lazily in the order of
+            lengthLowerBound(), and \e accept is asked only of the path that is the shortest
+            left, so neither a variant nor a test is spent where a shorter answer is already
+            certain. An empty \e accept accepts every path.
+            When no variant qualifies the result is not ok and its status says why:
+            CSCStatus::BeyondBound when no variant can be shorter than \e bound (no ok variant
+            shorter than it was found), CSCStatus::Refused when ok variants shorter than \e bound
+            exist and \e accept refused them all, else the short-short variant's status. */
+        CSCPath solveShortest(const Configuration &start, const Configuration &goal, const PathFilter &accept,
+                              double bound = std::numeric_limits<double>::infinity()) const;
+
+        /** \brief A lower bound on the length of every path of \e variant from \e start to
+            \e goal, in closed form (about 50 ns; docs/method.md, "Lower bounds"): from the
+            distance, the turn each arc must make and the smallest radius of the model. */
+        double lengthLowerBound(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
+
+        /** \brief A lower bound on the length of every CSC path from \e start to \e goal, any
+            variant, and of the single arc between them where one exists (the smallest of the
+            four variants' bounds). */
+        double lengthLowerBound(const Configuration &start, const Configuration &goal) const;
 
         /** \brief One variant from \e start to \e goal. */
         CSCPath solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
@@ -76,6 +104,10 @@ namespace csc3d
                                  const Eigen::Vector3d &x) const;
 
     private:
+        struct PairScreen;
+        CSCPath solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
+                             PairScreen &screen, double cutoff) const;
+
         RadiusModel model_;
         SolverOptions options_;
     };

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 using namespace csc3d;
 
 namespace
@@ -240,6 +244,96 @@ TEST(Solver, SolveShortestAgreesWithTheFourVariants)
         }
         EXPECT_GT(pruned, 0);
     }
+}
+
+// lengthLowerBound is a lower bound of every variant's length, for every kind of radius model,
+// close and far pairs; and it is not vacuous: on far pairs it is within a few radii of the
+// shortest length.
+TEST_F(Fixture, LengthLowerBoundHoldsForEveryVariant)
+{
+    const Vehicle &v = vehicle;
+    std::mt19937_64 rng(43);
+    for (const RadiusModel &m : {RadiusModel::planeDependent(v), RadiusModel::planeDependent(v, 1.7),
+                                 RadiusModel::fixed(v.rv()), RadiusModel::given(v.rh(), v.rv())})
+    {
+        const CSCSolver s(m);
+        double slackFar = 0.0;
+        int far = 0;
+        for (int i = 0; i < 1500; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, i % 3 == 0 ? 0.0 : (i % 3 == 1 ? 0.5 * v.rv() : 5 * v.rv()),
+                                                   i % 3 == 2 ? 2500.0 : 5 * v.rv(), 1.2);
+            const CSCSolution all = s.solve(pr.first, pr.second);
+            const double pairBound = s.lengthLowerBound(pr.first, pr.second);
+            for (const CSCPath &p : all.variants)
+                if (p.ok())
+                {
+                    const double b = s.lengthLowerBound(pr.first, pr.second, p.variant);
+                    ASSERT_LE(b, p.length()) << "pair " << i << " " << variantName(p.variant);
+                    ASSERT_LE(pairBound, b);
+                }
+            if (i % 3 == 2 && all.ok())
+            {
+                slackFar += all.shortest().length() - pairBound;
+                ++far;
+            }
+        }
+        EXPECT_LT(slackFar / far, 3.0 * m.maxRadius()) << m.name();
+    }
+}
+
+// The filtered, bounded solveShortest returns what a brute force over the four variants returns:
+// the shortest ok variant the filter accepts, if it is shorter than the bound; and says why not.
+TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
+{
+    const Vehicle &v = vehicle;
+    std::mt19937_64 rng(47);
+    const CSCSolver s(RadiusModel::planeDependent(v));
+    int refused = 0, beyond = 0, asked = 0;
+    for (int i = 0; i < 1500; ++i)
+    {
+        const auto pr = csc3d_test::randomPair(rng, i % 2 ? 0.3 * v.rv() : 4 * v.rv(), 2000, 1.0);
+        const CSCSolution all = s.solve(pr.first, pr.second);
+        // a filter that refuses paths whose straight segment climbs (about half of them)
+        const auto accept = [&asked](const CSCPath &p) {
+            ++asked;
+            return p.direction.z() <= 0.0;
+        };
+        const double bound = i % 4 == 0 ? std::numeric_limits<double>::infinity()
+                                        : (pr.second.position - pr.first.position).norm() + (i % 7) * 60.0;
+        const CSCPath got = s.solveShortest(pr.first, pr.second, accept, bound);
+        const CSCPath *want = nullptr;
+        bool anyOkBelow = false;
+        for (const CSCPath &p : all.variants)
+            if (p.ok() && p.length() < bound)
+            {
+                anyOkBelow = true;
+                if (p.direction.z() <= 0.0 && (!want || p.length() < want->length()))
+                    want = &p;
+            }
+        if (want)
+        {
+            ASSERT_TRUE(got.ok()) << "pair " << i << ": " << statusName(got.status);
+            EXPECT_EQ(got.variant, want->variant) << "pair " << i;
+            EXPECT_NEAR(got.length(), want->length(), 1e-6) << "pair " << i;
+            continue;
+        }
+        ASSERT_FALSE(got.ok()) << "pair " << i;
+        if (anyOkBelow)
+        {
+            EXPECT_EQ(got.status, CSCStatus::Refused) << "pair " << i;
+            ++refused;
+        }
+        else if (std::isfinite(bound) && all.ok())
+        {
+            EXPECT_EQ(got.status, CSCStatus::BeyondBound) << "pair " << i;
+            ++beyond;
+        }
+        EXPECT_EQ(got.start.position, pr.first.position);
+    }
+    EXPECT_GT(refused, 10);
+    EXPECT_GT(beyond, 10);
+    EXPECT_GT(asked, 0);
 }
 
 // Goal straight ahead or straight behind along a random direction: x is then within rounding of
