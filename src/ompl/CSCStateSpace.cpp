@@ -353,25 +353,9 @@ namespace csc3d
             return m;
         }
 
-        int CSCStateSpace::choose(const CSCSolution &solution) const
+        bool CSCStateSpace::accepts(const CSCPath &path) const
         {
-            const double limit = std::sin(maxPitch_) + pitchTolerance;
-            int best = -1;
-            double bestLength = std::numeric_limits<double>::infinity();
-            for (int i = 0; i < 4; ++i)
-            {
-                const CSCPath &p = solution.variants[static_cast<std::size_t>(i)];
-                if (!p.ok())
-                    continue;
-                const double len = p.length();
-                if (!(len < bestLength))
-                    continue;
-                if (pitchLimited_ && maxAbsSinPitch(p) > limit)
-                    continue;
-                best = i;
-                bestLength = len;
-            }
-            return best;
+            return path.ok() && (!pitchLimited_ || maxAbsSinPitch(path) <= std::sin(maxPitch_) + pitchTolerance);
         }
 
         CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to) const
@@ -390,17 +374,18 @@ namespace csc3d
             try
             {
                 const Configuration ca(pa, va), cb(pb, vb);
-                const CSCSolution sol = solver_->solve(ca, cb);
-                const int i = choose(sol);
-                if (i >= 0 && std::isfinite(sol.variants[static_cast<std::size_t>(i)].length()))
+                // a single arc, where one joins the pair, bounds what a CSC path must beat
+                CSCPath arc;
+                const bool haveArc = singleArc(solver_->radiusModel(), ca, cb, arc) && accepts(arc);
+                const CSCPath p = solver_->solveShortest(
+                    ca, cb, [this](const CSCPath &q) { return accepts(q); },
+                    haveArc ? arc.length() : std::numeric_limits<double>::infinity());
+                if (p.ok() && std::isfinite(p.length()))
                 {
                     c.kind = CSCConnection::Kind::Path;
-                    c.path = sol.variants[static_cast<std::size_t>(i)];
+                    c.path = p;
                 }
-                CSCPath arc;
-                if (singleArc(solver_->radiusModel(), ca, cb, arc) &&
-                    (c.kind != CSCConnection::Kind::Path || arc.length() < c.path.length()) &&
-                    (!pitchLimited_ || maxAbsSinPitch(arc) <= std::sin(maxPitch_) + pitchTolerance))
+                else if (haveArc)
                 {
                     c.kind = CSCConnection::Kind::Path;
                     c.path = arc;

@@ -241,7 +241,8 @@ TEST(CSCStateSpace, PairWithNoPathBehavesAsDocumented)
     auto &space = np.space;
     // The core agrees that no variant qualifies.
     const csc3d::CSCSolution sol = space->solver().solve(np.a->configuration(), np.b->configuration());
-    ASSERT_EQ(space->choose(sol), -1) << "the core now finds a path for this pair: pick another one";
+    for (const csc3d::CSCPath &p : sol.variants)
+        ASSERT_FALSE(space->accepts(p)) << "the core now finds a path for this pair: pick another one";
     EXPECT_TRUE(sol.ok()) << "some variant is ok; it is the pitch bound that rules them out";
 
     EXPECT_EQ(space->connect(np.a.get(), np.b.get()).kind, CSCConnection::Kind::NoPath);

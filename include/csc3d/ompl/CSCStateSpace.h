@@ -242,10 +242,10 @@ namespace csc3d
                 Never throws; a state with a non-finite value has no path to or from it. */
             CSCConnection connect(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
 
-            /** \brief The path chosen among the four variants of \e solution with the settings
-                of this space: the index of the shortest ok (and, when pitch-limited, pitch-
-                feasible) variant, or -1. */
-            int choose(const CSCSolution &solution) const;
+            /** \brief Whether \e path may join two states under the settings of this space: it
+                is ok and, when paths are pitch-limited, within the pitch bound at every point.
+                connect() takes the shortest variant (or single arc) that this accepts. */
+            bool accepts(const CSCPath &path) const;
 
             /** \brief The value distance() reports for a pair with no path: 2 getMaximumExtent(). */
             double noPathDistance() const { return 2.0 * getMaximumExtent(); }
