@@ -398,6 +398,20 @@ namespace csc3d
             return c;
         }
 
+        double CSCStateSpace::distanceLowerBound(const ob::State *from, const ob::State *to) const
+        {
+            const StateValues a = valuesOf(from), b = valuesOf(to);
+            if (!allFinite(a) || !allFinite(b))
+                return 0.0;
+            return distanceLowerBound(from->as<StateType>()->configuration(), to->as<StateType>()->configuration());
+        }
+
+        double CSCStateSpace::distanceLowerBound(const Configuration &from, const Configuration &to) const
+        {
+            // identical states (distance 0) have d = 0 and parallel directions: the bound is 0
+            return std::min(solver_->lengthLowerBound(from, to), noPathDistance());
+        }
+
         CSCConnection CSCStateSpace::connect(const ob::State *from, const ob::State *to) const
         {
             const StateValues a = valuesOf(from), b = valuesOf(to);
@@ -544,6 +558,7 @@ namespace csc3d
         {
             auto *state = new StateType();
             allocStateComponents(state);
+            state->space_ = this;
             return state;
         }
 

@@ -1,6 +1,14 @@
 #include "csc3d/ompl/Setup.h"
 
 #include "csc3d/ompl/CSCPathLengthObjective.h"
+#include "csc3d/ompl/NearestNeighborsCSC.h"
+
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
 
 #include <array>
 
@@ -39,10 +47,34 @@ namespace csc3d
             return mv;
         }
 
+        namespace
+        {
+            template <class P>
+            bool useExact(const ob::PlannerPtr &planner)
+            {
+                auto *p = dynamic_cast<P *>(planner.get());
+                if (p == nullptr)
+                    return false;
+                p->template setNearestNeighbors<NearestNeighborsCSC>();
+                return true;
+            }
+        }  // namespace
+
+        bool installNearestNeighbors(const ob::PlannerPtr &planner)
+        {
+            if (!planner || !std::dynamic_pointer_cast<CSCStateSpace>(planner->getSpaceInformation()->getStateSpace()))
+                return false;
+            // RRTstar covers InformedRRTstar and SORRTstar, which derive from it
+            return useExact<og::RRTstar>(planner) || useExact<og::RRT>(planner) || useExact<og::RRTConnect>(planner) ||
+                   useExact<og::LazyRRT>(planner) || useExact<og::TRRT>(planner) || useExact<og::BiTRRT>(planner);
+        }
+
         std::shared_ptr<CSCMotionValidator> configure(og::SimpleSetup &ss, const ob::PlannerPtr &planner)
         {
             ss.setPlanner(planner);
-            return configure(ss, requiredMotionDirections(planner->getName()));
+            auto mv = configure(ss, requiredMotionDirections(planner->getName()));
+            installNearestNeighbors(planner);
+            return mv;
         }
     }  // namespace ompl
 }  // namespace csc3d

@@ -4,7 +4,7 @@ if(NOT TARGET csc3d_ompl)
 endif()
 
 csc3d_add_test(test_ompl
-  SOURCES test_state_space.cpp test_motion_validator.cpp
+  SOURCES test_state_space.cpp test_motion_validator.cpp test_nearest_neighbors.cpp
   LIBS csc3d::ompl)
 
 # Stock planners, 1 s each.

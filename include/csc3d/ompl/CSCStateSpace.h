@@ -179,6 +179,10 @@ namespace csc3d
                 Eigen::Vector3d direction() const;
                 /** \brief The state as a core configuration (position and direction). */
                 Configuration configuration() const;
+                /** \brief The space that allocated this state (CSCStateSpace::allocState()), or
+                    nullptr for a state allocated otherwise. NearestNeighborsCSC reads the radius
+                    bounds of its lower bound from it. */
+                const CSCStateSpace *space() const { return space_; }
 
             private:
                 const double *position() const
@@ -186,6 +190,8 @@ namespace csc3d
                     return as<::ompl::base::RealVectorStateSpace::StateType>(0)->values;
                 }
                 double *position() { return as<::ompl::base::RealVectorStateSpace::StateType>(0)->values; }
+                friend class CSCStateSpace;
+                const CSCStateSpace *space_{nullptr};
             };
 
             /** \brief Default bound on |flight-path angle|: 60 degrees, in radians. */
@@ -247,6 +253,13 @@ namespace csc3d
                 connect() takes the shortest variant (or single arc) that this accepts. */
             bool accepts(const CSCPath &path) const;
 
+            /** \brief A lower bound on distance(from, to), in closed form and about a hundred
+                times cheaper than distance() on a pair it has not solved: the core's
+                CSCSolver::lengthLowerBound(), capped at noPathDistance(); 0 for a state with a
+                non-finite value. What NearestNeighborsCSC orders and prunes its candidates by. */
+            double distanceLowerBound(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
+            /** \brief The same bound between two configurations. */
+            double distanceLowerBound(const Configuration &from, const Configuration &to) const;
             /** \brief The value distance() reports for a pair with no path: 2 getMaximumExtent(). */
             double noPathDistance() const { return 2.0 * getMaximumExtent(); }
 

@@ -35,8 +35,17 @@ namespace csc3d
         std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
                                                       MotionDirections directions = MotionDirections::Forward);
 
-        /** \brief Sets \e planner on \e ss and configures \e ss with the motion directions that
-            planner needs (requiredMotionDirections(planner->getName())). */
+        /** \brief Gives \e planner the exact NearestNeighborsCSC in place of OMPL's approximate
+            default for a non-metric space, where the planner takes one and its elements carry
+            their state: RRT, RRT* (and InformedRRT*, SORRT*), RRTConnect, LazyRRT, TRRT, BiTRRT.
+            The planner is set up again (OMPL's setNearestNeighbors() does so), which sets up its
+            SpaceInformation if it was not: set the state validity checker before. Returns false,
+            and changes nothing, for other planners or spaces. */
+        bool installNearestNeighbors(const ::ompl::base::PlannerPtr &planner);
+
+        /** \brief Sets \e planner on \e ss, configures \e ss with the motion directions that
+            planner needs (requiredMotionDirections(planner->getName())) and installs the exact
+            nearest neighbours where the planner takes them (installNearestNeighbors()). */
         std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
                                                       const ::ompl::base::PlannerPtr &planner);
     }  // namespace ompl
