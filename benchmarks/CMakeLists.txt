@@ -8,6 +8,8 @@
 #   bench_world           World::checkPath in 20 and 500 buildings; scaling to 5,000
 #   bench_mission         whole missions of demos/missions; scaling in buildings and waypoints
 #                                                                                (csc3d::mission)
+#   bench_planning        distance on the pairs planners ask, exact nearest neighbours, RRT* for 1 s
+#                                                                    (csc3d::ompl, csc3d::world)
 #   bench_ompl_planners   stock planners in the variable- and fixed-radius spaces, OMPL .log files
 #                                                                    (csc3d::ompl, csc3d::world)
 #
@@ -42,8 +44,10 @@ if(TARGET csc3d_ompl)
   csc3d_benchmark(bench_space csc3d::ompl csc3d::core)
   if(TARGET csc3d_world)
     csc3d_benchmark(bench_ompl_planners csc3d::ompl csc3d::world csc3d::core)
-    target_compile_definitions(bench_ompl_planners PRIVATE
-      CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+    csc3d_benchmark(bench_planning csc3d::ompl csc3d::world csc3d::core)
+    foreach(b bench_ompl_planners bench_planning)
+      target_compile_definitions(${b} PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+    endforeach()
   endif()
 endif()
 

@@ -113,7 +113,7 @@ namespace
         }
     }
 
-    // Four pairs, solved before timing; the space's cache keeps the last eight.
+    // Four pairs, solved before timing; the space's cache keeps them.
     void interpolateWarm(benchmark::State &state, const csc3d::RadiusModel &model)
     {
         const SpacePairs p(model);

@@ -763,42 +763,37 @@ namespace csc3d
                   [](const auto &a, const auto &b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
 
         PairScreen screen;
-        std::array<CSCPath, 4> candidates;  // solved, ok, shorter than bound, not yet asked
-        std::size_t nCandidates = 0, next = 0;
-        bool refused = false, longerThanBound = false;
+        CSCPath best;  // the shortest accepted so far
+        double bestLength = bound;
+        bool found = false, refused = false, longerThanBound = false;
+        std::size_t next = 0;
         CSCPath shortShort;
         shortShort.status = CSCStatus::Unsolved;
-        for (;;)
+        for (; next < order.size() && order[next].first < bestLength; ++next)
         {
-            const double nextBound = next < order.size() ? order[next].first : std::numeric_limits<double>::infinity();
-            // the shortest candidate left
-            std::size_t k = nCandidates;
-            for (std::size_t i = 0; i < nCandidates; ++i)
-                if (k == nCandidates || candidates[i].length() < candidates[k].length())
-                    k = i;
-            if (k < nCandidates && candidates[k].length() <= nextBound)
-            {
-                // no variant left unsolved can be shorter: ask the filter
-                if (!accept || accept(candidates[k]))
-                    return candidates[k];
-                refused = true;
-                candidates[k] = candidates[--nCandidates];
-                continue;
-            }
-            if (!(nextBound < bound))
-                break;
-            // without a filter the shortest candidate is the answer unless a variant beats it
-            const double cutoff =
-                std::min(bound, !accept && k < nCandidates ? candidates[k].length() : std::numeric_limits<double>::infinity());
-            const CSCVariant v = order[next++].second;
-            CSCPath p = solveVariant(start, goal, v, screen, cutoff);
+            // the best accepted length is the cutoff: roots that cannot beat it are not sought
+            const CSCVariant v = order[next].second;
+            const CSCPath p = solveVariant(start, goal, v, screen, bestLength);
             if (v == CSCVariant::ShortShort)
                 shortShort = p;
-            if (p.ok() && p.length() < bound)
-                candidates[nCandidates++] = p;
-            else if (p.ok())
-                longerThanBound = true;
+            if (!p.ok())
+                continue;
+            if (!(p.length() < bestLength))
+            {
+                longerThanBound = longerThanBound || !(p.length() < bound);
+                continue;
+            }
+            if (accept && !accept(p))
+            {
+                refused = true;
+                continue;
+            }
+            best = p;
+            bestLength = p.length();
+            found = true;
         }
+        if (found)
+            return best;
         // nothing qualifies: say why
         const bool unsolvedLeft = next < order.size();
         if (refused || unsolvedLeft || longerThanBound)

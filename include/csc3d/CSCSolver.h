@@ -72,10 +72,11 @@ namespace csc3d
         /** \brief The shortest ok variant that \e accept accepts and that is shorter than
             \e bound: what every "shortest acceptable variant" of the library is (the state space's
             pitch-limited paths, the mission's collision-free paths, a nearest-neighbour query
-            that only needs paths beating a bound). Variants are solved lazily in the order of
-            lengthLowerBound(), and \e accept is asked only of the path that is the shortest
-            left, so neither a variant nor a test is spent where a shorter answer is already
-            certain. An empty \e accept accepts every path.
+            that only needs paths beating a bound). Variants are solved in the order of
+            lengthLowerBound(), each only while its bound beats the shortest accepted path so
+            far (or \e bound), and that length is the solver's cutoff for the variant's roots;
+            \e accept is asked of each solved path shorter than that. An empty \e accept
+            accepts every path.
             When no variant qualifies the result is not ok and its status says why:
             CSCStatus::BeyondBound when no variant can be shorter than \e bound (no ok variant
             shorter than it was found), CSCStatus::Refused when ok variants shorter than \e bound

@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <ostream>
 
@@ -60,7 +61,10 @@ namespace csc3d
                 return {cg * std::cos(heading), cg * std::sin(heading), std::sin(pitch)};
             }
 
-            // The per-thread cache of solved pairs: a small ring, searched linearly.
+            // The per-thread cache of solved pairs: a hash table of cacheSets sets of cacheWays
+            // entries each, the least recently inserted of a set replaced first. A planner's
+            // iteration asks each of its neighbour pairs several times (nearest neighbours,
+            // cost, motion check, interpolation), for tens of neighbours.
             struct CacheEntry
             {
                 std::uint64_t key{0};
@@ -69,16 +73,31 @@ namespace csc3d
                 CSCConnection connection;
             };
 
-            constexpr std::size_t cacheSize = 8;
+            constexpr std::size_t cacheSets = 128;
+            constexpr std::size_t cacheWays = 4;
+
+            std::size_t cacheSet(std::uint64_t key, const StateValues &a, const StateValues &b)
+            {
+                std::uint64_t h = key * 0x9E3779B97F4A7C15ull;
+                for (const StateValues *v : {&a, &b})
+                    for (double x : *v)
+                    {
+                        std::uint64_t bits;
+                        std::memcpy(&bits, &x, sizeof bits);
+                        h = (h ^ bits) * 0x100000001B3ull;
+                        h ^= h >> 29;
+                    }
+                return static_cast<std::size_t>(h % cacheSets);
+            }
 
             struct PairCache
             {
-                std::array<CacheEntry, cacheSize> entries;
-                std::size_t next{0};
+                std::array<std::array<CacheEntry, cacheWays>, cacheSets> sets;
+                std::array<std::uint8_t, cacheSets> next{};
 
                 const CSCConnection *find(std::uint64_t key, const StateValues &a, const StateValues &b) const
                 {
-                    for (const auto &e : entries)
+                    for (const auto &e : sets[cacheSet(key, a, b)])
                         if (e.key == key && e.from == a && e.to == b)
                             return &e.connection;
                     return nullptr;
@@ -86,8 +105,9 @@ namespace csc3d
 
                 void insert(std::uint64_t key, const StateValues &a, const StateValues &b, const CSCConnection &c)
                 {
-                    auto &e = entries[next];
-                    next = (next + 1) % cacheSize;
+                    const std::size_t s = cacheSet(key, a, b);
+                    auto &e = sets[s][next[s]];
+                    next[s] = static_cast<std::uint8_t>((next[s] + 1) % cacheWays);
                     e.key = key;
                     e.from = a;
                     e.to = b;

@@ -104,7 +104,7 @@ namespace csc3d
             is what makes RRTConnect and KPIECE1-style partial motions progress; planners stay
             correct either way, since every motion they keep is checked as its own path.
 
-            <b>Caching</b>: the last few solved pairs are kept per thread (thread_local, keyed by
+            <b>Caching</b>: recently solved pairs (512, in a hash table) are kept per thread (thread_local, keyed by
             the two states' values and by this space's settings), so that distance() followed by
             interpolate() on the same pair, or a motion validator sampling a motion, solve the
             pair once. Changing the radius model, the solver options or the pitch settings

@@ -1,0 +1,384 @@
+// What a planner spends its time on, beside OMPL's 2D DubinsStateSpace in the same run:
+//
+//  1. CSCStateSpace::distance on cold pairs (every pair new to the space's cache), states uniform
+//     in a 2000 x 2000 x 1000 m box, heading uniform, pitch within +-30 degrees: all pairs, pairs
+//     4 rv to 2 km apart, and close pairs 0.1 rv to 4 rv apart (what RRT* rewiring and PRM
+//     connection ask). Baseline: DubinsStateSpace(rh)::distance on random SE2 pairs.
+//  2. Nearest-neighbour queries in trees of n random states: NearestNeighborsCSC (exact) against
+//     OMPL's NearestNeighborsSqrtApprox (what OMPL gives a non-metric space), with the distance
+//     calls per query as a counter.
+//  3. After the table, RRT* for 1 s (single thread) in the empty box and in the city (segment 0
+//     of demos/missions/e_city.yaml), from (200, 200, 100) heading 0 to (1600, 1500, 400) heading
+//     pi/2 in the box: iterations and best cost with the variable-radius space (exact and OMPL's
+//     default nearest neighbours), the fixed-radius space, and DubinsStateSpace(rh) in 2D (the
+//     same problem without altitude), median of --rrt-runs runs (default 3).
+//
+//   bench_planning [--benchmark_filter=...] [--rrt-runs N] [--rrt-time SECONDS] [--no-rrt]
+#include "BenchCommon.h"
+#include "BenchDubins.h"
+#include "BenchProblems.h"
+
+#include "csc3d/ompl/CSCStateSpace.h"
+#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/ompl/NearestNeighborsCSC.h"
+#include "csc3d/ompl/Setup.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <cstdlib>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace csc3d_bench;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    const Eigen::Vector3d kBoxLow(0.0, 0.0, 0.0), kBoxHigh(2000.0, 2000.0, 1000.0);
+    constexpr double kPitch30 = 30.0 * kPi / 180.0;
+
+    std::shared_ptr<CSCStateSpace> boxSpace(const csc3d::RadiusModel &model)
+    {
+        auto space = std::make_shared<CSCStateSpace>(model);
+        space->setBounds(kBoxLow, kBoxHigh);
+        space->setup();
+        return space;
+    }
+
+    csc3d::RadiusModel variable() { return csc3d::RadiusModel::planeDependent(vehicle()); }
+
+    /** \e n pairs of poses, each pose uniform in the box (heading uniform, pitch within
+        +-30 degrees), kept when their separation lies in [minSep, maxSep]: the uniform
+        distribution, conditioned on the separation. */
+    std::vector<Pose> uniformPairs(std::uint64_t seed, int n, double minSep, double maxSep)
+    {
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> ux(kBoxLow.x(), kBoxHigh.x()), uy(kBoxLow.y(), kBoxHigh.y()),
+            uz(kBoxLow.z(), kBoxHigh.z()), h(-kPi, kPi), g(-kPitch30, kPitch30);
+        std::vector<Pose> out;
+        while (static_cast<int>(out.size()) < 2 * n)
+        {
+            const Pose a{ux(rng), uy(rng), uz(rng), h(rng), g(rng)}, b{ux(rng), uy(rng), uz(rng), h(rng), g(rng)};
+            const double d = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+            if (d < minSep || d > maxSep)
+            {
+                // close pairs are rare among uniform ones: move b to a random point at a
+                // separation in the band, which keeps a uniform and the direction uniform
+                if (maxSep > 1000.0)
+                    continue;
+                std::uniform_real_distribution<double> s(minSep, maxSep), z(-1.0, 1.0);
+                const double zz = z(rng), phi = h(rng), r = std::sqrt(1.0 - zz * zz), dd = s(rng);
+                const Pose c{a.x + dd * r * std::cos(phi), a.y + dd * r * std::sin(phi), a.z + dd * zz, b.heading,
+                             b.pitch};
+                if (c.x < kBoxLow.x() || c.x > kBoxHigh.x() || c.y < kBoxLow.y() || c.y > kBoxHigh.y() ||
+                    c.z < kBoxLow.z() || c.z > kBoxHigh.z())
+                    continue;
+                out.push_back(a);
+                out.push_back(c);
+                continue;
+            }
+            out.push_back(a);
+            out.push_back(b);
+        }
+        return out;
+    }
+
+    /** States of \e space for the pairs of posesInBox (consecutive states form a pair). */
+    class BoxPairs
+    {
+    public:
+        BoxPairs(std::shared_ptr<CSCStateSpace> space, double minSep, double maxSep) : space_(std::move(space))
+        {
+            for (const Pose &q : uniformPairs(23, kPairs, minSep, maxSep))
+            {
+                auto *st = space_->allocState()->as<CSCStateSpace::StateType>();
+                st->setXYZ(q.x, q.y, q.z);
+                st->setHeading(q.heading);
+                st->setPitch(q.pitch);
+                space_->enforceBounds(st);
+                states_.push_back(st);
+            }
+        }
+        ~BoxPairs()
+        {
+            for (ob::State *s : states_)
+                space_->freeState(s);
+        }
+        BoxPairs(const BoxPairs &) = delete;
+        BoxPairs &operator=(const BoxPairs &) = delete;
+        const CSCStateSpace &space() const { return *space_; }
+        const ob::State *from(std::size_t i) const { return states_[2 * i]; }
+        const ob::State *to(std::size_t i) const { return states_[2 * i + 1]; }
+
+    private:
+        std::shared_ptr<CSCStateSpace> space_;
+        std::vector<ob::State *> states_;
+    };
+
+    void distanceCold(benchmark::State &state, double minSep, double maxSep)
+    {
+        const BoxPairs p(boxSpace(variable()), minSep, maxSep);
+        std::size_t i = 0, connected = 0;
+        for (auto _ : state)
+        {
+            const double d = p.space().distance(p.from(i), p.to(i));
+            connected += d < p.space().noPathDistance();
+            benchmark::DoNotOptimize(d);
+            i = (i + 1) % kPairs;
+        }
+        state.counters["connected"] = benchmark::Counter(static_cast<double>(connected) / state.iterations());
+    }
+
+    void BM_Distance_Box(benchmark::State &state) { distanceCold(state, 0.0, 1e9); }
+    // (the separation of close pairs is uniform in the band, the first pose uniform in the box)
+    void BM_Distance_Box_Far(benchmark::State &state) { distanceCold(state, 4.0 * vehicle().rv(), 2000.0); }
+    void BM_Distance_Box_Close(benchmark::State &state)
+    {
+        distanceCold(state, 0.1 * vehicle().rv(), 4.0 * vehicle().rv());
+    }
+
+    /** A tree of n random states in the box, as a planner's motions (a state member). */
+    struct Motion
+    {
+        ob::State *state;
+    };
+
+    template <template <typename> class NN>
+    void nearestQueries(benchmark::State &state)
+    {
+        const auto space = boxSpace(variable());
+        const std::size_t n = static_cast<std::size_t>(state.range(0));
+        const int k = static_cast<int>(state.range(1));
+        const std::vector<Pose> poses = uniformPairs(29, static_cast<int>(n / 2) + 128, 0.0, 1e9);
+        std::vector<Motion> motions;
+        for (const Pose &q : poses)
+        {
+            auto *st = space->allocState()->as<CSCStateSpace::StateType>();
+            st->setXYZ(q.x, q.y, q.z);
+            st->setHeading(q.heading);
+            st->setPitch(q.pitch);
+            motions.push_back({st});
+        }
+        std::size_t calls = 0;
+        NN<Motion *> nn;
+        nn.setDistanceFunction([&space, &calls](Motion *const &a, Motion *const &b) {
+            ++calls;
+            return space->distance(a->state, b->state);
+        });
+        for (std::size_t i = 0; i < n; ++i)
+            nn.add(&motions[i]);
+        calls = 0;
+        std::size_t q = n, queries = 0;
+        std::vector<Motion *> out;
+        for (auto _ : state)
+        {
+            if (k == 1)
+                benchmark::DoNotOptimize(nn.nearest(&motions[q]));
+            else
+                nn.nearestK(&motions[q], static_cast<std::size_t>(k), out);
+            q = q + 1 < motions.size() ? q + 1 : n;
+            ++queries;
+        }
+        state.counters["calls/query"] = benchmark::Counter(static_cast<double>(calls) / queries);
+        for (Motion &m : motions)
+            space->freeState(m.state);
+    }
+
+    void BM_NN_Exact(benchmark::State &state) { nearestQueries<csc3d::ompl::NearestNeighborsCSC>(state); }
+    void BM_NN_SqrtApprox(benchmark::State &state) { nearestQueries<ompl::NearestNeighborsSqrtApprox>(state); }
+
+    // ------------------------------------------------------------------ RRT* for a time
+
+    struct RrtResult
+    {
+        double iterations, cost;
+    };
+
+    enum class SpaceKind
+    {
+        VariableExactNN,
+        VariableDefaultNN,
+        FixedExactNN,
+        Dubins2D
+    };
+
+    const char *kindName(SpaceKind k)
+    {
+        switch (k)
+        {
+            case SpaceKind::VariableExactNN:
+                return "CSC variable radius, NearestNeighborsCSC";
+            case SpaceKind::VariableDefaultNN:
+                return "CSC variable radius, OMPL default NN";
+            case SpaceKind::FixedExactNN:
+                return "CSC fixed rv, NearestNeighborsCSC";
+            case SpaceKind::Dubins2D:
+                return "OMPL DubinsStateSpace(rh), 2D";
+        }
+        return "";
+    }
+
+    /** One RRT* run of \e seconds; iterations and the best cost found (infinity if none). */
+    RrtResult rrtStar(const Problem &problem, SpaceKind kind, double seconds)
+    {
+        std::shared_ptr<og::RRTstar> planner;
+        std::unique_ptr<og::SimpleSetup> ss;
+        if (kind == SpaceKind::Dubins2D)
+        {
+            auto space = std::make_shared<ob::DubinsStateSpace>(vehicle().rh());
+            ob::RealVectorBounds b(2);
+            b.setLow(0, problem.lo.x());
+            b.setLow(1, problem.lo.y());
+            b.setHigh(0, problem.hi.x());
+            b.setHigh(1, problem.hi.y());
+            space->setBounds(b);
+            ss = std::make_unique<og::SimpleSetup>(space);
+            const auto world = problem.world;
+            const double z = 0.5 * (problem.start.position.z() + problem.goal.position.z());
+            // the world at the mean altitude of the two waypoints: the same obstacles in 2D
+            ss->setStateValidityChecker([world, z](const ob::State *s) {
+                const auto *st = s->as<ob::SE2StateSpace::StateType>();
+                return world->isStateValid(Eigen::Vector3d(st->getX(), st->getY(), z));
+            });
+            ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+            ob::ScopedState<ob::DubinsStateSpace> start(space), goal(space);
+            start->setXY(problem.start.position.x(), problem.start.position.y());
+            start->setYaw(problem.start.heading());
+            goal->setXY(problem.goal.position.x(), problem.goal.position.y());
+            goal->setYaw(problem.goal.heading());
+            ss->setStartAndGoalStates(start, goal);
+            ss->setOptimizationObjective(
+                std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation()));
+            planner = std::make_shared<og::RRTstar>(ss->getSpaceInformation());
+            ss->setPlanner(planner);
+        }
+        else
+        {
+            const csc3d::RadiusModel model = kind == SpaceKind::FixedExactNN ? csc3d::RadiusModel::fixed(vehicle().rv())
+                                                                             : variable();
+            auto space = std::make_shared<CSCStateSpace>(model);
+            space->setBounds(problem.lo, problem.hi);
+            space->setMaxPitch(problem.maxPitch);
+            ss = std::make_unique<og::SimpleSetup>(space);
+            ss->setStateValidityChecker(
+                std::make_shared<csc3d::ompl::FCLValidityChecker>(ss->getSpaceInformation(), problem.world));
+            planner = std::make_shared<og::RRTstar>(ss->getSpaceInformation());
+            if (kind == SpaceKind::VariableDefaultNN)
+            {
+                ss->setPlanner(planner);
+                csc3d::ompl::configure(*ss);
+            }
+            else
+                csc3d::ompl::configure(*ss, planner);
+            ob::ScopedState<CSCStateSpace> start(space), goal(space);
+            start->setConfiguration(problem.start);
+            goal->setConfiguration(problem.goal);
+            ss->setStartAndGoalStates(start, goal);
+        }
+        ss->solve(seconds);
+        const double cost = ss->haveExactSolutionPath() ? planner->bestCost().value()
+                                                        : std::numeric_limits<double>::infinity();
+        return {static_cast<double>(planner->numIterations()), cost};
+    }
+
+    double median(std::vector<double> v)
+    {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    }
+
+    Problem rrtBox()
+    {
+        Problem p = emptyBox();
+        p.description = "empty 2 km x 2 km x 1 km box, (200, 200, 100) heading 0 to (1600, 1500, 400) heading pi/2";
+        p.start = csc3d::Configuration::fromHeadingPitch({200.0, 200.0, 100.0}, 0.0, 0.0);
+        p.goal = csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, kPi / 2, 0.0);
+        return p;
+    }
+
+    void printRrtStar(int runs, double seconds)
+    {
+        csc3d::Vehicle cityVehicle;
+        std::vector<Problem> problems{rrtBox(), cityProblem(defaultMission(), 0, cityVehicle)};
+        std::cout << "\nRRT* for " << seconds << " s, single thread, median of " << runs << " runs:\n";
+        for (const Problem &problem : problems)
+        {
+            std::cout << "  " << problem.description << "\n";
+            double dubinsIterations = 0.0;
+            for (SpaceKind kind : {SpaceKind::Dubins2D, SpaceKind::VariableExactNN, SpaceKind::VariableDefaultNN,
+                                   SpaceKind::FixedExactNN})
+            {
+                std::vector<double> iterations, costs;
+                for (int r = 0; r < runs; ++r)
+                {
+                    const RrtResult res = rrtStar(problem, kind, seconds);
+                    iterations.push_back(res.iterations);
+                    costs.push_back(res.cost);
+                }
+                const double it = median(iterations), cost = median(costs);
+                if (kind == SpaceKind::Dubins2D)
+                    dubinsIterations = it;
+                std::cout << "    " << std::left << std::setw(44) << kindName(kind) << std::right << std::setw(9)
+                          << static_cast<long>(it) << " iterations (" << std::fixed << std::setprecision(2)
+                          << (dubinsIterations > 0 ? it / dubinsIterations : 0.0) << "x Dubins), best cost "
+                          << std::setprecision(1) << cost << " m" << std::defaultfloat << "\n";
+            }
+        }
+        std::cout << "  (target: CSC variable radius with NearestNeighborsCSC >= 1x the Dubins iterations)\n";
+    }
+}  // namespace
+
+BENCHMARK(BM_OMPL_Dubins_Distance);
+BENCHMARK(BM_Distance_Box);
+BENCHMARK(BM_Distance_Box_Far);
+BENCHMARK(BM_Distance_Box_Close);
+BENCHMARK(BM_NN_Exact)->Args({1000, 1})->Args({5000, 1})->Args({1000, 20});
+BENCHMARK(BM_NN_SqrtApprox)->Args({1000, 1})->Args({5000, 1})->Args({1000, 20});
+
+int main(int argc, char **argv)
+{
+    int runs = 3;
+    double seconds = 1.0;
+    bool rrt = true;
+    std::vector<char *> rest{argv[0]};
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::strcmp(argv[i], "--rrt-runs") == 0 && i + 1 < argc)
+            runs = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--rrt-time") == 0 && i + 1 < argc)
+            seconds = std::max(0.01, std::atof(argv[++i]));
+        else if (std::strcmp(argv[i], "--no-rrt") == 0)
+            rrt = false;
+        else
+            rest.push_back(argv[i]);
+    }
+    int restc = static_cast<int>(rest.size());
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(20261216);
+    const int rc = runMain(restc, rest.data(), [](const RatioReporter &r) {
+        r.printRatiosTo("BM_OMPL_Dubins_Distance", "OMPL DubinsStateSpace::distance");
+        r.printTargets({{"distance, cold pairs uniform in the box / Dubins distance", "BM_Distance_Box",
+                         "BM_OMPL_Dubins_Distance", 1.5},
+                        {"the same, pairs 4 rv to 2 km apart", "BM_Distance_Box_Far", "BM_OMPL_Dubins_Distance", 1.5},
+                        {"the same, close pairs 0.1 rv to 4 rv apart", "BM_Distance_Box_Close",
+                         "BM_OMPL_Dubins_Distance", 3.0}});
+    });
+    if (rc == 0 && rrt)
+        printRrtStar(runs, seconds);
+    return rc;
+}
