@@ -28,7 +28,10 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# The geometry core: needs only Eigen.
+include(cmake/csc3dAddLibrary.cmake)
+
+# The libraries (src/core, src/world, src/ompl, src/world_ompl, src/mission) and the program
+# (src/cli).
 add_subdirectory(src)
 
 if(CSC3D_BUILD_TESTS)

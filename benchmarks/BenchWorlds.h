@@ -5,7 +5,7 @@
 #include "BenchCommon.h"
 
 #include "csc3d/CSCSolver.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <random>
 #include <string>

@@ -35,8 +35,8 @@
 #include "BenchWorlds.h"
 
 #include "csc3d/CSCSolver.h"
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>
 #include <cstdio>

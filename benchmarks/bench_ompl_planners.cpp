@@ -24,13 +24,13 @@
 // EST; "all" adds the others the plugin's tests validate in this space: RRTConnect,
 // LazyPRMstar, BiEST. Every motion is checked exactly (CSCMotionValidator with the world's
 // FCLValidityChecker); roadmap planners get motions checked in both directions.
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Compat.h"
-#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/Setup.h"
 
 #include <ompl/base/ScopedState.h>

@@ -32,7 +32,7 @@
 #include "BenchWorlds.h"
 
 #include "csc3d/CSCSolver.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <map>
 #include <memory>

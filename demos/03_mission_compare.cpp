@@ -8,9 +8,9 @@
 // (e) a city of 210 buildings, and the tour that shows every fallback. For each: the table of
 // the variable-radius plan, then the lengths of both plans per segment with the saving. With
 // --plot DIR, a picture of each mission (both paths) is written to DIR/<mission>.png.
-#include "csc3d/Mission.h"
-#include "csc3d/MissionOutput.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <cstdio>
 #include <iostream>

@@ -1,8 +1,8 @@
 #ifndef CSC3D_CLI_PLAN_H
 #define CSC3D_CLI_PLAN_H
 
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <nlohmann/json.hpp>
 

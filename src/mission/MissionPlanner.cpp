@@ -1,4 +1,4 @@
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include "PlannerFallback.h"
 

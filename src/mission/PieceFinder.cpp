@@ -2,7 +2,7 @@
 // through a subsequence of states (the shortcut applied to a planner's solution).
 #include "PlannerFallback.h"
 
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>
 #include <array>

@@ -4,7 +4,7 @@
 #include "PlannerFallback.h"
 
 #include "csc3d/ompl/CSCStateSpace.h"
-#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/Setup.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>

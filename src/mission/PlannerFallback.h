@@ -7,7 +7,7 @@
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
 #include "csc3d/RadiusModel.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <cstddef>
 #include <functional>

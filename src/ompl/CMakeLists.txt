@@ -12,20 +12,10 @@ include(${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake)
 csc3d_ompl_link_target(CSC3D_OMPL_LINK GLOBAL)
 message(STATUS "csc3d::ompl: OMPL ${OMPL_VERSION} (linked as ${CSC3D_OMPL_LINK})")
 
-add_library(csc3d_ompl
-  CSCStateSpace.cpp
-  CSCMotionValidator.cpp
-  CSCPathLengthObjective.cpp
-  Setup.cpp
-)
-add_library(csc3d::ompl ALIAS csc3d_ompl)
-set_target_properties(csc3d_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME csc3d_ompl)
-target_include_directories(csc3d_ompl PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(csc3d_ompl PUBLIC csc3d::core ${CSC3D_OMPL_LINK})
-
-install(TARGETS csc3d_ompl EXPORT csc3dTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+csc3d_add_library(NAME ompl
+  SOURCES
+    CSCStateSpace.cpp
+    CSCMotionValidator.cpp
+    CSCPathLengthObjective.cpp
+    Setup.cpp
+  PUBLIC_LINKS csc3d::core ${CSC3D_OMPL_LINK})

@@ -1,4 +1,4 @@
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 
 #include <yaml-cpp/yaml.h>
 

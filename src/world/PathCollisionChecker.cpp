@@ -1,4 +1,4 @@
-#include "csc3d/PathCollisionChecker.h"
+#include "csc3d/world/PathCollisionChecker.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
-#include "csc3d/PathCollisionChecker.h"
+#include "csc3d/world/PathCollisionChecker.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>

@@ -12,7 +12,7 @@
 #include "PathProperties.h"
 
 #include "csc3d/CSCSolver.h"
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 
 #include <string>
 

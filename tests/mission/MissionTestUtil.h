@@ -5,8 +5,8 @@
 
 #include "WorldTestUtil.h"  // tests/world: pathAt(), bruteCheck(), insideCylinder()
 
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // "csc3d plan" end to end: run the built program (CSC3D_CLI_PATH) on mission files and check its
 // exit status, output and files; rebuild every --json piece from its printed numbers.
 #include "csc3d/CSCSolver.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

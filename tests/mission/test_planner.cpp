@@ -4,8 +4,8 @@
 #include "MissionTestUtil.h"
 
 #include "csc3d/CSCSolver.h"
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 # Run by the CTest ompl_package_consumer (cmake -P): installs the csc3d build tree
 # CSC3D_BUILD_DIR into CSC3D_PREFIX, then configures, builds and runs the project in
-# CONSUMER_SOURCE_DIR (find_package(csc3d CONFIG REQUIRED)) against that prefix.
+# CONSUMER_SOURCE_DIR (find_package(csc3d CONFIG REQUIRED)) against that prefix, and runs its
+# programs.
 foreach(v CSC3D_BUILD_DIR CSC3D_PREFIX CONSUMER_SOURCE_DIR CONSUMER_BINARY_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "RunPackageConsumer.cmake: ${v} is not set")
@@ -37,13 +38,19 @@ run("configure the consumer"
 run("build the consumer"
   ${CMAKE_COMMAND} --build "${CONSUMER_BINARY_DIR}" --config ${CONSUMER_CONFIG} -j2)
 
-find_program(consumer NAMES csc3d_consumer
-  PATHS "${CONSUMER_BINARY_DIR}" "${CONSUMER_BINARY_DIR}/${CONSUMER_CONFIG}" NO_DEFAULT_PATH)
-if(NOT consumer)
-  message(FATAL_ERROR "the consumer program was not built")
-endif()
-run("run the consumer" "${consumer}")
-message(STATUS "consumer output:\n${LAST_OUTPUT}")
-if(NOT LAST_OUTPUT MATCHES "Found a path")
-  message(FATAL_ERROR "the consumer did not report a path")
-endif()
+# run_consumer(<program> <expected output>): runs a program of the consumer, checks its output.
+function(run_consumer program expected)
+  find_program(consumer_${program} NAMES ${program}
+    PATHS "${CONSUMER_BINARY_DIR}" "${CONSUMER_BINARY_DIR}/${CONSUMER_CONFIG}" NO_DEFAULT_PATH)
+  if(NOT consumer_${program})
+    message(FATAL_ERROR "the consumer program ${program} was not built")
+  endif()
+  run("run ${program}" "${consumer_${program}}")
+  message(STATUS "${program} output:\n${LAST_OUTPUT}")
+  if(NOT LAST_OUTPUT MATCHES "${expected}")
+    message(FATAL_ERROR "${program} did not report '${expected}'")
+  endif()
+endfunction()
+
+run_consumer(csc3d_consumer "Found a path")
+run_consumer(csc3d_world_consumer "The world check stops the path")

@@ -3,7 +3,7 @@
 #define CSC3D_TESTS_WORLD_TEST_UTIL_H
 
 #include "csc3d/CSCPath.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

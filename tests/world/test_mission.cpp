@@ -1,6 +1,6 @@
 // Mission files: the good ones load, each kind of bad one gives one message with the file, the
 // line and the field or the name at fault.
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

@@ -20,7 +20,7 @@
 //  so that a sample counted invalid is certainly invalid for the checker.
 #include "Agreement.h"
 #include "WorldTestUtil.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <gtest/gtest.h>
 #include <random>

@@ -4,8 +4,8 @@
 #include "Agreement.h"
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
-#include "csc3d/PathCollisionChecker.h"
-#include "csc3d/World.h"
+#include "csc3d/world/PathCollisionChecker.h"
+#include "csc3d/world/World.h"
 
 #include <gtest/gtest.h>
 #include <random>

@@ -2,7 +2,7 @@
 // path; asserts only a loose bound (the machine may be shared), in optimised builds.
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <gtest/gtest.h>
 #include <chrono>

@@ -1,7 +1,7 @@
 // The world model, point queries, the exact primitives and hand-built scenarios.
 #include "WorldTestUtil.h"
-#include "csc3d/PathCollisionChecker.h"
-#include "csc3d/World.h"
+#include "csc3d/world/PathCollisionChecker.h"
+#include "csc3d/world/World.h"
 
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>

@@ -6,9 +6,9 @@
     variable- and fixed-radius paths, points along the path as CSV, and a gnuplot picture.
     Part of csc3d::mission. */
 
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
-#include "csc3d/World.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
+#include "csc3d/world/World.h"
 
 #include <ostream>
 #include <stdexcept>

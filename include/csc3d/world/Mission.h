@@ -3,7 +3,7 @@
 
 #include "csc3d/Configuration.h"
 #include "csc3d/Vehicle.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <stdexcept>
 #include <string>

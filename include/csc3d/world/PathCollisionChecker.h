@@ -31,7 +31,7 @@
     grown by g + 2 kArcLeafSagitta. */
 
 #include "csc3d/CSCPath.h"
-#include "csc3d/World.h"
+#include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>
 #include <limits>

@@ -1,7 +1,7 @@
 // FCLValidityChecker in an OMPL space laid out like the CSC state space: position (R^3),
 // heading (SO2), pitch (R).
 #include "WorldTestUtil.h"
-#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>

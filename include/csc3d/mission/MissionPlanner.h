@@ -9,10 +9,10 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 
 #include <cstddef>
 #include <functional>

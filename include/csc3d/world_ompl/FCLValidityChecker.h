@@ -1,7 +1,7 @@
 #ifndef CSC3D_OMPL_FCL_VALIDITY_CHECKER_H
 #define CSC3D_OMPL_FCL_VALIDITY_CHECKER_H
 
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCPathValidityChecker.h"
 
 #include <ompl/base/SpaceInformation.h>

@@ -1,0 +1,13 @@
+# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath). Eigen only.
+csc3d_add_library(NAME core
+  SOURCES
+    Vehicle.cpp
+    Configuration.cpp
+    RadiusModel.cpp
+    CSCPath.cpp
+    CSCSolver.cpp
+  PUBLIC_LINKS Eigen3::Eigen)
+# The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(csc3d_core PRIVATE -fno-math-errno)
+endif()

@@ -1,0 +1,10 @@
+# Tests of csc3d::world_ompl: FCLValidityChecker against the world's own queries (with the world
+# tests' helpers, tests/world/WorldTestUtil.h).
+if(NOT TARGET csc3d_world_ompl)
+  return()
+endif()
+
+csc3d_add_test(test_world_ompl
+  SOURCES test_fcl_validity_checker.cpp
+  LIBS csc3d::world_ompl)
+target_include_directories(test_world_ompl PRIVATE ${PROJECT_SOURCE_DIR}/tests/world)
