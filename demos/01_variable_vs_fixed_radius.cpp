@@ -1,9 +1,9 @@
 // 01: one pair of configurations, the four CSC variants, and what the plane-dependent radius
-// saves over the conventional fixed radius rv (SPEC sections 3 and 5).
+// saves over the conventional fixed radius rv (docs/method.md sections 3 and 8).
 //
 //   demo_01_variable_vs_fixed_radius [X,Y,Z,VX,VY,VZ X,Y,Z,VX,VY,VZ]
 //
-// Without arguments it solves the two worked cases of reference-cases.md.
+// Without arguments it solves the two worked cases of docs/method.md appendix A.
 #include "csc3d/CSCSolver.h"
 
 #include <cstdio>

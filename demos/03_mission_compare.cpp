@@ -1,4 +1,4 @@
-// 03: waypoint missions (SPEC section 7), planned with the vehicle's plane-dependent radii and
+// 03: waypoint missions (docs/method.md section 10), planned with the vehicle's plane-dependent radii and
 // with the fixed radius rv, side by side.
 //
 //   demo_03_mission_compare [--plot DIR] [MISSION.yaml ...]

@@ -1,5 +1,5 @@
 // Independent checks of a CSC path, shared by the test suites. Everything here is computed from
-// the path's public fields and sample(), with SPEC formulas written out again (acos, tan,
+// the path's public fields and sample(), with the formulas of docs/method.md written out again (acos, tan,
 // r(psi) from the angle), not with the solver's internals.
 #ifndef CSC3D_TESTS_PATH_PROPERTIES_H
 #define CSC3D_TESTS_PATH_PROPERTIES_H
@@ -13,7 +13,7 @@
 
 namespace csc3d_test
 {
-    /** r(psi) of SPEC section 1, exactly as written there. */
+    /** r(psi) of docs/method.md section 1, exactly as written there. */
     inline double specRadius(const csc3d::Vehicle &v, double psi)
     {
         const double s = std::sin(psi);

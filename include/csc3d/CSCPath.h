@@ -11,7 +11,7 @@
 
 namespace csc3d
 {
-    /** \brief Which way round an arc goes (SPEC section 3): the short way turns through theta,
+    /** \brief Which way round an arc goes (docs/method.md section 3): the short way turns through theta,
         the long way through 2 pi - theta with the centre on the other side. The value is the
         sign s of the paper. */
     enum class ArcSense : int
@@ -20,7 +20,7 @@ namespace csc3d
         Long = -1
     };
 
-    /** \brief The four CSC variants, in the order of reference-cases.md. */
+    /** \brief The four CSC variants, in the order of docs/method.md section 3. */
     enum class CSCVariant : int
     {
         ShortShort = 0,

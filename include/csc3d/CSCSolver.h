@@ -39,7 +39,7 @@ namespace csc3d
         const CSCPath &shortest() const { return variants[shortestIndex >= 0 ? shortestIndex : 0]; }
     };
 
-    /** \brief Solves the variable-radius 3D CSC problem of SPEC section 3: finds the direction x
+    /** \brief Solves the variable-radius 3D CSC problem of docs/method.md section 3: finds the direction x
         of the straight segment with X(x) = S x, S > 0, by Newton's method on q = S x with an
         analytic Jacobian and a backtracking line search (falling back to a damped fixed-point
         iteration). Thread-safe: solve() does not change the solver. */

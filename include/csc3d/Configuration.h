@@ -6,7 +6,7 @@
 
 namespace csc3d
 {
-    /** \brief A configuration of SPEC section 2: a position and a unit direction of flight. */
+    /** \brief A configuration of docs/method.md section 2: a position and a unit direction of flight. */
     struct Configuration
     {
         /** \brief Position in metres. */

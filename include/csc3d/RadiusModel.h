@@ -9,7 +9,7 @@
 namespace csc3d
 {
     /** \brief Where the turn radius of each arc comes from. All three kinds go through the same
-        solver code (SPEC sections 3 and 5). */
+        solver code (docs/method.md sections 3 and 8). */
     class RadiusModel
     {
     public:
@@ -68,7 +68,7 @@ namespace csc3d
         bool isConstant() const { return kind_ != Kind::PlaneDependent; }
 
         /** \brief The largest radius either arc can have: a bound used for existence tests
-            (4 times this separation assures a path, SPEC section 4). */
+            (4 times this separation assures a path, docs/method.md section 7). */
         double maxRadius() const;
         /** \brief The smallest radius either arc can have. */
         double minRadius() const;

@@ -6,7 +6,7 @@
 
 namespace csc3d
 {
-    /** \brief A fixed-wing vehicle as SPEC section 1 describes it: airspeed, maximum load factor
+    /** \brief A fixed-wing vehicle as docs/method.md section 1 describes it: airspeed, maximum load factor
         and gravity. The tightest turn it can hold depends on the inclination of the plane of
         the turn. */
     class Vehicle
@@ -29,8 +29,8 @@ namespace csc3d
         double turnRadius(double psi) const;
 
         /** \brief r(psi) given sigma = sin(psi) in [0, 1] (clamped). No trigonometry:
-            r = va^2 (sigma + sqrt(eta^2 - 1 + sigma^2)) / (g (eta^2 - 1)), the spec's formula
-            with its denominator rationalised (free of cancellation). */
+            r = va^2 (sigma + sqrt(eta^2 - 1 + sigma^2)) / (g (eta^2 - 1)), the formula of
+            docs/method.md section 1 with its denominator rationalised (free of cancellation). */
         double turnRadiusFromSinPsi(double sigma) const
         {
             sigma = sigma < 0.0 ? 0.0 : (sigma > 1.0 ? 1.0 : sigma);

@@ -19,7 +19,7 @@ namespace csc3d::cli
 
     /** \brief Prints the readable report of "csc3d solve": the vehicle (with rh and rv), the
         radius model, the two configurations, their separation against the 4 r_max bound of
-        SPEC section 4, and a table of the four variants (length, r1, r2, theta1 and theta2 in
+        docs/method.md section 7, and a table of the four variants (length, r1, r2, theta1 and theta2 in
         degrees, straight segment, status) with the shortest valid one marked '*'; the numbers
         of a variant that is not ok are printed as '-'. */
     void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,

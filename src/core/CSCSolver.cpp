@@ -95,7 +95,7 @@ namespace csc3d
             return g;
         }
 
-        /** X(x) of SPEC section 3, with its two arcs. */
+        /** X(x) of docs/method.md section 3, with its two arcs. */
         struct Evaluation
         {
             ArcTerm a1, a2;
@@ -239,7 +239,7 @@ namespace csc3d
                 if (!accepted)
                 {
                     // no descent: a damped fixed-point step x <- unit(x + unit(X)) keeps the
-                    // iteration moving (SPEC's method), Newton resumes from there
+                    // iteration moving (docs/method.md section 4), Newton resumes from there
                     const double Xn = ev.X.norm();
                     if (!(Xn > lim.minStraight) || !finite(ev.X))
                         break;
@@ -264,7 +264,7 @@ namespace csc3d
             }
             root.x = x;
             root.iterations = it;
-            // closure residual of SPEC: |X(x) - S x| with S = X . x
+            // closure residual (docs/method.md section 4): |X(x) - S x| with S = X . x
             root.S = ev.X.dot(x);
             const double residual = (ev.X - root.S * x).norm();
             root.converged = hn <= lim.tol && residual <= lim.tol && root.S > lim.minStraight && finite(x);

@@ -1,4 +1,4 @@
-# csc3d::mission (waypoint missions, SPEC section 7).
+# csc3d::mission (waypoint missions, docs/method.md section 10).
 #
 # MissionPlanner: for each pair of waypoints the shortest clear CSC variant, the other variants,
 # a wider turn, then (with OMPL) a stock planner in the CSC state space; and the reports of a

@@ -1,6 +1,6 @@
 // End-to-end tests of the csc3d program: run the built binary (CSC3D_CLI_PATH) and check its
-// exit status, stdout and stderr, and the numbers it prints against reference-cases.md and
-// against the geometry of SPEC section 3, recomputed here from the printed values.
+// exit status, stdout and stderr, and the numbers it prints against docs/method.md appendix A and
+// against the geometry of docs/method.md section 3, recomputed here from the printed values.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -123,12 +123,12 @@ namespace
         return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
     }
 
-    /** The default vehicle of SPEC section 1. */
+    /** The default vehicle of docs/method.md section 1. */
     constexpr double kVa = 15.0, kEta = 1.2002, kG = 9.81;
     const double kRv = kVa * kVa / (kG * (kEta - 1.0));
     const double kRh = kVa * kVa / (kG * std::sqrt(kEta * kEta - 1.0));
 
-    /** r(psi) of SPEC section 1 for the plane with unit normal u. */
+    /** r(psi) of docs/method.md section 1 for the plane with unit normal u. */
     double radiusForNormal(const Eigen::Vector3d &u, double va = kVa, double eta = kEta, double g = kG)
     {
         const double s = std::min(1.0, std::hypot(u.x(), u.y()));  // sin(psi), psi = acos(|u.z|)
@@ -161,7 +161,7 @@ namespace
         }
     }
 
-    /** Checks one printed variant against the geometry of SPEC section 3, using only the
+    /** Checks one printed variant against the geometry of docs/method.md section 3, using only the
         printed numbers: theta = acos(v . x), tangent points from the chord formula, closure
         P1 + S x = P2, centres at distance r from both ends of each arc, length a1 + S + a2, and,
         for plane-dependent radii, r = r(psi) of each arc's plane. */
@@ -266,7 +266,7 @@ namespace
         EXPECT_EQ(j.contains("samples"), withSamples);
     }
 
-    /** One row of reference-cases.md. */
+    /** One row of docs/method.md appendix A. */
     struct Row
     {
         const char *variant;
@@ -505,7 +505,7 @@ TEST(CliEndToEnd, GivenRadii)
 
 TEST(CliEndToEnd, VehicleOptions)
 {
-    // A faster vehicle with a larger load factor: rh, rv and the radii follow SPEC section 1.
+    // A faster vehicle with a larger load factor: rh, rv and the radii follow docs/method.md section 1.
     const Problem &pb = caseB().problem;
     const double va = 22.0, eta = 1.5, g = 9.80665;
     const json j = parseRun(runCli({"solve", "--start", config(pb.p0, pb.v1), "--goal", config(pb.pf, pb.v2),
@@ -642,7 +642,7 @@ TEST(CliEndToEnd, DegenerateInputGivesValidJson)
 
 TEST(CliEndToEnd, CloseConfigurationsAreFlagged)
 {
-    // Closer than 4 rv: the program says so (SPEC section 4).
+    // Closer than 4 rv: the program says so (docs/method.md section 7).
     const json near = parseRun(runCli({"solve", "--start", "0,0,0,1,0,0", "--goal", "200,100,0,1,0,0", "--json"}));
     checkKeys(near, false);
     EXPECT_EQ(near["existence_assured"], false);

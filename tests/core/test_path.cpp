@@ -62,7 +62,7 @@ TEST(Path, TangentPointsAndCentres)
         EXPECT_NEAR((p.tangentPoint1() - p.arc1.centre).norm(), p.r1(), 1e-9);
         EXPECT_NEAR((b.position - p.arc2.centre).norm(), p.r2(), 1e-6);
         EXPECT_NEAR((p.tangentPoint2() - p.arc2.centre).norm(), p.r2(), 1e-9);
-        // SPEC: P1 = p0 + s1 r1 tan(theta1/2) (v1 + x)
+        // docs/method.md section 3: P1 = p0 + s1 r1 tan(theta1/2) (v1 + x)
         const double s1 = static_cast<double>(firstArcSense(p.variant));
         const Eigen::Vector3d P1 = a.position + s1 * p.r1() * std::tan(p.theta1 / 2) * (a.direction + p.direction);
         EXPECT_NEAR((P1 - p.tangentPoint1()).norm(), 0.0, 1e-9);

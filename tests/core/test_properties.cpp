@@ -16,7 +16,7 @@ namespace
 {
     const double kPitch60 = 60.0 * 3.14159265358979323846 / 180.0;
 
-    // Beyond 4 rv SPEC section 4 assures a common tangent, but not one of every variant: near a
+    // Beyond 4 rv docs/method.md section 7 assures a common tangent, but not one of every variant: near a
     // half turn (x close to -v) the short and the long arc swap roles, and a pair can have a
     // short-short path and no short-long one, or the reverse. So: every pair has an ok variant,
     // and a variant refused is checked against the independent search, which must find no root
@@ -101,7 +101,7 @@ TEST(Properties, LengthMatchesFineSamplingOnAFewPairs)
 }
 
 // How we know no shorter root is missed: for each pair and variant, the independent search of
-// ReferenceSolver.h (SPEC formulas, finite-difference Gauss-Newton from 96 directions over the
+// ReferenceSolver.h (the formulas of docs/method.md, finite-difference Gauss-Newton from 96 directions over the
 // whole sphere; 200 directions for close pairs) lists the roots it can find; the solver's answer must be ok whenever that search
 // finds a root, and no longer than the shortest of them.
 namespace

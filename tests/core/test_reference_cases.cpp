@@ -1,5 +1,5 @@
-// The two worked cases of shared/reference-cases.md, computed by an independent implementation
-// of the spec (damped fixed-point iteration). Every column is checked for all four variants.
+// The two worked cases of docs/method.md appendix A, computed by an independent implementation
+// of the method (damped fixed-point iteration). Every column is checked for all four variants.
 #include "PathProperties.h"
 #include "csc3d/CSCSolver.h"
 

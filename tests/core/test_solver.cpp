@@ -1,4 +1,4 @@
-// Degenerate geometry (SPEC section 3, last point) and hostile input: no NaN ever, and every path
+// Degenerate geometry (docs/method.md section 6) and hostile input: no NaN ever, and every path
 // reported ok is a valid path.
 #include "PathProperties.h"
 #include "RandomPairs.h"

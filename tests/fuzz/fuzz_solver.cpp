@@ -200,10 +200,10 @@ namespace
         return s.str();
     }
 
-    /** The radius the model prescribes in the plane with normal \e n: SPEC's r(psi) in the form
+    /** The radius the model prescribes in the plane with normal \e n: r(psi) of docs/method.md section 1 in the form
         va^2 / (g (eta^2 - 1)) (sin psi + sqrt(eta^2 - 1 + sin^2 psi)), which is free of the
-        cancellation that SPEC's own form suffers for a load factor near 1 (tests/PathProperties.h
-        writes out SPEC's form and is off by 1e-5 relative at eta = 1 + 1e-11). */
+        cancellation that the form written there suffers for a load factor near 1 (tests/PathProperties.h
+        writes out that form and is off by 1e-5 relative at eta = 1 + 1e-11). */
     double prescribedRadius(const csc3d::RadiusModel &m, int arc, const Eigen::Vector3d &n)
     {
         if (m.kind() != csc3d::RadiusModel::Kind::PlaneDependent)

@@ -8,7 +8,7 @@
 // Every ok variant is re-verified from its public fields (tests/PathProperties.h: it closes on
 // the goal, is tangent continuous, each arc lies in its plane with the radius the model
 // prescribes for that plane, the length is the sum of its parts). A pair separated by more than
-// 4 times the largest radius must have an ok variant (SPEC section 4). Each OMPL connection is
+// 4 times the largest radius must have an ok variant (docs/method.md section 7). Each OMPL connection is
 // verified in the same way, against the solver's variants, and at the interpolated states.
 //
 //   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--examples K] [--tolerate NAME[,NAME]]
@@ -693,7 +693,7 @@ int main(int argc, char **argv)
             ++report.pairsWithoutPath[kind];
             const double sep = (b.position - a.position).norm();
             if (sep > 4.0 * mc.model.maxRadius() * (1.0 + 1e-9))
-                report.fail("no ok variant beyond 4 rmax (SPEC section 4)",
+                report.fail("no ok variant beyond 4 rmax (docs/method.md section 7)",
                             describePair(i, kind, a, b, mc.name) + "\n  separation " + std::to_string(sep));
         }
 #ifdef CSC3D_SOAK_WITH_OMPL

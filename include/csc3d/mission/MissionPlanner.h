@@ -2,7 +2,7 @@
 #define CSC3D_MISSION_PLANNER_H
 
 /** \file
-    \brief Waypoint missions (SPEC section 7): one collision-free path through a sequence of
+    \brief Waypoint missions (docs/method.md section 10): one collision-free path through a sequence of
     waypoints, segment by segment, with the paper's fallbacks and a sampling planner beyond
     them, and a report of what was done for every segment. Link csc3d::mission. */
 
@@ -45,7 +45,7 @@ namespace csc3d
         /** \brief The paper's method: each arc has the radius r(psi) of its own plane. */
         PlaneDependent,
         /** \brief The conventional baseline: rv, the only radius flyable in every plane, in
-            every plane (SPEC section 5). */
+            every plane (docs/method.md section 8). */
         Fixed
     };
 
@@ -149,7 +149,7 @@ namespace csc3d
         /** \brief Distance between the two waypoints. */
         double separation{0.0};
         /** \brief True when the waypoints are closer than 4 rv, where a CSC path is not
-            assured (SPEC section 4). */
+            assured (docs/method.md section 7). */
         bool closerThan4rv{false};
         /** \brief Largest |flight-path angle| over every point of the pieces, radians. */
         double maxPitch{0.0};
@@ -201,7 +201,7 @@ namespace csc3d
         const char *radiusModelName() const { return radiusModeName(radii); }
     };
 
-    /** \brief Plans paths through waypoints (SPEC section 7). For each consecutive pair, in
+    /** \brief Plans paths through waypoints (docs/method.md section 10). For each consecutive pair, in
         this order, the first that clears the world (World::checkPath(), every point):
         1. the shortest CSC variant; then the other variants in order of length;
         2. the smallest turn-radius scale k in (1, maxScale] (both arcs k r(psi), or k rv

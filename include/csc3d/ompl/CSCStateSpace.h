@@ -50,7 +50,7 @@ namespace csc3d
             double length() const;
         };
 
-        /** \brief The configuration space of a fixed-wing MAV (SPEC section 2) as an OMPL state
+        /** \brief The configuration space of a fixed-wing MAV (docs/method.md section 2) as an OMPL state
             space, with distance and interpolation given by variable-radius 3D CSC paths.
 
             A state is a position (x, y, z) in metres (a bounded RealVectorStateSpace(3), subspace

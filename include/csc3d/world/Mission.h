@@ -63,7 +63,7 @@ namespace csc3d
               - {name: W2, position: [600, 400, 300], direction: [1, 0, 0.2]}
 
         A building of side a is enclosed by a cylinder of radius a / sqrt(2) + safety_margin
-        (SPEC section 6); plain cylinders are taken as given, without the margin. Unknown
+        (docs/method.md section 9); plain cylinders are taken as given, without the margin. Unknown
         top-level keys are allowed (other tools may add sections) unless they look like a
         misspelt known one; inside the known maps every key must be known. Rejected, with
         the file, the line and the field or name at fault: malformed YAML, unknown or

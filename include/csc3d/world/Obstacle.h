@@ -7,7 +7,7 @@
 namespace csc3d
 {
     /** \brief One obstacle of a World: a solid vertical cylinder standing on the ground
-        (SPEC section 6). A building of square side \e a is enclosed by the cylinder of radius
+        (docs/method.md section 9). A building of square side \e a is enclosed by the cylinder of radius
         a / sqrt(2) + margin; a plain cylinder is taken as given. */
     struct Obstacle
     {
