@@ -1,5 +1,5 @@
 // An independent root finder for the CSC equation X(x) = S x, used to check that the library's
-// solver finds every variant's shortest root. It shares no code with src/CSCSolver.cpp: X(x) is
+// solver finds every variant's shortest root. It shares no code with src/core/CSCSolver.cpp: X(x) is
 // written with docs/method.md section 3's formulas as printed (acos, tan, r(psi) from the angle), and the
 // root search is a Gauss-Newton iteration with a finite-difference Jacobian started from many
 // directions spread over the sphere.
