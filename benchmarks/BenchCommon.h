@@ -12,6 +12,7 @@
 #ifndef CSC3D_BENCH_COMMON_H
 #define CSC3D_BENCH_COMMON_H
 
+#include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
 #include "csc3d/Vehicle.h"
 
@@ -111,6 +112,27 @@ namespace csc3d_bench
             c.push_back(config(q));
         return c;
     }
+
+    namespace baseline
+    {
+        /** The core's four-variant plane-dependent solve of bench_solver's well-separated pairs
+            (4 rv to 2 km, pitch within +-60 degrees): the row that the world, state space and
+            mission benchmarks relate theirs to. In a namespace of its own because bench_solver
+            has a row of the same name (with its counters); a binary takes this one with
+            using csc3d_bench::baseline::BM_Solve_PlaneDependent. */
+        inline void BM_Solve_PlaneDependent(benchmark::State &state)
+        {
+            const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
+            const std::vector<csc3d::Configuration> c =
+                configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
+            std::size_t i = 0;
+            for (auto _ : state)
+            {
+                benchmark::DoNotOptimize(solver.solve(c[2 * i], c[2 * i + 1]).shortestIndex);
+                i = (i + 1) % kPairs;
+            }
+        }
+    }  // namespace baseline
 
     /** One row of the ratio table: \e row's time divided by \e base's. */
     struct Ratio

@@ -51,6 +51,7 @@
 #endif
 
 using namespace csc3d_bench;
+using csc3d_bench::baseline::BM_Solve_PlaneDependent;
 
 namespace
 {
@@ -102,19 +103,6 @@ namespace
             i = (i + 1) % missions.size();
         }
         tally.report(state);
-    }
-
-    void BM_Solve_PlaneDependent(benchmark::State &state)
-    {
-        const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
-        const std::vector<csc3d::Configuration> c =
-            configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
-        std::size_t i = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(solver.solve(c[2 * i], c[2 * i + 1]).shortestIndex);
-            i = (i + 1) % kPairs;
-        }
     }
 
     /** \e n waypoints in the flight box, each valid in \e world and 4 rv to 1 km from the one

@@ -29,6 +29,7 @@
 #include <vector>
 
 using namespace csc3d_bench;
+using csc3d_bench::baseline::BM_Solve_PlaneDependent;
 using csc3d::ompl::CSCStateSpace;
 
 namespace
@@ -127,19 +128,6 @@ namespace
             benchmark::DoNotOptimize(p.outX());
             i = (i + 1) & 3;
             t = t > 0.85 ? 0.1 : t + 0.07;
-        }
-    }
-
-    // the core's four-variant solve on the same pairs: what distance adds to it
-    void BM_Solve_PlaneDependent(benchmark::State &state)
-    {
-        const csc3d::CSCSolver solver(variable());
-        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
-        std::size_t i = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(solver.solve(c[2 * i], c[2 * i + 1]).shortestIndex);
-            i = (i + 1) % kPairs;
         }
     }
 

@@ -39,22 +39,10 @@
 #include <vector>
 
 using namespace csc3d_bench;
+using csc3d_bench::baseline::BM_Solve_PlaneDependent;
 
 namespace
 {
-    void BM_Solve_PlaneDependent(benchmark::State &state)
-    {
-        const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
-        const std::vector<csc3d::Configuration> c =
-            configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
-        std::size_t i = 0;
-        for (auto _ : state)
-        {
-            benchmark::DoNotOptimize(solver.solve(c[2 * i], c[2 * i + 1]).shortestIndex);
-            i = (i + 1) % kPairs;
-        }
-    }
-
     void checkLoop(benchmark::State &state, const csc3d::World &world, const std::vector<csc3d::CSCPath> &paths)
     {
         if (paths.empty())

@@ -2,19 +2,17 @@
 // exit status, stdout and stderr, and the numbers it prints against docs/method.md appendix A and
 // against the geometry of docs/method.md section 3, recomputed here from the printed values.
 
+#include "CliRun.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -31,63 +29,10 @@ namespace
 {
     constexpr double kPi = 3.14159265358979323846;
 
-    /** What one run of the program produced. */
-    struct CliRun
-    {
-        int status{-1};
-        std::string out;
-        std::string err;
-    };
+    using csc3d_test::CliRun;
 
-    std::string shellQuote(const std::string &s)
-    {
-        std::string q = "'";
-        for (char c : s)
-            q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-        return q + "'";
-    }
-
-    /** Runs csc3d with \e args; stdout through popen, stderr into a temporary file. */
-    CliRun runCli(const std::vector<std::string> &args)
-    {
-        const std::string pattern = (std::filesystem::temp_directory_path() / "csc3d_cli_err_XXXXXX").string();
-        std::vector<char> name(pattern.begin(), pattern.end());
-        name.push_back('\0');
-        const int fd = mkstemp(name.data());
-        if (fd < 0)
-        {
-            ADD_FAILURE() << "mkstemp failed";
-            return {};
-        }
-        close(fd);
-        const std::string errPath(name.data());
-
-        std::string command = shellQuote(CSC3D_CLI_PATH);
-        for (const std::string &a : args)
-            command += " " + shellQuote(a);
-        command += " 2>" + shellQuote(errPath);
-
-        CliRun run;
-        FILE *pipe = popen(command.c_str(), "r");
-        if (!pipe)
-        {
-            ADD_FAILURE() << "popen failed: " << command;
-            std::remove(errPath.c_str());
-            return run;
-        }
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-            run.out.append(buffer, n);
-        const int rc = pclose(pipe);
-        run.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-        std::ifstream errFile(errPath);
-        std::stringstream ss;
-        ss << errFile.rdbuf();
-        run.err = ss.str();
-        std::remove(errPath.c_str());
-        return run;
-    }
+    /** Runs csc3d with \e args. */
+    CliRun runCli(const std::vector<std::string> &args) { return csc3d_test::runProgram(CSC3D_CLI_PATH, args); }
 
     std::string num(double x)
     {

@@ -16,31 +16,40 @@
 #include <limits>
 #include <string>
 
+namespace csc3d_fuzz
+{
+    /** Prints the first line of a failed check's message: where it is and what failed. */
+    inline void printFailedCheck(const char *file, int line, const char *cond)
+    {
+        std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s\n  ", file, line, cond);
+    }
+}  // namespace csc3d_fuzz
+
 /** Stops the run with a message when \e cond is false. */
-#define FUZZ_CHECK(cond, ...)                                                                      \
-    do                                                                                             \
-    {                                                                                              \
-        if (!(cond))                                                                               \
-        {                                                                                          \
-            std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s\n  ", __FILE__, __LINE__, #cond); \
-            std::fprintf(stderr, __VA_ARGS__);                                                     \
-            std::fprintf(stderr, "\n%s\n", csc3d_fuzz::context().c_str());                         \
-            std::abort();                                                                          \
-        }                                                                                          \
+#define FUZZ_CHECK(cond, ...)                                              \
+    do                                                                     \
+    {                                                                      \
+        if (!(cond))                                                       \
+        {                                                                  \
+            csc3d_fuzz::printFailedCheck(__FILE__, __LINE__, #cond);       \
+            std::fprintf(stderr, __VA_ARGS__);                             \
+            std::fprintf(stderr, "\n%s\n", csc3d_fuzz::context().c_str()); \
+            std::abort();                                                  \
+        }                                                                  \
     } while (false)
 
 /** Reports a failed check and goes on, so that one input shows all that is wrong with it;
     csc3d_fuzz::finishInput() then stops the run. */
-#define FUZZ_EXPECT(cond, ...)                                                                     \
-    do                                                                                             \
-    {                                                                                              \
-        if (!(cond))                                                                               \
-        {                                                                                          \
-            std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s\n  ", __FILE__, __LINE__, #cond); \
-            std::fprintf(stderr, __VA_ARGS__);                                                     \
-            std::fprintf(stderr, "\n");                                                            \
-            csc3d_fuzz::failed() = true;                                                           \
-        }                                                                                          \
+#define FUZZ_EXPECT(cond, ...)                                             \
+    do                                                                     \
+    {                                                                      \
+        if (!(cond))                                                       \
+        {                                                                  \
+            csc3d_fuzz::printFailedCheck(__FILE__, __LINE__, #cond);       \
+            std::fprintf(stderr, __VA_ARGS__);                             \
+            std::fprintf(stderr, "\n");                                    \
+            csc3d_fuzz::failed() = true;                                   \
+        }                                                                  \
     } while (false)
 
 namespace csc3d_fuzz

@@ -1,5 +1,6 @@
 // "csc3d plan" end to end: run the built program (CSC3D_CLI_PATH) on mission files and check its
 // exit status, output and files; rebuild every --json piece from its printed numbers.
+#include "CliRun.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/mission/MissionPlanner.h"
 
@@ -25,19 +26,7 @@ using nlohmann::json;
 
 namespace
 {
-    struct CliRun
-    {
-        int status{-1};
-        std::string out, err;
-    };
-
-    std::string quote(const std::string &s)
-    {
-        std::string q = "'";
-        for (char c : s)
-            q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return q + "'";
-    }
+    using csc3d_test::CliRun;
 
     std::string tempName(const char *suffix)
     {
@@ -60,25 +49,9 @@ namespace
     /** Runs "csc3d plan ARGS" with \e env prepended to the command (e.g. "PATH=/x"). */
     CliRun plan(const std::vector<std::string> &args, const std::string &env = "")
     {
-        const std::string err = tempName(".err");
-        std::string command = env.empty() ? "" : env + " ";
-        command += quote(CSC3D_CLI_PATH) + " plan";
-        for (const std::string &a : args)
-            command += " " + quote(a);
-        command += " 2>" + quote(err);
-        CliRun r;
-        FILE *pipe = popen(command.c_str(), "r");
-        if (!pipe)
-            return r;
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-            r.out.append(buffer, n);
-        const int status = pclose(pipe);
-        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.err = slurp(err);
-        std::remove(err.c_str());
-        return r;
+        std::vector<std::string> all{"plan"};
+        all.insert(all.end(), args.begin(), args.end());
+        return csc3d_test::runProgram(CSC3D_CLI_PATH, all, env);
     }
 
     std::string data(const std::string &name) { return std::string(CSC3D_MISSION_TEST_DATA) + "/" + name; }

@@ -9,6 +9,9 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
@@ -27,6 +30,16 @@ namespace csc3d_ompl_test
     using csc3d::ompl::CSCStateSpace;
 
     constexpr double kPi = 3.14159265358979323846;
+
+    /** Sets OMPL's log level to warnings for the whole test binary, so that its informational
+        messages do not drown the test output. */
+    class QuietOmpl : public ::testing::Environment
+    {
+    public:
+        void SetUp() override { ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN); }
+    };
+    /** The QuietOmpl environment, registered once per test binary. */
+    inline const ::testing::Environment *const kQuietOmpl = ::testing::AddGlobalTestEnvironment(new QuietOmpl);
 
     /** The 2 km box every test plans in. */
     inline std::shared_ptr<CSCStateSpace> makeSpace(const csc3d::RadiusModel &model)

@@ -18,13 +18,6 @@ using csc3d::ompl::MotionDirections;
 
 namespace
 {
-    class Quiet : public ::testing::Environment
-    {
-    public:
-        void SetUp() override { ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN); }
-    };
-    const auto *const quiet = ::testing::AddGlobalTestEnvironment(new Quiet);
-
     // A wall: the slab 900 <= x <= 1100 is invalid below z = 1500.
     bool outsideWall(const Eigen::Vector3d &p)
     {

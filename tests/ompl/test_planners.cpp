@@ -55,13 +55,6 @@ using csc3d::ompl::MotionDirections;
 
 namespace
 {
-    class Quiet : public ::testing::Environment
-    {
-    public:
-        void SetUp() override { ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN); }
-    };
-    const auto *const quiet = ::testing::AddGlobalTestEnvironment(new Quiet);
-
     using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
 
     struct PlannerCase
@@ -231,47 +224,46 @@ INSTANTIATE_TEST_SUITE_P(CSCStateSpace, RequiredPlanner, ::testing::ValuesIn(req
 INSTANTIATE_TEST_SUITE_P(Bidirectional, RequiredPlanner, ::testing::ValuesIn(bidirectionalPlanners()),
                          [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
 
+namespace
+{
+    // Solves pc with forward-only checks, up to \e attempts times and until some path edge was
+    // checked only in the direction opposite to the one flown; prints the counts summed over
+    // the attempts into \e total.
+    void auditForwardOnly(const PlannerCase &pc, int attempts, EdgeAudit &total)
+    {
+        for (int attempt = 0; attempt < attempts && total.flownUnchecked == 0; ++attempt)
+        {
+            Problem p(pc, false);
+            ASSERT_EQ(p.directions, MotionDirections::Forward);
+            if (!p.solve(kTimeLimit))
+                continue;
+            const EdgeAudit a = revalidate(p, false);
+            total.flownUnchecked += a.flownUnchecked;
+            total.invalidForward += a.invalidForward;
+            total.edges += a.edges;
+        }
+        std::cout << "[ " << pc.name << ", forward-only checks ] " << total.flownUnchecked << " of "
+                  << total.edges << " path edges were checked only in the opposite direction; "
+                  << total.invalidForward << " of them are not valid forward motions" << std::endl;
+    }
+}  // namespace
+
 // The reason PRM-family planners need MotionDirections::Both: with forward-only checks, PRM*
 // flies some roadmap edges in the direction opposite to the one it checked.
 TEST(DirectionAudit, PRMstarFliesEdgesAgainstTheCheckedDirection)
 {
-    std::size_t unchecked = 0, invalid = 0, edges = 0;
-    for (int attempt = 0; attempt < 6 && unchecked == 0; ++attempt)
-    {
-        Problem p(plannerCase<og::PRMstar>("PRMstar"), false);
-        ASSERT_EQ(p.directions, MotionDirections::Forward);
-        if (!p.solve(kTimeLimit))
-            continue;
-        const EdgeAudit a = revalidate(p, false);
-        unchecked += a.flownUnchecked;
-        invalid += a.invalidForward;
-        edges += a.edges;
-    }
-    std::cout << "[ PRMstar, forward-only checks ] " << unchecked << " of " << edges
-              << " path edges were checked only in the opposite direction; " << invalid
-              << " of them are not valid forward motions" << std::endl;
-    EXPECT_GT(unchecked, 0u);
+    EdgeAudit total;
+    auditForwardOnly(plannerCase<og::PRMstar>("PRMstar"), 6, total);
+    EXPECT_GT(total.flownUnchecked, 0u);
 }
 
 // The same for a bidirectional planner that grows its goal tree away from the goal: with
 // forward-only checks BKPIECE1 returns paths whose goal-side edges were checked backwards.
 TEST(DirectionAudit, BKPIECE1FliesGoalTreeEdgesAgainstTheCheckedDirection)
 {
-    std::size_t unchecked = 0, invalid = 0, edges = 0;
-    for (int attempt = 0; attempt < 4 && unchecked == 0; ++attempt)
-    {
-        Problem p(plannerCase<og::BKPIECE1>("BKPIECE1"), false);
-        if (!p.solve(kTimeLimit))
-            continue;
-        const EdgeAudit a = revalidate(p, false);
-        unchecked += a.flownUnchecked;
-        invalid += a.invalidForward;
-        edges += a.edges;
-    }
-    std::cout << "[ BKPIECE1, forward-only checks ] " << unchecked << " of " << edges
-              << " path edges were checked only in the opposite direction; " << invalid
-              << " of them are not valid forward motions" << std::endl;
-    EXPECT_GT(unchecked, 0u);
+    EdgeAudit total;
+    auditForwardOnly(plannerCase<og::BKPIECE1>("BKPIECE1"), 4, total);
+    EXPECT_GT(total.flownUnchecked, 0u);
 }
 
 // Tree planners check every edge in the direction it is flown, even with forward-only checks:

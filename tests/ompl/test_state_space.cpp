@@ -18,13 +18,6 @@ using csc3d::ompl::CSCConnection;
 
 namespace
 {
-    class Quiet : public ::testing::Environment
-    {
-    public:
-        void SetUp() override { ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN); }
-    };
-    const auto *const quiet = ::testing::AddGlobalTestEnvironment(new Quiet);
-
     // Random states of the space (its own sampler), repeatable.
     struct Sampled
     {

@@ -62,17 +62,38 @@ namespace
         (void)sink;
         return 1e6 * elapsed / (static_cast<double>(rounds) * static_cast<double>(ps.size()));
     }
+    /** A city of \e buildings and 2000 CSC paths through it, both drawn with \e seed in the
+        square of half side \e extent, and the time per path of checking them all. */
+    struct TimedCity
+    {
+        World world;
+        std::vector<CSCPath> paths;
+        double us{0.0};
+    };
+
+    /** Builds and times the TimedCity, prints the time per path, and records it as the test
+        property us_per_path_<buildings>. */
+    TimedCity timeCity(int buildings, double extent, std::uint64_t seed)
+    {
+        std::mt19937_64 rng(seed);
+        TimedCity t;
+        t.world = city(buildings, extent, rng);
+        t.paths = paths(2000, extent, rng);
+        int valid = 0;
+        t.us = microsecondsPerPath(t.world, t.paths, valid);
+        std::printf("%d buildings: %.2f us per CSC path (%zu paths, %d valid)\n", buildings, t.us, t.paths.size(),
+                    valid);
+        ::testing::Test::RecordProperty("us_per_path_" + std::to_string(buildings), std::to_string(t.us));
+        return t;
+    }
 }  // namespace
 
 TEST(Speed, FiveHundredBuildings)
 {
-    std::mt19937_64 rng(1);
-    const World w = city(500, 1000, rng);
-    const std::vector<CSCPath> ps = paths(2000, 1000, rng);
-    int valid = 0;
-    const double us = microsecondsPerPath(w, ps, valid);
-    std::printf("500 buildings: %.2f us per CSC path (%zu paths, %d valid)\n", us, ps.size(), valid);
-    RecordProperty("us_per_path_500", std::to_string(us));
+    const TimedCity t = timeCity(500, 1000, 1);
+    const World &w = t.world;
+    const std::vector<CSCPath> &ps = t.paths;
+    const double us = t.us;
     // the valid paths alone: every piece is checked to the end
     std::vector<CSCPath> free;
     for (const CSCPath &p : ps)
@@ -91,13 +112,7 @@ TEST(Speed, FiveHundredBuildings)
 
 TEST(Speed, TwoThousandBuildings)
 {
-    std::mt19937_64 rng(2);
-    const World w = city(2000, 2000, rng);
-    const std::vector<CSCPath> ps = paths(2000, 2000, rng);
-    int valid = 0;
-    const double us = microsecondsPerPath(w, ps, valid);
-    std::printf("2000 buildings: %.2f us per CSC path (%zu paths, %d valid)\n", us, ps.size(), valid);
-    RecordProperty("us_per_path_2000", std::to_string(us));
+    const double us = timeCity(2000, 2000, 2).us;
 #ifdef NDEBUG
     EXPECT_LT(us, 400.0);
 #endif
