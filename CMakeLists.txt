@@ -30,8 +30,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(cmake/csc3dAddLibrary.cmake)
 
-# The libraries (src/core, src/world, src/ompl, src/world_ompl, src/mission) and the program
-# (src/cli).
+# The layers, each after those it needs: src/<layer> builds it (a library csc3d::<layer>; cli
+# the program) and tests/<layer> tests it.
+set(CSC3D_LAYERS core world ompl world_ompl mission cli)
 add_subdirectory(src)
 
 if(CSC3D_BUILD_TESTS)

@@ -1,16 +1,10 @@
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/csc3d DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
 
-# The geometry core (Eigen only): see src/core.
-add_subdirectory(core)
-# The command-line program.
-add_subdirectory(cli)
-
-# The collision world (FCL) and mission files: see src/world.
-add_subdirectory(world)
-# The OMPL plugin: see src/ompl.
-add_subdirectory(ompl)
-# The OMPL validity checker of the world (header-only; needs both): see src/world_ompl.
-add_subdirectory(world_ompl)
-# Waypoint missions (the planner and its reports): see src/mission.
-add_subdirectory(mission)
+# core: the geometry core (Eigen only). world: the collision world (FCL) and mission files.
+# ompl: the OMPL plugin. world_ompl: the OMPL validity checker of a world (header-only; built
+# when world and ompl are). mission: waypoint missions, the planner and its reports. cli: the
+# command-line program.
+foreach(layer IN LISTS CSC3D_LAYERS)
+  add_subdirectory(${layer})
+endforeach()

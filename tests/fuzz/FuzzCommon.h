@@ -16,41 +16,25 @@
 #include <limits>
 #include <string>
 
-namespace csc3d_fuzz
-{
-    /** Prints the first line of a failed check's message: where it is and what failed. */
-    inline void printFailedCheck(const char *file, int line, const char *cond)
-    {
-        std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s\n  ", file, line, cond);
-    }
-}  // namespace csc3d_fuzz
+/** The body of FUZZ_CHECK and FUZZ_EXPECT: when \e cond is false, prints where and what failed
+    and the message, then calls \e onFailure. */
+#define CSC3D_FUZZ_FAILED_CHECK_(cond, onFailure, ...)                                             \
+    do                                                                                             \
+    {                                                                                              \
+        if (!(cond))                                                                               \
+        {                                                                                          \
+            std::fprintf(stderr, "FUZZ_CHECK failed at %s:%d: %s\n  ", __FILE__, __LINE__, #cond); \
+            std::fprintf(stderr, __VA_ARGS__);                                                     \
+            onFailure;                                                                             \
+        }                                                                                          \
+    } while (false)
 
 /** Stops the run with a message when \e cond is false. */
-#define FUZZ_CHECK(cond, ...)                                              \
-    do                                                                     \
-    {                                                                      \
-        if (!(cond))                                                       \
-        {                                                                  \
-            csc3d_fuzz::printFailedCheck(__FILE__, __LINE__, #cond);       \
-            std::fprintf(stderr, __VA_ARGS__);                             \
-            std::fprintf(stderr, "\n%s\n", csc3d_fuzz::context().c_str()); \
-            std::abort();                                                  \
-        }                                                                  \
-    } while (false)
+#define FUZZ_CHECK(cond, ...) CSC3D_FUZZ_FAILED_CHECK_(cond, csc3d_fuzz::stopWithContext(), __VA_ARGS__)
 
 /** Reports a failed check and goes on, so that one input shows all that is wrong with it;
     csc3d_fuzz::finishInput() then stops the run. */
-#define FUZZ_EXPECT(cond, ...)                                             \
-    do                                                                     \
-    {                                                                      \
-        if (!(cond))                                                       \
-        {                                                                  \
-            csc3d_fuzz::printFailedCheck(__FILE__, __LINE__, #cond);       \
-            std::fprintf(stderr, __VA_ARGS__);                             \
-            std::fprintf(stderr, "\n");                                    \
-            csc3d_fuzz::failed() = true;                                   \
-        }                                                                  \
-    } while (false)
+#define FUZZ_EXPECT(cond, ...) CSC3D_FUZZ_FAILED_CHECK_(cond, csc3d_fuzz::markFailed(), __VA_ARGS__)
 
 namespace csc3d_fuzz
 {
@@ -66,6 +50,20 @@ namespace csc3d_fuzz
     {
         static bool f = false;
         return f;
+    }
+
+    /** Ends a failed FUZZ_CHECK's message with the context and stops the run. */
+    [[noreturn]] inline void stopWithContext()
+    {
+        std::fprintf(stderr, "\n%s\n", context().c_str());
+        std::abort();
+    }
+
+    /** Ends a failed FUZZ_EXPECT's message and marks the input as failed. */
+    inline void markFailed()
+    {
+        std::fprintf(stderr, "\n");
+        failed() = true;
     }
 
     /** Stops the run (printing the context) when a FUZZ_EXPECT failed on this input. With
