@@ -1,6 +1,7 @@
 # The installed CMake package: find_package(csc3d CONFIG REQUIRED [COMPONENTS core ompl ...]) then
 # link csc3d::core (the geometry core, needs Eigen), csc3d::ompl (the OMPL plugin, brings OMPL's
-# include directories and libraries), csc3d::world, csc3d::world_ompl or csc3d::mission (the
+# include directories and libraries), csc3d::world, csc3d::world_ompl, csc3d::mission or
+# csc3d::report (the
 # components are listed in cmake/csc3dConfig.cmake.in; each library is made by
 # csc3d_add_library(), cmake/csc3dAddLibrary.cmake). Included at the end of the top-level CMakeLists.txt,
 # after every target of the export set csc3dTargets has been defined.
@@ -11,7 +12,7 @@ set(CSC3D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/csc3d CACHE STRING
 
 # Which optional components this build installs (the config re-finds their dependencies:
 # the libraries are static, so even private dependencies are needed at link time).
-foreach(_csc3d_comp ompl world world_ompl mission)
+foreach(_csc3d_comp ompl world world_ompl mission report)
   string(TOUPPER ${_csc3d_comp} _csc3d_COMP)
   if(TARGET csc3d_${_csc3d_comp})
     set(CSC3D_PACKAGE_HAS_${_csc3d_COMP} TRUE)

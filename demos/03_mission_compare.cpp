@@ -9,7 +9,7 @@
 // the variable-radius plan, then the lengths of both plans per segment with the saving. With
 // --plot DIR, a picture of each mission (both paths) is written to DIR/<mission>.png.
 #include "csc3d/world/Mission.h"
-#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/report/MissionOutput.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <cstdio>

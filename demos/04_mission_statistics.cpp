@@ -14,7 +14,7 @@
 // path is shorter, and the share where a path was found at all (each model). With --plot, a
 // histogram of the savings of both sets is drawn with gnuplot.
 #include "csc3d/CSCSolver.h"
-#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/report/MissionOutput.h"
 
 #include <algorithm>
 #include <chrono>

@@ -15,14 +15,14 @@ if(TARGET csc3d_ompl)
 endif()
 # --- end of the csc3d::ompl demo ----------------------------------------------------------------
 
-# --- csc3d::mission demos (waypoint missions) ---------------------------------------------------
+# --- csc3d::mission demos (waypoint missions, their reports by csc3d::report) --------------------
 # demo_03_mission_compare: the shipped missions (a)-(e) and the tour, variable against fixed radius.
 # demo_04_mission_statistics: the saving over 10,000 random pairs (well separated and close).
 # demo_05_mission_planners: which stock planner the last fallback uses, by measurement.
-if(TARGET csc3d_mission)
+if(TARGET csc3d_report)
   foreach(_csc3d_demo 03_mission_compare 04_mission_statistics 05_mission_planners)
     add_executable(demo_${_csc3d_demo} ${_csc3d_demo}.cpp)
-    target_link_libraries(demo_${_csc3d_demo} PRIVATE csc3d::mission)
+    target_link_libraries(demo_${_csc3d_demo} PRIVATE csc3d::mission csc3d::report)
     target_compile_definitions(demo_${_csc3d_demo} PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
     set_target_properties(demo_${_csc3d_demo} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   endforeach()

@@ -43,7 +43,7 @@ cmake -S . -B "$build" -DCSC3D_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   { cat "$build/configure.log" >&2; exit 1; }
 
 # the test binaries this build defines, less the planner tests (see above)
-wanted=(test_core test_cli test_world test_world_ompl test_ompl test_mission test_mission_cli)
+wanted=(test_core test_cli test_world test_world_ompl test_ompl test_mission test_report test_mission_cli)
 available=$(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p')
 targets=()
 for t in "${wanted[@]}"; do

@@ -3,8 +3,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/csc3d DESTINATION ${CMAKE_INSTAL
 
 # core: the geometry core (Eigen only). world: the collision world (FCL) and mission files.
 # ompl: the OMPL plugin. world_ompl: the OMPL validity checker of a world (header-only; built
-# when world and ompl are). mission: waypoint missions, the planner and its reports. cli: the
-# command-line program.
+# when world and ompl are). mission: waypoint missions, the planner and its fallbacks. report: the
+# reports of a mission (tables, CSV, pictures). cli: the command-line program.
 foreach(layer IN LISTS CSC3D_LAYERS)
   add_subdirectory(${layer})
 endforeach()

@@ -4,7 +4,7 @@
 #include "Arguments.h"
 #include "Json.h"
 
-#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/report/MissionOutput.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,15 +1,13 @@
 # csc3d::mission (waypoint missions, docs/method.md section 10).
 #
 # MissionPlanner: for each pair of waypoints the shortest clear CSC variant, the other variants,
-# a wider turn, then (with OMPL) a stock planner in the CSC state space; and the reports of a
-# mission: the table, the fixed-radius comparison, CSV samples and the gnuplot picture. Without
-# the OMPL plugin (CSC3D_WITH_OMPL=OFF) the library is built without the planner fallback.
+# a wider turn, then (with OMPL) a stock planner in the CSC state space. Without the OMPL plugin
+# (CSC3D_WITH_OMPL=OFF) the library is built without the planner fallback. The reports of a
+# mission are csc3d::report (src/report).
 csc3d_add_library(NAME mission
   SOURCES
     MissionPlanner.cpp
     PieceFinder.cpp
-    MissionText.cpp
-    MissionPlot.cpp
   PUBLIC_LINKS csc3d_world csc3d_core)
 if(TARGET csc3d_world_ompl)
   target_sources(csc3d_mission PRIVATE PlannerFallback.cpp)

@@ -16,7 +16,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(CSC3D_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-set(CSC3D_FUZZ_LIBRARIES csc3d_core csc3d_cli csc3d_world csc3d_mission)
+set(CSC3D_FUZZ_LIBRARIES csc3d_core csc3d_cli csc3d_world csc3d_mission csc3d_report)
 foreach(lib IN LISTS CSC3D_FUZZ_LIBRARIES)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)

@@ -1,12 +1,13 @@
 # Mission tests: the planner and its fallbacks against an independent brute force (with the
-# world tests' helpers, tests/world/WorldTestUtil.h), the reports, and "csc3d plan" end to end.
+# world tests' helpers, tests/world/WorldTestUtil.h), and "csc3d plan" end to end (the reports
+# themselves: tests/report).
 # The planner runs are limited to 1.5 s each (most take a few tens of milliseconds).
 if(NOT TARGET csc3d_mission)
   return()
 endif()
 
 csc3d_add_test(test_mission
-  SOURCES test_planner.cpp test_output.cpp
+  SOURCES test_planner.cpp
   LIBS csc3d::mission csc3d::world csc3d::core)
 target_include_directories(test_mission PRIVATE ${PROJECT_SOURCE_DIR}/tests/world)
 target_compile_definitions(test_mission PRIVATE

@@ -4,7 +4,7 @@
 /** \file
     \brief Reports of a planned mission for people: the per-segment table, the comparison of the
     variable- and fixed-radius paths, points along the path as CSV, and a gnuplot picture.
-    Part of csc3d::mission. */
+    Part of csc3d::report, which the command line and the demos use; the planner does not. */
 
 #include "csc3d/world/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"

@@ -1,5 +1,5 @@
 // The gnuplot picture of a mission: a 3D view, a top view and a side view.
-#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/report/MissionOutput.h"
 
 #include <algorithm>
 #include <cmath>

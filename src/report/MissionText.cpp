@@ -1,5 +1,5 @@
 // The per-segment table, the comparison table and the CSV samples of a mission report.
-#include "csc3d/mission/MissionOutput.h"
+#include "csc3d/report/MissionOutput.h"
 
 #include <algorithm>
 #include <cmath>
