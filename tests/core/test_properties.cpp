@@ -16,11 +16,11 @@ namespace
 {
     const double kPitch60 = 60.0 * 3.14159265358979323846 / 180.0;
 
-    // Beyond 4 rv docs/method.md section 7 assures a common tangent, but not one of every variant: near a
-    // half turn (x close to -v) the short and the long arc swap roles, and a pair can have a
-    // short-short path and no short-long one, or the reverse. So: every pair has an ok variant,
-    // and a variant refused is checked against the independent search, which must find no root
-    // for it either.
+    // Beyond 4 rv a common tangent is assured (docs/method.md section 7), but not one of every
+    // variant: near a half turn (x close to -v) the short and the long arc swap roles, and a pair
+    // can have a short-short path and no short-long one, or the reverse. So: every pair has an ok
+    // variant, and a variant refused is checked against the independent search, which must find
+    // no root for it either.
     void propertiesOverRandomPairs(const RadiusModel &model, int pairs, std::uint64_t seed, double rv)
     {
         std::mt19937_64 rng(seed);
