@@ -6,9 +6,9 @@
 #include "BenchCommon.h"
 
 #include "csc3d/Configuration.h"
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 #include "csc3d/Vehicle.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <Eigen/Core>

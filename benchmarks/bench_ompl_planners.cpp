@@ -26,13 +26,13 @@
 // FCLValidityChecker); roadmap planners get motions checked in both directions.
 #include "BenchProblems.h"
 
-#include "csc3d/Mission.h"
+#include "csc3d/world/Mission.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
-#include "csc3d/World.h"
+#include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Compat.h"
-#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/Setup.h"
 
 #include <ompl/base/ScopedState.h>

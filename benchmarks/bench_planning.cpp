@@ -19,7 +19,7 @@
 #include "BenchProblems.h"
 
 #include "csc3d/ompl/CSCStateSpace.h"
-#include "csc3d/ompl/FCLValidityChecker.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 #include "csc3d/ompl/Setup.h"
 

@@ -1,20 +1,18 @@
 // End-to-end tests of the csc3d program: run the built binary (CSC3D_CLI_PATH) and check its
-// exit status, stdout and stderr, and the numbers it prints against reference-cases.md and
-// against the geometry of SPEC section 3, recomputed here from the printed values.
+// exit status, stdout and stderr, and the numbers it prints against docs/method.md appendix A and
+// against the geometry of docs/method.md section 3, recomputed here from the printed values.
+
+#include "CliRun.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -31,63 +29,10 @@ namespace
 {
     constexpr double kPi = 3.14159265358979323846;
 
-    /** What one run of the program produced. */
-    struct CliRun
-    {
-        int status{-1};
-        std::string out;
-        std::string err;
-    };
+    using csc3d_test::CliRun;
 
-    std::string shellQuote(const std::string &s)
-    {
-        std::string q = "'";
-        for (char c : s)
-            q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-        return q + "'";
-    }
-
-    /** Runs csc3d with \e args; stdout through popen, stderr into a temporary file. */
-    CliRun runCli(const std::vector<std::string> &args)
-    {
-        const std::string pattern = (std::filesystem::temp_directory_path() / "csc3d_cli_err_XXXXXX").string();
-        std::vector<char> name(pattern.begin(), pattern.end());
-        name.push_back('\0');
-        const int fd = mkstemp(name.data());
-        if (fd < 0)
-        {
-            ADD_FAILURE() << "mkstemp failed";
-            return {};
-        }
-        close(fd);
-        const std::string errPath(name.data());
-
-        std::string command = shellQuote(CSC3D_CLI_PATH);
-        for (const std::string &a : args)
-            command += " " + shellQuote(a);
-        command += " 2>" + shellQuote(errPath);
-
-        CliRun run;
-        FILE *pipe = popen(command.c_str(), "r");
-        if (!pipe)
-        {
-            ADD_FAILURE() << "popen failed: " << command;
-            std::remove(errPath.c_str());
-            return run;
-        }
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-            run.out.append(buffer, n);
-        const int rc = pclose(pipe);
-        run.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-        std::ifstream errFile(errPath);
-        std::stringstream ss;
-        ss << errFile.rdbuf();
-        run.err = ss.str();
-        std::remove(errPath.c_str());
-        return run;
-    }
+    /** Runs csc3d with \e args. */
+    CliRun runCli(const std::vector<std::string> &args) { return csc3d_test::runProgram(CSC3D_CLI_PATH, args); }
 
     std::string num(double x)
     {
@@ -123,12 +68,12 @@ namespace
         return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
     }
 
-    /** The default vehicle of SPEC section 1. */
+    /** The default vehicle of docs/method.md section 1. */
     constexpr double kVa = 15.0, kEta = 1.2002, kG = 9.81;
     const double kRv = kVa * kVa / (kG * (kEta - 1.0));
     const double kRh = kVa * kVa / (kG * std::sqrt(kEta * kEta - 1.0));
 
-    /** r(psi) of SPEC section 1 for the plane with unit normal u. */
+    /** r(psi) of docs/method.md section 1 for the plane with unit normal u. */
     double radiusForNormal(const Eigen::Vector3d &u, double va = kVa, double eta = kEta, double g = kG)
     {
         const double s = std::min(1.0, std::hypot(u.x(), u.y()));  // sin(psi), psi = acos(|u.z|)
@@ -161,7 +106,7 @@ namespace
         }
     }
 
-    /** Checks one printed variant against the geometry of SPEC section 3, using only the
+    /** Checks one printed variant against the geometry of docs/method.md section 3, using only the
         printed numbers: theta = acos(v . x), tangent points from the chord formula, closure
         P1 + S x = P2, centres at distance r from both ends of each arc, length a1 + S + a2, and,
         for plane-dependent radii, r = r(psi) of each arc's plane. */
@@ -266,7 +211,7 @@ namespace
         EXPECT_EQ(j.contains("samples"), withSamples);
     }
 
-    /** One row of reference-cases.md. */
+    /** One row of docs/method.md appendix A. */
     struct Row
     {
         const char *variant;
@@ -505,7 +450,7 @@ TEST(CliEndToEnd, GivenRadii)
 
 TEST(CliEndToEnd, VehicleOptions)
 {
-    // A faster vehicle with a larger load factor: rh, rv and the radii follow SPEC section 1.
+    // A faster vehicle with a larger load factor: rh, rv and the radii follow docs/method.md section 1.
     const Problem &pb = caseB().problem;
     const double va = 22.0, eta = 1.5, g = 9.80665;
     const json j = parseRun(runCli({"solve", "--start", config(pb.p0, pb.v1), "--goal", config(pb.pf, pb.v2),
@@ -642,7 +587,7 @@ TEST(CliEndToEnd, DegenerateInputGivesValidJson)
 
 TEST(CliEndToEnd, CloseConfigurationsAreFlagged)
 {
-    // Closer than 4 rv: the program says so (SPEC section 4).
+    // Closer than 4 rv: the program says so (docs/method.md section 7).
     const json near = parseRun(runCli({"solve", "--start", "0,0,0,1,0,0", "--goal", "200,100,0,1,0,0", "--json"}));
     checkKeys(near, false);
     EXPECT_EQ(near["existence_assured"], false);

@@ -4,11 +4,11 @@
 /** \file
     \brief Reports of a planned mission for people: the per-segment table, the comparison of the
     variable- and fixed-radius paths, points along the path as CSV, and a gnuplot picture.
-    Part of csc3d::mission. */
+    Part of csc3d::report, which the command line and the demos use; the planner does not. */
 
-#include "csc3d/Mission.h"
-#include "csc3d/MissionPlanner.h"
-#include "csc3d/World.h"
+#include "csc3d/world/Mission.h"
+#include "csc3d/mission/MissionPlanner.h"
+#include "csc3d/world/World.h"
 
 #include <ostream>
 #include <stdexcept>
