@@ -28,7 +28,8 @@ namespace csc3d
 
         /** \brief Building or plain cylinder. */
         Kind kind{Kind::Cylinder};
-        /** \brief Name, as reported by path checks ("tower-a"). */
+        /** \brief Name, as reports show it ("tower-a"); any text, even a word such as
+            "ground" (path checks report the obstacle's index, not its name). */
         std::string name;
         /** \brief Centre (x, y) of the base on the ground. */
         Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
@@ -104,9 +105,9 @@ namespace csc3d
         double minAltitude() const { return minAltitude_; }
         /** \brief The lowest valid z: max(0, minAltitude()). */
         double floor() const { return minAltitude_ > 0.0 ? minAltitude_ : 0.0; }
-        /** \brief What a path below the floor hits: "min_altitude" when a positive minimum
-            altitude is set, "ground" otherwise. */
-        const char *floorName() const { return minAltitude_ > 0.0 ? "min_altitude" : "ground"; }
+        /** \brief What a path below the floor hits: HitKind::MinAltitude when a positive
+            minimum altitude is set, HitKind::Ground otherwise. */
+        HitKind floorKind() const { return minAltitude_ > 0.0 ? HitKind::MinAltitude : HitKind::Ground; }
 
         /** \brief Adds a building with a square base of side \e side centred at \e centre,
             \e height tall, enclosed by a cylinder of radius side / sqrt(2) + margin. Returns its
@@ -132,9 +133,15 @@ namespace csc3d
         /** \brief True when \e p is valid: not in (or touching) an obstacle, not below the
             floor, inside the bounds. */
         bool isStateValid(const Eigen::Vector3d &p) const;
-        /** \brief Why \e p is invalid: an obstacle's name, "ground", "min_altitude" or
-            "bounds"; empty when \e p is valid. */
-        std::string collidingWith(const Eigen::Vector3d &p) const;
+        /** \brief Why \e p is invalid: an obstacle (with its index), the ground, the minimum
+            altitude or the bounds (a non-finite \e p is out of bounds); HitKind::None when \e p
+            is valid. */
+        Hit collidingWith(const Eigen::Vector3d &p) const;
+        /** \brief How reports name what was hit: the obstacle's name for HitKind::Obstacle
+            (with a valid \e obstacle index), hitKindName(\e kind) otherwise. */
+        std::string hitName(HitKind kind, int obstacle = -1) const;
+        /** \brief hitName() of \e hit's kind and obstacle. */
+        std::string hitName(const Hit &hit) const { return hitName(hit.kind, hit.obstacle); }
         /** \brief Signed clearance of \e p: the Euclidean distance to the nearest invalid
             region (obstacles, the floor, the faces of the bounds), computed analytically for the
             candidates found by the FCL broad phase; negative inside an obstacle, below the floor
@@ -154,8 +161,8 @@ namespace csc3d
             kTolerance + 2e-10 m (or beyond the floor or bounds by kTolerance). Candidates come
             from the FCL broad phase (the bounding box of each piece); the tests are analytic
             (PathCollisionChecker.h). A path that is not ok() is reported invalid at length 0,
-            piece 0, with obstacle "unsolved path"; one with non-finite fields with
-            "non-finite path". */
+            piece 0, with HitKind::UnsolvedPath; one with non-finite fields with
+            HitKind::NonFinitePath. */
         PathCheckResult checkPath(const CSCPath &path) const;
         /** \brief Exact check of every point of one arc; lengths are measured along the arc and
             the piece is 0. */

@@ -175,7 +175,7 @@ namespace csc3d
             const PathCheckResult r = mp.world_->checkPath(path);
             if (r.valid)
                 return std::string();
-            return "hits " + r.obstacle + " at s = " + metres(r.firstInvalidLength);
+            return "hits " + mp.world_->hitName(r.hit, r.obstacle) + " at s = " + metres(r.firstInvalidLength);
         }
 
         static void finish(SegmentReport &r, SegmentMethod method, std::vector<CSCPath> pieces)
@@ -272,14 +272,14 @@ namespace csc3d
         // Waypoints that are themselves invalid cannot be joined at all.
         for (const Waypoint *w : {&from, &to})
         {
-            const std::string what = world_->collidingWith(w->configuration.position);
-            if (!what.empty())
+            const Hit what = world_->collidingWith(w->configuration.position);
+            if (what)
             {
                 r.failure = label + ": waypoint " + w->name + " is not a valid position (" +
-                            (what == "bounds"         ? std::string("outside the bounds")
-                             : what == "ground"       ? std::string("below the ground")
-                             : what == "min_altitude" ? std::string("below the minimum altitude")
-                                                      : "inside " + what) +
+                            (what.kind == HitKind::Obstacle      ? "inside " + world_->hitName(what)
+                             : what.kind == HitKind::Ground      ? std::string("below the ground")
+                             : what.kind == HitKind::MinAltitude ? std::string("below the minimum altitude")
+                                                                 : std::string("outside the bounds")) +
                             ")";
                 return done();
             }

@@ -364,24 +364,23 @@ namespace csc3d
                         const double deg = M_PI / 180.0;
                         w.configuration = Configuration::fromHeadingPitch(p, heading * deg, pitch * deg);
                     }
-                    const std::string hit = m.world.collidingWith(p);
-                    if (!hit.empty())
+                    const Hit hit = m.world.collidingWith(p);
+                    if (hit)
                     {
                         std::ostringstream s;
                         s << c << ": position (" << p.x() << ", " << p.y() << ", " << p.z() << ") ";
-                        if (hit == "ground")
+                        if (hit.kind == HitKind::Ground)
                             s << "is below the ground";
-                        else if (hit == "min_altitude")
+                        else if (hit.kind == HitKind::MinAltitude)
                             s << "is below the minimum altitude " << m.world.minAltitude() << " m";
-                        else if (hit == "bounds")
-                            s << "is outside the world bounds";
-                        else
+                        else if (hit.kind == HitKind::Obstacle)
                         {
-                            const Obstacle *o = m.world.findObstacle(hit);
-                            s << "is inside "
-                              << (o && o->kind == Obstacle::Kind::Building ? "building '" : "cylinder '") << hit
-                              << "'";
+                            const Obstacle &o = m.world.obstacles()[static_cast<std::size_t>(hit.obstacle)];
+                            s << "is inside " << (o.kind == Obstacle::Kind::Building ? "building '" : "cylinder '")
+                              << o.name << "'";
                         }
+                        else
+                            s << "is outside the world bounds";
                         fail(pn, s.str());
                     }
                     m.waypoints.push_back(std::move(w));

@@ -77,16 +77,58 @@ namespace csc3d
             return fcl::CollisionObjectd(box, tf);
         }
 
-        void keepFirst(PathCheckResult &r, double s, int piece, const std::string &what)
+        void keepFirst(PathCheckResult &r, double s, int piece, Hit what)
         {
             if (s < r.firstInvalidLength)
             {
                 r.valid = false;
                 r.firstInvalidLength = s;
                 r.piece = piece;
-                r.obstacle = what;
+                r.hit = what.kind;
+                r.obstacle = what.obstacle;
             }
         }
+
+        /** The first hit along a piece: the smallest arc length offered and what is there. */
+        struct FirstHit
+        {
+            double best{kInf};
+            Hit what;
+            void keep(double s, Hit hit)
+            {
+                if (s < best)
+                {
+                    best = s;
+                    what = hit;
+                }
+            }
+        };
+    }  // namespace
+
+    const char *hitKindName(HitKind kind)
+    {
+        switch (kind)
+        {
+            case HitKind::None:
+                return "none";
+            case HitKind::Obstacle:
+                return "obstacle";
+            case HitKind::Ground:
+                return "ground";
+            case HitKind::MinAltitude:
+                return "min_altitude";
+            case HitKind::Bounds:
+                return "bounds";
+            case HitKind::UnsolvedPath:
+                return "unsolved path";
+            case HitKind::NonFinitePath:
+                break;
+        }
+        return "non-finite path";
+    }
+
+    namespace
+    {
     }  // namespace
 
     // ---------------------------------------------------------------------------------------
@@ -310,25 +352,32 @@ namespace csc3d
         return out;
     }
 
-    std::string World::collidingWith(const Eigen::Vector3d &p) const
+    Hit World::collidingWith(const Eigen::Vector3d &p) const
     {
         if (!p.allFinite())
-            return "bounds";
+            return {HitKind::Bounds};
         if (p.z() < floor() - kTolerance)
-            return floorName();
+            return {floorKind()};
         for (int k = 0; k < 3; ++k)
             if (p[k] < lo_[k] - kTolerance || p[k] > hi_[k] + kTolerance)
-                return "bounds";
+                return {HitKind::Bounds};
         const double g = kTolerance + kBroadPhaseSlack;
         for (int i : candidates(p.array() - g, p.array() + g))
             if (obstacles_[static_cast<std::size_t>(i)].contains(p, kTolerance))
-                return obstacles_[static_cast<std::size_t>(i)].name;
-        return std::string();
+                return {HitKind::Obstacle, i};
+        return {};
+    }
+
+    std::string World::hitName(HitKind kind, int obstacle) const
+    {
+        if (kind == HitKind::Obstacle && obstacle >= 0 && static_cast<std::size_t>(obstacle) < obstacles_.size())
+            return obstacles_[static_cast<std::size_t>(obstacle)].name;
+        return hitKindName(kind);
     }
 
     bool World::isStateValid(const Eigen::Vector3d &p) const
     {
-        return collidingWith(p).empty();
+        return !collidingWith(p);
     }
 
     double World::obstacleDistance(const Eigen::Vector3d &p, int *nearest) const
@@ -359,21 +408,13 @@ namespace csc3d
 
     void World::checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r) const
     {
-        double best = kInf;
-        std::string what;
-        auto keep = [&](double s, const std::string &name) {
-            if (s < best)
-            {
-                best = s;
-                what = name;
-            }
-        };
-        keep(firstArcBelow(arc, 2, floor() - kTolerance), floorName());
+        FirstHit first;
+        first.keep(firstArcBelow(arc, 2, floor() - kTolerance), {floorKind()});
         if (hasBounds_)
             for (int k = 0; k < 3; ++k)
             {
-                keep(firstArcBelow(arc, k, lo_[k] - kTolerance), "bounds");
-                keep(firstArcAbove(arc, k, hi_[k] + kTolerance), "bounds");
+                first.keep(firstArcBelow(arc, k, lo_[k] - kTolerance), {HitKind::Bounds});
+                first.keep(firstArcAbove(arc, k, hi_[k] + kTolerance), {HitKind::Bounds});
             }
         if (!obstacles_.empty())
         {
@@ -383,25 +424,17 @@ namespace csc3d
             for (int i : candidates(lo.array() - g, hi.array() + g))
             {
                 const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
-                keep(firstArcHit(arc, o, kTolerance, best), o.name);
+                first.keep(firstArcHit(arc, o, kTolerance, first.best), {HitKind::Obstacle, i});
             }
         }
-        if (best < kInf)
-            keepFirst(r, offset + best, piece, what);
+        if (first.best < kInf)
+            keepFirst(r, offset + first.best, piece, first.what);
     }
 
     void World::checkSegmentPiece(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double len, int piece,
                                   double offset, PathCheckResult &r) const
     {
-        double best = kInf;
-        std::string what;
-        auto keep = [&](double s, const std::string &name) {
-            if (s < best)
-            {
-                best = s;
-                what = name;
-            }
-        };
+        FirstHit first;
         // Planes: a.k + t d.k crosses a level.
         auto below = [&](int k, double level) {
             if (a[k] < level)
@@ -425,12 +458,12 @@ namespace csc3d
             }
             return kInf;
         };
-        keep(below(2, floor() - kTolerance), floorName());
+        first.keep(below(2, floor() - kTolerance), {floorKind()});
         if (hasBounds_)
             for (int k = 0; k < 3; ++k)
             {
-                keep(below(k, lo_[k] - kTolerance), "bounds");
-                keep(above(k, hi_[k] + kTolerance), "bounds");
+                first.keep(below(k, lo_[k] - kTolerance), {HitKind::Bounds});
+                first.keep(above(k, hi_[k] + kTolerance), {HitKind::Bounds});
             }
         if (!obstacles_.empty())
         {
@@ -439,11 +472,11 @@ namespace csc3d
             for (int i : candidates(a.cwiseMin(b).array() - g, a.cwiseMax(b).array() + g))
             {
                 const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
-                keep(firstSegmentHit(a, d, len, o, kTolerance, best), o.name);
+                first.keep(firstSegmentHit(a, d, len, o, kTolerance, first.best), {HitKind::Obstacle, i});
             }
         }
-        if (best < kInf)
-            keepFirst(r, offset + best, piece, what);
+        if (first.best < kInf)
+            keepFirst(r, offset + first.best, piece, first.what);
     }
 
     PathCheckResult World::checkArc(const CircularArc &arc) const
@@ -452,7 +485,7 @@ namespace csc3d
         if (!arc.centre.allFinite() || !arc.radial.allFinite() || !arc.startTangent.allFinite() ||
             !finite(arc.radius) || !finite(arc.angle))
         {
-            keepFirst(r, 0.0, 0, "non-finite path");
+            keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
             return r;
         }
         checkArcPiece(arc, 0, 0.0, r);
@@ -464,7 +497,7 @@ namespace csc3d
         PathCheckResult r;
         if (!a.allFinite() || !b.allFinite())
         {
-            keepFirst(r, 0.0, 0, "non-finite path");
+            keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
             return r;
         }
         const Eigen::Vector3d ab = b - a;
@@ -479,7 +512,7 @@ namespace csc3d
         PathCheckResult r;
         if (!path.ok())
         {
-            keepFirst(r, 0.0, 0, "unsolved path");
+            keepFirst(r, 0.0, 0, {HitKind::UnsolvedPath});
             return r;
         }
         const CircularArc &a1 = path.arc1, &a2 = path.arc2;
@@ -489,7 +522,7 @@ namespace csc3d
                                 path.direction.allFinite() && finite(path.straight);
         if (!finiteArcs)
         {
-            keepFirst(r, 0.0, 0, "non-finite path");
+            keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
             return r;
         }
         const double l1 = a1.length();

@@ -64,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         FUZZ_CHECK(unit(w.configuration.direction), "waypoint '%s' has a direction of norm %.17g", w.name.c_str(),
                    w.configuration.direction.norm());
         FUZZ_CHECK(m.world.isStateValid(w.configuration.position), "waypoint '%s' was accepted inside '%s'",
-                   w.name.c_str(), m.world.collidingWith(w.configuration.position).c_str());
+                   w.name.c_str(), m.world.hitName(m.world.collidingWith(w.configuration.position)).c_str());
         FUZZ_CHECK(m.findWaypoint(w.name) != nullptr, "findWaypoint('%s') fails", w.name.c_str());
     }
     FUZZ_CHECK(m.configurations().size() == m.waypoints.size(), "configurations() has the wrong size");

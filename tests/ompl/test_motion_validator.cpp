@@ -68,7 +68,8 @@ namespace
                     r.valid = false;
                     r.firstInvalidLength = s;
                     r.piece = path.pieceAt(s);
-                    r.obstacle = "wall";
+                    r.hit = csc3d::HitKind::Obstacle;
+                    r.obstacle = 0;
                     return r;
                 }
             }

@@ -34,9 +34,9 @@ namespace csc3d_world_test
         else
         {
             ++t.invalid;
-            if (r.obstacle == "ground" || r.obstacle == "min_altitude")
+            if (r.hit == csc3d::HitKind::Ground || r.hit == csc3d::HitKind::MinAltitude)
                 ++t.floor;
-            else if (r.obstacle == "bounds")
+            else if (r.hit == csc3d::HitKind::Bounds)
                 ++t.bounds;
             else
                 ++t.obstacle;
@@ -47,7 +47,7 @@ namespace csc3d_world_test
             // (A)
             ASSERT_FALSE(r.valid) << label << ": sample at s = " << b.first << " is inside " << b.what
                                   << " but the path was called free";
-            ASSERT_LE(r.firstInvalidLength, b.first + 1e-6) << label << " (" << r.obstacle << " vs " << b.what << ")";
+            ASSERT_LE(r.firstInvalidLength, b.first + 1e-6) << label << " (" << w.hitName(r.hit, r.obstacle) << " vs " << b.what << ")";
         }
         if (!r.valid)
         {
@@ -57,17 +57,19 @@ namespace csc3d_world_test
             ASSERT_LE(s, L + 1e-9) << label;
             const Eigen::Vector3d q = at(s);
             ASSERT_FALSE(bruteWhat(w, q, 1e-3, -1e-3).empty())
-                << label << ": reported " << r.obstacle << " at s = " << s << " but the point is clear by 1 mm";
+                << label << ": reported " << w.hitName(r.hit, r.obstacle) << " at s = " << s << " but the point is clear by 1 mm";
             // ... and the nearest sample of the brute-force grid is within kMargin of invalid.
             const double n = std::ceil(L / kStep) + 1;
             const double si = std::min(L, std::round(s / (L / n)) * (L / n));
             ASSERT_FALSE(bruteWhat(w, at(si), kMargin, -kMargin).empty()) << label;
             // the reason names something the point really is near
-            if (r.obstacle != "ground" && r.obstacle != "min_altitude" && r.obstacle != "bounds")
+            if (r.hit != csc3d::HitKind::Ground && r.hit != csc3d::HitKind::MinAltitude &&
+                r.hit != csc3d::HitKind::Bounds)
             {
-                const csc3d::Obstacle *o = w.findObstacle(r.obstacle);
-                ASSERT_NE(o, nullptr) << label << ": " << r.obstacle;
-                ASSERT_TRUE(insideCylinder(*o, q, 1e-3)) << label << ": " << r.obstacle;
+                ASSERT_EQ(r.hit, csc3d::HitKind::Obstacle) << label << ": " << w.hitName(r.hit, r.obstacle);
+                ASSERT_TRUE(r.obstacle >= 0 && static_cast<std::size_t>(r.obstacle) < w.size()) << label;
+                const csc3d::Obstacle &o = w.obstacles()[static_cast<std::size_t>(r.obstacle)];
+                ASSERT_TRUE(insideCylinder(o, q, 1e-3)) << label << ": " << w.hitName(r.hit, r.obstacle);
             }
         }
     }

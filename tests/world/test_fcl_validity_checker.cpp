@@ -81,7 +81,8 @@ TEST(FCLValidityChecker, StatesClearanceAndPaths)
     const csc3d::CSCPath through = makePath({-300, 0, 100}, {1, 0, 0}, {0, 1, 0}, 50, 0, 600, 0, 50, 0);
     const csc3d::PathCheckResult res = checker->checkPath(through);
     EXPECT_FALSE(res.valid);
-    EXPECT_EQ(res.obstacle, "tower");
+    EXPECT_EQ(res.hit, csc3d::HitKind::Obstacle);
+    EXPECT_EQ(world->hitName(res.hit, res.obstacle), "tower");
     EXPECT_NEAR(res.firstInvalidLength, 300 - r, 1e-9);
     const csc3d::CSCPath over = makePath({-300, 0, 250}, {1, 0, 0}, {0, 1, 0}, 50, 0, 600, 0, 50, 0);
     EXPECT_TRUE(checker->checkPath(over).valid);

@@ -209,3 +209,49 @@ TEST(Mission, InlineMistakes)
     }
     EXPECT_TRUE(contains(errorOfText("").what(), "empty"));
 }
+
+TEST(Mission, BuildingsNamedLikeTheLimitsAreBuildings)
+{
+    // A waypoint inside a building called "ground", "bounds" or "min_altitude" is inside that
+    // building, not below the ground or out of bounds.
+    for (const std::string name : {"ground", "bounds", "min_altitude"})
+    {
+        const std::string text = kHead + "world:\n  min_altitude: 5\n  bounds: {min: [-900, -900, 0], max: [900, 900, 900]}\n"
+                                         "  buildings:\n    - {name: " + name +
+                                 ", center: [0, 0], side: 40, height: 200}\n" +
+                                 "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n"
+                                 "  - {name: W2, position: [600, 400, 300], heading: 0}\n";
+        const MissionError e = errorOfText(text);
+        EXPECT_EQ(e.line(), 8) << e.what();  // the waypoint W1
+        EXPECT_TRUE(contains(e.what(), "is inside building '" + name + "'")) << e.what();
+        EXPECT_FALSE(contains(e.what(), "below")) << e.what();
+        EXPECT_FALSE(contains(e.what(), "outside")) << e.what();
+    }
+}
+
+TEST(Mission, ObstacleNames)
+{
+    // any text but an empty one, each once
+    const std::string unicode = "Turm \xC3\xBC" "ber dem Flu\xC3\x9F";
+    const std::string longName(2000, 'q');
+    const Mission m = Mission::parse(kHead + "world:\n  buildings:\n    - {name: \"" + unicode +
+                                         "\", center: [100, 0], side: 10, height: 50}\n"
+                                         "    - {name: " + longName + ", center: [-100, 0], side: 10, height: 50}\n" +
+                                         kTwoWaypoints,
+                                     "inline.yaml");
+    ASSERT_EQ(m.world.size(), 2u);
+    EXPECT_EQ(m.world.obstacles()[0].name, unicode);
+    EXPECT_EQ(m.world.obstacles()[1].name, longName);
+    const MissionError inside = errorOfText(kHead + "world:\n  buildings:\n    - {name: \"" + unicode +
+                                            "\", center: [0, 0], side: 40, height: 200}\n" + kTwoWaypoints);
+    EXPECT_TRUE(contains(inside.what(), "is inside building '" + unicode + "'")) << inside.what();
+    const MissionError empty =
+        errorOfText(kHead + "world:\n  buildings:\n    - {name: \"\", center: [0, 0], side: 4, height: 2}\n" + kTwoWaypoints);
+    EXPECT_EQ(empty.line(), 4) << empty.what();
+    const MissionError twice = errorOfText(kHead + "world:\n  buildings:\n"
+                                                   "    - {name: ground, center: [300, 0], side: 4, height: 2}\n"
+                                                   "    - {name: ground, center: [400, 0], side: 4, height: 2}\n" +
+                                           kTwoWaypoints);
+    EXPECT_EQ(twice.line(), 5) << twice.what();
+    EXPECT_TRUE(contains(twice.what(), "duplicate obstacle name")) << twice.what();
+}

@@ -33,7 +33,8 @@ TEST(World, BuildingIsEnclosedByItsCircumscribedCylinder)
     EXPECT_FALSE(w.isStateValid({10 + 15 + 3, 20 + 15 + 3, 39}));
     EXPECT_TRUE(w.isStateValid({10 + 15 + 4, 20 + 15 + 4, 39}));
     EXPECT_TRUE(w.isStateValid({10, 20, 41}));
-    EXPECT_EQ(w.collidingWith({10, 20, 5}), "b");
+    EXPECT_EQ(w.collidingWith({10, 20, 5}).kind, HitKind::Obstacle);
+    EXPECT_EQ(w.hitName(w.collidingWith({10, 20, 5})), "b");
     EXPECT_EQ(w.findObstacle("b"), &w.obstacles()[0]);
     EXPECT_EQ(w.findObstacle("nope"), nullptr);
 }
@@ -66,14 +67,14 @@ TEST(World, GroundMinAltitudeAndBounds)
 {
     World w;
     EXPECT_TRUE(w.isStateValid({0, 0, 0}));  // on the ground: closed set
-    EXPECT_EQ(w.collidingWith({0, 0, -0.1}), "ground");
+    EXPECT_EQ(w.collidingWith({0, 0, -0.1}).kind, HitKind::Ground);
     w.setMinAltitude(20);
-    EXPECT_EQ(w.collidingWith({0, 0, 19.9}), "min_altitude");
+    EXPECT_EQ(w.collidingWith({0, 0, 19.9}).kind, HitKind::MinAltitude);
     EXPECT_TRUE(w.isStateValid({0, 0, 20}));
     w.setBounds({-100, -100, 0}, {100, 100, 500});
     EXPECT_TRUE(w.isStateValid({100, -100, 500}));
-    EXPECT_EQ(w.collidingWith({100.1, 0, 50}), "bounds");
-    EXPECT_EQ(w.collidingWith({0, 0, 500.1}), "bounds");
+    EXPECT_EQ(w.collidingWith({100.1, 0, 50}).kind, HitKind::Bounds);
+    EXPECT_EQ(w.collidingWith({0, 0, 500.1}).kind, HitKind::Bounds);
     EXPECT_NEAR(w.clearance({0, 0, 50}), 30, 1e-12);
     EXPECT_NEAR(w.clearance({95, 0, 50}), 5, 1e-12);
     EXPECT_LT(w.clearance({0, 0, 10}), 0);
@@ -293,7 +294,7 @@ TEST(Scenario, ThreadingBetweenTwoBuildings)
     EXPECT_TRUE(w.checkPath(straightPath({-300, 9.7, 100}, {300, 9.7, 100})).valid);
     const PathCheckResult hit = w.checkPath(straightPath({-300, 9.8, 100}, {300, 9.8, 100}));
     EXPECT_FALSE(hit.valid);
-    EXPECT_EQ(hit.obstacle, "east");
+    EXPECT_EQ(w.hitName(hit.hit, hit.obstacle), "east");
     EXPECT_EQ(hit.piece, 1);
     EXPECT_NEAR(hit.firstInvalidLength, 300 - std::sqrt(r * r - (40 - 9.8) * (40 - 9.8)), 1e-6);
     // curved paths through the gap agree with dense sampling
@@ -320,7 +321,7 @@ TEST(Scenario, OverALowBuilding)
     EXPECT_TRUE(w.checkPath(straightPath({-300, 0, 80.001}, {300, 0, 80.001})).valid);
     const auto r = w.checkPath(straightPath({-300, 0, 79.999}, {300, 0, 79.999}));
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "low");
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), "low");
     EXPECT_NEAR(r.firstInvalidLength, 300 - 25 * std::sqrt(2.0), 1e-6);
     // a pull-up in a vertical plane over the roof: the arc's lowest point is its start
     const CSCPath up = makePath({-200, 0, 85}, {1, 0, 0}, {0, 0, 1}, 150, 0.6, 100, 0, 150, 0.6);
@@ -339,23 +340,23 @@ TEST(Scenario, DippingBelowTheGround)
     const CSCPath dive = makePath({0, 0, 40}, {1, 0, 0}, {0, 0, -1}, 30, kPi, 100, 0, 30, 0);
     auto r = w.checkPath(dive);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "ground");
+    EXPECT_EQ(r.hit, HitKind::Ground);
     EXPECT_EQ(r.piece, 0);
     // z = 10 + 30 cos(phi) = 0 -> phi = acos(-1/3)
     EXPECT_NEAR(r.firstInvalidLength, 30 * std::acos(-1.0 / 3.0), 1e-6);
     w.setMinAltitude(20);
     r = w.checkPath(dive);
-    EXPECT_EQ(r.obstacle, "min_altitude");
+    EXPECT_EQ(r.hit, HitKind::MinAltitude);
     EXPECT_NEAR(r.firstInvalidLength, 30 * std::acos(1.0 / 3.0), 1e-6);
     // the straight part descending through the floor
     const CSCPath glide = makePath({0, 0, 100}, direction(0, -0.2), Eigen::Vector3d(std::sin(0.2), 0, std::cos(0.2)), 30, 0, 1000, 0, 30, 0);
     r = w.checkPath(glide);
     EXPECT_EQ(r.piece, 1);
-    EXPECT_EQ(r.obstacle, "min_altitude");
+    EXPECT_EQ(r.hit, HitKind::MinAltitude);
     EXPECT_NEAR(r.firstInvalidLength, 80 / std::sin(0.2), 1e-6);
     // a path that stays above: valid, including a start exactly on the floor
     const CSCPath level = makePath({0, 0, 20}, {1, 0, 0}, {0, 0, 1}, 30, 0.5, 100, kPi, 30, 0.2);
-    EXPECT_TRUE(w.checkPath(level).valid) << w.checkPath(level).obstacle;
+    EXPECT_TRUE(w.checkPath(level).valid) << hitKindName(w.checkPath(level).hit);
 }
 
 TEST(Scenario, LeavingTheBounds)
@@ -365,7 +366,7 @@ TEST(Scenario, LeavingTheBounds)
     const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, kPi / 2, 500, 0, 40, 0);
     const auto r = w.checkPath(p);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "bounds");
+    EXPECT_EQ(r.hit, HitKind::Bounds);
     EXPECT_EQ(r.piece, 1);
     // the arc ends at (40, 40) heading +y: leaves at y = 100
     EXPECT_NEAR(r.firstInvalidLength, 40 * kPi / 2 + 60, 1e-6);
@@ -377,12 +378,12 @@ TEST(Scenario, ReportsTheFirstObstacleAlongThePath)
     w.addCylinder("far", {400, 0}, 10, 100);
     w.addCylinder("near", {200, 0}, 10, 100);
     const auto r = w.checkPath(straightPath({0, 0, 50}, {600, 0, 50}));
-    EXPECT_EQ(r.obstacle, "near");
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), "near");
     EXPECT_NEAR(r.firstInvalidLength, 190, 1e-9);
     // an unsolved path is never valid
     CSCPath bad;
     EXPECT_FALSE(w.checkPath(bad).valid);
-    EXPECT_EQ(w.checkPath(bad).obstacle, "unsolved path");
+    EXPECT_EQ(w.checkPath(bad).hit, HitKind::UnsolvedPath);
 }
 
 TEST(Scenario, SegmentAndArcEntryPoints)
@@ -442,11 +443,11 @@ TEST(Scenario, ManyObstaclesThroughTheBroadPhase)
         }
         if (r.valid)
             ASSERT_EQ(best, kInf) << "path " << k << " misses obstacle " << what;
-        else if (r.obstacle != "ground")
+        else if (r.hit != HitKind::Ground)
         {
             ++invalid;
             ASSERT_NEAR(r.firstInvalidLength, best, 1e-9) << "path " << k;
-            if (r.obstacle != what)
+            if (w.hitName(r.hit, r.obstacle) != what)
             {
                 ASSERT_NEAR(best, r.firstInvalidLength, 1e-9);
             }
@@ -481,7 +482,7 @@ TEST(World, ConcurrentQueriesOnAFreshWorld)
             {
                 const std::size_t j = (i + 50 * t) % paths.size();
                 const PathCheckResult r = w.checkPath(paths[j]);
-                if (r.valid != expected[j].valid || r.obstacle != expected[j].obstacle)
+                if (r.valid != expected[j].valid || r.hit != expected[j].hit || r.obstacle != expected[j].obstacle)
                     ++mismatches[t];
             }
         });
@@ -489,4 +490,59 @@ TEST(World, ConcurrentQueriesOnAFreshWorld)
         t.join();
     for (int m : mismatches)
         EXPECT_EQ(m, 0);
+}
+
+TEST(World, ObstaclesNamedLikeTheLimitsAreObstacles)
+{
+    // Names are data: buildings called like the world's limits are reported as buildings, by
+    // their index, and the limits keep their own kinds.
+    World w;
+    w.setMinAltitude(5);
+    w.setBounds({-1000, -1000, 0}, {1000, 1000, 500});
+    const std::vector<std::string> names = {"ground", "bounds", "min_altitude", "unsolved path"};
+    for (std::size_t i = 0; i < names.size(); ++i)
+        EXPECT_EQ(w.addBuilding(names[i], {200.0 * static_cast<double>(i), 300}, 20, 100), i);
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+        const Eigen::Vector3d inside(200.0 * static_cast<double>(i), 300, 50);
+        const Hit h = w.collidingWith(inside);
+        EXPECT_EQ(h.kind, HitKind::Obstacle) << names[i];
+        EXPECT_EQ(h.obstacle, static_cast<int>(i)) << names[i];
+        EXPECT_EQ(w.hitName(h), names[i]);
+        const PathCheckResult r = w.checkPath(straightPath({200.0 * static_cast<double>(i), 0, 50},
+                                                           {200.0 * static_cast<double>(i), 600, 50}));
+        EXPECT_FALSE(r.valid) << names[i];
+        EXPECT_EQ(r.hit, HitKind::Obstacle) << names[i];
+        EXPECT_EQ(r.obstacle, static_cast<int>(i)) << names[i];
+        EXPECT_NEAR(r.firstInvalidLength, 300 - 20 / std::sqrt(2.0), 1e-6) << names[i];
+    }
+    // the limits themselves
+    EXPECT_EQ(w.collidingWith({0, 0, 1}).kind, HitKind::MinAltitude);
+    EXPECT_EQ(w.collidingWith({0, 0, 1}).obstacle, -1);
+    EXPECT_EQ(w.collidingWith({0, 2000, 50}).kind, HitKind::Bounds);
+    EXPECT_EQ(w.hitName(w.collidingWith({0, 2000, 50})), "bounds");
+    EXPECT_FALSE(w.collidingWith({0, 0, 50}));
+}
+
+TEST(World, ObstacleNamesAreAnyText)
+{
+    World w;
+    const std::string longName(5000, 'x');
+    const std::string unicode = "Turm \xC3\xBC" "ber dem Flu\xC3\x9F \xE5\xA1\x94";
+    w.addCylinder(longName, {0, 0}, 10, 100);
+    w.addBuilding(unicode, {100, 0}, 10, 100);
+    EXPECT_EQ(w.hitName(w.collidingWith({0, 0, 50})), longName);
+    EXPECT_EQ(w.hitName(w.collidingWith({100, 0, 50})), unicode);
+    EXPECT_EQ(w.findObstacle(unicode), &w.obstacles()[1]);
+    const PathCheckResult r = w.checkPath(straightPath({-100, 0, 50}, {300, 0, 50}));
+    EXPECT_EQ(r.obstacle, 0);
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), longName);
+    // an empty name is refused, as before
+    EXPECT_THROW(w.addBuilding("", {500, 0}, 10, 100), std::invalid_argument);
+    EXPECT_THROW(w.addCylinder("", {500, 0}, 10, 100), std::invalid_argument);
+    EXPECT_EQ(w.size(), 2u);
+    // names of the kinds with no obstacle
+    EXPECT_STREQ(hitKindName(HitKind::UnsolvedPath), "unsolved path");
+    EXPECT_STREQ(hitKindName(HitKind::NonFinitePath), "non-finite path");
+    EXPECT_EQ(w.hitName(HitKind::Obstacle, 7), "obstacle");  // no such index
 }
