@@ -27,6 +27,9 @@ namespace csc3d
         int column() const { return column_; }
         /** \brief The message without the location prefix. */
         const std::string &message() const { return message_; }
+        /** \brief The location prefix: "file:line:column", without the column or the line
+            when they are unknown. */
+        std::string location() const;
 
     private:
         std::string file_;

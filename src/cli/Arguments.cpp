@@ -287,14 +287,21 @@ namespace csc3d::cli
         return result;
     }
 
-    std::string programUsage()
+    std::string programUsage(const std::vector<CommandSummary> &commands)
     {
+        std::string list;
+        for (const CommandSummary &c : commands)
+        {
+            std::string name = c.name;
+            name.resize(std::max<std::size_t>(name.size() + 1, 13), ' ');
+            list += "  " + name + c.summary + "\n";
+        }
         return "Usage: csc3d <command> [options]\n"
                "\n"
                "Variable-radius 3D CSC (arc-straight-arc) paths for fixed-wing MAVs.\n"
                "\n"
-               "Commands:\n"
-               "  solve        the four CSC paths between two configurations\n"
+               "Commands:\n" +
+               list +
                "\n"
                "Options:\n"
                "  -h, --help   show this help and exit\n"

@@ -112,8 +112,18 @@ namespace csc3d::cli
         --radii, non-positive radius, bad --samples. */
     SolveArguments parseSolveArguments(const std::vector<std::string> &args);
 
-    /** \brief The usage text of the program (for "csc3d --help"). */
-    std::string programUsage();
+    /** \brief One subcommand as the program's usage lists it. */
+    struct CommandSummary
+    {
+        /** \brief The word that selects it ("solve"). */
+        const char *name;
+        /** \brief What it does, in a few words. */
+        const char *summary;
+    };
+
+    /** \brief The usage text of the program (for "csc3d --help"), listing \e commands in
+        their order. */
+    std::string programUsage(const std::vector<CommandSummary> &commands);
     /** \brief The usage text of "csc3d solve" (for "csc3d solve --help"). */
     std::string solveUsage();
 }  // namespace csc3d::cli

@@ -216,11 +216,6 @@ namespace csc3d::cli
         return result;
     }
 
-    std::string planCommandLine()
-    {
-        return "  plan         a collision-free path through the waypoints of a mission file\n";
-    }
-
     std::string planUsage()
     {
         std::string planners;
@@ -443,9 +438,7 @@ namespace csc3d::cli
         }
         catch (const MissionError &e)
         {
-            const std::string what = e.what();
-            const std::size_t cut = what.size() >= e.message().size() + 2 ? what.size() - e.message().size() - 2 : 0;
-            throw ArgumentError(cut > 0 ? what.substr(0, cut) : arguments.mission, e.message());
+            throw ArgumentError(e.location(), e.message());
         }
         return runPlan(arguments, mission, out);
     }

@@ -60,9 +60,6 @@ namespace csc3d::cli
     /** \brief The usage text of "csc3d plan". */
     std::string planUsage();
 
-    /** \brief The line of "plan" in the program's list of commands. */
-    std::string planCommandLine();
-
     /** \brief One CSC piece of a planned segment: the core's path object (pathJson()) with
         "start" and "goal" as [x, y, z, vx, vy, vz]. */
     nlohmann::json pieceJson(const CSCPath &path);

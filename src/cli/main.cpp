@@ -17,27 +17,26 @@
 
 namespace
 {
-    /** A subcommand: its name and what runs it (writing its output to the stream). */
+    /** A subcommand: its name, what it does and what runs it (writing its output to the
+        stream). */
     struct Subcommand
     {
-        const char *name;
+        csc3d::cli::CommandSummary line;
         int (*run)(const std::vector<std::string> &args, std::ostream &out);
     };
 
     const Subcommand subcommands[] = {
-        {"solve", &csc3d::cli::solveCommand},
-        {"plan", &csc3d::cli::planCommand},
+        {{"solve", "the four CSC paths between two configurations"}, &csc3d::cli::solveCommand},
+        {{"plan", "a collision-free path through the waypoints of a mission file"}, &csc3d::cli::planCommand},
     };
 
-    /** The program's usage with "plan" listed after "solve". */
+    /** The program's usage, listing the subcommands. */
     std::string usage()
     {
-        std::string u = csc3d::cli::programUsage();
-        const std::size_t solve = u.find("  solve ");
-        const std::size_t end = solve == std::string::npos ? solve : u.find('\n', solve);
-        if (end != std::string::npos && u.find("  plan ") == std::string::npos)
-            u.insert(end + 1, csc3d::cli::planCommandLine());
-        return u;
+        std::vector<csc3d::cli::CommandSummary> lines;
+        for (const Subcommand &s : subcommands)
+            lines.push_back(s.line);
+        return csc3d::cli::programUsage(lines);
     }
 
     /** Makes \e text safe to print as (part of) one line: control characters become '?'. */
@@ -67,7 +66,7 @@ namespace
             return 0;
         }
         for (const Subcommand &s : subcommands)
-            if (first == s.name)
+            if (first == s.line.name)
                 return s.run(std::vector<std::string>(args.begin() + 1, args.end()), out);
         if (!first.empty() && first[0] == '-')
             throw csc3d::cli::ArgumentError(first, "unknown option (try 'csc3d --help')");

@@ -409,13 +409,15 @@ namespace csc3d
     }  // namespace
 
     MissionError::MissionError(const std::string &file, int line, int column, const std::string &message)
-      : std::runtime_error(oneLine(location(file, line, column) + ": " + message))
+      : std::runtime_error(oneLine(csc3d::location(file, line, column) + ": " + message))
       , file_(file)
       , line_(line)
       , column_(column)
       , message_(message)
     {
     }
+
+    std::string MissionError::location() const { return csc3d::location(file_, line_, column_); }
 
     Mission Mission::parse(const std::string &yaml, const std::string &sourceName)
     {
