@@ -21,10 +21,35 @@ namespace csc3d
         (NaN when fixed is not positive). */
     double savingPercent(double variable, double fixed);
 
+    /** \brief The text of \e problem: "no path (<status>)", "climbs or dives at 61.2 degrees,
+        beyond the bound" or "hits tower-a at s = 412.3 m", naming what is hit as
+        World::hitName() of \e world does (by its kind alone when \e world is null). */
+    std::string problemText(const PathProblem &problem, const World *world);
+
+    /** \brief The text of one remark of \e segment: "closer than 4 rv", "shortest
+        short-short hits tower-a at s = 412.3 m", "no CSC variant at k = 1", "3 pieces". */
+    std::string flagText(const SegmentFlag &flag, const SegmentReport &segment);
+
+    /** \brief The text of one thing \e segment tried: "short-short (812.4 m): hits tower-a
+        at s = 412.3 m", "no wider turn with k up to 3 clears (at k = 3 the shortest variant
+        ...)", "planner RRTConnect found no path within the time limit (5 s)". */
+    std::string attemptText(const Attempt &attempt, const SegmentReport &segment);
+
+    /** \brief flagText() of every flag of \e segment, in order. */
+    std::vector<std::string> flagTexts(const SegmentReport &segment);
+
+    /** \brief attemptText() of every attempt of \e segment, in order. */
+    std::vector<std::string> attemptTexts(const SegmentReport &segment);
+
+    /** \brief Why \e segment failed, as one line: "W3 -> W4: " and the reason (a waypoint
+        that is not a valid position, or what every stage found); empty unless it failed. */
+    std::string failureText(const SegmentReport &segment);
+
     /** \brief Prints the per-segment table of \e report (like the paper's Table 3): #, from, to,
         method, variant (or the number of pieces of a planner segment), k, radii (r1 / r2 of a
         single piece; the smallest .. largest of a planner chain), length, compute time and
-        notes (flags); then the totals, and one line per failed segment with its message. */
+        notes (flagTexts()); then the totals, and one line per failed segment with its
+        failureText(). */
     void printMissionTable(std::ostream &out, const MissionReport &report);
 
     /** \brief Prints the lengths of \e variable and \e fixed (two reports of the same

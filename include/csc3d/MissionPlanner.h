@@ -32,7 +32,7 @@ namespace csc3d
         WiderTurn,
         /** \brief A chain of CSC pieces found by a sampling planner in the CSC state space. */
         Planner,
-        /** \brief No path was found: see SegmentReport::failure. */
+        /** \brief No path was found: see SegmentReport::failure and failureText(). */
         Failed
     };
 
@@ -118,6 +118,145 @@ namespace csc3d
         std::function<void(const std::string &)> progress;
     };
 
+    /** \brief Why a candidate path of a segment was not taken. */
+    struct PathProblem
+    {
+        /** \brief The kind of problem. */
+        enum class Kind
+        {
+            /** \brief None: the path is acceptable. */
+            None,
+            /** \brief The solver found no path (see status). */
+            Unsolved,
+            /** \brief Its flight-path angle goes beyond MissionPlannerOptions::maxPitch (see
+                pitch). */
+            TooSteep,
+            /** \brief It hits the world (see hit, obstacle and at). */
+            Hits
+        };
+
+        /** \brief The kind of problem. */
+        Kind kind{Kind::None};
+        /** \brief The solver's status, for Kind::Unsolved. */
+        CSCStatus status{CSCStatus::Ok};
+        /** \brief The largest |flight-path angle| of the path, radians, for Kind::TooSteep. */
+        double pitch{0.0};
+        /** \brief What the path hits first, for Kind::Hits. */
+        HitKind hit{HitKind::None};
+        /** \brief Index in World::obstacles() of the obstacle hit (-1 unless hit is
+            HitKind::Obstacle). */
+        int obstacle{-1};
+        /** \brief Arc length of the first invalid point, metres, for Kind::Hits. */
+        double at{0.0};
+
+        /** \brief True when there is a problem. */
+        explicit operator bool() const { return kind != Kind::None; }
+    };
+
+    /** \brief Why the planner fallback found no path. */
+    enum class PlannerFailure
+    {
+        /** \brief It found one (no failure). */
+        None,
+        /** \brief The planner asked for is not one of availablePlanners(). */
+        UnknownPlanner,
+        /** \brief A waypoint lies outside the planner's search box. */
+        OutsideSearchBox,
+        /** \brief Every solution found was rebuilt as CSC pieces that did not clear the world
+            (Attempt::rejected of them). */
+        PiecesDoNotClear,
+        /** \brief No solution within the time limit (Attempt::seconds). */
+        TimeLimit,
+        /** \brief The planner stopped without a solution before the time limit, after
+            Attempt::seconds. */
+        GaveUp,
+        /** \brief The library was built without the planner fallback (without OMPL). */
+        NotBuilt
+    };
+
+    /** \brief The fallback stages of a segment, in the order they are tried. */
+    enum class FallbackStage
+    {
+        /** \brief The CSC variants at the vehicle's own radii (k = 1). */
+        Variant,
+        /** \brief Wider turns, k > 1. */
+        WiderTurn,
+        /** \brief The sampling planner. */
+        Planner
+    };
+
+    /** \brief One thing tried for a segment that did not give its path. */
+    struct Attempt
+    {
+        /** \brief The stage it belongs to. */
+        FallbackStage stage{FallbackStage::Variant};
+        /** \brief The variant tried (FallbackStage::Variant). */
+        CSCVariant variant{CSCVariant::ShortShort};
+        /** \brief Length of the variant tried, metres (FallbackStage::Variant, when solved). */
+        double length{0.0};
+        /** \brief The largest turn-radius scale k tried (FallbackStage::WiderTurn). */
+        double scale{1.0};
+        /** \brief Why the path tried was not taken: the variant's (FallbackStage::Variant) or
+            the shortest variant's at the largest k (FallbackStage::WiderTurn). */
+        PathProblem problem;
+        /** \brief Why the planner found no path (FallbackStage::Planner). */
+        PlannerFailure plannerFailure{PlannerFailure::None};
+        /** \brief Solutions whose pieces did not clear (PlannerFailure::PiecesDoNotClear). */
+        int rejected{0};
+        /** \brief The time limit (PlannerFailure::TimeLimit) or the time spent
+            (PlannerFailure::GaveUp), seconds. */
+        double seconds{0.0};
+    };
+
+    /** \brief A remark on a segment, for the notes of the table. */
+    struct SegmentFlag
+    {
+        /** \brief The kind of remark. */
+        enum class Kind
+        {
+            /** \brief The waypoints are closer than 4 rv. */
+            CloserThan4rv,
+            /** \brief The shortest variant (variant) was not taken (problem says why). */
+            ShortestRejected,
+            /** \brief No CSC variant exists at k = 1. */
+            NoVariantAtUnitScale,
+            /** \brief The planner's chain has pieces pieces. */
+            Pieces
+        };
+
+        /** \brief The kind of remark. */
+        Kind kind{Kind::CloserThan4rv};
+        /** \brief The shortest variant (Kind::ShortestRejected). */
+        CSCVariant variant{CSCVariant::ShortShort};
+        /** \brief Why it was not taken (Kind::ShortestRejected). */
+        PathProblem problem;
+        /** \brief Number of pieces (Kind::Pieces). */
+        std::size_t pieces{0};
+    };
+
+    /** \brief Why a segment has no path. */
+    struct SegmentFailure
+    {
+        /** \brief The kind of failure. */
+        enum class Kind
+        {
+            /** \brief None: the segment was planned. */
+            None,
+            /** \brief One of its waypoints is not a valid position (see goal and hit). */
+            InvalidWaypoint,
+            /** \brief Every fallback stage was tried in vain (see SegmentReport::attempts). */
+            NoPath
+        };
+
+        /** \brief The kind of failure. */
+        Kind kind{Kind::None};
+        /** \brief For Kind::InvalidWaypoint: false when the start waypoint is invalid, true
+            when the goal is. */
+        bool goal{false};
+        /** \brief For Kind::InvalidWaypoint: what the waypoint's position hits. */
+        Hit hit;
+    };
+
     /** \brief What was done for one segment (a consecutive pair of waypoints). */
     struct SegmentReport
     {
@@ -157,14 +296,16 @@ namespace csc3d
         std::string planner;
         /** \brief States of the planner's solution before shortcutting (0 when none ran). */
         std::size_t plannerStates{0};
-        /** \brief Short remarks for the table, e.g. "closer than 4 rv", "shortest short-short
-            hits tower-a". */
-        std::vector<std::string> flags;
-        /** \brief One line per thing tried that did not clear, in order ("short-short hits
-            tower-a at s = 412.3 m", "k up to 3: the shortest variant still hits tower-a"). */
-        std::vector<std::string> attempts;
-        /** \brief When failed: "W3 -> W4: " and why (empty otherwise). */
-        std::string failure;
+        /** \brief Remarks for the table, in order (closer than 4 rv, the shortest variant
+            not taken and why, ...); MissionOutput.h renders them. */
+        std::vector<SegmentFlag> flags;
+        /** \brief Each thing tried that did not clear, in order. */
+        std::vector<Attempt> attempts;
+        /** \brief Why the segment has no path (SegmentFailure::Kind::None unless failed). */
+        SegmentFailure failure;
+        /** \brief The world the segment was planned in: the obstacle indices of flags,
+            attempts and failure index its obstacles(). */
+        std::shared_ptr<const World> world;
 
         /** \brief True unless the method is SegmentMethod::Failed. */
         bool ok() const { return method != SegmentMethod::Failed; }

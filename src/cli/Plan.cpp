@@ -304,9 +304,9 @@ namespace csc3d::cli
         j["closer_than_4rv"] = s.closerThan4rv;
         j["max_pitch_deg"] = s.ok() ? jsonNumber(s.maxPitch * kDegrees) : nlohmann::json(nullptr);
         j["planner"] = s.planner.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.planner);
-        j["flags"] = s.flags;
-        j["attempts"] = s.attempts;
-        j["failure"] = s.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure);
+        j["flags"] = flagTexts(s);
+        j["attempts"] = attemptTexts(s);
+        j["failure"] = s.ok() ? nlohmann::json(nullptr) : nlohmann::json(failureText(s));
         nlohmann::json pieces = nlohmann::json::array();
         for (const CSCPath &p : s.pieces)
             pieces.push_back(pieceJson(p));

@@ -18,14 +18,6 @@ namespace csc3d
     {
         constexpr double kHalfPi = 1.5707963267948966;
 
-        /** A length in metres with one decimal. */
-        std::string metres(double v)
-        {
-            std::ostringstream o;
-            o << std::fixed << std::setprecision(1) << v << " m";
-            return o.str();
-        }
-
         /** A plain number with up to \e digits significant digits. */
         std::string number(double v, int digits = 4)
         {
@@ -161,21 +153,35 @@ namespace csc3d
 #endif
     }
 
-    /** The private steps of MissionPlanner::planSegment(). */
+    /** The private steps of MissionPlanner::planSegment(): the fallback stages, each adding
+        what it tried to the report and returning true when it joined the segment. */
     struct MissionPlanner::Impl
     {
-        /** Why \e path is not acceptable (empty when it is): not ok, too steep, or what it hits. */
-        static std::string problem(const MissionPlanner &mp, const CSCPath &path)
+        /** Why \e path is not acceptable (none when it is): not ok, too steep, or what it hits. */
+        static PathProblem problem(const MissionPlanner &mp, const CSCPath &path)
         {
+            PathProblem p;
             if (!path.ok())
-                return std::string("no path (") + statusName(path.status) + ")";
+            {
+                p.kind = PathProblem::Kind::Unsolved;
+                p.status = path.status;
+                return p;
+            }
             if (mp.options_.maxPitch < kHalfPi && maxAbsPitch(path) > mp.options_.maxPitch + 1e-12)
-                return "climbs or dives at " + number(maxAbsPitch(path) * 180.0 / 3.14159265358979323846, 3) +
-                       " degrees, beyond the bound";
+            {
+                p.kind = PathProblem::Kind::TooSteep;
+                p.pitch = maxAbsPitch(path);
+                return p;
+            }
             const PathCheckResult r = mp.world_->checkPath(path);
-            if (r.valid)
-                return std::string();
-            return "hits " + mp.world_->hitName(r.hit, r.obstacle) + " at s = " + metres(r.firstInvalidLength);
+            if (!r.valid)
+            {
+                p.kind = PathProblem::Kind::Hits;
+                p.hit = r.hit;
+                p.obstacle = r.obstacle;
+                p.at = r.firstInvalidLength;
+            }
+            return p;
         }
 
         static void finish(SegmentReport &r, SegmentMethod method, std::vector<CSCPath> pieces)
@@ -191,6 +197,190 @@ namespace csc3d
             }
             if (!r.pieces.empty())
                 r.variant = r.pieces.front().variant;
+        }
+
+        /** A report of the segment from \e from to \e to with nothing tried yet. */
+        static SegmentReport start(const MissionPlanner &mp, const Waypoint &from, const Waypoint &to,
+                                   std::size_t index)
+        {
+            SegmentReport r;
+            r.index = index;
+            r.from = from.name;
+            r.to = to.name;
+            r.start = from.configuration;
+            r.goal = to.configuration;
+            r.world = mp.world_;
+            r.separation = (r.goal.position - r.start.position).norm();
+            r.closerThan4rv = !(r.separation > 4.0 * mp.vehicle_.rv());
+            if (r.closerThan4rv)
+                r.flags.push_back({SegmentFlag::Kind::CloserThan4rv});
+            return r;
+        }
+
+        /** Waypoints that are themselves invalid cannot be joined at all: true (and the
+            failure) when one is. */
+        static bool invalidWaypoint(const MissionPlanner &mp, SegmentReport &r)
+        {
+            for (const bool goal : {false, true})
+            {
+                const Hit hit = mp.world_->collidingWith((goal ? r.goal : r.start).position);
+                if (hit)
+                {
+                    r.failure = {SegmentFailure::Kind::InvalidWaypoint, goal, hit};
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /** 1. The CSC variants at the vehicle's radii, in order of length. */
+        static bool variants(const MissionPlanner &mp, SegmentReport &r)
+        {
+            const CSCSolver solver(mp.radiusModel(1.0), mp.options_.solver);
+            const CSCSolution solution = solver.solve(r.start, r.goal);
+            std::array<int, 4> order{0, 1, 2, 3};
+            std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
+                const bool oi = solution.variants[i].ok(), oj = solution.variants[j].ok();
+                if (oi != oj)
+                    return oi;
+                return oi && solution.variants[i].length() < solution.variants[j].length();
+            });
+            PathProblem shortestProblem;
+            for (std::size_t n = 0; n < order.size(); ++n)
+            {
+                const CSCPath &p = solution.variants[order[n]];
+                const bool isShortest = order[n] == solution.shortestIndex;
+                if (!p.ok())
+                {
+                    r.attempts.push_back(variantAttempt(p, problem(mp, p)));
+                    continue;
+                }
+                if (!isShortest && !mp.options_.tryOtherVariants)
+                    continue;
+                const PathProblem why = problem(mp, p);
+                if (!why)
+                {
+                    finish(r, SegmentMethod::Variant, {p});
+                    r.shortestVariant = isShortest;
+                    if (!isShortest)
+                        r.flags.push_back(
+                            {SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem});
+                    return true;
+                }
+                if (isShortest)
+                    shortestProblem = why;
+                r.attempts.push_back(variantAttempt(p, why));
+            }
+            if (solution.ok())
+                r.flags.push_back({SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem});
+            else
+                r.flags.push_back({SegmentFlag::Kind::NoVariantAtUnitScale});
+            return false;
+        }
+
+        static Attempt variantAttempt(const CSCPath &p, const PathProblem &why)
+        {
+            Attempt a;
+            a.stage = FallbackStage::Variant;
+            a.variant = p.variant;
+            a.length = p.ok() ? p.length() : 0.0;
+            a.problem = why;
+            return a;
+        }
+
+        /** 2. A wider turn: the smallest k whose shortest variant clears. */
+        static bool widerTurn(const MissionPlanner &mp, SegmentReport &r)
+        {
+            const MissionPlannerOptions &o = mp.options_;
+            auto shortestAt = [&](double k) {
+                const CSCSolver s(mp.radiusModel(k), o.solver);
+                return s.solve(r.start, r.goal).shortest();
+            };
+            double lo = 1.0, hi = 1.0;
+            PathProblem lastProblem;
+            CSCPath best;
+            for (int i = 1;; ++i)
+            {
+                hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
+                const CSCPath p = shortestAt(hi);
+                lastProblem = problem(mp, p);
+                if (!lastProblem)
+                {
+                    best = p;
+                    break;
+                }
+                if (hi >= o.maxScale)
+                {
+                    Attempt a;
+                    a.stage = FallbackStage::WiderTurn;
+                    a.scale = hi;
+                    a.problem = lastProblem;
+                    r.attempts.push_back(a);
+                    return false;
+                }
+                lo = hi;
+            }
+            while (hi - lo > o.scaleTolerance)
+            {
+                const double mid = 0.5 * (lo + hi);
+                const CSCPath p = shortestAt(mid);
+                if (!problem(mp, p))
+                {
+                    hi = mid;
+                    best = p;
+                }
+                else
+                    lo = mid;
+            }
+            finish(r, SegmentMethod::WiderTurn, {best});
+            r.scale = hi;
+            r.shortestVariant = true;
+            return true;
+        }
+
+        /** 3. A sampling planner in the CSC state space. */
+        static bool planner(const MissionPlanner &mp, SegmentReport &r)
+        {
+            Attempt a;
+            a.stage = FallbackStage::Planner;
+#ifdef CSC3D_MISSION_HAS_OMPL
+            const MissionPlannerOptions &o = mp.options_;
+            mission_detail::FallbackRequest q;
+            q.world = mp.world_;
+            q.model = mp.radiusModel(1.0);
+            q.solverOptions = o.solver;
+            q.start = r.start;
+            q.goal = r.goal;
+            q.label = r.from + " -> " + r.to;
+            q.planner = o.planner;
+            q.timeLimit = o.plannerTimeLimit;
+            q.solutions = o.plannerSolutions;
+            q.maxPitch = std::min(o.plannerMaxPitch, o.maxPitch);
+            q.margin = o.plannerMarginRv * mp.vehicle_.rv();
+            q.shortcut = o.shortcut;
+            q.refineStep = o.refineStepRv * mp.vehicle_.rv();
+            q.progress = o.progress;
+            q.quiet = o.quietPlanner;
+            r.planner = o.planner;
+            mission_detail::FallbackResult f = mission_detail::runPlanner(q);
+            r.plannerStates = f.states;
+            if (f.ok)
+            {
+                finish(r, SegmentMethod::Planner, std::move(f.pieces));
+                SegmentFlag pieces{SegmentFlag::Kind::Pieces};
+                pieces.pieces = r.pieces.size();
+                r.flags.push_back(pieces);
+                return true;
+            }
+            a.plannerFailure = f.failure;
+            a.rejected = f.rejected;
+            a.seconds = f.seconds;
+#else
+            (void)mp;
+            a.plannerFailure = PlannerFailure::NotBuilt;
+#endif
+            r.attempts.push_back(a);
+            return false;
         }
     };
 
@@ -253,178 +443,19 @@ namespace csc3d
     {
         using Clock = std::chrono::steady_clock;
         const auto t0 = Clock::now();
-        SegmentReport r;
-        r.index = index;
-        r.from = from.name;
-        r.to = to.name;
-        r.start = from.configuration;
-        r.goal = to.configuration;
-        r.separation = (r.goal.position - r.start.position).norm();
-        r.closerThan4rv = !(r.separation > 4.0 * vehicle_.rv());
-        if (r.closerThan4rv)
-            r.flags.push_back("closer than 4 rv");
-        const std::string label = r.from + " -> " + r.to;
-        auto done = [&]() {
-            r.timeMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-            return r;
-        };
-
-        // Waypoints that are themselves invalid cannot be joined at all.
-        for (const Waypoint *w : {&from, &to})
+        SegmentReport r = Impl::start(*this, from, to, index);
+        const bool invalid = Impl::invalidWaypoint(*this, r);
+        const bool joined = !invalid && (Impl::variants(*this, r) ||
+                                         (options_.tryWiderTurn && options_.maxScale > 1.0 && Impl::widerTurn(*this, r)) ||
+                                         (options_.tryPlanner && Impl::planner(*this, r)));
+        if (!joined)
         {
-            const Hit what = world_->collidingWith(w->configuration.position);
-            if (what)
-            {
-                r.failure = label + ": waypoint " + w->name + " is not a valid position (" +
-                            (what.kind == HitKind::Obstacle      ? "inside " + world_->hitName(what)
-                             : what.kind == HitKind::Ground      ? std::string("below the ground")
-                             : what.kind == HitKind::MinAltitude ? std::string("below the minimum altitude")
-                                                                 : std::string("outside the bounds")) +
-                            ")";
-                return done();
-            }
+            r.method = SegmentMethod::Failed;
+            if (!invalid)
+                r.failure.kind = SegmentFailure::Kind::NoPath;
         }
-
-        // 1. The CSC variants at the vehicle's radii, in order of length.
-        const CSCSolver solver(radiusModel(1.0), options_.solver);
-        const CSCSolution solution = solver.solve(r.start, r.goal);
-        std::array<int, 4> order{0, 1, 2, 3};
-        std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
-            const bool oi = solution.variants[i].ok(), oj = solution.variants[j].ok();
-            if (oi != oj)
-                return oi;
-            return oi && solution.variants[i].length() < solution.variants[j].length();
-        });
-        std::string shortestProblem;
-        for (std::size_t n = 0; n < order.size(); ++n)
-        {
-            const CSCPath &p = solution.variants[order[n]];
-            const bool isShortest = order[n] == solution.shortestIndex;
-            if (!p.ok())
-            {
-                r.attempts.push_back(std::string(variantName(p.variant)) + ": " + Impl::problem(*this, p));
-                continue;
-            }
-            if (!isShortest && !options_.tryOtherVariants)
-                continue;
-            const std::string why = Impl::problem(*this, p);
-            if (why.empty())
-            {
-                Impl::finish(r, SegmentMethod::Variant, {p});
-                r.shortestVariant = isShortest;
-                if (!isShortest)
-                    r.flags.push_back("shortest " + std::string(variantName(solution.shortest().variant)) + " " +
-                                      shortestProblem);
-                return done();
-            }
-            if (isShortest)
-                shortestProblem = why;
-            r.attempts.push_back(std::string(variantName(p.variant)) + " (" + metres(p.length()) + "): " + why);
-        }
-        if (solution.ok())
-            r.flags.push_back("shortest " + std::string(variantName(solution.shortest().variant)) + " " +
-                              shortestProblem);
-        else
-            r.flags.push_back("no CSC variant at k = 1");
-        std::string summary = solution.ok() ? "no CSC variant clears (the shortest, " +
-                                                  std::string(variantName(solution.shortest().variant)) + ", " +
-                                                  shortestProblem + ")"
-                                            : "no CSC variant exists between them";
-
-        // 2. A wider turn: the smallest k whose shortest variant clears.
-        if (options_.tryWiderTurn && options_.maxScale > 1.0)
-        {
-            auto shortestAt = [&](double k) {
-                const CSCSolver s(radiusModel(k), options_.solver);
-                return s.solve(r.start, r.goal).shortest();
-            };
-            double lo = 1.0;
-            std::string lastProblem;
-            bool cleared = false;
-            CSCPath best;
-            double hi = 1.0;
-            for (int i = 1; !cleared; ++i)
-            {
-                hi = std::min(options_.maxScale, 1.0 + i * options_.scaleStep);
-                const CSCPath p = shortestAt(hi);
-                lastProblem = Impl::problem(*this, p);
-                if (lastProblem.empty())
-                {
-                    cleared = true;
-                    best = p;
-                    break;
-                }
-                if (hi >= options_.maxScale)
-                    break;
-                lo = hi;
-            }
-            if (cleared)
-            {
-                while (hi - lo > options_.scaleTolerance)
-                {
-                    const double mid = 0.5 * (lo + hi);
-                    const CSCPath p = shortestAt(mid);
-                    if (Impl::problem(*this, p).empty())
-                    {
-                        hi = mid;
-                        best = p;
-                    }
-                    else
-                        lo = mid;
-                }
-                Impl::finish(r, SegmentMethod::WiderTurn, {best});
-                r.scale = hi;
-                r.shortestVariant = true;
-                return done();
-            }
-            const std::string attempt = "no wider turn with k up to " + number(options_.maxScale) +
-                                        " clears (at k = " + number(options_.maxScale) + " the shortest variant " +
-                                        lastProblem + ")";
-            r.attempts.push_back(attempt);
-            summary += "; " + attempt;
-        }
-
-        // 3. A sampling planner in the CSC state space.
-        if (options_.tryPlanner)
-        {
-#ifdef CSC3D_MISSION_HAS_OMPL
-            mission_detail::FallbackRequest q;
-            q.world = world_;
-            q.model = radiusModel(1.0);
-            q.solverOptions = options_.solver;
-            q.start = r.start;
-            q.goal = r.goal;
-            q.label = label;
-            q.planner = options_.planner;
-            q.timeLimit = options_.plannerTimeLimit;
-            q.solutions = options_.plannerSolutions;
-            q.maxPitch = std::min(options_.plannerMaxPitch, options_.maxPitch);
-            q.margin = options_.plannerMarginRv * vehicle_.rv();
-            q.shortcut = options_.shortcut;
-            q.refineStep = options_.refineStepRv * vehicle_.rv();
-            q.progress = options_.progress;
-            q.quiet = options_.quietPlanner;
-            r.planner = options_.planner;
-            mission_detail::FallbackResult f = mission_detail::runPlanner(q);
-            r.plannerStates = f.states;
-            if (f.ok)
-            {
-                Impl::finish(r, SegmentMethod::Planner, std::move(f.pieces));
-                r.flags.push_back(std::to_string(r.pieces.size()) + (r.pieces.size() == 1 ? " piece" : " pieces"));
-                return done();
-            }
-            r.attempts.push_back("planner " + f.message);
-            summary += "; " + f.message;
-#else
-            const std::string attempt = "the planner fallback is not available (built without OMPL)";
-            r.attempts.push_back(attempt);
-            summary += "; " + attempt;
-#endif
-        }
-
-        r.method = SegmentMethod::Failed;
-        r.failure = label + ": no collision-free path: " + summary;
-        return done();
+        r.timeMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        return r;
     }
 
     MissionReport MissionPlanner::plan(const std::vector<Waypoint> &waypoints) const

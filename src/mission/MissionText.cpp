@@ -1,6 +1,8 @@
 // The per-segment table, the comparison table and the CSV samples of a mission report.
 #include "csc3d/MissionOutput.h"
 
+#include "csc3d/Units.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -91,6 +93,69 @@ namespace csc3d
             std::vector<std::vector<std::string>> rows_;
         };
 
+        /** A length in metres with one decimal. */
+        std::string metres(double v) { return fixed(v, 1) + " m"; }
+
+        /** A plain number with up to \e digits significant digits. */
+        std::string number(double v, int digits = 4)
+        {
+            std::ostringstream o;
+            o << std::setprecision(digits) << v;
+            return o.str();
+        }
+
+        /** A duration in seconds, 2 or 3 significant digits. */
+        std::string seconds(double s)
+        {
+            std::ostringstream o;
+            o.precision(s < 10 ? 2 : 3);
+            o << s << " s";
+            return o.str();
+        }
+
+        std::string pieceCount(std::size_t n) { return std::to_string(n) + (n == 1 ? " piece" : " pieces"); }
+
+        /** Why the planner found no path, without the word "planner". */
+        std::string plannerFailureText(const Attempt &a, const std::string &planner)
+        {
+            switch (a.plannerFailure)
+            {
+                case PlannerFailure::UnknownPlanner:
+                    return "unknown planner '" + planner + "'";
+                case PlannerFailure::OutsideSearchBox:
+                    return "a waypoint lies outside the planner's search box";
+                case PlannerFailure::PiecesDoNotClear:
+                    return planner + " found " + std::to_string(a.rejected) +
+                           " solution(s) whose rebuilt CSC pieces did not clear the world";
+                case PlannerFailure::TimeLimit:
+                    return planner + " found no path within the time limit (" + seconds(a.seconds) + ")";
+                case PlannerFailure::GaveUp:
+                    return planner + " gave up without a path after " + seconds(a.seconds);
+                case PlannerFailure::NotBuilt:
+                    return "the planner fallback is not available (built without OMPL)";
+                case PlannerFailure::None:
+                    break;
+            }
+            return "found a path";
+        }
+
+        /** Why a waypoint is not a valid position. */
+        std::string invalidPositionText(const Hit &hit, const World *world)
+        {
+            switch (hit.kind)
+            {
+                case HitKind::Obstacle:
+                    return "inside " + (world ? world->hitName(hit) : std::string(hitKindName(hit.kind)));
+                case HitKind::Ground:
+                    return "below the ground";
+                case HitKind::MinAltitude:
+                    return "below the minimum altitude";
+                default:
+                    break;
+            }
+            return "outside the bounds";
+        }
+
         std::string radii(const SegmentReport &s)
         {
             if (!s.ok())
@@ -105,25 +170,120 @@ namespace csc3d
             if (!s.ok())
                 return "-";
             if (s.method == SegmentMethod::Planner)
-                return std::to_string(s.pieces.size()) + (s.pieces.size() == 1 ? " piece" : " pieces");
+                return pieceCount(s.pieces.size());
             return variantName(s.variant);
         }
 
         std::string notes(const SegmentReport &s)
         {
             std::string n;
-            for (const std::string &f : s.flags)
+            for (const SegmentFlag &f : s.flags)
             {
                 // the number of pieces is in the variant column already
-                if (s.method == SegmentMethod::Planner && f.find(" piece") != std::string::npos)
+                if (s.method == SegmentMethod::Planner && f.kind == SegmentFlag::Kind::Pieces)
                     continue;
-                n += (n.empty() ? "" : "; ") + f;
+                n += (n.empty() ? "" : "; ") + flagText(f, s);
             }
             if (!s.ok())
                 n += std::string(n.empty() ? "" : "; ") + "no path (see below)";
             return n;
         }
     }  // namespace
+
+    std::string problemText(const PathProblem &problem, const World *world)
+    {
+        switch (problem.kind)
+        {
+            case PathProblem::Kind::Unsolved:
+                return std::string("no path (") + statusName(problem.status) + ")";
+            case PathProblem::Kind::TooSteep:
+                return "climbs or dives at " + number(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
+            case PathProblem::Kind::Hits:
+                return "hits " +
+                       (world ? world->hitName(problem.hit, problem.obstacle) : std::string(hitKindName(problem.hit))) +
+                       " at s = " + metres(problem.at);
+            case PathProblem::Kind::None:
+                break;
+        }
+        return std::string();
+    }
+
+    std::string flagText(const SegmentFlag &flag, const SegmentReport &segment)
+    {
+        switch (flag.kind)
+        {
+            case SegmentFlag::Kind::CloserThan4rv:
+                return "closer than 4 rv";
+            case SegmentFlag::Kind::ShortestRejected:
+                return "shortest " + std::string(variantName(flag.variant)) + " " +
+                       problemText(flag.problem, segment.world.get());
+            case SegmentFlag::Kind::NoVariantAtUnitScale:
+                return "no CSC variant at k = 1";
+            case SegmentFlag::Kind::Pieces:
+                break;
+        }
+        return pieceCount(flag.pieces);
+    }
+
+    std::string attemptText(const Attempt &attempt, const SegmentReport &segment)
+    {
+        const World *world = segment.world.get();
+        switch (attempt.stage)
+        {
+            case FallbackStage::Variant:
+                if (attempt.problem.kind == PathProblem::Kind::Unsolved)
+                    return std::string(variantName(attempt.variant)) + ": " + problemText(attempt.problem, world);
+                return std::string(variantName(attempt.variant)) + " (" + metres(attempt.length) +
+                       "): " + problemText(attempt.problem, world);
+            case FallbackStage::WiderTurn:
+                return "no wider turn with k up to " + number(attempt.scale) + " clears (at k = " +
+                       number(attempt.scale) + " the shortest variant " + problemText(attempt.problem, world) + ")";
+            case FallbackStage::Planner:
+                break;
+        }
+        const std::string why = plannerFailureText(attempt, segment.planner);
+        return attempt.plannerFailure == PlannerFailure::NotBuilt ? why : "planner " + why;
+    }
+
+    std::vector<std::string> flagTexts(const SegmentReport &segment)
+    {
+        std::vector<std::string> out;
+        for (const SegmentFlag &f : segment.flags)
+            out.push_back(flagText(f, segment));
+        return out;
+    }
+
+    std::vector<std::string> attemptTexts(const SegmentReport &segment)
+    {
+        std::vector<std::string> out;
+        for (const Attempt &a : segment.attempts)
+            out.push_back(attemptText(a, segment));
+        return out;
+    }
+
+    std::string failureText(const SegmentReport &segment)
+    {
+        const std::string label = segment.from + " -> " + segment.to + ": ";
+        const World *world = segment.world.get();
+        if (segment.failure.kind == SegmentFailure::Kind::InvalidWaypoint)
+            return label + "waypoint " + (segment.failure.goal ? segment.to : segment.from) +
+                   " is not a valid position (" + invalidPositionText(segment.failure.hit, world) + ")";
+        if (segment.failure.kind != SegmentFailure::Kind::NoPath)
+            return std::string();
+        std::string summary = "no CSC variant exists between them";
+        for (const SegmentFlag &f : segment.flags)
+            if (f.kind == SegmentFlag::Kind::ShortestRejected)
+                summary = "no CSC variant clears (the shortest, " + std::string(variantName(f.variant)) + ", " +
+                          problemText(f.problem, world) + ")";
+        for (const Attempt &a : segment.attempts)
+        {
+            if (a.stage == FallbackStage::WiderTurn)
+                summary += "; " + attemptText(a, segment);
+            else if (a.stage == FallbackStage::Planner)
+                summary += "; " + plannerFailureText(a, segment.planner);
+        }
+        return label + "no collision-free path: " + summary;
+    }
 
     double savingPercent(double variable, double fixedLength)
     {
@@ -158,7 +318,7 @@ namespace csc3d
             << " planner, " << report.failures() << " failed\n";
         for (const SegmentReport &s : report.segments)
             if (!s.ok())
-                out << "failed: " << s.failure << '\n';
+                out << "failed: " << failureText(s) << '\n';
     }
 
     void printComparisonTable(std::ostream &out, const MissionReport &variable, const MissionReport &fixedReport)

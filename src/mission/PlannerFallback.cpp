@@ -114,7 +114,7 @@ namespace csc3d
                     factory = &f.second;
             if (!factory)
             {
-                result.message = "unknown planner '" + request.planner + "'";
+                result.failure = PlannerFailure::UnknownPlanner;
                 return result;
             }
             plannerStarted = true;
@@ -173,7 +173,7 @@ namespace csc3d
             space->enforceBounds(goal.get());
             if (!space->satisfiesBounds(start.get()) || !space->satisfiesBounds(goal.get()))
             {
-                result.message = "a waypoint lies outside the planner's search box";
+                result.failure = PlannerFailure::OutsideSearchBox;
                 return result;
             }
             ss.setStartAndGoalStates(start, goal);
@@ -249,16 +249,19 @@ namespace csc3d
                 result.pieces = std::move(best);
                 return result;
             }
-            std::ostringstream why;
+            result.rejected = rejected;
             if (rejected > 0)
-                why << request.planner << " found " << rejected
-                    << " solution(s) whose rebuilt CSC pieces did not clear the world";
+                result.failure = PlannerFailure::PiecesDoNotClear;
             else if (elapsed() >= request.timeLimit)
-                why << request.planner << " found no path within the time limit (" << seconds(request.timeLimit)
-                    << ")";
+            {
+                result.failure = PlannerFailure::TimeLimit;
+                result.seconds = request.timeLimit;
+            }
             else
-                why << request.planner << " gave up without a path after " << seconds(elapsed());
-            result.message = why.str();
+            {
+                result.failure = PlannerFailure::GaveUp;
+                result.seconds = elapsed();
+            }
             return result;
         }
     }  // namespace mission_detail

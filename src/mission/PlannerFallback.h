@@ -6,6 +6,7 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/MissionPlanner.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/World.h"
 
@@ -78,7 +79,12 @@ namespace csc3d
             /** States of the planner's solution before shortcutting. */
             std::size_t states{0};
             /** Why not, when not ok. */
-            std::string message;
+            PlannerFailure failure{PlannerFailure::None};
+            /** Solutions whose pieces did not clear, with PlannerFailure::PiecesDoNotClear. */
+            int rejected{0};
+            /** The time limit (PlannerFailure::TimeLimit) or the time spent
+                (PlannerFailure::GaveUp), seconds. */
+            double seconds{0.0};
         };
 
         /** Runs the planner. Never throws for valid requests. */

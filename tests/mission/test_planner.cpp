@@ -5,6 +5,7 @@
 
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Mission.h"
+#include "csc3d/MissionOutput.h"
 #include "csc3d/MissionPlanner.h"
 
 #include <gtest/gtest.h>
@@ -70,7 +71,7 @@ TEST(MissionPlanner, OtherVariantInOrderOfLength)
     const MissionReport r = planner.plan(m);
     ASSERT_EQ(r.segments.size(), 1u);
     const SegmentReport &s = r.segments[0];
-    ASSERT_EQ(s.method, SegmentMethod::Variant) << s.failure;
+    ASSERT_EQ(s.method, SegmentMethod::Variant) << failureText(s);
     EXPECT_FALSE(s.shortestVariant);
     ASSERT_EQ(s.pieces.size(), 1u);
 
@@ -89,7 +90,7 @@ TEST(MissionPlanner, OtherVariantInOrderOfLength)
     EXPECT_GE(shorter, 2);
     EXPECT_EQ(s.attempts.size(), static_cast<std::size_t>(shorter));
     ASSERT_FALSE(s.flags.empty());
-    EXPECT_TRUE(contains(s.flags[0], "shortest short-short hits block")) << s.flags[0];
+    EXPECT_TRUE(contains(flagTexts(s)[0], "shortest short-short hits block")) << flagTexts(s)[0];
     expectContinuous(m.waypoints, r);
     expectBruteForceFree(m.world, r);
 }
@@ -105,7 +106,7 @@ TEST(MissionPlanner, WiderTurnSmallestScaleThatClears)
     const MissionReport r = planner.plan(m);
     ASSERT_EQ(r.segments.size(), 1u);
     const SegmentReport &s = r.segments[0];
-    ASSERT_EQ(s.method, SegmentMethod::WiderTurn) << s.failure;
+    ASSERT_EQ(s.method, SegmentMethod::WiderTurn) << failureText(s);
     EXPECT_GT(s.scale, 1.0);
     EXPECT_LE(s.scale, o.maxScale);
     EXPECT_TRUE(s.shortestVariant);
@@ -148,14 +149,14 @@ TEST(MissionPlanner, PlannerGoesRoundWhatNothingElseClears)
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_EQ(r.segments.size(), 1u);
     const SegmentReport &s = r.segments[0];
-    ASSERT_EQ(s.method, SegmentMethod::Planner) << s.failure;
+    ASSERT_EQ(s.method, SegmentMethod::Planner) << failureText(s);
     EXPECT_EQ(s.planner, o.planner);
     EXPECT_GE(s.pieces.size(), 2u);
     EXPECT_GE(s.plannerStates, 2u);
     EXPECT_LT(seconds, o.plannerTimeLimit + 1.0);
     // What was tried first: four variants and the wider turns.
     ASSERT_GE(s.attempts.size(), 2u);
-    EXPECT_TRUE(contains(s.attempts.back(), "no wider turn with k up to 3 clears")) << s.attempts.back();
+    EXPECT_TRUE(contains(attemptTexts(s).back(), "no wider turn with k up to 3 clears")) << attemptTexts(s).back();
     // A CSC path is never shorter than the chord; the drum forces a detour.
     EXPECT_GT(s.length, (s.goal.position - s.start.position).norm());
     EXPECT_LE(s.maxPitch, o.plannerMaxPitch + 1e-9);
@@ -172,13 +173,13 @@ TEST(MissionPlanner, ClosePairsArePlannedAndFlagged)
     const MissionPlanner planner(m, testOptions());
     const MissionReport r = planner.plan(m);
     ASSERT_EQ(r.segments.size(), 2u);
-    EXPECT_TRUE(r.ok()) << r.segments[0].failure << r.segments[1].failure;
+    EXPECT_TRUE(r.ok()) << failureText(r.segments[0]) << failureText(r.segments[1]);
     for (const SegmentReport &s : r.segments)
     {
         EXPECT_TRUE(s.closerThan4rv) << s.from;
         EXPECT_LT(s.separation, 4.0 * m.vehicle.rv());
         ASSERT_FALSE(s.flags.empty());
-        EXPECT_EQ(s.flags[0], "closer than 4 rv");
+        EXPECT_EQ(flagTexts(s)[0], "closer than 4 rv");
     }
     expectContinuous(m.waypoints, r);
     expectBruteForceFree(m.world, r);
@@ -202,8 +203,8 @@ TEST(MissionPlanner, PairWithoutAnyCSCPathGoesToThePlanner)
     const SegmentReport &s = r.segments[0];
     EXPECT_TRUE(s.closerThan4rv);
     ASSERT_FALSE(direct.ok()) << "the solver finds a direct path here (" << direct.shortest().length() << " m)";
-    EXPECT_TRUE(contains(s.flags.at(1), "no CSC variant")) << s.flags.at(1);
-    ASSERT_EQ(s.method, SegmentMethod::Planner) << s.failure;
+    EXPECT_TRUE(contains(flagTexts(s).at(1), "no CSC variant")) << flagTexts(s).at(1);
+    ASSERT_EQ(s.method, SegmentMethod::Planner) << failureText(s);
     EXPECT_GE(s.pieces.size(), 2u);
     expectContinuous(wps, r);
     expectBruteForceFree(world, r);
@@ -262,10 +263,10 @@ TEST(MissionPlanner, UnsolvableSegmentIsReportedAndTheRestPlanned)
     EXPECT_EQ(s.method, SegmentMethod::Failed);
     EXPECT_TRUE(s.pieces.empty());
     EXPECT_EQ(s.length, 0.0);
-    EXPECT_TRUE(contains(s.failure, "B -> C: no collision-free path")) << s.failure;
-    EXPECT_TRUE(contains(s.failure, "cliff")) << s.failure;
-    EXPECT_TRUE(contains(s.failure, "no wider turn")) << s.failure;
-    EXPECT_TRUE(contains(s.failure, "RRTConnect found no path within the time limit (1.2 s)")) << s.failure;
+    EXPECT_TRUE(contains(failureText(s), "B -> C: no collision-free path")) << failureText(s);
+    EXPECT_TRUE(contains(failureText(s), "cliff")) << failureText(s);
+    EXPECT_TRUE(contains(failureText(s), "no wider turn")) << failureText(s);
+    EXPECT_TRUE(contains(failureText(s), "RRTConnect found no path within the time limit (1.2 s)")) << failureText(s);
     EXPECT_NEAR(r.totalLength, r.segments[0].length + r.segments[2].length, 1e-9);
     expectContinuous(m.waypoints, r);
     expectBruteForceFree(m.world, r);
@@ -274,7 +275,7 @@ TEST(MissionPlanner, UnsolvableSegmentIsReportedAndTheRestPlanned)
     o.tryPlanner = false;
     const SegmentReport quick = MissionPlanner(m, o).planSegment(m.waypoints[1], m.waypoints[2], 1);
     EXPECT_EQ(quick.method, SegmentMethod::Failed);
-    EXPECT_TRUE(contains(quick.failure, "B -> C")) << quick.failure;
+    EXPECT_TRUE(contains(failureText(quick), "B -> C")) << failureText(quick);
     EXPECT_LT(quick.timeMs, 400.0);
 }
 
@@ -292,7 +293,7 @@ TEST(MissionPlanner, InvalidWaypointIsReported)
     for (const SegmentReport &s : r.segments)
     {
         EXPECT_FALSE(s.ok());
-        EXPECT_TRUE(contains(s.failure, "waypoint B is not a valid position (inside silo)")) << s.failure;
+        EXPECT_TRUE(contains(failureText(s), "waypoint B is not a valid position (inside silo)")) << failureText(s);
     }
 }
 
@@ -382,4 +383,42 @@ TEST(MissionPlanner, RejectsBadOptionsAndShortMissions)
     const MissionPlanner p(v, w);
     EXPECT_THROW(p.plan(std::vector<Waypoint>{}), std::invalid_argument);
     EXPECT_THROW(p.plan(std::vector<Waypoint>{{"only", Configuration(), 0}}), std::invalid_argument);
+}
+
+// Buildings called like the world's limits are buildings: a path through one is avoided and
+// reported as hitting that building, and a waypoint inside one is inside it.
+TEST(MissionPlanner, BuildingsNamedLikeTheLimitsAreBuildings)
+{
+    for (const std::string name : {"ground", "bounds", "min_altitude"})
+    {
+        World world;
+        world.setMinAltitude(20);
+        world.setBounds({-2000, -2000, 0}, {3000, 2000, 1000});
+        world.addBuilding("other", {0, 1500}, 10, 50);
+        world.addBuilding(name, {600, 0}, 60, 400);
+        const std::vector<Waypoint> wps = {{"A", Configuration({0, 0, 100}, {1, 0, 0}), 0},
+                                           {"B", Configuration({1200, 0, 100}, {1, 0, 0}), 0},
+                                           {"C", Configuration({600, 0, 200}, {1, 0, 0}), 0}};
+        const MissionPlanner planner(Vehicle(), world, testOptions());
+        const SegmentReport s = planner.planSegment(wps[0], wps[1]);
+        ASSERT_TRUE(s.ok()) << name << ": " << failureText(s);
+        ASSERT_FALSE(s.attempts.empty()) << name;
+        const Attempt &first = s.attempts.front();
+        EXPECT_EQ(first.stage, FallbackStage::Variant) << name;
+        EXPECT_EQ(first.problem.kind, PathProblem::Kind::Hits) << name;
+        EXPECT_EQ(first.problem.hit, HitKind::Obstacle) << name;
+        EXPECT_EQ(first.problem.obstacle, 1) << name;
+        EXPECT_TRUE(contains(attemptTexts(s).front(), "hits " + name + " at s = ")) << attemptTexts(s).front();
+        MissionReport r;
+        r.segments.push_back(s);
+        expectBruteForceFree(world, r);
+
+        const SegmentReport inside = planner.planSegment(wps[1], wps[2], 1);
+        EXPECT_FALSE(inside.ok());
+        EXPECT_EQ(inside.failure.kind, SegmentFailure::Kind::InvalidWaypoint);
+        EXPECT_TRUE(inside.failure.goal);
+        EXPECT_EQ(inside.failure.hit.kind, HitKind::Obstacle);
+        EXPECT_EQ(inside.failure.hit.obstacle, 1);
+        EXPECT_EQ(failureText(inside), "B -> C: waypoint C is not a valid position (inside " + name + ")");
+    }
 }
