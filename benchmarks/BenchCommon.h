@@ -13,6 +13,7 @@
 #define CSC3D_BENCH_COMMON_H
 
 #include "csc3d/Configuration.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 
 #include <benchmark/benchmark.h>
@@ -31,7 +32,6 @@
 
 namespace csc3d_bench
 {
-    constexpr double kPi = 3.14159265358979323846;
     /** Number of pairs a benchmark cycles through (more than any cache holds). */
     constexpr int kPairs = 4096;
 
@@ -55,7 +55,7 @@ namespace csc3d_bench
     inline std::vector<Pose> poses(std::uint64_t seed, double maxPitch, double minSep, double maxSep)
     {
         std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> u(-1000, 1000), h(-kPi, kPi), g(-maxPitch, maxPitch),
+        std::uniform_real_distribution<double> u(-1000, 1000), h(-csc3d::pi, csc3d::pi), g(-maxPitch, maxPitch),
             s(minSep, maxSep), z(-1, 1);
         std::vector<Pose> out;
         for (int i = 0; i < kPairs; ++i)
@@ -76,7 +76,7 @@ namespace csc3d_bench
     {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), uz(lo.z(), hi.z()),
-            h(-kPi, kPi), g(-maxPitch, maxPitch), s(minSep, maxSep), z(-1, 1);
+            h(-csc3d::pi, csc3d::pi), g(-maxPitch, maxPitch), s(minSep, maxSep), z(-1, 1);
         std::vector<Pose> out;
         while (static_cast<int>(out.size()) < 2 * n)
         {

@@ -5,6 +5,7 @@
 #include "BenchCommon.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <random>
@@ -47,7 +48,7 @@ namespace csc3d_bench
         static const std::vector<csc3d::CSCPath> paths = [] {
             const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
             const std::vector<csc3d::Configuration> c =
-                configs(posesInBox(13, kPairs, flightBoxMin(), flightBoxMax(), 30.0 * kPi / 180.0,
+                configs(posesInBox(13, kPairs, flightBoxMin(), flightBoxMax(), csc3d::degToRad(30.0),
                                    4.0 * vehicle().rv(), 2000.0));
             std::vector<csc3d::CSCPath> out;
             for (std::size_t i = 0; i + 1 < c.size(); i += 2)

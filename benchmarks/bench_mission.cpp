@@ -37,6 +37,7 @@
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Mission.h"
 #include "csc3d/MissionPlanner.h"
+#include "csc3d/Units.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -57,7 +58,7 @@ namespace
     /** The mission of the city target: (e), e_city.yaml (city.yaml when there is no (e)). */
     std::string cityMission = "e_city";
 
-    csc3d::MissionPlannerOptions withoutPlanner(csc3d::RadiusMode radii)
+    csc3d::MissionPlannerOptions withoutPlanner(csc3d::RadiusModel::Kind radii)
     {
         csc3d::MissionPlannerOptions o;
         o.radii = radii;
@@ -108,7 +109,7 @@ namespace
     {
         const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
         const std::vector<csc3d::Configuration> c =
-            configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
+            configs(poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
         std::size_t i = 0;
         for (auto _ : state)
         {
@@ -124,7 +125,7 @@ namespace
         std::mt19937_64 rng(seed);
         const Eigen::Vector3d lo = flightBoxMin(), hi = flightBoxMax();
         std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), uz(lo.z(), hi.z()),
-            h(-kPi, kPi), g(-10.0 * kPi / 180.0, 10.0 * kPi / 180.0), s(4.0 * vehicle().rv(), 1000.0), z(-0.3, 0.3);
+            h(-csc3d::pi, csc3d::pi), g(-csc3d::degToRad(10.0), csc3d::degToRad(10.0)), s(4.0 * vehicle().rv(), 1000.0), z(-0.3, 0.3);
         std::vector<csc3d::Waypoint> out;
         Eigen::Vector3d p;
         do
@@ -166,14 +167,14 @@ namespace
     void BM_Mission_Buildings(benchmark::State &state)
     {
         const csc3d::World world = randomCity(static_cast<int>(state.range(0)), 2000.0);
-        const csc3d::MissionPlanner planner(vehicle(), world, withoutPlanner(csc3d::RadiusMode::PlaneDependent));
+        const csc3d::MissionPlanner planner(vehicle(), world, withoutPlanner(csc3d::RadiusModel::Kind::PlaneDependent));
         planLoop(state, planner, randomMissions(world, 10));
     }
 
     void BM_Mission_Waypoints(benchmark::State &state)
     {
         const csc3d::World world = randomCity(500, 2000.0);
-        const csc3d::MissionPlanner planner(vehicle(), world, withoutPlanner(csc3d::RadiusMode::PlaneDependent));
+        const csc3d::MissionPlanner planner(vehicle(), world, withoutPlanner(csc3d::RadiusModel::Kind::PlaneDependent));
         planLoop(state, planner, randomMissions(world, static_cast<int>(state.range(0))));
     }
 
@@ -214,10 +215,10 @@ namespace
                 std::fprintf(stderr, "bench_mission: skipping %s: %s\n", file.c_str(), e.what());
                 continue;
             }
-            for (csc3d::RadiusMode mode : {csc3d::RadiusMode::PlaneDependent, csc3d::RadiusMode::Fixed})
+            for (csc3d::RadiusModel::Kind mode : {csc3d::RadiusModel::Kind::PlaneDependent, csc3d::RadiusModel::Kind::Fixed})
             {
                 const std::string name =
-                    "BM_Mission_" + stem + (mode == csc3d::RadiusMode::Fixed ? "_Fixed" : std::string());
+                    "BM_Mission_" + stem + (mode == csc3d::RadiusModel::Kind::Fixed ? "_Fixed" : std::string());
                 auto planner = std::make_shared<const csc3d::MissionPlanner>(*mission, withoutPlanner(mode));
                 benchmark::RegisterBenchmark(name.c_str(), [mission, planner](benchmark::State &state) {
                     planLoop(state, *planner, {mission->waypoints});
@@ -252,7 +253,7 @@ namespace
             if (stem == cityMission)
             {
                 auto planner = std::make_shared<const csc3d::MissionPlanner>(
-                    *mission, withoutPlanner(csc3d::RadiusMode::PlaneDependent));
+                    *mission, withoutPlanner(csc3d::RadiusModel::Kind::PlaneDependent));
                 for (std::size_t k = 0; k + 1 < mission->waypoints.size(); ++k)
                     benchmark::RegisterBenchmark(("BM_MissionSegment_" + stem + "/" + std::to_string(k + 1)).c_str(),
                                                  [mission, planner, k](benchmark::State &state) {
@@ -273,7 +274,7 @@ namespace
             // starts it makes once multiStartSeparation k rv exceeds the separation.
             if (stem == cityMission)
             {
-                csc3d::MissionPlannerOptions o = withoutPlanner(csc3d::RadiusMode::PlaneDependent);
+                csc3d::MissionPlannerOptions o = withoutPlanner(csc3d::RadiusModel::Kind::PlaneDependent);
                 o.solver.multiStartSeparation = 0.0;
                 auto planner = std::make_shared<const csc3d::MissionPlanner>(*mission, o);
                 benchmark::RegisterBenchmark(("BM_Mission_" + stem + "_SingleStart").c_str(),
@@ -289,7 +290,7 @@ namespace
                                                  {
                                                      const csc3d::Mission m = csc3d::Mission::load(file);
                                                      const csc3d::MissionPlanner planner(
-                                                         m, withoutPlanner(csc3d::RadiusMode::PlaneDependent));
+                                                         m, withoutPlanner(csc3d::RadiusModel::Kind::PlaneDependent));
                                                      benchmark::DoNotOptimize(planner.plan(m).totalLength);
                                                  }
                                              })

@@ -26,6 +26,7 @@
 // FCLValidityChecker); roadmap planners get motions checked in both directions.
 #include "csc3d/Mission.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
@@ -70,8 +71,6 @@ using csc3d::ompl::CSCStateSpace;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
 
     template <class P>
@@ -143,7 +142,7 @@ namespace
         p.hi = Eigen::Vector3d(2000.0, 2000.0, 1000.0);
         p.world->setBounds(p.lo, p.hi);
         p.start = csc3d::Configuration::fromHeadingPitch({300.0, 300.0, 100.0}, 0.0, 0.0);
-        p.goal = csc3d::Configuration::fromHeadingPitch({500.0, 450.0, 700.0}, kPi, 0.0);
+        p.goal = csc3d::Configuration::fromHeadingPitch({500.0, 450.0, 700.0}, csc3d::pi, 0.0);
         return p;
     }
 
@@ -178,7 +177,7 @@ namespace
         }
         p.lo.z() = std::max(p.lo.z(), m.world.floor());
         const double steepest = std::max(std::abs(p.start.pitch()), std::abs(p.goal.pitch()));
-        p.maxPitch = std::min(kPi / 2, std::max(p.maxPitch, steepest + 1e-9));
+        p.maxPitch = std::min(csc3d::pi / 2, std::max(p.maxPitch, steepest + 1e-9));
         return p;
     }
 
@@ -230,7 +229,7 @@ namespace
         b.addExperimentParameter("fixed_radius", "BOOLEAN", spaceName == "fixed" ? "1" : "0");
         b.addExperimentParameter("rh", "REAL", std::to_string(vehicle.rh()));
         b.addExperimentParameter("rv", "REAL", std::to_string(vehicle.rv()));
-        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(problem.maxPitch * 180.0 / kPi));
+        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(problem.maxPitch * 180.0 / csc3d::pi));
         b.addExperimentParameter("obstacles", "INTEGER", std::to_string(problem.world->size()));
         for (const std::string &name : o.planners)
             b.addPlanner(planners().at(name)(si));

@@ -16,6 +16,7 @@
 #include "BenchDubins.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 
 #include <vector>
 
@@ -26,7 +27,7 @@ namespace
     void shortestLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
     {
         const csc3d::CSCSolver solver(model);
-        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, minSep, maxSep));
+        const std::vector<csc3d::Configuration> c = configs(poses(7, csc3d::degToRad(60.0), minSep, maxSep));
         std::size_t i = 0, ok = 0;
         for (auto _ : state)
         {
@@ -41,7 +42,7 @@ namespace
     void solveLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
     {
         const csc3d::CSCSolver solver(model);
-        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, minSep, maxSep));
+        const std::vector<csc3d::Configuration> c = configs(poses(7, csc3d::degToRad(60.0), minSep, maxSep));
         std::size_t i = 0, ok = 0, iterations = 0;
         for (auto _ : state)
         {

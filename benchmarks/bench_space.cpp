@@ -21,6 +21,7 @@
 #include "BenchDubins.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/State.h>
@@ -41,7 +42,7 @@ namespace
         {
             space_->setBounds(Eigen::Vector3d::Constant(-4000.0), Eigen::Vector3d::Constant(4000.0));
             space_->setup();
-            for (const Pose &q : poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0))
+            for (const Pose &q : poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0))
             {
                 auto *st = space_->allocState()->as<CSCStateSpace::StateType>();
                 st->setXYZ(q.x, q.y, q.z);
@@ -134,7 +135,7 @@ namespace
     void BM_Solve_PlaneDependent(benchmark::State &state)
     {
         const csc3d::CSCSolver solver(variable());
-        const std::vector<csc3d::Configuration> c = configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
+        const std::vector<csc3d::Configuration> c = configs(poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
         std::size_t i = 0;
         for (auto _ : state)
         {

@@ -32,6 +32,7 @@
 #include "BenchWorlds.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <map>
@@ -46,7 +47,7 @@ namespace
     {
         const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
         const std::vector<csc3d::Configuration> c =
-            configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
+            configs(poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
         std::size_t i = 0;
         for (auto _ : state)
         {

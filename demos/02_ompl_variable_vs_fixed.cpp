@@ -7,6 +7,7 @@
 //     planner: RRTstar (default), BITstar, PRMstar, LazyPRMstar, RRTConnect, RRT, KPIECE1, EST
 //     seconds: planning time per run (default 2)
 //     runs:    runs per space; the shortest path of the runs is reported (default 3)
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/ompl/Plugin.h"
 
@@ -37,8 +38,6 @@ using csc3d::ompl::CSCStateSpace;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
         if (name == "RRTstar")
@@ -80,7 +79,7 @@ namespace
         start->setHeading(0.0);
         start->setPitch(0.0);
         goal->setXYZ(500.0, 450.0, 700.0);  // 600 m up, 250 m away: a climbing turn
-        goal->setHeading(-kPi);
+        goal->setHeading(-csc3d::pi);
         goal->setPitch(0.0);
         space->setup();
         const csc3d::ompl::CSCConnection c = space->connect(start.get(), goal.get());

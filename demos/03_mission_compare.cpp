@@ -59,7 +59,7 @@ int main(int argc, char **argv)
         }
         csc3d::MissionPlannerOptions options;
         const csc3d::MissionReport variable = csc3d::MissionPlanner(mission, options).plan(mission);
-        options.radii = csc3d::RadiusMode::Fixed;
+        options.radii = csc3d::RadiusModel::Kind::Fixed;
         const csc3d::MissionReport fixed = csc3d::MissionPlanner(mission, options).plan(mission);
 
         std::cout << "=== " << file << ": " << mission.waypoints.size() << " waypoints, " << mission.world.size()

@@ -15,6 +15,7 @@
 // histogram of the savings of both sets is drawn with gnuplot.
 #include "csc3d/CSCSolver.h"
 #include "csc3d/MissionOutput.h"
+#include "csc3d/Units.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,8 +29,6 @@
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     struct SetResult
     {
         std::string name;
@@ -58,7 +57,7 @@ namespace
         const csc3d::Vehicle vehicle;
         const csc3d::CSCSolver variable(csc3d::RadiusModel::planeDependent(vehicle));
         const csc3d::CSCSolver fixed(csc3d::RadiusModel::fixed(vehicle.rv()));
-        std::uniform_real_distribution<double> heading(-kPi, kPi), pitch(-kPi / 3.0, kPi / 3.0), unit(-1.0, 1.0),
+        std::uniform_real_distribution<double> heading(-csc3d::pi, csc3d::pi), pitch(-csc3d::pi / 3.0, csc3d::pi / 3.0), unit(-1.0, 1.0),
             sep(minSep, maxSep);
         SetResult r;
         r.name = name;

@@ -63,9 +63,11 @@ namespace csc3d
         return m;
     }
 
-    std::string RadiusModel::name() const
+    std::string RadiusModel::name() const { return kindName(kind_); }
+
+    const char *RadiusModel::kindName(Kind kind)
     {
-        switch (kind_)
+        switch (kind)
         {
             case Kind::PlaneDependent:
                 return "plane-dependent";

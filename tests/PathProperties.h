@@ -6,6 +6,7 @@
 
 #include "csc3d/CSCPath.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
 
 #include <cmath>
 #include <sstream>
@@ -41,7 +42,7 @@ namespace csc3d_test
     {
         std::ostringstream why;
         why.precision(12);
-        const double pi = 3.14159265358979323846;
+        using csc3d::pi;
         if (!p.ok())
             return "not ok";
         const double L = p.length();

@@ -3,6 +3,7 @@
 #define CSC3D_TESTS_RANDOM_PAIRS_H
 
 #include "csc3d/Configuration.h"
+#include "csc3d/Units.h"
 
 #include <random>
 #include <utility>
@@ -13,7 +14,7 @@ namespace csc3d_test
         [-maxPitch, maxPitch]. */
     inline Eigen::Vector3d randomDirection(std::mt19937_64 &rng, double maxPitch)
     {
-        std::uniform_real_distribution<double> h(-3.14159265358979323846, 3.14159265358979323846);
+        std::uniform_real_distribution<double> h(-csc3d::pi, csc3d::pi);
         std::uniform_real_distribution<double> g(-maxPitch, maxPitch);
         const double chi = h(rng), gamma = g(rng);
         return {std::cos(gamma) * std::cos(chi), std::cos(gamma) * std::sin(chi), std::sin(gamma)};
@@ -25,7 +26,7 @@ namespace csc3d_test
     {
         std::uniform_real_distribution<double> u(-1000.0, 1000.0), sep(minSep, maxSep);
         const Eigen::Vector3d p0(u(rng), u(rng), u(rng));
-        Eigen::Vector3d d = randomDirection(rng, 1.5707963267948966);  // any direction of separation
+        Eigen::Vector3d d = randomDirection(rng, csc3d::halfPi);  // any direction of separation
         std::uniform_real_distribution<double> sgn(-1.0, 1.0);
         d.z() = sgn(rng);  // uniform on the sphere in z
         d.normalize();

@@ -10,6 +10,7 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/Configuration.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -35,7 +36,7 @@ namespace csc3d_test
     inline SpecEval specX(const csc3d::RadiusModel &m, const csc3d::Configuration &a, const csc3d::Configuration &b,
                           csc3d::CSCVariant variant, Eigen::Vector3d x)
     {
-        const double pi = 3.14159265358979323846;
+        using csc3d::pi;
         x.normalize();
         const double s1 = static_cast<double>(csc3d::firstArcSense(variant));
         const double s2 = static_cast<double>(csc3d::secondArcSense(variant));
@@ -57,7 +58,7 @@ namespace csc3d_test
                                               int nStarts = 96)
     {
         std::vector<double> lengths;
-        const double pi = 3.14159265358979323846;
+        using csc3d::pi;
         const double golden = pi * (3.0 - std::sqrt(5.0));
         const double scale = std::max(1.0, (b.position - a.position).norm());
         for (int i = 0; i < nStarts; ++i)

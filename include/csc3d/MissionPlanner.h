@@ -39,24 +39,14 @@ namespace csc3d
     /** \brief "variant", "wider-turn", "planner" or "failed". */
     const char *methodName(SegmentMethod method);
 
-    /** \brief Which turn radii the whole mission is planned with. */
-    enum class RadiusMode
-    {
-        /** \brief The paper's method: each arc has the radius r(psi) of its own plane. */
-        PlaneDependent,
-        /** \brief The conventional baseline: rv, the only radius flyable in every plane, in
-            every plane (SPEC section 5). */
-        Fixed
-    };
-
-    /** \brief "plane-dependent" or "fixed". */
-    const char *radiusModeName(RadiusMode mode);
-
     /** \brief Settings of a MissionPlanner. The defaults are those of `csc3d plan`. */
     struct MissionPlannerOptions
     {
-        /** \brief Which radii the mission is planned with. */
-        RadiusMode radii{RadiusMode::PlaneDependent};
+        /** \brief Which radii the mission is planned with: RadiusModel::Kind::PlaneDependent,
+            the paper's method (each arc has the radius r(psi) of its own plane), or
+            RadiusModel::Kind::Fixed, the conventional baseline (rv, the only radius flyable in
+            every plane, in every plane; SPEC section 5). */
+        RadiusModel::Kind radii{RadiusModel::Kind::PlaneDependent};
         /** \brief Solver settings for every CSC path. */
         SolverOptions solver{};
 
@@ -90,7 +80,7 @@ namespace csc3d
         /** \brief Bound on the flight-path angle of the states the planner samples and of every
             point of its pieces, radians (60 degrees; raised to the steeper of the two waypoints
             of a segment when they are steeper). */
-        double plannerMaxPitch{1.0471975511965976};
+        double plannerMaxPitch{defaultMaxPitch};
         /** \brief Margin around the two waypoints of a segment that bounds the planner's
             search, in multiples of rv, when the world has no bounds (a world's bounds are used
             as they are). */
@@ -106,7 +96,7 @@ namespace csc3d
         /** \brief Bound on the flight-path angle at every point of every path, radians; pi/2
             (the default) is no bound, as in the paper. Paths steeper than this are treated as
             colliding. */
-        double maxPitch{1.5707963267948966};
+        double maxPitch{halfPi};
 
         /** \brief Silence OMPL's console messages other than errors while the planner runs
             (its log level is raised for the run, then restored). */
@@ -323,8 +313,8 @@ namespace csc3d
     {
         /** \brief The vehicle. */
         Vehicle vehicle;
-        /** \brief Which radii were used. */
-        RadiusMode radii{RadiusMode::PlaneDependent};
+        /** \brief Which radii were used (MissionPlannerOptions::radii). */
+        RadiusModel::Kind radii{RadiusModel::Kind::PlaneDependent};
         /** \brief One per consecutive pair of waypoints, in order. */
         std::vector<SegmentReport> segments;
         /** \brief Sum of the lengths of the segments that were planned. */
@@ -339,14 +329,14 @@ namespace csc3d
         /** \brief Number of segments joined with \e method. */
         std::size_t count(SegmentMethod method) const;
         /** \brief "plane-dependent" or "fixed". */
-        const char *radiusModelName() const { return radiusModeName(radii); }
+        const char *radiusModelName() const { return RadiusModel::kindName(radii); }
     };
 
     /** \brief Plans paths through waypoints (SPEC section 7). For each consecutive pair, in
         this order, the first that clears the world (World::checkPath(), every point):
         1. the shortest CSC variant; then the other variants in order of length;
         2. the smallest turn-radius scale k in (1, maxScale] (both arcs k r(psi), or k rv
-           with RadiusMode::Fixed) whose shortest variant clears, found by a scan in steps of
+           with RadiusModel::Kind::Fixed) whose shortest variant clears, found by a scan in steps of
            scaleStep and a bisection to scaleTolerance;
         3. a stock OMPL planner in the CSC state space (csc3d::ompl::CSCStateSpace with the
            world's FCLValidityChecker and the exact CSCMotionValidator) within a time limit;
@@ -367,7 +357,8 @@ namespace csc3d
         /** \brief A planner for \e vehicle flying in \e world.
             \throws std::invalid_argument when an option is out of range (maxScale < 1,
             scaleStep or scaleTolerance not positive, plannerTimeLimit not positive,
-            plannerSolutions < 1, a pitch bound outside (0, pi/2], an unknown planner). */
+            plannerSolutions < 1, a pitch bound outside (0, pi/2], an unknown planner,
+            radii RadiusModel::Kind::Given). */
         MissionPlanner(const Vehicle &vehicle, World world, MissionPlannerOptions options = {});
         /** \brief A planner for the vehicle and world of \e mission. */
         explicit MissionPlanner(const Mission &mission, MissionPlannerOptions options = {});
@@ -386,7 +377,7 @@ namespace csc3d
         const MissionPlannerOptions &options() const { return options_; }
 
         /** \brief The radius model of turn-radius scale \e k: k r(psi) of the vehicle, or k rv
-            in every plane with RadiusMode::Fixed. */
+            in every plane with RadiusModel::Kind::Fixed. */
         RadiusModel radiusModel(double k = 1.0) const;
 
         /** \brief Plans every segment of \e waypoints (at least two).

@@ -37,8 +37,11 @@ namespace csc3d
 
         /** \brief The kind of this model. */
         Kind kind() const { return kind_; }
-        /** \brief "plane-dependent", "fixed" or "given". */
+        /** \brief kindName(kind()): "plane-dependent", "fixed" or "given". */
         std::string name() const;
+        /** \brief The name of \e kind as reports write it: "plane-dependent", "fixed" or
+            "given". */
+        static const char *kindName(Kind kind);
         /** \brief The vehicle (meaningful for Kind::PlaneDependent only). */
         const Vehicle &vehicle() const { return vehicle_; }
         /** \brief The scale factor k of a plane-dependent model (1 otherwise). */

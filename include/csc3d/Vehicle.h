@@ -1,6 +1,8 @@
 #ifndef CSC3D_VEHICLE_H
 #define CSC3D_VEHICLE_H
 
+#include "csc3d/Units.h"
+
 #include <Eigen/Core>
 #include <cmath>
 

@@ -149,11 +149,11 @@ namespace csc3d::cli
     {
         switch (radiusChoice)
         {
-            case RadiusChoice::Fixed:
+            case RadiusModel::Kind::Fixed:
                 return RadiusModel::fixed(fixedRadius);
-            case RadiusChoice::Given:
+            case RadiusModel::Kind::Given:
                 return RadiusModel::given(radii[0], radii[1]);
-            case RadiusChoice::PlaneDependent:
+            case RadiusModel::Kind::PlaneDependent:
                 break;
         }
         return RadiusModel::planeDependent(vehicle);
@@ -261,13 +261,13 @@ namespace csc3d::cli
 
         if (auto it = values.find("--fixed-radius"); it != values.end())
         {
-            result.radiusChoice = RadiusChoice::Fixed;
+            result.radiusChoice = RadiusModel::Kind::Fixed;
             result.fixedRadius = parseNumber(it->second, it->first);
         }
         if (auto it = values.find("--radii"); it != values.end())
         {
             const std::vector<double> r = parseNumberList(it->second, 2, it->first, "R1,R2");
-            result.radiusChoice = RadiusChoice::Given;
+            result.radiusChoice = RadiusModel::Kind::Given;
             result.radii = {{r[0], r[1]}};
         }
         try
@@ -276,8 +276,8 @@ namespace csc3d::cli
         }
         catch (const std::invalid_argument &e)
         {
-            const char *name = result.radiusChoice == RadiusChoice::Fixed   ? "--fixed-radius"
-                               : result.radiusChoice == RadiusChoice::Given ? "--radii"
+            const char *name = result.radiusChoice == RadiusModel::Kind::Fixed   ? "--fixed-radius"
+                               : result.radiusChoice == RadiusModel::Kind::Given ? "--radii"
                                                                             : "--airspeed/--load-factor/--gravity";
             throw ArgumentError(name, coreMessage(e));
         }

@@ -64,17 +64,6 @@ namespace csc3d::cli
     /** \brief The largest sample count accepted by --samples. */
     constexpr std::size_t maxSamples = 1000000;
 
-    /** \brief Where the turn radii of a solve come from (the --fixed-radius / --radii choice). */
-    enum class RadiusChoice
-    {
-        /** \brief r(psi) of the vehicle in each arc's plane (the default). */
-        PlaneDependent,
-        /** \brief --fixed-radius R: one radius in every plane. */
-        Fixed,
-        /** \brief --radii R1,R2: one radius per arc. */
-        Given
-    };
-
     /** \brief The parsed and validated arguments of "csc3d solve". */
     struct SolveArguments
     {
@@ -87,11 +76,12 @@ namespace csc3d::cli
         Configuration goal;
         /** \brief The vehicle of --airspeed, --load-factor, --gravity. */
         Vehicle vehicle;
-        /** \brief Which radius model was asked for. */
-        RadiusChoice radiusChoice{RadiusChoice::PlaneDependent};
-        /** \brief The radius of --fixed-radius (meaningful for RadiusChoice::Fixed). */
+        /** \brief Which radius model was asked for: plane-dependent (the default),
+            --fixed-radius (Fixed) or --radii (Given). */
+        RadiusModel::Kind radiusChoice{RadiusModel::Kind::PlaneDependent};
+        /** \brief The radius of --fixed-radius (meaningful for RadiusModel::Kind::Fixed). */
         double fixedRadius{0.0};
-        /** \brief The radii of --radii (meaningful for RadiusChoice::Given). */
+        /** \brief The radii of --radii (meaningful for RadiusModel::Kind::Given). */
         std::array<double, 2> radii{{0.0, 0.0}};
         /** \brief --samples N, if given. */
         std::optional<std::size_t> samples;

@@ -5,6 +5,7 @@
 #include "Json.h"
 
 #include "csc3d/MissionOutput.h"
+#include "csc3d/Units.h"
 
 #include <cmath>
 #include <fstream>
@@ -19,8 +20,6 @@ namespace csc3d::cli
 {
     namespace
     {
-        constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-
         const std::set<std::string> &flagOptions()
         {
             static const std::set<std::string> names{"--fixed-radius", "--compare", "--json", "--no-planner"};
@@ -73,7 +72,7 @@ namespace csc3d::cli
         {
             out << '\n'
                 << "radius model: " << report.radiusModelName()
-                << (report.radii == RadiusMode::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
+                << (report.radii == RadiusModel::Kind::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
                 << '\n';
             printMissionTable(out, report);
         }
@@ -82,7 +81,7 @@ namespace csc3d::cli
     MissionPlannerOptions PlanArguments::plannerOptions() const
     {
         MissionPlannerOptions o;
-        o.radii = fixedRadius ? RadiusMode::Fixed : RadiusMode::PlaneDependent;
+        o.radii = fixedRadius ? RadiusModel::Kind::Fixed : RadiusModel::Kind::PlaneDependent;
         o.planner = planner;
         o.plannerTimeLimit = timeLimit;
         o.maxScale = maxScale;
@@ -302,7 +301,7 @@ namespace csc3d::cli
         j["time_ms"] = jsonNumber(s.timeMs);
         j["separation"] = jsonNumber(s.separation);
         j["closer_than_4rv"] = s.closerThan4rv;
-        j["max_pitch_deg"] = s.ok() ? jsonNumber(s.maxPitch * kDegrees) : nlohmann::json(nullptr);
+        j["max_pitch_deg"] = s.ok() ? jsonNumber(radToDeg(s.maxPitch)) : nlohmann::json(nullptr);
         j["planner"] = s.planner.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.planner);
         j["flags"] = flagTexts(s);
         j["attempts"] = attemptTexts(s);
@@ -351,7 +350,7 @@ namespace csc3d::cli
         if (arguments.compare)
         {
             MissionPlannerOptions f = options;
-            f.radii = RadiusMode::Fixed;
+            f.radii = RadiusModel::Kind::Fixed;
             fixedReport = MissionPlanner(mission, f).plan(mission);
         }
 

@@ -1,5 +1,7 @@
 #include "Text.h"
 
+#include "csc3d/Units.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +65,6 @@ namespace csc3d::cli
             return text + ")";
         }
 
-        constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
     }  // namespace
 
     void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
@@ -106,8 +107,8 @@ namespace csc3d::cli
             const std::string cells[] = {fixed(ok ? p.length() : nothing, 4),
                                          fixed(ok ? p.r1() : nothing, 3),
                                          fixed(ok ? p.r2() : nothing, 3),
-                                         fixed(ok ? p.theta1 * degreesPerRadian : nothing, 3),
-                                         fixed(ok ? p.theta2 * degreesPerRadian : nothing, 3),
+                                         fixed(ok ? radToDeg(p.theta1) : nothing, 3),
+                                         fixed(ok ? radToDeg(p.theta2) : nothing, 3),
                                          fixed(ok ? p.straight : nothing, 3)};
             for (int c = 1; c < 7; ++c)
                 line += " " + padLeft(cells[c - 1], widths[c]);

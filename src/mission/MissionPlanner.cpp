@@ -2,6 +2,8 @@
 
 #include "PlannerFallback.h"
 
+#include "csc3d/Units.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -16,8 +18,6 @@ namespace csc3d
 {
     namespace
     {
-        constexpr double kHalfPi = 1.5707963267948966;
-
         /** A plain number with up to \e digits significant digits. */
         std::string number(double v, int digits = 4)
         {
@@ -58,11 +58,6 @@ namespace csc3d
                 break;
         }
         return "failed";
-    }
-
-    const char *radiusModeName(RadiusMode mode)
-    {
-        return mode == RadiusMode::Fixed ? "fixed" : "plane-dependent";
     }
 
     double maxAbsPitch(const CSCPath &path)
@@ -167,7 +162,7 @@ namespace csc3d
                 p.status = path.status;
                 return p;
             }
-            if (mp.options_.maxPitch < kHalfPi && maxAbsPitch(path) > mp.options_.maxPitch + 1e-12)
+            if (mp.options_.maxPitch < halfPi && maxAbsPitch(path) > mp.options_.maxPitch + 1e-12)
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);
@@ -401,14 +396,16 @@ namespace csc3d
                                         number(o.plannerTimeLimit));
         if (o.plannerSolutions < 1)
             throw std::invalid_argument("MissionPlanner: plannerSolutions must be at least 1");
-        if (!(o.plannerMaxPitch > 0.0 && o.plannerMaxPitch <= kHalfPi))
+        if (!(o.plannerMaxPitch > 0.0 && o.plannerMaxPitch <= halfPi))
             throw std::invalid_argument("MissionPlanner: plannerMaxPitch must lie in (0, pi/2]");
-        if (!(o.maxPitch > 0.0 && o.maxPitch <= kHalfPi))
+        if (!(o.maxPitch > 0.0 && o.maxPitch <= halfPi))
             throw std::invalid_argument("MissionPlanner: maxPitch must lie in (0, pi/2]");
         if (!(o.refineStepRv >= 0.0) || !std::isfinite(o.refineStepRv))
             throw std::invalid_argument("MissionPlanner: refineStepRv must be finite and >= 0");
         if (!(o.plannerMarginRv > 0.0) || !std::isfinite(o.plannerMarginRv))
             throw std::invalid_argument("MissionPlanner: plannerMarginRv must be positive");
+        if (o.radii == RadiusModel::Kind::Given)
+            throw std::invalid_argument("MissionPlanner: radii must be plane-dependent or fixed");
         if (o.tryPlanner && hasPlannerFallback())
         {
             const std::vector<std::string> names = availablePlanners();
@@ -434,7 +431,7 @@ namespace csc3d
 
     RadiusModel MissionPlanner::radiusModel(double k) const
     {
-        if (options_.radii == RadiusMode::Fixed)
+        if (options_.radii == RadiusModel::Kind::Fixed)
             return RadiusModel::fixed(k * vehicle_.rv());
         return RadiusModel::planeDependent(vehicle_, k);
     }

@@ -1,6 +1,8 @@
 // The gnuplot picture of a mission: a 3D view, a top view and a side view.
 #include "csc3d/MissionOutput.h"
 
+#include "csc3d/Units.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,8 +18,6 @@ namespace csc3d
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         /** Colours and key labels of the methods (a failed segment is drawn as a straight
             dashed line between its waypoints). */
         struct MethodStyle
@@ -191,7 +191,7 @@ namespace csc3d
             {
                 for (int i = 0; i <= n; ++i)
                 {
-                    const double a = 2.0 * kPi * i / n;
+                    const double a = 2.0 * csc3d::pi * i / n;
                     walls << ob.centre.x() + ob.radius * std::cos(a) << ' ' << ob.centre.y() + ob.radius * std::sin(a)
                           << ' ' << z << '\n';
                 }
@@ -199,7 +199,7 @@ namespace csc3d
             }
             for (int i = 0; i < 8; ++i)
             {
-                const double a = 2.0 * kPi * i / 8 + kPi / 8;
+                const double a = 2.0 * csc3d::pi * i / 8 + csc3d::pi / 8;
                 const double x = ob.centre.x() + ob.radius * std::cos(a), y = ob.centre.y() + ob.radius * std::sin(a);
                 walls << x << ' ' << y << " 0\n" << x << ' ' << y << ' ' << h << "\n\n";
             }

@@ -3,6 +3,7 @@
 // rebuilt (and shortcut) as a chain of CSC pieces, each checked again exactly.
 #include "PlannerFallback.h"
 
+#include "csc3d/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/Setup.h"
@@ -155,7 +156,7 @@ namespace csc3d
 
             // Pitch bound: the requested one, raised to the waypoints' own pitch when steeper.
             const double steepest = std::max(std::abs(a.pitch()), std::abs(b.pitch()));
-            const double maxPitch = std::min(1.5707963267948966, std::max(request.maxPitch, steepest + 1e-9));
+            const double maxPitch = std::min(csc3d::halfPi, std::max(request.maxPitch, steepest + 1e-9));
 
             auto space = std::make_shared<ompl::CSCStateSpace>(request.model, request.solverOptions);
             space->setBounds(lo, hi);

@@ -56,7 +56,7 @@ namespace csc3d
             /** Solutions to collect before keeping the shortest. */
             int solutions{4};
             /** Pitch bound of states and pieces, radians. */
-            double maxPitch{1.0471975511965976};
+            double maxPitch{defaultMaxPitch};
             /** Search box margin around the waypoints when the world is unbounded, metres. */
             double margin{700.0};
             /** Shortcut the chain. */

@@ -1,5 +1,7 @@
 #include "csc3d/Mission.h"
 
+#include "csc3d/Units.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -361,8 +363,7 @@ namespace csc3d
                         const double pitch = hasPitch ? number(pin, "pitch", c) : 0.0;
                         if (pitch < -90.0 || pitch > 90.0)
                             fail(pin, c + ": field 'pitch' must be in [-90, 90] degrees, got " + pin.Scalar());
-                        const double deg = M_PI / 180.0;
-                        w.configuration = Configuration::fromHeadingPitch(p, heading * deg, pitch * deg);
+                        w.configuration = Configuration::fromHeadingPitch(p, degToRad(heading), degToRad(pitch));
                     }
                     const Hit hit = m.world.collidingWith(p);
                     if (hit)

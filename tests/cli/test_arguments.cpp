@@ -14,7 +14,7 @@ using csc3d::cli::parseNumber;
 using csc3d::cli::parseNumberList;
 using csc3d::cli::parseSampleCount;
 using csc3d::cli::parseSolveArguments;
-using csc3d::cli::RadiusChoice;
+using RadiusChoice = csc3d::RadiusModel::Kind;
 using csc3d::cli::SolveArguments;
 
 namespace

@@ -2,6 +2,7 @@
 // exit status, stdout and stderr, and the numbers it prints against reference-cases.md and
 // against the geometry of SPEC section 3, recomputed here from the printed values.
 
+#include "csc3d/Units.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -29,8 +30,6 @@ using nlohmann::json;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     /** What one run of the program produced. */
     struct CliRun
     {
@@ -105,7 +104,7 @@ namespace
 
     Eigen::Vector3d headingPitch(double chiDeg, double gammaDeg)
     {
-        const double c = chiDeg * kPi / 180.0, g = gammaDeg * kPi / 180.0;
+        const double c = chiDeg * csc3d::pi / 180.0, g = gammaDeg * csc3d::pi / 180.0;
         return {std::cos(g) * std::cos(c), std::cos(g) * std::sin(c), std::sin(g)};
     }
 
@@ -198,8 +197,8 @@ namespace
         EXPECT_NEAR((O2 - pb.pf).dot(pb.v2), 0.0, tol);
         EXPECT_NEAR((O2 - P2).dot(x), 0.0, tol);
 
-        const double a1 = r1 * (s1 > 0 ? t1 : 2 * kPi - t1);
-        const double a2 = r2 * (s2 > 0 ? t2 : 2 * kPi - t2);
+        const double a1 = r1 * (s1 > 0 ? t1 : 2 * csc3d::pi - t1);
+        const double a2 = r2 * (s2 > 0 ? t2 : 2 * csc3d::pi - t2);
         EXPECT_NEAR(L, a1 + S + a2, 1e-9 * L);
 
         if (planeDependent)

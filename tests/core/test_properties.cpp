@@ -6,6 +6,7 @@
 #include "RandomPairs.h"
 #include "ReferenceSolver.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 
 #include <gtest/gtest.h>
 #include <map>
@@ -14,7 +15,7 @@ using namespace csc3d;
 
 namespace
 {
-    const double kPitch60 = 60.0 * 3.14159265358979323846 / 180.0;
+    const double kPitch60 = csc3d::degToRad(60.0);
 
     // Beyond 4 rv SPEC section 4 assures a common tangent, but not one of every variant: near a
     // half turn (x close to -v) the short and the long arc swap roles, and a pair can have a

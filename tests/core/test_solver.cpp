@@ -3,6 +3,7 @@
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +11,6 @@ using namespace csc3d;
 
 namespace
 {
-    const double kPi = 3.14159265358979323846;
-
     struct Fixture : ::testing::Test
     {
         Vehicle vehicle;
@@ -49,7 +48,7 @@ TEST_F(Fixture, GoalStraightAheadOnTheStartLine)
         for (int i = 1; i < 4; ++i)
             if (sol.variants[i].ok())
             {
-                EXPECT_GT(sol.variants[i].length(), 1000.0 + 2 * kPi * vehicle.rh() - 1e-6);
+                EXPECT_GT(sol.variants[i].length(), 1000.0 + 2 * csc3d::pi * vehicle.rh() - 1e-6);
             }
     }
 }
@@ -234,8 +233,8 @@ TEST(Solver, SolveShortestAgreesWithTheFourVariants)
                 {
                     const int longArcs = (firstArcSense(p.variant) == ArcSense::Long) +
                                          (secondArcSense(p.variant) == ArcSense::Long);
-                    EXPECT_GE(p.length(), d + longArcs * (kPi - 2.0) * m.minRadius() - 1e-9);
-                    pruned += longArcs > 0 && d + longArcs * (kPi - 2.0) * m.minRadius() >= all.shortest().length();
+                    EXPECT_GE(p.length(), d + longArcs * (csc3d::pi - 2.0) * m.minRadius() - 1e-9);
+                    pruned += longArcs > 0 && d + longArcs * (csc3d::pi - 2.0) * m.minRadius() >= all.shortest().length();
                 }
         }
         EXPECT_GT(pruned, 0);

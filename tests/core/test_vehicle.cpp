@@ -1,5 +1,6 @@
 #include "PathProperties.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +31,7 @@ TEST(Vehicle, RadiusMatchesSpecFormulaAndIncreasesWithTilt)
     double prev = 0.0;
     for (int i = 0; i <= 90; ++i)
     {
-        const double psi = i * 3.14159265358979323846 / 180.0;
+        const double psi = csc3d::degToRad(i);
         const double r = v.turnRadius(psi);
         EXPECT_NEAR(r, csc3d_test::specRadius(v, psi), 1e-9 * r);
         EXPECT_GT(r, prev);
@@ -39,7 +40,7 @@ TEST(Vehicle, RadiusMatchesSpecFormulaAndIncreasesWithTilt)
     EXPECT_NEAR(v.rh(), 22.0 * 22.0 / (9.81 * std::sqrt(1.5 * 1.5 - 1)), 1e-9);
     EXPECT_NEAR(v.rv(), 22.0 * 22.0 / (9.81 * 0.5), 1e-9);
     EXPECT_NEAR(v.turnRadius(0.0), v.rh(), 1e-12);
-    EXPECT_NEAR(v.turnRadius(1.5707963267948966), v.rv(), 1e-9);
+    EXPECT_NEAR(v.turnRadius(csc3d::halfPi), v.rv(), 1e-9);
 }
 
 TEST(Vehicle, RadiusForNormalUsesTheTiltOfThePlane)
@@ -48,7 +49,7 @@ TEST(Vehicle, RadiusForNormalUsesTheTiltOfThePlane)
     EXPECT_NEAR(v.turnRadiusForNormal({0, 0, 1}), v.rh(), 1e-12);
     EXPECT_NEAR(v.turnRadiusForNormal({0, 0, -3}), v.rh(), 1e-12);
     EXPECT_NEAR(v.turnRadiusForNormal({1, 0, 0}), v.rv(), 1e-9);
-    EXPECT_NEAR(v.turnRadiusForNormal({1, 1, std::sqrt(2.0)}), v.turnRadius(3.14159265358979323846 / 4), 1e-9);
+    EXPECT_NEAR(v.turnRadiusForNormal({1, 1, std::sqrt(2.0)}), v.turnRadius(csc3d::pi / 4), 1e-9);
 }
 
 TEST(Vehicle, RefusesValuesThatAreNotAVehicle)

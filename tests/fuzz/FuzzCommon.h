@@ -4,6 +4,7 @@
 #ifndef CSC3D_TESTS_FUZZ_COMMON_H
 #define CSC3D_TESTS_FUZZ_COMMON_H
 
+#include "csc3d/Units.h"
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <Eigen/Core>
@@ -178,8 +179,8 @@ namespace csc3d_fuzz
         /** A unit vector from heading and pitch over the whole sphere. */
         Eigen::Vector3d unitFromAngles()
         {
-            const double chi = inRange(-3.14159265358979323846, 3.14159265358979323846);
-            const double gamma = inRange(-1.5707963267948966, 1.5707963267948966);
+            const double chi = inRange(-csc3d::pi, csc3d::pi);
+            const double gamma = inRange(-csc3d::halfPi, csc3d::halfPi);
             return {std::cos(gamma) * std::cos(chi), std::cos(gamma) * std::sin(chi), std::sin(gamma)};
         }
 

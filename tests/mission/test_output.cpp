@@ -65,7 +65,7 @@ TEST(MissionOutput, ComparisonGivesTheSavingInPercent)
     const Mission m = Mission::load(shippedFile("a_free_space.yaml"));
     MissionPlannerOptions o;
     const MissionReport v = MissionPlanner(m, o).plan(m);
-    o.radii = RadiusMode::Fixed;
+    o.radii = RadiusModel::Kind::Fixed;
     const MissionReport f = MissionPlanner(m, o).plan(m);
     std::ostringstream out;
     printComparisonTable(out, v, f);

@@ -7,6 +7,7 @@
 #include "csc3d/Mission.h"
 #include "csc3d/MissionOutput.h"
 #include "csc3d/MissionPlanner.h"
+#include "csc3d/Units.h"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +20,6 @@ using namespace csc3d_mission_test;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     /** Options for tests: planner runs kept short. */
     MissionPlannerOptions testOptions()
     {
@@ -297,7 +296,7 @@ TEST(MissionPlanner, InvalidWaypointIsReported)
     }
 }
 
-// With RadiusMode::Fixed every arc has radius rv (k rv for a wider turn), and the mission is
+// With RadiusModel::Kind::Fixed every arc has radius rv (k rv for a wider turn), and the mission is
 // still continuous and clear.
 TEST(MissionPlanner, FixedRadiusModeUsesRvEverywhere)
 {
@@ -305,9 +304,9 @@ TEST(MissionPlanner, FixedRadiusModeUsesRvEverywhere)
         GTEST_SKIP() << "built without the planner fallback (no OMPL)";
     const Mission m = Mission::load(shippedFile("tour.yaml"));
     MissionPlannerOptions o = testOptions();
-    o.radii = RadiusMode::Fixed;
+    o.radii = RadiusModel::Kind::Fixed;
     const MissionReport r = MissionPlanner(m, o).plan(m);
-    EXPECT_EQ(r.radii, RadiusMode::Fixed);
+    EXPECT_EQ(r.radii, RadiusModel::Kind::Fixed);
     EXPECT_STREQ(r.radiusModelName(), "fixed");
     for (const SegmentReport &s : r.segments)
         for (const CSCPath &p : s.pieces)
@@ -325,7 +324,7 @@ TEST(MissionPlanner, PitchBoundIsRespected)
 {
     const Mission m = Mission::load(shippedFile("a_free_space.yaml"));
     MissionPlannerOptions o = testOptions();
-    o.maxPitch = 45.0 * kPi / 180.0;
+    o.maxPitch = csc3d::degToRad(45.0);
     const MissionReport r = MissionPlanner(m, o).plan(m);
     for (const SegmentReport &s : r.segments)
         if (s.ok())

@@ -3,6 +3,7 @@
 #define CSC3D_TESTS_OMPL_TEST_UTIL_H
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/ompl/CSCMotionValidator.h"
 #include "csc3d/ompl/CSCStateSpace.h"
@@ -26,7 +27,6 @@ namespace csc3d_ompl_test
     namespace ob = ::ompl::base;
     using csc3d::ompl::CSCStateSpace;
 
-    constexpr double kPi = 3.14159265358979323846;
 
     /** The 2 km box every test plans in. */
     inline std::shared_ptr<CSCStateSpace> makeSpace(const csc3d::RadiusModel &model)
@@ -50,8 +50,8 @@ namespace csc3d_ompl_test
     {
         auto *st = s->as<CSCStateSpace::StateType>();
         st->setXYZ(x, y, z);
-        st->setHeading(headingDeg * kPi / 180.0);
-        st->setPitch(pitchDeg * kPi / 180.0);
+        st->setHeading(headingDeg * csc3d::pi / 180.0);
+        st->setPitch(pitchDeg * csc3d::pi / 180.0);
     }
 
     /** Largest |tangent z| over n + 1 evenly spaced points of the path (a dense, independent
@@ -100,7 +100,7 @@ namespace csc3d_ompl_test
                 continue;
             double angle = std::atan2(un.dot(ra.cross(rb)), ra.dot(rb));
             if (angle < 0.0)
-                angle += 2.0 * kPi;
+                angle += 2.0 * csc3d::pi;
             double m = 0.0;
             for (int k = 0; k <= 4000; ++k)
             {

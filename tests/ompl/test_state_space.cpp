@@ -2,6 +2,7 @@
 // no path, bounds, sampler, projection, serialization, cache.
 #include "OmplTestUtil.h"
 
+#include "csc3d/Units.h"
 #include "csc3d/ompl/Compat.h"
 
 #include <gtest/gtest.h>
@@ -339,7 +340,7 @@ TEST(CSCStateSpace, StateAccessors)
 TEST(CSCStateSpace, BoundsAreEnforcedAndRequired)
 {
     auto space = variableSpace();
-    EXPECT_NEAR(space->getMaxPitch(), 60.0 * kPi / 180.0, 1e-15);
+    EXPECT_NEAR(space->getMaxPitch(), csc3d::degToRad(60.0), 1e-15);
     ob::ScopedState<CSCStateSpace> s(space);
     setState(s.get(), -5.0, 2100.0, 50.0, 200.0, 70.0);
     EXPECT_FALSE(space->satisfiesBounds(s.get()));
@@ -348,7 +349,7 @@ TEST(CSCStateSpace, BoundsAreEnforcedAndRequired)
     EXPECT_EQ(s->getX(), 0.0);
     EXPECT_EQ(s->getY(), 2000.0);
     EXPECT_NEAR(s->getPitch(), space->getMaxPitch(), 1e-15);
-    EXPECT_NEAR(s->getHeading(), (200.0 - 360.0) * kPi / 180.0, 1e-12);
+    EXPECT_NEAR(s->getHeading(), (200.0 - 360.0) * csc3d::pi / 180.0, 1e-12);
 
     space->setMaxPitch(0.3);
     setState(s.get(), 5.0, 5.0, 5.0, 0.0, 20.0);

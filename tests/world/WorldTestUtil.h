@@ -3,6 +3,7 @@
 #define CSC3D_TESTS_WORLD_TEST_UTIL_H
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <Eigen/Geometry>
@@ -14,7 +15,6 @@
 
 namespace csc3d_world_test
 {
-    constexpr double kPi = 3.14159265358979323846;
 
     inline Eigen::Vector3d unitOrthogonal(const Eigen::Vector3d &v, double angle)
     {
@@ -83,8 +83,8 @@ namespace csc3d_world_test
     {
         std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
         const Eigen::Vector3d p0 = centre + spread * Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng));
-        const Eigen::Vector3d v1 = direction(kPi * u(rng), maxPitch * u(rng));
-        const Eigen::Vector3d t1 = unitOrthogonal(v1, kPi * u(rng));
+        const Eigen::Vector3d v1 = direction(csc3d::pi * u(rng), maxPitch * u(rng));
+        const Eigen::Vector3d t1 = unitOrthogonal(v1, csc3d::pi * u(rng));
         const double r1 = rMin + (rMax - rMin) * unit(rng), r2 = rMin + (rMax - rMin) * unit(rng);
         // angles: mostly below pi, sometimes long way round, sometimes zero
         auto angle = [&]() {
@@ -92,11 +92,11 @@ namespace csc3d_world_test
             if (w < 0.05)
                 return 0.0;
             if (w < 0.25)
-                return kPi + kPi * unit(rng) * 0.999;
-            return kPi * unit(rng);
+                return csc3d::pi + csc3d::pi * unit(rng) * 0.999;
+            return csc3d::pi * unit(rng);
         };
         const double th1 = angle(), th2 = angle();
-        return makePath(p0, v1, t1, r1, th1, sMax * unit(rng), kPi * u(rng), r2, th2);
+        return makePath(p0, v1, t1, r1, th1, sMax * unit(rng), csc3d::pi * u(rng), r2, th2);
     }
 
     /** Total length of a hand-made path. */

@@ -20,6 +20,7 @@
 //  so that a sample counted invalid is certainly invalid for the checker.
 #include "Agreement.h"
 #include "WorldTestUtil.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <gtest/gtest.h>
@@ -63,7 +64,7 @@ TEST(RandomWorlds, ExactCheckAgreesWithDenseSampling)
             const Eigen::Vector3d q = pathAt(p, L * unit(rng));
             const double radius = 3 + 50 * unit(rng);
             const double off = unit(rng) < 0.4 ? radius + 20 * u(rng) : radius + 300 * unit(rng);
-            const double ang = 3.14159265358979 * u(rng);
+            const double ang = csc3d::pi * u(rng);
             const Eigen::Vector2d c = q.head<2>() + off * Eigen::Vector2d(std::cos(ang), std::sin(ang));
             const double height = std::max(1.0, q.z() + 40 * u(rng));
             if (unit(rng) < 0.5)
@@ -127,7 +128,7 @@ TEST(RandomWorlds, GrazingWithinOneCentimetre)
         World w;
         if (roof)
         {
-            const double ang = 3.14159265358979 * u(rng);
+            const double ang = csc3d::pi * u(rng);
             const Eigen::Vector2d c = q.head<2>() + 0.5 * radius * unit(rng) * Eigen::Vector2d(std::cos(ang), std::sin(ang));
             w.addCylinder("roof", c, radius, q.z() - delta);  // delta < 0: roof above the point
         }
@@ -181,8 +182,8 @@ TEST(RandomWorlds, DegenerateArcs)
     for (int k = 0; k < 300; ++k)
     {
         const Eigen::Vector3d v = direction(3.14 * u(rng), 0.5 * u(rng));
-        const double th1 = k % 3 == 0 ? 0.0 : 2 * kPi * unit(rng) * 0.9999;
-        const double th2 = k % 4 == 0 ? 0.0 : 2 * kPi * unit(rng) * 0.9999;
+        const double th1 = k % 3 == 0 ? 0.0 : 2 * csc3d::pi * unit(rng) * 0.9999;
+        const double th2 = k % 4 == 0 ? 0.0 : 2 * csc3d::pi * unit(rng) * 0.9999;
         const CSCPath p = makePath({0, 0, 200}, v, unitOrthogonal(v, 3 * u(rng)), 30 + 80 * unit(rng), th1,
                                    k % 5 == 0 ? 0.0 : 300 * unit(rng), 3 * u(rng), 30 + 80 * unit(rng), th2);
         World w;

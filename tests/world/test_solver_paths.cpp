@@ -5,6 +5,7 @@
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/PathCollisionChecker.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <gtest/gtest.h>
@@ -22,9 +23,9 @@ TEST(SolverPaths, GeometryMatchesTheCore)
     for (int k = 0; k < 200; ++k)
     {
         const Eigen::Vector3d p0(500 * u(rng), 500 * u(rng), 300 + 100 * u(rng));
-        const Eigen::Vector3d pf = p0 + (500 + 1000 * unit(rng)) * direction(kPi * u(rng), 0.3 * u(rng));
-        const Configuration a(p0, direction(kPi * u(rng), 0.4 * u(rng)));
-        const Configuration b(pf, direction(kPi * u(rng), 0.4 * u(rng)));
+        const Eigen::Vector3d pf = p0 + (500 + 1000 * unit(rng)) * direction(csc3d::pi * u(rng), 0.3 * u(rng));
+        const Configuration a(p0, direction(csc3d::pi * u(rng), 0.4 * u(rng)));
+        const Configuration b(pf, direction(csc3d::pi * u(rng), 0.4 * u(rng)));
         for (const CSCPath &p : solver.solve(a, b).variants)
         {
             if (!p.ok())
@@ -55,9 +56,9 @@ TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
     for (int k = 0; k < 300; ++k)
     {
         const Eigen::Vector3d p0(500 * u(rng), 500 * u(rng), 200 + 100 * u(rng));
-        const Eigen::Vector3d pf = p0 + (500 + 600 * unit(rng)) * direction(kPi * u(rng), 0.2 * u(rng));
-        const Configuration a(p0, direction(kPi * u(rng), 0.3 * u(rng)));
-        const Configuration b(pf, direction(kPi * u(rng), 0.3 * u(rng)));
+        const Eigen::Vector3d pf = p0 + (500 + 600 * unit(rng)) * direction(csc3d::pi * u(rng), 0.2 * u(rng));
+        const Configuration a(p0, direction(csc3d::pi * u(rng), 0.3 * u(rng)));
+        const Configuration b(pf, direction(csc3d::pi * u(rng), 0.3 * u(rng)));
         const CSCSolution sol = solver.solve(a, b);
         if (!sol.ok())
             continue;
@@ -69,7 +70,7 @@ TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
         {
             const Eigen::Vector3d q = p.sample(L * unit(rng)).position;
             const double radius = 5 + 40 * unit(rng);
-            const double ang = kPi * u(rng);
+            const double ang = csc3d::pi * u(rng);
             w.addBuilding("b" + std::to_string(i),
                           q.head<2>() + (radius + (unit(rng) < 0.3 ? 15 * u(rng) : 200 * unit(rng))) *
                                             Eigen::Vector2d(std::cos(ang), std::sin(ang)),

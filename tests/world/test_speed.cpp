@@ -2,6 +2,7 @@
 // path; asserts only a loose bound (the machine may be shared), in optimised builds.
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <gtest/gtest.h>
@@ -33,9 +34,9 @@ namespace
         while (static_cast<int>(out.size()) < n)
         {
             const Eigen::Vector3d p0(extent * u(rng), extent * u(rng), 100 + 200 * unit(rng));
-            const Eigen::Vector3d pf = p0 + (500 + 1000 * unit(rng)) * direction(kPi * u(rng), 0.15 * u(rng));
-            const Configuration a(p0, direction(kPi * u(rng), 0.2 * u(rng)));
-            const Configuration b(pf, direction(kPi * u(rng), 0.2 * u(rng)));
+            const Eigen::Vector3d pf = p0 + (500 + 1000 * unit(rng)) * direction(csc3d::pi * u(rng), 0.15 * u(rng));
+            const Configuration a(p0, direction(csc3d::pi * u(rng), 0.2 * u(rng)));
+            const Configuration b(pf, direction(csc3d::pi * u(rng), 0.2 * u(rng)));
             for (const CSCPath &p : solver.solve(a, b).variants)
                 if (p.ok())
                     out.push_back(p);

@@ -1,6 +1,7 @@
 // The world model, point queries, the exact primitives and hand-built scenarios.
 #include "WorldTestUtil.h"
 #include "csc3d/PathCollisionChecker.h"
+#include "csc3d/Units.h"
 #include "csc3d/World.h"
 
 #include <fcl/geometry/shape/cylinder.h>
@@ -242,10 +243,10 @@ TEST(Primitives, ArcAgainstCylinderAndPlanes)
     o.radius = 10;
     o.height = 50;
     // a horizontal circle of radius 30 about (0, 0): stays 20 m outside
-    CircularArc a = makeArc({30, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    CircularArc a = makeArc({30, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     EXPECT_EQ(firstArcHit(a, o, 0), kInf);
     // radius 30 about (35, 0): passes through x = 5 at angle pi
-    a = makeArc({65, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    a = makeArc({65, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     const double s = firstArcHit(a, o, 0);
     // entry: |(35 + 30 cos phi, 30 sin phi)| = 10
     // 1225 + 2100 cos phi + 900 = 100  => cos phi = -2025 / 2100
@@ -253,12 +254,12 @@ TEST(Primitives, ArcAgainstCylinderAndPlanes)
     EXPECT_NEAR(s, 30 * phiIn, 1e-3);
     EXPECT_LE(s, 30 * phiIn + 1e-9);
     // grazing at 1 mm outside and inside: circle about (40 + 1e-3, 0)
-    a = makeArc({70.001, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    a = makeArc({70.001, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     EXPECT_EQ(firstArcHit(a, o, World::kTolerance), kInf);
-    a = makeArc({69.999, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
-    EXPECT_NEAR(firstArcHit(a, o, World::kTolerance), 30 * kPi, 0.5);
+    a = makeArc({69.999, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
+    EXPECT_NEAR(firstArcHit(a, o, World::kTolerance), 30 * csc3d::pi, 0.5);
     // planes
-    CircularArc v = makeArc({0, 0, 100}, {1, 0, 0}, {0, 0, -1}, 50, kPi);  // dives to z = 0
+    CircularArc v = makeArc({0, 0, 100}, {1, 0, 0}, {0, 0, -1}, 50, csc3d::pi);  // dives to z = 0
     EXPECT_NEAR(firstArcBelow(v, 2, 20), 50 * std::acos(-30.0 / 50.0) - 50 * 0.0, 1e-9);
     EXPECT_EQ(firstArcBelow(v, 2, -0.5), kInf);
     EXPECT_NEAR(firstArcAbove(v, 0, 49.0), 50 * std::asin(49.0 / 50.0), 1e-9);
@@ -301,7 +302,7 @@ TEST(Scenario, ThreadingBetweenTwoBuildings)
     for (double heading : {-0.04, -0.02, 0.0, 0.02, 0.04})
     {
         const CSCPath c = makePath({-300, 0, 100}, direction(heading, 0),
-                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, kPi / 2, 400, 0.03);
+                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, csc3d::pi / 2, 400, 0.03);
         const auto rc = w.checkPath(c);
         const auto bc = bruteCheck(w, c, 0.05, 0, 1e-7);
         EXPECT_EQ(rc.valid, bc.valid) << "heading " << heading;
@@ -337,7 +338,7 @@ TEST(Scenario, DippingBelowTheGround)
 {
     World w;
     // a vertical half loop downwards from 40 m with radius 30: bottom at z = -20
-    const CSCPath dive = makePath({0, 0, 40}, {1, 0, 0}, {0, 0, -1}, 30, kPi, 100, 0, 30, 0);
+    const CSCPath dive = makePath({0, 0, 40}, {1, 0, 0}, {0, 0, -1}, 30, csc3d::pi, 100, 0, 30, 0);
     auto r = w.checkPath(dive);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.hit, HitKind::Ground);
@@ -355,7 +356,7 @@ TEST(Scenario, DippingBelowTheGround)
     EXPECT_EQ(r.hit, HitKind::MinAltitude);
     EXPECT_NEAR(r.firstInvalidLength, 80 / std::sin(0.2), 1e-6);
     // a path that stays above: valid, including a start exactly on the floor
-    const CSCPath level = makePath({0, 0, 20}, {1, 0, 0}, {0, 0, 1}, 30, 0.5, 100, kPi, 30, 0.2);
+    const CSCPath level = makePath({0, 0, 20}, {1, 0, 0}, {0, 0, 1}, 30, 0.5, 100, csc3d::pi, 30, 0.2);
     EXPECT_TRUE(w.checkPath(level).valid) << hitKindName(w.checkPath(level).hit);
 }
 
@@ -363,13 +364,13 @@ TEST(Scenario, LeavingTheBounds)
 {
     World w;
     w.setBounds({-100, -100, 0}, {100, 100, 200});
-    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, kPi / 2, 500, 0, 40, 0);
+    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, csc3d::pi / 2, 500, 0, 40, 0);
     const auto r = w.checkPath(p);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.hit, HitKind::Bounds);
     EXPECT_EQ(r.piece, 1);
     // the arc ends at (40, 40) heading +y: leaves at y = 100
-    EXPECT_NEAR(r.firstInvalidLength, 40 * kPi / 2 + 60, 1e-6);
+    EXPECT_NEAR(r.firstInvalidLength, 40 * csc3d::pi / 2 + 60, 1e-6);
 }
 
 TEST(Scenario, ReportsTheFirstObstacleAlongThePath)
@@ -393,7 +394,7 @@ TEST(Scenario, SegmentAndArcEntryPoints)
     auto r = w.checkSegment({0, 0, 50}, {100, 0, 50});
     EXPECT_NEAR(r.firstInvalidLength, 40, 1e-8);
     EXPECT_TRUE(w.checkSegment({0, 20, 50}, {100, 20, 50}).valid);
-    const CircularArc a = makeArc({0, 0, 50}, {1, 0, 0}, {0, 1, 0}, 50, kPi);
+    const CircularArc a = makeArc({0, 0, 50}, {1, 0, 0}, {0, 1, 0}, 50, csc3d::pi);
     r = w.checkArc(a);  // passes through (50, 50): free of the cylinder at (50, 0)
     EXPECT_TRUE(r.valid);
 }

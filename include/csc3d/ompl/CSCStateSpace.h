@@ -189,7 +189,7 @@ namespace csc3d
             };
 
             /** \brief Default bound on |flight-path angle|: 60 degrees, in radians. */
-            static constexpr double defaultMaxPitch = 1.0471975511965976;
+            static constexpr double defaultMaxPitch = csc3d::defaultMaxPitch;
 
             /** \brief A space whose paths use the arc radii of \e model, solved with \e options.
                 Position bounds are all zero until setBounds() is called. */

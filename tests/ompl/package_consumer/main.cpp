@@ -1,4 +1,5 @@
 // Plan a climbing turn for a fixed-wing MAV with RRT* in the variable-radius CSC state space.
+#include "csc3d/Units.h"
 #include <csc3d/Vehicle.h>
 #include <csc3d/ompl/Plugin.h>
 
@@ -33,7 +34,7 @@ int main()
     start->setHeading(0.0);  // east, level
     start->setPitch(0.0);
     goal->setXYZ(1600, 1500, 400);
-    goal->setHeading(M_PI / 2);  // north, level
+    goal->setHeading(csc3d::pi / 2);  // north, level
     goal->setPitch(0.0);
     ss.setStartAndGoalStates(start, goal);
 
