@@ -159,44 +159,47 @@ namespace csc3d::cli
         return RadiusModel::planeDependent(vehicle);
     }
 
-    SolveArguments parseSolveArguments(const std::vector<std::string> &args)
+    bool helpRequested(const std::vector<std::string> &args)
     {
-        SolveArguments result;
         for (const std::string &a : args)
             if (a == "--help" || a == "-h")
-            {
-                result.help = true;
-                return result;
-            }
+                return true;
+        return false;
+    }
 
-        // Pass 1: split into options and values, in command-line order.
-        std::map<std::string, std::string> values;
-        bool jsonSeen = false;
+    OptionWords splitOptions(const std::vector<std::string> &args, const std::set<std::string> &flags,
+                             const std::set<std::string> &valued, bool allowPositional)
+    {
+        OptionWords words;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &arg = args[i];
-            if (arg.size() < 3 || arg.compare(0, 2, "--") != 0)
-                throw ArgumentError(arg, arg.size() > 1 && arg[0] == '-' ? "unknown option" : "unexpected argument");
-            std::string name = arg;
-            std::string value;
+            if (arg.size() < 2 || arg[0] != '-')
+            {
+                if (!allowPositional)
+                    throw ArgumentError(arg, "unexpected argument");
+                words.positional.push_back(arg);
+                continue;
+            }
+            if (arg.compare(0, 2, "--") != 0)
+                throw ArgumentError(arg, "unknown option");
+            std::string name = arg, value;
             bool inlineValue = false;
-            const std::size_t eq = arg.find('=');
-            if (eq != std::string::npos)
+            if (const std::size_t eq = arg.find('='); eq != std::string::npos)
             {
                 name = arg.substr(0, eq);
                 value = arg.substr(eq + 1);
                 inlineValue = true;
             }
-            if (name == "--json")
+            if (flags.count(name))
             {
                 if (inlineValue)
                     throw ArgumentError(name, "takes no value");
-                if (jsonSeen)
+                if (!words.flags.insert(name).second)
                     throw ArgumentError(name, "given more than once");
-                jsonSeen = true;
                 continue;
             }
-            if (valuedOptions().count(name) == 0)
+            if (!valued.count(name))
                 throw ArgumentError(name, "unknown option");
             if (!inlineValue)
             {
@@ -204,11 +207,26 @@ namespace csc3d::cli
                     throw ArgumentError(name, "missing value");
                 value = args[++i];
             }
-            if (values.count(name) != 0)
+            if (words.values.count(name))
                 throw ArgumentError(name, "given more than once");
-            values[name] = value;
+            words.values[name] = value;
         }
-        result.json = jsonSeen;
+        return words;
+    }
+
+    SolveArguments parseSolveArguments(const std::vector<std::string> &args)
+    {
+        SolveArguments result;
+        if (helpRequested(args))
+        {
+            result.help = true;
+            return result;
+        }
+
+        // Pass 1: split into options and values.
+        OptionWords words = splitOptions(args, {"--json"}, valuedOptions(), false);
+        std::map<std::string, std::string> &values = words.values;
+        result.json = words.flags.count("--json") != 0;
 
         // Pass 2: required options and exclusive ones.
         if (values.count("--start") == 0)

@@ -7,7 +7,9 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +34,33 @@ namespace csc3d::cli
         std::string argument_;
         std::string message_;
     };
+
+    /** \brief The words of a subcommand's command line, sorted by what they are. */
+    struct OptionWords
+    {
+        /** \brief The flags given (options without a value, e.g. "--json"). */
+        std::set<std::string> flags;
+        /** \brief The value of each valued option given, by its name ("--start"). */
+        std::map<std::string, std::string> values;
+        /** \brief The other words, in order (a file name). */
+        std::vector<std::string> positional;
+    };
+
+    /** \brief True when "--help" or "-h" is one of \e args. */
+    bool helpRequested(const std::vector<std::string> &args);
+
+    /** \brief Sorts \e args into flags, valued options and other words. A valued option takes
+        its value as the next word ("--start 0,0,0,1,0,0") or after '=' ("--start=0,..."); a
+        word that does not start with '-' (and "-" itself) is positional.
+        \param args the words after the subcommand's name.
+        \param flags the options that take no value.
+        \param valued the options that take one.
+        \param allowPositional false when the subcommand takes no other words.
+        \throws ArgumentError naming the word at fault: an unknown option, a flag with a value,
+        a valued option without one, an option given twice, a positional word when none is
+        allowed ("unexpected argument"). */
+    OptionWords splitOptions(const std::vector<std::string> &args, const std::set<std::string> &flags,
+                             const std::set<std::string> &valued, bool allowPositional);
 
     /** \brief Parses one decimal number strictly: the whole of \e text must be consumed, no
         leading or trailing blanks, no hexadecimal, and the value must be finite ("nan", "inf"

@@ -92,53 +92,15 @@ namespace csc3d::cli
     PlanArguments parsePlanArguments(const std::vector<std::string> &args)
     {
         PlanArguments result;
-        for (const std::string &a : args)
-            if (a == "--help" || a == "-h")
-            {
-                result.help = true;
-                return result;
-            }
-        std::map<std::string, std::string> values;
-        std::set<std::string> flags;
-        std::vector<std::string> positional;
-        for (std::size_t i = 0; i < args.size(); ++i)
+        if (helpRequested(args))
         {
-            const std::string &arg = args[i];
-            if (arg.size() < 2 || arg[0] != '-')
-            {
-                positional.push_back(arg);
-                continue;
-            }
-            if (arg.compare(0, 2, "--") != 0)
-                throw ArgumentError(arg, "unknown option");
-            std::string name = arg, value;
-            bool inlineValue = false;
-            if (const std::size_t eq = arg.find('='); eq != std::string::npos)
-            {
-                name = arg.substr(0, eq);
-                value = arg.substr(eq + 1);
-                inlineValue = true;
-            }
-            if (flagOptions().count(name))
-            {
-                if (inlineValue)
-                    throw ArgumentError(name, "takes no value");
-                if (!flags.insert(name).second)
-                    throw ArgumentError(name, "given more than once");
-                continue;
-            }
-            if (!valuedOptions().count(name))
-                throw ArgumentError(name, "unknown option");
-            if (!inlineValue)
-            {
-                if (i + 1 >= args.size() || args[i + 1].compare(0, 2, "--") == 0)
-                    throw ArgumentError(name, "missing value");
-                value = args[++i];
-            }
-            if (values.count(name))
-                throw ArgumentError(name, "given more than once");
-            values[name] = value;
+            result.help = true;
+            return result;
         }
+        const OptionWords words = splitOptions(args, flagOptions(), valuedOptions(), true);
+        const std::vector<std::string> &positional = words.positional;
+        const std::set<std::string> &flags = words.flags;
+        const std::map<std::string, std::string> &values = words.values;
         if (positional.empty())
             throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
         if (positional.size() > 1)
