@@ -26,6 +26,18 @@ namespace csc3d
             return o.str();
         }
 
+        /** A remark of kind \e kind with its details. */
+        SegmentFlag flag(SegmentFlag::Kind kind, CSCVariant variant = CSCVariant::ShortShort,
+                         const PathProblem &problem = {}, std::size_t pieces = 0)
+        {
+            SegmentFlag f;
+            f.kind = kind;
+            f.variant = variant;
+            f.problem = problem;
+            f.pieces = pieces;
+            return f;
+        }
+
         /** Largest |z| of the unit tangent of \e arc over its angle (exact). */
         double arcMaxAbsTangentZ(const CircularArc &arc)
         {
@@ -208,7 +220,7 @@ namespace csc3d
             r.separation = (r.goal.position - r.start.position).norm();
             r.closerThan4rv = !(r.separation > 4.0 * mp.vehicle_.rv());
             if (r.closerThan4rv)
-                r.flags.push_back({SegmentFlag::Kind::CloserThan4rv});
+                r.flags.push_back(flag(SegmentFlag::Kind::CloserThan4rv));
             return r;
         }
 
@@ -259,7 +271,7 @@ namespace csc3d
                     r.shortestVariant = isShortest;
                     if (!isShortest)
                         r.flags.push_back(
-                            {SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem});
+                            flag(SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem));
                     return true;
                 }
                 if (isShortest)
@@ -267,9 +279,9 @@ namespace csc3d
                 r.attempts.push_back(variantAttempt(p, why));
             }
             if (solution.ok())
-                r.flags.push_back({SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem});
+                r.flags.push_back(flag(SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem));
             else
-                r.flags.push_back({SegmentFlag::Kind::NoVariantAtUnitScale});
+                r.flags.push_back(flag(SegmentFlag::Kind::NoVariantAtUnitScale));
             return false;
         }
 
@@ -340,31 +352,15 @@ namespace csc3d
             a.stage = FallbackStage::Planner;
 #ifdef CSC3D_MISSION_HAS_OMPL
             const MissionPlannerOptions &o = mp.options_;
-            mission_detail::FallbackRequest q;
-            q.world = mp.world_;
-            q.model = mp.radiusModel(1.0);
-            q.solverOptions = o.solver;
-            q.start = r.start;
-            q.goal = r.goal;
-            q.label = r.from + " -> " + r.to;
-            q.planner = o.planner;
-            q.timeLimit = o.plannerTimeLimit;
-            q.solutions = o.plannerSolutions;
-            q.maxPitch = std::min(o.plannerMaxPitch, o.maxPitch);
-            q.margin = o.plannerMarginRv * mp.vehicle_.rv();
-            q.shortcut = o.shortcut;
-            q.refineStep = o.refineStepRv * mp.vehicle_.rv();
-            q.progress = o.progress;
-            q.quiet = o.quietPlanner;
+            const mission_detail::FallbackRequest q{
+                mp.world_, mp.radiusModel(1.0), o, mp.vehicle_.rv(), r.start, r.goal, r.from + " -> " + r.to};
             r.planner = o.planner;
             mission_detail::FallbackResult f = mission_detail::runPlanner(q);
             r.plannerStates = f.states;
             if (f.ok)
             {
                 finish(r, SegmentMethod::Planner, std::move(f.pieces));
-                SegmentFlag pieces{SegmentFlag::Kind::Pieces};
-                pieces.pieces = r.pieces.size();
-                r.flags.push_back(pieces);
+                r.flags.push_back(flag(SegmentFlag::Kind::Pieces, CSCVariant::ShortShort, {}, r.pieces.size()));
                 return true;
             }
             a.plannerFailure = f.failure;

@@ -106,111 +106,76 @@ namespace csc3d
             return names;
         }
 
-        FallbackResult runPlanner(const FallbackRequest &request)
+        namespace
         {
-            FallbackResult result;
-            const Factory *factory = nullptr;
-            for (const auto &f : factories())
-                if (request.planner == f.first)
-                    factory = &f.second;
-            if (!factory)
+            /** The factory of the planner called \e name, or nullptr. */
+            const Factory *findFactory(const std::string &name)
             {
-                result.failure = PlannerFailure::UnknownPlanner;
-                return result;
+                for (const auto &f : factories())
+                    if (name == f.first)
+                        return &f.second;
+                return nullptr;
             }
-            plannerStarted = true;
-            // Quiet OMPL for the run (restored on return).
-            struct LogLevel
+
+            /** Raises OMPL's log level to errors while it lives (when \e quiet), then restores it. */
+            class QuietOmpl
             {
-                ::ompl::msg::LogLevel saved{::ompl::msg::getLogLevel()};
-                bool changed{false};
-                ~LogLevel()
+            public:
+                explicit QuietOmpl(bool quiet)
                 {
-                    if (changed)
-                        ::ompl::msg::setLogLevel(saved);
+                    if (quiet && saved_ < ::ompl::msg::LOG_ERROR)
+                    {
+                        ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
+                        changed_ = true;
+                    }
                 }
-            } logLevel;
-            if (request.quiet && logLevel.saved < ::ompl::msg::LOG_ERROR)
-            {
-                ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
-                logLevel.changed = true;
-            }
-            const World &world = *request.world;
-            const Configuration &a = request.start, &b = request.goal;
-
-            // The search box: the world's bounds, or a box around the two waypoints.
-            Eigen::Vector3d lo, hi;
-            if (world.hasBounds())
-            {
-                lo = world.boundsMin();
-                hi = world.boundsMax();
-            }
-            else
-            {
-                lo = a.position.cwiseMin(b.position) - Eigen::Vector3d::Constant(request.margin);
-                hi = a.position.cwiseMax(b.position) + Eigen::Vector3d::Constant(request.margin);
-            }
-            lo.z() = std::max(lo.z(), world.floor());
-            if (!(hi.z() > lo.z()))
-                hi.z() = lo.z() + request.margin;
-
-            // Pitch bound: the requested one, raised to the waypoints' own pitch when steeper.
-            const double steepest = std::max(std::abs(a.pitch()), std::abs(b.pitch()));
-            const double maxPitch = std::min(csc3d::halfPi, std::max(request.maxPitch, steepest + 1e-9));
-
-            auto space = std::make_shared<ompl::CSCStateSpace>(request.model, request.solverOptions);
-            space->setBounds(lo, hi);
-            space->setMaxPitch(maxPitch);
-            og::SimpleSetup ss(space);
-            const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-            ss.setStateValidityChecker(std::make_shared<ompl::FCLValidityChecker>(si, request.world));
-            const ob::PlannerPtr planner = (*factory)(si);
-            ompl::configure(ss, planner);
-
-            ob::ScopedState<ompl::CSCStateSpace> start(space), goal(space);
-            start->setConfiguration(a);
-            goal->setConfiguration(b);
-            space->enforceBounds(start.get());
-            space->enforceBounds(goal.get());
-            if (!space->satisfiesBounds(start.get()) || !space->satisfiesBounds(goal.get()))
-            {
-                result.failure = PlannerFailure::OutsideSearchBox;
-                return result;
-            }
-            ss.setStartAndGoalStates(start, goal);
-            ss.setup();
-
-            // Every point of a piece within the same pitch bound, and clear of the world.
-            const CSCSolver solver(request.model, request.solverOptions);
-            PieceFinder finder{&world, &solver, std::sin(maxPitch)};
-
-            using Clock = std::chrono::steady_clock;
-            const auto t0 = Clock::now();
-            double nextReport = 1.0;
-            auto elapsed = [&]() { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-            const ob::PlannerTerminationCondition ptc([&]() {
-                const double t = elapsed();
-                if (t >= request.timeLimit)
-                    return true;
-                if (request.progress && t >= nextReport)
+                ~QuietOmpl()
                 {
-                    request.progress(request.label + ": " + request.planner + " still searching (" + seconds(t) +
-                                     " of " + seconds(request.timeLimit) + ")");
-                    nextReport = std::floor(t) + 1.0;
+                    if (changed_)
+                        ::ompl::msg::setLogLevel(saved_);
                 }
-                return false;
-            });
+                QuietOmpl(const QuietOmpl &) = delete;
+                QuietOmpl &operator=(const QuietOmpl &) = delete;
 
-            std::vector<CSCPath> best;
-            int rejected = 0;
-            for (int run = 0; run < request.solutions && !ptc(); ++run)
+            private:
+                ::ompl::msg::LogLevel saved_{::ompl::msg::getLogLevel()};
+                bool changed_{false};
+            };
+
+            /** The search box: the world's bounds, or a box of \e margin around the two
+                waypoints; never below the floor. */
+            void searchBox(const World &world, const Configuration &a, const Configuration &b, double margin,
+                           Eigen::Vector3d &lo, Eigen::Vector3d &hi)
             {
-                if (run > 0)
-                    ss.clear();
-                const ob::PlannerStatus status = ss.solve(ptc);
-                if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath())
-                    break;
-                const og::PathGeometric &path = ss.getSolutionPath();
+                if (world.hasBounds())
+                {
+                    lo = world.boundsMin();
+                    hi = world.boundsMax();
+                }
+                else
+                {
+                    lo = a.position.cwiseMin(b.position) - Eigen::Vector3d::Constant(margin);
+                    hi = a.position.cwiseMax(b.position) + Eigen::Vector3d::Constant(margin);
+                }
+                lo.z() = std::max(lo.z(), world.floor());
+                if (!(hi.z() > lo.z()))
+                    hi.z() = lo.z() + margin;
+            }
+
+            /** The pitch bound of states and pieces: the options' one, raised to the
+                waypoints' own pitch when steeper. */
+            double pitchBound(const FallbackRequest &request)
+            {
+                const MissionPlannerOptions &o = request.options;
+                const double steepest = std::max(std::abs(request.start.pitch()), std::abs(request.goal.pitch()));
+                return std::min(halfPi, std::max(std::min(o.plannerMaxPitch, o.maxPitch), steepest + 1e-9));
+            }
+
+            /** The states of the planner's solution, the ends exactly the waypoints and with
+                repeated states dropped. */
+            std::vector<Configuration> solutionStates(const og::PathGeometric &path, const Configuration &a,
+                                                      const Configuration &b)
+            {
                 std::vector<Configuration> states;
                 states.reserve(path.getStateCount());
                 for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -229,39 +194,143 @@ namespace csc3d
                         unique.push_back(c);
                 if (unique.size() < 2)
                     unique = {a, b};
-                result.states = std::max(result.states, unique.size());
-                std::vector<CSCPath> chain = shortestChain(unique, finder, request.shortcut);
-                if (chain.empty())
-                {
-                    ++rejected;
-                    continue;
-                }
-                if (request.refineStep > 0.0)
-                    chain = refineChain(std::move(chain), finder, request.refineStep, 3);
-                if (best.empty() || chainLength(chain) < chainLength(best))
-                {
-                    best = std::move(chain);
-                    result.states = unique.size();
-                }
+                return unique;
             }
+
+            /** The termination condition of the runs: the time limit from now, with a progress
+                message once a second after the first. */
+            class Deadline
+            {
+            public:
+                explicit Deadline(const FallbackRequest &request) : request_(request) {}
+
+                double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+                ob::PlannerTerminationCondition condition()
+                {
+                    return ob::PlannerTerminationCondition([this]() { return reached(); });
+                }
+
+            private:
+                using Clock = std::chrono::steady_clock;
+
+                bool reached()
+                {
+                    const MissionPlannerOptions &o = request_.options;
+                    const double t = elapsed();
+                    if (t >= o.plannerTimeLimit)
+                        return true;
+                    if (o.progress && t >= nextReport_)
+                    {
+                        o.progress(request_.label + ": " + o.planner + " still searching (" + seconds(t) + " of " +
+                                   seconds(o.plannerTimeLimit) + ")");
+                        nextReport_ = std::floor(t) + 1.0;
+                    }
+                    return false;
+                }
+
+                const FallbackRequest &request_;
+                Clock::time_point t0_{Clock::now()};
+                double nextReport_{1.0};
+            };
+
+            /** Runs the planner up to plannerSolutions times within the deadline and keeps the
+                shortest chain of pieces that clears; counts the solutions whose pieces did not. */
+            std::vector<CSCPath> bestChain(og::SimpleSetup &ss, const FallbackRequest &request,
+                                           const PieceFinder &finder, const ob::PlannerTerminationCondition &ptc,
+                                           FallbackResult &result)
+            {
+                const MissionPlannerOptions &o = request.options;
+                const double refineStep = o.refineStepRv * request.rv;
+                std::vector<CSCPath> best;
+                for (int run = 0; run < o.plannerSolutions && !ptc(); ++run)
+                {
+                    if (run > 0)
+                        ss.clear();
+                    const ob::PlannerStatus status = ss.solve(ptc);
+                    if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath())
+                        break;
+                    const std::vector<Configuration> unique =
+                        solutionStates(ss.getSolutionPath(), request.start, request.goal);
+                    result.states = std::max(result.states, unique.size());
+                    std::vector<CSCPath> chain = shortestChain(unique, finder, o.shortcut);
+                    if (chain.empty())
+                    {
+                        ++result.rejected;
+                        continue;
+                    }
+                    if (refineStep > 0.0)
+                        chain = refineChain(std::move(chain), finder, refineStep, 3);
+                    if (best.empty() || chainLength(chain) < chainLength(best))
+                    {
+                        best = std::move(chain);
+                        result.states = unique.size();
+                    }
+                }
+                return best;
+            }
+        }  // namespace
+
+        FallbackResult runPlanner(const FallbackRequest &request)
+        {
+            FallbackResult result;
+            const MissionPlannerOptions &o = request.options;
+            const Factory *factory = findFactory(o.planner);
+            if (!factory)
+            {
+                result.failure = PlannerFailure::UnknownPlanner;
+                return result;
+            }
+            plannerStarted = true;
+            const QuietOmpl quiet(o.quietPlanner);
+            const World &world = *request.world;
+
+            Eigen::Vector3d lo, hi;
+            searchBox(world, request.start, request.goal, o.plannerMarginRv * request.rv, lo, hi);
+            const double maxPitch = pitchBound(request);
+            auto space = std::make_shared<ompl::CSCStateSpace>(request.model, o.solver);
+            space->setBounds(lo, hi);
+            space->setMaxPitch(maxPitch);
+            og::SimpleSetup ss(space);
+            const ob::SpaceInformationPtr si = ss.getSpaceInformation();
+            ss.setStateValidityChecker(std::make_shared<ompl::FCLValidityChecker>(si, request.world));
+            ompl::configure(ss, (*factory)(si));
+
+            ob::ScopedState<ompl::CSCStateSpace> start(space), goal(space);
+            start->setConfiguration(request.start);
+            goal->setConfiguration(request.goal);
+            space->enforceBounds(start.get());
+            space->enforceBounds(goal.get());
+            if (!space->satisfiesBounds(start.get()) || !space->satisfiesBounds(goal.get()))
+            {
+                result.failure = PlannerFailure::OutsideSearchBox;
+                return result;
+            }
+            ss.setStartAndGoalStates(start, goal);
+            ss.setup();
+
+            // Every point of a piece within the same pitch bound, and clear of the world.
+            const CSCSolver solver(request.model, o.solver);
+            const PieceFinder finder{&world, &solver, std::sin(maxPitch)};
+            Deadline deadline(request);
+            const ob::PlannerTerminationCondition ptc = deadline.condition();
+            std::vector<CSCPath> best = bestChain(ss, request, finder, ptc, result);
             if (!best.empty())
             {
                 result.ok = true;
                 result.pieces = std::move(best);
-                return result;
             }
-            result.rejected = rejected;
-            if (rejected > 0)
+            else if (result.rejected > 0)
                 result.failure = PlannerFailure::PiecesDoNotClear;
-            else if (elapsed() >= request.timeLimit)
+            else if (deadline.elapsed() >= o.plannerTimeLimit)
             {
                 result.failure = PlannerFailure::TimeLimit;
-                result.seconds = request.timeLimit;
+                result.seconds = o.plannerTimeLimit;
             }
             else
             {
                 result.failure = PlannerFailure::GaveUp;
-                result.seconds = elapsed();
+                result.seconds = deadline.elapsed();
             }
             return result;
         }

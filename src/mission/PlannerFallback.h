@@ -36,37 +36,23 @@ namespace csc3d
             CSCPath find(const Configuration &a, const Configuration &b) const;
         };
 
-        /** What the planner fallback is asked to do. */
+        /** What the planner fallback is asked to do: one segment, planned with the mission's
+            options (MissionPlannerOptions: the planner, its limits, the pitch bounds, the
+            shortcut and refinement, progress and quiet). */
         struct FallbackRequest
         {
             /** The world, shared with the validity checker. */
             std::shared_ptr<const World> world;
             /** Radii of every piece. */
             RadiusModel model{RadiusModel::fixed(1.0)};
-            /** Solver settings. */
-            SolverOptions solverOptions;
+            /** The mission's options. */
+            MissionPlannerOptions options;
+            /** The vehicle's rv, metres: the unit of plannerMarginRv and refineStepRv. */
+            double rv{1.0};
             /** The two waypoints. */
             Configuration start, goal;
             /** "W3 -> W4", for progress messages. */
             std::string label;
-            /** Planner name (one of plannerNames()). */
-            std::string planner;
-            /** Seconds. */
-            double timeLimit{5.0};
-            /** Solutions to collect before keeping the shortest. */
-            int solutions{4};
-            /** Pitch bound of states and pieces, radians. */
-            double maxPitch{defaultMaxPitch};
-            /** Search box margin around the waypoints when the world is unbounded, metres. */
-            double margin{700.0};
-            /** Shortcut the chain. */
-            bool shortcut{true};
-            /** Node spacing of the refinement of each solution, metres (0: no refinement). */
-            double refineStep{0.0};
-            /** Raise OMPL's log level to errors during the run. */
-            bool quiet{true};
-            /** Progress callback (may be empty). */
-            std::function<void(const std::string &)> progress;
         };
 
         /** What the planner fallback found. */
