@@ -89,6 +89,101 @@ namespace csc3d::cli
         return o;
     }
 
+    namespace
+    {
+        /** The value of option \e name as a file name (not empty), if given. */
+        std::optional<std::string> fileOption(const OptionWords &words, const char *name, const char *expected)
+        {
+            const auto it = words.values.find(name);
+            if (it == words.values.end())
+                return std::nullopt;
+            if (it->second.empty())
+                throw ArgumentError(name, std::string("value is empty; expected ") + expected);
+            return it->second;
+        }
+
+        /** The number of option \e name when given (else \e value unchanged), checked by
+            \e ok; \e rule says what is wrong otherwise. */
+        template <typename Ok>
+        void numberOption(const OptionWords &words, const char *name, double &value, Ok ok, const char *rule)
+        {
+            const auto it = words.values.find(name);
+            if (it == words.values.end())
+                return;
+            value = parseNumber(it->second, it->first);
+            if (!ok(value))
+                throw ArgumentError(name, rule);
+        }
+
+        /** The seed of --seed: an integer from 1 to 999999999. */
+        unsigned long parseSeed(const std::string &t)
+        {
+            bool digits = !t.empty() && t.size() <= 9;
+            for (char c : t)
+                digits = digits && c >= '0' && c <= '9';
+            if (!digits || std::stoul(t) == 0)
+                throw ArgumentError("--seed", "expected an integer from 1 to 999999999");
+            return std::stoul(t);
+        }
+
+        /** The planner of --planner: one of availablePlanners(). */
+        std::string parsePlanner(const std::string &name)
+        {
+            const std::vector<std::string> names = availablePlanners();
+            bool known = false;
+            std::string list;
+            for (const std::string &n : names)
+            {
+                known = known || n == name;
+                list += (list.empty() ? "" : ", ") + n;
+            }
+            if (names.empty())
+                throw ArgumentError("--planner", "unknown planner '" + name +
+                                                     "': this build has no planner fallback (built without OMPL)");
+            if (!known)
+                throw ArgumentError("--planner", "unknown planner '" + name + "' (available: " + list + ")");
+            return name;
+        }
+
+        /** The mission file and the flags of \e words into \e result. */
+        void readFileAndFlags(const OptionWords &words, PlanArguments &result)
+        {
+            if (words.positional.empty())
+                throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
+            if (words.positional.size() > 1)
+                throw ArgumentError(words.positional[1], "unexpected argument (one mission file only)");
+            result.mission = words.positional[0];
+            result.fixedRadius = words.flags.count("--fixed-radius") != 0;
+            result.compare = words.flags.count("--compare") != 0;
+            result.json = words.flags.count("--json") != 0;
+            result.noPlanner = words.flags.count("--no-planner") != 0;
+            if (result.fixedRadius && result.compare)
+                throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which plans both)");
+        }
+
+        /** The valued options of \e words into \e result (after readFileAndFlags()). */
+        void readValues(const OptionWords &words, PlanArguments &result)
+        {
+            result.csv = fileOption(words, "--csv", "a file name");
+            result.plot = fileOption(words, "--plot", "a file name FILE.png");
+            if (words.values.count("--spacing") && !result.csv)
+                throw ArgumentError("--spacing", "needs --csv");
+            numberOption(words, "--spacing", result.spacing, [](double v) { return v > 0.0; }, "must be positive");
+            numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v > 0.0; },
+                         "must be positive (seconds)");
+            numberOption(words, "--max-scale", result.maxScale, [](double v) { return v >= 1.0; },
+                         "must be at least 1 (1: no wider turn)");
+            if (auto it = words.values.find("--seed"); it != words.values.end())
+                result.seed = parseSeed(it->second);
+            if (auto it = words.values.find("--planner"); it != words.values.end())
+            {
+                if (result.noPlanner)
+                    throw ArgumentError("--planner", "cannot be combined with --no-planner");
+                result.planner = parsePlanner(it->second);
+            }
+        }
+    }  // namespace
+
     PlanArguments parsePlanArguments(const std::vector<std::string> &args)
     {
         PlanArguments result;
@@ -98,82 +193,8 @@ namespace csc3d::cli
             return result;
         }
         const OptionWords words = splitOptions(args, flagOptions(), valuedOptions(), true);
-        const std::vector<std::string> &positional = words.positional;
-        const std::set<std::string> &flags = words.flags;
-        const std::map<std::string, std::string> &values = words.values;
-        if (positional.empty())
-            throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
-        if (positional.size() > 1)
-            throw ArgumentError(positional[1], "unexpected argument (one mission file only)");
-        result.mission = positional[0];
-        result.fixedRadius = flags.count("--fixed-radius") != 0;
-        result.compare = flags.count("--compare") != 0;
-        result.json = flags.count("--json") != 0;
-        result.noPlanner = flags.count("--no-planner") != 0;
-        if (result.fixedRadius && result.compare)
-            throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which plans both)");
-
-        if (auto it = values.find("--csv"); it != values.end())
-        {
-            if (it->second.empty())
-                throw ArgumentError("--csv", "value is empty; expected a file name");
-            result.csv = it->second;
-        }
-        if (auto it = values.find("--plot"); it != values.end())
-        {
-            if (it->second.empty())
-                throw ArgumentError("--plot", "value is empty; expected a file name FILE.png");
-            result.plot = it->second;
-        }
-        if (auto it = values.find("--spacing"); it != values.end())
-        {
-            if (!result.csv)
-                throw ArgumentError("--spacing", "needs --csv");
-            result.spacing = parseNumber(it->second, it->first);
-            if (!(result.spacing > 0.0))
-                throw ArgumentError("--spacing", "must be positive");
-        }
-        if (auto it = values.find("--time-limit"); it != values.end())
-        {
-            result.timeLimit = parseNumber(it->second, it->first);
-            if (!(result.timeLimit > 0.0))
-                throw ArgumentError("--time-limit", "must be positive (seconds)");
-        }
-        if (auto it = values.find("--max-scale"); it != values.end())
-        {
-            result.maxScale = parseNumber(it->second, it->first);
-            if (!(result.maxScale >= 1.0))
-                throw ArgumentError("--max-scale", "must be at least 1 (1: no wider turn)");
-        }
-        if (auto it = values.find("--seed"); it != values.end())
-        {
-            const std::string &t = it->second;
-            bool digits = !t.empty() && t.size() <= 9;
-            for (char c : t)
-                digits = digits && c >= '0' && c <= '9';
-            if (!digits || std::stoul(t) == 0)
-                throw ArgumentError("--seed", "expected an integer from 1 to 999999999");
-            result.seed = std::stoul(t);
-        }
-        if (auto it = values.find("--planner"); it != values.end())
-        {
-            if (result.noPlanner)
-                throw ArgumentError("--planner", "cannot be combined with --no-planner");
-            const std::vector<std::string> names = availablePlanners();
-            bool known = false;
-            std::string list;
-            for (const std::string &n : names)
-            {
-                known = known || n == it->second;
-                list += (list.empty() ? "" : ", ") + n;
-            }
-            if (names.empty())
-                throw ArgumentError("--planner", "unknown planner '" + it->second +
-                                                     "': this build has no planner fallback (built without OMPL)");
-            if (!known)
-                throw ArgumentError("--planner", "unknown planner '" + it->second + "' (available: " + list + ")");
-            result.planner = it->second;
-        }
+        readFileAndFlags(words, result);
+        readValues(words, result);
         return result;
     }
 
