@@ -107,24 +107,11 @@ namespace csc3d
 
     const char *hitKindName(HitKind kind)
     {
-        switch (kind)
-        {
-            case HitKind::None:
-                return "none";
-            case HitKind::Obstacle:
-                return "obstacle";
-            case HitKind::Ground:
-                return "ground";
-            case HitKind::MinAltitude:
-                return "min_altitude";
-            case HitKind::Bounds:
-                return "bounds";
-            case HitKind::UnsolvedPath:
-                return "unsolved path";
-            case HitKind::NonFinitePath:
-                break;
-        }
-        return "non-finite path";
+        // in the order of HitKind
+        static const char *const names[] = {"none",   "obstacle",      "ground",         "min_altitude",
+                                            "bounds", "unsolved path", "non-finite path"};
+        const auto i = static_cast<std::size_t>(kind);
+        return i < sizeof(names) / sizeof(names[0]) ? names[i] : "non-finite path";
     }
 
     namespace
