@@ -177,7 +177,7 @@ namespace
         }
         p.lo.z() = std::max(p.lo.z(), m.world.floor());
         const double steepest = std::max(std::abs(p.start.pitch()), std::abs(p.goal.pitch()));
-        p.maxPitch = std::min(csc3d::pi / 2, std::max(p.maxPitch, steepest + 1e-9));
+        p.maxPitch = std::min(csc3d::halfPi, std::max(p.maxPitch, steepest + 1e-9));
         return p;
     }
 
@@ -229,7 +229,7 @@ namespace
         b.addExperimentParameter("fixed_radius", "BOOLEAN", spaceName == "fixed" ? "1" : "0");
         b.addExperimentParameter("rh", "REAL", std::to_string(vehicle.rh()));
         b.addExperimentParameter("rv", "REAL", std::to_string(vehicle.rv()));
-        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(problem.maxPitch * 180.0 / csc3d::pi));
+        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(csc3d::radToDeg(problem.maxPitch)));
         b.addExperimentParameter("obstacles", "INTEGER", std::to_string(problem.world->size()));
         for (const std::string &name : o.planners)
             b.addPlanner(planners().at(name)(si));

@@ -104,7 +104,7 @@ namespace
 
     Eigen::Vector3d headingPitch(double chiDeg, double gammaDeg)
     {
-        const double c = chiDeg * csc3d::pi / 180.0, g = gammaDeg * csc3d::pi / 180.0;
+        const double c = csc3d::degToRad(chiDeg), g = csc3d::degToRad(gammaDeg);
         return {std::cos(g) * std::cos(c), std::cos(g) * std::sin(c), std::sin(g)};
     }
 

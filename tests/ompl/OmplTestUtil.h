@@ -50,8 +50,8 @@ namespace csc3d_ompl_test
     {
         auto *st = s->as<CSCStateSpace::StateType>();
         st->setXYZ(x, y, z);
-        st->setHeading(headingDeg * csc3d::pi / 180.0);
-        st->setPitch(pitchDeg * csc3d::pi / 180.0);
+        st->setHeading(csc3d::degToRad(headingDeg));
+        st->setPitch(csc3d::degToRad(pitchDeg));
     }
 
     /** Largest |tangent z| over n + 1 evenly spaced points of the path (a dense, independent

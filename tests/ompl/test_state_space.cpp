@@ -349,7 +349,7 @@ TEST(CSCStateSpace, BoundsAreEnforcedAndRequired)
     EXPECT_EQ(s->getX(), 0.0);
     EXPECT_EQ(s->getY(), 2000.0);
     EXPECT_NEAR(s->getPitch(), space->getMaxPitch(), 1e-15);
-    EXPECT_NEAR(s->getHeading(), (200.0 - 360.0) * csc3d::pi / 180.0, 1e-12);
+    EXPECT_NEAR(s->getHeading(), csc3d::degToRad(200.0 - 360.0), 1e-12);
 
     space->setMaxPitch(0.3);
     setState(s.get(), 5.0, 5.0, 5.0, 0.0, 20.0);

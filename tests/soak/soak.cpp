@@ -161,7 +161,7 @@ namespace
         double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
         int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
         Vector3d direction(double maxPitch) { return csc3d_test::randomDirection(rng_, maxPitch); }
-        Vector3d unit() { return direction(csc3d::pi / 2); }
+        Vector3d unit() { return direction(csc3d::halfPi); }
 
         /** One of the models, with a vehicle drawn at random for some. */
         ModelChoice model()
@@ -205,37 +205,37 @@ namespace
                 case WellSeparated:
                     return csc3d_test::randomPair(rng_, 4.0 * rmax * (1.0 + 1e-9), 4.0 * rmax + 3000.0, pitch60);
                 case Close:
-                    return csc3d_test::randomPair(rng_, 0.0, 4.0 * rmax, csc3d::pi / 2);
+                    return csc3d_test::randomPair(rng_, 0.0, 4.0 * rmax, csc3d::halfPi);
                 case VeryClose:
-                    return csc3d_test::randomPair(rng_, 0.0, std::pow(10.0, uniform(-9.0, 0.0)), csc3d::pi / 2);
+                    return csc3d_test::randomPair(rng_, 0.0, std::pow(10.0, uniform(-9.0, 0.0)), csc3d::halfPi);
                 case CoincidentPositions:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::halfPi);
                     p.second.position = p.first.position;
                     return p;
                 }
                 case Identical:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::halfPi);
                     p.second = p.first;
                     return p;
                 }
                 case SameDirection:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::halfPi);
                     p.second.direction = p.first.direction;
                     return p;
                 }
                 case OppositeDirections:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::halfPi);
                     p.second.direction = -p.first.direction;
                     return p;
                 }
                 case StraightAhead:
                 case StraightBehind:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 1.0, csc3d::halfPi);
                     const double s = (kind == StraightAhead ? 1.0 : -1.0) * uniform(1e-3, 8.0 * rmax);
                     p.second.position = p.first.position + s * p.first.direction;
                     const int d = pick(3);  // same, opposite, or any direction at the goal
@@ -251,7 +251,7 @@ namespace
                 }
                 case AlongSeparation:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 1e-3, 8.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 1e-3, 8.0 * rmax, csc3d::halfPi);
                     const Vector3d u = (p.second.position - p.first.position).normalized();
                     const int d = pick(4);
                     p.first.direction = d & 1 ? Vector3d(-u) : u;
@@ -260,7 +260,7 @@ namespace
                 }
                 case HairApart:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 6.0 * rmax, csc3d::halfPi);
                     const double eps = std::pow(10.0, uniform(-15.0, -3.0));
                     p.second = Configuration(p.second.position, p.first.direction + eps * unit());
                     return p;
@@ -277,9 +277,9 @@ namespace
                 }
                 case Steep:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 8.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 8.0 * rmax, csc3d::halfPi);
                     auto steep = [&] {
-                        const double g = (pick(2) ? 1.0 : -1.0) * uniform(80.0, 90.0) * csc3d::pi / 180.0;
+                        const double g = (pick(2) ? 1.0 : -1.0) * csc3d::degToRad(uniform(80.0, 90.0));
                         const double h = uniform(-csc3d::pi, csc3d::pi);
                         return Vector3d(std::cos(g) * std::cos(h), std::cos(g) * std::sin(h), std::sin(g));
                     };
@@ -288,7 +288,7 @@ namespace
                 case FarFromOrigin:
                 default:
                 {
-                    auto p = csc3d_test::randomPair(rng_, 0.0, 8.0 * rmax, csc3d::pi / 2);
+                    auto p = csc3d_test::randomPair(rng_, 0.0, 8.0 * rmax, csc3d::halfPi);
                     const Vector3d offset = unit() * std::pow(10.0, uniform(5.0, 7.0));
                     p.first.position += offset;
                     p.second.position += offset;
@@ -501,7 +501,7 @@ namespace
             // fixed-radius one without the pitch limit
             spaces_[0] = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(paper));
             spaces_[1] = std::make_shared<CSCStateSpace>(RadiusModel::fixed(paper.rv()));
-            spaces_[1]->setMaxPitch(csc3d::pi / 2);
+            spaces_[1]->setMaxPitch(csc3d::halfPi);
             spaces_[1]->setPitchLimitedPaths(false);
             for (auto &s : spaces_)
             {

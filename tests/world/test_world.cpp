@@ -302,7 +302,7 @@ TEST(Scenario, ThreadingBetweenTwoBuildings)
     for (double heading : {-0.04, -0.02, 0.0, 0.02, 0.04})
     {
         const CSCPath c = makePath({-300, 0, 100}, direction(heading, 0),
-                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, csc3d::pi / 2, 400, 0.03);
+                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, csc3d::halfPi, 400, 0.03);
         const auto rc = w.checkPath(c);
         const auto bc = bruteCheck(w, c, 0.05, 0, 1e-7);
         EXPECT_EQ(rc.valid, bc.valid) << "heading " << heading;
@@ -364,13 +364,13 @@ TEST(Scenario, LeavingTheBounds)
 {
     World w;
     w.setBounds({-100, -100, 0}, {100, 100, 200});
-    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, csc3d::pi / 2, 500, 0, 40, 0);
+    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, csc3d::halfPi, 500, 0, 40, 0);
     const auto r = w.checkPath(p);
     EXPECT_FALSE(r.valid);
     EXPECT_EQ(r.hit, HitKind::Bounds);
     EXPECT_EQ(r.piece, 1);
     // the arc ends at (40, 40) heading +y: leaves at y = 100
-    EXPECT_NEAR(r.firstInvalidLength, 40 * csc3d::pi / 2 + 60, 1e-6);
+    EXPECT_NEAR(r.firstInvalidLength, 40 * csc3d::halfPi + 60, 1e-6);
 }
 
 TEST(Scenario, ReportsTheFirstObstacleAlongThePath)

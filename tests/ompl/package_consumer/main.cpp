@@ -34,7 +34,7 @@ int main()
     start->setHeading(0.0);  // east, level
     start->setPitch(0.0);
     goal->setXYZ(1600, 1500, 400);
-    goal->setHeading(csc3d::pi / 2);  // north, level
+    goal->setHeading(csc3d::halfPi);  // north, level
     goal->setPitch(0.0);
     ss.setStartAndGoalStates(start, goal);
 
