@@ -14,6 +14,7 @@
 
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 
 #include <benchmark/benchmark.h>
@@ -32,7 +33,6 @@
 
 namespace csc3d_bench
 {
-    constexpr double kPi = 3.14159265358979323846;
     /** Number of pairs a benchmark cycles through (more than any cache holds). */
     constexpr int kPairs = 4096;
 
@@ -56,7 +56,7 @@ namespace csc3d_bench
     inline std::vector<Pose> poses(std::uint64_t seed, double maxPitch, double minSep, double maxSep)
     {
         std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> u(-1000, 1000), h(-kPi, kPi), g(-maxPitch, maxPitch),
+        std::uniform_real_distribution<double> u(-1000, 1000), h(-csc3d::pi, csc3d::pi), g(-maxPitch, maxPitch),
             s(minSep, maxSep), z(-1, 1);
         std::vector<Pose> out;
         for (int i = 0; i < kPairs; ++i)
@@ -77,7 +77,7 @@ namespace csc3d_bench
     {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), uz(lo.z(), hi.z()),
-            h(-kPi, kPi), g(-maxPitch, maxPitch), s(minSep, maxSep), z(-1, 1);
+            h(-csc3d::pi, csc3d::pi), g(-maxPitch, maxPitch), s(minSep, maxSep), z(-1, 1);
         std::vector<Pose> out;
         while (static_cast<int>(out.size()) < 2 * n)
         {
@@ -124,7 +124,7 @@ namespace csc3d_bench
         {
             const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
             const std::vector<csc3d::Configuration> c =
-                configs(poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0));
+                configs(poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
             std::size_t i = 0;
             for (auto _ : state)
             {

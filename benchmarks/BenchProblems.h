@@ -5,6 +5,8 @@
 
 #include "BenchCommon.h"
 
+#include "csc3d/Units.h"
+
 #include "csc3d/Configuration.h"
 #include "csc3d/world/Mission.h"
 #include "csc3d/Vehicle.h"
@@ -44,7 +46,7 @@ namespace csc3d_bench
         p.hi = Eigen::Vector3d(2000.0, 2000.0, 1000.0);
         p.world->setBounds(p.lo, p.hi);
         p.start = csc3d::Configuration::fromHeadingPitch({300.0, 300.0, 100.0}, 0.0, 0.0);
-        p.goal = csc3d::Configuration::fromHeadingPitch({500.0, 450.0, 700.0}, kPi, 0.0);
+        p.goal = csc3d::Configuration::fromHeadingPitch({500.0, 450.0, 700.0}, csc3d::pi, 0.0);
         return p;
     }
 
@@ -79,7 +81,7 @@ namespace csc3d_bench
         }
         p.lo.z() = std::max(p.lo.z(), m.world.floor());
         const double steepest = std::max(std::abs(p.start.pitch()), std::abs(p.goal.pitch()));
-        p.maxPitch = std::min(kPi / 2, std::max(p.maxPitch, steepest + 1e-9));
+        p.maxPitch = std::min(csc3d::halfPi, std::max(p.maxPitch, steepest + 1e-9));
         return p;
     }
 

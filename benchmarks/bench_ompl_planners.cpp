@@ -28,6 +28,7 @@
 
 #include "csc3d/world/Mission.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
@@ -77,8 +78,6 @@ using csc3d_bench::Problem;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
 
     template <class P>
@@ -168,7 +167,7 @@ namespace
         b.addExperimentParameter("fixed_radius", "BOOLEAN", spaceName == "fixed" ? "1" : "0");
         b.addExperimentParameter("rh", "REAL", std::to_string(vehicle.rh()));
         b.addExperimentParameter("rv", "REAL", std::to_string(vehicle.rv()));
-        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(problem.maxPitch * 180.0 / kPi));
+        b.addExperimentParameter("max_pitch_deg", "REAL", std::to_string(csc3d::radToDeg(problem.maxPitch)));
         b.addExperimentParameter("obstacles", "INTEGER", std::to_string(problem.world->size()));
         for (const std::string &name : o.planners)
             b.addPlanner(planners().at(name)(si));

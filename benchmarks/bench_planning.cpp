@@ -50,7 +50,7 @@ namespace og = ompl::geometric;
 namespace
 {
     const Eigen::Vector3d kBoxLow(0.0, 0.0, 0.0), kBoxHigh(2000.0, 2000.0, 1000.0);
-    constexpr double kPitch30 = 30.0 * kPi / 180.0;
+    const double kPitch30 = csc3d::degToRad(30.0);
 
     std::shared_ptr<CSCStateSpace> boxSpace(const csc3d::RadiusModel &model)
     {
@@ -69,7 +69,7 @@ namespace
     {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> ux(kBoxLow.x(), kBoxHigh.x()), uy(kBoxLow.y(), kBoxHigh.y()),
-            uz(kBoxLow.z(), kBoxHigh.z()), h(-kPi, kPi), g(-kPitch30, kPitch30);
+            uz(kBoxLow.z(), kBoxHigh.z()), h(-csc3d::pi, csc3d::pi), g(-kPitch30, kPitch30);
         std::vector<Pose> out;
         while (static_cast<int>(out.size()) < 2 * n)
         {
@@ -307,7 +307,7 @@ namespace
         Problem p = emptyBox();
         p.description = "empty 2 km x 2 km x 1 km box, (200, 200, 100) heading 0 to (1600, 1500, 400) heading pi/2";
         p.start = csc3d::Configuration::fromHeadingPitch({200.0, 200.0, 100.0}, 0.0, 0.0);
-        p.goal = csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, kPi / 2, 0.0);
+        p.goal = csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, csc3d::halfPi, 0.0);
         return p;
     }
 

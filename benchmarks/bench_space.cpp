@@ -21,6 +21,7 @@
 #include "BenchDubins.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/State.h>
@@ -42,7 +43,7 @@ namespace
         {
             space_->setBounds(Eigen::Vector3d::Constant(-4000.0), Eigen::Vector3d::Constant(4000.0));
             space_->setup();
-            for (const Pose &q : poses(7, 60.0 * kPi / 180.0, 4.0 * vehicle().rv(), 2000.0))
+            for (const Pose &q : poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0))
             {
                 auto *st = space_->allocState()->as<CSCStateSpace::StateType>();
                 st->setXYZ(q.x, q.y, q.z);

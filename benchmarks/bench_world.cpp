@@ -32,6 +32,7 @@
 #include "BenchWorlds.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Units.h"
 #include "csc3d/world/World.h"
 
 #include <map>

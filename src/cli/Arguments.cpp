@@ -149,54 +149,57 @@ namespace csc3d::cli
     {
         switch (radiusChoice)
         {
-            case RadiusChoice::Fixed:
+            case RadiusModel::Kind::Fixed:
                 return RadiusModel::fixed(fixedRadius);
-            case RadiusChoice::Given:
+            case RadiusModel::Kind::Given:
                 return RadiusModel::given(radii[0], radii[1]);
-            case RadiusChoice::PlaneDependent:
+            case RadiusModel::Kind::PlaneDependent:
                 break;
         }
         return RadiusModel::planeDependent(vehicle);
     }
 
-    SolveArguments parseSolveArguments(const std::vector<std::string> &args)
+    bool helpRequested(const std::vector<std::string> &args)
     {
-        SolveArguments result;
         for (const std::string &a : args)
             if (a == "--help" || a == "-h")
-            {
-                result.help = true;
-                return result;
-            }
+                return true;
+        return false;
+    }
 
-        // Pass 1: split into options and values, in command-line order.
-        std::map<std::string, std::string> values;
-        bool jsonSeen = false;
+    OptionWords splitOptions(const std::vector<std::string> &args, const std::set<std::string> &flags,
+                             const std::set<std::string> &valued, bool allowPositional)
+    {
+        OptionWords words;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &arg = args[i];
-            if (arg.size() < 3 || arg.compare(0, 2, "--") != 0)
-                throw ArgumentError(arg, arg.size() > 1 && arg[0] == '-' ? "unknown option" : "unexpected argument");
-            std::string name = arg;
-            std::string value;
+            if (arg.size() < 2 || arg[0] != '-')
+            {
+                if (!allowPositional)
+                    throw ArgumentError(arg, "unexpected argument");
+                words.positional.push_back(arg);
+                continue;
+            }
+            if (arg.compare(0, 2, "--") != 0)
+                throw ArgumentError(arg, "unknown option");
+            std::string name = arg, value;
             bool inlineValue = false;
-            const std::size_t eq = arg.find('=');
-            if (eq != std::string::npos)
+            if (const std::size_t eq = arg.find('='); eq != std::string::npos)
             {
                 name = arg.substr(0, eq);
                 value = arg.substr(eq + 1);
                 inlineValue = true;
             }
-            if (name == "--json")
+            if (flags.count(name))
             {
                 if (inlineValue)
                     throw ArgumentError(name, "takes no value");
-                if (jsonSeen)
+                if (!words.flags.insert(name).second)
                     throw ArgumentError(name, "given more than once");
-                jsonSeen = true;
                 continue;
             }
-            if (valuedOptions().count(name) == 0)
+            if (!valued.count(name))
                 throw ArgumentError(name, "unknown option");
             if (!inlineValue)
             {
@@ -204,11 +207,26 @@ namespace csc3d::cli
                     throw ArgumentError(name, "missing value");
                 value = args[++i];
             }
-            if (values.count(name) != 0)
+            if (words.values.count(name))
                 throw ArgumentError(name, "given more than once");
-            values[name] = value;
+            words.values[name] = value;
         }
-        result.json = jsonSeen;
+        return words;
+    }
+
+    SolveArguments parseSolveArguments(const std::vector<std::string> &args)
+    {
+        SolveArguments result;
+        if (helpRequested(args))
+        {
+            result.help = true;
+            return result;
+        }
+
+        // Pass 1: split into options and values.
+        OptionWords words = splitOptions(args, {"--json"}, valuedOptions(), false);
+        std::map<std::string, std::string> &values = words.values;
+        result.json = words.flags.count("--json") != 0;
 
         // Pass 2: required options and exclusive ones.
         if (values.count("--start") == 0)
@@ -261,13 +279,13 @@ namespace csc3d::cli
 
         if (auto it = values.find("--fixed-radius"); it != values.end())
         {
-            result.radiusChoice = RadiusChoice::Fixed;
+            result.radiusChoice = RadiusModel::Kind::Fixed;
             result.fixedRadius = parseNumber(it->second, it->first);
         }
         if (auto it = values.find("--radii"); it != values.end())
         {
             const std::vector<double> r = parseNumberList(it->second, 2, it->first, "R1,R2");
-            result.radiusChoice = RadiusChoice::Given;
+            result.radiusChoice = RadiusModel::Kind::Given;
             result.radii = {{r[0], r[1]}};
         }
         try
@@ -276,8 +294,8 @@ namespace csc3d::cli
         }
         catch (const std::invalid_argument &e)
         {
-            const char *name = result.radiusChoice == RadiusChoice::Fixed   ? "--fixed-radius"
-                               : result.radiusChoice == RadiusChoice::Given ? "--radii"
+            const char *name = result.radiusChoice == RadiusModel::Kind::Fixed   ? "--fixed-radius"
+                               : result.radiusChoice == RadiusModel::Kind::Given ? "--radii"
                                                                             : "--airspeed/--load-factor/--gravity";
             throw ArgumentError(name, coreMessage(e));
         }
@@ -287,14 +305,21 @@ namespace csc3d::cli
         return result;
     }
 
-    std::string programUsage()
+    std::string programUsage(const std::vector<CommandSummary> &commands)
     {
+        std::string list;
+        for (const CommandSummary &c : commands)
+        {
+            std::string name = c.name;
+            name.resize(std::max<std::size_t>(name.size() + 1, 13), ' ');
+            list += "  " + name + c.summary + "\n";
+        }
         return "Usage: csc3d <command> [options]\n"
                "\n"
                "Variable-radius 3D CSC (arc-straight-arc) paths for fixed-wing MAVs.\n"
                "\n"
-               "Commands:\n"
-               "  solve        the four CSC paths between two configurations\n"
+               "Commands:\n" +
+               list +
                "\n"
                "Options:\n"
                "  -h, --help   show this help and exit\n"

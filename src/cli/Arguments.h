@@ -7,7 +7,9 @@
 
 #include <array>
 #include <cstddef>
+#include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +34,33 @@ namespace csc3d::cli
         std::string argument_;
         std::string message_;
     };
+
+    /** \brief The words of a subcommand's command line, sorted by what they are. */
+    struct OptionWords
+    {
+        /** \brief The flags given (options without a value, e.g. "--json"). */
+        std::set<std::string> flags;
+        /** \brief The value of each valued option given, by its name ("--start"). */
+        std::map<std::string, std::string> values;
+        /** \brief The other words, in order (a file name). */
+        std::vector<std::string> positional;
+    };
+
+    /** \brief True when "--help" or "-h" is one of \e args. */
+    bool helpRequested(const std::vector<std::string> &args);
+
+    /** \brief Sorts \e args into flags, valued options and other words. A valued option takes
+        its value as the next word ("--start 0,0,0,1,0,0") or after '=' ("--start=0,..."); a
+        word that does not start with '-' (and "-" itself) is positional.
+        \param args the words after the subcommand's name.
+        \param flags the options that take no value.
+        \param valued the options that take one.
+        \param allowPositional false when the subcommand takes no other words.
+        \throws ArgumentError naming the word at fault: an unknown option, a flag with a value,
+        a valued option without one, an option given twice, a positional word when none is
+        allowed ("unexpected argument"). */
+    OptionWords splitOptions(const std::vector<std::string> &args, const std::set<std::string> &flags,
+                             const std::set<std::string> &valued, bool allowPositional);
 
     /** \brief Parses one decimal number strictly: the whole of \e text must be consumed, no
         leading or trailing blanks, no hexadecimal, and the value must be finite ("nan", "inf"
@@ -64,17 +93,6 @@ namespace csc3d::cli
     /** \brief The largest sample count accepted by --samples. */
     constexpr std::size_t maxSamples = 1000000;
 
-    /** \brief Where the turn radii of a solve come from (the --fixed-radius / --radii choice). */
-    enum class RadiusChoice
-    {
-        /** \brief r(psi) of the vehicle in each arc's plane (the default). */
-        PlaneDependent,
-        /** \brief --fixed-radius R: one radius in every plane. */
-        Fixed,
-        /** \brief --radii R1,R2: one radius per arc. */
-        Given
-    };
-
     /** \brief The parsed and validated arguments of "csc3d solve". */
     struct SolveArguments
     {
@@ -87,11 +105,12 @@ namespace csc3d::cli
         Configuration goal;
         /** \brief The vehicle of --airspeed, --load-factor, --gravity. */
         Vehicle vehicle;
-        /** \brief Which radius model was asked for. */
-        RadiusChoice radiusChoice{RadiusChoice::PlaneDependent};
-        /** \brief The radius of --fixed-radius (meaningful for RadiusChoice::Fixed). */
+        /** \brief Which radius model was asked for: plane-dependent (the default),
+            --fixed-radius (Fixed) or --radii (Given). */
+        RadiusModel::Kind radiusChoice{RadiusModel::Kind::PlaneDependent};
+        /** \brief The radius of --fixed-radius (meaningful for RadiusModel::Kind::Fixed). */
         double fixedRadius{0.0};
-        /** \brief The radii of --radii (meaningful for RadiusChoice::Given). */
+        /** \brief The radii of --radii (meaningful for RadiusModel::Kind::Given). */
         std::array<double, 2> radii{{0.0, 0.0}};
         /** \brief --samples N, if given. */
         std::optional<std::size_t> samples;
@@ -112,8 +131,18 @@ namespace csc3d::cli
         --radii, non-positive radius, bad --samples. */
     SolveArguments parseSolveArguments(const std::vector<std::string> &args);
 
-    /** \brief The usage text of the program (for "csc3d --help"). */
-    std::string programUsage();
+    /** \brief One subcommand as the program's usage lists it. */
+    struct CommandSummary
+    {
+        /** \brief The word that selects it ("solve"). */
+        const char *name;
+        /** \brief What it does, in a few words. */
+        const char *summary;
+    };
+
+    /** \brief The usage text of the program (for "csc3d --help"), listing \e commands in
+        their order. */
+    std::string programUsage(const std::vector<CommandSummary> &commands);
     /** \brief The usage text of "csc3d solve" (for "csc3d solve --help"). */
     std::string solveUsage();
 }  // namespace csc3d::cli

@@ -4,6 +4,7 @@
 #include "Arguments.h"
 #include "Json.h"
 
+#include "csc3d/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <cmath>
@@ -19,8 +20,6 @@ namespace csc3d::cli
 {
     namespace
     {
-        constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-
         const std::set<std::string> &flagOptions()
         {
             static const std::set<std::string> names{"--fixed-radius", "--compare", "--json", "--no-planner"};
@@ -73,7 +72,7 @@ namespace csc3d::cli
         {
             out << '\n'
                 << "radius model: " << report.radiusModelName()
-                << (report.radii == RadiusMode::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
+                << (report.radii == RadiusModel::Kind::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
                 << '\n';
             printMissionTable(out, report);
         }
@@ -82,7 +81,7 @@ namespace csc3d::cli
     MissionPlannerOptions PlanArguments::plannerOptions() const
     {
         MissionPlannerOptions o;
-        o.radii = fixedRadius ? RadiusMode::Fixed : RadiusMode::PlaneDependent;
+        o.radii = fixedRadius ? RadiusModel::Kind::Fixed : RadiusModel::Kind::PlaneDependent;
         o.planner = planner;
         o.plannerTimeLimit = timeLimit;
         o.maxScale = maxScale;
@@ -90,135 +89,113 @@ namespace csc3d::cli
         return o;
     }
 
-    PlanArguments parsePlanArguments(const std::vector<std::string> &args)
+    namespace
     {
-        PlanArguments result;
-        for (const std::string &a : args)
-            if (a == "--help" || a == "-h")
-            {
-                result.help = true;
-                return result;
-            }
-        std::map<std::string, std::string> values;
-        std::set<std::string> flags;
-        std::vector<std::string> positional;
-        for (std::size_t i = 0; i < args.size(); ++i)
+        /** The value of option \e name as a file name (not empty), if given. */
+        std::optional<std::string> fileOption(const OptionWords &words, const char *name, const char *expected)
         {
-            const std::string &arg = args[i];
-            if (arg.size() < 2 || arg[0] != '-')
-            {
-                positional.push_back(arg);
-                continue;
-            }
-            if (arg.compare(0, 2, "--") != 0)
-                throw ArgumentError(arg, "unknown option");
-            std::string name = arg, value;
-            bool inlineValue = false;
-            if (const std::size_t eq = arg.find('='); eq != std::string::npos)
-            {
-                name = arg.substr(0, eq);
-                value = arg.substr(eq + 1);
-                inlineValue = true;
-            }
-            if (flagOptions().count(name))
-            {
-                if (inlineValue)
-                    throw ArgumentError(name, "takes no value");
-                if (!flags.insert(name).second)
-                    throw ArgumentError(name, "given more than once");
-                continue;
-            }
-            if (!valuedOptions().count(name))
-                throw ArgumentError(name, "unknown option");
-            if (!inlineValue)
-            {
-                if (i + 1 >= args.size() || args[i + 1].compare(0, 2, "--") == 0)
-                    throw ArgumentError(name, "missing value");
-                value = args[++i];
-            }
-            if (values.count(name))
-                throw ArgumentError(name, "given more than once");
-            values[name] = value;
+            const auto it = words.values.find(name);
+            if (it == words.values.end())
+                return std::nullopt;
+            if (it->second.empty())
+                throw ArgumentError(name, std::string("value is empty; expected ") + expected);
+            return it->second;
         }
-        if (positional.empty())
-            throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
-        if (positional.size() > 1)
-            throw ArgumentError(positional[1], "unexpected argument (one mission file only)");
-        result.mission = positional[0];
-        result.fixedRadius = flags.count("--fixed-radius") != 0;
-        result.compare = flags.count("--compare") != 0;
-        result.json = flags.count("--json") != 0;
-        result.noPlanner = flags.count("--no-planner") != 0;
-        if (result.fixedRadius && result.compare)
-            throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which plans both)");
 
-        if (auto it = values.find("--csv"); it != values.end())
+        /** The number of option \e name when given (else \e value unchanged), checked by
+            \e ok; \e rule says what is wrong otherwise. */
+        template <typename Ok>
+        void numberOption(const OptionWords &words, const char *name, double &value, Ok ok, const char *rule)
         {
-            if (it->second.empty())
-                throw ArgumentError("--csv", "value is empty; expected a file name");
-            result.csv = it->second;
+            const auto it = words.values.find(name);
+            if (it == words.values.end())
+                return;
+            value = parseNumber(it->second, it->first);
+            if (!ok(value))
+                throw ArgumentError(name, rule);
         }
-        if (auto it = values.find("--plot"); it != values.end())
+
+        /** The seed of --seed: an integer from 1 to 999999999. */
+        unsigned long parseSeed(const std::string &t)
         {
-            if (it->second.empty())
-                throw ArgumentError("--plot", "value is empty; expected a file name FILE.png");
-            result.plot = it->second;
-        }
-        if (auto it = values.find("--spacing"); it != values.end())
-        {
-            if (!result.csv)
-                throw ArgumentError("--spacing", "needs --csv");
-            result.spacing = parseNumber(it->second, it->first);
-            if (!(result.spacing > 0.0))
-                throw ArgumentError("--spacing", "must be positive");
-        }
-        if (auto it = values.find("--time-limit"); it != values.end())
-        {
-            result.timeLimit = parseNumber(it->second, it->first);
-            if (!(result.timeLimit > 0.0))
-                throw ArgumentError("--time-limit", "must be positive (seconds)");
-        }
-        if (auto it = values.find("--max-scale"); it != values.end())
-        {
-            result.maxScale = parseNumber(it->second, it->first);
-            if (!(result.maxScale >= 1.0))
-                throw ArgumentError("--max-scale", "must be at least 1 (1: no wider turn)");
-        }
-        if (auto it = values.find("--seed"); it != values.end())
-        {
-            const std::string &t = it->second;
             bool digits = !t.empty() && t.size() <= 9;
             for (char c : t)
                 digits = digits && c >= '0' && c <= '9';
             if (!digits || std::stoul(t) == 0)
                 throw ArgumentError("--seed", "expected an integer from 1 to 999999999");
-            result.seed = std::stoul(t);
+            return std::stoul(t);
         }
-        if (auto it = values.find("--planner"); it != values.end())
+
+        /** The planner of --planner: one of availablePlanners(). */
+        std::string parsePlanner(const std::string &name)
         {
-            if (result.noPlanner)
-                throw ArgumentError("--planner", "cannot be combined with --no-planner");
             const std::vector<std::string> names = availablePlanners();
             bool known = false;
             std::string list;
             for (const std::string &n : names)
             {
-                known = known || n == it->second;
+                known = known || n == name;
                 list += (list.empty() ? "" : ", ") + n;
             }
             if (names.empty())
-                throw ArgumentError("--planner", "unknown planner '" + it->second +
+                throw ArgumentError("--planner", "unknown planner '" + name +
                                                      "': this build has no planner fallback (built without OMPL)");
             if (!known)
-                throw ArgumentError("--planner", "unknown planner '" + it->second + "' (available: " + list + ")");
-            result.planner = it->second;
+                throw ArgumentError("--planner", "unknown planner '" + name + "' (available: " + list + ")");
+            return name;
         }
-        return result;
-    }
 
-    std::string planCommandLine()
+        /** The mission file and the flags of \e words into \e result. */
+        void readFileAndFlags(const OptionWords &words, PlanArguments &result)
+        {
+            if (words.positional.empty())
+                throw ArgumentError("plan", "missing the mission file (csc3d plan MISSION.yaml)");
+            if (words.positional.size() > 1)
+                throw ArgumentError(words.positional[1], "unexpected argument (one mission file only)");
+            result.mission = words.positional[0];
+            result.fixedRadius = words.flags.count("--fixed-radius") != 0;
+            result.compare = words.flags.count("--compare") != 0;
+            result.json = words.flags.count("--json") != 0;
+            result.noPlanner = words.flags.count("--no-planner") != 0;
+            if (result.fixedRadius && result.compare)
+                throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which plans both)");
+        }
+
+        /** The valued options of \e words into \e result (after readFileAndFlags()). */
+        void readValues(const OptionWords &words, PlanArguments &result)
+        {
+            result.csv = fileOption(words, "--csv", "a file name");
+            result.plot = fileOption(words, "--plot", "a file name FILE.png");
+            if (words.values.count("--spacing") && !result.csv)
+                throw ArgumentError("--spacing", "needs --csv");
+            numberOption(words, "--spacing", result.spacing, [](double v) { return v > 0.0; }, "must be positive");
+            numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v > 0.0; },
+                         "must be positive (seconds)");
+            numberOption(words, "--max-scale", result.maxScale, [](double v) { return v >= 1.0; },
+                         "must be at least 1 (1: no wider turn)");
+            if (auto it = words.values.find("--seed"); it != words.values.end())
+                result.seed = parseSeed(it->second);
+            if (auto it = words.values.find("--planner"); it != words.values.end())
+            {
+                if (result.noPlanner)
+                    throw ArgumentError("--planner", "cannot be combined with --no-planner");
+                result.planner = parsePlanner(it->second);
+            }
+        }
+    }  // namespace
+
+    PlanArguments parsePlanArguments(const std::vector<std::string> &args)
     {
-        return "  plan         a collision-free path through the waypoints of a mission file\n";
+        PlanArguments result;
+        if (helpRequested(args))
+        {
+            result.help = true;
+            return result;
+        }
+        const OptionWords words = splitOptions(args, flagOptions(), valuedOptions(), true);
+        readFileAndFlags(words, result);
+        readValues(words, result);
+        return result;
     }
 
     std::string planUsage()
@@ -307,11 +284,11 @@ namespace csc3d::cli
         j["time_ms"] = jsonNumber(s.timeMs);
         j["separation"] = jsonNumber(s.separation);
         j["closer_than_4rv"] = s.closerThan4rv;
-        j["max_pitch_deg"] = s.ok() ? jsonNumber(s.maxPitch * kDegrees) : nlohmann::json(nullptr);
+        j["max_pitch_deg"] = s.ok() ? jsonNumber(radToDeg(s.maxPitch)) : nlohmann::json(nullptr);
         j["planner"] = s.planner.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.planner);
-        j["flags"] = s.flags;
-        j["attempts"] = s.attempts;
-        j["failure"] = s.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.failure);
+        j["flags"] = flagTexts(s);
+        j["attempts"] = attemptTexts(s);
+        j["failure"] = s.ok() ? nlohmann::json(nullptr) : nlohmann::json(failureText(s));
         nlohmann::json pieces = nlohmann::json::array();
         for (const CSCPath &p : s.pieces)
             pieces.push_back(pieceJson(p));
@@ -356,7 +333,7 @@ namespace csc3d::cli
         if (arguments.compare)
         {
             MissionPlannerOptions f = options;
-            f.radii = RadiusMode::Fixed;
+            f.radii = RadiusModel::Kind::Fixed;
             fixedReport = MissionPlanner(mission, f).plan(mission);
         }
 
@@ -443,9 +420,7 @@ namespace csc3d::cli
         }
         catch (const MissionError &e)
         {
-            const std::string what = e.what();
-            const std::size_t cut = what.size() >= e.message().size() + 2 ? what.size() - e.message().size() - 2 : 0;
-            throw ArgumentError(cut > 0 ? what.substr(0, cut) : arguments.mission, e.message());
+            throw ArgumentError(e.location(), e.message());
         }
         return runPlan(arguments, mission, out);
     }

@@ -1,5 +1,7 @@
 #include "csc3d/world/Mission.h"
 
+#include "csc3d/Units.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -361,27 +363,25 @@ namespace csc3d
                         const double pitch = hasPitch ? number(pin, "pitch", c) : 0.0;
                         if (pitch < -90.0 || pitch > 90.0)
                             fail(pin, c + ": field 'pitch' must be in [-90, 90] degrees, got " + pin.Scalar());
-                        const double deg = M_PI / 180.0;
-                        w.configuration = Configuration::fromHeadingPitch(p, heading * deg, pitch * deg);
+                        w.configuration = Configuration::fromHeadingPitch(p, degToRad(heading), degToRad(pitch));
                     }
-                    const std::string hit = m.world.collidingWith(p);
-                    if (!hit.empty())
+                    const Hit hit = m.world.collidingWith(p);
+                    if (hit)
                     {
                         std::ostringstream s;
                         s << c << ": position (" << p.x() << ", " << p.y() << ", " << p.z() << ") ";
-                        if (hit == "ground")
+                        if (hit.kind == HitKind::Ground)
                             s << "is below the ground";
-                        else if (hit == "min_altitude")
+                        else if (hit.kind == HitKind::MinAltitude)
                             s << "is below the minimum altitude " << m.world.minAltitude() << " m";
-                        else if (hit == "bounds")
-                            s << "is outside the world bounds";
-                        else
+                        else if (hit.kind == HitKind::Obstacle)
                         {
-                            const Obstacle *o = m.world.findObstacle(hit);
-                            s << "is inside "
-                              << (o && o->kind == Obstacle::Kind::Building ? "building '" : "cylinder '") << hit
-                              << "'";
+                            const Obstacle &o = m.world.obstacles()[static_cast<std::size_t>(hit.obstacle)];
+                            s << "is inside " << (o.kind == Obstacle::Kind::Building ? "building '" : "cylinder '")
+                              << o.name << "'";
                         }
+                        else
+                            s << "is outside the world bounds";
                         fail(pn, s.str());
                     }
                     m.waypoints.push_back(std::move(w));
@@ -410,13 +410,15 @@ namespace csc3d
     }  // namespace
 
     MissionError::MissionError(const std::string &file, int line, int column, const std::string &message)
-      : std::runtime_error(oneLine(location(file, line, column) + ": " + message))
+      : std::runtime_error(oneLine(csc3d::location(file, line, column) + ": " + message))
       , file_(file)
       , line_(line)
       , column_(column)
       , message_(message)
     {
     }
+
+    std::string MissionError::location() const { return csc3d::location(file_, line_, column_); }
 
     Mission Mission::parse(const std::string &yaml, const std::string &sourceName)
     {

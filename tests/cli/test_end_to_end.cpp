@@ -4,6 +4,7 @@
 
 #include "CliRun.h"
 
+#include "csc3d/Units.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -27,7 +28,6 @@ using nlohmann::json;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
 
     using csc3d_test::CliRun;
 
@@ -50,7 +50,7 @@ namespace
 
     Eigen::Vector3d headingPitch(double chiDeg, double gammaDeg)
     {
-        const double c = chiDeg * kPi / 180.0, g = gammaDeg * kPi / 180.0;
+        const double c = csc3d::degToRad(chiDeg), g = csc3d::degToRad(gammaDeg);
         return {std::cos(g) * std::cos(c), std::cos(g) * std::sin(c), std::sin(g)};
     }
 
@@ -143,8 +143,8 @@ namespace
         EXPECT_NEAR((O2 - pb.pf).dot(pb.v2), 0.0, tol);
         EXPECT_NEAR((O2 - P2).dot(x), 0.0, tol);
 
-        const double a1 = r1 * (s1 > 0 ? t1 : 2 * kPi - t1);
-        const double a2 = r2 * (s2 > 0 ? t2 : 2 * kPi - t2);
+        const double a1 = r1 * (s1 > 0 ? t1 : 2 * csc3d::pi - t1);
+        const double a2 = r2 * (s2 > 0 ? t2 : 2 * csc3d::pi - t2);
         EXPECT_NEAR(L, a1 + S + a2, 1e-9 * L);
 
         if (planeDependent)

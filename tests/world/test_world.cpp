@@ -1,5 +1,6 @@
 // The world model, point queries, the exact primitives and hand-built scenarios.
 #include "WorldTestUtil.h"
+#include "csc3d/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
 #include "csc3d/world/World.h"
 
@@ -33,7 +34,8 @@ TEST(World, BuildingIsEnclosedByItsCircumscribedCylinder)
     EXPECT_FALSE(w.isStateValid({10 + 15 + 3, 20 + 15 + 3, 39}));
     EXPECT_TRUE(w.isStateValid({10 + 15 + 4, 20 + 15 + 4, 39}));
     EXPECT_TRUE(w.isStateValid({10, 20, 41}));
-    EXPECT_EQ(w.collidingWith({10, 20, 5}), "b");
+    EXPECT_EQ(w.collidingWith({10, 20, 5}).kind, HitKind::Obstacle);
+    EXPECT_EQ(w.hitName(w.collidingWith({10, 20, 5})), "b");
     EXPECT_EQ(w.findObstacle("b"), &w.obstacles()[0]);
     EXPECT_EQ(w.findObstacle("nope"), nullptr);
 }
@@ -66,14 +68,14 @@ TEST(World, GroundMinAltitudeAndBounds)
 {
     World w;
     EXPECT_TRUE(w.isStateValid({0, 0, 0}));  // on the ground: closed set
-    EXPECT_EQ(w.collidingWith({0, 0, -0.1}), "ground");
+    EXPECT_EQ(w.collidingWith({0, 0, -0.1}).kind, HitKind::Ground);
     w.setMinAltitude(20);
-    EXPECT_EQ(w.collidingWith({0, 0, 19.9}), "min_altitude");
+    EXPECT_EQ(w.collidingWith({0, 0, 19.9}).kind, HitKind::MinAltitude);
     EXPECT_TRUE(w.isStateValid({0, 0, 20}));
     w.setBounds({-100, -100, 0}, {100, 100, 500});
     EXPECT_TRUE(w.isStateValid({100, -100, 500}));
-    EXPECT_EQ(w.collidingWith({100.1, 0, 50}), "bounds");
-    EXPECT_EQ(w.collidingWith({0, 0, 500.1}), "bounds");
+    EXPECT_EQ(w.collidingWith({100.1, 0, 50}).kind, HitKind::Bounds);
+    EXPECT_EQ(w.collidingWith({0, 0, 500.1}).kind, HitKind::Bounds);
     EXPECT_NEAR(w.clearance({0, 0, 50}), 30, 1e-12);
     EXPECT_NEAR(w.clearance({95, 0, 50}), 5, 1e-12);
     EXPECT_LT(w.clearance({0, 0, 10}), 0);
@@ -241,10 +243,10 @@ TEST(Primitives, ArcAgainstCylinderAndPlanes)
     o.radius = 10;
     o.height = 50;
     // a horizontal circle of radius 30 about (0, 0): stays 20 m outside
-    CircularArc a = makeArc({30, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    CircularArc a = makeArc({30, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     EXPECT_EQ(firstArcHit(a, o, 0), kInf);
     // radius 30 about (35, 0): passes through x = 5 at angle pi
-    a = makeArc({65, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    a = makeArc({65, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     const double s = firstArcHit(a, o, 0);
     // entry: |(35 + 30 cos phi, 30 sin phi)| = 10
     // 1225 + 2100 cos phi + 900 = 100  => cos phi = -2025 / 2100
@@ -252,12 +254,12 @@ TEST(Primitives, ArcAgainstCylinderAndPlanes)
     EXPECT_NEAR(s, 30 * phiIn, 1e-3);
     EXPECT_LE(s, 30 * phiIn + 1e-9);
     // grazing at 1 mm outside and inside: circle about (40 + 1e-3, 0)
-    a = makeArc({70.001, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
+    a = makeArc({70.001, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
     EXPECT_EQ(firstArcHit(a, o, World::kTolerance), kInf);
-    a = makeArc({69.999, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * kPi - 1e-9);
-    EXPECT_NEAR(firstArcHit(a, o, World::kTolerance), 30 * kPi, 0.5);
+    a = makeArc({69.999, 0, 20}, {0, 1, 0}, {-1, 0, 0}, 30, 2 * csc3d::pi - 1e-9);
+    EXPECT_NEAR(firstArcHit(a, o, World::kTolerance), 30 * csc3d::pi, 0.5);
     // planes
-    CircularArc v = makeArc({0, 0, 100}, {1, 0, 0}, {0, 0, -1}, 50, kPi);  // dives to z = 0
+    CircularArc v = makeArc({0, 0, 100}, {1, 0, 0}, {0, 0, -1}, 50, csc3d::pi);  // dives to z = 0
     EXPECT_NEAR(firstArcBelow(v, 2, 20), 50 * std::acos(-30.0 / 50.0) - 50 * 0.0, 1e-9);
     EXPECT_EQ(firstArcBelow(v, 2, -0.5), kInf);
     EXPECT_NEAR(firstArcAbove(v, 0, 49.0), 50 * std::asin(49.0 / 50.0), 1e-9);
@@ -293,14 +295,14 @@ TEST(Scenario, ThreadingBetweenTwoBuildings)
     EXPECT_TRUE(w.checkPath(straightPath({-300, 9.7, 100}, {300, 9.7, 100})).valid);
     const PathCheckResult hit = w.checkPath(straightPath({-300, 9.8, 100}, {300, 9.8, 100}));
     EXPECT_FALSE(hit.valid);
-    EXPECT_EQ(hit.obstacle, "east");
+    EXPECT_EQ(w.hitName(hit.hit, hit.obstacle), "east");
     EXPECT_EQ(hit.piece, 1);
     EXPECT_NEAR(hit.firstInvalidLength, 300 - std::sqrt(r * r - (40 - 9.8) * (40 - 9.8)), 1e-6);
     // curved paths through the gap agree with dense sampling
     for (double heading : {-0.04, -0.02, 0.0, 0.02, 0.04})
     {
         const CSCPath c = makePath({-300, 0, 100}, direction(heading, 0),
-                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, kPi / 2, 400, 0.03);
+                                     Eigen::Vector3d(-std::sin(heading), std::cos(heading), 0), 400, 0.03, 300, csc3d::halfPi, 400, 0.03);
         const auto rc = w.checkPath(c);
         const auto bc = bruteCheck(w, c, 0.05, 0, 1e-7);
         EXPECT_EQ(rc.valid, bc.valid) << "heading " << heading;
@@ -320,7 +322,7 @@ TEST(Scenario, OverALowBuilding)
     EXPECT_TRUE(w.checkPath(straightPath({-300, 0, 80.001}, {300, 0, 80.001})).valid);
     const auto r = w.checkPath(straightPath({-300, 0, 79.999}, {300, 0, 79.999}));
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "low");
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), "low");
     EXPECT_NEAR(r.firstInvalidLength, 300 - 25 * std::sqrt(2.0), 1e-6);
     // a pull-up in a vertical plane over the roof: the arc's lowest point is its start
     const CSCPath up = makePath({-200, 0, 85}, {1, 0, 0}, {0, 0, 1}, 150, 0.6, 100, 0, 150, 0.6);
@@ -336,39 +338,39 @@ TEST(Scenario, DippingBelowTheGround)
 {
     World w;
     // a vertical half loop downwards from 40 m with radius 30: bottom at z = -20
-    const CSCPath dive = makePath({0, 0, 40}, {1, 0, 0}, {0, 0, -1}, 30, kPi, 100, 0, 30, 0);
+    const CSCPath dive = makePath({0, 0, 40}, {1, 0, 0}, {0, 0, -1}, 30, csc3d::pi, 100, 0, 30, 0);
     auto r = w.checkPath(dive);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "ground");
+    EXPECT_EQ(r.hit, HitKind::Ground);
     EXPECT_EQ(r.piece, 0);
     // z = 10 + 30 cos(phi) = 0 -> phi = acos(-1/3)
     EXPECT_NEAR(r.firstInvalidLength, 30 * std::acos(-1.0 / 3.0), 1e-6);
     w.setMinAltitude(20);
     r = w.checkPath(dive);
-    EXPECT_EQ(r.obstacle, "min_altitude");
+    EXPECT_EQ(r.hit, HitKind::MinAltitude);
     EXPECT_NEAR(r.firstInvalidLength, 30 * std::acos(1.0 / 3.0), 1e-6);
     // the straight part descending through the floor
     const CSCPath glide = makePath({0, 0, 100}, direction(0, -0.2), Eigen::Vector3d(std::sin(0.2), 0, std::cos(0.2)), 30, 0, 1000, 0, 30, 0);
     r = w.checkPath(glide);
     EXPECT_EQ(r.piece, 1);
-    EXPECT_EQ(r.obstacle, "min_altitude");
+    EXPECT_EQ(r.hit, HitKind::MinAltitude);
     EXPECT_NEAR(r.firstInvalidLength, 80 / std::sin(0.2), 1e-6);
     // a path that stays above: valid, including a start exactly on the floor
-    const CSCPath level = makePath({0, 0, 20}, {1, 0, 0}, {0, 0, 1}, 30, 0.5, 100, kPi, 30, 0.2);
-    EXPECT_TRUE(w.checkPath(level).valid) << w.checkPath(level).obstacle;
+    const CSCPath level = makePath({0, 0, 20}, {1, 0, 0}, {0, 0, 1}, 30, 0.5, 100, csc3d::pi, 30, 0.2);
+    EXPECT_TRUE(w.checkPath(level).valid) << hitKindName(w.checkPath(level).hit);
 }
 
 TEST(Scenario, LeavingTheBounds)
 {
     World w;
     w.setBounds({-100, -100, 0}, {100, 100, 200});
-    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, kPi / 2, 500, 0, 40, 0);
+    const CSCPath p = makePath({0, 0, 100}, {1, 0, 0}, {0, 1, 0}, 40, csc3d::halfPi, 500, 0, 40, 0);
     const auto r = w.checkPath(p);
     EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.obstacle, "bounds");
+    EXPECT_EQ(r.hit, HitKind::Bounds);
     EXPECT_EQ(r.piece, 1);
     // the arc ends at (40, 40) heading +y: leaves at y = 100
-    EXPECT_NEAR(r.firstInvalidLength, 40 * kPi / 2 + 60, 1e-6);
+    EXPECT_NEAR(r.firstInvalidLength, 40 * csc3d::halfPi + 60, 1e-6);
 }
 
 TEST(Scenario, ReportsTheFirstObstacleAlongThePath)
@@ -377,12 +379,12 @@ TEST(Scenario, ReportsTheFirstObstacleAlongThePath)
     w.addCylinder("far", {400, 0}, 10, 100);
     w.addCylinder("near", {200, 0}, 10, 100);
     const auto r = w.checkPath(straightPath({0, 0, 50}, {600, 0, 50}));
-    EXPECT_EQ(r.obstacle, "near");
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), "near");
     EXPECT_NEAR(r.firstInvalidLength, 190, 1e-9);
     // an unsolved path is never valid
     CSCPath bad;
     EXPECT_FALSE(w.checkPath(bad).valid);
-    EXPECT_EQ(w.checkPath(bad).obstacle, "unsolved path");
+    EXPECT_EQ(w.checkPath(bad).hit, HitKind::UnsolvedPath);
 }
 
 TEST(Scenario, SegmentAndArcEntryPoints)
@@ -392,7 +394,7 @@ TEST(Scenario, SegmentAndArcEntryPoints)
     auto r = w.checkSegment({0, 0, 50}, {100, 0, 50});
     EXPECT_NEAR(r.firstInvalidLength, 40, 1e-8);
     EXPECT_TRUE(w.checkSegment({0, 20, 50}, {100, 20, 50}).valid);
-    const CircularArc a = makeArc({0, 0, 50}, {1, 0, 0}, {0, 1, 0}, 50, kPi);
+    const CircularArc a = makeArc({0, 0, 50}, {1, 0, 0}, {0, 1, 0}, 50, csc3d::pi);
     r = w.checkArc(a);  // passes through (50, 50): free of the cylinder at (50, 0)
     EXPECT_TRUE(r.valid);
 }
@@ -442,11 +444,11 @@ TEST(Scenario, ManyObstaclesThroughTheBroadPhase)
         }
         if (r.valid)
             ASSERT_EQ(best, kInf) << "path " << k << " misses obstacle " << what;
-        else if (r.obstacle != "ground")
+        else if (r.hit != HitKind::Ground)
         {
             ++invalid;
             ASSERT_NEAR(r.firstInvalidLength, best, 1e-9) << "path " << k;
-            if (r.obstacle != what)
+            if (w.hitName(r.hit, r.obstacle) != what)
             {
                 ASSERT_NEAR(best, r.firstInvalidLength, 1e-9);
             }
@@ -481,7 +483,7 @@ TEST(World, ConcurrentQueriesOnAFreshWorld)
             {
                 const std::size_t j = (i + 50 * t) % paths.size();
                 const PathCheckResult r = w.checkPath(paths[j]);
-                if (r.valid != expected[j].valid || r.obstacle != expected[j].obstacle)
+                if (r.valid != expected[j].valid || r.hit != expected[j].hit || r.obstacle != expected[j].obstacle)
                     ++mismatches[t];
             }
         });
@@ -489,4 +491,59 @@ TEST(World, ConcurrentQueriesOnAFreshWorld)
         t.join();
     for (int m : mismatches)
         EXPECT_EQ(m, 0);
+}
+
+TEST(World, ObstaclesNamedLikeTheLimitsAreObstacles)
+{
+    // Names are data: buildings called like the world's limits are reported as buildings, by
+    // their index, and the limits keep their own kinds.
+    World w;
+    w.setMinAltitude(5);
+    w.setBounds({-1000, -1000, 0}, {1000, 1000, 500});
+    const std::vector<std::string> names = {"ground", "bounds", "min_altitude", "unsolved path"};
+    for (std::size_t i = 0; i < names.size(); ++i)
+        EXPECT_EQ(w.addBuilding(names[i], {200.0 * static_cast<double>(i), 300}, 20, 100), i);
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+        const Eigen::Vector3d inside(200.0 * static_cast<double>(i), 300, 50);
+        const Hit h = w.collidingWith(inside);
+        EXPECT_EQ(h.kind, HitKind::Obstacle) << names[i];
+        EXPECT_EQ(h.obstacle, static_cast<int>(i)) << names[i];
+        EXPECT_EQ(w.hitName(h), names[i]);
+        const PathCheckResult r = w.checkPath(straightPath({200.0 * static_cast<double>(i), 0, 50},
+                                                           {200.0 * static_cast<double>(i), 600, 50}));
+        EXPECT_FALSE(r.valid) << names[i];
+        EXPECT_EQ(r.hit, HitKind::Obstacle) << names[i];
+        EXPECT_EQ(r.obstacle, static_cast<int>(i)) << names[i];
+        EXPECT_NEAR(r.firstInvalidLength, 300 - 20 / std::sqrt(2.0), 1e-6) << names[i];
+    }
+    // the limits themselves
+    EXPECT_EQ(w.collidingWith({0, 0, 1}).kind, HitKind::MinAltitude);
+    EXPECT_EQ(w.collidingWith({0, 0, 1}).obstacle, -1);
+    EXPECT_EQ(w.collidingWith({0, 2000, 50}).kind, HitKind::Bounds);
+    EXPECT_EQ(w.hitName(w.collidingWith({0, 2000, 50})), "bounds");
+    EXPECT_FALSE(w.collidingWith({0, 0, 50}));
+}
+
+TEST(World, ObstacleNamesAreAnyText)
+{
+    World w;
+    const std::string longName(5000, 'x');
+    const std::string unicode = "Turm \xC3\xBC" "ber dem Flu\xC3\x9F \xE5\xA1\x94";
+    w.addCylinder(longName, {0, 0}, 10, 100);
+    w.addBuilding(unicode, {100, 0}, 10, 100);
+    EXPECT_EQ(w.hitName(w.collidingWith({0, 0, 50})), longName);
+    EXPECT_EQ(w.hitName(w.collidingWith({100, 0, 50})), unicode);
+    EXPECT_EQ(w.findObstacle(unicode), &w.obstacles()[1]);
+    const PathCheckResult r = w.checkPath(straightPath({-100, 0, 50}, {300, 0, 50}));
+    EXPECT_EQ(r.obstacle, 0);
+    EXPECT_EQ(w.hitName(r.hit, r.obstacle), longName);
+    // an empty name is refused, as before
+    EXPECT_THROW(w.addBuilding("", {500, 0}, 10, 100), std::invalid_argument);
+    EXPECT_THROW(w.addCylinder("", {500, 0}, 10, 100), std::invalid_argument);
+    EXPECT_EQ(w.size(), 2u);
+    // names of the kinds with no obstacle
+    EXPECT_STREQ(hitKindName(HitKind::UnsolvedPath), "unsolved path");
+    EXPECT_STREQ(hitKindName(HitKind::NonFinitePath), "non-finite path");
+    EXPECT_EQ(w.hitName(HitKind::Obstacle, 7), "obstacle");  // no such index
 }

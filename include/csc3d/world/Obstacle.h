@@ -22,7 +22,8 @@ namespace csc3d
 
         /** \brief Building or plain cylinder. */
         Kind kind{Kind::Cylinder};
-        /** \brief Name, as reported by path checks ("tower-a"). */
+        /** \brief Name, as reports show it ("tower-a"); any text, even a word such as
+            "ground" (path checks report the obstacle's index, not its name). */
         std::string name;
         /** \brief Centre (x, y) of the base on the ground. */
         Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
