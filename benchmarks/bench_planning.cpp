@@ -41,6 +41,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace csc3d_bench;
@@ -183,6 +184,9 @@ namespace
         for (std::size_t i = 0; i < n; ++i)
             nn.add(&motions[i]);
         calls = 0;
+        std::size_t callsBefore = 0;
+        if constexpr (std::is_same<NN<Motion *>, csc3d::ompl::NearestNeighborsCSC<Motion *>>::value)
+            callsBefore = nn.distanceCalls();
         std::size_t q = n, queries = 0;
         std::vector<Motion *> out;
         for (auto _ : state)
@@ -194,6 +198,10 @@ namespace
             q = q + 1 < motions.size() ? q + 1 : n;
             ++queries;
         }
+        // the exact structure computes most distances through the space's bounded distance,
+        // not the distance function: it counts them itself
+        if constexpr (std::is_same<NN<Motion *>, csc3d::ompl::NearestNeighborsCSC<Motion *>>::value)
+            calls = nn.distanceCalls() - callsBefore;
         state.counters["calls/query"] = benchmark::Counter(static_cast<double>(calls) / queries);
         for (Motion &m : motions)
             space->freeState(m.state);

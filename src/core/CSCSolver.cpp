@@ -765,7 +765,7 @@ namespace csc3d
         PairScreen screen;
         CSCPath best;  // the shortest accepted so far
         double bestLength = bound;
-        bool found = false, refused = false, longerThanBound = false;
+        bool found = false, refused = false, longerThanBound = false, cutoffUsed = false;
         std::size_t next = 0;
         CSCPath shortShort;
         shortShort.status = CSCStatus::Unsolved;
@@ -773,6 +773,8 @@ namespace csc3d
         {
             // the best accepted length is the cutoff: roots that cannot beat it are not sought
             const CSCVariant v = order[next].second;
+            // with a finite cutoff a variant that fails may still have roots beyond it
+            cutoffUsed = cutoffUsed || std::isfinite(bestLength);
             const CSCPath p = solveVariant(start, goal, v, screen, bestLength);
             if (v == CSCVariant::ShortShort)
                 shortShort = p;
@@ -796,7 +798,7 @@ namespace csc3d
             return best;
         // nothing qualifies: say why
         const bool unsolvedLeft = next < order.size();
-        if (refused || unsolvedLeft || longerThanBound)
+        if (refused || unsolvedLeft || longerThanBound || cutoffUsed)
         {
             CSCPath none = shortShort.status == CSCStatus::Unsolved ? CSCPath() : shortShort;
             none.variant = CSCVariant::ShortShort;

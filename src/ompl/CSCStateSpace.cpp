@@ -378,7 +378,8 @@ namespace csc3d
             return path.ok() && (!pitchLimited_ || maxAbsSinPitch(path) <= std::sin(maxPitch_) + pitchTolerance);
         }
 
-        CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to) const
+        CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to, double bound,
+                                               bool *beyondBound) const
         {
             CSCConnection c;
             const auto *a = from->as<StateType>();
@@ -397,9 +398,11 @@ namespace csc3d
                 // a single arc, where one joins the pair, bounds what a CSC path must beat
                 CSCPath arc;
                 const bool haveArc = singleArc(solver_->radiusModel(), ca, cb, arc) && accepts(arc);
-                const CSCPath p = solver_->solveShortest(
-                    ca, cb, [this](const CSCPath &q) { return accepts(q); },
-                    haveArc ? arc.length() : std::numeric_limits<double>::infinity());
+                const CSCPath p = solver_->solveShortest(ca, cb, [this](const CSCPath &q) { return accepts(q); },
+                                                         haveArc ? std::min(arc.length(), bound) : bound);
+                if (beyondBound != nullptr)
+                    *beyondBound = !p.ok() && (!haveArc || !(arc.length() < bound)) &&
+                                   (p.status == CSCStatus::BeyondBound || p.status == CSCStatus::Refused);
                 if (p.ok() && std::isfinite(p.length()))
                 {
                     c.kind = CSCConnection::Kind::Path;
@@ -497,6 +500,25 @@ namespace csc3d
                     break;
             }
             return noPathDistance();
+        }
+
+        double CSCStateSpace::distanceWithin(const ob::State *state1, const ob::State *state2, double bound) const
+        {
+            // with no path the distance is noPathDistance(): a bound above it needs the exact answer
+            if (!(bound <= noPathDistance()))
+                return distance(state1, state2);
+            const StateValues a = valuesOf(state1), b = valuesOf(state2);
+            if (!allFinite(a) || !allFinite(b))
+                return noPathDistance();
+            PairCache &cache = threadCache();
+            if (const CSCConnection *hit = cache.find(cacheKey_, a, b))
+                return hit->kind == CSCConnection::Kind::NoPath ? noPathDistance() : hit->length();
+            bool beyond = false;
+            const CSCConnection c = solvePair(state1, state2, bound, &beyond);
+            if (beyond)
+                return bound;  // not cached: it is not the pair's connection
+            cache.insert(cacheKey_, a, b, c);
+            return c.kind == CSCConnection::Kind::NoPath ? noPathDistance() : c.length();
         }
 
         void CSCStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const

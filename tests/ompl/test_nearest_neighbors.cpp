@@ -70,6 +70,8 @@ namespace
     struct NearestNeighborsCSCTest : ::testing::Test
     {
         std::shared_ptr<CSCStateSpace> space = variableSpace();
+        // the brute force's own space: its pair cache is not the structure's
+        std::shared_ptr<CSCStateSpace> reference = variableSpace();
         std::mt19937_64 rng{kSeed};
         std::vector<ob::State *> elements, queries;
 
@@ -77,6 +79,7 @@ namespace
         {
             std::cout << "seed " << kSeed << std::endl;
             space->setup();
+            reference->setup();
             elements = randomStates(*space, rng, 400);
             queries = randomStates(*space, rng, 60);
             // queries equal to stored elements: distance 0
@@ -113,6 +116,27 @@ TEST_F(NearestNeighborsCSCTest, LowerBoundNeverExceedsTheDistance)
             tight += b > 0.8 * d;
         }
     EXPECT_GT(noPath, 10) << "the sets must hold pairs with no path";
+    // the bounded distance: exact below its bound, at least the bound otherwise
+    int below = 0, above = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i)
+        for (std::size_t j = 0; j < elements.size(); j += 3)
+        {
+            const double d = reference->distance(elements[j], queries[i]);
+            const double bound = (i % 2 ? 1.05 : 0.95) * d + static_cast<double>(j % 5) * 20.0;
+            const double w = space->distanceWithin(elements[j], queries[i], bound);
+            if (d < bound)
+            {
+                ASSERT_DOUBLE_EQ(w, d) << "query " << i << " element " << j;
+                ++below;
+            }
+            else
+            {
+                ASSERT_GE(w, bound) << "query " << i << " element " << j;
+                ++above;
+            }
+        }
+    EXPECT_GT(below, 100);
+    EXPECT_GT(above, 100);
     EXPECT_GT(tight, 1000) << "the bound must be tight on many pairs to prune";
 }
 
@@ -124,7 +148,7 @@ TEST_F(NearestNeighborsCSCTest, NearestAndNearestKMatchBruteForce)
     for (const ob::State *qc : queries)
     {
         ob::State *q = const_cast<ob::State *>(qc);
-        const Ranked all = bruteForce(*space, elements, q);
+        const Ranked all = bruteForce(*reference, elements, q);
         EXPECT_EQ(nn.nearest(q), elements[all.front().second]);
         for (std::size_t k : {1u, 5u, 20u, 500u})
         {
@@ -133,7 +157,10 @@ TEST_F(NearestNeighborsCSCTest, NearestAndNearestKMatchBruteForce)
             ASSERT_EQ(found.size(), std::min(k, elements.size()));
             const std::vector<std::size_t> got = indicesOf(elements, found);
             for (std::size_t j = 0; j < got.size(); ++j)
-                ASSERT_EQ(got[j], all[j].second) << "k " << k << " rank " << j << " distance " << all[j].first;
+                ASSERT_EQ(got[j], all[j].second) << "k " << k << " rank " << j << " distance " << all[j].first
+                                                 << " got's distance " << reference->distance(elements[got[j]], q)
+                                                 << " in the structure's space " << space->distance(elements[got[j]], q)
+                                                 << " / " << space->distance(elements[all[j].second], q);
         }
     }
     // pruning: far fewer distance calls than a brute force's 400 per query
@@ -149,7 +176,7 @@ TEST_F(NearestNeighborsCSCTest, NearestRMatchesBruteForce)
     for (const ob::State *qc : queries)
     {
         ob::State *q = const_cast<ob::State *>(qc);
-        const Ranked all = bruteForce(*space, elements, q);
+        const Ranked all = bruteForce(*reference, elements, q);
         for (double radius : {0.0, 150.0, 600.0, space->noPathDistance()})
         {
             std::vector<ob::State *> found;
@@ -198,7 +225,7 @@ TEST_F(NearestNeighborsCSCTest, MotionElementsAndRemoval)
     for (ob::State *q : queries)
     {
         Motion query{q};
-        const Ranked all = bruteForce(*space, kept, q);
+        const Ranked all = bruteForce(*reference, kept, q);
         std::vector<Motion *> found;
         nn.nearestK(&query, 10, found);
         ASSERT_EQ(found.size(), 10u);

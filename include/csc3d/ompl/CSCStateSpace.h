@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <memory>
 
 namespace csc3d
@@ -295,6 +296,12 @@ namespace csc3d
                 pairs with no path). */
             double distance(const ::ompl::base::State *state1, const ::ompl::base::State *state2) const override;
 
+            /** \brief distance(state1, state2) when it is less than \e bound; otherwise some
+                value at least \e bound. A pair is solved only as far as deciding that needs:
+                variants and solver starts that cannot beat \e bound are not tried (what a
+                nearest-neighbour search or a rewiring test needs; NearestNeighborsCSC uses it). */
+            double distanceWithin(const ::ompl::base::State *state1, const ::ompl::base::State *state2,
+                                  double bound) const;
             /** \brief The state at arc length t L of the path from \e from to \e to. \e state may
                 be the same memory as \e from or \e to. */
             void interpolate(const ::ompl::base::State *from, const ::ompl::base::State *to, double t,
@@ -340,7 +347,9 @@ namespace csc3d
 
         private:
             void invalidateCache();
-            CSCConnection solvePair(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
+            CSCConnection solvePair(const ::ompl::base::State *from, const ::ompl::base::State *to,
+                                    double bound = std::numeric_limits<double>::infinity(),
+                                    bool *beyondBound = nullptr) const;
 
             std::unique_ptr<CSCSolver> solver_;
             double maxPitch_{defaultMaxPitch};
