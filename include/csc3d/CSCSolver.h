@@ -85,7 +85,7 @@ namespace csc3d
                               double bound = std::numeric_limits<double>::infinity()) const;
 
         /** \brief A lower bound on the length of every path of \e variant from \e start to
-            \e goal, in closed form (about 50 ns; docs/method.md, "Lower bounds"): from the
+            \e goal, in closed form (docs/method.md section 11): from the
             distance, the turn each arc must make and the smallest radius of the model. */
         double lengthLowerBound(const Configuration &start, const Configuration &goal, CSCVariant variant) const;
 

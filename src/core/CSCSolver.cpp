@@ -406,7 +406,7 @@ namespace csc3d
 
         /** The smallest radius arc \e arc can have in a plane tilted by at least psiLow: the
             plane holds the arc's tangents, so it is tilted at least as steeply as each of them
-            climbs (docs/method.md, "Lower bounds"), and r(psi) grows with psi. */
+            climbs (docs/method.md section 11), and r(psi) grows with psi. */
         double leastRadius(const RadiusModel &model, int arc, double psiLow)
         {
             const double sigma = psiLow > 0.0 ? std::sin(std::min(psiLow, 0.5 * kPi)) : 0.0;
