@@ -392,8 +392,8 @@ namespace csc3d
         double turnExcess(double phi) { return phi - 2.0 * std::sin(0.5 * phi); }
 
         /** A lower bound on the length of a path |D| = d apart whose arcs, of radius at least
-            r1 and r2, turn at least phi1 and phi2, and together at least minTotal (docs/method.md,
-            "Lower bounds"): L >= d + sum r_i f(phi_i) and L >= sum r_i phi_i. */
+            r1 and r2, turn at least phi1 and phi2, and together at least minTotal (docs/method.md
+            section 11): L >= d + sum r_i f(phi_i) and L >= sum r_i phi_i. */
         double boundFromTurns(double d, double r1, double r2, double phi1, double phi2, double minTotal)
         {
             const double rmin = std::min(r1, r2);
