@@ -318,6 +318,7 @@ namespace
         std::array<std::uint64_t, kPairKinds> pairsByKind{}, pairsWithoutPath{};
         std::map<std::string, std::uint64_t> failures, known;  // by kind
         std::uint64_t omplPairs{0}, omplPath{0}, omplIdentical{0}, omplNoPath{0}, omplInterpolations{0};
+        std::uint64_t omplBounded{0}, boundedSolves{0};
         int examplesShown{0}, examplesWanted{10};
         std::string tolerate;
         PairKind currentKind{WellSeparated};  // the kind of the pair being soaked
@@ -522,8 +523,21 @@ namespace
             const std::string where = describePair(index, kind, ca, cb, "OMPL space: " + spaceName);
             ++report.omplPairs;
 
+            // the bounded distance first (before the pair is in the space's cache), with a bound
+            // from the lower bound the nearest neighbours prune with
+            const double lower = space.distanceLowerBound(sa.get(), sb.get());
+            const double bound = (index % 3 == 0 ? 1.0 : (index % 3 == 1 ? 1.2 : 2.0)) * lower + 1.0;
+            const double within = space.distanceWithin(sa.get(), sb.get(), bound);
+            ++report.omplBounded;
+
             const CSCConnection c = space.connect(sa.get(), sb.get());
             const double d = space.distance(sa.get(), sb.get());
+            if (lower > d)
+                report.fail("ompl: distanceLowerBound above the distance", where);
+            if (d < bound ? within != d : within < bound)
+                report.fail("ompl: distanceWithin disagrees with distance",
+                            where + "\n  distance " + std::to_string(d) + ", bound " + std::to_string(bound) +
+                                ", distanceWithin " + std::to_string(within));
             if (!std::isfinite(d) || d < 0.0)
             {
                 report.fail("ompl: distance not finite and >= 0", where + "\n  distance " + std::to_string(d));
@@ -682,6 +696,22 @@ int main(int argc, char **argv)
                             noise ? "arc-plane-noise" : "");
             }
         }
+        // the lower bounds, and the bounded solve, against the four variants
+        for (const CSCPath &p : sol.variants)
+            if (p.ok() && solver.lengthLowerBound(a, b, p.variant) > p.length())
+                report.fail("lower bound above a variant's length", describePair(i, kind, a, b, mc.name) + "\n  " +
+                                                                         csc3d::variantName(p.variant));
+        if (sol.ok())
+        {
+            const double bound = (i % 2 ? 1.01 : 0.99) * best;
+            const CSCPath bounded = solver.solveShortest(a, b, CSCSolver::PathFilter(), bound);
+            ++report.boundedSolves;
+            if (best < bound && (!bounded.ok() || bounded.length() > best * (1.0 + 1e-9) + 1e-9))
+                report.fail("bounded solve misses the shortest variant below its bound",
+                            describePair(i, kind, a, b, mc.name));
+            if (!(best < bound) && bounded.ok() && !(bounded.length() < bound))
+                report.fail("bounded solve returns a path beyond its bound", describePair(i, kind, a, b, mc.name));
+        }
         if (sol.ok())
         {
             ++report.pairsWithPath;
@@ -721,6 +751,11 @@ int main(int argc, char **argv)
                     static_cast<unsigned long long>(report.omplIdentical),
                     static_cast<unsigned long long>(report.omplNoPath),
                     static_cast<unsigned long long>(report.omplInterpolations));
+    if (withOmpl)
+        std::printf("OMPL space: %llu bounded distances (distanceWithin) checked against distance\n",
+                    static_cast<unsigned long long>(report.omplBounded));
+    std::printf("bounded solves (solveShortest with a bound) checked: %llu\n",
+                static_cast<unsigned long long>(report.boundedSolves));
     if (!report.known.empty())
     {
         std::printf("known bug (--tolerate %s), not counted as failures:\n", report.tolerate.c_str());
