@@ -11,7 +11,8 @@
 //     of demos/missions/e_city.yaml), from (200, 200, 100) heading 0 to (1600, 1500, 400) heading
 //     pi/2 in the box: iterations and best cost with the variable-radius space (exact and OMPL's
 //     default nearest neighbours), the fixed-radius space, and DubinsStateSpace(rh) in 2D (the
-//     same problem without altitude), median of --rrt-runs runs (default 3).
+//     same problem without altitude), median of --rrt-runs runs (default 3), each run in a child
+//     process with its own OMPL seed.
 //
 //   bench_planning [--benchmark_filter=...] [--rrt-runs N] [--rrt-time SECONDS] [--no-rrt]
 #include "BenchCommon.h"
@@ -43,6 +44,9 @@
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace csc3d_bench;
 namespace ob = ompl::base;
@@ -304,6 +308,38 @@ namespace
         return {static_cast<double>(planner->numIterations()), cost};
     }
 
+    /** One run in a child process with its own OMPL seed: a run that aborts (Debian's OMPL 1.5
+        keeps its assertions, and DubinsStateSpace's can fire on rounding) is reported, not fatal.
+        False when the run did not finish. */
+    bool isolatedRun(const Problem &problem, SpaceKind kind, double seconds, unsigned seed, RrtResult &out)
+    {
+        int fds[2];
+        if (pipe(fds) != 0)
+            return false;
+        std::cout.flush();
+        const pid_t pid = fork();
+        if (pid < 0)
+            return false;
+        if (pid == 0)
+        {
+            close(fds[0]);
+            ompl::RNG::setSeed(seed);
+            const RrtResult r = rrtStar(problem, kind, seconds);
+            const ssize_t n = write(fds[1], &r, sizeof r);
+            _exit(n == static_cast<ssize_t>(sizeof r) ? 0 : 1);
+        }
+        close(fds[1]);
+        RrtResult r{};
+        const ssize_t n = read(fds[0], &r, sizeof r);
+        close(fds[0]);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        if (n != static_cast<ssize_t>(sizeof r) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            return false;
+        out = r;
+        return true;
+    }
+
     double median(std::vector<double> v)
     {
         std::sort(v.begin(), v.end());
@@ -332,11 +368,17 @@ namespace
                                    SpaceKind::FixedExactNN})
             {
                 std::vector<double> iterations, costs;
+                int aborted = 0;
                 for (int r = 0; r < runs; ++r)
                 {
-                    const RrtResult res = rrtStar(problem, kind, seconds);
-                    iterations.push_back(res.iterations);
-                    costs.push_back(res.cost);
+                    RrtResult res;
+                    if (isolatedRun(problem, kind, seconds, 20261216u + 7919u * static_cast<unsigned>(r), res))
+                    {
+                        iterations.push_back(res.iterations);
+                        costs.push_back(res.cost);
+                    }
+                    else
+                        ++aborted;
                 }
                 const double it = median(iterations), cost = median(costs);
                 if (kind == SpaceKind::Dubins2D)
@@ -344,7 +386,10 @@ namespace
                 std::cout << "    " << std::left << std::setw(44) << kindName(kind) << std::right << std::setw(9)
                           << static_cast<long>(it) << " iterations (" << std::fixed << std::setprecision(2)
                           << (dubinsIterations > 0 ? it / dubinsIterations : 0.0) << "x Dubins), best cost "
-                          << std::setprecision(1) << cost << " m" << std::defaultfloat << "\n";
+                          << std::setprecision(1) << cost << " m" << std::defaultfloat;
+                if (aborted > 0)
+                    std::cout << " (" << aborted << " run(s) aborted inside OMPL, left out)";
+                std::cout << "\n";
             }
         }
         std::cout << "  (target: CSC variable radius with NearestNeighborsCSC >= 1x the Dubins iterations)\n";
@@ -377,7 +422,6 @@ int main(int argc, char **argv)
     }
     int restc = static_cast<int>(rest.size());
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    ompl::RNG::setSeed(20261216);
     const int rc = runMain(restc, rest.data(), [](const RatioReporter &r) {
         r.printRatiosTo("BM_OMPL_Dubins_Distance", "OMPL DubinsStateSpace::distance");
         r.printTargets({{"distance, cold pairs uniform in the box / Dubins distance", "BM_Distance_Box",
