@@ -5,6 +5,7 @@ csc3d_add_library(NAME core
     Configuration.cpp
     RadiusModel.cpp
     CSCPath.cpp
+    ArcGeometry.cpp
     CSCSolver.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.

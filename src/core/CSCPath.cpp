@@ -1,5 +1,7 @@
 #include "csc3d/CSCPath.h"
 
+#include "csc3d/ArcGeometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -54,11 +56,7 @@ namespace csc3d
         if (!(radius > 0.0))
             return {centre, startTangent};
         const double phi = s / radius;
-        const double c = std::cos(phi), sn = std::sin(phi);
-        PathPoint p;
-        p.position = centre + radius * (c * radial + sn * startTangent);
-        p.tangent = (c * startTangent - sn * radial).normalized();
-        return p;
+        return {arcPoint(*this, phi), arcTangent(*this, phi).normalized()};
     }
 
     double CSCPath::length() const

@@ -37,23 +37,6 @@ namespace csc3d
             f.pieces = pieces;
             return f;
         }
-
-        /** Largest |z| of the unit tangent of \e arc over its angle (exact). */
-        double arcMaxAbsTangentZ(const CircularArc &arc)
-        {
-            // tangent(phi) = cos(phi) T - sin(phi) R, so tz(phi) = T.z cos(phi) - R.z sin(phi).
-            const double a = arc.startTangent.z(), b = -arc.radial.z();
-            auto tz = [&](double phi) { return std::abs(a * std::cos(phi) + b * std::sin(phi)); };
-            double m = std::max(tz(0.0), tz(arc.angle));
-            const double critical = std::atan2(b, a);  // where |tz| is largest on the circle
-            for (int k = -2; k <= 3; ++k)
-            {
-                const double phi = critical + k * 3.14159265358979323846;
-                if (phi > 0.0 && phi < arc.angle)
-                    m = std::max(m, tz(phi));
-            }
-            return m;
-        }
     }  // namespace
 
     const char *methodName(SegmentMethod method)
@@ -70,19 +53,6 @@ namespace csc3d
                 break;
         }
         return "failed";
-    }
-
-    double maxAbsPitch(const CSCPath &path)
-    {
-        double m = std::abs(path.direction.z());
-        if (path.straight <= 0.0)
-            m = 0.0;
-        if (path.arc1.radius > 0.0)
-            m = std::max(m, arcMaxAbsTangentZ(path.arc1));
-        if (path.arc2.radius > 0.0)
-            m = std::max(m, arcMaxAbsTangentZ(path.arc2));
-        m = std::max({m, std::abs(path.start.direction.z()), std::abs(path.goal.direction.z())});
-        return std::asin(std::min(1.0, m));
     }
 
     double SegmentReport::minRadius() const
@@ -174,7 +144,7 @@ namespace csc3d
                 p.status = path.status;
                 return p;
             }
-            if (mp.options_.maxPitch < halfPi && maxAbsPitch(path) > mp.options_.maxPitch + 1e-12)
+            if (!withinPitch(path, mp.options_.maxPitch))
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);

@@ -24,7 +24,7 @@ namespace csc3d
                 const CSCPath &p = solution.variants[i];
                 if (!p.ok())
                     continue;
-                if (sinMaxPitch < 1.0 && std::sin(maxAbsPitch(p)) > sinMaxPitch + 1e-12)
+                if (!withinPitch(p, maxPitch))
                     continue;
                 if (world->checkPath(p).valid)
                     return p;

@@ -311,7 +311,7 @@ namespace csc3d
 
             // Every point of a piece within the same pitch bound, and clear of the world.
             const CSCSolver solver(request.model, o.solver);
-            const PieceFinder finder{&world, &solver, std::sin(maxPitch)};
+            const PieceFinder finder{&world, &solver, maxPitch};
             Deadline deadline(request);
             const ob::PlannerTerminationCondition ptc = deadline.condition();
             std::vector<CSCPath> best = bestChain(ss, request, finder, ptc, result);

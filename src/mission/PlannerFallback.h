@@ -7,6 +7,7 @@
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
 #include "csc3d/mission/MissionPlanner.h"
+#include "csc3d/Units.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/world/World.h"
 
@@ -29,8 +30,8 @@ namespace csc3d
             const World *world{nullptr};
             /** The solver (its radius model). */
             const CSCSolver *solver{nullptr};
-            /** sin of the pitch bound (1: no bound). */
-            double sinMaxPitch{1.0};
+            /** The bound on the flight-path angle, radians (pi/2 or more: no bound). */
+            double maxPitch{halfPi};
 
             /** The shortest acceptable variant from \e a to \e b, or a path that is not ok. */
             CSCPath find(const Configuration &a, const Configuration &b) const;

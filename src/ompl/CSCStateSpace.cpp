@@ -1,7 +1,8 @@
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include "csc3d/ompl/Compat.h"
-#include "Sinusoid.h"
+#include "csc3d/ArcGeometry.h"
+#include "csc3d/Units.h"
 
 #include <ompl/util/Exception.h>
 
@@ -21,16 +22,11 @@ namespace csc3d
     {
         namespace
         {
-            constexpr double pi = 3.14159265358979323846264338327950288;
-
-            // Tolerances: two states are the same configuration when their positions agree to
-            // within a nanometre and their directions to 1e-12; a path point is outside the box
-            // when it is more than a micrometre outside; a path is too steep when |sin gamma|
-            // exceeds sin(maxPitch) by more than 1e-9.
+            // Two states are the same configuration when their positions agree to within a
+            // nanometre and their directions to 1e-12. (Bounds and pitch: kBoundsTolerance and
+            // kPitchTolerance of csc3d/ArcGeometry.h.)
             constexpr double identicalPositionTolerance = 1e-9;
             constexpr double identicalDirectionTolerance = 1e-12;
-            constexpr double boundsTolerance = 1e-6;
-            constexpr double pitchTolerance = 1e-9;
             // A single arc (see singleArc) is accepted when the goal direction matches the arc's
             // end tangent to 1e-8 and its radius is the model's to a relative 1e-7.
             constexpr double singleArcDirectionTolerance = 1e-8;
@@ -119,38 +115,6 @@ namespace csc3d
             {
                 thread_local PairCache cache;
                 return cache;
-            }
-
-            // First arc length on the straight segment from p (direction x, length S) where a
-            // coordinate leaves [lo, hi].
-            double firstExitStraight(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S,
-                                     const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
-            {
-                double first = std::numeric_limits<double>::infinity();
-                for (int k = 0; k < 3; ++k)
-                {
-                    if (!(p[k] >= lo[k] && p[k] <= hi[k]))
-                        return 0.0;
-                    if (x[k] > 0.0)
-                        first = std::min(first, (hi[k] - p[k]) / x[k]);
-                    else if (x[k] < 0.0)
-                        first = std::min(first, (lo[k] - p[k]) / x[k]);
-                }
-                return first <= S ? first : std::numeric_limits<double>::infinity();
-            }
-
-            double firstExitArc(const CircularArc &arc, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
-            {
-                double first = std::numeric_limits<double>::infinity();
-                if (!(arc.radius > 0.0))
-                    return first;
-                for (int k = 0; k < 3; ++k)
-                {
-                    const double phi = detail::firstExit(arc.centre[k], arc.radius * arc.radial[k],
-                                                         arc.radius * arc.startTangent[k], arc.angle, lo[k], hi[k]);
-                    first = std::min(first, phi * arc.radius);
-                }
-                return first;
             }
 
             // A single circular arc from (p0, v1) to (pf, v2) flown at the model's radius for its
@@ -332,7 +296,7 @@ namespace csc3d
 
         void CSCStateSpace::setMaxPitch(double maxPitch)
         {
-            if (!(maxPitch > 0.0 && maxPitch <= pi / 2.0))
+            if (!(maxPitch > 0.0 && maxPitch <= halfPi))
                 throw ::ompl::Exception("CSCStateSpace::setMaxPitch: the bound must be in (0, pi/2] radians");
             maxPitch_ = maxPitch;
             ob::RealVectorBounds b(1);
@@ -364,18 +328,12 @@ namespace csc3d
 
         double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)
         {
-            double m = std::fabs(path.direction.z());
-            for (const CircularArc *arc : {&path.arc1, &path.arc2})
-            {
-                // T(phi) = cos(phi) t0 - sin(phi) radial
-                m = std::max(m, detail::maxAbs(0.0, arc->startTangent.z(), -arc->radial.z(), arc->angle));
-            }
-            return m;
+            return csc3d::maxAbsSinPitch(path);
         }
 
         bool CSCStateSpace::accepts(const CSCPath &path) const
         {
-            return path.ok() && (!pitchLimited_ || maxAbsSinPitch(path) <= std::sin(maxPitch_) + pitchTolerance);
+            return path.ok() && (!pitchLimited_ || withinPitch(path, maxPitch_));
         }
 
         CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to) const
@@ -448,20 +406,8 @@ namespace csc3d
         double CSCStateSpace::firstBoundsExit(const CSCPath &path) const
         {
             const ob::RealVectorBounds &b = getBounds();
-            const Eigen::Vector3d lo(b.low[0] - boundsTolerance, b.low[1] - boundsTolerance, b.low[2] - boundsTolerance);
-            const Eigen::Vector3d hi(b.high[0] + boundsTolerance, b.high[1] + boundsTolerance,
-                                     b.high[2] + boundsTolerance);
-            const auto pieces = path.pieceBoundaries();
-            const double e1 = firstExitArc(path.arc1, lo, hi);
-            if (std::isfinite(e1))
-                return e1;
-            const double e2 = firstExitStraight(path.tangentPoint1(), path.direction, path.straight, lo, hi);
-            if (std::isfinite(e2))
-                return pieces[1] + e2;
-            const double e3 = firstExitArc(path.arc2, lo, hi);
-            if (std::isfinite(e3))
-                return pieces[2] + e3;
-            return std::numeric_limits<double>::infinity();
+            const Eigen::Vector3d lo(b.low[0], b.low[1], b.low[2]), hi(b.high[0], b.high[1], b.high[2]);
+            return firstBoxExit(path, (lo.array() - kBoundsTolerance).matrix(), (hi.array() + kBoundsTolerance).matrix());
         }
 
         void CSCStateSpace::setState(ob::State *state, const Eigen::Vector3d &position,
@@ -591,7 +537,7 @@ namespace csc3d
             }
             const auto *s = state->as<StateType>();
             out << "CSCState [x " << s->getX() << " y " << s->getY() << " z " << s->getZ() << " heading "
-                << s->getHeading() * 180.0 / pi << " deg pitch " << s->getPitch() * 180.0 / pi << " deg]" << std::endl;
+                << radToDeg(s->getHeading()) << " deg pitch " << radToDeg(s->getPitch()) << " deg]" << std::endl;
         }
 
         void CSCStateSpace::printSettings(std::ostream &out) const
@@ -602,7 +548,7 @@ namespace csc3d
                 << radiusModel().maxRadius() << " m" << std::endl
                 << "  position bounds: [" << b.low[0] << ", " << b.high[0] << "] x [" << b.low[1] << ", "
                 << b.high[1] << "] x [" << b.low[2] << ", " << b.high[2] << "] m" << std::endl
-                << "  |pitch| <= " << maxPitch_ * 180.0 / pi << " deg"
+                << "  |pitch| <= " << radToDeg(maxPitch_) << " deg"
                 << (pitchLimited_ ? ", also along every path" : ", at states only") << std::endl
                 << "  maximum extent " << getMaximumExtent() << " m, no-path distance " << noPathDistance() << " m"
                 << std::endl;

@@ -1,5 +1,7 @@
 #include "csc3d/world/PathCollisionChecker.h"
 
+#include "csc3d/Units.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,8 +10,6 @@ namespace csc3d
     namespace
     {
         constexpr double kInf = std::numeric_limits<double>::infinity();
-        constexpr double kTwoPi = 6.283185307179586476925286766559;
-        constexpr double kQuarterTurn = 1.5707963267948966192313216916398;
         constexpr double kEps = std::numeric_limits<double>::epsilon();
 
         /** The interval of t in which a scalar a + t d lies in [lo, hi]; false when empty. */
@@ -73,59 +73,7 @@ namespace csc3d
                 return search(mid, phi1, pm, p1, depth + 1);
             }
         };
-
-        /** Smallest phi in [0, theta] with c + a cos(phi) + b sin(phi) < level, or +infinity. */
-        double firstBelow(double c, double a, double b, double level, double theta)
-        {
-            if (c + a < level)
-                return 0.0;
-            const double rho = std::hypot(a, b);
-            if (c - rho >= level || theta <= 0.0)
-                return kInf;
-            const double alpha = std::atan2(b, a);
-            // Decide from the minimum over [0, theta].
-            double m = std::min(c + a, c + a * std::cos(theta) + b * std::sin(theta));
-            double phiMin = std::fmod(alpha + M_PI + kTwoPi, kTwoPi);
-            if (phiMin <= theta)
-                m = std::min(m, c - rho);
-            if (m >= level)
-                return kInf;
-            // Locate the first crossing: f decreases through level at phi - alpha = beta.
-            const double kappa = std::max(-1.0, std::min(1.0, (level - c) / rho));
-            double phi = std::fmod(alpha + std::acos(kappa) + 2.0 * kTwoPi, kTwoPi);
-            if (phi > theta)
-                phi = (kTwoPi - phi < 1e-9) ? 0.0 : theta;
-            return phi;
-        }
     }  // namespace
-
-    Eigen::Vector3d arcPoint(const CircularArc &arc, double angle)
-    {
-        return arc.centre + arc.radius * (std::cos(angle) * arc.radial + std::sin(angle) * arc.startTangent);
-    }
-
-    void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
-    {
-        const Eigen::Vector3d p0 = arcPoint(arc, 0.0);
-        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
-        const Eigen::Vector3d p1 = arcPoint(arc, theta);
-        lo = p0.cwiseMin(p1);
-        hi = p0.cwiseMax(p1);
-        for (int k = 0; k < 3; ++k)
-        {
-            const double a = arc.radius * arc.radial[k], b = arc.radius * arc.startTangent[k];
-            const double rho = std::hypot(a, b);
-            if (rho == 0.0)
-                continue;
-            const double alpha = std::fmod(std::atan2(b, a) + kTwoPi, kTwoPi);  // maximum
-            const double beta = std::fmod(alpha + M_PI, kTwoPi);               // minimum
-            // Be generous near the ends: an extreme just outside the range still bounds.
-            if (alpha <= theta + 1e-12)
-                hi[k] = std::max(hi[k], arc.centre[k] + rho);
-            if (beta <= theta + 1e-12)
-                lo[k] = std::min(lo[k], arc.centre[k] - rho);
-        }
-    }
 
     double firstSegmentHit(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double length,
                            const Obstacle &obstacle, double grow, double limit)
@@ -185,7 +133,7 @@ namespace csc3d
 
         ArcFrame f{&arc, &obstacle, grow, 0.0};
         f.guard = 8.0 * kEps * (arc.centre.cwiseAbs().maxCoeff() + arc.radius);
-        const int n = std::max(1, static_cast<int>(std::ceil(theta / kQuarterTurn)));
+        const int n = std::max(1, static_cast<int>(std::ceil(theta / halfPi)));
         double result = kInf;
         Eigen::Vector3d p0 = f.point(0.0);
         for (int i = 0; i < n; ++i)
@@ -205,21 +153,5 @@ namespace csc3d
         if (tests)
             *tests += f.tests;
         return result;
-    }
-
-    double firstArcBelow(const CircularArc &arc, int axis, double level)
-    {
-        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
-        const double phi = firstBelow(arc.centre[axis], arc.radius * arc.radial[axis],
-                                      arc.radius * arc.startTangent[axis], level, theta);
-        return phi == kInf ? kInf : phi * arc.radius;
-    }
-
-    double firstArcAbove(const CircularArc &arc, int axis, double level)
-    {
-        const double theta = arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
-        const double phi = firstBelow(-arc.centre[axis], -arc.radius * arc.radial[axis],
-                                      -arc.radius * arc.startTangent[axis], -level, theta);
-        return phi == kInf ? kInf : phi * arc.radius;
     }
 }  // namespace csc3d

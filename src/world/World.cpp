@@ -398,11 +398,7 @@ namespace csc3d
         FirstHit first;
         first.keep(firstArcBelow(arc, 2, floor() - kTolerance), {floorKind()});
         if (hasBounds_)
-            for (int k = 0; k < 3; ++k)
-            {
-                first.keep(firstArcBelow(arc, k, lo_[k] - kTolerance), {HitKind::Bounds});
-                first.keep(firstArcAbove(arc, k, hi_[k] + kTolerance), {HitKind::Bounds});
-            }
+            first.keep(firstArcExit(arc, (lo_.array() - kTolerance).matrix(), (hi_.array() + kTolerance).matrix()), {HitKind::Bounds});
         if (!obstacles_.empty())
         {
             Eigen::Vector3d lo, hi;

@@ -1,3 +1,4 @@
 csc3d_add_test(test_core
   SOURCES test_vehicle.cpp test_solver.cpp test_reference_cases.cpp test_properties.cpp test_path.cpp
+    test_arc_geometry.cpp
   LIBS csc3d::core)

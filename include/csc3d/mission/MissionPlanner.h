@@ -6,6 +6,7 @@
     waypoints, segment by segment, with the paper's fallbacks and a sampling planner beyond
     them, and a report of what was done for every segment. Link csc3d::mission. */
 
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
@@ -409,9 +410,6 @@ namespace csc3d
         only before the first planner run of the process (OMPL's rule); later calls, and a seed
         of 0, are ignored. Returns true when the seed was set. */
     bool setPlannerSeed(unsigned long seed);
-
-    /** \brief The largest |flight-path angle| over every point of \e path, radians (exact). */
-    double maxAbsPitch(const CSCPath &path);
 }  // namespace csc3d
 
 #endif

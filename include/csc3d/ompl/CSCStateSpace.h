@@ -1,6 +1,7 @@
 #ifndef CSC3D_OMPL_CSC_STATE_SPACE_H
 #define CSC3D_OMPL_CSC_STATE_SPACE_H
 
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
@@ -263,13 +264,13 @@ namespace csc3d
             /** \brief The value distance() reports for a pair with no path: 2 getMaximumExtent(). */
             double noPathDistance() const { return 2.0 * getMaximumExtent(); }
 
-            /** \brief The largest |sin(flight-path angle)| over every point of \e path (exact:
-                the extremes of each arc are found in closed form). */
+            /** \brief The largest |sin(flight-path angle)| over every point of \e path:
+                csc3d::maxAbsSinPitch (csc3d/ArcGeometry.h). */
             static double maxAbsSinPitch(const CSCPath &path);
 
             /** \brief The arc length of the first point of \e path that lies outside the
-                position bounds (by more than a micrometre), or infinity when the whole path is
-                inside. Exact: each arc coordinate is a sinusoid and is solved in closed form. */
+                position bounds by more than kBoundsTolerance, or infinity when the whole path is
+                inside: csc3d::firstBoxExit (csc3d/ArcGeometry.h). */
             double firstBoundsExit(const CSCPath &path) const;
 
             /** \brief Writes the point of \e path at arc length \e s into \e state. */

@@ -21,15 +21,15 @@
       in the cylinder grown by g), and "hit" means some point of the arc is in the cylinder
       grown by g + 2e-10 m. The search depth is logarithmic: a grazing pass costs a few dozen
       segment tests, a clear miss one or two.
-    - Arc against a plane z = level (floor, bounds): the coordinate is c + a cos(phi) + b sin(phi);
-      its minimum over the arc (end points and the interior critical point) decides, and acos
-      locates the first crossing.
+    - Arc against a plane z = level (floor, bounds): closed form, firstArcBelow and
+      firstArcAbove of the core (csc3d/ArcGeometry.h).
 
     The first hit reported on an arc is located on the chord of its leaf (a leaf spans an arc
     length of about sqrt(8 r 1e-10), 0.3 mm for r = 100 m): every point of the arc before it
     is outside the cylinder grown by g, to rounding, and the point reported is in the cylinder
     grown by g + 2 kArcLeafSagitta. */
 
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCPath.h"
 #include "csc3d/world/Obstacle.h"
 
@@ -41,14 +41,6 @@ namespace csc3d
     /** \brief A sub-arc whose sagitta is below this (metres) and which may touch the grown
         cylinder is reported as a hit (see the file description). */
     constexpr double kArcLeafSagitta = 1e-10;
-
-    /** \brief Point of \e arc after turning through \e angle radians:
-        centre + radius (cos(angle) radial + sin(angle) startTangent). */
-    Eigen::Vector3d arcPoint(const CircularArc &arc, double angle);
-
-    /** \brief The tight axis-aligned bounding box [lo, hi] of \e arc (end points and the
-        interior extremes of each coordinate). */
-    void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi);
 
     /** \brief First parameter t in [0, min(length, limit)] at which a + t d lies in
         \e obstacle grown by \e grow (Obstacle::contains), or +infinity when there is none.
@@ -63,14 +55,6 @@ namespace csc3d
         made. A degenerate arc (radius or angle 0) is its start point. */
     double firstArcHit(const CircularArc &arc, const Obstacle &obstacle, double grow,
                        double limit = std::numeric_limits<double>::infinity(), long *tests = nullptr);
-
-    /** \brief First arc length at which coordinate \e axis (0, 1, 2) of \e arc is below
-        \e level (strictly), or +infinity. */
-    double firstArcBelow(const CircularArc &arc, int axis, double level);
-
-    /** \brief First arc length at which coordinate \e axis (0, 1, 2) of \e arc is above
-        \e level (strictly), or +infinity. */
-    double firstArcAbove(const CircularArc &arc, int axis, double level);
 }  // namespace csc3d
 
 #endif

@@ -1,0 +1,193 @@
+#include "csc3d/ArcGeometry.h"
+
+#include "csc3d/Units.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace csc3d
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kTwoPi = 2.0 * pi;
+
+        /** The angle turned by \e arc, 0 for an arc of radius 0 (a point). */
+        double turned(const CircularArc &arc)
+        {
+            return arc.radius > 0.0 ? std::max(0.0, arc.angle) : 0.0;
+        }
+
+        /** Smallest phi in [0, theta] with c + a cos(phi) + b sin(phi) < level, or +infinity. */
+        double firstBelow(double c, double a, double b, double level, double theta)
+        {
+            if (c + a < level)
+                return 0.0;
+            const double rho = std::hypot(a, b);
+            if (c - rho >= level || theta <= 0.0)
+                return kInf;
+            const double alpha = std::atan2(b, a);
+            // Decide from the minimum over [0, theta].
+            double m = std::min(c + a, c + a * std::cos(theta) + b * std::sin(theta));
+            const double phiMin = std::fmod(alpha + pi + kTwoPi, kTwoPi);
+            if (phiMin <= theta)
+                m = std::min(m, c - rho);
+            if (m >= level)
+                return kInf;
+            // Locate the first crossing: f decreases through level at phi - alpha = acos(kappa).
+            const double kappa = std::max(-1.0, std::min(1.0, (level - c) / rho));
+            double phi = std::fmod(alpha + std::acos(kappa) + 2.0 * kTwoPi, kTwoPi);
+            if (phi > theta)
+                phi = (kTwoPi - phi < 1e-9) ? 0.0 : theta;
+            return phi;
+        }
+
+        /** max |a cos(phi) + b sin(phi)| over phi in [0, theta]. */
+        double maxAbsSinusoid(double a, double b, double theta)
+        {
+            double m = std::max(std::fabs(a), std::fabs(a * std::cos(theta) + b * std::sin(theta)));
+            const double rho = std::hypot(a, b);
+            if (!(rho > 0.0))
+                return m;
+            // The extremes +-rho lie at alpha + k pi.
+            const double alpha = std::atan2(b, a);
+            for (int k = -2; k <= 4; ++k)
+            {
+                const double phi = alpha + k * pi;
+                if (phi >= 0.0 && phi <= theta)
+                    return rho;
+            }
+            return m;
+        }
+
+        /** First t in [0, S] at which p + t x leaves [lo, hi], or +infinity. */
+        double firstSegmentExit(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S,
+                                const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+        {
+            double first = kInf;
+            for (int k = 0; k < 3; ++k)
+            {
+                if (!(p[k] >= lo[k] && p[k] <= hi[k]))
+                    return 0.0;
+                if (x[k] > 0.0)
+                    first = std::min(first, (hi[k] - p[k]) / x[k]);
+                else if (x[k] < 0.0)
+                    first = std::min(first, (lo[k] - p[k]) / x[k]);
+            }
+            return first <= S ? first : kInf;
+        }
+    }  // namespace
+
+    Eigen::Vector3d arcPoint(const CircularArc &arc, double angle)
+    {
+        return arc.centre + arc.radius * (std::cos(angle) * arc.radial + std::sin(angle) * arc.startTangent);
+    }
+
+    Eigen::Vector3d arcTangent(const CircularArc &arc, double angle)
+    {
+        return std::cos(angle) * arc.startTangent - std::sin(angle) * arc.radial;
+    }
+
+    void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
+    {
+        const Eigen::Vector3d p0 = arcPoint(arc, 0.0);
+        const double theta = turned(arc);
+        const Eigen::Vector3d p1 = arcPoint(arc, theta);
+        lo = p0.cwiseMin(p1);
+        hi = p0.cwiseMax(p1);
+        for (int k = 0; k < 3; ++k)
+        {
+            const double a = arc.radius * arc.radial[k], b = arc.radius * arc.startTangent[k];
+            const double rho = std::hypot(a, b);
+            if (rho == 0.0)
+                continue;
+            const double alpha = std::fmod(std::atan2(b, a) + kTwoPi, kTwoPi);  // maximum
+            const double beta = std::fmod(alpha + pi, kTwoPi);                 // minimum
+            if (alpha <= theta + kBoxAngleSlack)
+                hi[k] = std::max(hi[k], arc.centre[k] + rho);
+            if (beta <= theta + kBoxAngleSlack)
+                lo[k] = std::min(lo[k], arc.centre[k] - rho);
+        }
+    }
+
+    double firstAngleBelow(const CircularArc &arc, int axis, double level)
+    {
+        return firstBelow(arc.centre[axis], arc.radius * arc.radial[axis], arc.radius * arc.startTangent[axis],
+                          level, turned(arc));
+    }
+
+    double firstAngleAbove(const CircularArc &arc, int axis, double level)
+    {
+        return firstBelow(-arc.centre[axis], -arc.radius * arc.radial[axis], -arc.radius * arc.startTangent[axis],
+                          -level, turned(arc));
+    }
+
+    double firstAngleOutside(const CircularArc &arc, int axis, double lo, double hi)
+    {
+        return std::min(firstAngleBelow(arc, axis, lo), firstAngleAbove(arc, axis, hi));
+    }
+
+    double firstArcBelow(const CircularArc &arc, int axis, double level)
+    {
+        const double phi = firstAngleBelow(arc, axis, level);
+        return phi == kInf ? kInf : phi * arc.radius;
+    }
+
+    double firstArcAbove(const CircularArc &arc, int axis, double level)
+    {
+        const double phi = firstAngleAbove(arc, axis, level);
+        return phi == kInf ? kInf : phi * arc.radius;
+    }
+
+    double firstArcExit(const CircularArc &arc, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        double first = kInf;
+        for (int k = 0; k < 3; ++k)
+            first = std::min(first, firstAngleOutside(arc, k, lo[k], hi[k]));
+        return first == kInf ? kInf : first * arc.radius;
+    }
+
+    double maxAbsTangentZ(const CircularArc &arc)
+    {
+        // tangent(phi).z = startTangent.z cos(phi) - radial.z sin(phi)
+        return maxAbsSinusoid(arc.startTangent.z(), -arc.radial.z(), std::max(0.0, arc.angle));
+    }
+
+    double maxAbsSinPitch(const CSCPath &path)
+    {
+        double m = std::max(std::fabs(path.start.direction.z()), std::fabs(path.goal.direction.z()));
+        if (path.straight > 0.0)
+            m = std::max(m, std::fabs(path.direction.z()));
+        for (const CircularArc *arc : {&path.arc1, &path.arc2})
+            if (arc->radius > 0.0)
+                m = std::max(m, maxAbsTangentZ(*arc));
+        return std::min(1.0, m);
+    }
+
+    double maxAbsPitch(const CSCPath &path)
+    {
+        return std::asin(maxAbsSinPitch(path));
+    }
+
+    bool withinPitch(const CSCPath &path, double maxPitch)
+    {
+        return maxPitch >= halfPi || maxAbsSinPitch(path) <= std::sin(maxPitch) + kPitchTolerance;
+    }
+
+    double firstBoxExit(const CSCPath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        const auto pieces = path.pieceBoundaries();
+        const double e1 = firstArcExit(path.arc1, lo, hi);
+        if (e1 < kInf)
+            return e1;
+        const double e2 = firstSegmentExit(arcPoint(path.arc1, turned(path.arc1)), path.direction,
+                                           std::max(0.0, path.straight), lo, hi);
+        if (e2 < kInf)
+            return pieces[1] + e2;
+        const double e3 = firstArcExit(path.arc2, lo, hi);
+        if (e3 < kInf)
+            return pieces[2] + e3;
+        return kInf;
+    }
+}  // namespace csc3d
