@@ -5,7 +5,6 @@
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>
-#include <array>
 #include <limits>
 
 namespace csc3d
@@ -14,25 +13,8 @@ namespace csc3d
     {
         CSCPath PieceFinder::find(const Configuration &a, const Configuration &b) const
         {
-            const CSCSolution solution = solver->solve(a, b);
-            std::array<int, 4> order{0, 1, 2, 3};
-            std::sort(order.begin(), order.end(), [&](int i, int j) {
-                return solution.variants[i].length() < solution.variants[j].length();
-            });
-            for (int i : order)
-            {
-                const CSCPath &p = solution.variants[i];
-                if (!p.ok())
-                    continue;
-                if (!withinPitch(p, maxPitch))
-                    continue;
-                if (world->checkPath(p).valid)
-                    return p;
-            }
-            CSCPath none;
-            none.start = a;
-            none.goal = b;
-            return none;
+            return solver->solveShortest(
+                a, b, [this](const CSCPath &p) { return withinPitch(p, maxPitch) && world->checkPath(p).valid; });
         }
 
         std::vector<CSCPath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,

@@ -33,7 +33,8 @@ namespace csc3d
             /** The bound on the flight-path angle, radians (pi/2 or more: no bound). */
             double maxPitch{halfPi};
 
-            /** The shortest acceptable variant from \e a to \e b, or a path that is not ok. */
+            /** The shortest variant from \e a to \e b within the pitch bound that clears the
+                world (CSCSolver::solveShortest), or a path that is not ok. */
             CSCPath find(const Configuration &a, const Configuration &b) const;
         };
 
