@@ -16,6 +16,8 @@
     alpha + k pi; a level is crossed where cos(phi - alpha) = (level - c) / rho. */
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/RadiusModel.h"
 
 #include <Eigen/Core>
 
@@ -29,6 +31,13 @@ namespace csc3d
         counts as outside: what CSCStateSpace::firstBoundsExit and World::checkPath widen the
         bounds by. */
     constexpr double kBoundsTolerance = 1e-9;
+
+    /** \brief singleArcPath accepts a single arc when the goal direction matches the arc's end
+        tangent to this (unit vectors)... */
+    constexpr double kSingleArcDirectionTolerance = 1e-8;
+
+    /** \brief ... and the arc's radius is the model's for its plane to this, relative. */
+    constexpr double kSingleArcRadiusTolerance = 1e-7;
 
     /** \brief An interior extreme of a coordinate of an arc within this angle (radians) of the
         arc's end still widens arcBoundingBox: the box is never short by rounding. */
@@ -91,6 +100,16 @@ namespace csc3d
         (strictly), or +infinity when the whole path is inside. Exact: each arc coordinate is
         solved in closed form, the straight segment linearly. */
     double firstBoxExit(const CSCPath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+
+    /** \brief The single circular arc from \e a to \e b flown at \e model's radius for its
+        plane, as a CSCPath with a straight segment of length 0: the limit S -> 0 of a CSC path
+        (docs/method.md section 3), which CSCSolver does not report (it requires S > 0). The
+        tail of a path from a point on its second arc, and its prefix up to a point on its first
+        arc, are such arcs; the arc is the path's second arc when its radius is the model's for
+        a last arc, else its first. Returns false, leaving \e out unspecified, unless b's
+        position and direction lie on that arc (kSingleArcDirectionTolerance,
+        kSingleArcRadiusTolerance, and a closure within 1e-6 of the chord, at least 1e-6 m). */
+    bool singleArcPath(const RadiusModel &model, const Configuration &a, const Configuration &b, CSCPath &out);
 }  // namespace csc3d
 
 #endif

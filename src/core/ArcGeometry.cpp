@@ -190,4 +190,77 @@ namespace csc3d
             return pieces[2] + e3;
         return kInf;
     }
+
+    bool singleArcPath(const RadiusModel &model, const Configuration &a, const Configuration &b, CSCPath &out)
+    {
+        const Eigen::Vector3d chord = b.position - a.position;
+        const double D = chord.norm();
+        if (!(D > 0.0))
+            return false;
+        const Eigen::Vector3d c = chord / D;
+        const Eigen::Vector3d &v1 = a.direction;
+        const Eigen::Vector3d n = v1.cross(c);  // normal of the arc's plane
+        const double sinAlpha = n.norm(), cosAlpha = v1.dot(c);
+        const double alpha = std::atan2(sinAlpha, cosAlpha);  // half the turn angle
+        if (!(sinAlpha > 1e-9))
+            return false;  // along the chord: a straight line, which the solver handles
+        // The end tangent of an arc is the start tangent mirrored about the chord.
+        const Eigen::Vector3d v2 = 2.0 * cosAlpha * c - v1;
+        if ((v2 - b.direction).norm() > kSingleArcDirectionTolerance)
+            return false;
+        const double r = D / (2.0 * sinAlpha);
+        const Eigen::Vector3d un = n / sinAlpha;
+        int arc = -1;
+        for (int k : {1, 0})  // as the end of a path's last arc, or the start of a first arc
+        {
+            const double rk = model.radius(k, un);
+            if (std::fabs(r - rk) <= kSingleArcRadiusTolerance * rk)
+            {
+                arc = k;
+                break;
+            }
+        }
+        if (arc < 0)
+            return false;
+        const Eigen::Vector3d w = un.cross(v1);  // from the start toward the centre
+        CircularArc full;
+        full.centre = a.position + r * w;
+        full.radial = -w;
+        full.startTangent = v1;
+        full.radius = r;
+        full.angle = 2.0 * alpha;
+        CircularArc empty = full;
+        empty.angle = 0.0;
+
+        out = CSCPath();
+        out.start = a;
+        out.goal = b;
+        out.status = CSCStatus::Ok;
+        out.straight = 0.0;
+        out.iterations = 0;
+        if (arc == 1)
+        {
+            out.arc1 = empty;
+            out.arc2 = full;
+            out.direction = v1;
+            out.theta1 = 0.0;
+            out.theta2 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
+            out.variant = makeVariant(ArcSense::Short, full.angle <= pi ? ArcSense::Short : ArcSense::Long);
+        }
+        else
+        {
+            out.arc1 = full;
+            empty.centre = full.centre;
+            empty.radial = full.at(full.length()).position - full.centre;
+            empty.radial.normalize();
+            empty.startTangent = v2;
+            out.arc2 = empty;
+            out.direction = v2;
+            out.theta1 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
+            out.theta2 = 0.0;
+            out.variant = makeVariant(full.angle <= pi ? ArcSense::Short : ArcSense::Long, ArcSense::Short);
+        }
+        out.residual = (out.sample(out.length()).position - b.position).norm();
+        return out.residual <= 1e-6 * std::max(1.0, D);
+    }
 }  // namespace csc3d

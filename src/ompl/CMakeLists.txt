@@ -15,6 +15,9 @@ message(STATUS "csc3d::ompl: OMPL ${OMPL_VERSION} (linked as ${CSC3D_OMPL_LINK})
 csc3d_add_library(NAME ompl
   SOURCES
     CSCStateSpace.cpp
+    CSCStateSampler.cpp
+    CSCPositionProjection.cpp
+    PairCache.cpp
     CSCMotionValidator.cpp
     CSCPathLengthObjective.cpp
     Setup.cpp

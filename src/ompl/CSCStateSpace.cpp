@@ -3,6 +3,7 @@
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/ArcGeometry.h"
 #include "csc3d/Units.h"
+#include "PairCache.h"
 
 #include <ompl/util/Exception.h>
 
@@ -10,7 +11,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <ostream>
 
@@ -27,15 +27,8 @@ namespace csc3d
             // kPitchTolerance of csc3d/ArcGeometry.h.)
             constexpr double identicalPositionTolerance = 1e-9;
             constexpr double identicalDirectionTolerance = 1e-12;
-            // A single arc (see singleArc) is accepted when the goal direction matches the arc's
-            // end tangent to 1e-8 and its radius is the model's to a relative 1e-7.
-            constexpr double singleArcDirectionTolerance = 1e-8;
-            constexpr double singleArcRadiusTolerance = 1e-7;
 
             std::atomic<std::uint64_t> nextCacheKey{1};
-
-            // A state flattened to the five numbers that define it.
-            using StateValues = std::array<double, 5>;
 
             StateValues valuesOf(const ob::State *s)
             {
@@ -55,144 +48,6 @@ namespace csc3d
             {
                 const double cg = std::cos(pitch);
                 return {cg * std::cos(heading), cg * std::sin(heading), std::sin(pitch)};
-            }
-
-            // The per-thread cache of solved pairs: a hash table of cacheSets sets of cacheWays
-            // entries each, the least recently inserted of a set replaced first. A planner's
-            // iteration asks each of its neighbour pairs several times (nearest neighbours,
-            // cost, motion check, interpolation), for tens of neighbours.
-            struct CacheEntry
-            {
-                std::uint64_t key{0};
-                StateValues from{};
-                StateValues to{};
-                CSCConnection connection;
-            };
-
-            constexpr std::size_t cacheSets = 128;
-            constexpr std::size_t cacheWays = 4;
-
-            std::size_t cacheSet(std::uint64_t key, const StateValues &a, const StateValues &b)
-            {
-                std::uint64_t h = key * 0x9E3779B97F4A7C15ull;
-                for (const StateValues *v : {&a, &b})
-                    for (double x : *v)
-                    {
-                        std::uint64_t bits;
-                        std::memcpy(&bits, &x, sizeof bits);
-                        h = (h ^ bits) * 0x100000001B3ull;
-                        h ^= h >> 29;
-                    }
-                return static_cast<std::size_t>(h % cacheSets);
-            }
-
-            struct PairCache
-            {
-                std::array<std::array<CacheEntry, cacheWays>, cacheSets> sets;
-                std::array<std::uint8_t, cacheSets> next{};
-
-                const CSCConnection *find(std::uint64_t key, const StateValues &a, const StateValues &b) const
-                {
-                    for (const auto &e : sets[cacheSet(key, a, b)])
-                        if (e.key == key && e.from == a && e.to == b)
-                            return &e.connection;
-                    return nullptr;
-                }
-
-                void insert(std::uint64_t key, const StateValues &a, const StateValues &b, const CSCConnection &c)
-                {
-                    const std::size_t s = cacheSet(key, a, b);
-                    auto &e = sets[s][next[s]];
-                    next[s] = static_cast<std::uint8_t>((next[s] + 1) % cacheWays);
-                    e.key = key;
-                    e.from = a;
-                    e.to = b;
-                    e.connection = c;
-                }
-            };
-
-            PairCache &threadCache()
-            {
-                thread_local PairCache cache;
-                return cache;
-            }
-
-            // A single circular arc from (p0, v1) to (pf, v2) flown at the model's radius for its
-            // plane: the limit S -> 0 of a CSC path (arc, straight of length 0, arc), which the
-            // core solver does not report (it requires S > 0). The tail of a path from a point
-            // on its second arc, and its prefix up to a point on its first arc, are such arcs.
-            // Returns false unless pf and v2 lie on that arc to within the tolerances.
-            bool singleArc(const RadiusModel &model, const Configuration &a, const Configuration &b, CSCPath &out)
-            {
-                const Eigen::Vector3d chord = b.position - a.position;
-                const double D = chord.norm();
-                if (!(D > 0.0))
-                    return false;
-                const Eigen::Vector3d c = chord / D;
-                const Eigen::Vector3d &v1 = a.direction;
-                const Eigen::Vector3d n = v1.cross(c);  // normal of the arc's plane
-                const double sinAlpha = n.norm(), cosAlpha = v1.dot(c);
-                const double alpha = std::atan2(sinAlpha, cosAlpha);  // half the turn angle
-                if (!(sinAlpha > 1e-9))
-                    return false;  // along the chord: a straight line, which the solver handles
-                // The end tangent of an arc is the start tangent mirrored about the chord.
-                const Eigen::Vector3d v2 = 2.0 * cosAlpha * c - v1;
-                if ((v2 - b.direction).norm() > singleArcDirectionTolerance)
-                    return false;
-                const double r = D / (2.0 * sinAlpha);
-                const Eigen::Vector3d un = n / sinAlpha;
-                int arc = -1;
-                for (int k : {1, 0})  // as the end of a path's last arc, or the start of a first arc
-                {
-                    const double rk = model.radius(k, un);
-                    if (std::fabs(r - rk) <= singleArcRadiusTolerance * rk)
-                    {
-                        arc = k;
-                        break;
-                    }
-                }
-                if (arc < 0)
-                    return false;
-                const Eigen::Vector3d w = un.cross(v1);  // from the start toward the centre
-                CircularArc full;
-                full.centre = a.position + r * w;
-                full.radial = -w;
-                full.startTangent = v1;
-                full.radius = r;
-                full.angle = 2.0 * alpha;
-                CircularArc empty = full;
-                empty.angle = 0.0;
-
-                out = CSCPath();
-                out.start = a;
-                out.goal = b;
-                out.status = CSCStatus::Ok;
-                out.straight = 0.0;
-                out.iterations = 0;
-                if (arc == 1)
-                {
-                    out.arc1 = empty;
-                    out.arc2 = full;
-                    out.direction = v1;
-                    out.theta1 = 0.0;
-                    out.theta2 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
-                    out.variant = makeVariant(ArcSense::Short, full.angle <= pi ? ArcSense::Short : ArcSense::Long);
-                }
-                else
-                {
-                    out.arc1 = full;
-                    empty.centre = full.centre;
-                    empty.radial = full.at(full.length()).position - full.centre;
-                    empty.radial.normalize();
-                    empty.startTangent = v2;
-                    out.arc2 = empty;
-                    out.direction = v2;
-                    out.theta1 = std::acos(std::max(-1.0, std::min(1.0, v1.dot(b.direction))));
-                    out.theta2 = 0.0;
-                    out.variant = makeVariant(full.angle <= pi ? ArcSense::Short : ArcSense::Long, ArcSense::Short);
-                }
-                out.residual = (out.sample(out.length()).position - b.position).norm();
-                return out.residual <= 1e-6 * std::max(1.0, D);
             }
         }  // namespace
 
@@ -354,7 +209,7 @@ namespace csc3d
                 const Configuration ca(pa, va), cb(pb, vb);
                 // a single arc, where one joins the pair, bounds what a CSC path must beat
                 CSCPath arc;
-                const bool haveArc = singleArc(solver_->radiusModel(), ca, cb, arc) && accepts(arc);
+                const bool haveArc = singleArcPath(solver_->radiusModel(), ca, cb, arc) && accepts(arc);
                 const CSCPath p = solver_->solveShortest(
                     ca, cb, [this](const CSCPath &q) { return accepts(q); },
                     haveArc ? arc.length() : std::numeric_limits<double>::infinity());
@@ -395,7 +250,7 @@ namespace csc3d
             const StateValues a = valuesOf(from), b = valuesOf(to);
             if (!allFinite(a) || !allFinite(b))
                 return CSCConnection{};
-            PairCache &cache = threadCache();
+            PairCache &cache = PairCache::forThisThread();
             if (const CSCConnection *hit = cache.find(cacheKey_, a, b))
                 return *hit;
             CSCConnection c = solvePair(from, to);
@@ -573,78 +428,6 @@ namespace csc3d
             const double zero = std::numeric_limits<double>::epsilon();
             const double eps = std::numeric_limits<float>::epsilon();
             ob::StateSpace::sanityChecks(zero, eps, compat::asymmetricPathLengthSanityFlags());
-        }
-
-        // ---------------------------------------------------------------- projection
-
-        CSCPositionProjection::CSCPositionProjection(const CSCStateSpace *space)
-          : ob::ProjectionEvaluator(space), space_(space)
-        {
-        }
-
-        void CSCPositionProjection::project(const ob::State *state, Eigen::Ref<Eigen::VectorXd> projection) const
-        {
-            const auto *s = state->as<CSCStateSpace::StateType>();
-            projection[0] = s->getX();
-            projection[1] = s->getY();
-            projection[2] = s->getZ();
-        }
-
-        void CSCPositionProjection::defaultCellSizes()
-        {
-            const ob::RealVectorBounds &b = space_->getBounds();
-            bounds_ = b;
-            cellSizes_.resize(3);
-            for (std::size_t i = 0; i < 3; ++i)
-            {
-                const double d = b.high[i] - b.low[i];
-                cellSizes_[i] = d > 0.0 ? d / 20.0 : 1.0;
-            }
-        }
-
-        // ---------------------------------------------------------------- sampler
-
-        CSCStateSampler::CSCStateSampler(const CSCStateSpace *space) : ob::StateSampler(space), cscSpace_(space)
-        {
-        }
-
-        void CSCStateSampler::sampleUniform(ob::State *state)
-        {
-            const ob::RealVectorBounds &b = cscSpace_->getBounds();
-            auto *s = state->as<CSCStateSpace::StateType>();
-            s->setXYZ(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]),
-                      rng_.uniformReal(b.low[2], b.high[2]));
-            s->setHeading(rng_.uniformReal(-pi, pi));
-            const double sm = std::sin(cscSpace_->getMaxPitch());
-            const double g = std::asin(std::max(-1.0, std::min(1.0, rng_.uniformReal(-sm, sm))));
-            s->setPitch(std::max(-cscSpace_->getMaxPitch(), std::min(cscSpace_->getMaxPitch(), g)));
-            cscSpace_->enforceBounds(state);
-        }
-
-        void CSCStateSampler::sampleUniformNear(ob::State *state, const ob::State *near, double distance)
-        {
-            const auto *n = near->as<CSCStateSpace::StateType>();
-            const double x = n->getX(), y = n->getY(), z = n->getZ(), h = n->getHeading(), g = n->getPitch();
-            const double d = std::max(0.0, distance);
-            const double turn = std::min(pi, d / cscSpace_->radiusModel().minRadius());
-            auto *s = state->as<CSCStateSpace::StateType>();
-            s->setXYZ(rng_.uniformReal(x - d, x + d), rng_.uniformReal(y - d, y + d), rng_.uniformReal(z - d, z + d));
-            s->setHeading(h + rng_.uniformReal(-turn, turn));
-            s->setPitch(g + rng_.uniformReal(-turn, turn));
-            cscSpace_->enforceBounds(state);
-        }
-
-        void CSCStateSampler::sampleGaussian(ob::State *state, const ob::State *mean, double stdDev)
-        {
-            const auto *m = mean->as<CSCStateSpace::StateType>();
-            const double x = m->getX(), y = m->getY(), z = m->getZ(), h = m->getHeading(), g = m->getPitch();
-            const double sd = std::max(0.0, stdDev);
-            const double turn = std::min(pi, sd / cscSpace_->radiusModel().minRadius());
-            auto *s = state->as<CSCStateSpace::StateType>();
-            s->setXYZ(rng_.gaussian(x, sd), rng_.gaussian(y, sd), rng_.gaussian(z, sd));
-            s->setHeading(rng_.gaussian(h, turn));
-            s->setPitch(rng_.gaussian(g, turn));
-            cscSpace_->enforceBounds(state);
         }
     }  // namespace ompl
 }  // namespace csc3d

@@ -114,7 +114,9 @@ TEST(ArcGeometry, FirstCrossingIsTheFirstSampledCrossing)
             {
                 // no sample crosses: the arc crosses at most between two samples
                 if (phi != kInf)
+                {
                     EXPECT_TRUE(phi >= 0.0 && phi <= a.angle);
+                }
                 return;
             }
             ASSERT_NE(phi, kInf);
@@ -182,7 +184,9 @@ TEST(ArcGeometry, PathPitchAndBoxExitMatchSampling)
         EXPECT_NEAR(std::sin(maxAbsPitch(p)), m, 1e-12);
         EXPECT_TRUE(withinPitch(p, std::asin(m)));
         if (m < 1.0 - 1e-6)
+        {
             EXPECT_FALSE(withinPitch(p, std::asin(m) - 1e-6));
+        }
         EXPECT_TRUE(withinPitch(p, halfPi));
         // a box around the middle of the path: the path leaves it where a sample first does
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = Eigen::Vector3d::Constant(-kInf);
@@ -208,4 +212,36 @@ TEST(ArcGeometry, PathPitchAndBoxExitMatchSampling)
         EXPECT_GE(s, (first - 1) * step - 1e-9);
     }
     EXPECT_GT(checked, 50);
+}
+
+TEST(ArcGeometry, SingleArcPathIsTheTailOfASecondArc)
+{
+    const RadiusModel model = RadiusModel::planeDependent(Vehicle());
+    const CSCSolver solver(model);
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int checked = 0;
+    for (int n = 0; n < 100; ++n)
+    {
+        const Configuration a(Eigen::Vector3d(400 * u(rng), 400 * u(rng), 100 * u(rng)), randomUnit(rng));
+        const Configuration b(Eigen::Vector3d(400 * u(rng), 400 * u(rng), 100 * u(rng)), randomUnit(rng));
+        const CSCPath p = solver.solveShortest(a, b);
+        if (!p.ok() || !(p.arc2.angle > 0.1) || p.arc2.angle > pi)
+            continue;
+        // from the middle of the second arc to the goal: one arc
+        const double s = p.pieceBoundaries()[2] + 0.5 * p.arc2.length();
+        const PathPoint m = p.sample(s);
+        CSCPath arc;
+        ASSERT_TRUE(singleArcPath(model, Configuration(m.position, m.tangent), b, arc)) << n;
+        ++checked;
+        EXPECT_TRUE(arc.ok());
+        EXPECT_EQ(arc.straight, 0.0);
+        EXPECT_NEAR(arc.length(), p.length() - s, 1e-6);
+        EXPECT_LT((arc.sample(arc.length()).position - b.position).norm(), 1e-6);
+        EXPECT_NEAR(arc.r2(), p.r2(), 1e-6 * p.r2());
+        // a goal off the arc is no single arc
+        const Configuration off(b.position + Eigen::Vector3d(0, 0, 1), b.direction);
+        EXPECT_FALSE(singleArcPath(model, Configuration(m.position, m.tangent), off, arc));
+    }
+    EXPECT_GT(checked, 20);
 }

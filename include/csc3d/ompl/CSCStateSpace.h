@@ -6,6 +6,8 @@
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
 #include "csc3d/RadiusModel.h"
+#include "csc3d/ompl/CSCPositionProjection.h"
+#include "csc3d/ompl/CSCStateSampler.h"
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
@@ -351,46 +353,6 @@ namespace csc3d
 
         /** \brief Shared pointer to a CSCStateSpace. */
         using CSCStateSpacePtr = std::shared_ptr<CSCStateSpace>;
-
-        /** \brief The default projection of a CSCStateSpace: the position (x, y, z). Cells are a
-            twentieth of the position box in each axis. */
-        class CSCPositionProjection : public ::ompl::base::ProjectionEvaluator
-        {
-        public:
-            /** \brief The projection for \e space. */
-            explicit CSCPositionProjection(const CSCStateSpace *space);
-            /** \brief 3. */
-            unsigned int getDimension() const override { return 3; }
-            /** \brief Copies x, y, z. */
-            void project(const ::ompl::base::State *state, Eigen::Ref<Eigen::VectorXd> projection) const override;
-            /** \brief A twentieth of the position box per axis; the projection bounds are the box. */
-            void defaultCellSizes() override;
-
-        private:
-            const CSCStateSpace *space_;
-        };
-
-        /** \brief The default sampler of a CSCStateSpace. Uniform: position uniform in the box,
-            heading uniform, sin(gamma) uniform in [-sin maxPitch, sin maxPitch] (directions
-            uniform by area). Near and Gaussian: the position within \e distance (per axis) or
-            with standard deviation \e stdDev, the heading and pitch within distance / rmin
-            radians (the most a path of that length can turn), clamped to the bounds. */
-        class CSCStateSampler : public ::ompl::base::StateSampler
-        {
-        public:
-            /** \brief A sampler for \e space. */
-            explicit CSCStateSampler(const CSCStateSpace *space);
-            /** \brief Uniform over the bounds. */
-            void sampleUniform(::ompl::base::State *state) override;
-            /** \brief Uniform near \e near (see the class comment). */
-            void sampleUniformNear(::ompl::base::State *state, const ::ompl::base::State *near,
-                                   double distance) override;
-            /** \brief Gaussian around \e mean (see the class comment). */
-            void sampleGaussian(::ompl::base::State *state, const ::ompl::base::State *mean, double stdDev) override;
-
-        private:
-            const CSCStateSpace *cscSpace_;
-        };
     }  // namespace ompl
 }  // namespace csc3d
 
