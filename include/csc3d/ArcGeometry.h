@@ -79,6 +79,11 @@ namespace csc3d
         (strictly), or +infinity. */
     double firstArcExit(const CircularArc &arc, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
 
+    /** \brief The first t in [0, S] at which the straight segment p + t x leaves the box
+        [lo, hi] (strictly; infinite faces allowed), or +infinity: 0 when p is outside. */
+    double firstSegmentExit(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S, const Eigen::Vector3d &lo,
+                            const Eigen::Vector3d &hi);
+
     /** \brief The largest |z| of the tangent of \e arc over [0, arc.angle]: the largest
         |sin(flight-path angle)| along it (exact). */
     double maxAbsTangentZ(const CircularArc &arc);

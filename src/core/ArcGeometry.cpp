@@ -60,23 +60,6 @@ namespace csc3d
             }
             return m;
         }
-
-        /** First t in [0, S] at which p + t x leaves [lo, hi], or +infinity. */
-        double firstSegmentExit(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S,
-                                const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
-        {
-            double first = kInf;
-            for (int k = 0; k < 3; ++k)
-            {
-                if (!(p[k] >= lo[k] && p[k] <= hi[k]))
-                    return 0.0;
-                if (x[k] > 0.0)
-                    first = std::min(first, (hi[k] - p[k]) / x[k]);
-                else if (x[k] < 0.0)
-                    first = std::min(first, (lo[k] - p[k]) / x[k]);
-            }
-            return first <= S ? first : kInf;
-        }
     }  // namespace
 
     Eigen::Vector3d arcPoint(const CircularArc &arc, double angle)
@@ -146,6 +129,22 @@ namespace csc3d
         for (int k = 0; k < 3; ++k)
             first = std::min(first, firstAngleOutside(arc, k, lo[k], hi[k]));
         return first == kInf ? kInf : first * arc.radius;
+    }
+
+    double firstSegmentExit(const Eigen::Vector3d &p, const Eigen::Vector3d &x, double S,
+                            const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        double first = kInf;
+        for (int k = 0; k < 3; ++k)
+        {
+            if (!(p[k] >= lo[k] && p[k] <= hi[k]))
+                return 0.0;
+            if (x[k] > 0.0)
+                first = std::min(first, (hi[k] - p[k]) / x[k]);
+            else if (x[k] < 0.0)
+                first = std::min(first, (lo[k] - p[k]) / x[k]);
+        }
+        return first <= S ? first : kInf;
     }
 
     double maxAbsTangentZ(const CircularArc &arc)

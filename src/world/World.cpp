@@ -418,36 +418,13 @@ namespace csc3d
                                   double offset, PathCheckResult &r) const
     {
         FirstHit first;
-        // Planes: a.k + t d.k crosses a level.
-        auto below = [&](int k, double level) {
-            if (a[k] < level)
-                return 0.0;
-            if (d[k] < 0.0)
-            {
-                const double t = (level - a[k]) / d[k];
-                if (t <= len)
-                    return std::max(t, 0.0);
-            }
-            return kInf;
-        };
-        auto above = [&](int k, double level) {
-            if (a[k] > level)
-                return 0.0;
-            if (d[k] > 0.0)
-            {
-                const double t = (level - a[k]) / d[k];
-                if (t <= len)
-                    return std::max(t, 0.0);
-            }
-            return kInf;
-        };
-        first.keep(below(2, floor() - kTolerance), {floorKind()});
+        const Eigen::Vector3d up = Eigen::Vector3d::Constant(kInf);
+        first.keep(firstSegmentExit(a, d, len, Eigen::Vector3d(-kInf, -kInf, floor() - kTolerance), up),
+                   {floorKind()});
         if (hasBounds_)
-            for (int k = 0; k < 3; ++k)
-            {
-                first.keep(below(k, lo_[k] - kTolerance), {HitKind::Bounds});
-                first.keep(above(k, hi_[k] + kTolerance), {HitKind::Bounds});
-            }
+            first.keep(firstSegmentExit(a, d, len, (lo_.array() - kTolerance).matrix(),
+                                        (hi_.array() + kTolerance).matrix()),
+                       {HitKind::Bounds});
         if (!obstacles_.empty())
         {
             const Eigen::Vector3d b = a + len * d;

@@ -245,3 +245,32 @@ TEST(ArcGeometry, SingleArcPathIsTheTailOfASecondArc)
     }
     EXPECT_GT(checked, 20);
 }
+
+TEST(ArcGeometry, SegmentExitIsTheFirstSampledExit)
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Eigen::Vector3d lo(-100, -50, 0), hi(100, 50, 80);
+    for (int n = 0; n < 200; ++n)
+    {
+        const Eigen::Vector3d p(90 * u(rng), 40 * u(rng), 40 + 35 * u(rng));
+        const Eigen::Vector3d x = randomUnit(rng);
+        const double S = 300.0 * (0.5 + 0.5 * u(rng));
+        int first = -1;
+        for (int i = 0; i <= kSamples && first < 0; ++i)
+        {
+            const Eigen::Vector3d q = p + (S * i / kSamples) * x;
+            if ((q.array() < lo.array()).any() || (q.array() > hi.array()).any())
+                first = i;
+        }
+        const double t = firstSegmentExit(p, x, S, lo, hi);
+        if (first < 0)
+        {
+            EXPECT_TRUE(t == kInf || t >= S * (kSamples - 1) / kSamples);
+            continue;
+        }
+        EXPECT_LE(t, S * first / kSamples + 1e-9);
+        EXPECT_GE(t, S * (first - 1) / kSamples - 1e-9);
+        EXPECT_EQ(firstSegmentExit(p + 2 * (hi - lo), x, S, lo, hi), 0.0);
+    }
+}
