@@ -20,6 +20,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace csc3d_bench
 {
@@ -94,6 +95,22 @@ namespace csc3d_bench
         return dir + "/city.yaml";
     }
 
+    /** The poses as states of \e space (allocated by it, within its bounds): free them with
+        space.freeState(). */
+    inline std::vector<ompl::base::State *> statesOf(const CSCStateSpace &space, const std::vector<Pose> &poses)
+    {
+        std::vector<ompl::base::State *> out;
+        for (const Pose &q : poses)
+        {
+            auto *st = space.allocState()->as<CSCStateSpace::StateType>();
+            st->setXYZ(q.x, q.y, q.z);
+            st->setHeading(q.heading);
+            st->setPitch(q.pitch);
+            space.enforceBounds(st);
+            out.push_back(st);
+        }
+        return out;
+    }
 }  // namespace csc3d_bench
 
 #endif

@@ -109,15 +109,7 @@ namespace
     public:
         BoxPairs(std::shared_ptr<CSCStateSpace> space, double minSep, double maxSep) : space_(std::move(space))
         {
-            for (const Pose &q : uniformPairs(23, kPairs, minSep, maxSep))
-            {
-                auto *st = space_->allocState()->as<CSCStateSpace::StateType>();
-                st->setXYZ(q.x, q.y, q.z);
-                st->setHeading(q.heading);
-                st->setPitch(q.pitch);
-                space_->enforceBounds(st);
-                states_.push_back(st);
-            }
+            states_ = statesOf(*space_, uniformPairs(23, kPairs, minSep, maxSep));
         }
         ~BoxPairs()
         {

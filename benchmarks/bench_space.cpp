@@ -19,6 +19,7 @@
 // The pairs are those of bench_solver: separation 4 rv to 2 km, pitch within +-60 degrees.
 #include "BenchCommon.h"
 #include "BenchDubins.h"
+#include "BenchProblems.h"
 
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
@@ -43,15 +44,7 @@ namespace
         {
             space_->setBounds(Eigen::Vector3d::Constant(-4000.0), Eigen::Vector3d::Constant(4000.0));
             space_->setup();
-            for (const Pose &q : poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0))
-            {
-                auto *st = space_->allocState()->as<CSCStateSpace::StateType>();
-                st->setXYZ(q.x, q.y, q.z);
-                st->setHeading(q.heading);
-                st->setPitch(q.pitch);
-                space_->enforceBounds(st);
-                states_.push_back(st);
-            }
+            states_ = statesOf(*space_, poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
             out_ = space_->allocState();
         }
         ~SpacePairs()
