@@ -29,6 +29,7 @@ function(csc3d_benchmark name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} ${CSC3D_BENCH_OMPL} benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  target_compile_definitions(${name} PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
 endfunction()
 
 # --- the solver beside OMPL's DubinsStateSpace ---------------------------------------------
@@ -45,14 +46,10 @@ if(TARGET csc3d_ompl)
   if(TARGET csc3d_world)
     csc3d_benchmark(bench_ompl_planners csc3d::ompl csc3d::world csc3d::core)
     csc3d_benchmark(bench_planning csc3d::ompl csc3d::world csc3d::core)
-    foreach(b bench_ompl_planners bench_planning)
-      target_compile_definitions(${b} PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
-    endforeach()
   endif()
 endif()
 
 # --- whole missions and their scaling --------------------------------------------------------
 if(TARGET csc3d_mission)
   csc3d_benchmark(bench_mission csc3d::mission csc3d::world csc3d::core)
-  target_compile_definitions(bench_mission PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
 endif()
