@@ -351,9 +351,11 @@ namespace csc3d::cli
                "  --radii R1,R2            radius R1 for the first arc and R2 for the second\n"
                "\n"
                "Output:\n"
-               "  --samples N              also give N >= 2 evenly spaced points x,y,z,tx,ty,tz\n"
-               "                           along the shortest valid path (CSV after the table,\n"
-               "                           or \"samples\" in the JSON)\n"
+               "  --samples N              also give N evenly spaced points x,y,z,tx,ty,tz along\n"
+               "                           the shortest valid path, 2 <= N <= " +
+               std::to_string(maxSamples) +
+               " (CSV after\n"
+               "                           the table, or \"samples\" in the JSON)\n"
                "  --json                   print one JSON object instead of the table\n"
                "  -h, --help               show this help and exit\n"
                "\n"

@@ -5,6 +5,8 @@
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
 
+#include "Limits.h"
+
 #include <array>
 #include <cstddef>
 #include <map>
@@ -89,9 +91,6 @@ namespace csc3d::cli
     /** \brief Parses a sample count: a plain decimal integer N >= 2 (at most maxSamples).
         \throws ArgumentError naming \e argument otherwise. */
     std::size_t parseSampleCount(const std::string &text, const std::string &argument);
-
-    /** \brief The largest sample count accepted by --samples. */
-    constexpr std::size_t maxSamples = 1000000;
 
     /** \brief The parsed and validated arguments of "csc3d solve". */
     struct SolveArguments

@@ -3,11 +3,14 @@
 
 #include "Arguments.h"
 #include "Json.h"
+#include "Limits.h"
 
 #include "csc3d/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -105,7 +108,7 @@ namespace csc3d::cli
         /** The number of option \e name when given (else \e value unchanged), checked by
             \e ok; \e rule says what is wrong otherwise. */
         template <typename Ok>
-        void numberOption(const OptionWords &words, const char *name, double &value, Ok ok, const char *rule)
+        void numberOption(const OptionWords &words, const char *name, double &value, Ok ok, const std::string &rule)
         {
             const auto it = words.values.find(name);
             if (it == words.values.end())
@@ -113,6 +116,21 @@ namespace csc3d::cli
             value = parseNumber(it->second, it->first);
             if (!ok(value))
                 throw ArgumentError(name, rule);
+        }
+
+        /** \e value in the shortest form printf's %g gives. */
+        std::string shortNumber(double value)
+        {
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", value);
+            return text;
+        }
+
+        /** \e value rounded up to two significant digits. */
+        double roundUpTwoDigits(double value)
+        {
+            const double unit = std::pow(10.0, std::floor(std::log10(value)) - 1.0);
+            return std::ceil(value / unit * (1.0 - 1e-12)) * unit;
         }
 
         /** The seed of --seed: an integer from 1 to 999999999. */
@@ -171,8 +189,12 @@ namespace csc3d::cli
             numberOption(words, "--spacing", result.spacing, [](double v) { return v > 0.0; }, "must be positive");
             numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v > 0.0; },
                          "must be positive (seconds)");
+            numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v <= maxTimeLimit; },
+                         "must be at most " + shortNumber(maxTimeLimit) + " (seconds per planner run)");
             numberOption(words, "--max-scale", result.maxScale, [](double v) { return v >= 1.0; },
                          "must be at least 1 (1: no wider turn)");
+            numberOption(words, "--max-scale", result.maxScale, [](double v) { return v <= maxMaxScale; },
+                         "must be at most " + shortNumber(maxMaxScale));
             if (auto it = words.values.find("--seed"); it != words.values.end())
                 result.seed = parseSeed(it->second);
             if (auto it = words.values.find("--planner"); it != words.values.end())
@@ -183,6 +205,20 @@ namespace csc3d::cli
             }
         }
     }  // namespace
+
+    void checkSpacing(double spacing, double length)
+    {
+        const double samples = length / spacing;
+        if (!(samples > static_cast<double>(maxSamples)))
+            return;
+        double least = roundUpTwoDigits(length / static_cast<double>(maxSamples));
+        while (length / least > static_cast<double>(maxSamples))
+            least = std::nextafter(least, HUGE_VAL);
+        char text[256];
+        std::snprintf(text, sizeof text, "%g samples over %.1f m, at most %zu; use a spacing of at least %g m",
+                      samples, length, maxSamples, least);
+        throw ArgumentError("--spacing " + shortNumber(spacing), text);
+    }
 
     PlanArguments parsePlanArguments(const std::vector<std::string> &args)
     {
@@ -224,13 +260,13 @@ namespace csc3d::cli
              "\n"
              "Fallbacks:\n"
              "  --max-scale K        largest turn-radius scale tried (default "
-          << d.maxScale
-          << "; 1: none)\n"
+          << d.maxScale << "; 1: none; at most " << maxMaxScale
+          << ")\n"
              "  --planner NAME       the sampling planner (default "
           << d.planner << ")\n                       one of: " << planners
           << "\n"
              "  --time-limit S       seconds per planner run (default "
-          << d.plannerTimeLimit
+          << d.plannerTimeLimit << "; at most " << maxTimeLimit
           << ")\n"
              "  --no-planner         stop after the wider turn\n"
              "  --seed N             seed of the planner's random numbers (default 1)\n"
@@ -239,7 +275,10 @@ namespace csc3d::cli
              "  --json               print one JSON object instead of the tables\n"
              "  --csv FILE           write points s,x,y,z,tx,ty,tz,segment,piece along the\n"
              "                       path to FILE\n"
-             "  --spacing M          spacing of those points in m (default 1)\n"
+             "  --spacing M          spacing of those points in m (default 1); refused when\n"
+             "                       the planned length / M exceeds "
+          << maxSamples
+          << "\n"
              "  --plot FILE.png      draw the mission with gnuplot: a 3D view, a top and a\n"
              "                       side view; with --compare the fixed-radius path beside\n"
              "  -h, --help           show this help and exit\n"
@@ -316,11 +355,12 @@ namespace csc3d::cli
         // Fail before planning when an output cannot be made.
         if (arguments.plot && findGnuplot().empty())
             throw ArgumentError("--plot", gnuplotInstallHint());
-        std::ofstream csv;
         if (arguments.csv)
         {
-            csv.open(*arguments.csv);
-            if (!csv)
+            // The file itself is opened after planning, once its size is known to be bounded.
+            std::error_code ec;
+            const std::filesystem::path parent = std::filesystem::absolute(*arguments.csv, ec).parent_path();
+            if (ec || !std::filesystem::is_directory(parent, ec) || std::filesystem::is_directory(*arguments.csv, ec))
                 throw ArgumentError("--csv", "cannot write '" + *arguments.csv + "'");
         }
 
@@ -335,6 +375,15 @@ namespace csc3d::cli
             MissionPlannerOptions f = options;
             f.radii = RadiusModel::Kind::Fixed;
             fixedReport = MissionPlanner(mission, f).plan(mission);
+        }
+
+        std::ofstream csv;
+        if (arguments.csv)
+        {
+            checkSpacing(arguments.spacing, report.totalLength);
+            csv.open(*arguments.csv);
+            if (!csv)
+                throw ArgumentError("--csv", "cannot write '" + *arguments.csv + "'");
         }
 
         if (arguments.json)

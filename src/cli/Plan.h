@@ -54,8 +54,15 @@ namespace csc3d::cli
         after '='.
         \throws ArgumentError naming the argument at fault: no mission file or more than one,
         unknown option, missing value, repeated option, --fixed-radius with --compare, a bad
-        number, an unknown planner. */
+        number, a --time-limit above maxTimeLimit, a --max-scale above maxMaxScale, an unknown
+        planner. */
     PlanArguments parsePlanArguments(const std::vector<std::string> &args);
+
+    /** \brief Checks that the CSV points of --spacing \e spacing over \e length metres of
+        planned path are at most maxSamples (length / spacing).
+        \throws ArgumentError naming "--spacing" and its value, with the number of points, the
+        bound and the least spacing that keeps within it. */
+    void checkSpacing(double spacing, double length);
 
     /** \brief The usage text of "csc3d plan". */
     std::string planUsage();

@@ -1,11 +1,13 @@
 // Unit tests of the csc3d command-line parser (src/cli/Arguments.h).
 
 #include "Arguments.h"
+#include "Plan.h"
 
 #include <gtest/gtest.h>
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -288,4 +290,59 @@ TEST(CliParse, MessagesSayWhy)
     EXPECT_TRUE(lowerContains(message, "missing")) << message;
     ASSERT_EQ(faultOf(withBase({"--fixed-radius", "1", "--radii", "1,2"}), &message), "--fixed-radius");
     EXPECT_NE(message.find("--radii"), std::string::npos) << message;
+}
+
+// The CSV points of --spacing are bounded like --samples: length / spacing at most maxSamples,
+// and the refusal names the least spacing that keeps within the bound.
+TEST(CliLimits, SpacingAgainstThePlannedLength)
+{
+    using csc3d::cli::checkSpacing;
+    using csc3d::cli::maxSamples;
+    const double length = 1234.5;
+    EXPECT_NO_THROW(checkSpacing(1.0, length));
+    EXPECT_NO_THROW(checkSpacing(1.0 / 1024.0, static_cast<double>(maxSamples) / 1024.0));  // at the bound
+    EXPECT_THROW(checkSpacing(1.0 / 1024.0, static_cast<double>(maxSamples + 1) / 1024.0), ArgumentError);
+    EXPECT_NO_THROW(checkSpacing(0.0013, length));  // the least spacing the refusal below names
+    EXPECT_NO_THROW(checkSpacing(1e-9, 0.0));       // nothing planned: no points
+    try
+    {
+        checkSpacing(1e-9, length);
+        ADD_FAILURE() << "accepted a spacing of 1e-9 over " << length << " m";
+    }
+    catch (const ArgumentError &e)
+    {
+        EXPECT_EQ(e.argument(), "--spacing 1e-09");
+        EXPECT_EQ(e.message(), "1.2345e+12 samples over 1234.5 m, at most 1000000; use a spacing of at least 0.0013 m");
+    }
+    EXPECT_THROW(checkSpacing(0.0012, length), ArgumentError);
+    EXPECT_THROW(checkSpacing(5e-324, length), ArgumentError);
+}
+
+// --time-limit and --max-scale have upper bounds; the bounds themselves are accepted.
+TEST(CliLimits, PlanOptionBounds)
+{
+    using csc3d::cli::parsePlanArguments;
+    const auto bound = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", v);
+        return std::string(text);
+    };
+    EXPECT_EQ(parsePlanArguments({"m.yaml", "--time-limit", bound(csc3d::cli::maxTimeLimit)}).timeLimit,
+              csc3d::cli::maxTimeLimit);
+    EXPECT_EQ(parsePlanArguments({"m.yaml", "--max-scale", bound(csc3d::cli::maxMaxScale)}).maxScale,
+              csc3d::cli::maxMaxScale);
+    for (const char *option : {"--time-limit", "--max-scale"})
+        for (const char *value : {"1e6", "1e300"})
+        {
+            try
+            {
+                (void)parsePlanArguments({"m.yaml", option, value});
+                ADD_FAILURE() << "accepted " << option << " " << value;
+            }
+            catch (const ArgumentError &e)
+            {
+                EXPECT_EQ(e.argument(), option);
+                EXPECT_NE(e.message().find("at most"), std::string::npos) << e.message();
+            }
+        }
 }

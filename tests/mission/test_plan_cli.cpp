@@ -235,3 +235,59 @@ TEST(PlanCli, PlotWritesAPicture)
     EXPECT_EQ(bytes.substr(1, 3), "PNG");
     std::remove(png.c_str());
 }
+
+// An option above its bound is refused with exit status 2 and one line naming it and the bound,
+// and no output file is made; for --spacing the bound is on the points it gives over the
+// planned length, so the refusal comes after planning but before the file is opened.
+TEST(PlanCli, OptionsAboveTheirBoundsWriteNothing)
+{
+    struct Case
+    {
+        std::vector<std::string> options;
+        const char *says;
+    };
+    for (const Case &c : {Case{{"--spacing", "1e-9"}, "csc3d: --spacing 1e-09: "},
+                          Case{{"--spacing", "5e-324"}, "csc3d: --spacing "},
+                          Case{{"--time-limit", "1e6"}, "csc3d: --time-limit: must be at most 3600"},
+                          Case{{"--max-scale", "1e300"}, "csc3d: --max-scale: must be at most 10"}})
+    {
+        const std::string csv = tempName(".csv");
+        std::vector<std::string> args{shipped("a_free_space.yaml"), "--csv", csv};
+        args.insert(args.end(), c.options.begin(), c.options.end());
+        const CliRun r = plan(args);
+        EXPECT_EQ(r.status, 2) << c.says;
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err.rfind(c.says, 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(std::ifstream(csv).good()) << csv << " was written for " << c.options[0];
+        std::remove(csv.c_str());
+    }
+    const std::string csv = tempName(".csv");
+    const CliRun r = plan({shipped("a_free_space.yaml"), "--csv", csv, "--spacing", "1e-9"});
+    EXPECT_TRUE(contains(r.err, "samples over ")) << r.err;
+    EXPECT_TRUE(contains(r.err, " m, at most 1000000; use a spacing of at least ")) << r.err;
+    const CliRun unwritable = plan({shipped("a_free_space.yaml"), "--csv", "/nonexistent/dir/p.csv"});
+    EXPECT_EQ(unwritable.status, 2);
+    EXPECT_TRUE(contains(unwritable.err, "--csv: cannot write")) << unwritable.err;
+}
+
+// A mission of 20,000 waypoints in free space plans and writes its CSV: the waypoint bound is
+// well above it.
+TEST(PlanCli, TwentyThousandWaypointsPlan)
+{
+    const std::string mission = tempName(".yaml");
+    {
+        std::ofstream f(mission);
+        f << "vehicle: {airspeed: 15, load_factor: 1.2002}\nwaypoints:\n";
+        for (int i = 0; i < 20000; ++i)
+            f << "  - {name: W" << i + 1 << ", position: [" << 200 * (i % 100) << ", " << 300 * (i / 100)
+              << ", 100], heading: " << ((i / 100) % 2 == 0 ? 90 : 270) << "}\n";
+    }
+    const std::string csv = tempName(".csv");
+    const CliRun r = plan({mission, "--no-planner", "--csv", csv, "--spacing", "50"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "waypoints: 20000 (19999 segments)")) << r.out.substr(0, 400);
+    EXPECT_TRUE(std::ifstream(csv).good());
+    std::remove(csv.c_str());
+    std::remove(mission.c_str());
+}

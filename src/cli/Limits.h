@@ -1,0 +1,24 @@
+#ifndef CSC3D_CLI_LIMITS_H
+#define CSC3D_CLI_LIMITS_H
+
+#include <cstddef>
+
+// The bounds of the options of "csc3d solve" and "csc3d plan" that size the work or the
+// output. A value above its bound is refused (exit status 2, one line naming the option and the
+// bound) before any output file is opened. docs/guarantees.md lists them.
+namespace csc3d::cli
+{
+    /** \brief The most points along a path that one run writes: the largest --samples of
+        "csc3d solve", and the largest number of points that the --spacing of "csc3d plan"
+        may give over the planned length (length / spacing). */
+    constexpr std::size_t maxSamples = 1000000;
+
+    /** \brief The largest --time-limit of "csc3d plan", in seconds per planner run. */
+    constexpr double maxTimeLimit = 3600.0;
+
+    /** \brief The largest --max-scale of "csc3d plan": the wider-turn scan over k from 1 in
+        steps of 0.05 then takes at most 180 steps per segment. */
+    constexpr double maxMaxScale = 10.0;
+}  // namespace csc3d::cli
+
+#endif
