@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -67,9 +68,54 @@ namespace csc3d
             return d[n][m];
         }
 
+        /** True when \e text is well-formed UTF-8 (no overlong forms, surrogates or code points
+            above U+10FFFF). */
+        bool validUtf8(const std::string &text)
+        {
+            std::size_t i = 0;
+            const std::size_t n = text.size();
+            while (i < n)
+            {
+                const unsigned char c = static_cast<unsigned char>(text[i]);
+                std::size_t extra = 0;
+                unsigned long code = 0;
+                if (c < 0x80)
+                {
+                    ++i;
+                    continue;
+                }
+                if (c >= 0xC2 && c <= 0xDF)
+                    extra = 1, code = c & 0x1Fu;
+                else if (c >= 0xE0 && c <= 0xEF)
+                    extra = 2, code = c & 0x0Fu;
+                else if (c >= 0xF0 && c <= 0xF4)
+                    extra = 3, code = c & 0x07u;
+                else
+                    return false;
+                if (i + extra >= n)
+                    return false;
+                for (std::size_t k = 1; k <= extra; ++k)
+                {
+                    const unsigned char d = static_cast<unsigned char>(text[i + k]);
+                    if ((d & 0xC0u) != 0x80u)
+                        return false;
+                    code = (code << 6) | (d & 0x3Fu);
+                }
+                if ((extra == 2 && (code < 0x800 || (code >= 0xD800 && code <= 0xDFFF))) ||
+                    (extra == 3 && (code < 0x10000 || code > 0x10FFFF)))
+                    return false;
+                i += extra + 1;
+            }
+            return true;
+        }
+
         /** The known key closest to \e key, if it is close enough to be a misspelling. */
         std::string closest(const std::string &key, const std::vector<std::string> &known)
         {
+            // Known keys are short words: a long key is no misspelling of one.
+            constexpr std::size_t longestMisspelling = 64;
+            if (key.size() > longestMisspelling)
+                return {};
             std::string best;
             int bestDistance = 1 << 30;
             for (const std::string &k : known)
@@ -205,7 +251,33 @@ namespace csc3d
                 const YAML::Node n = require(map, "name", context);
                 if (!n.IsScalar() || n.Scalar().empty())
                     fail(n, context + ": field 'name' must be a non-empty name");
+                if (n.Scalar().size() > MissionLimits::maxNameBytes)
+                    fail(n, context + ": field 'name' is " + std::to_string(n.Scalar().size()) + " bytes long, at most " +
+                                std::to_string(MissionLimits::maxNameBytes));
+                if (!validUtf8(n.Scalar()))
+                    fail(n, context + ": field 'name' is not UTF-8 text");
                 return n.Scalar();
+            }
+
+            /** Records the name \e nm of the entry at \e nameNode in \e seen (name -> line);
+                a name seen before fails, naming the line of both. */
+            void once(std::map<std::string, int> &seen, const std::string &nm, const YAML::Node &nameNode,
+                      const std::string &context, const char *what) const
+            {
+                const YAML::Mark m = nameNode.Mark();
+                const int line = m.is_null() ? 0 : m.line + 1;
+                const auto [it, inserted] = seen.emplace(nm, line);
+                if (!inserted)
+                    fail(nameNode, context + ": duplicate " + what + " name, also at line " + std::to_string(it->second));
+            }
+
+            /** Fails at the key \e key of \e map when \e count (of \e what) exceeds \e most. */
+            void atMost(const YAML::Node &map, const std::string &key, std::size_t count, std::size_t most,
+                        const std::string &context, const std::string &what) const
+            {
+                if (count > most)
+                    fail(keyNode(map, key),
+                         context + ": " + std::to_string(count) + " " + what + ", at most " + std::to_string(most));
             }
 
             /** "building 'tower-a'" when the entry has a usable name, else "building #3". */
@@ -214,7 +286,8 @@ namespace csc3d
                 if (e.IsMap())
                 {
                     const YAML::Node n = e["name"];
-                    if (n.IsDefined() && n.IsScalar() && !n.Scalar().empty())
+                    if (n.IsDefined() && n.IsScalar() && !n.Scalar().empty() &&
+                        n.Scalar().size() <= MissionLimits::maxNameBytes && validUtf8(n.Scalar()))
                         return kind + " '" + n.Scalar() + "'";
                 }
                 return kind + " #" + std::to_string(index + 1);
@@ -261,7 +334,7 @@ namespace csc3d
                 }
             }
 
-            void world(const YAML::Node &n, Mission &m, std::set<std::string> &names) const
+            void world(const YAML::Node &n, Mission &m) const
             {
                 const std::string ctx = "world";
                 checkMap(n, ctx, {"bounds", "min_altitude", "safety_margin", "buildings", "cylinders"});
@@ -286,14 +359,18 @@ namespace csc3d
                     m.safetyMargin = nonNegative(margin, "safety_margin", ctx);
 
                 const std::vector<YAML::Node> buildings = list(n["buildings"], "world buildings");
+                const std::vector<YAML::Node> cylinders = list(n["cylinders"], "world cylinders");
+                atMost(n, "buildings", buildings.size(), MissionLimits::maxObstacles, "world buildings", "obstacles");
+                atMost(n, "cylinders", buildings.size() + cylinders.size(), MissionLimits::maxObstacles,
+                       "world cylinders", "obstacles (buildings and cylinders together)");
+                std::map<std::string, int> names;
                 for (std::size_t i = 0; i < buildings.size(); ++i)
                 {
                     const YAML::Node &e = buildings[i];
                     const std::string c = entryName(e, "building", i);
                     checkMap(e, c, {"name", "center", "side", "height"});
                     const std::string nm = name(e, c);
-                    if (!names.insert(nm).second)
-                        fail(e["name"], c + ": duplicate obstacle name");
+                    once(names, nm, e["name"], c, "obstacle");
                     const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
                     const double side = positive(require(e, "side", c), "side", c);
                     const double height = positive(require(e, "height", c), "height", c);
@@ -306,15 +383,13 @@ namespace csc3d
                         fail(e, err.what());  // e.g. side / sqrt(2) + margin overflows
                     }
                 }
-                const std::vector<YAML::Node> cylinders = list(n["cylinders"], "world cylinders");
                 for (std::size_t i = 0; i < cylinders.size(); ++i)
                 {
                     const YAML::Node &e = cylinders[i];
                     const std::string c = entryName(e, "cylinder", i);
                     checkMap(e, c, {"name", "center", "radius", "height"});
                     const std::string nm = name(e, c);
-                    if (!names.insert(nm).second)
-                        fail(e["name"], c + ": duplicate obstacle name");
+                    once(names, nm, e["name"], c, "obstacle");
                     const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
                     const double radius = positive(require(e, "radius", c), "radius", c);
                     const double height = positive(require(e, "height", c), "height", c);
@@ -329,7 +404,8 @@ namespace csc3d
                 if (items.size() < 2)
                     fail(keyNode(root, "waypoints"),
                          "waypoints: a mission needs at least two waypoints, got " + std::to_string(items.size()));
-                std::set<std::string> names;
+                atMost(root, "waypoints", items.size(), MissionLimits::maxWaypoints, "waypoints", "waypoints");
+                std::map<std::string, int> names;
                 for (std::size_t i = 0; i < items.size(); ++i)
                 {
                     const YAML::Node &e = items[i];
@@ -338,8 +414,7 @@ namespace csc3d
                     Waypoint w;
                     w.name = name(e, c);
                     w.line = e.Mark().is_null() ? 0 : e.Mark().line + 1;
-                    if (!names.insert(w.name).second)
-                        fail(e["name"], c + ": duplicate waypoint name");
+                    once(names, w.name, e["name"], c, "waypoint");
                     const YAML::Node pn = require(e, "position", c);
                     const Eigen::Vector3d p = vector<3>(pn, "position", c, "[x, y, z]");
                     const YAML::Node hn = e["heading"], pin = e["pitch"], dn = e["direction"];
@@ -396,10 +471,9 @@ namespace csc3d
                     throw MissionError(file_, 0, 0, "the mission is empty");
                 checkMap(root, "mission", {"vehicle", "world", "waypoints"}, true);
                 vehicle(require(root, "vehicle", "mission"), m);
-                std::set<std::string> names;
                 const YAML::Node w = root["world"];
                 if (w.IsDefined() && !w.IsNull())
-                    world(w, m, names);
+                    world(w, m);
                 waypoints(root, m);
                 return m;
             }
@@ -422,6 +496,10 @@ namespace csc3d
 
     Mission Mission::parse(const std::string &yaml, const std::string &sourceName)
     {
+        if (yaml.size() > MissionLimits::maxFileBytes)
+            throw MissionError(sourceName, 0, 0,
+                               "the mission is " + std::to_string(yaml.size()) + " bytes long, at most " +
+                                   std::to_string(MissionLimits::maxFileBytes));
         YAML::Node root;
         try
         {
@@ -441,9 +519,14 @@ namespace csc3d
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw MissionError(path, 0, 0, "cannot open the mission file");
-        std::ostringstream s;
-        s << in.rdbuf();
-        return parse(s.str(), path);
+        // Read at most one byte more than the bound, so that a larger file is refused unread.
+        std::string text;
+        char chunk[1 << 16];
+        while (text.size() <= MissionLimits::maxFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+            text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (in.bad())
+            throw MissionError(path, 0, 0, "cannot read the mission file");
+        return parse(text, path);
     }
 
     const Waypoint *Mission::findWaypoint(const std::string &name) const

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 using namespace csc3d;
 
@@ -254,4 +256,100 @@ TEST(Mission, ObstacleNames)
                                            kTwoWaypoints);
     EXPECT_EQ(twice.line(), 5) << twice.what();
     EXPECT_TRUE(contains(twice.what(), "duplicate obstacle name")) << twice.what();
+}
+
+// Names are data: any UTF-8 text from one byte to MissionLimits::maxNameBytes, shown as
+// written; an empty one, a longer one or one that is not UTF-8 is refused at its line.
+TEST(Mission, NameLengthAndEncoding)
+{
+    const auto withWaypointName = [](const std::string &name) {
+        return kHead + "waypoints:\n  - {name: \"" + name + "\", position: [0, 0, 100], heading: 90}\n"
+                                                           "  - {name: W2, position: [600, 400, 300], heading: 0}\n";
+    };
+    const std::string longest(MissionLimits::maxNameBytes, 'w');
+    EXPECT_EQ(Mission::parse(withWaypointName(longest)).waypoints[0].name, longest);
+    const std::string greek = "\xCE\xB1\xCE\xB2\xCE\xB3 \xE2\x9C\x88 \xF0\x9F\x9B\xA9";  // "αβγ ✈ 🛩"
+    EXPECT_EQ(Mission::parse(withWaypointName(greek)).waypoints[0].name, greek);
+
+    const MissionError tooLong = errorOfText(withWaypointName(std::string(10000, 'w')));
+    EXPECT_EQ(tooLong.line(), 3) << tooLong.what();
+    EXPECT_TRUE(contains(tooLong.what(), "waypoint #1: field 'name' is 10000 bytes long, at most 4096"))
+        << tooLong.what();
+    const MissionError oneOver = errorOfText(withWaypointName(std::string(MissionLimits::maxNameBytes + 1, 'w')));
+    EXPECT_EQ(oneOver.line(), 3) << oneOver.what();
+
+    const MissionError empty = errorOfText(withWaypointName(""));
+    EXPECT_EQ(empty.line(), 3) << empty.what();
+    EXPECT_TRUE(contains(empty.what(), "inline.yaml:3:")) << empty.what();
+    EXPECT_TRUE(contains(empty.what(), "non-empty name")) << empty.what();
+
+    for (const std::string bad : {"\xFF", "a\xC3", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80"})
+    {
+        const MissionError e = errorOfText(kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n"
+                                                   "  - {name: " + bad + ", position: [600, 400, 300], heading: 0}\n");
+        EXPECT_EQ(e.line(), 4) << e.what();
+        EXPECT_TRUE(contains(e.what(), "waypoint #2: field 'name' is not UTF-8 text")) << e.what();
+    }
+}
+
+// A name given twice is refused at its second line, naming the first.
+TEST(Mission, RepeatedNamesNameBothLines)
+{
+    const MissionError obstacles = errorOfText(kHead + "world:\n  buildings:\n"
+                                                       "    - {name: tower, center: [300, 0], side: 4, height: 2}\n"
+                                                       "  cylinders:\n"
+                                                       "    - {name: tower, center: [400, 0], radius: 4, height: 2}\n" +
+                                               kTwoWaypoints);
+    EXPECT_EQ(obstacles.line(), 6) << obstacles.what();
+    EXPECT_TRUE(contains(obstacles.what(), "cylinder 'tower': duplicate obstacle name, also at line 4"))
+        << obstacles.what();
+    const MissionError waypoints =
+        errorOfText(kHead + "waypoints:\n  - {name: W1, position: [0, 0, 100], heading: 90}\n"
+                            "  - {name: W2, position: [600, 400, 300], heading: 0}\n"
+                            "  - {name: W1, position: [0, 900, 100], heading: 90}\n");
+    EXPECT_EQ(waypoints.line(), 5) << waypoints.what();
+    EXPECT_TRUE(contains(waypoints.what(), "waypoint 'W1': duplicate waypoint name, also at line 3"))
+        << waypoints.what();
+    // A waypoint may share the name of an obstacle: they are told apart by where they stand.
+    EXPECT_NO_THROW(Mission::parse(kHead + "world:\n  buildings:\n"
+                                           "    - {name: W1, center: [300, -300], side: 4, height: 2}\n" +
+                                   kTwoWaypoints));
+}
+
+// The counts that memory grows with are bounded, and so is the file; each bound itself is
+// accepted (the waypoints and obstacles here are checked for their count before their fields).
+TEST(Mission, CountsAndSizeAreBounded)
+{
+    const auto items = [](std::size_t n) {
+        std::string s = "[";
+        for (std::size_t i = 0; i < n; ++i)
+            s += i == 0 ? "0" : ",0";
+        return s + "]";
+    };
+    const MissionError waypoints = errorOfText(kHead + "waypoints: " + items(MissionLimits::maxWaypoints + 1) + "\n");
+    EXPECT_EQ(waypoints.line(), 2) << waypoints.message();
+    EXPECT_EQ(waypoints.message(), "waypoints: 100001 waypoints, at most 100000");
+    const MissionError atBound = errorOfText(kHead + "waypoints: " + items(MissionLimits::maxWaypoints) + "\n");
+    EXPECT_TRUE(contains(atBound.message(), "waypoint #1: must be a map")) << atBound.message();
+
+    const MissionError buildings =
+        errorOfText(kHead + "world:\n  buildings: " + items(MissionLimits::maxObstacles + 1) + "\n" + kTwoWaypoints);
+    EXPECT_EQ(buildings.line(), 3) << buildings.message();
+    EXPECT_EQ(buildings.message(), "world buildings: 100001 obstacles, at most 100000");
+    const MissionError together = errorOfText(kHead + "world:\n  buildings: " + items(60000) +
+                                              "\n  cylinders: " + items(40001) + "\n" + kTwoWaypoints);
+    EXPECT_EQ(together.line(), 4) << together.message();
+    EXPECT_TRUE(contains(together.message(), "world cylinders: 100001 obstacles (buildings and cylinders together), at most 100000"))
+        << together.message();
+
+    const MissionError big = errorOfText(std::string(MissionLimits::maxFileBytes + 1, '#'));
+    EXPECT_TRUE(contains(big.message(), "bytes long, at most 67108864")) << big.message();
+    const std::string file = (std::filesystem::temp_directory_path() / "csc3d_big_mission.yaml").string();
+    {
+        std::ofstream(file) << "#";
+    }
+    std::filesystem::resize_file(file, MissionLimits::maxFileBytes + 4096);  // sparse: nothing written
+    const MissionError bigFile = errorOf(file);
+    EXPECT_TRUE(contains(bigFile.message(), "at most 67108864")) << bigFile.message();
+    std::filesystem::remove(file);
 }

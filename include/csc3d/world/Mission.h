@@ -5,6 +5,7 @@
 #include "csc3d/Vehicle.h"
 #include "csc3d/world/World.h"
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,22 @@ namespace csc3d
         int line_;
         int column_;
         std::string message_;
+    };
+
+    /** \brief The bounds of a mission file, each refused above it with the file and line
+        (docs/guarantees.md lists them). Memory and planning time grow with the counts: a
+        mission of maxWaypoints waypoints in free space, or of maxObstacles buildings, plans in
+        tens of seconds and about 0.6 GB. */
+    struct MissionLimits
+    {
+        /** \brief The largest mission file, in bytes. */
+        static constexpr std::size_t maxFileBytes = std::size_t{64} << 20;
+        /** \brief The most waypoints of a mission. */
+        static constexpr std::size_t maxWaypoints = 100000;
+        /** \brief The most obstacles (buildings and cylinders together) of a mission. */
+        static constexpr std::size_t maxObstacles = 100000;
+        /** \brief The longest name of a waypoint or an obstacle, in bytes (of UTF-8). */
+        static constexpr std::size_t maxNameBytes = 4096;
     };
 
     /** \brief One named waypoint of a mission. */
@@ -70,7 +87,11 @@ namespace csc3d
         top-level keys are allowed (other tools may add sections) unless they look like a
         misspelt known one; inside the known maps every key must be known. Rejected, with
         the file, the line and the field or name at fault: malformed YAML, unknown or
-        misspelt keys (with a "did you mean" hint), duplicate keys or names, missing fields,
+        misspelt keys (with a "did you mean" hint), duplicate keys, a name given twice (with
+        the line of both), a name that is empty, not UTF-8 or longer than
+        MissionLimits::maxNameBytes, more than MissionLimits::maxWaypoints waypoints or
+        MissionLimits::maxObstacles obstacles, a file larger than MissionLimits::maxFileBytes,
+        missing fields,
         values that are not numbers, non-positive sizes, negative margins or altitudes, an
         invalid vehicle, and a waypoint inside an obstacle, below the floor or outside the
         bounds. */
