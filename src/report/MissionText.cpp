@@ -199,9 +199,24 @@ namespace csc3d
             case PathProblem::Kind::TooSteep:
                 return "climbs or dives at " + number(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
             case PathProblem::Kind::Hits:
-                return "hits " +
-                       (world ? world->hitName(problem.hit, problem.obstacle) : std::string(hitKindName(problem.hit))) +
-                       " at s = " + metres(problem.at);
+                // The world's limits are a kind of hit, not a name: an obstacle may be called
+                // "ground", so only obstacles are "hit".
+                switch (problem.hit)
+                {
+                    case HitKind::Ground:
+                        return "goes below the ground at s = " + metres(problem.at);
+                    case HitKind::MinAltitude:
+                        return "goes below the minimum altitude at s = " + metres(problem.at);
+                    case HitKind::Bounds:
+                        return "leaves the world bounds at s = " + metres(problem.at);
+                    case HitKind::Obstacle:
+                        return "hits " + (world ? world->hitName(problem.hit, problem.obstacle)
+                                                : std::string(hitKindName(problem.hit))) +
+                               " at s = " + metres(problem.at);
+                    default:
+                        break;
+                }
+                return std::string(hitKindName(problem.hit)) + " at s = " + metres(problem.at);
             case PathProblem::Kind::None:
                 break;
         }

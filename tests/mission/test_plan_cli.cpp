@@ -291,3 +291,60 @@ TEST(PlanCli, TwentyThousandWaypointsPlan)
     std::remove(csv.c_str());
     std::remove(mission.c_str());
 }
+
+// Names are data: an obstacle called "ground", "bounds" or "min_altitude" is reported as that
+// obstacle, in the text and in the JSON, and the world's own limits read otherwise; a UTF-8
+// name is shown as written.
+TEST(PlanCli, ObstaclesNamedLikeTheLimitsAreObstacles)
+{
+    const std::string waypointName = "B \xE2\x9C\x88 \xC3\xBC";  // "B ✈ ü"
+    for (const std::string name : {"ground", "bounds", "min_altitude"})
+    {
+        const std::string world = "vehicle: {airspeed: 15, load_factor: 1.2002}\n"
+                                  "world:\n"
+                                  "  min_altitude: 20\n"
+                                  "  bounds: {min: [-900, -900, 0], max: [900, 900, 900]}\n"
+                                  "  buildings:\n"
+                                  "    - {name: " + name + ", center: [450, 300], side: 80, height: 300}\n";
+        const std::string inside = tempName(".yaml");
+        std::ofstream(inside) << world
+                              << "waypoints:\n  - {name: A, position: [450, 300, 100], heading: 0}\n"
+                                 "  - {name: B, position: [600, 0, 100], heading: 0}\n";
+        const CliRun refused = plan({inside});
+        EXPECT_EQ(refused.status, 2) << name;
+        EXPECT_TRUE(contains(refused.err, inside + ":8:")) << refused.err;
+        EXPECT_TRUE(contains(refused.err, "is inside building '" + name + "'")) << refused.err;
+        EXPECT_FALSE(contains(refused.err, "below") || contains(refused.err, "outside")) << refused.err;
+        std::remove(inside.c_str());
+
+        // A -> "B ✈ ü" dives below the minimum altitude whatever it does; "B ✈ ü" -> C meets the
+        // building first.
+        const std::string mission = tempName(".yaml");
+        std::ofstream(mission) << world
+                               << "waypoints:\n  - {name: A, position: [0, 0, 30], heading: 0, pitch: -60}\n"
+                                  "  - {name: \"" + waypointName + "\", position: [600, 0, 100], heading: 0}\n"
+                                  "  - {name: C, position: [300, 600, 100], heading: 0}\n";
+        const CliRun j = plan({mission, "--no-planner", "--max-scale", "1", "--json"});
+        EXPECT_EQ(j.status, 3) << j.err;
+        const json o = json::parse(j.out);
+        const json &dive = o["segments"][0], &blocked = o["segments"][1];
+        EXPECT_EQ(dive["to"], waypointName);
+        EXPECT_EQ(blocked["from"], waypointName);
+        ASSERT_FALSE(dive["attempts"].empty());
+        ASSERT_FALSE(blocked["attempts"].empty());
+        for (const json &a : dive["attempts"])
+        {
+            EXPECT_TRUE(contains(a.get<std::string>(), "goes below the minimum altitude at s = ")) << a;
+            EXPECT_FALSE(contains(a.get<std::string>(), name)) << a;
+        }
+        const std::string first = blocked["attempts"][0].get<std::string>();
+        EXPECT_TRUE(contains(first, "hits " + name + " at s = ")) << first;
+        EXPECT_FALSE(contains(first, "below") || contains(first, "leaves")) << first;
+        const CliRun t = plan({mission, "--no-planner", "--max-scale", "1"});
+        EXPECT_EQ(t.status, 3);
+        EXPECT_TRUE(contains(t.out, "hits " + name + " at s = ")) << t.out;
+        EXPECT_TRUE(contains(t.out, "goes below the minimum altitude at s = ")) << t.out;
+        EXPECT_TRUE(contains(t.out, waypointName)) << t.out;
+        std::remove(mission.c_str());
+    }
+}
