@@ -235,3 +235,116 @@ TEST(PlanCli, PlotWritesAPicture)
     EXPECT_EQ(bytes.substr(1, 3), "PNG");
     std::remove(png.c_str());
 }
+
+// An option above its bound is refused with exit status 2 and one line naming it and the bound,
+// and no output file is made; for --spacing the bound is on the points it gives over the
+// planned length, so the refusal comes after planning but before the file is opened.
+TEST(PlanCli, OptionsAboveTheirBoundsWriteNothing)
+{
+    struct Case
+    {
+        std::vector<std::string> options;
+        const char *says;
+    };
+    for (const Case &c : {Case{{"--spacing", "1e-9"}, "csc3d: --spacing 1e-09: "},
+                          Case{{"--spacing", "5e-324"}, "csc3d: --spacing "},
+                          Case{{"--time-limit", "1e6"}, "csc3d: --time-limit: must be at most 3600"},
+                          Case{{"--max-scale", "1e300"}, "csc3d: --max-scale: must be at most 10"}})
+    {
+        const std::string csv = tempName(".csv");
+        std::vector<std::string> args{shipped("a_free_space.yaml"), "--csv", csv};
+        args.insert(args.end(), c.options.begin(), c.options.end());
+        const CliRun r = plan(args);
+        EXPECT_EQ(r.status, 2) << c.says;
+        EXPECT_EQ(r.out, "");
+        EXPECT_EQ(r.err.rfind(c.says, 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(std::ifstream(csv).good()) << csv << " was written for " << c.options[0];
+        std::remove(csv.c_str());
+    }
+    const std::string csv = tempName(".csv");
+    const CliRun r = plan({shipped("a_free_space.yaml"), "--csv", csv, "--spacing", "1e-9"});
+    EXPECT_TRUE(contains(r.err, "samples over ")) << r.err;
+    EXPECT_TRUE(contains(r.err, " m, at most 1000000; use a spacing of at least ")) << r.err;
+    const CliRun unwritable = plan({shipped("a_free_space.yaml"), "--csv", "/nonexistent/dir/p.csv"});
+    EXPECT_EQ(unwritable.status, 2);
+    EXPECT_TRUE(contains(unwritable.err, "--csv: cannot write")) << unwritable.err;
+}
+
+// A mission of 20,000 waypoints in free space plans and writes its CSV: the waypoint bound is
+// well above it.
+TEST(PlanCli, TwentyThousandWaypointsPlan)
+{
+    const std::string mission = tempName(".yaml");
+    {
+        std::ofstream f(mission);
+        f << "vehicle: {airspeed: 15, load_factor: 1.2002}\nwaypoints:\n";
+        for (int i = 0; i < 20000; ++i)
+            f << "  - {name: W" << i + 1 << ", position: [" << 200 * (i % 100) << ", " << 300 * (i / 100)
+              << ", 100], heading: " << ((i / 100) % 2 == 0 ? 90 : 270) << "}\n";
+    }
+    const std::string csv = tempName(".csv");
+    const CliRun r = plan({mission, "--no-planner", "--csv", csv, "--spacing", "50"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "waypoints: 20000 (19999 segments)")) << r.out.substr(0, 400);
+    EXPECT_TRUE(std::ifstream(csv).good());
+    std::remove(csv.c_str());
+    std::remove(mission.c_str());
+}
+
+// Names are data: an obstacle called "ground", "bounds" or "min_altitude" is reported as that
+// obstacle, in the text and in the JSON, and the world's own limits read otherwise; a UTF-8
+// name is shown as written.
+TEST(PlanCli, ObstaclesNamedLikeTheLimitsAreObstacles)
+{
+    const std::string waypointName = "B \xE2\x9C\x88 \xC3\xBC";  // "B ✈ ü"
+    for (const std::string name : {"ground", "bounds", "min_altitude"})
+    {
+        const std::string world = "vehicle: {airspeed: 15, load_factor: 1.2002}\n"
+                                  "world:\n"
+                                  "  min_altitude: 20\n"
+                                  "  bounds: {min: [-900, -900, 0], max: [900, 900, 900]}\n"
+                                  "  buildings:\n"
+                                  "    - {name: " + name + ", center: [450, 300], side: 80, height: 300}\n";
+        const std::string inside = tempName(".yaml");
+        std::ofstream(inside) << world
+                              << "waypoints:\n  - {name: A, position: [450, 300, 100], heading: 0}\n"
+                                 "  - {name: B, position: [600, 0, 100], heading: 0}\n";
+        const CliRun refused = plan({inside});
+        EXPECT_EQ(refused.status, 2) << name;
+        EXPECT_TRUE(contains(refused.err, inside + ":8:")) << refused.err;
+        EXPECT_TRUE(contains(refused.err, "is inside building '" + name + "'")) << refused.err;
+        EXPECT_FALSE(contains(refused.err, "below") || contains(refused.err, "outside")) << refused.err;
+        std::remove(inside.c_str());
+
+        // A -> "B ✈ ü" dives below the minimum altitude whatever it does; "B ✈ ü" -> C meets the
+        // building first.
+        const std::string mission = tempName(".yaml");
+        std::ofstream(mission) << world
+                               << "waypoints:\n  - {name: A, position: [0, 0, 30], heading: 0, pitch: -60}\n"
+                                  "  - {name: \"" + waypointName + "\", position: [600, 0, 100], heading: 0}\n"
+                                  "  - {name: C, position: [300, 600, 100], heading: 0}\n";
+        const CliRun j = plan({mission, "--no-planner", "--max-scale", "1", "--json"});
+        EXPECT_EQ(j.status, 3) << j.err;
+        const json o = json::parse(j.out);
+        const json &dive = o["segments"][0], &blocked = o["segments"][1];
+        EXPECT_EQ(dive["to"], waypointName);
+        EXPECT_EQ(blocked["from"], waypointName);
+        ASSERT_FALSE(dive["attempts"].empty());
+        ASSERT_FALSE(blocked["attempts"].empty());
+        for (const json &a : dive["attempts"])
+        {
+            EXPECT_TRUE(contains(a.get<std::string>(), "goes below the minimum altitude at s = ")) << a;
+            EXPECT_FALSE(contains(a.get<std::string>(), name)) << a;
+        }
+        const std::string first = blocked["attempts"][0].get<std::string>();
+        EXPECT_TRUE(contains(first, "hits " + name + " at s = ")) << first;
+        EXPECT_FALSE(contains(first, "below") || contains(first, "leaves")) << first;
+        const CliRun t = plan({mission, "--no-planner", "--max-scale", "1"});
+        EXPECT_EQ(t.status, 3);
+        EXPECT_TRUE(contains(t.out, "hits " + name + " at s = ")) << t.out;
+        EXPECT_TRUE(contains(t.out, "goes below the minimum altitude at s = ")) << t.out;
+        EXPECT_TRUE(contains(t.out, waypointName)) << t.out;
+        std::remove(mission.c_str());
+    }
+}
