@@ -1,5 +1,7 @@
 #include "csc3d/CSCSolver.h"
 
+#include "csc3d/Units.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -9,7 +11,6 @@ namespace csc3d
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
 
         /** The in-plane unit vector perpendicular to v, toward the centre, for the plane through
             v of least tilt: used where the arc's plane is undefined (theta = 0 or pi exactly). */
@@ -144,8 +145,8 @@ namespace csc3d
         double lengthOf(const Problem &pb, const Evaluation &ev, const Eigen::Vector3d &x)
         {
             const double th1 = std::atan2(ev.a1.sn, ev.a1.c), th2 = std::atan2(ev.a2.sn, ev.a2.c);
-            return ev.a1.r * (pb.s1 > 0 ? th1 : 2.0 * kPi - th1) + ev.X.dot(x) +
-                   ev.a2.r * (pb.s2 > 0 ? th2 : 2.0 * kPi - th2);
+            return ev.a1.r * (pb.s1 > 0 ? th1 : 2.0 * pi - th1) + ev.X.dot(x) +
+                   ev.a2.r * (pb.s2 > 0 ? th2 : 2.0 * pi - th2);
         }
 
         struct Root
@@ -349,7 +350,7 @@ namespace csc3d
         {
             static const std::array<Eigen::Vector3d, kSphereStarts> dirs = [] {
                 std::array<Eigen::Vector3d, kSphereStarts> d;
-                const double golden = kPi * (3.0 - std::sqrt(5.0));
+                const double golden = pi * (3.0 - std::sqrt(5.0));
                 for (int i = 0; i < kSphereStarts; ++i)
                 {
                     const double z = 1.0 - (2.0 * i + 1.0) / kSphereStarts;
@@ -370,7 +371,7 @@ namespace csc3d
             static const double radius = [] {
                 const auto &dirs = sphereDirections();
                 constexpr int fine = 20000;
-                const double golden = kPi * (3.0 - std::sqrt(5.0));
+                const double golden = pi * (3.0 - std::sqrt(5.0));
                 double worst = 1.0;
                 for (int i = 0; i < fine; ++i)
                 {
@@ -409,7 +410,7 @@ namespace csc3d
             climbs (docs/method.md section 11), and r(psi) grows with psi. */
         double leastRadius(const RadiusModel &model, int arc, double psiLow)
         {
-            const double sigma = psiLow > 0.0 ? std::sin(std::min(psiLow, 0.5 * kPi)) : 0.0;
+            const double sigma = psiLow > 0.0 ? std::sin(std::min(psiLow, 0.5 * pi)) : 0.0;
             return model.radius(arc, sigma, nullptr);
         }
 
@@ -420,7 +421,7 @@ namespace csc3d
             thetaHigh (both in [0, pi]), in sense \e s: short arcs turn theta, long arcs 2 pi - theta. */
         double leastTurn(double s, double thetaLow, double thetaHigh)
         {
-            return s > 0 ? std::max(0.0, thetaLow) : 2.0 * kPi - std::min(kPi, thetaHigh);
+            return s > 0 ? std::max(0.0, thetaLow) : 2.0 * pi - std::min(pi, thetaHigh);
         }
         /** What every path of one variant must do, from the pair alone: its arcs' least radii
             and least turns, and the least turn of both together. */
@@ -435,7 +436,7 @@ namespace csc3d
             const double d = D.norm();
             // x lies within beta of unit(D): |D - S x| is at most the two chords, 4 rmax
             const double rmax = model.maxRadius();
-            const double beta = d > 4.0 * rmax ? std::asin(4.0 * rmax / d) : kPi;
+            const double beta = d > 4.0 * rmax ? std::asin(4.0 * rmax / d) : pi;
             auto angle = [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
                 return std::atan2(a.cross(b).norm(), a.dot(b));
             };
@@ -571,13 +572,13 @@ namespace csc3d
         path.arc1.centre = start.position + s1 * a1.r * a1.e;
         path.arc1.radial = -s1 * a1.e;
         path.arc1.startTangent = v1;
-        path.arc1.angle = s1 > 0 ? path.theta1 : 2.0 * kPi - path.theta1;
+        path.arc1.angle = s1 > 0 ? path.theta1 : 2.0 * pi - path.theta1;
         // second arc: centre pf - s2 r2 e2, starting radial s2 (c2 e2 - sn2 v2), tangent x
         path.arc2.radius = a2.r;
         path.arc2.centre = goal.position - s2 * a2.r * a2.e;
         path.arc2.radial = s2 * (a2.c * a2.e - a2.sn * v2);
         path.arc2.startTangent = x;
-        path.arc2.angle = s2 > 0 ? path.theta2 : 2.0 * kPi - path.theta2;
+        path.arc2.angle = s2 > 0 ? path.theta2 : 2.0 * pi - path.theta2;
         // a short arc of zero angle has an undefined plane; a long one is a full loop in the
         // least-tilted plane through the tangent (see leastTiltPerpendicular)
         const double scale = std::max(1.0, pb.D.norm());
@@ -683,7 +684,7 @@ namespace csc3d
             const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
             if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
                 continue;
-            const double halfTurn = kPi - 0.6;
+            const double halfTurn = pi - 0.6;
             const double bound = boundFromTurns(d, turns.r1, turns.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
                                                 i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0);
             if ((best.converged && best.length <= bound) || cutoff <= bound)
