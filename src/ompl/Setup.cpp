@@ -3,14 +3,21 @@
 #include "csc3d/ompl/CSCPathLengthObjective.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
+#include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 
 #include <array>
+#include <stdexcept>
+#include <string>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -69,8 +76,31 @@ namespace csc3d
                    useExact<og::LazyRRT>(planner) || useExact<og::TRRT>(planner) || useExact<og::BiTRRT>(planner);
         }
 
+        const char *invalidPlannerReason(const ob::Planner &planner)
+        {
+            const ob::Planner *p = &planner;
+            // RRT# derives from RRTXstatic
+            if (dynamic_cast<const og::RRTXstatic *>(p) != nullptr)
+                return "its rewiring reuses a motion's validity for the reverse motion, so returned paths hold "
+                       "edges never checked in the direction flown";
+            if (dynamic_cast<const og::PDST *>(p) != nullptr)
+                return "its path edges are pieces of subdivided motions that are not themselves checked";
+            if (dynamic_cast<const og::LBTRRT *>(p) != nullptr || dynamic_cast<const og::LazyLBTRRT *>(p) != nullptr)
+                return "its lower-bound graph assumes a symmetric metric and aborts on an assertion";
+            if (const auto *star = dynamic_cast<const og::RRTstar *>(p))
+                if (!star->getDelayCC())
+                    return "with setDelayCC(false) it reuses a neighbour -> new motion's validity for the new -> "
+                           "neighbour rewiring; keep the default, delayed collision checking";
+            return nullptr;
+        }
+
         std::shared_ptr<CSCMotionValidator> configure(og::SimpleSetup &ss, const ob::PlannerPtr &planner)
         {
+            if (!planner)
+                throw std::invalid_argument("csc3d::ompl::configure: the planner is null");
+            if (const char *why = invalidPlannerReason(*planner))
+                throw std::invalid_argument("csc3d::ompl::configure: planner " + planner->getName() +
+                                            " is not valid in a CSC state space: " + why);
             ss.setPlanner(planner);
             auto mv = configure(ss, requiredMotionDirections(planner->getName()));
             installNearestNeighbors(planner);

@@ -34,6 +34,8 @@
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
@@ -114,7 +116,14 @@ namespace
             setState(goal.get(), kGoal[0], kGoal[1], kGoal[2], -180.0, 0.0);
             ss.setStartAndGoalStates(start, goal);
             auto planner = pc.make(ss.getSpaceInformation());
-            csc3d::ompl::configure(ss, planner);  // objective, validator, directions
+            // objective, validator, directions; the survey also runs planners configure() refuses
+            if (csc3d::ompl::invalidPlannerReason(*planner) == nullptr)
+                csc3d::ompl::configure(ss, planner);
+            else
+            {
+                ss.setPlanner(planner);
+                csc3d::ompl::configure(ss);
+            }
             directions = autoDirections ? csc3d::ompl::requiredMotionDirections(planner->getName())
                                         : MotionDirections::Forward;
             recorder = std::make_shared<RecordingMotionValidator>(ss.getSpaceInformation(), directions);
@@ -279,6 +288,47 @@ TEST(DirectionAudit, TreePlannersCheckTheDirectionTheyFly)
         const EdgeAudit a = revalidate(p, false);
         EXPECT_EQ(a.flownUnchecked, 0u) << pc.name;
         EXPECT_EQ(a.invalidForward, 0u) << pc.name;
+    }
+}
+
+// configure() refuses the planners the survey found invalid, naming the planner and the reason,
+// and leaves the setup as it was; it accepts the valid ones.
+TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
+{
+    auto space = variableSpace();
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    const auto si = ss.getSpaceInformation();
+    auto lazyStar = std::make_shared<og::RRTstar>(si);
+    lazyStar->setDelayCC(false);
+    const std::vector<std::pair<ob::PlannerPtr, std::string>> refused = {
+        {std::make_shared<og::RRTsharp>(si), "RRTsharp"},
+        {std::make_shared<og::RRTXstatic>(si), "RRTXstatic"},
+        {std::make_shared<og::PDST>(si), "PDST"},
+        {std::make_shared<og::LBTRRT>(si), "LBTRRT"},
+        {std::make_shared<og::LazyLBTRRT>(si), "LazyLBTRRT"},
+        {lazyStar, "RRTstar"}};
+    for (const auto &r : refused)
+    {
+        try
+        {
+            csc3d::ompl::configure(ss, r.first);
+            ADD_FAILURE() << r.second << " accepted";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("planner " + r.first->getName() + " is not valid"), std::string::npos) << what;
+            EXPECT_NE(what.find(csc3d::ompl::invalidPlannerReason(*r.first)), std::string::npos) << what;
+        }
+        EXPECT_FALSE(ss.getPlanner()) << r.second << ": the setup must be left as it was";
+    }
+    for (const ob::PlannerPtr &ok : {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)),
+                                     ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
+                                     ob::PlannerPtr(std::make_shared<og::PRMstar>(si))})
+    {
+        EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
+        EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
     }
 }
 

@@ -35,6 +35,13 @@ namespace csc3d
         std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
                                                       MotionDirections directions = MotionDirections::Forward);
 
+        /** \brief Why \e planner is not valid in a CSCStateSpace (docs/ompl.md, "Which planners
+            are valid"), or nullptr when it is: RRT#, RRTXstatic and PDST return paths with edges
+            never checked in the direction flown; RRT* with setDelayCC(false) reuses a reverse
+            motion's validity; LBTRRT and LazyLBTRRT abort on an assertion of their lower-bound
+            graph, which assumes a symmetric metric. */
+        const char *invalidPlannerReason(const ::ompl::base::Planner &planner);
+
         /** \brief Gives \e planner the exact NearestNeighborsCSC in place of OMPL's approximate
             default for a non-metric space, where the planner takes one and its elements carry
             their state: RRT, RRT* (and InformedRRT*, SORRT*), RRTConnect, LazyRRT, TRRT, BiTRRT.
@@ -45,7 +52,9 @@ namespace csc3d
 
         /** \brief Sets \e planner on \e ss, configures \e ss with the motion directions that
             planner needs (requiredMotionDirections(planner->getName())) and installs the exact
-            nearest neighbours where the planner takes them (installNearestNeighbors()). */
+            nearest neighbours where the planner takes them (installNearestNeighbors()).
+            \throws std::invalid_argument, before changing \e ss, for a planner that is not valid
+            in this space (invalidPlannerReason()), naming the planner and the reason. */
         std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
                                                       const ::ompl::base::PlannerPtr &planner);
     }  // namespace ompl
