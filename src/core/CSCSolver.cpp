@@ -423,36 +423,59 @@ namespace csc3d
         {
             return s > 0 ? std::max(0.0, thetaLow) : 2.0 * pi - std::min(pi, thetaHigh);
         }
-        /** What every path of one variant must do, from the pair alone: its arcs' least radii
-            and least turns, and the least turn of both together. */
-        struct TurnBounds
+        /** What the pair alone says of every path between it (docs/method.md section 11),
+            whatever the variant: the straight direction lies within beta of unit(D); the angles
+            alpha_i between v_i and D; the least radius of each arc; the angle between v1 and v2. */
+        struct PairBounds
         {
-            double r1, r2, phi1, phi2, together;
+            double d, beta, alpha1, alpha2, r1, r2, between;
         };
 
-        TurnBounds turnBounds(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
-                              const Eigen::Vector3d &v2, CSCVariant variant)
+        PairBounds pairBounds(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
+                              const Eigen::Vector3d &v2)
         {
-            const double d = D.norm();
+            PairBounds p;
+            p.d = D.norm();
             // x lies within beta of unit(D): |D - S x| is at most the two chords, 4 rmax
             const double rmax = model.maxRadius();
-            const double beta = d > 4.0 * rmax ? std::asin(4.0 * rmax / d) : pi;
+            p.beta = p.d > 4.0 * rmax ? std::asin(4.0 * rmax / p.d) : pi;
             auto angle = [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
                 return std::atan2(a.cross(b).norm(), a.dot(b));
             };
-            const double alpha1 = d > 0.0 ? angle(v1, D) : 0.0, alpha2 = d > 0.0 ? angle(v2, D) : 0.0;
+            p.alpha1 = p.d > 0.0 ? angle(v1, D) : 0.0;
+            p.alpha2 = p.d > 0.0 ? angle(v2, D) : 0.0;
+            // each arc's plane holds its end tangent and x, which climbs at least steepness(D) - beta
+            const double climb = p.d > 0.0 ? steepness(D / p.d) - p.beta : 0.0;
+            p.r1 = leastRadius(model, 0, std::max(steepness(v1), climb));
+            p.r2 = leastRadius(model, 1, std::max(steepness(v2), climb));
+            p.between = angle(v1, v2);
+            return p;
+        }
+
+        /** What every path of one variant must do: its arcs' least turns, and the least turn of
+            both together. */
+        struct TurnBounds
+        {
+            double phi1, phi2, together;
+        };
+
+        TurnBounds turnBounds(const PairBounds &p, CSCVariant variant)
+        {
             const double s1 = static_cast<double>(firstArcSense(variant));
             const double s2 = static_cast<double>(secondArcSense(variant));
-            // each arc's plane holds its end tangent and x, which climbs at least steepness(D) - beta
-            const double climb = d > 0.0 ? steepness(D / d) - beta : 0.0;
-            TurnBounds b;
-            b.r1 = leastRadius(model, 0, std::max(steepness(v1), climb));
-            b.r2 = leastRadius(model, 1, std::max(steepness(v2), climb));
-            b.phi1 = leastTurn(s1, alpha1 - beta, alpha1 + beta);
-            b.phi2 = leastTurn(s2, alpha2 - beta, alpha2 + beta);
+            TurnBounds t;
+            t.phi1 = leastTurn(s1, p.alpha1 - p.beta, p.alpha1 + p.beta);
+            t.phi2 = leastTurn(s2, p.alpha2 - p.beta, p.alpha2 + p.beta);
             // the short-short arcs turn v1 into v2 between them: theta1 + theta2 >= angle(v1, v2)
-            b.together = variant == CSCVariant::ShortShort ? angle(v1, v2) : 0.0;
-            return b;
+            t.together = variant == CSCVariant::ShortShort ? p.between : 0.0;
+            return t;
+        }
+
+        /** The lower bound on the length of every path of \e variant. */
+        double variantBound(const PairBounds &p, CSCVariant variant)
+        {
+            const TurnBounds t = turnBounds(p, variant);
+            return std::max(0.0, boundFromTurns(p.d, p.r1, p.r2, t.phi1, t.phi2, t.together));
         }
 
     }  // namespace
@@ -462,6 +485,18 @@ namespace csc3d
         X(x) = D - s1 C1(x) - s2 C2(x). */
     struct CSCSolver::PairScreen
     {
+        bool boundsReady{false};
+        PairBounds bounds;
+
+        const PairBounds &boundsFor(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
+                                    const Eigen::Vector3d &v2)
+        {
+            if (!boundsReady)
+                bounds = pairBounds(model, D, v1, v2);
+            boundsReady = true;
+            return bounds;
+        }
+
         bool ready{false};
         std::array<Eigen::Vector3d, kSphereStarts> x, c1, c2;
         std::array<double, kSphereStarts> theta1, theta2;
@@ -676,7 +711,8 @@ namespace csc3d
         // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, which
         // bounds its length from below (boundFromTurns): a root already shorter than that, or a
         // caller's cutoff below it, needs no seeds.
-        const TurnBounds turns = turnBounds(model_, D, v1, v2, variant);
+        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
+        const TurnBounds turns = turnBounds(pair, variant);
         const double a = d > 0.0 ? std::min(1.0, 4.0 * model_.maxRadius() / d) : 1.0;
         const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
         for (int i = 0; i < 2; ++i)
@@ -685,7 +721,7 @@ namespace csc3d
             if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
                 continue;
             const double halfTurn = pi - 0.6;
-            const double bound = boundFromTurns(d, turns.r1, turns.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
+            const double bound = boundFromTurns(d, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
                                                 i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0);
             if ((best.converged && best.length <= bound) || cutoff <= bound)
                 continue;
@@ -736,15 +772,18 @@ namespace csc3d
         const Eigen::Vector3d D = goal.position - start.position;
         if (!D.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite())
             return 0.0;
-        const TurnBounds b = turnBounds(model_, D, start.direction, goal.direction, variant);
-        return std::max(0.0, boundFromTurns(D.norm(), b.r1, b.r2, b.phi1, b.phi2, b.together));
+        return variantBound(pairBounds(model_, D, start.direction, goal.direction), variant);
     }
 
     double CSCSolver::lengthLowerBound(const Configuration &start, const Configuration &goal) const
     {
+        const Eigen::Vector3d D = goal.position - start.position;
+        if (!D.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite())
+            return 0.0;
+        const PairBounds p = pairBounds(model_, D, start.direction, goal.direction);
         double b = std::numeric_limits<double>::infinity();
         for (CSCVariant v : allVariants)
-            b = std::min(b, lengthLowerBound(start, goal, v));
+            b = std::min(b, variantBound(p, v));
         return b;
     }
 
@@ -757,13 +796,18 @@ namespace csc3d
                                      double bound) const
     {
         // the variants in increasing order of their lower bounds
+        PairScreen screen;
         std::array<std::pair<double, CSCVariant>, 4> order;
+        const Eigen::Vector3d D = goal.position - start.position;
+        const bool finiteInput = D.allFinite() && start.direction.allFinite() && goal.direction.allFinite();
         for (int i = 0; i < 4; ++i)
-            order[i] = {lengthLowerBound(start, goal, allVariants[i]), allVariants[i]};
+            order[i] = {finiteInput ? variantBound(screen.boundsFor(model_, D, start.direction, goal.direction),
+                                                   allVariants[i])
+                                    : 0.0,
+                        allVariants[i]};
         std::sort(order.begin(), order.end(),
                   [](const auto &a, const auto &b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
 
-        PairScreen screen;
         CSCPath best;  // the shortest accepted so far
         double bestLength = bound;
         bool found = false, refused = false, longerThanBound = false, cutoffUsed = false;
