@@ -250,14 +250,23 @@ namespace csc3d
 
         CSCConnection CSCStateSpace::connect(const ob::State *from, const ob::State *to) const
         {
+            bool beyond = false;
+            return connectWithin(from, to, std::numeric_limits<double>::infinity(), beyond);
+        }
+
+        CSCConnection CSCStateSpace::connectWithin(const ob::State *from, const ob::State *to, double bound,
+                                                   bool &beyond) const
+        {
+            beyond = false;
             const StateValues a = valuesOf(from), b = valuesOf(to);
             if (!allFinite(a) || !allFinite(b))
                 return CSCConnection{};
             PairCache &cache = PairCache::forThisThread();
             if (const CSCConnection *hit = cache.find(cacheKey_, a, b))
                 return *hit;
-            CSCConnection c = solvePair(from, to);
-            cache.insert(cacheKey_, a, b, c);
+            CSCConnection c = solvePair(from, to, bound, &beyond);
+            if (!beyond)  // a pair left beyond the bound is not its connection: not cached
+                cache.insert(cacheKey_, a, b, c);
             return c;
         }
 
@@ -288,19 +297,14 @@ namespace csc3d
 
         // ---------------------------------------------------------------- StateSpace interface
 
+        double CSCStateSpace::lengthOf(const CSCConnection &c) const
+        {
+            return c.kind == CSCConnection::Kind::NoPath ? noPathDistance() : c.length();
+        }
+
         double CSCStateSpace::distance(const ob::State *state1, const ob::State *state2) const
         {
-            const CSCConnection c = connect(state1, state2);
-            switch (c.kind)
-            {
-                case CSCConnection::Kind::Identical:
-                    return 0.0;
-                case CSCConnection::Kind::Path:
-                    return c.path.length();
-                case CSCConnection::Kind::NoPath:
-                    break;
-            }
-            return noPathDistance();
+            return lengthOf(connect(state1, state2));
         }
 
         double CSCStateSpace::distanceWithin(const ob::State *state1, const ob::State *state2, double bound) const
@@ -308,18 +312,9 @@ namespace csc3d
             // with no path the distance is noPathDistance(): a bound above it needs the exact answer
             if (!(bound <= noPathDistance()))
                 return distance(state1, state2);
-            const StateValues a = valuesOf(state1), b = valuesOf(state2);
-            if (!allFinite(a) || !allFinite(b))
-                return noPathDistance();
-            PairCache &cache = PairCache::forThisThread();
-            if (const CSCConnection *hit = cache.find(cacheKey_, a, b))
-                return hit->kind == CSCConnection::Kind::NoPath ? noPathDistance() : hit->length();
             bool beyond = false;
-            const CSCConnection c = solvePair(state1, state2, bound, &beyond);
-            if (beyond)
-                return bound;  // not cached: it is not the pair's connection
-            cache.insert(cacheKey_, a, b, c);
-            return c.kind == CSCConnection::Kind::NoPath ? noPathDistance() : c.length();
+            const CSCConnection c = connectWithin(state1, state2, bound, beyond);
+            return beyond ? bound : lengthOf(c);
         }
 
         void CSCStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const

@@ -350,6 +350,12 @@ namespace csc3d
 
         private:
             void invalidateCache();
+            /** connect() where only a connection shorter than \e bound matters: \e beyond is set
+                (and nothing cached) when the pair was found to have none. */
+            CSCConnection connectWithin(const ::ompl::base::State *from, const ::ompl::base::State *to, double bound,
+                                        bool &beyond) const;
+            /** What distance() reports for the connection \e c. */
+            double lengthOf(const CSCConnection &c) const;
             CSCConnection solvePair(const ::ompl::base::State *from, const ::ompl::base::State *to,
                                     double bound = std::numeric_limits<double>::infinity(),
                                     bool *beyondBound = nullptr) const;
