@@ -161,16 +161,9 @@ namespace
         const auto space = boxSpace(variable());
         const std::size_t n = static_cast<std::size_t>(state.range(0));
         const int k = static_cast<int>(state.range(1));
-        const std::vector<Pose> poses = uniformPairs(29, static_cast<int>(n / 2) + 128, 0.0, 1e9);
         std::vector<Motion> motions;
-        for (const Pose &q : poses)
-        {
-            auto *st = space->allocState()->as<CSCStateSpace::StateType>();
-            st->setXYZ(q.x, q.y, q.z);
-            st->setHeading(q.heading);
-            st->setPitch(q.pitch);
+        for (ob::State *st : statesOf(*space, uniformPairs(29, static_cast<int>(n / 2) + 128, 0.0, 1e9)))
             motions.push_back({st});
-        }
         std::size_t calls = 0;
         NN<Motion *> nn;
         nn.setDistanceFunction([&space, &calls](Motion *const &a, Motion *const &b) {
