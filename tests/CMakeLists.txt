@@ -1,11 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# csc3d_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary, its tests registered with CTest.
+# The test main (TestMain.cpp): prints the run's seed (CSC3D_TEST_SEED, see TestSeed.h) and, in
+# binaries that draw with OMPL's generator, seeds it.
+add_library(csc3d_test_main STATIC TestMain.cpp)
+target_link_libraries(csc3d_test_main PUBLIC GTest::gtest)
+target_include_directories(csc3d_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(TARGET csc3d_ompl)
+  add_library(csc3d_test_main_ompl STATIC TestMain.cpp)
+  target_link_libraries(csc3d_test_main_ompl PUBLIC GTest::gtest csc3d::ompl)
+  target_include_directories(csc3d_test_main_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(csc3d_test_main_ompl PRIVATE CSC3D_TEST_OMPL)
+endif()
+
+# csc3d_add_test(NAME [OMPL] SOURCES... LIBS ...): one GoogleTest binary, its tests registered with
+# CTest; OMPL: its tests draw with OMPL's generator, which the main seeds.
 function(csc3d_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "OMPL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(T_OMPL)
+    set(main csc3d_test_main_ompl)
+  else()
+    set(main csc3d_test_main)
+  endif()
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ${main})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,5 +1,6 @@
 // Unit tests of the JSON building of the csc3d program (src/cli/Json.h).
 
+#include "TestSeed.h"
 #include "Arguments.h"
 #include "Json.h"
 
@@ -40,7 +41,7 @@ TEST(CliJson, NonFiniteNumbersAreNull)
 
 TEST(CliJson, NumbersRoundTripExactly)
 {
-    std::mt19937_64 rng(12345);
+    std::mt19937_64 rng(csc3d_test::seedFor(12345));
     std::uniform_real_distribution<double> u(-1e4, 1e4);
     for (int i = 0; i < 1000; ++i)
     {

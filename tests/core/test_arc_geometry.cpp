@@ -1,5 +1,6 @@
 // The closed-form arc geometry (csc3d/ArcGeometry.h) against dense sampling of random arcs and
 // random CSC paths.
+#include "TestSeed.h"
 #include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
@@ -48,7 +49,7 @@ namespace
 
 TEST(ArcGeometry, PointAndTangentAreTheArcsOwn)
 {
-    std::mt19937 rng(1);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(1)));
     for (int n = 0; n < 50; ++n)
     {
         const CircularArc a = randomArc(rng);
@@ -68,7 +69,7 @@ TEST(ArcGeometry, PointAndTangentAreTheArcsOwn)
 
 TEST(ArcGeometry, BoundingBoxHoldsEverySampleAndIsTouched)
 {
-    std::mt19937 rng(2);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(2)));
     for (int n = 0; n < 100; ++n)
     {
         const CircularArc a = randomArc(rng);
@@ -91,7 +92,7 @@ TEST(ArcGeometry, BoundingBoxHoldsEverySampleAndIsTouched)
 
 TEST(ArcGeometry, FirstCrossingIsTheFirstSampledCrossing)
 {
-    std::mt19937 rng(3);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(3)));
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int n = 0; n < 200; ++n)
     {
@@ -142,7 +143,7 @@ TEST(ArcGeometry, FirstCrossingIsTheFirstSampledCrossing)
 
 TEST(ArcGeometry, MaxAbsTangentZIsTheLargestSample)
 {
-    std::mt19937 rng(4);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(4)));
     for (int n = 0; n < 200; ++n)
     {
         const CircularArc a = randomArc(rng);
@@ -162,7 +163,7 @@ TEST(ArcGeometry, MaxAbsTangentZIsTheLargestSample)
 TEST(ArcGeometry, PathPitchAndBoxExitMatchSampling)
 {
     const CSCSolver solver(RadiusModel::planeDependent(Vehicle()));
-    std::mt19937 rng(5);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(5)));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     int checked = 0;
     for (int n = 0; n < 100; ++n)
@@ -218,7 +219,7 @@ TEST(ArcGeometry, SingleArcPathIsTheTailOfASecondArc)
 {
     const RadiusModel model = RadiusModel::planeDependent(Vehicle());
     const CSCSolver solver(model);
-    std::mt19937 rng(6);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(6)));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     int checked = 0;
     for (int n = 0; n < 100; ++n)
@@ -248,7 +249,7 @@ TEST(ArcGeometry, SingleArcPathIsTheTailOfASecondArc)
 
 TEST(ArcGeometry, SegmentExitIsTheFirstSampledExit)
 {
-    std::mt19937 rng(7);
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(csc3d_test::seedFor(7)));
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const Eigen::Vector3d lo(-100, -50, 0), hi(100, 50, 80);
     for (int n = 0; n < 200; ++n)

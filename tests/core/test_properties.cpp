@@ -2,6 +2,7 @@
 // continuous, keep each arc in its plane with that plane's radius, and have the length of its
 // parts. A second set checks, against the independent many-start search of ReferenceSolver.h,
 // that the solver never misses a shorter root of a variant.
+#include "TestSeed.h"
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "ReferenceSolver.h"
@@ -24,7 +25,7 @@ namespace
     // no root for it either.
     void propertiesOverRandomPairs(const RadiusModel &model, int pairs, std::uint64_t seed, double rv)
     {
-        std::mt19937_64 rng(seed);
+        std::mt19937_64 rng(csc3d_test::seedFor(seed));
         const CSCSolver solver(model);
         int failures = 0, refusedChecked = 0;
         for (int i = 0; i < pairs; ++i)
@@ -89,7 +90,7 @@ TEST(Properties, LengthMatchesFineSamplingOnAFewPairs)
     const Vehicle v;
     const RadiusModel m = RadiusModel::planeDependent(v);
     const CSCSolver solver(m);
-    std::mt19937_64 rng(6);
+    std::mt19937_64 rng(csc3d_test::seedFor(6));
     for (int i = 0; i < 50; ++i)
     {
         const auto pr = csc3d_test::randomPair(rng, 4.0 * v.rv() * 1.0001, 2500.0, kPitch60);
@@ -110,7 +111,7 @@ namespace
     void noShorterRoot(const RadiusModel &model, double minSep, double maxSep, int pairs, std::uint64_t seed,
                        int referenceStarts = 96)
     {
-        std::mt19937_64 rng(seed);
+        std::mt19937_64 rng(csc3d_test::seedFor(seed));
         const CSCSolver solver(model);
         int compared = 0, misses = 0;
         for (int i = 0; i < pairs; ++i)

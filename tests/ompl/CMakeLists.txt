@@ -3,12 +3,12 @@ if(NOT TARGET csc3d_ompl)
   return()
 endif()
 
-csc3d_add_test(test_ompl
+csc3d_add_test(test_ompl OMPL
   SOURCES test_state_space.cpp test_motion_validator.cpp test_nearest_neighbors.cpp
   LIBS csc3d::ompl)
 
 # Stock planners, 1 s each.
-csc3d_add_test(test_ompl_planners
+csc3d_add_test(test_ompl_planners OMPL
   SOURCES test_planners.cpp
   LIBS csc3d::ompl)
 

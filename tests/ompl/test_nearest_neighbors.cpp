@@ -2,6 +2,7 @@
 // compared with a brute force over all elements in the order (distance, insertion), on random
 // sets with close clusters, exact duplicates (ties) and pairs with no path (ties at the no-path
 // distance); and the lower bound it prunes with is checked against the distance itself.
+#include "TestSeed.h"
 #include "OmplTestUtil.h"
 
 #include "csc3d/ompl/NearestNeighborsCSC.h"
@@ -72,12 +73,12 @@ namespace
         std::shared_ptr<CSCStateSpace> space = variableSpace();
         // the brute force's own space: its pair cache is not the structure's
         std::shared_ptr<CSCStateSpace> reference = variableSpace();
-        std::mt19937_64 rng{kSeed};
+        std::mt19937_64 rng{csc3d_test::seedFor(kSeed)};
         std::vector<ob::State *> elements, queries;
 
         void SetUp() override
         {
-            std::cout << "seed " << kSeed << std::endl;
+            std::cout << "seed " << csc3d_test::seedFor(kSeed) << std::endl;
             space->setup();
             reference->setup();
             elements = randomStates(*space, rng, 400);

@@ -18,6 +18,7 @@
 //      sample comes within 0.03 m of would be a false alarm.
 //  The floor and the bounds: the brute force uses a slack of 1e-7 m, above the checker's 1e-9 m,
 //  so that a sample counted invalid is certainly invalid for the checker.
+#include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
 #include "csc3d/Units.h"
@@ -40,7 +41,7 @@ namespace
 
 TEST(RandomWorlds, ExactCheckAgreesWithDenseSampling)
 {
-    std::mt19937_64 rng(20240611);
+    std::mt19937_64 rng(csc3d_test::seedFor(20240611));
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     Tally tally;
     const int cases = 1500;
@@ -93,7 +94,7 @@ TEST(RandomWorlds, GrazingWithinOneCentimetre)
     //  - side, delta > 0, the cylinder on the outer side of the piece: the piece's ground
     //    projection (a segment, or part of an ellipse that lies on the centre side of its tangent
     //    line) stays at least delta from the disc, so that piece alone must be valid.
-    std::mt19937_64 rng(99);
+    std::mt19937_64 rng(csc3d_test::seedFor(99));
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     Tally tally;
     int mustHit = 0, mustMiss = 0, cases = 0;
@@ -176,7 +177,7 @@ TEST(RandomWorlds, GrazingWithinOneCentimetre)
 TEST(RandomWorlds, DegenerateArcs)
 {
     // zero-angle arcs, zero-length straights, full circles
-    std::mt19937_64 rng(3);
+    std::mt19937_64 rng(csc3d_test::seedFor(3));
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     Tally tally;
     for (int k = 0; k < 300; ++k)

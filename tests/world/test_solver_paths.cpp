@@ -1,6 +1,7 @@
 // The exact path check on paths from the core solver, sampled with the core's own
 // CSCPath::sample(): checks that the checker's view of the arcs and the straight segment is the
 // path the core means.
+#include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
@@ -17,7 +18,7 @@ using namespace csc3d_world_test;
 TEST(SolverPaths, GeometryMatchesTheCore)
 {
     const CSCSolver solver(RadiusModel::planeDependent(Vehicle()));
-    std::mt19937_64 rng(17);
+    std::mt19937_64 rng(csc3d_test::seedFor(17));
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     int checked = 0;
     for (int k = 0; k < 200; ++k)
@@ -49,7 +50,7 @@ TEST(SolverPaths, GeometryMatchesTheCore)
 TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
 {
     const CSCSolver solver(RadiusModel::planeDependent(Vehicle()));
-    std::mt19937_64 rng(23);
+    std::mt19937_64 rng(csc3d_test::seedFor(23));
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     Tally tally;
     int cases = 0;

@@ -1,5 +1,6 @@
 // Speed of the exact path check in a city of 500 (and 2000) buildings. Prints the time per CSC
 // path; asserts only a loose bound (the machine may be shared), in optimised builds.
+#include "TestSeed.h"
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
@@ -76,7 +77,7 @@ namespace
         property us_per_path_<buildings>. */
     TimedCity timeCity(int buildings, double extent, std::uint64_t seed)
     {
-        std::mt19937_64 rng(seed);
+        std::mt19937_64 rng(csc3d_test::seedFor(seed));
         TimedCity t;
         t.world = city(buildings, extent, rng);
         t.paths = paths(2000, extent, rng);
@@ -121,7 +122,7 @@ TEST(Speed, TwoThousandBuildings)
 
 TEST(Speed, PointQueries)
 {
-    std::mt19937_64 rng(3);
+    std::mt19937_64 rng(csc3d_test::seedFor(3));
     const World w = city(500, 1000, rng);
     std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
     std::vector<Eigen::Vector3d> pts;

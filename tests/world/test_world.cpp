@@ -1,4 +1,5 @@
 // The world model, point queries, the exact primitives and hand-built scenarios.
+#include "TestSeed.h"
 #include "WorldTestUtil.h"
 #include "csc3d/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
@@ -100,7 +101,7 @@ TEST(World, ContactToleranceTouchingCountsAsCollision)
 
 TEST(World, ClearanceMatchesBruteForceAndFCL)
 {
-    std::mt19937_64 rng(7);
+    std::mt19937_64 rng(csc3d_test::seedFor(7));
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
     World w;
     for (int i = 0; i < 300; ++i)
@@ -161,7 +162,7 @@ TEST(World, ClearanceMatchesBruteForceAndFCL)
 
 TEST(World, BroadPhaseCandidatesAreExactlyTheOverlappingBoxes)
 {
-    std::mt19937_64 rng(11);
+    std::mt19937_64 rng(csc3d_test::seedFor(11));
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
     World w;
     for (int i = 0; i < 2000; ++i)
@@ -402,7 +403,7 @@ TEST(Scenario, SegmentAndArcEntryPoints)
 TEST(Scenario, ManyObstaclesThroughTheBroadPhase)
 {
     // The broad phase must never lose a candidate: compare with a loop over all obstacles.
-    std::mt19937_64 rng(5);
+    std::mt19937_64 rng(csc3d_test::seedFor(5));
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
     World w;
     for (int i = 0; i < 2000; ++i)
@@ -463,7 +464,7 @@ TEST(World, ConcurrentQueriesOnAFreshWorld)
 {
     // The broad phase is built on the first query after obstacles are added; several threads
     // asking at once must all see the same, complete world.
-    std::mt19937_64 rng(8);
+    std::mt19937_64 rng(csc3d_test::seedFor(8));
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
     std::vector<CSCPath> paths;
     for (int k = 0; k < 200; ++k)

@@ -4,7 +4,7 @@ if(NOT TARGET csc3d_world_ompl)
   return()
 endif()
 
-csc3d_add_test(test_world_ompl
+csc3d_add_test(test_world_ompl OMPL
   SOURCES test_fcl_validity_checker.cpp
   LIBS csc3d::world_ompl)
 target_include_directories(test_world_ompl PRIVATE ${PROJECT_SOURCE_DIR}/tests/world)
