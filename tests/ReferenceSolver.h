@@ -51,13 +51,21 @@ namespace csc3d_test
         return e;
     }
 
-    /** Lengths of all the roots of one variant that a many-start search finds (S > 0, closure
-        below 1e-8 of the separation). */
-    inline std::vector<double> referenceRoots(const csc3d::RadiusModel &m, const csc3d::Configuration &a,
-                                              const csc3d::Configuration &b, csc3d::CSCVariant variant,
-                                              int nStarts = 96)
+    /** One root of a variant: its length and the direction x of its straight segment. */
+    struct ReferenceRoot
     {
-        std::vector<double> lengths;
+        double length;
+        Eigen::Vector3d x;
+    };
+
+    /** All the roots of one variant that a many-start search finds (S > 0, closure below 1e-8
+        of the separation), one per start that converges (a root may repeat). */
+    inline std::vector<ReferenceRoot> referenceRootsWithDirections(const csc3d::RadiusModel &m,
+                                                                    const csc3d::Configuration &a,
+                                                                    const csc3d::Configuration &b,
+                                                                    csc3d::CSCVariant variant, int nStarts = 96)
+    {
+        std::vector<ReferenceRoot> roots;
         using csc3d::pi;
         const double golden = pi * (3.0 - std::sqrt(5.0));
         const double scale = std::max(1.0, (b.position - a.position).norm());
@@ -104,8 +112,19 @@ namespace csc3d_test
             const Eigen::Vector3d xn = q.normalized();
             const double S = e.X.dot(xn);
             if (S > 1e-6 * scale && (e.X - S * xn).norm() < 1e-8 * scale && std::isfinite(e.length))
-                lengths.push_back(e.length);
+                roots.push_back({e.length, xn});
         }
+        return roots;
+    }
+
+    /** The lengths of referenceRootsWithDirections(). */
+    inline std::vector<double> referenceRoots(const csc3d::RadiusModel &m, const csc3d::Configuration &a,
+                                              const csc3d::Configuration &b, csc3d::CSCVariant variant,
+                                              int nStarts = 96)
+    {
+        std::vector<double> lengths;
+        for (const ReferenceRoot &r : referenceRootsWithDirections(m, a, b, variant, nStarts))
+            lengths.push_back(r.length);
         return lengths;
     }
 }  // namespace csc3d_test

@@ -75,7 +75,10 @@ namespace csc3d
             that only needs paths beating a bound). Variants are solved in the order of
             lengthLowerBound(), each only while its bound beats the shortest accepted path so
             far (or \e bound), and that length is the solver's cutoff for the variant's roots;
-            \e accept is asked of each solved path shorter than that. An empty \e accept
+            \e accept is asked of each root shorter than that, and when it refuses a variant's
+            shortest root the search goes on for the variant's longer roots (over the whole
+            sphere of directions, as for a close pair), so that the answer is the shortest
+            accepted root found, not only the shortest root if accepted. An empty \e accept
             accepts every path.
             When no variant qualifies the result is not ok and its status says why:
             CSCStatus::BeyondBound when no variant can be shorter than \e bound (no ok variant
@@ -107,7 +110,7 @@ namespace csc3d
     private:
         struct PairScreen;
         CSCPath solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
-                             PairScreen &screen, double cutoff) const;
+                             PairScreen &screen, double cutoff, const PathFilter *accept, bool *refused) const;
 
         RadiusModel model_;
         SolverOptions options_;

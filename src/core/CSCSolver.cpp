@@ -626,11 +626,11 @@ namespace csc3d
     CSCPath CSCSolver::solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const
     {
         PairScreen screen;
-        return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity());
+        return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity(), nullptr, nullptr);
     }
 
     CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
-                                    PairScreen &screen, double cutoff) const
+                                    PairScreen &screen, double cutoff, const PathFilter *accept, bool *refused) const
     {
         const double s1 = static_cast<double>(firstArcSense(variant));
         const double s2 = static_cast<double>(secondArcSense(variant));
@@ -672,8 +672,20 @@ namespace csc3d
         const Problem pb{&model_, D, v1, v2, s1, s2};
         const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12};
         const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3};
-        Root best;
-        bool anyReversed = false;
+        // The path of a root, its status from its closure and its straight segment.
+        auto pathOf = [&](const Root &r) {
+            CSCPath p = pathForDirection(start, goal, variant, r.x);
+            const bool allFinite = p.arc1.centre.allFinite() && p.arc2.centre.allFinite() &&
+                                   p.arc1.radial.allFinite() && p.arc2.radial.allFinite() &&
+                                   std::isfinite(p.straight) && std::isfinite(p.arc1.radius) &&
+                                   std::isfinite(p.arc2.radius);
+            p.status = allFinite && p.residual <= 10.0 * tol && p.straight > minStraight ? CSCStatus::Ok
+                                                                                           : CSCStatus::NotConverged;
+            return p;
+        };
+        Root best;  // the shortest root (accepted by the caller's filter, when there is one)
+        CSCPath bestPath;
+        bool anyReversed = false, anyRefused = false, anyBeyond = false, anyConverged = false;
         int totalIterations = 0;
         KnownRoots known;
         auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary) {
@@ -682,8 +694,28 @@ namespace csc3d
             anyReversed = anyReversed || (!r.converged && !(r.S > minStraight) && !known.near(r.x));
             if (r.converged)
                 known.add(r.x);
-            if (r.converged && r.length < best.length - 1e-9 * scale)
-                best = r;
+            anyConverged = anyConverged || r.converged;
+            if (!r.converged || !(r.length < best.length - 1e-9 * scale))
+                return;
+            if (accept != nullptr && *accept)
+            {
+                if (!(r.length < cutoff))
+                {
+                    anyBeyond = true;  // it cannot beat the caller's best: not asked
+                    return;
+                }
+                // a refused root does not end the search: a longer root of the variant may be
+                // accepted (the rest of a pitch-limited path from a point on its first arc is
+                // one), so it is no bound on the starts still to try
+                CSCPath p = pathOf(r);
+                if (!p.ok() || !(*accept)(p))
+                {
+                    anyRefused = anyRefused || p.ok();
+                    return;
+                }
+                bestPath = std::move(p);
+            }
+            best = r;
         };
         std::array<ScreenedStart, kMaxScreenedStarts> starts;
         // Screened starts, in increasing order of the lower bound on a root in their lattice
@@ -730,22 +762,23 @@ namespace csc3d
             for (int k = 0; k < n; ++k)
                 tryStart(seeds[k], false);
         }
-        if (!best.converged && !close)
+        if (!close && (!anyConverged || ((anyRefused || anyBeyond) && !best.converged)))
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
-            // turn): screen the whole sphere, as for a close pair
+            // turn), or the roots they found were refused or cannot beat the cutoff: screen the
+            // whole sphere, as for a close pair, for a shorter or another root. The cutoff
+            // prunes the screened starts, and the answer does not depend on it (a bounded
+            // distance is the distance, where that is below the bound).
             tryScreened();
         }
+        if (refused != nullptr)
+            *refused = anyRefused && !best.converged;
         if (!best.converged)
             return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
-        CSCPath p = pathForDirection(start, goal, variant, best.x);
+        CSCPath p = accept != nullptr && *accept ? std::move(bestPath) : pathOf(best);
         p.iterations = totalIterations;
-        const bool allFinite = p.arc1.centre.allFinite() && p.arc2.centre.allFinite() && p.arc1.radial.allFinite() &&
-                               p.arc2.radial.allFinite() && std::isfinite(p.straight) &&
-                               std::isfinite(p.arc1.radius) && std::isfinite(p.arc2.radius);
-        if (!allFinite)
+        if (!p.ok())
             return fail(CSCStatus::NotConverged);
-        p.status = p.residual <= 10.0 * tol && p.straight > minStraight ? CSCStatus::Ok : CSCStatus::NotConverged;
         return p;
     }
 
@@ -757,7 +790,7 @@ namespace csc3d
         for (CSCVariant v : allVariants)
         {
             CSCPath &p = sol.variants[static_cast<int>(v)];
-            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity());
+            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity(), nullptr, nullptr);
             if (p.ok() && p.length() < best)
             {
                 best = p.length();
@@ -820,7 +853,9 @@ namespace csc3d
             const CSCVariant v = order[next].second;
             // with a finite cutoff a variant that fails may still have roots beyond it
             cutoffUsed = cutoffUsed || std::isfinite(bestLength);
-            const CSCPath p = solveVariant(start, goal, v, screen, bestLength);
+            bool variantRefused = false;
+            const CSCPath p = solveVariant(start, goal, v, screen, bestLength, &accept, &variantRefused);
+            refused = refused || variantRefused;
             if (v == CSCVariant::ShortShort)
                 shortShort = p;
             if (!p.ok())
@@ -828,11 +863,6 @@ namespace csc3d
             if (!(p.length() < bestLength))
             {
                 longerThanBound = longerThanBound || !(p.length() < bound);
-                continue;
-            }
-            if (accept && !accept(p))
-            {
-                refused = true;
                 continue;
             }
             best = p;

@@ -1,13 +1,16 @@
 // Degenerate geometry (docs/method.md section 6) and hostile input: no NaN ever, and every path
 // reported ok is a valid path.
+#include "TestSeed.h"
 #include "PathProperties.h"
 #include "RandomPairs.h"
+#include "ReferenceSolver.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 
@@ -100,7 +103,7 @@ TEST_F(Fixture, VerticalPlanesUseRv)
 
 TEST_F(Fixture, LevelProblemsStayInTheHorizontalPlane)
 {
-    std::mt19937_64 rng(21);
+    std::mt19937_64 rng(csc3d_test::seedFor(21));
     for (int i = 0; i < 200; ++i)
     {
         auto pr = csc3d_test::randomPair(rng, 500, 2000, 0.0);
@@ -145,7 +148,7 @@ TEST_F(Fixture, StartEqualToGoal)
 
 TEST_F(Fixture, CloseAndSnappedPairsNeverGiveNaNOrBadPaths)
 {
-    std::mt19937_64 rng(22);
+    std::mt19937_64 rng(csc3d_test::seedFor(22));
     const Eigen::Vector3d axes[] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     std::uniform_int_distribution<int> pick(0, 5), mode(0, 5);
     int ok = 0;
@@ -215,7 +218,7 @@ TEST(Solver, ReportsWhyAVariantHasNoPath)
 TEST(Solver, SolveShortestAgreesWithTheFourVariants)
 {
     const Vehicle v;
-    std::mt19937_64 rng(31);
+    std::mt19937_64 rng(csc3d_test::seedFor(31));
     for (const RadiusModel &m : {RadiusModel::planeDependent(v), RadiusModel::fixed(v.rv())})
     {
         const CSCSolver s(m);
@@ -251,7 +254,7 @@ TEST(Solver, SolveShortestAgreesWithTheFourVariants)
 TEST_F(Fixture, LengthLowerBoundHoldsForEveryVariant)
 {
     const Vehicle &v = vehicle;
-    std::mt19937_64 rng(43);
+    std::mt19937_64 rng(csc3d_test::seedFor(43));
     for (const RadiusModel &m : {RadiusModel::planeDependent(v), RadiusModel::planeDependent(v, 1.7),
                                  RadiusModel::fixed(v.rv()), RadiusModel::given(v.rh(), v.rv())})
     {
@@ -281,22 +284,27 @@ TEST_F(Fixture, LengthLowerBoundHoldsForEveryVariant)
     }
 }
 
-// The filtered, bounded solveShortest returns what a brute force over the four variants returns:
-// the shortest ok variant the filter accepts, if it is shorter than the bound; and says why not.
+// The filtered, bounded solveShortest returns the shortest accepted root below the bound, and
+// says why there is none. Two oracles: the four variants' shortest roots (solve()): it is never
+// longer than the shortest of them that the filter accepts; and, on every fifth pair, every root
+// of every variant that an independent many-start search finds: when the filter refuses a
+// variant's shortest root, a longer root it accepts is found too (up to a rare miss).
 TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
 {
     const Vehicle &v = vehicle;
-    std::mt19937_64 rng(47);
-    const CSCSolver s(RadiusModel::planeDependent(v));
-    int refused = 0, beyond = 0, asked = 0;
+    std::mt19937_64 rng(csc3d_test::seedFor(47));
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    const CSCSolver s(model);
+    int refused = 0, beyond = 0, asked = 0, longerRootTaken = 0, referenced = 0, missed = 0;
     for (int i = 0; i < 1500; ++i)
     {
         const auto pr = csc3d_test::randomPair(rng, i % 2 ? 0.3 * v.rv() : 4 * v.rv(), 2000, 1.0);
         const CSCSolution all = s.solve(pr.first, pr.second);
         // a filter that refuses paths whose straight segment climbs (about half of them)
-        const auto accept = [&asked](const CSCPath &p) {
+        const auto passes = [](const Eigen::Vector3d &x) { return x.z() <= 0.0; };
+        const auto accept = [&asked, &passes](const CSCPath &p) {
             ++asked;
-            return p.direction.z() <= 0.0;
+            return passes(p.direction);
         };
         const double bound = i % 4 == 0 ? std::numeric_limits<double>::infinity()
                                         : (pr.second.position - pr.first.position).norm() + (i % 7) * 60.0;
@@ -307,32 +315,105 @@ TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
             if (p.ok() && p.length() < bound)
             {
                 anyOkBelow = true;
-                if (p.direction.z() <= 0.0 && (!want || p.length() < want->length()))
+                if (passes(p.direction) && (!want || p.length() < want->length()))
                     want = &p;
             }
-        if (want)
-        {
-            ASSERT_TRUE(got.ok()) << "pair " << i << ": " << statusName(got.status);
-            EXPECT_EQ(got.variant, want->variant) << "pair " << i;
-            EXPECT_NEAR(got.length(), want->length(), 1e-6) << "pair " << i;
-            continue;
-        }
-        ASSERT_FALSE(got.ok()) << "pair " << i;
-        if (anyOkBelow)
-        {
-            EXPECT_EQ(got.status, CSCStatus::Refused) << "pair " << i;
-            ++refused;
-        }
-        else if (std::isfinite(bound) && all.ok())
-        {
-            EXPECT_EQ(got.status, CSCStatus::BeyondBound) << "pair " << i;
-            ++beyond;
-        }
         EXPECT_EQ(got.start.position, pr.first.position);
+        if (got.ok())
+        {
+            EXPECT_TRUE(passes(got.direction)) << "pair " << i;
+            EXPECT_LT(got.length(), bound) << "pair " << i;
+            EXPECT_EQ(csc3d_test::checkPath(got, model), "") << "pair " << i;
+            if (want)
+                EXPECT_LE(got.length(), want->length() + 1e-6) << "pair " << i;
+            if (!want || got.length() < want->length() - 1e-6)
+                ++longerRootTaken;  // a root that is not its variant's shortest
+        }
+        else
+        {
+            ASSERT_EQ(want, nullptr) << "pair " << i << ": " << statusName(got.status);
+            if (anyOkBelow)
+            {
+                EXPECT_EQ(got.status, CSCStatus::Refused) << "pair " << i;
+                ++refused;
+            }
+            else if (std::isfinite(bound) && all.ok())
+            {
+                EXPECT_EQ(got.status, CSCStatus::BeyondBound) << "pair " << i;
+                ++beyond;
+            }
+        }
+        if (i % 5 != 0)
+            continue;
+        double refBest = std::numeric_limits<double>::infinity();
+        for (CSCVariant var : allVariants)
+            for (const auto &r : csc3d_test::referenceRootsWithDirections(model, pr.first, pr.second, var, 48))
+                if (passes(r.x) && r.length < bound)
+                    refBest = std::min(refBest, r.length);
+        if (!std::isfinite(refBest))
+            continue;
+        ++referenced;
+        if (!got.ok() || got.length() > refBest + 1e-6)
+            ++missed;
     }
     EXPECT_GT(refused, 10);
     EXPECT_GT(beyond, 10);
     EXPECT_GT(asked, 0);
+    EXPECT_GT(referenced, 50);
+    EXPECT_LE(missed, referenced / 50) << missed << " of " << referenced;
+    std::cout << "refused " << refused << ", beyond the bound " << beyond << ", a longer root taken "
+              << longerRootTaken << ", the reference's best missed on " << missed << " of " << referenced << "\n";
+}
+
+// When the filter refuses a variant's shortest root, the solver looks for its longer roots. The
+// rest of a path from a point on its first arc is a root from that point (of the path's variant,
+// but short-first where less than a half turn of a long first arc is left); a filter that refuses
+// every path of that variant shorter than it leaves the rest as the shortest accepted root.
+TEST_F(Fixture, SolveShortestFindsALongerRootWhenTheShortestIsRefused)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(53));
+    const RadiusModel model = RadiusModel::planeDependent(vehicle);
+    const CSCSolver s(model);
+    int checked = 0, missed = 0, longer = 0, shortestMissed = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const auto pr = csc3d_test::randomPair(rng, i % 2 ? 0.3 * vehicle.rv() : 4 * vehicle.rv(), 1500, 1.0);
+        const CSCPath p = s.solveShortest(pr.first, pr.second);
+        if (!p.ok() || p.arc1.length() < 1.0)
+            continue;
+        const double a = (0.2 + 0.6 * (i % 5) / 4.0) * p.arc1.length();  // a point on the first arc
+        const PathPoint m = p.sample(a);
+        const Configuration from(m.position, m.tangent);
+        const double rest = p.length() - a;
+        const double turnLeft = (p.arc1.length() - a) / p.arc1.radius;
+        if (std::abs(turnLeft - pi) < 0.05)
+            continue;  // a half turn is left: short or long is rounding
+        const CSCVariant variant =
+            makeVariant(turnLeft < pi ? ArcSense::Short : ArcSense::Long, secondArcSense(p.variant));
+        const CSCPath shortest = s.solve(from, pr.second, variant);
+        if (!shortest.ok() || shortest.length() > rest + 1e-6)
+            ++shortestMissed;  // the rest is a shorter root than the solver's: a missed root
+        const auto atLeastTheRest = [&](const CSCPath &q) {
+            return q.variant == variant && q.length() >= rest - 1e-6;
+        };
+        const CSCPath got = s.solveShortest(from, pr.second, atLeastTheRest);
+        ++checked;
+        if (shortest.length() < rest - 1e-6)
+            ++longer;  // the rest is not the variant's shortest root: the case in point
+        if (!got.ok() || std::abs(got.length() - rest) > 1e-6)
+        {
+            ++missed;
+            continue;
+        }
+        EXPECT_EQ(got.variant, variant);
+        EXPECT_EQ(csc3d_test::checkPath(got, model), "") << "pair " << i;
+    }
+    EXPECT_GT(checked, 1500);
+    EXPECT_GT(longer, 0) << "no pair where the rest is a longer root";
+    EXPECT_LE(missed, checked / 100) << missed << " of " << checked;
+    EXPECT_LE(shortestMissed, checked / 100) << shortestMissed << " of " << checked;
+    std::cout << checked << " pairs, " << longer << " where the rest is a longer root, " << missed
+              << " where it was not found, " << shortestMissed << " where solve() missed a shorter root\n";
 }
 
 // Goal straight ahead or straight behind along a random direction: x is then within rounding of
@@ -340,7 +421,7 @@ TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
 // circle of its plane's radius (full loops and half turns included).
 TEST_F(Fixture, RoundingNoiseAtStraightAheadAndHalfTurns)
 {
-    std::mt19937_64 rng(41);
+    std::mt19937_64 rng(csc3d_test::seedFor(41));
     for (int i = 0; i < 300; ++i)
     {
         const Eigen::Vector3d v = csc3d_test::randomDirection(rng, 1.2);

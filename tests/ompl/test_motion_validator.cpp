@@ -210,9 +210,10 @@ TEST(CSCMotionValidator, BothDirectionsNeedsTheReverseMotionToo)
     Fixture f(false);
     ob::ScopedState<CSCStateSpace> a(f.space), b(f.space);
     // West of the wall, flying north: forward is a gentle S-curve, the reverse motion (from b
-    // back to a) must turn around, and its turn loops east into the wall.
-    setState(a.get(), 870.0, 400.0, 500.0, 90.0, 0.0);
-    setState(b.get(), 770.0, 1400.0, 500.0, 90.0, 0.0);
+    // back to a) must turn around, and its shortest turn loops east into the wall (b is 50 m
+    // from the wall; the west loop is a little longer).
+    setState(a.get(), 880.0, 400.0, 500.0, 90.0, 0.0);
+    setState(b.get(), 850.0, 1400.0, 500.0, 90.0, 0.0);
     ASSERT_TRUE(f.si->checkMotion(a.get(), b.get()));
     const bool reverse = f.si->checkMotion(b.get(), a.get());
     f.mv->setDirections(MotionDirections::Both);

@@ -223,7 +223,10 @@ TEST(CSCStateSpace, TailsAndPrefixesAreConsistent)
     for (std::size_t k = 0; k < 3; ++k)
     {
         ASSERT_GT(count[k], 50) << "piece " << k;
-        // The solver may miss a root now and then; the single arcs themselves never fail.
+        // The rest of a path is a root of the path's own variant, and it must be found even
+        // where the variant's shortest root breaks the pitch bound (the solver then looks for
+        // longer roots). The solver may still miss a shorter root now and then (10 of about
+        // 270,000 checks over CSC3D_TEST_SEED = 1..150); the single arcs themselves never fail.
         EXPECT_LE(worseTail[k], count[k] / 100 + 1) << "piece " << k << ": " << worseTail[k] << " of " << count[k];
         EXPECT_LE(worsePrefix[k], count[k] / 100 + 1) << "piece " << k << ": " << worsePrefix[k] << " of " << count[k];
     }
