@@ -109,8 +109,9 @@ namespace csc3d
 
     private:
         struct PairScreen;
+        struct FilteredSearch;
         CSCPath solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
-                             PairScreen &screen, double cutoff, const PathFilter *accept, bool *refused) const;
+                             PairScreen &screen, double cutoff, FilteredSearch *filtered) const;
 
         RadiusModel model_;
         SolverOptions options_;

@@ -497,18 +497,26 @@ namespace csc3d
             return bounds;
         }
 
-        bool ready{false};
+        std::array<bool, kSphereStarts> ready{};
         std::array<Eigen::Vector3d, kSphereStarts> x, c1, c2;
         std::array<double, kSphereStarts> theta1, theta2;
 
-        void prepare(const RadiusModel &model, const Eigen::Vector3d &v1, const Eigen::Vector3d &v2)
+        /** Whether lattice direction k is within the cone {e : e . D >= minCosToD |D|}. */
+        static bool inCone(int k, const Eigen::Vector3d &D, double minCosToD)
         {
-            if (ready)
-                return;
+            return minCosToD < -1.0 || sphereDirections()[k].dot(D) >= minCosToD * D.norm();
+        }
+
+        /** Computes the lattice directions in the cone that are not yet computed. */
+        void prepare(const RadiusModel &model, const Eigen::Vector3d &v1, const Eigen::Vector3d &v2,
+                     const Eigen::Vector3d &D, double minCosToD)
+        {
             const auto &dirs = sphereDirections();
             ArcTerm a;
             for (int k = 0; k < kSphereStarts; ++k)
             {
+                if (ready[k] || !inCone(k, D, minCosToD))
+                    continue;
                 x[k] = offSingular(dirs[k], v1, v2);
                 evaluateArc(model, 0, v1, x[k], a);
                 c1[k] = a.r * (a.sn * v1 + (1.0 - a.c) * a.e);
@@ -516,8 +524,8 @@ namespace csc3d
                 evaluateArc(model, 1, v2, x[k], a);
                 c2[k] = a.r * (a.sn * v2 + (1.0 - a.c) * a.e);
                 theta2[k] = std::atan2(a.sn, a.c);
+                ready[k] = true;
             }
-            ready = true;
         }
     };
 
@@ -536,11 +544,16 @@ namespace csc3d
             to x are kept (a root's basin holds such a direction), in increasing order of the
             lower bound on the length of a root in their lattice cell. Returns how many. */
         template <class Screen>
-        std::size_t screenedStarts(const Problem &pb, const Screen &screen, ScreenedStart *out)
+        std::size_t screenedStarts(const Problem &pb, const Screen &screen, ScreenedStart *out, double minCosToD)
         {
             std::array<std::pair<double, int>, kSphereStarts> misfit;
             for (int k = 0; k < kSphereStarts; ++k)
             {
+                if (!Screen::inCone(k, pb.D, minCosToD))
+                {
+                    misfit[k] = {3.0, k};  // outside the cone where the roots lie: not a start
+                    continue;
+                }
                 const Eigen::Vector3d X = pb.D - pb.s1 * screen.c1[k] - pb.s2 * screen.c2[k];
                 const double Xn = X.norm();
                 const double cosAngle = Xn > 0.0 ? X.dot(screen.x[k]) / Xn : -1.0;
@@ -626,12 +639,31 @@ namespace csc3d
     CSCPath CSCSolver::solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const
     {
         PairScreen screen;
-        return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity(), nullptr, nullptr);
+        return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity(), nullptr);
     }
 
-    CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
-                                    PairScreen &screen, double cutoff, const PathFilter *accept, bool *refused) const
+    /** A variant's search with a caller's filter: the filter, whether to screen the whole sphere
+        when the shortest root found is refused, and what the search found. */
+    struct CSCSolver::FilteredSearch
     {
+        const PathFilter *accept{nullptr};
+        bool screenIfRefused{false};
+        /** Out: some root below the cutoff was refused and none accepted. */
+        bool refused{false};
+        /** Out: no root was accepted and the shortest found is refused (asked even beyond the
+            cutoff): another root may be accepted. */
+        bool shortestRefused{false};
+        /** The roots found by the first search, which the second (screenIfRefused) does not
+            repeat: it screens the sphere only, abandoning Newton runs that near these. */
+        KnownRoots known;
+    };
+
+    CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
+                                    PairScreen &screen, double cutoff, FilteredSearch *filtered) const
+    {
+        const PathFilter *accept = filtered != nullptr && filtered->accept != nullptr && *filtered->accept
+                                       ? filtered->accept
+                                       : nullptr;
         const double s1 = static_cast<double>(firstArcSense(variant));
         const double s2 = static_cast<double>(secondArcSense(variant));
         const Eigen::Vector3d &v1 = start.direction, &v2 = goal.direction;
@@ -685,7 +717,8 @@ namespace csc3d
         };
         Root best;  // the shortest root (accepted by the caller's filter, when there is one)
         CSCPath bestPath;
-        bool anyReversed = false, anyRefused = false, anyBeyond = false, anyConverged = false;
+        Root shortestFound;  // the shortest root found, accepted or not
+        bool anyReversed = false, anyRefused = false;
         int totalIterations = 0;
         KnownRoots known;
         auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary) {
@@ -694,16 +727,14 @@ namespace csc3d
             anyReversed = anyReversed || (!r.converged && !(r.S > minStraight) && !known.near(r.x));
             if (r.converged)
                 known.add(r.x);
-            anyConverged = anyConverged || r.converged;
+            if (r.converged && r.length < shortestFound.length)
+                shortestFound = r;
             if (!r.converged || !(r.length < best.length - 1e-9 * scale))
                 return;
-            if (accept != nullptr && *accept)
+            if (accept != nullptr)
             {
                 if (!(r.length < cutoff))
-                {
-                    anyBeyond = true;  // it cannot beat the caller's best: not asked
-                    return;
-                }
+                    return;  // it cannot beat the caller's best: not asked
                 // a refused root does not end the search: a longer root of the variant may be
                 // accepted (the rest of a pitch-limited path from a point on its first arc is
                 // one), so it is no bound on the starts still to try
@@ -721,9 +752,9 @@ namespace csc3d
         // Screened starts, in increasing order of the lower bound on a root in their lattice
         // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
         // is not tried, for every root it could lead to is no shorter.
-        auto tryScreened = [&] {
-            screen.prepare(model_, v1, v2);
-            const std::size_t n = screenedStarts(pb, screen, starts.data());
+        auto tryScreened = [&](double minCosToD) {
+            screen.prepare(model_, v1, v2, D, minCosToD);
+            const std::size_t n = screenedStarts(pb, screen, starts.data(), minCosToD);
             for (std::size_t i = 0; i < n; ++i)
             {
                 if (starts[i].bound >= std::min(best.length, cutoff))
@@ -732,12 +763,29 @@ namespace csc3d
             }
         };
 
+        const bool close = d < options_.multiStartSeparation * model_.maxRadius();
+        if (filtered != nullptr && filtered->screenIfRefused)
+        {
+            // the second search of a variant whose shortest root was refused: the usual starts
+            // were tried, the sphere's are not yet (for a close pair they were: nothing to do)
+            // of a well-separated pair the roots lie within asin(4 rmax / d) of unit(D) (see
+            // below): the starts are the lattice's directions in that cone, grown by a cell
+            known = filtered->known;
+            const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
+            const double cone = std::asin(a) + latticeCellRadius();
+            if (!close)
+                tryScreened(cone < pi ? std::cos(cone) : -2.0);
+            if (!best.converged)
+                return fail(CSCStatus::NotConverged);
+            CSCPath p = std::move(bestPath);
+            p.iterations = totalIterations;
+            return p;
+        }
         tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
         // directions over the whole sphere
-        const bool close = d < options_.multiStartSeparation * model_.maxRadius();
         if (close)
-            tryScreened();
+            tryScreened(-2.0);
         // Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair
         // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
         // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, which
@@ -762,20 +810,38 @@ namespace csc3d
             for (int k = 0; k < n; ++k)
                 tryStart(seeds[k], false);
         }
-        if (!close && (!anyConverged || ((anyRefused || anyBeyond) && !best.converged)))
+        // With a filter and no accepted root: is the shortest root found refused? (Below the
+        // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
+        // sought, whatever the cutoff, so that a bounded search finds what an unbounded one
+        // finds below its bound.
+        bool shortestRefused = false;
+        if (accept != nullptr && !best.converged && shortestFound.converged)
+        {
+            if (shortestFound.length < cutoff)
+                shortestRefused = true;
+            else
+            {
+                const CSCPath p = pathOf(shortestFound);
+                shortestRefused = p.ok() && !(*accept)(p);
+            }
+        }
+        if (!close && !shortestFound.converged)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
-            // turn), or the roots they found were refused or cannot beat the cutoff: screen the
-            // whole sphere, as for a close pair, for a shorter or another root. The cutoff
-            // prunes the screened starts, and the answer does not depend on it (a bounded
-            // distance is the distance, where that is below the bound).
-            tryScreened();
+            // turn): screen the whole sphere, as for a close pair
+            tryScreened(-2.0);
         }
-        if (refused != nullptr)
-            *refused = anyRefused && !best.converged;
+        if (filtered != nullptr)
+        {
+            filtered->refused = anyRefused && !best.converged;
+            // the filter refused the shortest root: the caller may screen the sphere for
+            // another (a second search, with the cutoff of every variant's first)
+            filtered->shortestRefused = shortestRefused && !best.converged && !close;
+            filtered->known = known;
+        }
         if (!best.converged)
             return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
-        CSCPath p = accept != nullptr && *accept ? std::move(bestPath) : pathOf(best);
+        CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
         p.iterations = totalIterations;
         if (!p.ok())
             return fail(CSCStatus::NotConverged);
@@ -790,7 +856,7 @@ namespace csc3d
         for (CSCVariant v : allVariants)
         {
             CSCPath &p = sol.variants[static_cast<int>(v)];
-            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity(), nullptr, nullptr);
+            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity(), nullptr);
             if (p.ok() && p.length() < best)
             {
                 best = p.length();
@@ -847,27 +913,42 @@ namespace csc3d
         std::size_t next = 0;
         CSCPath shortShort;
         shortShort.status = CSCStatus::Unsolved;
+        // Two passes: the usual starts for every variant that can win, then the whole sphere for
+        // those whose shortest root the filter refused (a longer root may pass), with the best
+        // accepted length of the first pass as their cutoff.
+        std::array<FilteredSearch, 4> searches;
+        auto consider = [&](const CSCPath &p) {
+            if (!p.ok())
+                return;
+            if (!(p.length() < bestLength))
+            {
+                longerThanBound = longerThanBound || !(p.length() < bound);
+                return;
+            }
+            best = p;
+            bestLength = p.length();
+            found = true;
+        };
         for (; next < order.size() && order[next].first < bestLength; ++next)
         {
             // the best accepted length is the cutoff: roots that cannot beat it are not sought
             const CSCVariant v = order[next].second;
             // with a finite cutoff a variant that fails may still have roots beyond it
             cutoffUsed = cutoffUsed || std::isfinite(bestLength);
-            bool variantRefused = false;
-            const CSCPath p = solveVariant(start, goal, v, screen, bestLength, &accept, &variantRefused);
-            refused = refused || variantRefused;
+            FilteredSearch &search = searches[next];
+            search.accept = &accept;
+            const CSCPath p = solveVariant(start, goal, v, screen, bestLength, &search);
+            refused = refused || search.refused;
             if (v == CSCVariant::ShortShort)
                 shortShort = p;
-            if (!p.ok())
+            consider(p);
+        }
+        for (std::size_t i = 0; i < next; ++i)
+        {
+            if (!searches[i].shortestRefused || !(order[i].first < bestLength))
                 continue;
-            if (!(p.length() < bestLength))
-            {
-                longerThanBound = longerThanBound || !(p.length() < bound);
-                continue;
-            }
-            best = p;
-            bestLength = p.length();
-            found = true;
+            searches[i].screenIfRefused = true;
+            consider(solveVariant(start, goal, order[i].second, screen, bestLength, &searches[i]));
         }
         if (found)
             return best;

@@ -325,7 +325,9 @@ TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
             EXPECT_LT(got.length(), bound) << "pair " << i;
             EXPECT_EQ(csc3d_test::checkPath(got, model), "") << "pair " << i;
             if (want)
+            {
                 EXPECT_LE(got.length(), want->length() + 1e-6) << "pair " << i;
+            }
             if (!want || got.length() < want->length() - 1e-6)
                 ++longerRootTaken;  // a root that is not its variant's shortest
         }

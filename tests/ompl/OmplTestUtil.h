@@ -2,6 +2,7 @@
 #ifndef CSC3D_TESTS_OMPL_TEST_UTIL_H
 #define CSC3D_TESTS_OMPL_TEST_UTIL_H
 
+#include "ReferenceSolver.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
@@ -134,7 +135,14 @@ namespace csc3d_ompl_test
         const csc3d::CSCSolution sol = solver.solve(a, b);
         const double limit = std::sin(space.getMaxPitch());
         double best = std::numeric_limits<double>::infinity();
-        for (const auto &p : sol.variants)
+        // every variant's shortest root, and (where the pitch bound may refuse it) every root the
+        // independent many-start search finds: a longer root may be within the bound
+        std::vector<csc3d::CSCPath> candidates(sol.variants.begin(), sol.variants.end());
+        if (space.getPitchLimitedPaths())
+            for (csc3d::CSCVariant v : csc3d::allVariants)
+                for (const auto &root : csc3d_test::referenceRootsWithDirections(space.radiusModel(), a, b, v, 48))
+                    candidates.push_back(solver.pathForDirection(a, b, v, root.x));
+        for (const auto &p : candidates)
         {
             if (!p.ok())
                 continue;
