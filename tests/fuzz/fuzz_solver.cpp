@@ -18,7 +18,9 @@
 //  - every ok path has a finite length, S >= 0, arcs that are circles (unit radial vector
 //    perpendicular to the start tangent) and radii that the model prescribes for the planes of
 //    its arcs (within 1e-6 relative), inside [minRadius, maxRadius];
-//  - shortestIndex names the shortest ok variant.
+//  - shortestIndex names the shortest ok variant;
+//  - solveShortest with a filter and a bound returns an accepted path below the bound, no longer
+//    than the shortest accepted variant, or none; lengthLowerBound is a number in [0, shortest].
 #include "FuzzCommon.h"
 #include "PathProperties.h"
 
@@ -367,6 +369,46 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     else if (sol.shortestIndex < 0)
     {
         FUZZ_CHECK(!std::isfinite(best), "an ok variant exists but shortestIndex is -1");
+    }
+    // the filtered, bounded search: an ok answer is accepted, below the bound, a valid path,
+    // and never longer than the shortest variant the filter accepts; no NaN in any answer
+    if (contract)
+    {
+        double bound = std::numeric_limits<double>::infinity();
+        switch (in.choice(4))
+        {
+            case 0:
+                break;
+            case 1:
+                bound = 1.1 * best;
+                break;
+            case 2:
+                bound = 0.9 * best;
+                break;
+            default:
+                bound = in.number();
+        }
+        const bool climbing = in.rarely(2);
+        const auto accept = [climbing](const csc3d::CSCPath &q) { return (q.direction.z() > 0.0) == climbing; };
+        const csc3d::CSCPath got = solver.solveShortest(start, goal, accept, bound);
+        checkPath(got, *m, contract, unitDirections, "solveShortest");
+        double wanted = std::numeric_limits<double>::infinity();
+        for (const csc3d::CSCPath &p : sol.variants)
+            if (p.ok() && accept(p) && p.length() < bound)
+                wanted = std::min(wanted, p.length());
+        if (got.ok())
+        {
+            FUZZ_CHECK(accept(got), "solveShortest returned a path its filter refuses");
+            FUZZ_CHECK(got.length() < bound, "solveShortest returned %.17g, not below the bound %.17g", got.length(),
+                       bound);
+            FUZZ_CHECK(got.length() <= wanted * (1.0 + 1e-9),
+                       "solveShortest returned %.17g, longer than an accepted variant's %.17g", got.length(), wanted);
+        }
+        const double lb = solver.lengthLowerBound(start, goal);
+        FUZZ_CHECK(!std::isnan(lb) && lb >= 0.0, "lengthLowerBound is %.17g", lb);
+        if (unitDirections && std::isfinite(best))
+            FUZZ_CHECK(lb <= best * (1.0 + 1e-9) + 1e-9, "lengthLowerBound %.17g above the shortest variant %.17g", lb,
+                       best);
     }
     csc3d_fuzz::finishInput();
     return 0;
