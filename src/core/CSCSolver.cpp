@@ -698,6 +698,11 @@ namespace csc3d
             p.arc1.angle = p.arc2.angle = 0.0;
             p.theta1 = p.theta2 = 0.0;
             p.status = CSCStatus::Ok;
+            if (accept != nullptr && !(*accept)(p))
+            {
+                filtered->refused = true;  // the empty path is the only root, and it is refused
+                return fail(CSCStatus::NotConverged);
+            }
             return p;
         }
 

@@ -367,6 +367,24 @@ TEST_F(Fixture, SolveShortestWithFilterAndBoundMatchesBruteForce)
               << longerRootTaken << ", the reference's best missed on " << missed << " of " << referenced << "\n";
 }
 
+// Identical configurations: the empty path is the only answer, and the filter is asked of it too.
+TEST_F(Fixture, SolveShortestAsksTheFilterOfTheEmptyPath)
+{
+    const CSCSolver s(RadiusModel::planeDependent(vehicle));
+    const Configuration c(Eigen::Vector3d(10, 20, 30), Eigen::Vector3d(0.6, 0.0, 0.8));
+    int asked = 0;
+    const CSCPath refused = s.solveShortest(c, c, [&asked](const CSCPath &) {
+        ++asked;
+        return false;
+    });
+    EXPECT_GT(asked, 0);
+    EXPECT_FALSE(refused.ok());
+    EXPECT_EQ(refused.status, CSCStatus::Refused);
+    const CSCPath accepted = s.solveShortest(c, c, [](const CSCPath &) { return true; });
+    ASSERT_TRUE(accepted.ok());
+    EXPECT_EQ(accepted.length(), 0.0);
+}
+
 // When the filter refuses a variant's shortest root, the solver looks for its longer roots. The
 // rest of a path from a point on its first arc is a root from that point (of the path's variant,
 // but short-first where less than a half turn of a long first arc is left); a filter that refuses
