@@ -9,7 +9,9 @@
 // the goal, is tangent continuous, each arc lies in its plane with the radius the model
 // prescribes for that plane, the length is the sum of its parts). A pair separated by more than
 // 4 times the largest radius must have an ok variant (docs/method.md section 7). Each OMPL connection is
-// verified in the same way, against the solver's variants, and at the interpolated states.
+// verified in the same way, against the solver's variants, and at the interpolated states; every
+// 1000 pairs, NearestNeighborsCSC (nearest, nearestK, nearestR) against a brute force over the
+// last 256 states of the pitch-limited space.
 //
 //   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--examples K] [--tolerate NAME[,NAME]]
 //
@@ -25,6 +27,7 @@
 #ifdef CSC3D_SOAK_WITH_OMPL
 #include "csc3d/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
+#include "csc3d/ompl/NearestNeighborsCSC.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
@@ -318,7 +321,7 @@ namespace
         std::array<std::uint64_t, kPairKinds> pairsByKind{}, pairsWithoutPath{};
         std::map<std::string, std::uint64_t> failures, known;  // by kind
         std::uint64_t omplPairs{0}, omplPath{0}, omplIdentical{0}, omplNoPath{0}, omplInterpolations{0};
-        std::uint64_t omplBounded{0}, boundedSolves{0};
+        std::uint64_t omplBounded{0}, boundedSolves{0}, nnQueries{0};
         int examplesShown{0}, examplesWanted{10};
         std::string tolerate;
         PairKind currentKind{WellSeparated};  // the kind of the pair being soaked
@@ -630,8 +633,74 @@ namespace
             }
         }
 
+        ~OmplSoak()
+        {
+            for (ob::State *st : pool_)
+                spaces_[0]->freeState(st);
+        }
+
+        /** Keeps the pair's states of the pitch-limited space (the last kPool), and every 1000
+            pairs checks the exact nearest neighbours against a brute force over them. */
+        void remember(std::uint64_t index, const Configuration &a, const Configuration &b, Report &report)
+        {
+            for (const Configuration *c : {&a, &b})
+            {
+                ob::State *st = pool_.size() < kPool ? spaces_[0]->allocState() : pool_[next_ % kPool];
+                st->as<CSCStateSpace::StateType>()->setConfiguration(*c);
+                if (pool_.size() < kPool)
+                    pool_.push_back(st);
+                ++next_;
+            }
+            if (index % 1000 == 999 && pool_.size() == kPool)
+                checkNearestNeighbors(index, report);
+        }
+
     private:
+        static constexpr std::size_t kPool = 256;
+
+        void checkNearestNeighbors(std::uint64_t index, Report &report)
+        {
+            const CSCStateSpace *sp = spaces_[0].get();
+            const auto dist = [sp](ob::State *const &e, ob::State *const &q) { return sp->distance(e, q); };
+            // the first 250 are the elements, the other 6 the queries (a query may equal an element)
+            std::vector<ob::State *> elements(pool_.begin(), pool_.begin() + 250);
+            csc3d::ompl::NearestNeighborsCSC<ob::State *> nn;
+            nn.setDistanceFunction(dist);
+            nn.add(elements);
+            const std::string where = "pair " + std::to_string(index) + ": nearest neighbours over the last " +
+                                      std::to_string(kPool) + " states";
+            for (std::size_t qi = 250; qi < kPool; ++qi)
+            {
+                ob::State *q = pool_[qi];
+                std::vector<double> brute;
+                for (ob::State *e : elements)
+                    brute.push_back(dist(e, q));
+                std::sort(brute.begin(), brute.end());
+                ++report.nnQueries;
+                if (dist(nn.nearest(q), q) != brute[0])
+                    report.fail("ompl: NearestNeighborsCSC::nearest is not the nearest", where);
+                std::vector<ob::State *> found;
+                nn.nearestK(q, 5, found);
+                bool same = found.size() == 5;
+                for (std::size_t k = 0; same && k < found.size(); ++k)
+                    same = dist(found[k], q) == brute[k];
+                if (!same)
+                    report.fail("ompl: NearestNeighborsCSC::nearestK differs from a brute force", where);
+                const double radius = brute[3];
+                nn.nearestR(q, radius, found);
+                const auto within = static_cast<std::size_t>(
+                    std::count_if(brute.begin(), brute.end(), [radius](double d) { return d <= radius; }));
+                bool inRadius = found.size() == within;
+                for (ob::State *f : found)
+                    inRadius = inRadius && dist(f, q) <= radius;
+                if (!inRadius)
+                    report.fail("ompl: NearestNeighborsCSC::nearestR differs from a brute force", where);
+            }
+        }
+
         std::array<std::shared_ptr<CSCStateSpace>, 2> spaces_;
+        std::vector<ob::State *> pool_;
+        std::size_t next_{0};
     };
 #endif
 }  // namespace
@@ -728,7 +797,10 @@ int main(int argc, char **argv)
         }
 #ifdef CSC3D_SOAK_WITH_OMPL
         if (ompl)
+        {
             ompl->run(i, kind, a, b, report);
+            ompl->remember(i, a, b, report);
+        }
 #endif
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -754,6 +826,10 @@ int main(int argc, char **argv)
     if (withOmpl)
         std::printf("OMPL space: %llu bounded distances (distanceWithin) checked against distance\n",
                     static_cast<unsigned long long>(report.omplBounded));
+    if (withOmpl)
+        std::printf("OMPL space: %llu nearest-neighbour queries (nearest, 5 nearest, within a radius) checked "
+                    "against a brute force\n",
+                    static_cast<unsigned long long>(report.nnQueries));
     std::printf("bounded solves (solveShortest with a bound) checked: %llu\n",
                 static_cast<unsigned long long>(report.boundedSolves));
     if (!report.known.empty())
