@@ -406,9 +406,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         }
         const double lb = solver.lengthLowerBound(start, goal);
         FUZZ_CHECK(!std::isnan(lb) && lb >= 0.0, "lengthLowerBound is %.17g", lb);
-        if (unitDirections && std::isfinite(best))
-            FUZZ_CHECK(lb <= best * (1.0 + 1e-9) + 1e-9, "lengthLowerBound %.17g above the shortest variant %.17g", lb,
-                       best);
+        // relative to the size of the problem, as the closure above; and not for the empty path
+        // of configurations the solver takes for identical (positions within 1e-12 of the
+        // coordinates, directions within about 4e-8 rad), whose bound may be a few ulps above 0
+        const double size = std::max({1.0, (goal.position - start.position).stableNorm(),
+                                      maxAbs(start.position), maxAbs(goal.position)});
+        if (unitDirections && std::isfinite(best) && best > 0.0)
+            FUZZ_CHECK(lb <= best * (1.0 + 1e-9) + 1e-9 * size,
+                       "lengthLowerBound %.17g above the shortest variant %.17g", lb, best);
     }
     csc3d_fuzz::finishInput();
     return 0;
