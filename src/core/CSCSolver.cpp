@@ -771,10 +771,10 @@ namespace csc3d
         const bool close = d < options_.multiStartSeparation * model_.maxRadius();
         if (filtered != nullptr && filtered->screenIfRefused)
         {
-            // the second search of a variant whose shortest root was refused: the usual starts
-            // were tried, the sphere's are not yet (for a close pair they were: nothing to do)
-            // of a well-separated pair the roots lie within asin(4 rmax / d) of unit(D) (see
-            // below): the starts are the lattice's directions in that cone, grown by a cell
+            // The second search of a variant whose shortest root was refused. The usual starts
+            // were tried; now the lattice's directions in the cone where a well-separated
+            // pair's roots lie (within asin(4 rmax / d) of unit(D), see below), grown by a
+            // cell. A close pair's first search screened the whole sphere already.
             known = filtered->known;
             const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
             const double cone = std::asin(a) + latticeCellRadius();
