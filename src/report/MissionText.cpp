@@ -371,19 +371,13 @@ namespace csc3d
             out << "totals over the " << both << " of " << n << " segments planned with both radius models\n";
     }
 
-    void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing)
+    std::vector<MissionSample> missionSamples(const MissionReport &report, double spacing)
     {
         if (!(spacing > 0.0) || !std::isfinite(spacing))
-            throw std::invalid_argument("writeSamplesCsv: the spacing must be finite and positive");
-        out << "s,x,y,z,tx,ty,tz,segment,piece\n";
-        std::ostringstream line;
-        line.precision(std::numeric_limits<double>::max_digits10);
-        auto write = [&](double s, const PathPoint &p, std::size_t segment, std::size_t piece) {
-            line.str(std::string());
-            line << s << ',' << p.position.x() << ',' << p.position.y() << ',' << p.position.z() << ','
-                 << p.tangent.x() << ',' << p.tangent.y() << ',' << p.tangent.z() << ',' << segment + 1 << ','
-                 << piece + 1 << '\n';
-            out << line.str();
+            throw std::invalid_argument("missionSamples: the spacing must be finite and positive");
+        std::vector<MissionSample> samples;
+        auto add = [&](double s, const PathPoint &p, std::size_t segment, std::size_t piece) {
+            samples.push_back(MissionSample{s, p, segment, piece});
         };
         double offset = 0.0;
         bool previousPlanned = false;
@@ -394,10 +388,10 @@ namespace csc3d
                 previousPlanned = false;
                 continue;
             }
-            // The start, unless it is the end of the segment just written.
+            // The start, unless it is the end of the segment just added.
             std::size_t piece = 0;
             if (!previousPlanned)
-                write(offset, seg.sample(0.0, &piece), seg.index, piece);
+                add(offset, seg.sample(0.0, &piece), seg.index, piece);
             // The multiples of the spacing strictly inside the segment, then its end.
             for (double m = std::floor(offset / spacing + 1e-9) + 1.0;; m += 1.0)
             {
@@ -405,11 +399,29 @@ namespace csc3d
                 if (s >= offset + seg.length - 1e-9)
                     break;
                 const PathPoint p = seg.sample(s - offset, &piece);
-                write(s, p, seg.index, piece);
+                add(s, p, seg.index, piece);
             }
-            write(offset + seg.length, seg.sample(seg.length, &piece), seg.index, piece);
+            add(offset + seg.length, seg.sample(seg.length, &piece), seg.index, piece);
             offset += seg.length;
             previousPlanned = true;
+        }
+        return samples;
+    }
+
+    void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing)
+    {
+        const std::vector<MissionSample> samples = missionSamples(report, spacing);
+        out << "s,x,y,z,tx,ty,tz,segment,piece\n";
+        std::ostringstream line;
+        line.precision(std::numeric_limits<double>::max_digits10);
+        for (const MissionSample &m : samples)
+        {
+            const PathPoint &p = m.point;
+            line.str(std::string());
+            line << m.s << ',' << p.position.x() << ',' << p.position.y() << ',' << p.position.z() << ','
+                 << p.tangent.x() << ',' << p.tangent.y() << ',' << p.tangent.z() << ',' << m.segment + 1 << ','
+                 << m.piece + 1 << '\n';
+            out << line.str();
         }
     }
 }  // namespace csc3d

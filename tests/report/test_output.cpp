@@ -131,6 +131,7 @@ TEST(MissionOutput, CsvSamplesFollowThePathAtTheSpacing)
     }
     EXPECT_NEAR(previous, p.report.totalLength, 1e-9);
     EXPECT_GT(rows, static_cast<int>(p.report.totalLength / 2.5));
+    EXPECT_EQ(missionSamples(p.report, 2.5).size(), static_cast<std::size_t>(rows)) << "the CSV writes the samples";
     EXPECT_THROW(writeSamplesCsv(out, p.report, 0.0), std::invalid_argument);
 }
 

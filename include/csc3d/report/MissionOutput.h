@@ -10,6 +10,7 @@
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/World.h"
 
+#include <cstddef>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -57,12 +58,27 @@ namespace csc3d
         over fixed in percent; totals over the segments planned in both. */
     void printComparisonTable(std::ostream &out, const MissionReport &variable, const MissionReport &fixed);
 
-    /** \brief Writes points along the planned segments as CSV: a header
-        "s,x,y,z,tx,ty,tz,segment,piece", then one line per point: the start of the mission, the
-        arc lengths spacing, 2 spacing, ... of the whole mission, and the end of every segment
-        (and the start of a segment that follows a failed one). s is the arc length from the
-        start of the mission counting planned segments only; segment and piece are 1-based
-        (segment as in the table). Failed segments have no points.
+    /** \brief One point along a planned mission (missionSamples()). */
+    struct MissionSample
+    {
+        /** \brief Arc length from the start of the mission, counting planned segments only. */
+        double s{0.0};
+        /** \brief Position and unit tangent. */
+        PathPoint point;
+        /** \brief 0-based index of the segment (SegmentReport::index). */
+        std::size_t segment{0};
+        /** \brief 0-based index of the piece within the segment. */
+        std::size_t piece{0};
+    };
+
+    /** \brief Points along the planned segments of \e report: the start of the mission, the arc
+        lengths spacing, 2 spacing, ... of the whole mission, and the end of every segment (and
+        the start of a segment that follows a failed one). Failed segments have no points.
+        \throws std::invalid_argument unless spacing is finite and positive. */
+    std::vector<MissionSample> missionSamples(const MissionReport &report, double spacing);
+
+    /** \brief Writes missionSamples() as CSV: a header "s,x,y,z,tx,ty,tz,segment,piece", then
+        one line per point; segment and piece are 1-based (segment as in the table).
         \throws std::invalid_argument unless spacing is finite and positive. */
     void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing);
 
