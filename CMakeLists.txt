@@ -43,9 +43,38 @@ include(cmake/csc3dAddLibrary.cmake)
 set(CSC3D_LAYERS core world ompl world_ompl mission report cli)
 add_subdirectory(src)
 
+# The Python module (python/): ON by default when pybind11 and the Python 3 development files
+# (with NumPy) are found. The interpreter is the system's /usr/bin/python3 when there is one (its
+# numpy and pytest are the Debian packages scripts/install-deps.sh installs), unless
+# -DPython3_EXECUTABLE=... names another.
+if(NOT DEFINED Python3_EXECUTABLE AND NOT DEFINED Python3_ROOT_DIR AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.7 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_csc3d_python_default ON)
+else()
+  set(_csc3d_python_default OFF)
+endif()
+option(CSC3D_WITH_PYTHON "Build the Python module (needs pybind11 and Python 3 with NumPy)" ${_csc3d_python_default})
+if(CSC3D_WITH_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "CSC3D_WITH_PYTHON: needs pybind11 (pybind11-dev) and Python 3 with its development "
+                      "files and NumPy (python3-dev, python3-numpy)")
+endif()
+if(NOT CSC3D_WITH_PYTHON)
+  message(STATUS "csc3d Python module: off (pybind11 found: ${pybind11_FOUND}; Python 3 development files "
+                 "and NumPy found: ${Python3_FOUND})")
+endif()
+
 if(CSC3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CSC3D_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 if(CSC3D_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev
   gnuplot-nox
   ompl-demos
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,33 @@
+// The pieces of the csc3d Python module (_csc3d): one function per layer bound, and the
+// conversions they share.
+#ifndef CSC3D_PYTHON_BINDINGS_H
+#define CSC3D_PYTHON_BINDINGS_H
+
+#include "csc3d/CSCPath.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+namespace csc3d::python
+{
+    namespace py = pybind11;
+
+    /** The core: Vehicle, RadiusModel, Configuration, Arc, Path, Solution, Solver, solve(). */
+    void bindCore(py::module_ &m);
+    /** The world: Obstacle, Hit, PathCheck, World, Waypoint, Mission (and MissionError). */
+    void bindWorld(py::module_ &m);
+    /** Missions: MissionPlanner, SegmentReport, MissionReport, plan_mission(). */
+    void bindMission(py::module_ &m);
+
+    /** Points as an N x 6 array, rows x, y, z, tx, ty, tz. */
+    py::array_t<double> pointsArray(const std::vector<PathPoint> &points);
+    /** The variant called \e name ("short-long"). \throws std::invalid_argument otherwise. */
+    CSCVariant variantFromName(const std::string &name);
+    /** "(x, y, z)" of \e v, for __repr__. */
+    std::string vectorText(const Eigen::Vector3d &v);
+}  // namespace csc3d::python
+
+#endif
