@@ -50,3 +50,12 @@ if(CSC3D_BUILD_TESTS)
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;CSC3D_CLI=$<TARGET_FILE:csc3d>")
   endforeach()
 endif()
+
+if(CSC3D_BUILD_TESTS)
+  # The example runs as a test too: it plans the tour and draws it into the build directory.
+  add_test(NAME python.example_01_mission
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/01_mission.py
+            ${PROJECT_SOURCE_DIR}/demos/missions/tour.yaml ${CMAKE_CURRENT_BINARY_DIR}/mission_tour.png)
+  set_tests_properties(python.example_01_mission PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
