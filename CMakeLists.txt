@@ -54,7 +54,9 @@ find_package(Python3 3.7 QUIET COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(Python3_FOUND AND pybind11_FOUND)
+# Not under the sanitizers by default: their runtime would have to be loaded before the
+# interpreter's own code (scripts/sanitize-tests.sh and tsan-tests.sh turn it off too).
+if(Python3_FOUND AND pybind11_FOUND AND NOT CSC3D_SANITIZE AND NOT CSC3D_SANITIZE_THREAD)
   set(_csc3d_python_default ON)
 else()
   set(_csc3d_python_default OFF)
@@ -66,7 +68,7 @@ if(CSC3D_WITH_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
 endif()
 if(NOT CSC3D_WITH_PYTHON)
   message(STATUS "csc3d Python module: off (pybind11 found: ${pybind11_FOUND}; Python 3 development files "
-                 "and NumPy found: ${Python3_FOUND})")
+                 "and NumPy found: ${Python3_FOUND}; off by default in a sanitized build)")
 endif()
 
 if(CSC3D_BUILD_TESTS)

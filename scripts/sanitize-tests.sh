@@ -39,7 +39,7 @@ scripts/install-deps.sh
 mkdir -p "$build"
 cmake -S . -B "$build" -DCSC3D_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
-  -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF >"$build/configure.log" 2>&1 ||
+  -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF -DCSC3D_WITH_PYTHON=OFF >"$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 
 # the test binaries this build defines, less the planner tests (see above)
