@@ -220,11 +220,20 @@ namespace csc3d::python
                      return s.variants[static_cast<int>(variantFromName(name))];
                  },
                  py::arg("variant"), "The path of a variant by name ('short-long').")
-            .def("__len__", [](const CSCSolution &) { return 4; })
-            .def("__iter__",
-                 [](const CSCSolution &s) {
-                     return py::iter(py::cast(std::vector<CSCPath>(s.variants.begin(), s.variants.end())));
-                 })
+            .def("__getitem__",
+                 [](const CSCSolution &s, int i) {
+                     if (i < -4 || i > 3)
+                         throw py::index_error("a solution has four variants (index 0 to 3)");
+                     return s.variants[static_cast<std::size_t>((i + 4) % 4)];
+                 },
+                 py::arg("index"), "The path of a variant by index, in the order of VARIANTS.")
+            .def("__len__", [](const CSCSolution &) { return 4; }, "Four: one path per variant.")
+            .def(
+                "__iter__",
+                [](const CSCSolution &s) {
+                    return py::iter(py::cast(std::vector<CSCPath>(s.variants.begin(), s.variants.end())));
+                },
+                "The four paths, in the order of VARIANTS.")
             .def("__repr__", [](const CSCSolution &s) {
                 std::string r = "Solution(";
                 for (std::size_t i = 0; i < 4; ++i)

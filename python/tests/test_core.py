@@ -67,6 +67,9 @@ def test_reference_case_a_matches_the_readme():
     ss = sol["short-short"]
     assert (ss.r1, ss.r2) == pytest.approx((68.387, 49.885), abs=1e-3)
     assert [p.variant for p in sol] == list(csc3d.VARIANTS)
+    assert sol[1].variant == "short-long" and sol[-1].variant == "long-long"
+    with pytest.raises(IndexError):
+        sol[4]
 
 
 @pytest.mark.parametrize("start,goal", PAIRS)
