@@ -3,7 +3,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/csc3d DESTINATION ${CMAKE_INSTAL
 
 # core: the geometry core (Eigen only). world: the collision world (FCL) and mission files.
 # ompl: the OMPL plugin. world_ompl: the OMPL validity checker of a world (header-only; built
-# when world and ompl are). mission: waypoint missions, the planner and its fallbacks. report: the
+# when world and ompl are). mission: waypoint missions, the planner and its fallbacks. flight:
+# the point-mass aircraft, its guidance law and flying a planned mission. report: the
 # reports of a mission (tables, CSV, pictures). cli: the command-line program.
 foreach(layer IN LISTS CSC3D_LAYERS)
   add_subdirectory(${layer})

@@ -1,0 +1,215 @@
+// Flying a path: the guidance law and the point-mass model stepped together, with the figures.
+#include "csc3d/flight/Flight.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace csc3d
+{
+    FlightLimits FlightOptions::limitsFor(const Vehicle &vehicle) const
+    {
+        FlightLimits l = limits;
+        if (!explicitLimits)
+            l.maxLoadFactor = vehicle.loadFactor();
+        return l;
+    }
+
+    double FlightOptions::timeLimit(double length, const Vehicle &vehicle) const
+    {
+        const double slowest = vehicle.airspeed() - wind.norm();
+        return timeFactor * length / slowest + timeMargin;
+    }
+
+    double FlightOptions::steps(double length, const Vehicle &vehicle) const
+    {
+        return std::ceil(timeLimit(length, vehicle) * rate);
+    }
+
+    void FlightOptions::validate(double length, const Vehicle &vehicle) const
+    {
+        std::ostringstream o;
+        if (!std::isfinite(rate) || rate < FlightBounds::minRate || rate > FlightBounds::maxRate)
+        {
+            o << "rate = " << rate << " Hz: it must be from " << FlightBounds::minRate << " to "
+              << FlightBounds::maxRate << " Hz";
+            throw std::invalid_argument(o.str());
+        }
+        if (!wind.allFinite())
+            throw std::invalid_argument("wind: a component is not finite");
+        const double most = FlightBounds::maxWindFraction * vehicle.airspeed();
+        if (!(wind.norm() <= most))
+        {
+            o << "wind speed = " << wind.norm() << " m/s: it must be at most " << FlightBounds::maxWindFraction
+              << " times the airspeed (" << most << " m/s)";
+            throw std::invalid_argument(o.str());
+        }
+        if (!std::isfinite(timeFactor) || timeFactor < 1.0 || !std::isfinite(timeMargin) || timeMargin < 0.0)
+            throw std::invalid_argument("flight time limit: the time factor must be finite and >= 1, the margin "
+                                        "finite and >= 0");
+        limitsFor(vehicle).validate();
+        guidance.validate();
+        if (!std::isfinite(length) || length < 0.0)
+            throw std::invalid_argument("flight: the path length is not a finite length");
+        const double n = steps(length, vehicle);
+        if (!(n <= static_cast<double>(FlightBounds::maxSteps)))
+        {
+            o << "rate = " << rate << " Hz: a flight of " << length << " m would take up to " << n
+              << " steps, more than " << FlightBounds::maxSteps << "; the highest rate for it is "
+              << std::floor(static_cast<double>(FlightBounds::maxSteps) / timeLimit(length, vehicle)) << " Hz";
+            throw std::invalid_argument(o.str());
+        }
+    }
+
+    const char *flightEndName(FlightEnd end)
+    {
+        return end == FlightEnd::Completed ? "completed" : "time limit";
+    }
+
+    namespace
+    {
+        void addStep(FlightFigures &f, const FlightSample &s, double dt)
+        {
+            f.time += dt;
+            f.samples += 1;
+            f.squaredErrorTime += s.crossTrack * s.crossTrack * dt;
+            f.maxCrossTrack = std::max(f.maxCrossTrack, s.crossTrack);
+            f.maxLoadFactor = std::max(f.maxLoadFactor, std::abs(s.control.loadFactor));
+            f.maxDemandedLoadFactor = std::max(f.maxDemandedLoadFactor, std::abs(s.demandedLoadFactor));
+            if (s.saturated)
+                f.saturatedTime += dt;
+        }
+
+        void finish(FlightFigures &f)
+        {
+            f.rmsCrossTrack = f.time > 0.0 ? std::sqrt(f.squaredErrorTime / f.time) : 0.0;
+        }
+    }  // namespace
+
+    FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
+                         const World *world)
+    {
+        if (path.empty())
+            throw std::invalid_argument("flyPath: the path is empty");
+        options.validate(path.length(), vehicle);
+        FlightReport report;
+        report.vehicle = vehicle;
+        report.options = options;
+        report.limits = options.limitsFor(vehicle);
+        report.pathLength = path.length();
+        const PointMassModel model(vehicle, report.limits);
+        const PathFollower follower(model, options.guidance);
+        const Eigen::Vector3d &w = options.wind;
+        const double va = vehicle.airspeed(), dt = 1.0 / options.rate, L = path.length();
+        const double tMax = options.timeLimit(L, vehicle);
+
+        // Start on the path, the ground track along its tangent: d = (beta T - w) / va, |d| = 1.
+        const PathSample first = path.at(0.0);
+        const double tw = first.tangent.dot(w);
+        const double beta = tw + std::sqrt(std::max(tw * tw - w.squaredNorm() + va * va, 0.0));
+        const Eigen::Vector3d d = (beta * first.tangent - w).normalized();
+        FlightState state;
+        state.position = first.position;
+        state.heading = std::atan2(d.y(), d.x());
+        state.pitch = std::clamp(std::asin(std::clamp(d.z(), -1.0, 1.0)), -report.limits.maxPitch,
+                                 report.limits.maxPitch);
+
+        report.segments.resize(path.segmentAt(L) + 1);
+        for (std::size_t i = 0; i < report.segments.size(); ++i)
+            report.segments[i].index = i;
+        report.samples.reserve(static_cast<std::size_t>(std::min(options.steps(L, vehicle), 1e6)) + 1);
+
+        double s = 0.0, t = 0.0;
+        while (true)
+        {
+            const double speed = (va * state.direction() + w).norm();
+            s = path.nearest(state.position, s - speed * dt - 1.0, s + 2.0 * speed * dt + 1.0);
+            const PathSample ref = path.at(s);
+            FlightSample sample;
+            sample.time = t;
+            sample.state = state;
+            sample.s = s;
+            sample.crossTrack = (state.position - ref.position).norm();
+            sample.segment = path.segmentAt(s);
+            const bool done = s >= L - 1e-9 && (state.position - ref.position).dot(ref.tangent) >= 0.0;
+            const GuidanceCommand command = follower.command(state, w, ref);
+            sample.control = command.control;
+            sample.demandedLoadFactor = command.demandedLoadFactor;
+            sample.saturated = command.saturated;
+            report.samples.push_back(sample);
+            if (done)
+            {
+                report.end = FlightEnd::Completed;
+                break;
+            }
+            if (t >= tMax)
+            {
+                report.end = FlightEnd::TimeLimit;
+                break;
+            }
+            const FlightState next = model.step(state, command.control, w, dt);
+            FlightFigures &figures = report.segments[sample.segment];
+            addStep(figures, sample, dt);
+            addStep(report.total, sample, dt);
+
+            const FlightStateRate r = model.rate(state, command.control, w);
+            const double accel = va * std::hypot(r.pitchRate, std::cos(state.pitch) * r.headingRate);
+            report.chordDeviation = std::max(report.chordDeviation, accel * dt * dt / 8.0);
+            if (world)
+            {
+                const double c0 = world->clearance(state.position);
+                figures.minClearance = std::min(figures.minClearance, c0);
+                report.total.minClearance = std::min(report.total.minClearance, c0);
+                const PathCheckResult c = world->checkSegment(state.position, next.position);
+                if (!c.valid)
+                {
+                    for (FlightFigures *f : {&figures, &report.total})
+                        if (f->clear)
+                        {
+                            f->clear = false;
+                            f->hit.kind = c.hit;
+                            f->hit.obstacle = c.obstacle;
+                            f->hitTime = t;
+                        }
+                }
+            }
+            state = next;
+            t += dt;
+        }
+        for (FlightFigures &f : report.segments)
+            finish(f);
+        finish(report.total);
+        return report;
+    }
+
+    ReferencePath missionPath(const MissionReport &report)
+    {
+        if (!report.ok())
+            throw std::invalid_argument("missionPath: the mission has segments that were not planned");
+        ReferencePath path;
+        for (std::size_t i = 0; i < report.segments.size(); ++i)
+            for (const CSCPath &piece : report.segments[i].pieces)
+                path.append(piece, i);
+        return path;
+    }
+
+    bool shortestChain(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out)
+    {
+        out = ReferencePath();
+        const CSCSolver solver(model);
+        for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
+        {
+            const CSCSolution all = solver.solve(waypoints[i], waypoints[i + 1]);
+            if (!all.ok())
+                return false;
+            out.append(all.shortest(), i);
+        }
+        return !out.empty();
+    }
+
+    FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options)
+    {
+        return flyPath(missionPath(report), report.vehicle, options, &world);
+    }
+}  // namespace csc3d

@@ -1,0 +1,12 @@
+# Flight tests: the point-mass model and its RK4 step against closed-form turns
+# (test_point_mass.cpp), the guidance law onto lines and circles (test_guidance.cpp), and
+# flying the shipped missions (test_fly_mission.cpp).
+if(NOT TARGET csc3d_flight)
+  return()
+endif()
+
+csc3d_add_test(test_flight
+  SOURCES test_point_mass.cpp test_guidance.cpp test_fly_mission.cpp
+  LIBS csc3d::flight csc3d::mission csc3d::world csc3d::core)
+target_compile_definitions(test_flight PRIVATE
+  CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
