@@ -350,32 +350,41 @@ namespace csc3d::cli
         return j;
     }
 
+    void checkOutputFile(const std::string &file, const char *option)
+    {
+        std::error_code ec;
+        const std::filesystem::path parent = std::filesystem::absolute(file, ec).parent_path();
+        if (ec || !std::filesystem::is_directory(parent, ec) || std::filesystem::is_directory(file, ec))
+            throw ArgumentError(option, "cannot write '" + file + "'");
+    }
+
+    PlannedMission planMission(const PlanArguments &arguments, const Mission &mission)
+    {
+        setPlannerSeed(arguments.seed);
+        MissionPlannerOptions options = arguments.plannerOptions();
+        options.progress = [](const std::string &message) { std::cerr << "csc3d: " << message << std::endl; };
+        PlannedMission planned;
+        planned.report = MissionPlanner(mission, options).plan(mission);
+        if (arguments.compare)
+        {
+            MissionPlannerOptions f = options;
+            f.radii = RadiusModel::Kind::Fixed;
+            planned.fixedReport = MissionPlanner(mission, f).plan(mission);
+        }
+        return planned;
+    }
+
     int runPlan(const PlanArguments &arguments, const Mission &mission, std::ostream &out)
     {
         // Fail before planning when an output cannot be made.
         if (arguments.plot && findGnuplot().empty())
             throw ArgumentError("--plot", gnuplotInstallHint());
-        if (arguments.csv)
-        {
-            // The file itself is opened after planning, once its size is known to be bounded.
-            std::error_code ec;
-            const std::filesystem::path parent = std::filesystem::absolute(*arguments.csv, ec).parent_path();
-            if (ec || !std::filesystem::is_directory(parent, ec) || std::filesystem::is_directory(*arguments.csv, ec))
-                throw ArgumentError("--csv", "cannot write '" + *arguments.csv + "'");
-        }
+        if (arguments.csv)  // the file itself is opened after planning, once its size is known to be bounded
+            checkOutputFile(*arguments.csv, "--csv");
 
-        setPlannerSeed(arguments.seed);
-        MissionPlannerOptions options = arguments.plannerOptions();
-        options.progress = [](const std::string &message) { std::cerr << "csc3d: " << message << std::endl; };
-        const MissionPlanner planner(mission, options);
-        const MissionReport report = planner.plan(mission);
-        MissionReport fixedReport;
-        if (arguments.compare)
-        {
-            MissionPlannerOptions f = options;
-            f.radii = RadiusModel::Kind::Fixed;
-            fixedReport = MissionPlanner(mission, f).plan(mission);
-        }
+        const PlannedMission planned = planMission(arguments, mission);
+        const MissionReport &report = planned.report;
+        const MissionReport &fixedReport = planned.fixedReport;
 
         std::ofstream csv;
         if (arguments.csv)

@@ -81,6 +81,24 @@ namespace csc3d::cli
         "ok", "failures"}. */
     nlohmann::json reportJson(const MissionReport &report);
 
+    /** \brief A mission planned as "csc3d plan" plans it. */
+    struct PlannedMission
+    {
+        /** \brief The report of the radius model asked for. */
+        MissionReport report;
+        /** \brief With --compare, the fixed-radius (rv) report; empty otherwise. */
+        MissionReport fixedReport;
+    };
+
+    /** \brief Plans \e mission as \e arguments ask (the planner seeded with --seed, progress
+        lines on stderr), and with --compare also with the fixed radius rv. */
+    PlannedMission planMission(const PlanArguments &arguments, const Mission &mission);
+
+    /** \brief Checks, before any work, that the output file \e file of option \e option can be
+        made: its folder exists and it is not a folder.
+        \throws ArgumentError naming \e option otherwise. */
+    void checkOutputFile(const std::string &file, const char *option);
+
     /** \brief Runs "csc3d plan" with validated \e arguments on the loaded \e mission.
         \returns 0 when every segment was planned, 3 when some segment was not (the report is
         written all the same), 1 when the picture could not be drawn. */

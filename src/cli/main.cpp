@@ -1,7 +1,8 @@
 // csc3d: the command-line program. Dispatches on the subcommand; see Arguments.h for the
-// options, Solve.h for "solve" and Plan.h for "plan".
+// options, Solve.h for "solve", Plan.h for "plan" and Fly.h for "fly".
 
 #include "Arguments.h"
+#include "Fly.h"
 #include "Plan.h"
 #include "Solve.h"
 
@@ -28,6 +29,7 @@ namespace
     const Subcommand subcommands[] = {
         {{"solve", "the four CSC paths between two configurations"}, &csc3d::cli::solveCommand},
         {{"plan", "a collision-free path through the waypoints of a mission file"}, &csc3d::cli::planCommand},
+        {{"fly", "plan a mission, fly it with a point-mass model and report how well"}, &csc3d::cli::flyCommand},
     };
 
     /** The program's usage, listing the subcommands. */

@@ -413,3 +413,51 @@ namespace csc3d
         }
     }
 }  // namespace csc3d
+
+// The table of a flown mission (FlightOutput.h), with the table writer above.
+#include "csc3d/report/FlightOutput.h"
+
+namespace csc3d
+{
+    void printFlightTable(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
+                          const World &world)
+    {
+        Table t({{"#", true},
+                 {"from", false},
+                 {"to", false},
+                 {"time (s)", true},
+                 {"max xtrack (m)", true},
+                 {"rms xtrack (m)", true},
+                 {"max n", true},
+                 {"asked n", true},
+                 {"saturated (s)", true},
+                 {"clearance (m)", true},
+                 {"clear", false}});
+        auto clearance = [](double c) { return std::isfinite(c) ? fixed(c, 3) : std::string("-"); };
+        auto clear = [&](const FlightFigures &f) {
+            if (f.clear)
+                return std::string("yes");
+            return "no: " + world.hitName(f.hit) + " at t = " + fixed(f.hitTime, 1) + " s";
+        };
+        for (const FlightFigures &f : flight.segments)
+        {
+            const SegmentReport *s = f.index < plan.segments.size() ? &plan.segments[f.index] : nullptr;
+            t.row({std::to_string(f.index + 1), s ? s->from : "", s ? s->to : "", fixed(f.time, 1),
+                   fixed(f.maxCrossTrack, 3), fixed(f.rmsCrossTrack, 3), fixed(f.maxLoadFactor, 4),
+                   fixed(f.maxDemandedLoadFactor, 4), fixed(f.saturatedTime, 2), clearance(f.minClearance), clear(f)});
+        }
+        t.rule();
+        const FlightFigures &a = flight.total;
+        t.row({"", "total", "", fixed(a.time, 1), fixed(a.maxCrossTrack, 3), fixed(a.rmsCrossTrack, 3),
+               fixed(a.maxLoadFactor, 4), fixed(a.maxDemandedLoadFactor, 4), fixed(a.saturatedTime, 2),
+               clearance(a.minClearance), clear(a)});
+        t.print(out);
+        out << "load factor limit eta " << fixed(flight.limits.maxLoadFactor, 4) << ", bank limit "
+            << fixed(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
+            << fixed(radToDeg(flight.limits.maxPitch), 1) << " deg\n";
+        out << "flight " << flightEndName(flight.end) << " after " << fixed(a.time, 1) << " s of "
+            << fixed(flight.pathLength, 1) << " m planned; flown chords checked exactly, within "
+            << std::setprecision(2) << std::scientific << flight.chordDeviation << std::defaultfloat
+            << " m of the flown curve\n";
+    }
+}  // namespace csc3d

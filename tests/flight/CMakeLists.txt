@@ -10,3 +10,15 @@ csc3d_add_test(test_flight
   LIBS csc3d::flight csc3d::mission csc3d::world csc3d::core)
 target_compile_definitions(test_flight PRIVATE
   CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+
+# "csc3d fly" end to end: the built program on the shipped missions and on bad arguments.
+if(TARGET csc3d)
+  find_package(nlohmann_json 3 REQUIRED)
+  csc3d_add_test(test_fly_cli
+    SOURCES test_fly_cli.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_fly_cli PRIVATE
+    CSC3D_CLI_PATH="$<TARGET_FILE:csc3d>"
+    CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+  add_dependencies(test_fly_cli csc3d)
+endif()

@@ -1,0 +1,295 @@
+// "csc3d fly": plans a mission as "csc3d plan" does, flies it with the point-mass model and the
+// guidance law, and reports how closely and how safely it was flown.
+#include "Fly.h"
+
+#include "Arguments.h"
+#include "Json.h"
+
+#include "csc3d/Units.h"
+#include "csc3d/report/FlightOutput.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace csc3d::cli
+{
+    FlightOptions FlyArguments::flightOptions() const
+    {
+        FlightOptions o;
+        o.rate = rate;
+        o.wind = wind;
+        return o;
+    }
+
+    FlyArguments parseFlyArguments(const std::vector<std::string> &args)
+    {
+        FlyArguments result;
+        if (helpRequested(args))
+        {
+            result.help = true;
+            return result;
+        }
+        const OptionWords words = splitOptions(args, {"--fixed-radius", "--compare", "--json"},
+                                               {"--wind", "--rate", "--csv", "--plot"}, true);
+        if (words.positional.empty())
+            throw ArgumentError("fly", "missing the mission file (csc3d fly MISSION.yaml)");
+        if (words.positional.size() > 1)
+            throw ArgumentError(words.positional[1], "unexpected argument (one mission file only)");
+        result.plan.mission = words.positional[0];
+        result.plan.fixedRadius = words.flags.count("--fixed-radius") != 0;
+        result.plan.compare = words.flags.count("--compare") != 0;
+        if (result.plan.fixedRadius && result.plan.compare)
+            throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which flies both)");
+        result.json = words.flags.count("--json") != 0;
+        if (auto it = words.values.find("--wind"); it != words.values.end())
+        {
+            const std::vector<double> w = parseNumberList(it->second, 3, "--wind", "WX,WY,WZ");
+            result.wind = Eigen::Vector3d(w[0], w[1], w[2]);
+        }
+        if (auto it = words.values.find("--rate"); it != words.values.end())
+        {
+            result.rate = parseNumber(it->second, "--rate");
+            if (!(result.rate >= FlightBounds::minRate && result.rate <= FlightBounds::maxRate))
+            {
+                std::ostringstream o;
+                o << "must be from " << FlightBounds::minRate << " to " << FlightBounds::maxRate << " Hz";
+                throw ArgumentError("--rate", o.str());
+            }
+        }
+        for (const char *name : {"--csv", "--plot"})
+            if (auto it = words.values.find(name); it != words.values.end())
+            {
+                if (it->second.empty())
+                    throw ArgumentError(name, "value is empty; expected a file name");
+                (std::string(name) == "--csv" ? result.csv : result.plot) = it->second;
+            }
+        return result;
+    }
+
+    std::string flyUsage()
+    {
+        std::ostringstream o;
+        o << "Usage: csc3d fly MISSION.yaml [options]\n"
+             "\n"
+             "Plans the mission as 'csc3d plan' does, then flies it with a point-mass model of\n"
+             "the aircraft (constant airspeed, load factor |n| <= eta, bank and flight-path-angle\n"
+             "limits) and a path-following guidance law (curvature feed-forward plus nonlinear\n"
+             "L1 guidance feedback), and reports per segment and in total the largest and RMS\n"
+             "cross-track error, the largest load factor flown and asked for against eta, the\n"
+             "time saturated, the least clearance and whether the flight stayed clear of every\n"
+             "obstacle (docs/fly.md).\n"
+             "\n"
+             "Options:\n"
+             "  --wind WX,WY,WZ   constant wind in m/s (default 0,0,0); its speed at most "
+          << FlightBounds::maxWindFraction
+          << "\n"
+             "                    times the airspeed\n"
+             "  --rate HZ         integration and guidance rate, "
+          << FlightBounds::minRate << " to " << FlightBounds::maxRate << " Hz (default " << FlightOptions().rate
+          << ");\n"
+             "                    a flight may take at most "
+          << FlightBounds::maxSteps
+          << " steps\n"
+             "  --fixed-radius    plan with the fixed radius rv in every plane\n"
+             "  --compare         plan and fly with both radius models\n"
+             "  --json            print one JSON object instead of the tables\n"
+             "  --csv FILE        write every state of the flight to FILE (one line a step)\n"
+             "  --plot FILE.png   draw planned against flown path and the load factor (gnuplot)\n"
+             "  -h, --help        show this help and exit\n"
+             "\n"
+             "Exit status: 0 when every flight completed clear of the world, 3 when a segment\n"
+             "could not be planned or a flight did not complete or touched the world, 2 on a bad\n"
+             "command line or mission file, 1 when the picture could not be drawn.\n";
+        return o.str();
+    }
+
+    namespace
+    {
+        nlohmann::json figuresJson(const FlightFigures &f, const World &world)
+        {
+            nlohmann::json j;
+            j["time"] = jsonNumber(f.time);
+            j["max_cross_track"] = jsonNumber(f.maxCrossTrack);
+            j["rms_cross_track"] = jsonNumber(f.rmsCrossTrack);
+            j["max_load_factor"] = jsonNumber(f.maxLoadFactor);
+            j["max_demanded_load_factor"] = jsonNumber(f.maxDemandedLoadFactor);
+            j["saturated_time"] = jsonNumber(f.saturatedTime);
+            j["min_clearance"] = jsonNumber(f.minClearance);
+            j["clear"] = f.clear;
+            j["hit"] = f.clear ? nlohmann::json(nullptr) : nlohmann::json(world.hitName(f.hit));
+            j["hit_time"] = f.clear ? nlohmann::json(nullptr) : jsonNumber(f.hitTime);
+            return j;
+        }
+
+        /** Flies \e plan; the arguments were checked against the mission's vehicle. */
+        FlightReport fly(const FlyArguments &arguments, const MissionReport &plan, const Mission &mission)
+        {
+            return flyMission(plan, mission.world, arguments.flightOptions());
+        }
+
+        void printFlight(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
+                         const World &world)
+        {
+            out << "\nradius model: " << plan.radiusModelName()
+                << (plan.radii == RadiusModel::Kind::Fixed ? " (rv in every plane)" : " (r(psi) of each arc's plane)")
+                << '\n';
+            printFlightTable(out, flight, plan, world);
+        }
+    }  // namespace
+
+    nlohmann::json flightJson(const FlightReport &flight, const MissionReport &plan, const World &world)
+    {
+        nlohmann::json j;
+        j["radius_model"] = plan.radiusModelName();
+        j["end"] = flightEndName(flight.end);
+        j["ok"] = flight.ok();
+        j["path_length"] = jsonNumber(flight.pathLength);
+        j["chord_deviation"] = jsonNumber(flight.chordDeviation);
+        j["limits"] = {{"load_factor", jsonNumber(flight.limits.maxLoadFactor)},
+                       {"bank_deg", jsonNumber(radToDeg(flight.limits.maxBank))},
+                       {"pitch_deg", jsonNumber(radToDeg(flight.limits.maxPitch))}};
+        nlohmann::json segments = nlohmann::json::array();
+        for (const FlightFigures &f : flight.segments)
+        {
+            nlohmann::json s = figuresJson(f, world);
+            s["segment"] = f.index + 1;
+            s["from"] = f.index < plan.segments.size() ? plan.segments[f.index].from : std::string();
+            s["to"] = f.index < plan.segments.size() ? plan.segments[f.index].to : std::string();
+            segments.push_back(std::move(s));
+        }
+        j["segments"] = std::move(segments);
+        j["total"] = figuresJson(flight.total, world);
+        return j;
+    }
+
+    int runFly(const FlyArguments &arguments, const Mission &mission, std::ostream &out)
+    {
+        // Everything that can be checked before planning: the outputs, the wind.
+        if (arguments.plot && findGnuplot().empty())
+            throw ArgumentError("--plot", gnuplotInstallHint());
+        if (arguments.csv)
+            checkOutputFile(*arguments.csv, "--csv");
+        try
+        {
+            arguments.flightOptions().validate(0.0, mission.vehicle);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ArgumentError(arguments.wind.norm() > 0.0 ? "--wind" : "--rate", e.what());
+        }
+
+        const PlannedMission planned = planMission(arguments.plan, mission);
+        std::vector<const MissionReport *> plans{&planned.report};
+        if (arguments.plan.compare)
+            plans.push_back(&planned.fixedReport);
+        for (const MissionReport *p : plans)
+            if (!p->ok())
+            {
+                std::ostringstream o;
+                o << "csc3d: the mission (" << p->radiusModelName() << ") could not be planned, nothing is flown:\n";
+                printMissionTable(o, *p);
+                out << o.str();
+                return 3;
+            }
+        // The number of steps, now that the lengths are known (before any file is written).
+        for (const MissionReport *p : plans)
+        {
+            try
+            {
+                arguments.flightOptions().validate(p->totalLength, mission.vehicle);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError("--rate", e.what());
+            }
+        }
+        std::vector<FlightReport> flights;
+        for (const MissionReport *p : plans)
+            flights.push_back(fly(arguments, *p, mission));
+
+        std::ofstream csv;
+        if (arguments.csv)
+        {
+            csv.open(*arguments.csv);
+            if (!csv)
+                throw ArgumentError("--csv", "cannot write '" + *arguments.csv + "'");
+        }
+        if (arguments.json)
+        {
+            nlohmann::json j;
+            j["mission"] = arguments.plan.mission;
+            j["vehicle"] = vehicleJson(mission.vehicle);
+            j["wind"] = jsonVector(arguments.wind);
+            j["rate"] = jsonNumber(arguments.rate);
+            j["flight"] = flightJson(flights[0], *plans[0], mission.world);
+            if (arguments.plan.compare)
+                j["compare"] = flightJson(flights[1], *plans[1], mission.world);
+            out << j.dump(2) << '\n';
+        }
+        else
+        {
+            out << "mission: " << arguments.plan.mission << '\n';
+            out << "vehicle: airspeed " << mission.vehicle.airspeed() << " m/s, load factor "
+                << mission.vehicle.loadFactor() << "; wind (" << arguments.wind.x() << ", " << arguments.wind.y()
+                << ", " << arguments.wind.z() << ") m/s; rate " << arguments.rate << " Hz\n";
+            for (std::size_t i = 0; i < flights.size(); ++i)
+                printFlight(out, flights[i], *plans[i], mission.world);
+        }
+        if (arguments.csv)
+        {
+            writeFlightCsv(csv, flights[0]);
+            csv.close();
+            if (!csv)
+                throw ArgumentError("--csv", "error writing '" + *arguments.csv + "'");
+        }
+
+        int status = 0;
+        for (const FlightReport &f : flights)
+            if (!f.ok())
+                status = 3;
+        if (arguments.plot)
+        {
+            PlotOptions p;
+            std::ostringstream title;
+            title << mission.file << " flown (" << plans[0]->radiusModelName() << "): max cross-track "
+                  << std::fixed << std::setprecision(2) << flights[0].total.maxCrossTrack << " m, max n "
+                  << std::setprecision(4) << flights[0].total.maxLoadFactor << " of eta "
+                  << mission.vehicle.loadFactor();
+            p.title = title.str();
+            try
+            {
+                plotFlight(mission.world, *plans[0], flights[0], *arguments.plot, p);
+            }
+            catch (const PlotError &e)
+            {
+                std::cerr << "csc3d: --plot: " << e.what() << std::endl;
+                status = 1;
+            }
+        }
+        return status;
+    }
+
+    int flyCommand(const std::vector<std::string> &args, std::ostream &out)
+    {
+        const FlyArguments arguments = parseFlyArguments(args);
+        if (arguments.help)
+        {
+            out << flyUsage();
+            return 0;
+        }
+        Mission mission;
+        try
+        {
+            mission = Mission::load(arguments.plan.mission);
+        }
+        catch (const MissionError &e)
+        {
+            throw ArgumentError(e.location(), e.message());
+        }
+        return runFly(arguments, mission, out);
+    }
+}  // namespace csc3d::cli
