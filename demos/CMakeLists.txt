@@ -28,3 +28,14 @@ if(TARGET csc3d_report)
   endforeach()
 endif()
 # --- end of the csc3d::mission demos ------------------------------------------------------------
+
+# --- csc3d::flight demo (the planned paths flown) ----------------------------------------------
+# demo_06_fly_tour: the tour flown in still air, paths joined tighter than the planes allow, and
+# the wind each shipped mission stands with the variable and the fixed radius.
+if(TARGET csc3d_flight AND TARGET csc3d_report)
+  add_executable(demo_06_fly_tour 06_fly_tour.cpp)
+  target_link_libraries(demo_06_fly_tour PRIVATE csc3d::flight csc3d::report)
+  target_compile_definitions(demo_06_fly_tour PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+  set_target_properties(demo_06_fly_tour PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+# --- end of the csc3d::flight demo --------------------------------------------------------------

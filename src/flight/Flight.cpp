@@ -130,9 +130,10 @@ namespace csc3d
             sample.time = t;
             sample.state = state;
             sample.s = s;
-            sample.crossTrack = (state.position - ref.position).norm();
+            const Eigen::Vector3d offset = state.position - ref.position;
+            sample.crossTrack = (offset - offset.dot(ref.tangent) * ref.tangent).norm();  // normal to the path
             sample.segment = path.segmentAt(s);
-            const bool done = s >= L - 1e-9 && (state.position - ref.position).dot(ref.tangent) >= 0.0;
+            const bool done = s >= L - 1e-9 && offset.dot(ref.tangent) >= 0.0;
             const GuidanceCommand command = follower.command(state, w, ref);
             sample.control = command.control;
             sample.demandedLoadFactor = command.demandedLoadFactor;

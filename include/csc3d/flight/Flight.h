@@ -91,7 +91,9 @@ namespace csc3d
         bool saturated{false};
         /** \brief Arc length of the nearest point of the path. */
         double s{0.0};
-        /** \brief Distance to that point, metres: the cross-track error. */
+        /** \brief The cross-track error, metres: the distance to that point normal to the
+            path's tangent there (the whole distance inside the path; past its end, the
+            along-track overshoot is left out). */
         double crossTrack{0.0};
         /** \brief Index of the mission segment of that point. */
         std::size_t segment{0};
