@@ -1,6 +1,6 @@
 # The installed CMake package: find_package(csc3d CONFIG REQUIRED [COMPONENTS core ompl ...]) then
 # link csc3d::core (the geometry core, needs Eigen), csc3d::ompl (the OMPL plugin, brings OMPL's
-# include directories and libraries), csc3d::world, csc3d::world_ompl, csc3d::mission or
+# include directories and libraries), csc3d::world, csc3d::world_ompl, csc3d::mission, csc3d::flight or
 # csc3d::report (the
 # components are listed in cmake/csc3dConfig.cmake.in; each library is made by
 # csc3d_add_library(), cmake/csc3dAddLibrary.cmake). Included at the end of the top-level CMakeLists.txt,
@@ -12,7 +12,7 @@ set(CSC3D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/csc3d CACHE STRING
 
 # Which optional components this build installs (the config re-finds their dependencies:
 # the libraries are static, so even private dependencies are needed at link time).
-foreach(_csc3d_comp ompl world world_ompl mission report)
+foreach(_csc3d_comp ompl world world_ompl mission flight report)
   string(TOUPPER ${_csc3d_comp} _csc3d_COMP)
   if(TARGET csc3d_${_csc3d_comp})
     set(CSC3D_PACKAGE_HAS_${_csc3d_COMP} TRUE)

@@ -5,7 +5,9 @@
 
 // The bounds of the options of "csc3d solve" and "csc3d plan" that size the work or the
 // output. A value above its bound is refused (exit status 2, one line naming the option and the
-// bound) before any output file is opened. docs/guarantees.md lists them.
+// bound) before any output file is opened. docs/guarantees.md lists them. The bounds of
+// "csc3d fly" (rate, steps, wind) belong to the flight itself: csc3d::FlightBounds in
+// include/csc3d/flight/Flight.h.
 namespace csc3d::cli
 {
     /** \brief The most points along a path that one run writes: the largest --samples of
