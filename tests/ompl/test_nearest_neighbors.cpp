@@ -8,6 +8,7 @@
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 #include "csc3d/ompl/Setup.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -17,6 +18,7 @@
 
 #include <cstdint>
 #include <iostream>
+#include <limits>
 
 using namespace csc3d_ompl_test;
 using csc3d::ompl::NearestNeighborsCSC;
@@ -256,7 +258,12 @@ TEST(NearestNeighborsCSCSetup, ConfigureInstallsItWhereItApplies)
     setState(start.get(), 200, 200, 100, 0, 0);
     setState(goal.get(), 1600, 1500, 400, 90, 0);
     ss.setStartAndGoalStates(start, goal);
-    ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    // until the first exact solution (a time limit would make the test depend on the machine's
+    // speed and load), at most a minute: any path satisfies the objective, so RRT* stops there
+    ss.setup();
+    ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(
+        ob::Cost(std::numeric_limits<double>::infinity()));
+    ASSERT_EQ(ss.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
     const og::PathGeometric &path = ss.getSolutionPath();
     const auto si = ss.getSpaceInformation();
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
