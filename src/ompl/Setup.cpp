@@ -18,6 +18,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -62,6 +63,10 @@ namespace csc3d
                 auto *p = dynamic_cast<P *>(planner.get());
                 if (p == nullptr)
                     return false;
+                // OMPL 1.5's TRRT::setNearestNeighbors() asks its structure's size before it
+                // looks whether there is one, which only setup() makes
+                if (std::is_same<P, og::TRRT>::value && !p->isSetup())
+                    p->setup();
                 p->template setNearestNeighbors<NearestNeighborsCSC>();
                 return true;
             }

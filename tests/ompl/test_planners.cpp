@@ -323,9 +323,10 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         }
         EXPECT_FALSE(ss.getPlanner()) << r.second << ": the setup must be left as it was";
     }
-    for (const ob::PlannerPtr &ok : {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)),
-                                     ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
-                                     ob::PlannerPtr(std::make_shared<og::PRMstar>(si))})
+    for (const ob::PlannerPtr &ok :
+         {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)), ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
+          ob::PlannerPtr(std::make_shared<og::PRMstar>(si)), ob::PlannerPtr(std::make_shared<og::TRRT>(si)),
+          ob::PlannerPtr(std::make_shared<og::BiTRRT>(si))})
     {
         EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
         EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
