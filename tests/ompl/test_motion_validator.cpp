@@ -230,4 +230,6 @@ TEST(CSCMotionValidator, RequiredDirectionsPerPlanner)
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("SBL"), MotionDirections::Both);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("RRTConnect"), MotionDirections::Forward);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("BITstar"), MotionDirections::Forward);
+    EXPECT_EQ(csc3d::ompl::requiredMotionDirections("FMT"), MotionDirections::Forward);
+    EXPECT_EQ(csc3d::ompl::requiredMotionDirections("SST"), MotionDirections::Forward);
 }

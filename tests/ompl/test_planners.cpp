@@ -78,12 +78,45 @@ namespace
         return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }, seconds};
     }
 
+    // FMT* and BFMT* with the settings that find a path here (docs/ompl.md): 100 samples instead
+    // of 1000 (every neighbourhood is a scan of all samples, and the time limit is looked at only
+    // between expansions: 1000 samples take 20 to 30 s), and a connection radius (multiplier 12)
+    // instead of the k nearest. They stop at their first path, after 0.5 to 1 s; 3 s is a margin.
+    template <class P>
+    PlannerCase marchingTreesCase(const std::string &name)
+    {
+        return {name,
+                [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<P>(si);
+                    p->setNumSamples(100);
+                    p->setNearestK(false);
+                    p->setRadiusMultiplier(12.0);
+                    return p;
+                },
+                3.0};
+    }
+
+    // SST with steps of up to 500 m (OMPL's default range is 5 m: some 240 steps to the goal) and
+    // a goal bias of 0.2 (instead of 0.05). It runs until the time limit.
+    PlannerCase sstCase()
+    {
+        return {"SST",
+                [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<og::SST>(si);
+                    p->setRange(500.0);
+                    p->setGoalBias(0.2);
+                    return p;
+                },
+                2.0};
+    }
+
     std::vector<PlannerCase> requiredPlanners()
     {
         return {plannerCase<og::RRT>("RRT"),         plannerCase<og::RRTConnect>("RRTConnect"),
                 plannerCase<og::RRTstar>("RRTstar"), plannerCase<og::PRMstar>("PRMstar"),
                 plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1"),
-                plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar")};
+                plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar"),
+                marchingTreesCase<og::FMT>("FMT"),   sstCase()};
     }
 
     // Bidirectional planners that check goal-tree edges away from the goal: valid with the
@@ -94,7 +127,7 @@ namespace
                 plannerCase<og::BKPIECE1>("BKPIECE1", 2.0)};
     }
 
-    constexpr double kTimeLimit = 1.0;  // seconds per run in the audits and the survey
+    constexpr double kTimeLimit = 1.0;  // seconds per run of the tree planners' audits
     constexpr double kStart[3] = {300.0, 300.0, 200.0};
     constexpr double kGoal[3] = {500.0, 400.0, 1400.0};
 
@@ -326,18 +359,20 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
     for (const ob::PlannerPtr &ok :
          {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)), ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
           ob::PlannerPtr(std::make_shared<og::PRMstar>(si)), ob::PlannerPtr(std::make_shared<og::TRRT>(si)),
-          ob::PlannerPtr(std::make_shared<og::BiTRRT>(si))})
+          ob::PlannerPtr(std::make_shared<og::BiTRRT>(si)), ob::PlannerPtr(std::make_shared<og::FMT>(si)),
+          ob::PlannerPtr(std::make_shared<og::SST>(si))})
     {
         EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
         EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
     }
 }
 
-// A survey of more planners, for the table in docs/ompl.md. Not run by default (about a minute):
+// A survey of more planners, for the table in docs/ompl.md. Not run by default (about 2 minutes):
 //   test_ompl_planners --gtest_also_run_disabled_tests --gtest_filter='*Survey*'
-// For each planner: 3 runs of 1 s with forward-only checks (MotionDirections::Forward), and 3
-// with the directions csc3d::ompl::configure() picks; counts of exact solutions, path edges,
-// edges flown in a direction that was never checked, and edges that are not valid motions.
+// For each planner: 3 runs of 1 s (FMT: up to 3 s; SST: 2 s; with the settings of the cases
+// above) with forward-only checks (MotionDirections::Forward), and 3 with the directions
+// csc3d::ompl::configure() picks; counts of exact solutions, path edges, edges flown in a
+// direction that was never checked, and edges that are not valid motions.
 TEST(DirectionAudit, DISABLED_Survey)
 {
     std::vector<PlannerCase> planners = {
@@ -354,14 +389,14 @@ TEST(DirectionAudit, DISABLED_Survey)
         plannerCase<og::RRTsharp>("RRTsharp"),
         plannerCase<og::RRTXstatic>("RRTXstatic"), plannerCase<og::InformedRRTstar>("InformedRRTstar"),
         plannerCase<og::SORRTstar>("SORRTstar"), plannerCase<og::BITstar>("BITstar"),
-        plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), plannerCase<og::FMT>("FMT"),
+        plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), marchingTreesCase<og::FMT>("FMT"),
         plannerCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
         plannerCase<og::LazyPRM>("LazyPRM"), plannerCase<og::LazyPRMstar>("LazyPRMstar"),
         plannerCase<og::SPARS>("SPARS"), plannerCase<og::SPARStwo>("SPARStwo"), plannerCase<og::EST>("EST"),
         plannerCase<og::BiEST>("BiEST"), plannerCase<og::ProjEST>("ProjEST"), plannerCase<og::SBL>("SBL"),
         plannerCase<og::KPIECE1>("KPIECE1"), plannerCase<og::BKPIECE1>("BKPIECE1"),
         plannerCase<og::LBKPIECE1>("LBKPIECE1"), plannerCase<og::STRIDE>("STRIDE"), plannerCase<og::PDST>("PDST"),
-        plannerCase<og::SST>("SST")};
+        sstCase()};
     // CSC3D_SURVEY=name1,name2 restricts the survey to those planners.
     const char *only = std::getenv("CSC3D_SURVEY");
     for (const auto &pc : planners)
@@ -377,7 +412,7 @@ TEST(DirectionAudit, DISABLED_Survey)
                 try
                 {
                     Problem p(pc, autoDirections);
-                    if (!p.solve(kTimeLimit))
+                    if (!p.solve(pc.seconds))
                         continue;
                     ++solved;
                     const EdgeAudit a = revalidate(p, false);
