@@ -30,10 +30,11 @@ namespace csc3d
         MotionDirections requiredMotionDirections(const std::string &plannerName)
         {
             // Undirected roadmaps (an edge checked once, used both ways) and bidirectional planners
-            // that check their goal tree's edges away from the goal but fly them toward it.
-            static const std::array<const char *, 11> both{"PRM",     "PRMstar", "LazyPRM",  "LazyPRMstar",
-                                                           "SPARS",   "SPARStwo", "BiEST",   "SBL",
-                                                           "pSBL",    "BKPIECE1", "LBKPIECE1"};
+            // that check their goal tree's edges away from the goal but fly them toward it (BFMT
+            // checks a goal-tree edge from the parent, nearer the goal, to the child).
+            static const std::array<const char *, 12> both{"PRM",   "PRMstar",  "LazyPRM",  "LazyPRMstar",
+                                                           "SPARS", "SPARStwo", "BiEST",    "SBL",
+                                                           "pSBL",  "BKPIECE1", "LBKPIECE1", "BFMT"};
             for (const char *name : both)
                 if (plannerName == name)
                     return MotionDirections::Both;

@@ -228,6 +228,7 @@ TEST(CSCMotionValidator, RequiredDirectionsPerPlanner)
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("PRM"), MotionDirections::Both);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("BKPIECE1"), MotionDirections::Both);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("SBL"), MotionDirections::Both);
+    EXPECT_EQ(csc3d::ompl::requiredMotionDirections("BFMT"), MotionDirections::Both);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("RRTConnect"), MotionDirections::Forward);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("BITstar"), MotionDirections::Forward);
     EXPECT_EQ(csc3d::ompl::requiredMotionDirections("FMT"), MotionDirections::Forward);

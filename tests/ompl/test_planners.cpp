@@ -124,7 +124,7 @@ namespace
     std::vector<PlannerCase> bidirectionalPlanners()
     {
         return {plannerCase<og::BiEST>("BiEST", 2.0), plannerCase<og::SBL>("SBL", 2.0),
-                plannerCase<og::BKPIECE1>("BKPIECE1", 2.0)};
+                plannerCase<og::BKPIECE1>("BKPIECE1", 2.0), marchingTreesCase<og::BFMT>("BFMT")};
     }
 
     constexpr double kTimeLimit = 1.0;  // seconds per run of the tree planners' audits
@@ -277,7 +277,7 @@ namespace
         {
             Problem p(pc, false);
             ASSERT_EQ(p.directions, MotionDirections::Forward);
-            if (!p.solve(kTimeLimit))
+            if (!p.solve(pc.seconds))
                 continue;
             const EdgeAudit a = revalidate(p, false);
             total.flownUnchecked += a.flownUnchecked;
@@ -305,6 +305,15 @@ TEST(DirectionAudit, BKPIECE1FliesGoalTreeEdgesAgainstTheCheckedDirection)
 {
     EdgeAudit total;
     auditForwardOnly(plannerCase<og::BKPIECE1>("BKPIECE1"), 4, total);
+    EXPECT_GT(total.flownUnchecked, 0u);
+}
+
+// The same for BFMT: it checks a goal-tree edge from the parent (nearer the goal) to the child, and
+// the path flies it from the child to the parent.
+TEST(DirectionAudit, BFMTFliesGoalTreeEdgesAgainstTheCheckedDirection)
+{
+    EdgeAudit total;
+    auditForwardOnly(marchingTreesCase<og::BFMT>("BFMT"), 4, total);
     EXPECT_GT(total.flownUnchecked, 0u);
 }
 
@@ -360,7 +369,7 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
          {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)), ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
           ob::PlannerPtr(std::make_shared<og::PRMstar>(si)), ob::PlannerPtr(std::make_shared<og::TRRT>(si)),
           ob::PlannerPtr(std::make_shared<og::BiTRRT>(si)), ob::PlannerPtr(std::make_shared<og::FMT>(si)),
-          ob::PlannerPtr(std::make_shared<og::SST>(si))})
+          ob::PlannerPtr(std::make_shared<og::BFMT>(si)), ob::PlannerPtr(std::make_shared<og::SST>(si))})
     {
         EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
         EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
@@ -369,8 +378,8 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
 
 // A survey of more planners, for the table in docs/ompl.md. Not run by default (about 2 minutes):
 //   test_ompl_planners --gtest_also_run_disabled_tests --gtest_filter='*Survey*'
-// For each planner: 3 runs of 1 s (FMT: up to 3 s; SST: 2 s; with the settings of the cases
-// above) with forward-only checks (MotionDirections::Forward), and 3 with the directions
+// For each planner: 3 runs of 1 s (FMT, BFMT: up to 3 s; SST: 2 s; with the settings of the
+// cases above) with forward-only checks (MotionDirections::Forward), and 3 with the directions
 // csc3d::ompl::configure() picks; counts of exact solutions, path edges, edges flown in a
 // direction that was never checked, and edges that are not valid motions.
 TEST(DirectionAudit, DISABLED_Survey)
@@ -390,7 +399,7 @@ TEST(DirectionAudit, DISABLED_Survey)
         plannerCase<og::RRTXstatic>("RRTXstatic"), plannerCase<og::InformedRRTstar>("InformedRRTstar"),
         plannerCase<og::SORRTstar>("SORRTstar"), plannerCase<og::BITstar>("BITstar"),
         plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), marchingTreesCase<og::FMT>("FMT"),
-        plannerCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
+        marchingTreesCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
         plannerCase<og::LazyPRM>("LazyPRM"), plannerCase<og::LazyPRMstar>("LazyPRMstar"),
         plannerCase<og::SPARS>("SPARS"), plannerCase<og::SPARStwo>("SPARStwo"), plannerCase<og::EST>("EST"),
         plannerCase<og::BiEST>("BiEST"), plannerCase<og::ProjEST>("ProjEST"), plannerCase<og::SBL>("SBL"),

@@ -23,7 +23,7 @@ namespace csc3d
                 motion b -> a are both valid. Needed by planners that build an undirected roadmap
                 (PRM, PRM*, LazyPRM, LazyPRM*, SPARS, SPARStwo), which check an edge once and then
                 use it in either direction, and by bidirectional planners that check goal-tree
-                edges away from the goal (BiEST, SBL, BKPIECE1, LBKPIECE1). See
+                edges away from the goal (BiEST, SBL, BKPIECE1, LBKPIECE1, BFMT). See
                 requiredMotionDirections(). */
             Both
         };

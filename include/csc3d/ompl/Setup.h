@@ -19,8 +19,8 @@ namespace csc3d
             in either direction after checking it once (PRM, PRMstar, LazyPRM, LazyPRMstar, SPARS,
             SPARStwo) and for the bidirectional planners that check the edges of their goal tree
             away from the goal although the path flies them toward it (BiEST, SBL, pSBL, BKPIECE1,
-            LBKPIECE1); Forward for all others. docs/ompl.md lists which planners are valid in
-            this asymmetric space and which are not at all. */
+            LBKPIECE1, BFMT); Forward for all others. docs/ompl.md lists which planners are valid
+            in this asymmetric space and which are not at all. */
         MotionDirections requiredMotionDirections(const std::string &plannerName);
 
         /** \brief Installs a CSCMotionValidator on \e si (whose space must be a CSCStateSpace).
