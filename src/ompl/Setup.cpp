@@ -4,6 +4,7 @@
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
 #include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
@@ -91,6 +92,9 @@ namespace csc3d
                        "edges never checked in the direction flown";
             if (dynamic_cast<const og::PDST *>(p) != nullptr)
                 return "its path edges are pieces of subdivided motions that are not themselves checked";
+            if (dynamic_cast<const og::SPARStwo *>(p) != nullptr)
+                return "it shortens the paths it adds for roadmap quality with PathSimplifier::shortcutPath, whose "
+                       "pieces of checked motions become roadmap edges that are never checked, in either direction";
             if (dynamic_cast<const og::LBTRRT *>(p) != nullptr || dynamic_cast<const og::LazyLBTRRT *>(p) != nullptr)
                 return "its lower-bound graph assumes a symmetric metric and aborts on an assertion";
             if (const auto *star = dynamic_cast<const og::RRTstar *>(p))

@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -108,6 +109,19 @@ namespace
                     return p;
                 },
                 2.0};
+    }
+
+    // SPARStwo (refused by configure(), see DirectionAudit.ShortcutPathLeavesPiecesOfEdgesUnchecked)
+    // finds a path here only with a dense delta of 0.1 of the maximum extent (536 m) instead of
+    // 0.001 (5 m): a state it samples near a new one must have a CSC path of at most that length
+    // from it, which a state sampled within 5 m almost never has, so it samples without end.
+    PlannerCase sparsTwoCase()
+    {
+        return {"SPARStwo", [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<og::SPARStwo>(si);
+                    p->setDenseDeltaFraction(0.1);
+                    return p;
+                }};
     }
 
     std::vector<PlannerCase> requiredPlanners()
@@ -317,6 +331,33 @@ TEST(DirectionAudit, BFMTFliesGoalTreeEdgesAgainstTheCheckedDirection)
     EXPECT_GT(total.flownUnchecked, 0u);
 }
 
+// The reason configure() refuses SPARStwo: it shortens the paths it adds for roadmap quality with
+// PathSimplifier::shortcutPath, which joins two points interpolated on edges of the path by a new,
+// checked motion and keeps the pieces from an edge's start to the first point and from the second
+// point to an edge's end without checking them (sound where motions are straight segments, a
+// piece of a valid one being valid). Here, on RRT's paths, some of those pieces were never checked
+// in the direction they are flown; SPARStwo adds them to its undirected roadmap, flown either way.
+TEST(DirectionAudit, ShortcutPathLeavesPiecesOfEdgesUnchecked)
+{
+    std::size_t pieces = 0, edges = 0;
+    for (int attempt = 0; attempt < 6 && pieces == 0; ++attempt)
+    {
+        Problem p(plannerCase<og::RRT>("RRT"), false);
+        ASSERT_EQ(p.directions, MotionDirections::Forward);
+        if (!p.solve(kTimeLimit))
+            continue;
+        og::PathSimplifier simplifier(p.ss.getSpaceInformation());
+        if (!simplifier.shortcutPath(p.ss.getSolutionPath(), 100))
+            continue;
+        const EdgeAudit a = revalidate(p, false);
+        pieces += a.flownUnchecked;
+        edges += a.edges;
+    }
+    std::cout << "[ RRT, then PathSimplifier::shortcutPath ] " << pieces << " of " << edges
+              << " path edges were never checked" << std::endl;
+    EXPECT_GT(pieces, 0u);
+}
+
 // Tree planners check every edge in the direction it is flown, even with forward-only checks:
 // RRTConnect checks goal-tree edges from child to parent; RRT* (with its default delayed
 // collision checking) re-checks a rewired edge in the new direction.
@@ -349,6 +390,7 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         {std::make_shared<og::PDST>(si), "PDST"},
         {std::make_shared<og::LBTRRT>(si), "LBTRRT"},
         {std::make_shared<og::LazyLBTRRT>(si), "LazyLBTRRT"},
+        {std::make_shared<og::SPARStwo>(si), "SPARStwo"},
         {lazyStar, "RRTstar"}};
     for (const auto &r : refused)
     {
@@ -401,7 +443,7 @@ TEST(DirectionAudit, DISABLED_Survey)
         plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), marchingTreesCase<og::FMT>("FMT"),
         marchingTreesCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
         plannerCase<og::LazyPRM>("LazyPRM"), plannerCase<og::LazyPRMstar>("LazyPRMstar"),
-        plannerCase<og::SPARS>("SPARS"), plannerCase<og::SPARStwo>("SPARStwo"), plannerCase<og::EST>("EST"),
+        plannerCase<og::SPARS>("SPARS"), sparsTwoCase(), plannerCase<og::EST>("EST"),
         plannerCase<og::BiEST>("BiEST"), plannerCase<og::ProjEST>("ProjEST"), plannerCase<og::SBL>("SBL"),
         plannerCase<og::KPIECE1>("KPIECE1"), plannerCase<og::BKPIECE1>("BKPIECE1"),
         plannerCase<og::LBKPIECE1>("LBKPIECE1"), plannerCase<og::STRIDE>("STRIDE"), plannerCase<og::PDST>("PDST"),

@@ -20,7 +20,8 @@ namespace csc3d
             SPARStwo) and for the bidirectional planners that check the edges of their goal tree
             away from the goal although the path flies them toward it (BiEST, SBL, pSBL, BKPIECE1,
             LBKPIECE1, BFMT); Forward for all others. docs/ompl.md lists which planners are valid
-            in this asymmetric space and which are not at all. */
+            in this asymmetric space and which are not at all (SPARStwo is not, whatever the
+            directions: invalidPlannerReason()). */
         MotionDirections requiredMotionDirections(const std::string &plannerName);
 
         /** \brief Installs a CSCMotionValidator on \e si (whose space must be a CSCStateSpace).
@@ -37,9 +38,10 @@ namespace csc3d
 
         /** \brief Why \e planner is not valid in a CSCStateSpace (docs/ompl.md, "Which planners
             are valid"), or nullptr when it is: RRT#, RRTXstatic and PDST return paths with edges
-            never checked in the direction flown; RRT* with setDelayCC(false) reuses a reverse
-            motion's validity; LBTRRT and LazyLBTRRT abort on an assertion of their lower-bound
-            graph, which assumes a symmetric metric. */
+            never checked in the direction flown; SPARStwo adds roadmap edges that are never
+            checked (pieces of checked motions, from PathSimplifier::shortcutPath); RRT* with
+            setDelayCC(false) reuses a reverse motion's validity; LBTRRT and LazyLBTRRT abort on an
+            assertion of their lower-bound graph, which assumes a symmetric metric. */
         const char *invalidPlannerReason(const ::ompl::base::Planner &planner);
 
         /** \brief Gives \e planner the exact NearestNeighborsCSC in place of OMPL's approximate
