@@ -236,9 +236,20 @@ namespace csc3d::cli
 
     std::string planUsage()
     {
+        // the names, wrapped to 80 columns under the text of the option
         std::string planners;
+        std::size_t column = 31;  // after "one of: "
         for (const std::string &n : availablePlanners())
-            planners += (planners.empty() ? "" : ", ") + n;
+        {
+            if (!planners.empty())
+            {
+                const bool wrap = column + 2 + n.size() > 80;
+                planners += wrap ? ",\n                       " : ", ";
+                column = wrap ? 23 : column + 2;
+            }
+            planners += n;
+            column += n.size();
+        }
         if (planners.empty())
             planners = "none: built without OMPL";
         const MissionPlannerOptions d;
