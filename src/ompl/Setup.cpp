@@ -4,6 +4,7 @@
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
 #include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
@@ -18,6 +19,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -29,10 +31,11 @@ namespace csc3d
         MotionDirections requiredMotionDirections(const std::string &plannerName)
         {
             // Undirected roadmaps (an edge checked once, used both ways) and bidirectional planners
-            // that check their goal tree's edges away from the goal but fly them toward it.
-            static const std::array<const char *, 11> both{"PRM",     "PRMstar", "LazyPRM",  "LazyPRMstar",
-                                                           "SPARS",   "SPARStwo", "BiEST",   "SBL",
-                                                           "pSBL",    "BKPIECE1", "LBKPIECE1"};
+            // that check their goal tree's edges away from the goal but fly them toward it (BFMT
+            // checks a goal-tree edge from the parent, nearer the goal, to the child).
+            static const std::array<const char *, 12> both{"PRM",   "PRMstar",  "LazyPRM",  "LazyPRMstar",
+                                                           "SPARS", "SPARStwo", "BiEST",    "SBL",
+                                                           "pSBL",  "BKPIECE1", "LBKPIECE1", "BFMT"};
             for (const char *name : both)
                 if (plannerName == name)
                     return MotionDirections::Both;
@@ -62,6 +65,10 @@ namespace csc3d
                 auto *p = dynamic_cast<P *>(planner.get());
                 if (p == nullptr)
                     return false;
+                // OMPL 1.5's TRRT::setNearestNeighbors() asks its structure's size before it
+                // looks whether there is one, which only setup() makes
+                if (std::is_same<P, og::TRRT>::value && !p->isSetup())
+                    p->setup();
                 p->template setNearestNeighbors<NearestNeighborsCSC>();
                 return true;
             }
@@ -85,6 +92,9 @@ namespace csc3d
                        "edges never checked in the direction flown";
             if (dynamic_cast<const og::PDST *>(p) != nullptr)
                 return "its path edges are pieces of subdivided motions that are not themselves checked";
+            if (dynamic_cast<const og::SPARStwo *>(p) != nullptr)
+                return "it shortens the paths it adds for roadmap quality with PathSimplifier::shortcutPath, whose "
+                       "pieces of checked motions become roadmap edges that are never checked, in either direction";
             if (dynamic_cast<const og::LBTRRT *>(p) != nullptr || dynamic_cast<const og::LazyLBTRRT *>(p) != nullptr)
                 return "its lower-bound graph assumes a symmetric metric and aborts on an assertion";
             if (const auto *star = dynamic_cast<const og::RRTstar *>(p))

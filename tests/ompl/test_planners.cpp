@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -78,12 +79,58 @@ namespace
         return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }, seconds};
     }
 
+    // FMT* and BFMT* with the settings that find a path here (docs/ompl.md): 100 samples instead
+    // of 1000 (every neighbourhood is a scan of all samples, and the time limit is looked at only
+    // between expansions: 1000 samples take 20 to 30 s), and a connection radius (multiplier 12)
+    // instead of the k nearest. They stop at their first path, after 0.5 to 1 s; 3 s is a margin.
+    template <class P>
+    PlannerCase marchingTreesCase(const std::string &name)
+    {
+        return {name,
+                [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<P>(si);
+                    p->setNumSamples(100);
+                    p->setNearestK(false);
+                    p->setRadiusMultiplier(12.0);
+                    return p;
+                },
+                3.0};
+    }
+
+    // SST with steps of up to 500 m (OMPL's default range is 5 m: some 240 steps to the goal) and
+    // a goal bias of 0.2 (instead of 0.05). It runs until the time limit.
+    PlannerCase sstCase()
+    {
+        return {"SST",
+                [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<og::SST>(si);
+                    p->setRange(500.0);
+                    p->setGoalBias(0.2);
+                    return p;
+                },
+                2.0};
+    }
+
+    // SPARStwo (refused by configure(), see DirectionAudit.ShortcutPathLeavesPiecesOfEdgesUnchecked)
+    // finds a path here only with a dense delta of 0.1 of the maximum extent (536 m) instead of
+    // 0.001 (5 m): a state it samples near a new one must have a CSC path of at most that length
+    // from it, which a state sampled within 5 m almost never has, so it samples without end.
+    PlannerCase sparsTwoCase()
+    {
+        return {"SPARStwo", [](const ob::SpaceInformationPtr &si) {
+                    auto p = std::make_shared<og::SPARStwo>(si);
+                    p->setDenseDeltaFraction(0.1);
+                    return p;
+                }};
+    }
+
     std::vector<PlannerCase> requiredPlanners()
     {
         return {plannerCase<og::RRT>("RRT"),         plannerCase<og::RRTConnect>("RRTConnect"),
                 plannerCase<og::RRTstar>("RRTstar"), plannerCase<og::PRMstar>("PRMstar"),
                 plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1"),
-                plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar")};
+                plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar"),
+                marchingTreesCase<og::FMT>("FMT"),   sstCase()};
     }
 
     // Bidirectional planners that check goal-tree edges away from the goal: valid with the
@@ -91,10 +138,10 @@ namespace
     std::vector<PlannerCase> bidirectionalPlanners()
     {
         return {plannerCase<og::BiEST>("BiEST", 2.0), plannerCase<og::SBL>("SBL", 2.0),
-                plannerCase<og::BKPIECE1>("BKPIECE1", 2.0)};
+                plannerCase<og::BKPIECE1>("BKPIECE1", 2.0), marchingTreesCase<og::BFMT>("BFMT")};
     }
 
-    constexpr double kTimeLimit = 1.0;  // seconds per run in the audits and the survey
+    constexpr double kTimeLimit = 1.0;  // seconds per run of the tree planners' audits
     constexpr double kStart[3] = {300.0, 300.0, 200.0};
     constexpr double kGoal[3] = {500.0, 400.0, 1400.0};
 
@@ -244,7 +291,7 @@ namespace
         {
             Problem p(pc, false);
             ASSERT_EQ(p.directions, MotionDirections::Forward);
-            if (!p.solve(kTimeLimit))
+            if (!p.solve(pc.seconds))
                 continue;
             const EdgeAudit a = revalidate(p, false);
             total.flownUnchecked += a.flownUnchecked;
@@ -273,6 +320,42 @@ TEST(DirectionAudit, BKPIECE1FliesGoalTreeEdgesAgainstTheCheckedDirection)
     EdgeAudit total;
     auditForwardOnly(plannerCase<og::BKPIECE1>("BKPIECE1"), 4, total);
     EXPECT_GT(total.flownUnchecked, 0u);
+}
+
+// The same for BFMT: it checks a goal-tree edge from the parent (nearer the goal) to the child, and
+// the path flies it from the child to the parent.
+TEST(DirectionAudit, BFMTFliesGoalTreeEdgesAgainstTheCheckedDirection)
+{
+    EdgeAudit total;
+    auditForwardOnly(marchingTreesCase<og::BFMT>("BFMT"), 4, total);
+    EXPECT_GT(total.flownUnchecked, 0u);
+}
+
+// The reason configure() refuses SPARStwo: it shortens the paths it adds for roadmap quality with
+// PathSimplifier::shortcutPath, which joins two points interpolated on edges of the path by a new,
+// checked motion and keeps the pieces from an edge's start to the first point and from the second
+// point to an edge's end without checking them (sound where motions are straight segments, a
+// piece of a valid one being valid). Here, on RRT's paths, some of those pieces were never checked
+// in the direction they are flown; SPARStwo adds them to its undirected roadmap, flown either way.
+TEST(DirectionAudit, ShortcutPathLeavesPiecesOfEdgesUnchecked)
+{
+    std::size_t pieces = 0, edges = 0;
+    for (int attempt = 0; attempt < 6 && pieces == 0; ++attempt)
+    {
+        Problem p(plannerCase<og::RRT>("RRT"), false);
+        ASSERT_EQ(p.directions, MotionDirections::Forward);
+        if (!p.solve(kTimeLimit))
+            continue;
+        og::PathSimplifier simplifier(p.ss.getSpaceInformation());
+        if (!simplifier.shortcutPath(p.ss.getSolutionPath(), 100))
+            continue;
+        const EdgeAudit a = revalidate(p, false);
+        pieces += a.flownUnchecked;
+        edges += a.edges;
+    }
+    std::cout << "[ RRT, then PathSimplifier::shortcutPath ] " << pieces << " of " << edges
+              << " path edges were never checked" << std::endl;
+    EXPECT_GT(pieces, 0u);
 }
 
 // Tree planners check every edge in the direction it is flown, even with forward-only checks:
@@ -307,6 +390,7 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         {std::make_shared<og::PDST>(si), "PDST"},
         {std::make_shared<og::LBTRRT>(si), "LBTRRT"},
         {std::make_shared<og::LazyLBTRRT>(si), "LazyLBTRRT"},
+        {std::make_shared<og::SPARStwo>(si), "SPARStwo"},
         {lazyStar, "RRTstar"}};
     for (const auto &r : refused)
     {
@@ -323,20 +407,23 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         }
         EXPECT_FALSE(ss.getPlanner()) << r.second << ": the setup must be left as it was";
     }
-    for (const ob::PlannerPtr &ok : {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)),
-                                     ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
-                                     ob::PlannerPtr(std::make_shared<og::PRMstar>(si))})
+    for (const ob::PlannerPtr &ok :
+         {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)), ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
+          ob::PlannerPtr(std::make_shared<og::PRMstar>(si)), ob::PlannerPtr(std::make_shared<og::TRRT>(si)),
+          ob::PlannerPtr(std::make_shared<og::BiTRRT>(si)), ob::PlannerPtr(std::make_shared<og::FMT>(si)),
+          ob::PlannerPtr(std::make_shared<og::BFMT>(si)), ob::PlannerPtr(std::make_shared<og::SST>(si))})
     {
         EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
         EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
     }
 }
 
-// A survey of more planners, for the table in docs/ompl.md. Not run by default (about a minute):
+// A survey of more planners, for the table in docs/ompl.md. Not run by default (about 2 minutes):
 //   test_ompl_planners --gtest_also_run_disabled_tests --gtest_filter='*Survey*'
-// For each planner: 3 runs of 1 s with forward-only checks (MotionDirections::Forward), and 3
-// with the directions csc3d::ompl::configure() picks; counts of exact solutions, path edges,
-// edges flown in a direction that was never checked, and edges that are not valid motions.
+// For each planner: 3 runs of 1 s (FMT, BFMT: up to 3 s; SST: 2 s; with the settings of the
+// cases above) with forward-only checks (MotionDirections::Forward), and 3 with the directions
+// csc3d::ompl::configure() picks; counts of exact solutions, path edges, edges flown in a
+// direction that was never checked, and edges that are not valid motions.
 TEST(DirectionAudit, DISABLED_Survey)
 {
     std::vector<PlannerCase> planners = {
@@ -353,14 +440,14 @@ TEST(DirectionAudit, DISABLED_Survey)
         plannerCase<og::RRTsharp>("RRTsharp"),
         plannerCase<og::RRTXstatic>("RRTXstatic"), plannerCase<og::InformedRRTstar>("InformedRRTstar"),
         plannerCase<og::SORRTstar>("SORRTstar"), plannerCase<og::BITstar>("BITstar"),
-        plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), plannerCase<og::FMT>("FMT"),
-        plannerCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
+        plannerCase<og::ABITstar>("ABITstar"), plannerCase<og::AITstar>("AITstar"), marchingTreesCase<og::FMT>("FMT"),
+        marchingTreesCase<og::BFMT>("BFMT"), plannerCase<og::PRM>("PRM"), plannerCase<og::PRMstar>("PRMstar"),
         plannerCase<og::LazyPRM>("LazyPRM"), plannerCase<og::LazyPRMstar>("LazyPRMstar"),
-        plannerCase<og::SPARS>("SPARS"), plannerCase<og::SPARStwo>("SPARStwo"), plannerCase<og::EST>("EST"),
+        plannerCase<og::SPARS>("SPARS"), sparsTwoCase(), plannerCase<og::EST>("EST"),
         plannerCase<og::BiEST>("BiEST"), plannerCase<og::ProjEST>("ProjEST"), plannerCase<og::SBL>("SBL"),
         plannerCase<og::KPIECE1>("KPIECE1"), plannerCase<og::BKPIECE1>("BKPIECE1"),
         plannerCase<og::LBKPIECE1>("LBKPIECE1"), plannerCase<og::STRIDE>("STRIDE"), plannerCase<og::PDST>("PDST"),
-        plannerCase<og::SST>("SST")};
+        sstCase()};
     // CSC3D_SURVEY=name1,name2 restricts the survey to those planners.
     const char *only = std::getenv("CSC3D_SURVEY");
     for (const auto &pc : planners)
@@ -376,7 +463,7 @@ TEST(DirectionAudit, DISABLED_Survey)
                 try
                 {
                     Problem p(pc, autoDirections);
-                    if (!p.solve(kTimeLimit))
+                    if (!p.solve(pc.seconds))
                         continue;
                     ++solved;
                     const EdgeAudit a = revalidate(p, false);
