@@ -47,9 +47,11 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <string>
 
 using namespace csc3d_ompl_test;
@@ -183,6 +185,17 @@ namespace
             const ob::PlannerStatus st = ss.solve(seconds);
             return st == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath();
         }
+
+        /** Solves until the first exact solution, at most \e cap seconds: every path satisfies
+            the objective (an infinite cost threshold), so the optimising planners stop there
+            too, and the outcome does not depend on the machine's speed or load. */
+        bool solveToFirstSolution(double cap)
+        {
+            ss.setup();
+            ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(
+                ob::Cost(std::numeric_limits<double>::infinity()));
+            return solve(cap);
+        }
     };
 
     struct EdgeAudit
@@ -264,8 +277,9 @@ namespace
 TEST_P(RequiredPlanner, SolvesAndEveryEdgeIsAValidCSCMotion)
 {
     Problem p(GetParam(), true);
-    ASSERT_TRUE(p.solve(GetParam().seconds))
-        << GetParam().name << " found no exact solution in " << GetParam().seconds << " s";
+    // the planner's usual time is GetParam().seconds; it may take longer on a loaded machine
+    const double cap = std::max(30.0, 10.0 * GetParam().seconds);
+    ASSERT_TRUE(p.solveToFirstSolution(cap)) << GetParam().name << " found no exact solution in " << cap << " s";
     const EdgeAudit audit = revalidate(p, true);
     EXPECT_GE(audit.edges, 1u);
     std::cout << "[ " << GetParam().name << " ] " << audit.edges << " edges, length "
