@@ -203,6 +203,15 @@ namespace csc3d
             lastValid.second = 0.0;
         }
 
+        void CSCMotionValidator::count(bool valid) const
+        {
+            std::lock_guard<std::mutex> lock(countMutex_);
+            if (valid)
+                valid_++;
+            else
+                invalid_++;
+        }
+
         bool CSCMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
         {
             bool ok = checkDirected(s1, s2, false, nullptr, nullptr);
@@ -211,10 +220,7 @@ namespace csc3d
                 const ob::StateValidityCheckerPtr &svc = si_->getStateValidityChecker();
                 ok = (!svc || svc->isValid(s1)) && checkDirected(s2, s1, false, nullptr, nullptr);
             }
-            if (ok)
-                valid_++;
-            else
-                invalid_++;
+            count(ok);
             return ok;
         }
 
@@ -246,10 +252,7 @@ namespace csc3d
                     lastValid.second = 0.0;
                 }
             }
-            if (ok)
-                valid_++;
-            else
-                invalid_++;
+            count(ok);
             return ok;
         }
 

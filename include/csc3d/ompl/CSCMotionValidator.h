@@ -7,6 +7,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include <mutex>
 #include <utility>
 
 namespace csc3d
@@ -90,9 +91,13 @@ namespace csc3d
                                double *firstBad, CSCConnection *connection) const;
             void findLastValid(const ::ompl::base::State *s1, const CSCPath &path, double firstBad,
                                std::pair<::ompl::base::State *, double> &lastValid) const;
+            /** \brief Counts one motion in OMPL's valid_ / invalid_, which are plain integers:
+                under a lock, since planners in threads may share one validator. */
+            void count(bool valid) const;
 
             const CSCStateSpace *space_;
             MotionDirections directions_;
+            mutable std::mutex countMutex_;
         };
     }  // namespace ompl
 }  // namespace csc3d
