@@ -738,15 +738,17 @@ namespace csc3d
                 return;
             if (accept != nullptr)
             {
-                if (!(r.length < cutoff))
+                // the path's own length, not Newton's: where x is along the tangent (goal along
+                // the separation, or straight behind) the two can differ by a loop's rounding
+                CSCPath p = pathOf(r);
+                if (!p.ok() || !(p.length() < cutoff))
                     return;  // it cannot beat the caller's best: not asked
                 // a refused root does not end the search: a longer root of the variant may be
                 // accepted (the rest of a pitch-limited path from a point on its first arc is
                 // one), so it is no bound on the starts still to try
-                CSCPath p = pathOf(r);
-                if (!p.ok() || !(*accept)(p))
+                if (!(*accept)(p))
                 {
-                    anyRefused = anyRefused || p.ok();
+                    anyRefused = true;
                     return;
                 }
                 bestPath = std::move(p);
@@ -822,13 +824,8 @@ namespace csc3d
         bool shortestRefused = false;
         if (accept != nullptr && !best.converged && shortestFound.converged)
         {
-            if (shortestFound.length < cutoff)
-                shortestRefused = true;
-            else
-            {
-                const CSCPath p = pathOf(shortestFound);
-                shortestRefused = p.ok() && !(*accept)(p);
-            }
+            const CSCPath p = pathOf(shortestFound);
+            shortestRefused = p.ok() && (p.length() < cutoff || !(*accept)(p));
         }
         if (!close && !shortestFound.converged)
         {
