@@ -48,6 +48,19 @@ namespace csc3d
             return q + "\"";
         }
 
+        /** The PNG terminal of \e options (pngcairo where gnuplot has it) and the output \e png:
+            the opening of every picture script. */
+        void writeTerminal(std::ostream &o, const PlotOptions &options, const std::string &png)
+        {
+            o << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
+              << "  set terminal pngcairo size " << options.width << "," << options.height
+              << " font \"Sans,10\" noenhanced\n"
+              << "} else {\n"
+              << "  set terminal png size " << options.width << "," << options.height << " noenhanced\n"
+              << "}\n";
+            o << "set output " << quoted(png) << "\n";
+        }
+
         /** Escapes \e text for a single-quoted shell word. */
         std::string shellQuoted(const std::string &text)
         {
@@ -169,13 +182,7 @@ namespace csc3d
         std::ostringstream o;
         o << std::setprecision(8);
         o << "# csc3d: picture of a mission (gnuplot 5)\n";
-        o << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          << "  set terminal pngcairo size " << options.width << "," << options.height
-          << " font \"Sans,10\" noenhanced\n"
-          << "} else {\n"
-          << "  set terminal png size " << options.width << "," << options.height << " noenhanced\n"
-          << "}\n";
-        o << "set output " << quoted(png) << "\n";
+        writeTerminal(o, options, png);
 
         // Obstacles within the scene: walls (3D), discs (top view), rectangles (side view).
         std::ostringstream walls, discs, sides;
@@ -442,13 +449,7 @@ namespace csc3d
         std::ostringstream o;
         o << std::setprecision(8);
         o << "# csc3d: picture of a flown mission (gnuplot 5)\n";
-        o << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          << "  set terminal pngcairo size " << options.width << "," << options.height
-          << " font \"Sans,10\" noenhanced\n"
-          << "} else {\n"
-          << "  set terminal png size " << options.width << "," << options.height << " noenhanced\n"
-          << "}\n";
-        o << "set output " << quoted(png) << "\n";
+        writeTerminal(o, options, png);
         datablock(o, "$PLANNED", planned.str());
         datablock(o, "$FLOWN", flown.str());
         datablock(o, "$LOAD", load.str());
