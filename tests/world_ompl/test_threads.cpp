@@ -58,6 +58,18 @@ namespace
         st->setPitch(0.0);
     }
 
+    /** A SimpleSetup of the CSC space through \e world, configured for it (FCL checker, CSC
+        motion validator and objective). */
+    std::unique_ptr<og::SimpleSetup> citySetup(const std::shared_ptr<CSCStateSpace> &s,
+                                               const std::shared_ptr<csc3d::World> &world)
+    {
+        auto ss = std::make_unique<og::SimpleSetup>(s);
+        ss->setStateValidityChecker(
+            std::make_shared<csc3d::ompl::FCLValidityChecker>(ss->getSpaceInformation(), world));
+        csc3d::ompl::configure(*ss);
+        return ss;
+    }
+
     /** The number of edges of \e path that are not a valid CSC motion in the direction flown, by
         the world's exact check of the space's path (or that have no path); -1 for no path. */
     int invalidEdges(const CSCStateSpace &s, const csc3d::World &world, const og::PathGeometric &path)
@@ -82,9 +94,8 @@ TEST(Threads, TwoPlannersSolveAtOnceOnOneSpaceInformation)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto world = city();
     const auto s = space();
-    og::SimpleSetup ss(s);
-    ss.setStateValidityChecker(std::make_shared<csc3d::ompl::FCLValidityChecker>(ss.getSpaceInformation(), world));
-    csc3d::ompl::configure(ss);
+    const auto setup = citySetup(s, world);
+    og::SimpleSetup &ss = *setup;
     const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
     si->setup();
 
@@ -126,9 +137,8 @@ TEST(Threads, ParallelPlanSolvesAndEveryEdgeIsValid)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto world = city();
     const auto s = space();
-    og::SimpleSetup ss(s);
-    ss.setStateValidityChecker(std::make_shared<csc3d::ompl::FCLValidityChecker>(ss.getSpaceInformation(), world));
-    csc3d::ompl::configure(ss);
+    const auto setup = citySetup(s, world);
+    og::SimpleSetup &ss = *setup;
     ob::ScopedState<CSCStateSpace> a(s), b(s);
     setState(a.get(), 120, 120, 100, 0.0);
     setState(b.get(), 1880, 1880, 300, 1.5);
