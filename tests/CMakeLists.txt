@@ -31,3 +31,6 @@ endfunction()
 foreach(layer IN LISTS CSC3D_LAYERS)
   add_subdirectory(${layer})
 endforeach()
+
+# README's code blocks.
+add_subdirectory(docs)

@@ -52,5 +52,5 @@ function(run_consumer program expected)
   endif()
 endfunction()
 
-run_consumer(csc3d_consumer "Found a path")
+run_consumer(csc3d_consumer "Every edge flies clear of the buildings")
 run_consumer(csc3d_world_consumer "The world check stops the path")
