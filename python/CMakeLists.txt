@@ -1,5 +1,6 @@
 # The Python module: the package `csc3d` (csc3d/__init__.py) around the extension csc3d._csc3d
-# (pybind11 bindings of the core, the world, the mission planner and its report; sources in src/).
+# (pybind11 bindings of the core, the world, the mission planner and its report, the flight layer;
+# sources in src/).
 # Built into ${CMAKE_CURRENT_BINARY_DIR}/csc3d, so that PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
 # imports it; tests/ run with pytest under CTest; installed into the prefix's site-packages.
 # The top-level CMakeLists.txt finds Python3 and pybind11 (CSC3D_WITH_PYTHON).
@@ -12,8 +13,9 @@ pybind11_add_module(csc3d_python MODULE
   src/Module.cpp
   src/Core.cpp
   src/World.cpp
-  src/Mission.cpp)
-target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::report csc3d_cli)
+  src/Mission.cpp
+  src/Flight.cpp)
+target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::flight csc3d::report csc3d_cli)
 set(CSC3D_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/csc3d)
 set_target_properties(csc3d_python PROPERTIES
   OUTPUT_NAME _csc3d

@@ -2,13 +2,15 @@
 
 Variable-radius 3D CSC paths (arc, straight, arc), each arc in its own inclined plane with that
 plane's minimum turn radius; the world of buildings with the exact path check; waypoint missions
-planned with the fallbacks of ``csc3d plan``. Bindings of the C++ library (docs/python.md).
+planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d fly`` flies them. Bindings of the C++ library (docs/python.md).
 """
 
 from ._csc3d import (
     VARIANTS,
     Arc,
     Configuration,
+    Flight,
+    FlightFigures,
     Mission,
     MissionError,
     MissionPlanner,
@@ -25,6 +27,7 @@ from ._csc3d import (
     World,
     available_planners,
     comparison_table,
+    fly_mission,
     has_planner_fallback,
     plan_mission,
     saving_percent,
@@ -37,6 +40,8 @@ __all__ = [
     "VARIANTS",
     "Arc",
     "Configuration",
+    "Flight",
+    "FlightFigures",
     "Mission",
     "MissionError",
     "MissionPlanner",
@@ -53,6 +58,7 @@ __all__ = [
     "World",
     "available_planners",
     "comparison_table",
+    "fly_mission",
     "has_planner_fallback",
     "plan_mission",
     "saving_percent",

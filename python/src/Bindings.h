@@ -21,6 +21,8 @@ namespace csc3d::python
     void bindWorld(py::module_ &m);
     /** Missions: MissionPlanner, SegmentReport, MissionReport, plan_mission(). */
     void bindMission(py::module_ &m);
+    /** The flight layer: FlightFigures, Flight, fly_mission(). */
+    void bindFlight(py::module_ &m);
 
     /** Points as an N x 6 array, rows x, y, z, tx, ty, tz. */
     py::array_t<double> pointsArray(const std::vector<PathPoint> &points);

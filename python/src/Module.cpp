@@ -74,4 +74,5 @@ PYBIND11_MODULE(_csc3d, m)
     bindCore(m);
     bindWorld(m);
     bindMission(m);
+    bindFlight(m);
 }

@@ -25,6 +25,8 @@ def test_the_readme_example_runs_and_its_comments_are_true(monkeypatch):
     print(report.table())
     dense = report.samples(spacing=1.0)                   # the dense path, N x 6
     assert mission.world.are_states_valid(dense).all()
+    flight = csc3d.fly_mission(report, mission)          # flown as `csc3d fly` flies it
+    print(flight.total.max_cross_track, flight.position.shape)  # metres off the plan; N x 3
 
     # What the comments say.
     assert str(path.variant) == "short-short"
@@ -35,3 +37,5 @@ def test_the_readme_example_runs_and_its_comments_are_true(monkeypatch):
     assert "5 of 5 segments planned" in report.table()
     assert dense.shape[1] == 6
     assert np.linalg.norm(np.diff(dense[:, :3], axis=0), axis=1).max() <= 1.0 + 1e-6
+    assert flight.end == "completed" and flight.total.max_cross_track < 1.0
+    assert flight.position.shape == (len(flight.time), 3)

@@ -1,0 +1,172 @@
+// Bindings of the flight layer: flying a planned mission with the point-mass aircraft and the
+// guidance law (what `csc3d fly` does, from src/cli/Fly.cpp), the figures and the flown states.
+#include "Bindings.h"
+
+#include "Fly.h"
+
+#include "csc3d/flight/Flight.h"
+#include "csc3d/report/FlightOutput.h"
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <sstream>
+
+namespace csc3d::python
+{
+    namespace
+    {
+        /** A flight with what names its hits and segments: the plan it flew and the world. */
+        struct FlownMission
+        {
+            FlightReport flight;
+            MissionReport plan;
+            std::shared_ptr<const World> world;
+        };
+
+        /** One number of each flown instant, as a 1-D array. */
+        template <typename T, typename F>
+        py::array_t<T> column(const FlownMission &f, F value)
+        {
+            py::array_t<T> a(static_cast<py::ssize_t>(f.flight.samples.size()));
+            auto r = a.template mutable_unchecked<1>();
+            for (std::size_t i = 0; i < f.flight.samples.size(); ++i)
+                r(static_cast<py::ssize_t>(i)) = value(f.flight.samples[i]);
+            return a;
+        }
+
+        py::array_t<double> positions(const FlownMission &f)
+        {
+            py::array_t<double> a({static_cast<py::ssize_t>(f.flight.samples.size()), static_cast<py::ssize_t>(3)});
+            auto r = a.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < f.flight.samples.size(); ++i)
+                for (int k = 0; k < 3; ++k)
+                    r(static_cast<py::ssize_t>(i), k) = f.flight.samples[i].state.position[k];
+            return a;
+        }
+
+        FlownMission fly(const MissionReport &plan, const Mission &mission, double rate, const Eigen::Vector3d &wind)
+        {
+            FlightOptions options;
+            options.rate = rate;
+            options.wind = wind;
+            FlownMission f{FlightReport{}, plan, std::make_shared<World>(mission.world)};
+            py::gil_scoped_release release;
+            f.flight = flyMission(plan, *f.world, options);
+            return f;
+        }
+
+        py::object json(const nlohmann::json &j) { return py::module_::import("json").attr("loads")(j.dump()); }
+    }  // namespace
+
+    void bindFlight(py::module_ &m)
+    {
+        py::class_<FlightFigures>(m, "FlightFigures", "The figures of one segment of a flight, or of all of it.")
+            .def_readonly("index", &FlightFigures::index, "0-based index of the segment.")
+            .def_readonly("time", &FlightFigures::time, "Time flown, s.")
+            .def_readonly("max_cross_track", &FlightFigures::maxCrossTrack, "Largest cross-track error, m.")
+            .def_readonly("rms_cross_track", &FlightFigures::rmsCrossTrack, "RMS cross-track error over time, m.")
+            .def_readonly("max_load_factor", &FlightFigures::maxLoadFactor, "Largest load factor flown.")
+            .def_readonly("max_demanded_load_factor", &FlightFigures::maxDemandedLoadFactor,
+                          "Largest load factor the guidance asked for.")
+            .def_readonly("saturated_time", &FlightFigures::saturatedTime, "Time with the command saturated, s.")
+            .def_readonly("clear", &FlightFigures::clear, "True when every flown chord is clear of the world.")
+            .def_readonly("hit_time", &FlightFigures::hitTime, "Start time of the first chord not clear, s.")
+            .def_readonly("min_clearance", &FlightFigures::minClearance,
+                          "Smallest clearance of the states flown, m (inf in an empty world).")
+            .def("__repr__", [](const FlightFigures &f) {
+                std::ostringstream o;
+                o.precision(6);
+                o << "FlightFigures(time=" << f.time << ", max_cross_track=" << f.maxCrossTrack
+                  << ", max_load_factor=" << f.maxLoadFactor << ", clear=" << (f.clear ? "True" : "False") << ")";
+                return o.str();
+            });
+
+        py::class_<FlownMission>(m, "Flight",
+                                 "A planned mission flown by the point-mass aircraft under the guidance law "
+                                 "(docs/fly.md): its figures and every flown state, one per integration step.")
+            .def_property_readonly(
+                "ok", [](const FlownMission &f) { return f.flight.ok(); }, "True when it completed clear of the world.")
+            .def_property_readonly(
+                "end", [](const FlownMission &f) { return flightEndName(f.flight.end); },
+                "'completed' or 'time limit'.")
+            .def_property_readonly(
+                "path_length", [](const FlownMission &f) { return f.flight.pathLength; }, "Length of the path, m.")
+            .def_property_readonly(
+                "chord_deviation", [](const FlownMission &f) { return f.flight.chordDeviation; },
+                "Bound on the distance between the flown curve and the chords checked, m.")
+            .def_property_readonly(
+                "segments", [](const FlownMission &f) { return f.flight.segments; },
+                "The figures of each segment, in order.")
+            .def_property_readonly(
+                "total", [](const FlownMission &f) { return f.flight.total; }, "The figures of the whole flight.")
+            .def_property_readonly(
+                "time", [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.time; }); },
+                "Time of each state, s (1-D array).")
+            .def_property_readonly("position", &positions, "Position of each state, m (N x 3 array).")
+            .def_property_readonly(
+                "heading",
+                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.state.heading; }); },
+                "Heading of each state, rad.")
+            .def_property_readonly(
+                "pitch",
+                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.state.pitch; }); },
+                "Flight-path angle of each state, rad.")
+            .def_property_readonly(
+                "load_factor",
+                [](const FlownMission &f) {
+                    return column<double>(f, [](const FlightSample &s) { return s.control.loadFactor; });
+                },
+                "Load factor flown from each state.")
+            .def_property_readonly(
+                "bank",
+                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.control.bank; }); },
+                "Bank angle flown from each state, rad.")
+            .def_property_readonly(
+                "demanded_load_factor",
+                [](const FlownMission &f) {
+                    return column<double>(f, [](const FlightSample &s) { return s.demandedLoadFactor; });
+                },
+                "Load factor the guidance asked for (before saturation).")
+            .def_property_readonly(
+                "saturated",
+                [](const FlownMission &f) { return column<bool>(f, [](const FlightSample &s) { return s.saturated; }); },
+                "True where the command was saturated (bool array).")
+            .def_property_readonly(
+                "cross_track",
+                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.crossTrack; }); },
+                "Cross-track error of each state, m.")
+            .def_property_readonly(
+                "segment",
+                [](const FlownMission &f) {
+                    return column<long>(f, [](const FlightSample &s) { return static_cast<long>(s.segment); });
+                },
+                "0-based mission segment of the nearest path point of each state (int array).")
+            .def(
+                "table",
+                [](const FlownMission &f) {
+                    std::ostringstream o;
+                    printFlightTable(o, f.flight, f.plan, *f.world);
+                    return o.str();
+                },
+                "The per-segment table `csc3d fly` prints.")
+            .def(
+                "to_dict", [](const FlownMission &f) { return json(cli::flightJson(f.flight, f.plan, *f.world)); },
+                "The flight as `csc3d fly --json` writes it.")
+            .def("__repr__", [](const FlownMission &f) {
+                std::ostringstream o;
+                o.precision(6);
+                o << "Flight(" << flightEndName(f.flight.end) << ", " << f.flight.samples.size()
+                  << " states, max_cross_track=" << f.flight.total.maxCrossTrack
+                  << ", clear=" << (f.flight.total.clear ? "True" : "False") << ")";
+                return o.str();
+            });
+
+        m.def("fly_mission", &fly, py::arg("report"), py::arg("mission"), py::kw_only(),
+              py::arg("rate") = FlightOptions().rate, py::arg("wind") = Eigen::Vector3d::Zero().eval(),
+              "Flies a planned mission (a MissionReport with every segment planned) in the mission's world, as "
+              "`csc3d fly` does: rate in Hz, a constant wind in m/s. Raises ValueError naming the value at fault "
+              "(a plan with a failed segment, a rate or wind out of bounds).");
+    }
+}  // namespace csc3d::python
