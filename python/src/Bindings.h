@@ -5,6 +5,7 @@
 
 #include "csc3d/CSCPath.h"
 
+#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -28,6 +29,8 @@ namespace csc3d::python
     py::array_t<double> pointsArray(const std::vector<PathPoint> &points);
     /** The variant called \e name ("short-long"). \throws std::invalid_argument otherwise. */
     CSCVariant variantFromName(const std::string &name);
+    /** \e j as the Python object json.loads() makes of it (dicts, lists, numbers, None). */
+    py::object jsonObject(const nlohmann::json &j);
     /** "(x, y, z)" of \e v, for __repr__. */
     std::string vectorText(const Eigen::Vector3d &v);
 }  // namespace csc3d::python

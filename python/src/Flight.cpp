@@ -57,7 +57,13 @@ namespace csc3d::python
             return f;
         }
 
-        py::object json(const nlohmann::json &j) { return py::module_::import("json").attr("loads")(j.dump()); }
+        /** Defines the read-only property \e name of \e flight: value() of each flown instant. */
+        template <typename T, typename F>
+        void defColumn(py::class_<FlownMission> &flight, const char *name, F value, const char *doc)
+        {
+            flight.def_property_readonly(
+                name, [value](const FlownMission &f) { return column<T>(f, value); }, doc);
+        }
     }  // namespace
 
     void bindFlight(py::module_ &m)
@@ -83,9 +89,10 @@ namespace csc3d::python
                 return o.str();
             });
 
-        py::class_<FlownMission>(m, "Flight",
+        py::class_<FlownMission> flight(m, "Flight",
                                  "A planned mission flown by the point-mass aircraft under the guidance law "
-                                 "(docs/fly.md): its figures and every flown state, one per integration step.")
+                                 "(docs/fly.md): its figures and every flown state, one per integration step.");
+        flight
             .def_property_readonly(
                 "ok", [](const FlownMission &f) { return f.flight.ok(); }, "True when it completed clear of the world.")
             .def_property_readonly(
@@ -101,48 +108,7 @@ namespace csc3d::python
                 "The figures of each segment, in order.")
             .def_property_readonly(
                 "total", [](const FlownMission &f) { return f.flight.total; }, "The figures of the whole flight.")
-            .def_property_readonly(
-                "time", [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.time; }); },
-                "Time of each state, s (1-D array).")
             .def_property_readonly("position", &positions, "Position of each state, m (N x 3 array).")
-            .def_property_readonly(
-                "heading",
-                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.state.heading; }); },
-                "Heading of each state, rad.")
-            .def_property_readonly(
-                "pitch",
-                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.state.pitch; }); },
-                "Flight-path angle of each state, rad.")
-            .def_property_readonly(
-                "load_factor",
-                [](const FlownMission &f) {
-                    return column<double>(f, [](const FlightSample &s) { return s.control.loadFactor; });
-                },
-                "Load factor flown from each state.")
-            .def_property_readonly(
-                "bank",
-                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.control.bank; }); },
-                "Bank angle flown from each state, rad.")
-            .def_property_readonly(
-                "demanded_load_factor",
-                [](const FlownMission &f) {
-                    return column<double>(f, [](const FlightSample &s) { return s.demandedLoadFactor; });
-                },
-                "Load factor the guidance asked for (before saturation).")
-            .def_property_readonly(
-                "saturated",
-                [](const FlownMission &f) { return column<bool>(f, [](const FlightSample &s) { return s.saturated; }); },
-                "True where the command was saturated (bool array).")
-            .def_property_readonly(
-                "cross_track",
-                [](const FlownMission &f) { return column<double>(f, [](const FlightSample &s) { return s.crossTrack; }); },
-                "Cross-track error of each state, m.")
-            .def_property_readonly(
-                "segment",
-                [](const FlownMission &f) {
-                    return column<long>(f, [](const FlightSample &s) { return static_cast<long>(s.segment); });
-                },
-                "0-based mission segment of the nearest path point of each state (int array).")
             .def(
                 "table",
                 [](const FlownMission &f) {
@@ -152,7 +118,7 @@ namespace csc3d::python
                 },
                 "The per-segment table `csc3d fly` prints.")
             .def(
-                "to_dict", [](const FlownMission &f) { return json(cli::flightJson(f.flight, f.plan, *f.world)); },
+                "to_dict", [](const FlownMission &f) { return jsonObject(cli::flightJson(f.flight, f.plan, *f.world)); },
                 "The flight as `csc3d fly --json` writes it.")
             .def("__repr__", [](const FlownMission &f) {
                 std::ostringstream o;
@@ -162,6 +128,24 @@ namespace csc3d::python
                   << ", clear=" << (f.flight.total.clear ? "True" : "False") << ")";
                 return o.str();
             });
+        // Every flown state, one per integration step.
+        defColumn<double>(flight, "time", [](const FlightSample &s) { return s.time; }, "Time of each state, s.");
+        defColumn<double>(flight, "heading", [](const FlightSample &s) { return s.state.heading; },
+                          "Heading of each state, rad.");
+        defColumn<double>(flight, "pitch", [](const FlightSample &s) { return s.state.pitch; },
+                          "Flight-path angle of each state, rad.");
+        defColumn<double>(flight, "load_factor", [](const FlightSample &s) { return s.control.loadFactor; },
+                          "Load factor flown from each state.");
+        defColumn<double>(flight, "bank", [](const FlightSample &s) { return s.control.bank; },
+                          "Bank angle flown from each state, rad.");
+        defColumn<double>(flight, "demanded_load_factor", [](const FlightSample &s) { return s.demandedLoadFactor; },
+                          "Load factor the guidance asked for (before saturation).");
+        defColumn<bool>(flight, "saturated", [](const FlightSample &s) { return s.saturated; },
+                        "True where the command was saturated (bool array).");
+        defColumn<double>(flight, "cross_track", [](const FlightSample &s) { return s.crossTrack; },
+                          "Cross-track error of each state, m.");
+        defColumn<long>(flight, "segment", [](const FlightSample &s) { return static_cast<long>(s.segment); },
+                        "0-based mission segment of the nearest path point of each state (int array).");
 
         m.def("fly_mission", &fly, py::arg("report"), py::arg("mission"), py::kw_only(),
               py::arg("rate") = FlightOptions().rate, py::arg("wind") = Eigen::Vector3d::Zero().eval(),

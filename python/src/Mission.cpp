@@ -25,8 +25,6 @@ namespace csc3d::python
             throw std::invalid_argument("unknown radii '" + name + "' (one of plane-dependent, fixed)");
         }
 
-        py::object json(const nlohmann::json &j) { return py::module_::import("json").attr("loads")(j.dump()); }
-
         /** Points of missionSamples(): N x 6 (x, y, z, tx, ty, tz), or with \e full N x 9 with
             s first and the 1-based segment and piece last, as the CSV of `csc3d plan --csv`. */
         py::array_t<double> samplesArray(const MissionReport &report, double spacing, bool full)
@@ -124,7 +122,7 @@ namespace csc3d::python
                     return r;
                 },
                 py::arg("s"), "Position and tangent at arc length s from the segment's start (clamped).")
-            .def("to_dict", [](const SegmentReport &s) { return json(cli::segmentJson(s)); },
+            .def("to_dict", [](const SegmentReport &s) { return jsonObject(cli::segmentJson(s)); },
                  "The segment as `csc3d plan --json` writes it.")
             .def("__repr__", [](const SegmentReport &s) {
                 std::ostringstream o;
@@ -166,7 +164,7 @@ namespace csc3d::python
                     return o.str();
                 },
                 "The per-segment table `csc3d plan` prints.")
-            .def("to_dict", [](const MissionReport &r) { return json(cli::reportJson(r)); },
+            .def("to_dict", [](const MissionReport &r) { return jsonObject(cli::reportJson(r)); },
                  "The report as `csc3d plan --json` writes it (without mission and vehicle).")
             .def("__repr__", [](const MissionReport &r) {
                 std::ostringstream o;

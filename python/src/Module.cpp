@@ -35,6 +35,8 @@ namespace csc3d::python
         throw std::invalid_argument("unknown variant '" + name + "' (one of " + names + ")");
     }
 
+    py::object jsonObject(const nlohmann::json &j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
     std::string vectorText(const Eigen::Vector3d &v)
     {
         std::ostringstream o;
