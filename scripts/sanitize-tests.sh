@@ -22,9 +22,10 @@
 #                                 (not built)
 #   ompl_package_consumer         installs and builds a consumer project: no sanitizer value
 #
-# The build is RelWithDebInfo with -g1 (line tables: enough for the sanitizers' stack traces,
-# and much faster to compile than full debug information) and without NDEBUG, so that the
-# assertions of Eigen, OMPL and the library stay on.
+#   docs.readme_code_blocks       README's blocks against their files and the csc3d program,
+#                                 which this build does not build (docs.readme_core_example stays)
+#
+# The build is configured as scripts/sanitized-build.sh says.
 #
 # A sanitizer report fails the test that triggers it (halt_on_error; leaks are reported when
 # the test binary exits). Environment: JOBS (build and test parallelism, default 2).
@@ -36,22 +37,11 @@ build=build-asan
 start=$(date +%s)
 
 scripts/install-deps.sh
-mkdir -p "$build"
-cmake -S . -B "$build" -DCSC3D_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
-  -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF -DCSC3D_WITH_PYTHON=OFF >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log" >&2; exit 1; }
-
+source scripts/sanitized-build.sh
+sanitized_configure "$build" CSC3D_SANITIZE -O2
 # the test binaries this build defines, less the planner tests (see above)
-wanted=(test_core test_cli test_world test_world_ompl test_ompl test_mission test_report test_mission_cli)
-available=$(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p')
-targets=()
-for t in "${wanted[@]}"; do
-  if grep -qx "$t" <<<"$available"; then targets+=("$t"); fi
-done
-[ ${#targets[@]} -gt 0 ] || { echo "sanitize-tests.sh: no test targets in $build" >&2; exit 1; }
-echo "sanitize-tests.sh: building ${targets[*]} in $build (-j$jobs)"
-cmake --build "$build" -j"$jobs" --target "${targets[@]}"
+sanitized_build "$build" "$jobs" test_core test_cli test_world test_world_ompl test_ompl test_mission test_report \
+  test_mission_cli readme_core_example
 built=$(date +%s)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
@@ -60,7 +50,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 exclude='^(Speed\..*|MissionPlanner\.PlannerGoesRoundWhatNothingElseClears|ShortestRoot\..*'
 exclude+='|RandomWorlds\.ExactCheckAgreesWithDenseSampling|RandomWorlds\.GrazingWithinOneCentimetre'
 exclude+='|Properties\.FixedRadiusTenThousandWellSeparatedPairs|Properties\.AnotherVehicle'
-exclude+='|Properties\.LengthMatchesFineSamplingOnAFewPairs|ompl_package_consumer|.*_NOT_BUILT)$'
+exclude+='|Properties\.LengthMatchesFineSamplingOnAFewPairs|ompl_package_consumer|docs\.readme_code_blocks|.*_NOT_BUILT)$'
 ctest --test-dir "$build" --output-on-failure -j"$jobs" --timeout 600 -E "$exclude" "$@"
 end=$(date +%s)
 echo "sanitize-tests.sh: build $((built - start)) s, tests $((end - built)) s"

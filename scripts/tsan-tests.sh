@@ -17,12 +17,9 @@ build=build-tsan
 start=$(date +%s)
 
 scripts/install-deps.sh
-mkdir -p "$build"
-cmake -S . -B "$build" -DCSC3D_SANITIZE_THREAD=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF -DCSC3D_WITH_PYTHON=OFF >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log" >&2; exit 1; }
-cmake --build "$build" -j"$jobs" --target test_world test_ompl test_world_ompl
+source scripts/sanitized-build.sh
+sanitized_configure "$build" CSC3D_SANITIZE_THREAD -O1
+sanitized_build "$build" "$jobs" test_world test_ompl test_world_ompl
 built=$(date +%s)
 
 export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
