@@ -271,7 +271,7 @@ namespace csc3d
             const MissionPlannerOptions &o = mp.options_;
             auto shortestAt = [&](double k) {
                 const CSCSolver s(mp.radiusModel(k), o.solver);
-                return s.solve(r.start, r.goal).shortest();
+                return s.solveShortest(r.start, r.goal);
             };
             double lo = 1.0, hi = 1.0;
             PathProblem lastProblem;
