@@ -1,4 +1,4 @@
-# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath). Eigen only.
+# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath, Helix). Eigen only.
 csc3d_add_library(NAME core
   SOURCES
     Vehicle.cpp
@@ -6,6 +6,7 @@ csc3d_add_library(NAME core
     RadiusModel.cpp
     CSCPath.cpp
     ArcGeometry.cpp
+    Helix.cpp
     CSCSolver.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.

@@ -439,6 +439,58 @@ namespace csc3d
             keepFirst(r, offset + first.best, piece, first.what);
     }
 
+    void World::checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r) const
+    {
+        // Horizontally the helix is its horizontal arc (within one turn it reaches every
+        // position it ever will); its height is linear in the length along it.
+        const double L = helix.length();
+        const CircularArc base = helix.horizontalArc();
+        const double perHorizontal = helix.horizontalLength() > 0.0 ? L / helix.horizontalLength() : 1.0;
+        const Eigen::Vector3d a = helix.point(0.0), b = helix.point(helix.angle);
+        const double dz = L > 0.0 ? (b.z() - a.z()) / L : 0.0;
+        FirstHit first;
+        first.keep(firstSegmentExit(Eigen::Vector3d(0, 0, a.z()), Eigen::Vector3d(0, 0, dz), L,
+                                    Eigen::Vector3d(-kInf, -kInf, floor() - kTolerance), Eigen::Vector3d::Constant(kInf)),
+                   {floorKind()});
+        if (hasBounds_)
+        {
+            const Eigen::Vector3d lo = (lo_.array() - kTolerance).matrix(), hi = (hi_.array() + kTolerance).matrix();
+            first.keep(firstSegmentExit(Eigen::Vector3d(0, 0, a.z()), Eigen::Vector3d(0, 0, dz), L,
+                                        Eigen::Vector3d(-kInf, -kInf, lo.z()), Eigen::Vector3d(kInf, kInf, hi.z())),
+                       {HitKind::Bounds});
+            for (int k = 0; k < 2; ++k)
+                first.keep(perHorizontal * base.radius * firstAngleOutside(base, k, lo[k], hi[k]), {HitKind::Bounds});
+        }
+        if (!obstacles_.empty())
+        {
+            Eigen::Vector3d lo, hi;
+            arcBoundingBox(base, lo, hi);
+            lo.z() = std::min(a.z(), b.z());
+            hi.z() = std::max(a.z(), b.z());
+            const double g = kTolerance + kBroadPhaseSlack;
+            for (int i : candidates(lo.array() - g, hi.array() + g))
+            {
+                const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
+                first.keep(firstHelixHit(helix, o, kTolerance, first.best), {HitKind::Obstacle, i});
+            }
+        }
+        if (first.best < kInf)
+            keepFirst(r, offset + first.best, piece, first.what);
+    }
+
+    PathCheckResult World::checkHelix(const Helix &helix) const
+    {
+        PathCheckResult r;
+        if (!helix.centre.allFinite() || !helix.radial.allFinite() || !helix.startTangent.allFinite() ||
+            !finite(helix.radius) || !finite(helix.angle) || !finite(helix.climb) || !finite(helix.length()))
+        {
+            keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
+            return r;
+        }
+        checkHelixPiece(helix, 0, 0.0, r);
+        return r;
+    }
+
     PathCheckResult World::checkArc(const CircularArc &arc) const
     {
         PathCheckResult r;

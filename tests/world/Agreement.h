@@ -21,13 +21,13 @@ namespace csc3d_world_test
         int floor{0}, bounds{0}, obstacle{0};
     };
 
-    /** Checks (A) and (B) of test_random.cpp for the path \e p of length \e L, whose point at arc
-        length s is at(s); fatal failures end the caller too (check HasFatalFailure()). */
+    /** Checks (A) and (B) of test_random.cpp for the exact check \e r of a path (or a piece) of
+        length \e L, whose point at arc length s is at(s); fatal failures end the caller too
+        (check HasFatalFailure()). */
     template <typename At>
-    void agreeWithSampling(const csc3d::World &w, const csc3d::CSCPath &p, double L, const At &at, Tally &t,
+    void agreeWithSampling(const csc3d::World &w, const csc3d::PathCheckResult &r, double L, const At &at, Tally &t,
                            const std::string &label)
     {
-        const csc3d::PathCheckResult r = w.checkPath(p);
         const BruteResult b = bruteCheckAlong(w, L, at, kStep, 0.0, 1e-7);
         if (r.valid)
             ++t.valid;

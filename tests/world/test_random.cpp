@@ -35,7 +35,7 @@ namespace
     /** (A) and (B) for a hand-made path. */
     void agree(const World &w, const CSCPath &p, Tally &t, const std::string &label)
     {
-        agreeWithSampling(w, p, pathLength(p), [&](double s) { return pathAt(p, s); }, t, label);
+        agreeWithSampling(w, w.checkPath(p), pathLength(p), [&](double s) { return pathAt(p, s); }, t, label);
     }
 }  // namespace
 

@@ -78,7 +78,7 @@ TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
                           radius * std::sqrt(2.0), std::max(1.0, q.z() + 30 * u(rng)));
         }
         ++cases;
-        agreeWithSampling(w, p, L, [&](double s) { return p.sample(s).position; }, tally,
+        agreeWithSampling(w, w.checkPath(p), L, [&](double s) { return p.sample(s).position; }, tally,
                           "solver case " + std::to_string(k));
         if (HasFatalFailure())
             return;

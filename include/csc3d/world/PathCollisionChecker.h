@@ -21,8 +21,13 @@
       in the cylinder grown by g), and "hit" means some point of the arc is in the cylinder
       grown by g + 2e-10 m. The search depth is logarithmic: a grazing pass costs a few dozen
       segment tests, a clear miss one or two.
+    - Helix against cylinder: the same branch and bound. A helix's height is linear in the
+      angle turned, so a piece turning w strays from the chord point at the same fraction only
+      horizontally, by the error of linear interpolation of a circle, at most r w^2 / 8 (r its
+      horizontal radius); that bound takes the place of the sagitta.
     - Arc against a plane z = level (floor, bounds): closed form, firstArcBelow and
-      firstArcAbove of the core (csc3d/ArcGeometry.h).
+      firstArcAbove of the core (csc3d/ArcGeometry.h). A helix's horizontal coordinates are
+      those of its horizontal arc (Helix::horizontalArc) and its height is linear.
 
     The first hit reported on an arc is located on the chord of its leaf (a leaf spans an arc
     length of about sqrt(8 r 1e-10), 0.3 mm for r = 100 m): every point of the arc before it
@@ -31,6 +36,7 @@
 
 #include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCPath.h"
+#include "csc3d/Helix.h"
 #include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>
@@ -55,6 +61,14 @@ namespace csc3d
         made. A degenerate arc (radius or angle 0) is its start point. */
     double firstArcHit(const CircularArc &arc, const Obstacle &obstacle, double grow,
                        double limit = std::numeric_limits<double>::infinity(), long *tests = nullptr);
+
+    /** \brief First length s along \e helix in [0, min(helix.length(), limit)] at which it lies
+        in \e obstacle grown by \e grow, or +infinity when there is none (branch and bound, see
+        the file description; the same guarantees as firstArcHit). \e tests, when given, is
+        increased by the number of segment tests made. A degenerate helix (radius or angle 0)
+        is its start point. */
+    double firstHelixHit(const Helix &helix, const Obstacle &obstacle, double grow,
+                         double limit = std::numeric_limits<double>::infinity(), long *tests = nullptr);
 }  // namespace csc3d
 
 #endif

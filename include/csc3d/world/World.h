@@ -2,6 +2,7 @@
 #define CSC3D_WORLD_H
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/Helix.h"
 #include "csc3d/PathCheck.h"
 #include "csc3d/world/Obstacle.h"
 
@@ -131,6 +132,11 @@ namespace csc3d
         /** \brief Exact check of every point of the segment from \e a to \e b; lengths are
             measured from \e a and the piece is 0. */
         PathCheckResult checkSegment(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+        /** \brief Exact check of every point of one helix (the climbing turn of a
+            Dubins-airplane path); lengths are measured along the helix and the piece is 0. A
+            helix with a non-finite field is reported invalid at 0 with
+            HitKind::NonFinitePath. */
+        PathCheckResult checkHelix(const Helix &helix) const;
 
         /** \brief Indices of the obstacles whose axis-aligned bounding box overlaps the box
             [lo, hi], found through the FCL broad phase (in no particular order). */
@@ -143,6 +149,7 @@ namespace csc3d
         void checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r) const;
         void checkSegmentPiece(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double len, int piece,
                                double offset, PathCheckResult &r) const;
+        void checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r) const;
 
         std::vector<Obstacle> obstacles_;
         std::unique_ptr<BroadPhase> broad_;
