@@ -20,15 +20,21 @@ set_target_properties(csc3d_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CSC3D_PYTHON_PACKAGE_DIR})
 configure_file(csc3d/__init__.py ${CSC3D_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
 
-# Site-packages relative to the prefix: Python3_SITEARCH relative to the interpreter's prefix
-# (Debian: lib/python3/dist-packages).
+# Site-packages relative to the prefix, asked of the interpreter itself: Debian's scheme
+# deb_system when it has it (lib/python3/dist-packages, on the path of /usr/bin/python3 for the
+# prefix /usr; its default scheme would give local/lib/python3.X/dist-packages), else its default
+# platlib relative to sys.prefix (e.g. lib/python3.X/site-packages). Not Python3_SITEARCH: that
+# comes from distutils when it is installed and from the default scheme when not.
 if(NOT DEFINED CSC3D_PYTHON_INSTALL_DIR)
   execute_process(
-    COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.prefix)"
-    OUTPUT_VARIABLE _csc3d_python_prefix OUTPUT_STRIP_TRAILING_WHITESPACE)
-  file(RELATIVE_PATH _csc3d_python_site "${_csc3d_python_prefix}" "${Python3_SITEARCH}")
-  if(_csc3d_python_site MATCHES "^\\.\\.")
-    set(_csc3d_python_site ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+    COMMAND ${Python3_EXECUTABLE} -c
+      "import os, sys, sysconfig\nscheme = 'deb_system' if 'deb_system' in sysconfig.get_scheme_names() else None\npath = sysconfig.get_path('platlib', scheme) if scheme else sysconfig.get_path('platlib')\nprint(os.path.relpath(path, sys.prefix).replace(os.sep, '/'))"
+    OUTPUT_VARIABLE _csc3d_python_site OUTPUT_STRIP_TRAILING_WHITESPACE
+    RESULT_VARIABLE _csc3d_python_rc)
+  # Not under the interpreter's prefix: the Debian directory (not CMAKE_INSTALL_LIBDIR, whose
+  # multiarch lib/<triplet> is not on Python's path).
+  if(NOT _csc3d_python_rc EQUAL 0 OR _csc3d_python_site STREQUAL "" OR _csc3d_python_site MATCHES "^\\.\\.")
+    set(_csc3d_python_site lib/python3/dist-packages)
   endif()
 endif()
 set(CSC3D_PYTHON_INSTALL_DIR ${_csc3d_python_site} CACHE STRING
