@@ -42,3 +42,6 @@ install(FILES
   ${PROJECT_BINARY_DIR}/cmake/csc3dConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake
   DESTINATION ${CSC3D_INSTALL_CMAKEDIR})
+
+# The Debian package (cpack -G DEB): cmake/DebianPackage.cmake.
+include(${PROJECT_SOURCE_DIR}/cmake/DebianPackage.cmake)
