@@ -250,7 +250,7 @@ if [ ${#unneeded[@]} -gt 0 ]; then
   done
   echo "check-deb: links and runs without them: their packages need not be installed" >&2
 fi
-echo "check-deb: $(wc -l <"$used") files used, from $(wc -l <"$tmp/owners") packages, all reached from Depends" >&2
+echo "check-deb: $(wc -l <"$used") files used, from $(wc -l <"$tmp/owners") packages, each reached from Depends or not needed" >&2
 echo "check-deb: the packages: $(tr '\n' ' ' <"$tmp/owners")" >&2
 if [ -s "$tmp/unowned" ]; then
   echo "check-deb: files used that no package owns (not checked): $(tr '\n' ' ' <"$tmp/unowned")" >&2
