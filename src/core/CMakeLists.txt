@@ -1,4 +1,5 @@
-# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath). Eigen only.
+# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath, the Dubins-airplane
+# paths and the flyability check). Eigen only.
 csc3d_add_library(NAME core
   SOURCES
     Vehicle.cpp
@@ -7,6 +8,9 @@ csc3d_add_library(NAME core
     CSCPath.cpp
     ArcGeometry.cpp
     CSCSolver.cpp
+    DubinsAirplanePath.cpp
+    DubinsAirplaneSolver.cpp
+    Flyability.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,0 +1,189 @@
+#ifndef CSC3D_DUBINS_AIRPLANE_PATH_H
+#define CSC3D_DUBINS_AIRPLANE_PATH_H
+
+/** \file
+    \brief A Dubins-airplane path (docs/dubins-airplane.md): a horizontal Dubins path flown as
+    helices and straight climbs at one flight-path angle gamma, joined to the two
+    configurations by arcs in the vertical plane that make the flight-path angle continuous.
+    A small value type: sampling is a pure function of it. Part of csc3d::core. */
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/Configuration.h"
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace csc3d
+{
+    /** \brief The words of a horizontal Dubins path (Owen, Beard and McLain 2014, after
+        Dubins 1957): L a left (counter-clockwise seen from above) turn, R a right turn, S a
+        straight segment. */
+    enum class DubinsWord : int
+    {
+        LSL = 0,
+        RSR = 1,
+        LSR = 2,
+        RSL = 3,
+        RLR = 4,
+        LRL = 5
+    };
+
+    /** \brief "LSL", "RSR", "LSR", "RSL", "RLR" or "LRL". */
+    const char *dubinsWordName(DubinsWord w);
+
+    /** \brief The altitude cases of Owen, Beard and McLain (2014), section III. */
+    enum class DubinsAltitudeCase : int
+    {
+        /** \brief The climb fits the Dubins path at a flight-path angle within the bound:
+            gamma is found so that the path closes (|gamma| <= gamma_max). */
+        Low = 0,
+        /** \brief The climb needs less than one extra turn at gamma_max: an intermediate turn
+            of the opposite sense is inserted after part of the first turn. */
+        Medium = 1,
+        /** \brief The climb needs at least one extra turn at gamma_max: whole helix turns are
+            added (to the first turn climbing, the last descending) and the horizontal radius
+            is enlarged so that the length fits exactly. */
+        High = 2
+    };
+
+    /** \brief "low", "medium" or "high". */
+    const char *altitudeCaseName(DubinsAltitudeCase c);
+
+    /** \brief Outcome of solveDubinsAirplane(). */
+    enum class DubinsAirplaneStatus : int
+    {
+        /** \brief Not solved yet (a default-constructed path). */
+        Unsolved = 0,
+        /** \brief A path: it starts at the start configuration, ends at the goal one, and its
+            flight-path angle stays within the bound. */
+        Solved,
+        /** \brief No path was found whose flight-path angle stays within the bound. */
+        NoPathWithinPitch,
+        /** \brief The start or goal direction is steeper than the bound. */
+        EndPitchBeyondBound,
+        /** \brief A non-finite position or direction, a zero direction, or a pitch bound
+            outside (0, pi/2). */
+        InvalidInput
+    };
+
+    /** \brief "unsolved", "solved", "no path within the pitch bound", "end pitch beyond the
+        bound", "invalid input". */
+    const char *dubinsStatusName(DubinsAirplaneStatus s);
+
+    /** \brief The kinds of piece of a Dubins-airplane path. */
+    enum class DubinsPieceKind : int
+    {
+        /** \brief An arc in the vertical plane of the heading that changes the flight-path
+            angle from startPitch to endPitch at radius \e radius (a pull-up or a push-over). */
+        Transition = 0,
+        /** \brief A helix about a vertical axis: a turn of the horizontal Dubins path flown
+            at the constant flight-path angle startPitch (= endPitch). */
+        Helix = 1,
+        /** \brief A straight climb (or descent, or level flight) at startPitch (= endPitch). */
+        Straight = 2
+    };
+
+    /** \brief One piece of a Dubins-airplane path. Every point of it is a closed-form
+        function of these fields (at()). */
+    struct DubinsAirplanePiece
+    {
+        /** \brief What kind of piece this is. */
+        DubinsPieceKind kind{DubinsPieceKind::Straight};
+        /** \brief Position where the piece starts. */
+        Eigen::Vector3d start{Eigen::Vector3d::Zero()};
+        /** \brief Heading chi (radians, about ez from the x axis) at the start. */
+        double heading{0.0};
+        /** \brief Flight-path angle at the start (radians). */
+        double startPitch{0.0};
+        /** \brief Flight-path angle at the end (radians); equal to startPitch except for a
+            transition. */
+        double endPitch{0.0};
+        /** \brief Radius of a transition arc, or horizontal radius R of a helix (metres);
+            unused for a straight piece. */
+        double radius{0.0};
+        /** \brief Helix: +1 a left turn, -1 a right turn. Transition: +1 a pull-up (the
+            flight-path angle grows), -1 a push-over. Unused for a straight piece. */
+        int sense{1};
+        /** \brief Helix: the horizontal angle turned, radians (more than 2 pi with whole helix
+            turns). Unused otherwise. */
+        double turn{0.0};
+        /** \brief Arc length of the piece (metres). */
+        double length{0.0};
+
+        /** \brief Position and unit tangent after arc length \e s from the piece's start
+            (clamped to [0, length]). */
+        PathPoint at(double s) const;
+        /** \brief at(length). */
+        PathPoint end() const { return at(length); }
+        /** \brief The curvature 1 / (radius of curvature): 1 / radius for a transition,
+            cos^2(gamma) / R for a helix, 0 for a straight piece. */
+        double curvature() const;
+    };
+
+    /** \brief A Dubins-airplane path between two configurations (docs/dubins-airplane.md):
+        start transition, the horizontal Dubins path at flight-path angle gamma (with helix
+        turns or an intermediate turn in the medium and high cases), goal transition. A small
+        value type: everything about the path is in it, and sampling is a pure function of it.
+        Only a path whose status is DubinsAirplaneStatus::Solved is a path. */
+    class DubinsAirplanePath
+    {
+    public:
+        /** \brief Whether a path was found, and why not. */
+        DubinsAirplaneStatus status{DubinsAirplaneStatus::Unsolved};
+        /** \brief Start configuration (its direction normalised). */
+        Configuration start;
+        /** \brief Goal configuration (its direction normalised). */
+        Configuration goal;
+        /** \brief The word of the horizontal Dubins path. With an intermediate turn, its letter
+            comes after the first one or before the last (RSR becomes RLSR or RSLR, wordName()). */
+        DubinsWord word{DubinsWord::LSL};
+        /** \brief Which altitude case of the paper the path is. */
+        DubinsAltitudeCase altitudeCase{DubinsAltitudeCase::Low};
+        /** \brief The flight-path angle gamma of the helices and straight climbs (radians). */
+        double gamma{0.0};
+        /** \brief Horizontal radius R of the helices: the vehicle's rh, or larger in the high
+            case. */
+        double horizontalRadius{0.0};
+        /** \brief Whole helix turns added (to the first turn when climbing, to the last when
+            descending); 0 in the low and medium cases. */
+        int helixTurns{0};
+        /** \brief True when the helix turns are on the first turn, false on the last. */
+        bool helixTurnsAtStart{true};
+        /** \brief True when an intermediate turn of the opposite sense is flown (the medium
+            case, and the high case when an enlarged radius does not close): after part of the
+            first turn, or before part of the last (intermediateTurnAtEnd). */
+        bool intermediateTurn{false};
+        /** \brief True when the intermediate turn comes before the last turn, false after the
+            first. */
+        bool intermediateTurnAtEnd{false};
+        /** \brief The pieces in flight order; pieces of zero length are left out. */
+        std::vector<DubinsAirplanePiece> pieces;
+
+        /** \brief True when status is DubinsAirplaneStatus::Solved. */
+        bool ok() const { return status == DubinsAirplaneStatus::Solved; }
+        /** \brief Sum of the pieces' lengths (infinity unless ok()). */
+        double length() const;
+        /** \brief The word as flown: dubinsWordName(word), with the intermediate turn's letter
+            inserted after the first one ("RLSR") or before the last ("RSLR"). */
+        std::string wordName() const;
+        /** \brief Arc lengths where pieces meet: 0, the end of each piece (pieces.size() + 1
+            values). */
+        std::vector<double> pieceBoundaries() const;
+        /** \brief Index of the piece holding arc length \e s (clamped; -1 when there are no
+            pieces). */
+        int pieceAt(double s) const;
+        /** \brief Position and unit tangent at arc length \e s, clamped to [0, length()]; the
+            start configuration for a path without pieces or a NaN \e s. */
+        PathPoint sample(double s) const;
+        /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1
+            gives the start, n == 0 nothing). */
+        std::vector<PathPoint> samples(std::size_t n) const;
+        /** \brief Points at s = 0, spacing, 2 spacing, ... and s = L last (so the last
+            interval may be shorter); nothing for a spacing that is not positive and finite. */
+        std::vector<PathPoint> samplesAtSpacing(double spacing) const;
+    };
+}  // namespace csc3d
+
+#endif

@@ -1,0 +1,212 @@
+#include "csc3d/DubinsAirplanePath.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace csc3d
+{
+    const char *dubinsWordName(DubinsWord w)
+    {
+        switch (w)
+        {
+            case DubinsWord::LSL:
+                return "LSL";
+            case DubinsWord::RSR:
+                return "RSR";
+            case DubinsWord::LSR:
+                return "LSR";
+            case DubinsWord::RSL:
+                return "RSL";
+            case DubinsWord::RLR:
+                return "RLR";
+            case DubinsWord::LRL:
+                return "LRL";
+        }
+        return "unknown";
+    }
+
+    const char *altitudeCaseName(DubinsAltitudeCase c)
+    {
+        switch (c)
+        {
+            case DubinsAltitudeCase::Low:
+                return "low";
+            case DubinsAltitudeCase::Medium:
+                return "medium";
+            case DubinsAltitudeCase::High:
+                return "high";
+        }
+        return "unknown";
+    }
+
+    const char *dubinsStatusName(DubinsAirplaneStatus s)
+    {
+        switch (s)
+        {
+            case DubinsAirplaneStatus::Unsolved:
+                return "unsolved";
+            case DubinsAirplaneStatus::Solved:
+                return "solved";
+            case DubinsAirplaneStatus::NoPathWithinPitch:
+                return "no path within the pitch bound";
+            case DubinsAirplaneStatus::EndPitchBeyondBound:
+                return "end pitch beyond the bound";
+            case DubinsAirplaneStatus::InvalidInput:
+                return "invalid input";
+        }
+        return "unknown";
+    }
+
+    namespace
+    {
+        Eigen::Vector3d directionOf(double heading, double pitch)
+        {
+            const double c = std::cos(pitch);
+            return {c * std::cos(heading), c * std::sin(heading), std::sin(pitch)};
+        }
+    }  // namespace
+
+    PathPoint DubinsAirplanePiece::at(double s) const
+    {
+        s = std::isnan(s) ? 0.0 : std::min(std::max(s, 0.0), length);
+        switch (kind)
+        {
+            case DubinsPieceKind::Transition:
+            {
+                // gamma(s) = gamma0 + sense s / r; the position integrates (cos gamma h, sin gamma).
+                const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0.0);
+                const double g = startPitch + sense * s / radius;
+                const double horizontal = sense * radius * (std::sin(g) - std::sin(startPitch));
+                const double vertical = sense * radius * (std::cos(startPitch) - std::cos(g));
+                return {start + horizontal * h + vertical * Eigen::Vector3d::UnitZ(), directionOf(heading, g)};
+            }
+            case DubinsPieceKind::Helix:
+            {
+                // Horizontal position c + sense R (sin chi, -cos chi), chi = chi0 + sense phi,
+                // phi = s cos(gamma) / R; height grows by s sin(gamma).
+                const double cg = std::cos(startPitch);
+                const double chi = heading + sense * (s * cg / radius);
+                const double sr = sense * radius;
+                const Eigen::Vector3d p(start.x() + sr * (std::sin(chi) - std::sin(heading)),
+                                        start.y() - sr * (std::cos(chi) - std::cos(heading)),
+                                        start.z() + s * std::sin(startPitch));
+                return {p, directionOf(chi, startPitch)};
+            }
+            case DubinsPieceKind::Straight:
+            default:
+            {
+                const Eigen::Vector3d t = directionOf(heading, startPitch);
+                return {start + s * t, t};
+            }
+        }
+    }
+
+    double DubinsAirplanePiece::curvature() const
+    {
+        switch (kind)
+        {
+            case DubinsPieceKind::Transition:
+                return 1.0 / radius;
+            case DubinsPieceKind::Helix:
+            {
+                const double c = std::cos(startPitch);
+                return c * c / radius;
+            }
+            default:
+                return 0.0;
+        }
+    }
+
+    double DubinsAirplanePath::length() const
+    {
+        if (!ok())
+            return std::numeric_limits<double>::infinity();
+        double sum = 0.0;
+        for (const DubinsAirplanePiece &p : pieces)
+            sum += p.length;
+        return sum;
+    }
+
+    std::string DubinsAirplanePath::wordName() const
+    {
+        std::string w = dubinsWordName(word);
+        if (intermediateTurn && intermediateTurnAtEnd)
+            w.insert(w.end() - 1, w.back() == 'L' ? 'R' : 'L');
+        else if (intermediateTurn)
+            w.insert(w.begin() + 1, w[0] == 'L' ? 'R' : 'L');
+        return w;
+    }
+
+    std::vector<double> DubinsAirplanePath::pieceBoundaries() const
+    {
+        std::vector<double> b(1, 0.0);
+        b.reserve(pieces.size() + 1);
+        for (const DubinsAirplanePiece &p : pieces)
+            b.push_back(b.back() + p.length);
+        return b;
+    }
+
+    int DubinsAirplanePath::pieceAt(double s) const
+    {
+        if (pieces.empty())
+            return -1;
+        double end = 0.0;
+        for (std::size_t i = 0; i < pieces.size(); ++i)
+        {
+            end += pieces[i].length;
+            if (s < end)
+                return static_cast<int>(i);
+        }
+        return static_cast<int>(pieces.size()) - 1;
+    }
+
+    PathPoint DubinsAirplanePath::sample(double s) const
+    {
+        if (pieces.empty() || !(s > 0.0))  // also a NaN s
+            return {start.position, start.direction};
+        double begin = 0.0;
+        for (std::size_t i = 0; i + 1 < pieces.size(); ++i)
+        {
+            if (s < begin + pieces[i].length)
+                return pieces[i].at(s - begin);
+            begin += pieces[i].length;
+        }
+        return pieces.back().at(s - begin);
+    }
+
+    std::vector<PathPoint> DubinsAirplanePath::samples(std::size_t n) const
+    {
+        std::vector<PathPoint> out;
+        if (n == 0)
+            return out;
+        out.reserve(n);
+        if (n == 1)
+        {
+            out.push_back(sample(0.0));
+            return out;
+        }
+        const double L = pieceBoundaries().back();
+        for (std::size_t i = 0; i < n; ++i)
+            out.push_back(sample(L * static_cast<double>(i) / static_cast<double>(n - 1)));
+        return out;
+    }
+
+    std::vector<PathPoint> DubinsAirplanePath::samplesAtSpacing(double spacing) const
+    {
+        std::vector<PathPoint> out;
+        if (!(spacing > 0.0) || !std::isfinite(spacing))
+            return out;
+        const double L = pieceBoundaries().back();
+        const double steps = std::floor(L / spacing);
+        if (steps > 1e8)
+            return out;
+        const std::size_t n = static_cast<std::size_t>(steps);
+        out.reserve(n + 2);
+        for (std::size_t i = 0; i <= n; ++i)
+            out.push_back(sample(static_cast<double>(i) * spacing));
+        if (L - static_cast<double>(n) * spacing > 1e-12 * std::max(1.0, L) || out.size() < 2)
+            out.push_back(sample(L));
+        return out;
+    }
+}  // namespace csc3d

@@ -1,0 +1,178 @@
+#include "csc3d/Flyability.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace csc3d
+{
+    const char *flyabilityViolationName(FlyabilityViolation v)
+    {
+        switch (v)
+        {
+            case FlyabilityViolation::None:
+                return "none";
+            case FlyabilityViolation::BadInput:
+                return "bad input";
+            case FlyabilityViolation::NonFinite:
+                return "non-finite";
+            case FlyabilityViolation::PositionGap:
+                return "position gap";
+            case FlyabilityViolation::PitchBound:
+                return "pitch bound";
+            case FlyabilityViolation::PitchJump:
+                return "pitch jump";
+            case FlyabilityViolation::Curvature:
+                return "curvature";
+        }
+        return "unknown";
+    }
+
+    namespace
+    {
+        FlyabilityReport violation(FlyabilityReport r, FlyabilityViolation v, double s, std::size_t index,
+                                   double measured, double allowed)
+        {
+            r.violation = v;
+            r.s = s;
+            r.index = index;
+            r.measured = measured;
+            r.allowed = allowed;
+            return r;
+        }
+
+        bool finitePoint(const PathPoint &p)
+        {
+            return p.position.allFinite() && p.tangent.allFinite() && std::abs(p.tangent.norm() - 1.0) <= 1e-6;
+        }
+
+        double pitchOf(const Eigen::Vector3d &t)
+        {
+            return std::asin(std::clamp(t.z() / t.norm(), -1.0, 1.0));
+        }
+    }  // namespace
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::vector<double> &s,
+                                     const std::vector<PathPoint> &points, const FlyabilityOptions &options)
+    {
+        FlyabilityReport r;
+        if (s.size() != points.size() || points.empty())
+            return violation(r, FlyabilityViolation::BadInput, 0.0, 0, 0.0, 0.0);
+        const double rh = vehicle.rh();
+        const bool bounded = options.maxPitch < halfPi;
+        auto checkPoint = [&](std::size_t i, FlyabilityReport &out) {
+            if (!finitePoint(points[i]) || !std::isfinite(s[i]))
+            {
+                out = violation(out, FlyabilityViolation::NonFinite, s[i], i, 0.0, 0.0);
+                return false;
+            }
+            const double g = std::abs(pitchOf(points[i].tangent));
+            out.maxAbsPitch = std::max(out.maxAbsPitch, g);
+            if (bounded && g > options.maxPitch + options.pitchTolerance)
+            {
+                out = violation(out, FlyabilityViolation::PitchBound, s[i], i, g, options.maxPitch);
+                return false;
+            }
+            return true;
+        };
+        if (!checkPoint(0, r))
+            return r;
+        for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        {
+            const double ds = s[i + 1] - s[i];
+            if (!(ds > 0.0) || !std::isfinite(ds))
+                return violation(r, FlyabilityViolation::BadInput, s[i], i, ds, 0.0);
+            if (!finitePoint(points[i + 1]) || !std::isfinite(s[i + 1]))
+                return violation(r, FlyabilityViolation::NonFinite, s[i + 1], i + 1, 0.0, 0.0);
+            const double mid = s[i] + 0.5 * ds;
+            const PathPoint &a = points[i], &b = points[i + 1];
+            const double gap = (b.position - a.position).norm();
+            const double gapAllowed = ds * (1.0 + 1e-9) + 1e-9;
+            if (gap > gapAllowed)
+                return violation(r, FlyabilityViolation::PositionGap, mid, i, gap, gapAllowed);
+            const Eigen::Vector3d ta = a.tangent.normalized(), tb = b.tangent.normalized();
+            const double dPitch = std::abs(pitchOf(tb) - pitchOf(ta));
+            const double dPitchAllowed = ds / rh * (1.0 + options.radiusTolerance) + options.pitchTolerance;
+            if (dPitch > dPitchAllowed)
+                return violation(r, FlyabilityViolation::PitchJump, mid, i, dPitch, dPitchAllowed);
+            const double dTheta = std::atan2(ta.cross(tb).norm(), ta.dot(tb));
+            if (dTheta > options.straightAngle)
+            {
+                const double radius = ds / dTheta;
+                const Eigen::Vector3d normal = (tb - ta).normalized();
+                const double allowed = vehicle.turnRadiusFromSinPsi(std::max(0.0, normal.z()));
+                r.minRadiusRatio = std::min(r.minRadiusRatio, radius / allowed);
+                if (radius < allowed * (1.0 - options.radiusTolerance))
+                    return violation(r, FlyabilityViolation::Curvature, mid, i, radius, allowed);
+            }
+            if (!checkPoint(i + 1, r))
+                return r;
+        }
+        return r;
+    }
+
+    FlyabilityReport checkFlyabilityUniform(const Vehicle &vehicle, const std::vector<PathPoint> &points,
+                                            double spacing, double length, const FlyabilityOptions &options)
+    {
+        std::vector<double> s(points.size());
+        for (std::size_t i = 0; i < s.size(); ++i)
+            s[i] = spacing * static_cast<double>(i);
+        if (s.size() >= 2 && length > 0.0 && std::isfinite(length))
+            s.back() = length;
+        return checkFlyability(vehicle, s, points, options);
+    }
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
+                                     double length, const FlyabilityOptions &options)
+    {
+        FlyabilityReport r;
+        const double h = options.spacing;
+        if (!sampler || !(h > 0.0) || !std::isfinite(h) || !(length >= 0.0) || !std::isfinite(length) ||
+            length / h > 1e8)
+        {
+            r.violation = FlyabilityViolation::BadInput;
+            return r;
+        }
+        std::vector<double> s;
+        std::vector<PathPoint> pts;
+        const std::size_t n = static_cast<std::size_t>(std::floor(length / h));
+        s.reserve(n + 2);
+        pts.reserve(n + 2);
+        for (std::size_t i = 0; i <= n; ++i)
+        {
+            const double si = static_cast<double>(i) * h;
+            s.push_back(si);
+            pts.push_back(sampler(si));
+        }
+        if (length - s.back() > 1e-9 * std::max(1.0, length))
+        {
+            s.push_back(length);
+            pts.push_back(sampler(length));
+        }
+        return checkFlyability(vehicle, s, pts, options);
+    }
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const CSCPath &path, const FlyabilityOptions &options)
+    {
+        if (!path.ok())
+        {
+            FlyabilityReport r;
+            r.violation = FlyabilityViolation::BadInput;
+            return r;
+        }
+        return checkFlyability(
+            vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+    }
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const DubinsAirplanePath &path,
+                                     const FlyabilityOptions &options)
+    {
+        if (!path.ok())
+        {
+            FlyabilityReport r;
+            r.violation = FlyabilityViolation::BadInput;
+            return r;
+        }
+        return checkFlyability(
+            vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+    }
+}  // namespace csc3d
