@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -634,33 +635,45 @@ TEST(DubinsAirplane, MedianLengthsAgainstCSC)
     // has no pitch continuity at its ends): a measurement printed for the documentation, with
     // the one property that must hold, that both are at least the distance.
     const Vehicle v;
-    const CSCSolver csc(RadiusModel::planeDependent(v));
+    const CSCSolver csc(RadiusModel::planeDependent(v)), fixedRv(RadiusModel::fixed(v.rv()));
     std::mt19937_64 rng(csc3d_test::seedFor(20140604));
-    std::vector<double> da, cs, ratio;
-    int cscWithin = 0;
-    for (int i = 0; i < 300; ++i)
-    {
-        const auto [a, b] = boxPair(rng, i % 2 == 0, kGmax);
-        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
-        const CSCPath c = csc.solveShortest(a, b);
-        ASSERT_TRUE(p.ok());
-        const double dist = (b.position - a.position).norm();
-        EXPECT_GE(p.length(), dist - 1e-9);
-        if (!c.ok())
-            continue;
-        EXPECT_GE(c.length(), dist - 1e-9);
-        da.push_back(p.length());
-        cs.push_back(c.length());
-        ratio.push_back(p.length() / c.length());
-        cscWithin += withinPitch(c, kGmax) ? 1 : 0;
-    }
     auto median = [](std::vector<double> x) {
+        if (x.empty())
+            return std::numeric_limits<double>::quiet_NaN();
         std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
         return x[x.size() / 2];
     };
-    ASSERT_FALSE(da.empty());
-    std::printf("[ measure ] %zu pairs: median Dubins airplane %.1f m, median CSC %.1f m, median ratio %.4f, "
-                "CSC within the pitch bound %d\n",
-                da.size(), median(da), median(cs), median(ratio), cscWithin);
+    for (int level = 1; level >= 0; --level)
+    {
+        std::vector<double> da, cs, rv, ratio, ratioRv, micros;
+        int cscWithin = 0, daShorter = 0, n = 0;
+        for (int i = 0; i < 500; ++i)
+        {
+            const auto [a, b] = boxPair(rng, level == 1, kGmax);
+            const auto t0 = std::chrono::steady_clock::now();
+            const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+            micros.push_back(
+                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+            const CSCPath c = csc.solveShortest(a, b), f = fixedRv.solveShortest(a, b);
+            ASSERT_TRUE(p.ok());
+            const double dist = (b.position - a.position).norm();
+            EXPECT_GE(p.length(), dist - 1e-9);
+            if (!c.ok() || !f.ok())
+                continue;
+            ++n;
+            EXPECT_GE(c.length(), dist - 1e-9);
+            da.push_back(p.length());
+            cs.push_back(c.length());
+            rv.push_back(f.length());
+            ratio.push_back(p.length() / c.length());
+            ratioRv.push_back(p.length() / f.length());
+            cscWithin += withinPitch(c, kGmax) ? 1 : 0;
+            daShorter += p.length() < c.length() ? 1 : 0;
+        }
+        std::printf("[ measure ] %s pitches, %d pairs: median length Dubins airplane %.1f m, CSC %.1f m, CSC fixed "
+                    "rv %.1f m; median ratio to CSC %.4f, to fixed rv %.4f; Dubins airplane shorter than CSC on %d; "
+                    "CSC within the pitch bound on %d; median solve %.0f us\n",
+                    level ? "level" : "random", n, median(da), median(cs), median(rv), median(ratio),
+                    median(ratioRv), daShorter, cscWithin, median(micros));
+    }
 }
-
