@@ -17,6 +17,9 @@ namespace csc3d
         /** Coordinates and separations beyond this are refused: the path's arithmetic would
             lose every digit of the vehicle's radii. */
         constexpr double kMaxCoordinate = 1e12;
+        /** More whole helix turns than this are not built (the climb would be absurd, and the
+            count must stay an int): such a pair has no path within the bound. */
+        constexpr double kMaxHelixTurns = 1e6;
         /** A turn of the horizontal path within this of a whole turn is no turn (rounding). */
         constexpr double kAngleSnap = 1e-10;
 
@@ -543,6 +546,8 @@ namespace csc3d
                 return best;
             const double Ln = std::abs(dz) / std::tan(pb.gmax);  // horizontal length needed
             const double tol = 1e-9 * std::max(1.0, Ln);
+            if (!std::isfinite(Ln) || Ln / (twoPi * pb.rh) > kMaxHelixTurns)
+                return best;
 
             // Words shorter than needed, in order of their horizontal length at rh.
             std::vector<std::pair<double, DubinsWord>> order;

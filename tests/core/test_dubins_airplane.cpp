@@ -598,6 +598,51 @@ TEST(DubinsAirplane, BadInputGivesAStatus)
     EXPECT_NEAR(p.length(), 500.0, 1e-9);
 }
 
+TEST(DubinsAirplane, ExtremeInputsCloseOrSayWhy)
+{
+    // Far apart, a tiny bound, a bound close to vertical, a tiny separation: each either closes
+    // on the goal with no NaN, or reports a status; none hangs.
+    const Vehicle v;
+    struct Case
+    {
+        Configuration a, b;
+        double gmax;
+    };
+    const std::vector<Case> cases{
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({1e9, -3e8, 5e4}, {0, 1, 0}), kGmax},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({300, 200, 50}, {0, -1, 0}), degToRad(0.5)},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({30, 20, 900}, {0, -1, 0}), degToRad(89.0)},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({1e-9, 1e-9, 1e-9}, {1, 1e-9, 0}), kGmax},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({0, 0, 1e-6}, {-1, 0, 0}), kGmax},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({0, 0, 1e7}, {1, 0, 0}), degToRad(1e-4)},
+    };
+    for (std::size_t i = 0; i < cases.size(); ++i)
+    {
+        DubinsAirplaneOptions o;
+        o.maxPitch = cases[i].gmax;
+        const DubinsAirplanePath p = solveDubinsAirplane(v, cases[i].a, cases[i].b, o);
+        if (!p.ok())
+        {
+            EXPECT_EQ(p.status, DubinsAirplaneStatus::NoPathWithinPitch) << i;
+            continue;
+        }
+        const double L = p.length();
+        EXPECT_TRUE(std::isfinite(L)) << i;
+        EXPECT_GE(L, (cases[i].b.position - cases[i].a.position).norm() - 1e-9) << i;
+        EXPECT_LE((p.sample(L).position - cases[i].b.position).norm(), 1e-6 * std::max(1.0, L)) << i;
+        EXPECT_LE((p.sample(L).tangent - cases[i].b.direction).norm(), 1e-8) << i;
+        for (const auto &q : p.samples(1000))
+        {
+            EXPECT_TRUE(q.position.allFinite() && q.tangent.allFinite()) << i;
+            EXPECT_LE(std::abs(std::asin(q.tangent.z())), cases[i].gmax + 1e-9) << i;
+        }
+    }
+    // the tiny bound with a large climb needs too many turns: refused, not attempted
+    DubinsAirplaneOptions o;
+    o.maxPitch = degToRad(1e-4);
+    EXPECT_EQ(solveDubinsAirplane(v, cases[5].a, cases[5].b, o).status, DubinsAirplaneStatus::NoPathWithinPitch);
+}
+
 TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
 {
     const Vehicle v;
