@@ -676,9 +676,9 @@ TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
 
 TEST(DubinsAirplane, MedianLengthsAgainstCSC)
 {
-    // Not a pass/fail comparison of the methods (the CSC path may steepen beyond the bound and
-    // has no pitch continuity at its ends): a measurement printed for the documentation, with
-    // the one property that must hold, that both are at least the distance.
+    // Not a pass/fail comparison of the methods (the shortest CSC path may steepen beyond the
+    // bound; its pitch-limited shortest is measured beside it): a measurement printed for the
+    // documentation, with the one property that must hold, that all are at least the distance.
     const Vehicle v;
     const CSCSolver csc(RadiusModel::planeDependent(v)), fixedRv(RadiusModel::fixed(v.rv()));
     std::mt19937_64 rng(csc3d_test::seedFor(20140604));
@@ -690,8 +690,8 @@ TEST(DubinsAirplane, MedianLengthsAgainstCSC)
     };
     for (int level = 1; level >= 0; --level)
     {
-        std::vector<double> da, cs, rv, ratio, ratioRv, micros;
-        int cscWithin = 0, daShorter = 0, n = 0;
+        std::vector<double> da, cs, rv, ratio, ratioRv, micros, daB, csB, ratioB;
+        int cscWithin = 0, daShorter = 0, n = 0, daShorterB = 0;
         for (int i = 0; i < 500; ++i)
         {
             const auto [a, b] = boxPair(rng, level == 1, kGmax);
@@ -714,11 +714,25 @@ TEST(DubinsAirplane, MedianLengthsAgainstCSC)
             ratioRv.push_back(p.length() / f.length());
             cscWithin += withinPitch(c, kGmax) ? 1 : 0;
             daShorter += p.length() < c.length() ? 1 : 0;
+            const CSCPath cb =
+                csc.solveShortest(a, b, [](const CSCPath &q) { return withinPitch(q, kGmax); });
+            if (cb.ok())
+            {
+                EXPECT_GE(cb.length(), dist - 1e-9);
+                daB.push_back(p.length());
+                csB.push_back(cb.length());
+                ratioB.push_back(p.length() / cb.length());
+                daShorterB += p.length() < cb.length() ? 1 : 0;
+            }
         }
         std::printf("[ measure ] %s pitches, %d pairs: median length Dubins airplane %.1f m, CSC %.1f m, CSC fixed "
                     "rv %.1f m; median ratio to CSC %.4f, to fixed rv %.4f; Dubins airplane shorter than CSC on %d; "
                     "CSC within the pitch bound on %d; median solve %.0f us\n",
                     level ? "level" : "random", n, median(da), median(cs), median(rv), median(ratio),
                     median(ratioRv), daShorter, cscWithin, median(micros));
+        std::printf("[ measure ] %s pitches, %zu pairs with a CSC path within the pitch bound: median length "
+                    "Dubins airplane %.1f m, pitch-limited CSC %.1f m, median ratio %.4f; Dubins airplane shorter on "
+                    "%d\n",
+                    level ? "level" : "random", csB.size(), median(daB), median(csB), median(ratioB), daShorterB);
     }
 }
