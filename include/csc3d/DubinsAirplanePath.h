@@ -22,11 +22,17 @@ namespace csc3d
         straight segment. */
     enum class DubinsWord : int
     {
+        /** \brief Left turn, straight, left turn. */
         LSL = 0,
+        /** \brief Right turn, straight, right turn. */
         RSR = 1,
+        /** \brief Left turn, straight, right turn (the inner tangent). */
         LSR = 2,
+        /** \brief Right turn, straight, left turn (the inner tangent). */
         RSL = 3,
+        /** \brief Right, left, right: three turns, the middle one of at least half a turn. */
         RLR = 4,
+        /** \brief Left, right, left: three turns, the middle one of at least half a turn. */
         LRL = 5
     };
 

@@ -621,6 +621,8 @@ TEST(DubinsAirplane, ExtremeInputsCloseOrSayWhy)
         DubinsAirplaneOptions o;
         o.maxPitch = cases[i].gmax;
         const DubinsAirplanePath p = solveDubinsAirplane(v, cases[i].a, cases[i].b, o);
+        std::printf("[ measure ] extreme case %zu: %s, %s, length %.6g m, %d helix turns\n", i,
+                    dubinsStatusName(p.status), p.wordName().c_str(), p.length(), p.helixTurns);
         if (!p.ok())
         {
             EXPECT_EQ(p.status, DubinsAirplaneStatus::NoPathWithinPitch) << i;
