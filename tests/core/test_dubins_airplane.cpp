@@ -318,10 +318,19 @@ namespace
         // length: the sum of chords of a fine sampling
         const std::size_t n = static_cast<std::size_t>(std::min(200000.0, std::ceil(L / 0.05))) + 2;
         const auto pts = p.samples(n);
-        double chords = 0.0;
+        double chords = 0.0, worstStep = 0.0;
+        const double h = L / static_cast<double>(pts.size() - 1);
         for (std::size_t i = 1; i < pts.size(); ++i)
+        {
             chords += (pts[i].position - pts[i - 1].position).norm();
+            // the position is the integral of the unit tangent: each step agrees with the
+            // trapezoidal rule to its error, h^3 |t''| / 12 <= h^3 / (12 rh^2) within a piece and
+            // at most h^2 (jump of curvature) / 8 <= h^2 / (4 rh) across a junction
+            const Eigen::Vector3d step = pts[i].position - pts[i - 1].position;
+            worstStep = std::max(worstStep, (step - 0.5 * h * (pts[i].tangent + pts[i - 1].tangent)).norm());
+        }
         EXPECT_NEAR(chords, L, 1e-6 * scale);
+        EXPECT_LE(worstStep, h * h / (4.0 * v.rh()) + h * h * h / (12.0 * v.rh() * v.rh()) + 1e-9 * scale);
         const int after = ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
         return after - before;
     }
