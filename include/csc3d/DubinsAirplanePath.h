@@ -142,9 +142,15 @@ namespace csc3d
         Configuration start;
         /** \brief Goal configuration (its direction normalised). */
         Configuration goal;
-        /** \brief The word of the horizontal Dubins path. With an intermediate turn, its letter
-            comes after the first one or before the last (RSR becomes RLSR or RSLR, wordName()). */
+        /** \brief The word of the horizontal Dubins path. With an intermediate turn, its first
+            (last) letter is the sense of the partial turn flown on the start (goal) circle, and
+            restWord is flown after (before) it. */
         DubinsWord word{DubinsWord::LSL};
+        /** \brief With an intermediate turn, the word flown after the partial first turn (before
+            the partial last turn): in the paper's medium case the word with that turn reversed
+            (RSR with the intermediate turn at the start flies R, then LSR: RLSR). Equal to word
+            otherwise. */
+        DubinsWord restWord{DubinsWord::LSL};
         /** \brief Which altitude case of the paper the path is. */
         DubinsAltitudeCase altitudeCase{DubinsAltitudeCase::Low};
         /** \brief The flight-path angle gamma of the helices and straight climbs (radians). */
@@ -157,9 +163,9 @@ namespace csc3d
         int helixTurns{0};
         /** \brief True when the helix turns are on the first turn, false on the last. */
         bool helixTurnsAtStart{true};
-        /** \brief True when an intermediate turn of the opposite sense is flown (the medium
-            case, and the high case when an enlarged radius does not close): after part of the
-            first turn, or before part of the last (intermediateTurnAtEnd). */
+        /** \brief True when an intermediate turn is flown (the medium case, and the high case
+            when an enlarged radius does not close): part psi of the start circle and then
+            restWord, or restWord and then part psi of the goal circle (intermediateTurnAtEnd). */
         bool intermediateTurn{false};
         /** \brief True when the intermediate turn comes before the last turn, false after the
             first. */
@@ -171,14 +177,15 @@ namespace csc3d
         bool ok() const { return status == DubinsAirplaneStatus::Solved; }
         /** \brief Sum of the pieces' lengths (infinity unless ok()). */
         double length() const;
-        /** \brief The word as flown: dubinsWordName(word), with the intermediate turn's letter
-            inserted after the first one ("RLSR") or before the last ("RSLR"). */
+        /** \brief The word as flown: dubinsWordName(word) without an intermediate turn; with
+            one, the partial turn's letter before dubinsWordName(restWord) ("RLSR") or after it
+            ("RSLR"). */
         std::string wordName() const;
         /** \brief Arc lengths where pieces meet: 0, the end of each piece (pieces.size() + 1
             values). */
         std::vector<double> pieceBoundaries() const;
-        /** \brief Index of the piece holding arc length \e s (clamped; -1 when there are no
-            pieces). */
+        /** \brief Index of the piece holding arc length \e s (clamped, 0 for a NaN \e s as
+            sample() gives the start; -1 when there are no pieces). */
         int pieceAt(double s) const;
         /** \brief Position and unit tangent at arc length \e s, clamped to [0, length()]; the
             start configuration for a path without pieces or a NaN \e s. */

@@ -130,12 +130,11 @@ namespace csc3d
 
     std::string DubinsAirplanePath::wordName() const
     {
-        std::string w = dubinsWordName(word);
-        if (intermediateTurn && intermediateTurnAtEnd)
-            w.insert(w.end() - 1, w.back() == 'L' ? 'R' : 'L');
-        else if (intermediateTurn)
-            w.insert(w.begin() + 1, w[0] == 'L' ? 'R' : 'L');
-        return w;
+        const std::string w = dubinsWordName(word);
+        if (!intermediateTurn)
+            return w;
+        const std::string rest = dubinsWordName(restWord);
+        return intermediateTurnAtEnd ? rest + w.back() : w.front() + rest;
     }
 
     std::vector<double> DubinsAirplanePath::pieceBoundaries() const
@@ -151,6 +150,8 @@ namespace csc3d
     {
         if (pieces.empty())
             return -1;
+        if (!(s > 0.0))  // also a NaN s, which samples to the start
+            return 0;
         double end = 0.0;
         for (std::size_t i = 0; i < pieces.size(); ++i)
         {

@@ -214,6 +214,8 @@ namespace csc3d
             bool turnsAtStart{true};
             bool intermediate{false};
             bool intermediateAtEnd{false};
+            /** The word flown after (before) the partial turn psi with an intermediate turn. */
+            DubinsWord restWord{DubinsWord::LSL};
             double psi{0.0};
         };
 
@@ -353,6 +355,7 @@ namespace csc3d
             path.helixTurnsAtStart = plan.turnsAtStart;
             path.intermediateTurn = plan.intermediate;
             path.intermediateTurnAtEnd = plan.intermediate && plan.intermediateAtEnd;
+            path.restWord = plan.intermediate ? plan.restWord : plan.word;
             path.status = DubinsAirplaneStatus::NoPathWithinPitch;
 
             Eigen::Vector3d pos = pb.p0;
@@ -398,7 +401,7 @@ namespace csc3d
                 // part psi of the first turn, then the word from the opposite turn on
                 helix(s1, plan.psi + extraStart);
                 extraStart = 0.0;
-                w = cscWord(-s1, s2);
+                w = plan.restWord;
             }
             else if (plan.intermediate)
             {
@@ -406,7 +409,7 @@ namespace csc3d
                 const Eigen::Vector2d c2 = centreOf(e.Q.head<2>(), pb.chi2, s2, plan.R);
                 chiTarget = pb.chi2 - s2 * plan.psi;
                 target = c2 + s2 * plan.R * Eigen::Vector2d(std::sin(chiTarget), -std::cos(chiTarget));
-                w = cscWord(s1, -s2);
+                w = plan.restWord;
             }
             Turns t;
             if (!dubins2D(pos.head<2>(), chi, target, chiTarget, plan.R, w, t))
@@ -498,12 +501,11 @@ namespace csc3d
             word \e w with \e turns whole turns has horizontal length \e Ln: at the start, part
             psi of the first turn and then the word from the opposite turn; at the end, the word
             with its last turn reversed up to the point psi before the goal on the last circle. */
-        std::vector<double> intermediateAngles(const Problem &pb, const Ends &e, DubinsWord w, int turns,
-                                               bool atEnd, double Ln, double tol)
+        std::vector<double> intermediateAngles(const Problem &pb, const Ends &e, DubinsWord w, DubinsWord w2,
+                                               int turns, bool atEnd, double Ln, double tol)
         {
             const int s1 = firstSense(w), s2 = lastSense(w);
             const double R = pb.rh;
-            const DubinsWord w2 = atEnd ? cscWord(s1, -s2) : cscWord(-s1, s2);
             const Eigen::Vector2d c1 = centreOf(e.P.head<2>(), pb.chi1, s1, R);
             const Eigen::Vector2d c2 = centreOf(e.Q.head<2>(), pb.chi2, s2, R);
             auto H = [&](double psi) {
@@ -591,7 +593,9 @@ namespace csc3d
                     for (bool atEnd : {side < 0, side > 0})
                     {
                         plan.intermediateAtEnd = atEnd;
-                        for (double psi : intermediateAngles(pb, e, w, k, atEnd, Ln, 10.0 * tol))
+                        plan.restWord = atEnd ? cscWord(firstSense(w), -lastSense(w))
+                                              : cscWord(-firstSense(w), lastSense(w));
+                        for (double psi : intermediateAngles(pb, e, w, plan.restWord, k, atEnd, Ln, 10.0 * tol))
                         {
                             plan.psi = psi;
                             keep(best, build(pb, plan));
@@ -612,6 +616,36 @@ namespace csc3d
                             return best;
                     }
                 }
+            }
+            // Beyond the paper: a partial turn psi on the start circle (either sense) followed by
+            // any word, or any word followed by a partial turn on the goal circle, still at
+            // gamma_max and so of the same length.
+            if (!order.empty())
+            {
+                const int K = static_cast<int>(std::floor((Ln - order.front().first) / (twoPi * pb.rh)));
+                for (int k = K; k >= std::max(0, K - 1); --k)
+                    for (bool atEnd : {side < 0, side > 0})
+                        for (DubinsWord circle : {DubinsWord::LSL, DubinsWord::RSR})
+                            for (DubinsWord w2 : kWords)
+                            {
+                                Plan plan;
+                                plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
+                                plan.gamma = g;
+                                plan.R = pb.rh;
+                                plan.word = circle;
+                                plan.turns = k;
+                                plan.turnsAtStart = side > 0;
+                                plan.intermediate = true;
+                                plan.intermediateAtEnd = atEnd;
+                                plan.restWord = w2;
+                                for (double psi : intermediateAngles(pb, e, circle, w2, k, atEnd, Ln, 10.0 * tol))
+                                {
+                                    plan.psi = psi;
+                                    keep(best, build(pb, plan));
+                                    if (best.ok())
+                                        return best;
+                                }
+                            }
             }
             // Last resort: one or two more whole turns at rh and a shallower gamma.
             for (const auto &[Lw, w] : order)

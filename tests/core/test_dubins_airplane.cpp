@@ -400,7 +400,7 @@ TEST(DubinsAirplane, CloseSteepPairsHaveEveryProperty)
     EXPECT_GT(cases[1], 0);
     EXPECT_GT(cases[2], 0);
     // the medium and high constructions reach the least length on almost every pair
-    EXPECT_LE(fallbacks, 12);
+    EXPECT_LE(fallbacks, 4);
     std::printf("[ measure ] cases low %d, medium %d, high %d; steep bound not reached on %d of 200\n", cases[0],
                 cases[1], cases[2], fallbacks);
 }
@@ -680,6 +680,10 @@ TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
     EXPECT_EQ(p.sample(-5.0).position, a.position);
     EXPECT_TRUE(p.sample(1e9).position.isApprox(p.sample(L).position));
     EXPECT_EQ(p.sample(std::numeric_limits<double>::quiet_NaN()).position, a.position);
+    EXPECT_EQ(p.pieceAt(std::numeric_limits<double>::quiet_NaN()), 0);
+    EXPECT_EQ(p.pieceAt(-1.0), 0);
+    EXPECT_EQ(p.pieceAt(1e9), static_cast<int>(p.pieces.size()) - 1);
+    EXPECT_EQ(DubinsAirplanePath().pieceAt(1.0), -1);
     const DubinsAirplanePath copy = p;
     EXPECT_EQ(copy.sample(123.0).position, p.sample(123.0).position);
     EXPECT_EQ(copy.wordName(), p.wordName());
