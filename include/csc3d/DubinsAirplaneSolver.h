@@ -21,7 +21,7 @@ namespace csc3d
         double maxPitch{defaultMaxPitch};
         /** \brief Points of the scan of gamma over [-gamma_max, gamma_max] (and of the
             intermediate turn's angle over [0, 2 pi]) in which sign changes are looked for
-            before each is refined by bisection; at least 8. */
+            before each is refined by bisection; clamped to [8, 100000]. */
         int scanPoints{128};
     };
 

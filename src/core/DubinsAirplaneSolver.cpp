@@ -729,7 +729,7 @@ namespace csc3d
                    std::clamp(g2, -gmax, gmax),
                    gmax,
                    vehicle.rh(),
-                   std::max(8, options.scanPoints)};
+                   std::clamp(options.scanPoints, 8, 100000)};
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;
