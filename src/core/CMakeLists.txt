@@ -1,4 +1,5 @@
-# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath, Helix). Eigen only.
+# csc3d::core -- the geometry core (Vehicle, RadiusModel, CSCSolver, CSCPath, Helix, the
+# Dubins-airplane paths and the flyability check). Eigen only.
 csc3d_add_library(NAME core
   SOURCES
     Vehicle.cpp
@@ -8,6 +9,9 @@ csc3d_add_library(NAME core
     ArcGeometry.cpp
     Helix.cpp
     CSCSolver.cpp
+    DubinsAirplanePath.cpp
+    DubinsAirplaneSolver.cpp
+    Flyability.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
