@@ -9,6 +9,7 @@
 
 #include "csc3d/CSCPath.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/Helix.h"
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -126,6 +127,12 @@ namespace csc3d
         /** \brief The curvature 1 / (radius of curvature): 1 / radius for a transition,
             cos^2(gamma) / R for a helix, 0 for a straight piece. */
         double curvature() const;
+        /** \brief A helix piece as the core's Helix (climb = tan(startPitch)), the form the
+            world's exact check takes; meaningful only when kind == DubinsPieceKind::Helix. */
+        Helix helix() const;
+        /** \brief A transition as the circular arc in the vertical plane of the heading that it
+            is; meaningful only when kind == DubinsPieceKind::Transition. */
+        CircularArc transitionArc() const;
     };
 
     /** \brief A Dubins-airplane path between two configurations (docs/dubins-airplane.md):

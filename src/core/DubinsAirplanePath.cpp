@@ -1,5 +1,7 @@
 #include "csc3d/DubinsAirplanePath.h"
 
+#include "csc3d/Units.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -116,6 +118,35 @@ namespace csc3d
             default:
                 return 0.0;
         }
+    }
+
+    Helix DubinsAirplanePiece::helix() const
+    {
+        Helix h;
+        const Eigen::Vector3d t(std::cos(heading), std::sin(heading), 0.0);
+        // The axis is to the left of the heading for a left turn (sense +1): radial points from
+        // it to the start.
+        h.radial = -static_cast<double>(sense) * Eigen::Vector3d(-t.y(), t.x(), 0.0);
+        h.startTangent = t;
+        h.radius = radius;
+        h.centre = start - radius * h.radial;
+        h.angle = turn;
+        h.climb = std::tan(startPitch);
+        return h;
+    }
+
+    CircularArc DubinsAirplanePiece::transitionArc() const
+    {
+        // In the vertical plane of the heading: the centre is on the side the flight-path angle
+        // turns toward (above for a pull-up, sense +1).
+        const Eigen::Vector3d up = directionOf(heading, startPitch + halfPi);
+        CircularArc a;
+        a.startTangent = directionOf(heading, startPitch);
+        a.radial = -static_cast<double>(sense) * up;
+        a.radius = radius;
+        a.centre = start - radius * a.radial;
+        a.angle = radius > 0.0 ? length / radius : 0.0;
+        return a;
     }
 
     double DubinsAirplanePath::length() const

@@ -491,6 +491,43 @@ namespace csc3d
         return r;
     }
 
+    PathCheckResult World::checkPath(const DubinsAirplanePath &path) const
+    {
+        PathCheckResult r;
+        if (!path.ok())
+        {
+            keepFirst(r, 0.0, 0, {HitKind::UnsolvedPath});
+            return r;
+        }
+        for (const DubinsAirplanePiece &p : path.pieces)
+            if (!p.start.allFinite() || !finite(p.heading) || !finite(p.startPitch) || !finite(p.endPitch) ||
+                !finite(p.radius) || !finite(p.turn) || !finite(p.length))
+            {
+                keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
+                return r;
+            }
+        double offset = 0.0;
+        for (std::size_t i = 0; i < path.pieces.size() && r.valid; ++i)
+        {
+            const DubinsAirplanePiece &p = path.pieces[i];
+            const int piece = static_cast<int>(i);
+            switch (p.kind)
+            {
+                case DubinsPieceKind::Transition:
+                    checkArcPiece(p.transitionArc(), piece, offset, r);
+                    break;
+                case DubinsPieceKind::Helix:
+                    checkHelixPiece(p.helix(), piece, offset, r);
+                    break;
+                case DubinsPieceKind::Straight:
+                    checkSegmentPiece(p.start, p.at(0.0).tangent, p.length, piece, offset, r);
+                    break;
+            }
+            offset += p.length;
+        }
+        return r;
+    }
+
     PathCheckResult World::checkArc(const CircularArc &arc) const
     {
         PathCheckResult r;

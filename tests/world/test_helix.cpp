@@ -1,9 +1,11 @@
 // Helices (the climbing turns of a Dubins-airplane path): their geometry against a formula
 // written out afresh here, and the exact check against dense sampling (the argument of
-// test_random.cpp, (A) and (B)), on random worlds and on constructed grazing passes.
+// test_random.cpp, (A) and (B)), on random worlds and on constructed grazing passes; then whole
+// Dubins-airplane paths, whose pieces the check takes as helices, arcs and segments.
 #include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
+#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Helix.h"
 #include "csc3d/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
@@ -197,4 +199,95 @@ TEST(Helix, GrazingPassesAreDecidedToTheMicrometre)
     }
     EXPECT_GT(hits, 100);
     EXPECT_GT(misses, 50);
+}
+
+TEST(DubinsAirplanePaths, PiecesAreTheCurvesTheCheckTests)
+{
+    // Each helix and transition, as the world checks it (Helix, CircularArc), is the piece the
+    // path samples.
+    std::mt19937_64 rng(csc3d_test::seedFor(808));
+    std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+    int helices = 0, transitions = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        const Configuration a(Eigen::Vector3d(0, 0, 300), direction(pi * u(rng), 0.4 * u(rng)));
+        const Configuration b(Eigen::Vector3d(800 * u(rng), 800 * u(rng), 300 + 300 * u(rng)),
+                              direction(pi * u(rng), 0.4 * u(rng)));
+        const DubinsAirplanePath p = solveDubinsAirplane(Vehicle(), a, b);
+        if (!p.ok())
+            continue;
+        for (const DubinsAirplanePiece &q : p.pieces)
+            for (int i = 0; i <= 10; ++i)
+            {
+                const double s = q.length * i / 10.0;
+                if (q.kind == DubinsPieceKind::Helix)
+                {
+                    const Helix h = q.helix();
+                    ASSERT_NEAR(h.length(), q.length, 1e-9 * (1 + q.length));
+                    ASSERT_LT((h.at(s).position - q.at(s).position).norm(), 1e-8) << k;
+                    ASSERT_LT((h.at(s).tangent - q.at(s).tangent).norm(), 1e-9) << k;
+                    helices += i == 0;
+                }
+                else if (q.kind == DubinsPieceKind::Transition)
+                {
+                    const CircularArc c = q.transitionArc();
+                    ASSERT_NEAR(c.length(), q.length, 1e-9 * (1 + q.length));
+                    ASSERT_LT((c.at(s).position - q.at(s).position).norm(), 1e-8) << k;
+                    ASSERT_LT((c.at(s).tangent - q.at(s).tangent).norm(), 1e-9) << k;
+                    ASSERT_LT(std::abs(c.normal().z()), 1e-12) << "a transition's plane is vertical";
+                    transitions += i == 0;
+                }
+            }
+    }
+    EXPECT_GT(helices, 200);
+    EXPECT_GT(transitions, 200);
+}
+
+TEST(DubinsAirplanePaths, ExactCheckAgreesWithDenseSampling)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(909));
+    std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+    Tally tally;
+    int cases = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        const Eigen::Vector3d p0(500 * u(rng), 500 * u(rng), 200 + 100 * u(rng));
+        const Eigen::Vector3d pf = p0 + (300 + 600 * unit(rng)) * direction(pi * u(rng), 0.3 * u(rng));
+        const Configuration a(p0, direction(pi * u(rng), 0.3 * u(rng)));
+        const Configuration b(pf, direction(pi * u(rng), 0.3 * u(rng)));
+        const DubinsAirplanePath p = solveDubinsAirplane(Vehicle(), a, b);
+        if (!p.ok())
+            continue;
+        const double L = p.length();
+        World w;
+        w.setMinAltitude(20 + 150 * unit(rng));
+        for (int i = 0; i < 4; ++i)
+        {
+            const Eigen::Vector3d q = p.sample(L * unit(rng)).position;
+            const double radius = 5 + 40 * unit(rng);
+            const double ang = pi * u(rng);
+            w.addBuilding("b" + std::to_string(i),
+                          q.head<2>() + (radius + (unit(rng) < 0.3 ? 15 * u(rng) : 200 * unit(rng))) *
+                                            Eigen::Vector2d(std::cos(ang), std::sin(ang)),
+                          radius * std::sqrt(2.0), std::max(1.0, q.z() + 30 * u(rng)));
+        }
+        ++cases;
+        agreeWithSampling(w, w.checkPath(p), L, [&](double s) { return p.sample(s).position; }, tally,
+                          "Dubins-airplane case " + std::to_string(k));
+        if (HasFatalFailure())
+            return;
+    }
+    std::printf("Dubins-airplane paths: %d cases, %d valid, %d invalid (floor %d, obstacles %d)\n", cases,
+                tally.valid, tally.invalid, tally.floor, tally.obstacle);
+    EXPECT_GT(cases, 150);
+    EXPECT_GT(tally.valid, 20);
+    EXPECT_GT(tally.obstacle, 20);
+    EXPECT_GT(tally.floor, 5);
+}
+
+TEST(DubinsAirplanePaths, AnUnsolvedPathIsInvalid)
+{
+    const PathCheckResult r = World().checkPath(DubinsAirplanePath());
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.hit, HitKind::UnsolvedPath);
 }

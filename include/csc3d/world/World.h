@@ -2,6 +2,7 @@
 #define CSC3D_WORLD_H
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/DubinsAirplanePath.h"
 #include "csc3d/Helix.h"
 #include "csc3d/PathCheck.h"
 #include "csc3d/world/Obstacle.h"
@@ -137,6 +138,12 @@ namespace csc3d
             helix with a non-finite field is reported invalid at 0 with
             HitKind::NonFinitePath. */
         PathCheckResult checkHelix(const Helix &helix) const;
+        /** \brief Exact check of every point of a Dubins-airplane path (docs/dubins-airplane.md):
+            its transitions as circular arcs, its helices and its straight climbs, with the same
+            guarantees as checkPath(const CSCPath &). The piece of the result is the index in
+            path.pieces; a path that is not ok() is reported invalid at length 0, piece 0, with
+            HitKind::UnsolvedPath, one with a non-finite piece with HitKind::NonFinitePath. */
+        PathCheckResult checkPath(const DubinsAirplanePath &path) const;
 
         /** \brief Indices of the obstacles whose axis-aligned bounding box overlaps the box
             [lo, hi], found through the FCL broad phase (in no particular order). */
