@@ -11,6 +11,7 @@
 
 #include "csc3d/CSCPath.h"
 #include "csc3d/DubinsAirplanePath.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 
@@ -123,6 +124,9 @@ namespace csc3d
     /** \brief checkFlyability() of a Dubins-airplane path (its sample()); BadInput unless
         path.ok(). */
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const DubinsAirplanePath &path,
+                                     const FlyabilityOptions &options = FlyabilityOptions());
+    /** \brief checkFlyability() of the path of either family that \e path holds. */
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const FlyablePath &path,
                                      const FlyabilityOptions &options = FlyabilityOptions());
 }  // namespace csc3d
 

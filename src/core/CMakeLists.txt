@@ -12,6 +12,7 @@ csc3d_add_library(NAME core
     DubinsAirplanePath.cpp
     DubinsAirplaneSolver.cpp
     Flyability.cpp
+    PathFamily.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -175,4 +175,10 @@ namespace csc3d
         return checkFlyability(
             vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
     }
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const FlyablePath &path, const FlyabilityOptions &options)
+    {
+        return path.family == PathFamily::DubinsAirplane ? checkFlyability(vehicle, path.dubinsAirplane, options)
+                                                         : checkFlyability(vehicle, path.csc, options);
+    }
 }  // namespace csc3d

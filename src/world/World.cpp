@@ -528,6 +528,11 @@ namespace csc3d
         return r;
     }
 
+    PathCheckResult World::checkPath(const FlyablePath &path) const
+    {
+        return path.family == PathFamily::DubinsAirplane ? checkPath(path.dubinsAirplane) : checkPath(path.csc);
+    }
+
     PathCheckResult World::checkArc(const CircularArc &arc) const
     {
         PathCheckResult r;

@@ -4,6 +4,7 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/DubinsAirplanePath.h"
 #include "csc3d/Helix.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/PathCheck.h"
 #include "csc3d/world/Obstacle.h"
 
@@ -144,6 +145,8 @@ namespace csc3d
             path.pieces; a path that is not ok() is reported invalid at length 0, piece 0, with
             HitKind::UnsolvedPath, one with a non-finite piece with HitKind::NonFinitePath. */
         PathCheckResult checkPath(const DubinsAirplanePath &path) const;
+        /** \brief checkPath() of the path of either family that \e path holds. */
+        PathCheckResult checkPath(const FlyablePath &path) const;
 
         /** \brief Indices of the obstacles whose axis-aligned bounding box overlaps the box
             [lo, hi], found through the FCL broad phase (in no particular order). */

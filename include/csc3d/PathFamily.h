@@ -1,0 +1,80 @@
+#ifndef CSC3D_PATH_FAMILY_H
+#define CSC3D_PATH_FAMILY_H
+
+/** \file
+    \brief The path families csc3d joins two configurations with, and a path of either family:
+    the paper's CSC paths (docs/method.md), the Dubins-airplane paths with a continuous
+    flight-path angle (docs/dubins-airplane.md), and the shorter of the two. Part of csc3d::core. */
+
+#include "csc3d/CSCPath.h"
+#include "csc3d/Configuration.h"
+#include "csc3d/DubinsAirplanePath.h"
+#include "csc3d/RadiusModel.h"
+#include "csc3d/Units.h"
+#include "csc3d/Vehicle.h"
+
+#include <array>
+
+namespace csc3d
+{
+    /** \brief Which paths join two configurations. */
+    enum class PathFamily : int
+    {
+        /** \brief The paper's CSC path: two arcs, each in its own plane at that plane's radius,
+            and a straight segment (the default). */
+        CSC = 0,
+        /** \brief The Dubins-airplane path: horizontal Dubins turns flown as helices at one
+            flight-path angle, with transitions in the vertical plane that keep the pitch
+            continuous. */
+        DubinsAirplane = 1,
+        /** \brief The shorter of the two for each pair. */
+        ShortestFlyable = 2
+    };
+
+    /** \brief The three families, in the order of the enum. */
+    constexpr std::array<PathFamily, 3> allPathFamilies{PathFamily::CSC, PathFamily::DubinsAirplane,
+                                                        PathFamily::ShortestFlyable};
+
+    /** \brief "csc", "dubins-airplane", "shortest-flyable": the names the command line takes. */
+    const char *pathFamilyName(PathFamily family);
+
+    /** \brief A path of the CSC or the Dubins-airplane family: a small value type, sampled as
+        the path it holds. */
+    struct FlyablePath
+    {
+        /** \brief The family of the path held: PathFamily::CSC or PathFamily::DubinsAirplane. */
+        PathFamily family{PathFamily::CSC};
+        /** \brief The path when family == PathFamily::CSC. */
+        CSCPath csc;
+        /** \brief The path when family == PathFamily::DubinsAirplane. */
+        DubinsAirplanePath dubinsAirplane;
+
+        /** \brief True when the path held is ok (solved). */
+        bool ok() const;
+        /** \brief Its length (infinity unless ok()). */
+        double length() const;
+        /** \brief Position and unit tangent at arc length \e s (clamped to [0, length()]). */
+        PathPoint sample(double s) const;
+    };
+
+    /** \brief Options of solveFlyable(). */
+    struct FlyableOptions
+    {
+        /** \brief The bound on |flight-path angle| every point of the path keeps, radians (the
+            CSC path is the shortest variant within it, CSCStateSpace's pitch-limited
+            distance). */
+        double maxPitch{defaultMaxPitch};
+    };
+
+    /** \brief The shortest path of \e family from \e start to \e goal within the pitch bound:
+        the CSC path of \e model (the shortest ok variant whose every point keeps the bound),
+        the Dubins-airplane path of \e vehicle (solveDubinsAirplane()), or, for
+        PathFamily::ShortestFlyable, the shorter of those that are ok (the CSC path on a tie).
+        When none is ok, the result is not ok and holds the CSC path (or, for
+        PathFamily::DubinsAirplane, the Dubins-airplane path), whose status says why. */
+    FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
+                             const Configuration &goal, PathFamily family,
+                             const FlyableOptions &options = FlyableOptions());
+}  // namespace csc3d
+
+#endif

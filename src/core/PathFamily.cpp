@@ -1,0 +1,61 @@
+#include "csc3d/PathFamily.h"
+
+#include "csc3d/ArcGeometry.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/DubinsAirplaneSolver.h"
+
+#include <limits>
+
+namespace csc3d
+{
+    const char *pathFamilyName(PathFamily family)
+    {
+        switch (family)
+        {
+            case PathFamily::CSC:
+                return "csc";
+            case PathFamily::DubinsAirplane:
+                return "dubins-airplane";
+            case PathFamily::ShortestFlyable:
+                return "shortest-flyable";
+        }
+        return "unknown";
+    }
+
+    bool FlyablePath::ok() const { return family == PathFamily::DubinsAirplane ? dubinsAirplane.ok() : csc.ok(); }
+
+    double FlyablePath::length() const
+    {
+        if (!ok())
+            return std::numeric_limits<double>::infinity();
+        return family == PathFamily::DubinsAirplane ? dubinsAirplane.length() : csc.length();
+    }
+
+    PathPoint FlyablePath::sample(double s) const
+    {
+        return family == PathFamily::DubinsAirplane ? dubinsAirplane.sample(s) : csc.sample(s);
+    }
+
+    FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
+                             const Configuration &goal, PathFamily family, const FlyableOptions &options)
+    {
+        FlyablePath csc, airplane;
+        if (family != PathFamily::DubinsAirplane)
+        {
+            const double maxPitch = options.maxPitch;
+            csc.csc = CSCSolver(model).solveShortest(start, goal,
+                                                     [maxPitch](const CSCPath &p) { return withinPitch(p, maxPitch); });
+            if (family == PathFamily::CSC)
+                return csc;
+        }
+        airplane.family = PathFamily::DubinsAirplane;
+        DubinsAirplaneOptions o;
+        o.maxPitch = options.maxPitch;
+        airplane.dubinsAirplane = solveDubinsAirplane(vehicle, start, goal, o);
+        if (family == PathFamily::DubinsAirplane)
+            return airplane;
+        if (airplane.ok() && (!csc.ok() || airplane.length() < csc.length()))
+            return airplane;
+        return csc;
+    }
+}  // namespace csc3d

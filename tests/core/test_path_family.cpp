@@ -1,0 +1,116 @@
+// The path families: each family's path against the solvers it comes from, the shorter of the
+// two, and every shortest-flyable path closing on the goal and passing the flyability check.
+#include "TestSeed.h"
+#include "csc3d/ArcGeometry.h"
+#include "csc3d/CSCSolver.h"
+#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/Flyability.h"
+#include "csc3d/PathFamily.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+using namespace csc3d;
+
+namespace
+{
+    Eigen::Vector3d dir(double heading, double pitch)
+    {
+        return {std::cos(pitch) * std::cos(heading), std::cos(pitch) * std::sin(heading), std::sin(pitch)};
+    }
+
+    /** The set of the issue: level pairs in a 2000 x 2000 x 600 m box, |dz| <= 300 m. */
+    std::pair<Configuration, Configuration> levelPair(std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> x(0, 2000), z(0, 600), h(-pi, pi);
+        for (;;)
+        {
+            const Eigen::Vector3d a(x(rng), x(rng), z(rng)), b(x(rng), x(rng), z(rng));
+            if (std::abs(a.z() - b.z()) <= 300)
+                return {Configuration(a, dir(h(rng), 0)), Configuration(b, dir(h(rng), 0))};
+        }
+    }
+
+    /** The shortest ok CSC variant within the pitch bound, from solve()'s four. */
+    double shortestCSCWithinPitch(const CSCSolver &solver, const Configuration &a, const Configuration &b)
+    {
+        double best = INFINITY;
+        const CSCSolution all = solver.solve(a, b);
+        for (const CSCPath &p : all.variants)
+            if (p.ok() && withinPitch(p, defaultMaxPitch))
+                best = std::min(best, p.length());
+        return best;
+    }
+}  // namespace
+
+TEST(PathFamily, NamesAreTheCommandLines)
+{
+    EXPECT_STREQ(pathFamilyName(PathFamily::CSC), "csc");
+    EXPECT_STREQ(pathFamilyName(PathFamily::DubinsAirplane), "dubins-airplane");
+    EXPECT_STREQ(pathFamilyName(PathFamily::ShortestFlyable), "shortest-flyable");
+}
+
+TEST(PathFamily, EachFamilyIsItsSolversAndTheShortestIsTheShorter)
+{
+    const Vehicle v;
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    const CSCSolver solver(model);
+    std::mt19937_64 rng(csc3d_test::seedFor(1515));
+    int cscWins = 0, airplaneWins = 0, cscNone = 0;
+    for (int k = 0; k < 300; ++k)
+    {
+        const auto [a, b] = levelPair(rng);
+        const FlyablePath c = solveFlyable(v, model, a, b, PathFamily::CSC);
+        const FlyablePath d = solveFlyable(v, model, a, b, PathFamily::DubinsAirplane);
+        const FlyablePath s = solveFlyable(v, model, a, b, PathFamily::ShortestFlyable);
+        ASSERT_EQ(c.family, PathFamily::CSC);
+        ASSERT_EQ(d.family, PathFamily::DubinsAirplane);
+        // The CSC family: the shortest of solve()'s variants that keep the pitch bound.
+        const double ref = shortestCSCWithinPitch(solver, a, b);
+        ASSERT_EQ(c.ok(), std::isfinite(ref)) << k;
+        if (c.ok())
+            ASSERT_LE(c.length(), ref + 1e-6) << k;
+        else
+            ++cscNone;
+        // The Dubins-airplane family: solveDubinsAirplane's path.
+        const DubinsAirplanePath ref2 = solveDubinsAirplane(v, a, b);
+        ASSERT_EQ(d.ok(), ref2.ok());
+        ASSERT_TRUE(d.ok()) << k << ": the Dubins-airplane path exists for every level pair";
+        ASSERT_NEAR(d.length(), ref2.length(), 1e-9);
+        // The shorter of the two.
+        ASSERT_TRUE(s.ok()) << k;
+        ASSERT_DOUBLE_EQ(s.length(), std::min(c.length(), d.length())) << k;
+        (s.family == PathFamily::CSC ? cscWins : airplaneWins) += 1;
+        // It closes on the goal, keeps the bound, and is flyable.
+        const PathPoint end = s.sample(s.length());
+        ASSERT_LT((end.position - b.position).norm(), 1e-6) << k;
+        ASSERT_LT((end.tangent - b.direction).norm(), 1e-6) << k;
+        const FlyabilityReport f = checkFlyability(v, s);
+        ASSERT_TRUE(f.flyable()) << k << ": " << flyabilityViolationName(f.violation) << " at s = " << f.s
+                                 << " (" << pathFamilyName(s.family) << ")";
+        ASSERT_LE(f.maxAbsPitch, defaultMaxPitch + 1e-9);
+    }
+    // Both families win somewhere, and some pairs have no CSC path within the bound.
+    EXPECT_GT(cscWins, 30);
+    EXPECT_GT(airplaneWins, 30);
+    EXPECT_GT(cscNone, 0);
+}
+
+TEST(PathFamily, NoPathAtAllIsReported)
+{
+    const Vehicle v;
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    // A goal straight above the start, pointing down: no CSC within 60 degrees, and the end
+    // pitch (-90 degrees) is beyond the Dubins-airplane bound.
+    const Configuration a(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0));
+    const Configuration b(Eigen::Vector3d(0, 0, 50), Eigen::Vector3d(0, 0, -1));
+    for (PathFamily f : allPathFamilies)
+    {
+        const FlyablePath p = solveFlyable(v, model, a, b, f);
+        EXPECT_FALSE(p.ok()) << pathFamilyName(f);
+        EXPECT_EQ(p.length(), INFINITY);
+    }
+}
