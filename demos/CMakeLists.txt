@@ -5,6 +5,12 @@ add_executable(demo_01_variable_vs_fixed_radius 01_variable_vs_fixed_radius.cpp)
 target_link_libraries(demo_01_variable_vs_fixed_radius PRIVATE csc3d::core)
 set_target_properties(demo_01_variable_vs_fixed_radius PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+# demo_07_shortest_flyable: the path families (csc, dubins-airplane, shortest-flyable) against the
+# fixed-radius CSC path on random level pairs, every path checked for flyability.
+add_executable(demo_07_shortest_flyable 07_shortest_flyable.cpp)
+target_link_libraries(demo_07_shortest_flyable PRIVATE csc3d::core)
+set_target_properties(demo_07_shortest_flyable PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 # --- csc3d::ompl demo (OMPL plugin) -------------------------------------------------------------
 # demo_02_ompl_variable_vs_fixed: a stock planner in the variable-radius and the fixed-radius (rv)
 # CSC state spaces, same start and goal; prints both lengths and the saving.
