@@ -140,7 +140,16 @@ int main(int argc, char **argv)
         std::printf("%-30s %8.2f%% %14.1f %30s %9.1f%%\n", r.name, 100.0 * r.none / pairs, percentile(common, 0.5), sav,
                     r.found ? 100.0 * r.flyable / r.found : 0.0);
     }
-    std::printf("\nshortest-flyable takes the Dubins-airplane path on %.1f %% of the pairs, the CSC path on the rest\n",
+    int common = 0;
+    for (int k = 0; k < pairs; ++k)
+    {
+        bool all = true;
+        for (const Row &o : rows)
+            all = all && std::isfinite(o.length[static_cast<std::size_t>(k)]);
+        common += all;
+    }
+    std::printf("\nmedians over the %d pairs every family joins; savings over the pairs both join\n", common);
+    std::printf("shortest-flyable takes the Dubins-airplane path on %.1f %% of the pairs, the CSC path on the rest\n",
                 100.0 * shortestIsAirplane / pairs);
     return 0;
 }
