@@ -12,6 +12,7 @@ endif()
 pybind11_add_module(csc3d_python MODULE
   src/Module.cpp
   src/Core.cpp
+  src/Families.cpp
   src/World.cpp
   src/Mission.cpp
   src/Flight.cpp)

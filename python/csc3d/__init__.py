@@ -6,11 +6,16 @@ planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d 
 """
 
 from ._csc3d import (
+    FAMILIES,
     VARIANTS,
     Arc,
     Configuration,
+    DubinsAirplanePath,
+    DubinsAirplanePiece,
     Flight,
     FlightFigures,
+    FlyabilityReport,
+    FlyablePath,
     Mission,
     MissionError,
     MissionPlanner,
@@ -26,6 +31,7 @@ from ._csc3d import (
     Waypoint,
     World,
     available_planners,
+    check_flyability,
     comparison_table,
     fly_mission,
     has_planner_fallback,
@@ -33,15 +39,21 @@ from ._csc3d import (
     saving_percent,
     set_planner_seed,
     solve,
+    solve_flyable,
     solve_shortest,
 )
 
 __all__ = [
+    "FAMILIES",
     "VARIANTS",
     "Arc",
     "Configuration",
+    "DubinsAirplanePath",
+    "DubinsAirplanePiece",
     "Flight",
     "FlightFigures",
+    "FlyabilityReport",
+    "FlyablePath",
     "Mission",
     "MissionError",
     "MissionPlanner",
@@ -57,6 +69,7 @@ __all__ = [
     "Waypoint",
     "World",
     "available_planners",
+    "check_flyability",
     "comparison_table",
     "fly_mission",
     "has_planner_fallback",
@@ -64,5 +77,6 @@ __all__ = [
     "saving_percent",
     "set_planner_seed",
     "solve",
+    "solve_flyable",
     "solve_shortest",
 ]

@@ -22,9 +22,13 @@ namespace csc3d::python
     void bindWorld(py::module_ &m);
     /** Missions: MissionPlanner, SegmentReport, MissionReport, plan_mission(). */
     void bindMission(py::module_ &m);
+    /** The path families: DubinsAirplanePath, FlyablePath, solve_flyable(), check_flyability(). */
+    void bindFamilies(py::module_ &m);
     /** The flight layer: FlightFigures, Flight, fly_mission(). */
     void bindFlight(py::module_ &m);
 
+    /** A point as one row x, y, z, tx, ty, tz. */
+    Eigen::Matrix<double, 6, 1> pointRow(const PathPoint &point);
     /** Points as an N x 6 array, rows x, y, z, tx, ty, tz. */
     py::array_t<double> pointsArray(const std::vector<PathPoint> &points);
     /** The variant called \e name ("short-long"). \throws std::invalid_argument otherwise. */

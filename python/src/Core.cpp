@@ -185,12 +185,7 @@ namespace csc3d::python
                                    "Largest |flight-path angle| over every point of the path, rad.")
             .def(
                 "sample",
-                [](const CSCPath &p, double s) {
-                    const PathPoint q = p.sample(s);
-                    Eigen::Matrix<double, 6, 1> r;
-                    r << q.position, q.tangent;
-                    return r;
-                },
+                [](const CSCPath &p, double s) { return pointRow(p.sample(s)); },
                 py::arg("s"), "Position and tangent at arc length s (clamped), an array x, y, z, tx, ty, tz.")
             .def(
                 "samples",

@@ -116,10 +116,7 @@ namespace csc3d::python
                 [](const SegmentReport &s, double at) {
                     if (!s.ok())
                         throw std::invalid_argument("sample: segment " + s.from + " -> " + s.to + " has no path");
-                    const PathPoint q = s.sample(at);
-                    Eigen::Matrix<double, 6, 1> r;
-                    r << q.position, q.tangent;
-                    return r;
+                    return pointRow(s.sample(at));
                 },
                 py::arg("s"), "Position and tangent at arc length s from the segment's start (clamped).")
             .def("to_dict", [](const SegmentReport &s) { return jsonObject(cli::segmentJson(s)); },

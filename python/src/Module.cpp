@@ -7,6 +7,13 @@
 
 namespace csc3d::python
 {
+    Eigen::Matrix<double, 6, 1> pointRow(const PathPoint &point)
+    {
+        Eigen::Matrix<double, 6, 1> r;
+        r << point.position, point.tangent;
+        return r;
+    }
+
     py::array_t<double> pointsArray(const std::vector<PathPoint> &points)
     {
         py::array_t<double> a({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(6)});
@@ -74,6 +81,7 @@ PYBIND11_MODULE(_csc3d, m)
     });
 
     bindCore(m);
+    bindFamilies(m);
     bindWorld(m);
     bindMission(m);
     bindFlight(m);

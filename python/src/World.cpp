@@ -136,7 +136,9 @@ namespace csc3d::python
                 py::arg("check"), "How reports name what a PathCheck hit: the obstacle's name, or the kind.")
             .def("clearance", &World::clearance, py::arg("point"),
                  "Signed distance to the nearest invalid region (negative inside one).")
-            .def("check_path", &World::checkPath, py::arg("path"),
+            .def("check_path", py::overload_cast<const FlyablePath &>(&World::checkPath, py::const_), py::arg("path"),
+                 "Exact check of every point of a FlyablePath of either family: a PathCheck.")
+            .def("check_path", py::overload_cast<const CSCPath &>(&World::checkPath, py::const_), py::arg("path"),
                  "Exact check of every point of a Path (not samples): a PathCheck.")
             .def("__repr__", [](const World &w) {
                 std::ostringstream s;
