@@ -653,7 +653,8 @@ namespace csc3d
                 const int k = static_cast<int>(std::floor((Ln - Lw) / (twoPi * pb.rh)));
                 for (int extra = k + 1; extra <= k + 2; ++extra)
                 {
-                    auto f = [&](double gamma) { return heightMismatch(pb, w, extra, gamma); };
+                    // (a structured binding cannot be captured in C++17, so w is copied)
+                    auto f = [&, word = w](double gamma) { return heightMismatch(pb, word, extra, gamma); };
                     const double lo = side > 0 ? 0.0 : -pb.gmax, hi = side > 0 ? pb.gmax : 0.0;
                     for (double gamma : roots(f, lo, hi, pb.scan, 1e-7 * std::max(1.0, Ln)))
                     {
