@@ -697,6 +697,16 @@ namespace csc3d
             p.residual = d;
             p.arc1.angle = p.arc2.angle = 0.0;
             p.theta1 = p.theta2 = 0.0;
+            // Arcs of angle 0 lie in whichever plane was picked through the tangent; their radii
+            // are taken from the planes as stored, so that radius and plane agree however steep
+            // the model's r(psi) (a load factor a hair above 1) amplifies the rounding of a plane
+            // picked through nearly equal directions. Both arcs start at the start.
+            for (int k = 0; k < 2; ++k)
+            {
+                CircularArc &a = k == 0 ? p.arc1 : p.arc2;
+                a.radius = model_.radius(k, a.normal());
+                a.centre = start.position - a.radius * a.radial;
+            }
             p.status = CSCStatus::Ok;
             if (accept != nullptr && !(*accept)(p))
             {

@@ -20,11 +20,16 @@
 //    its arcs (within 1e-6 relative), inside [minRadius, maxRadius];
 //  - shortestIndex names the shortest ok variant;
 //  - solveShortest with a filter and a bound returns an accepted path below the bound, no longer
-//    than the shortest accepted variant, or none; lengthLowerBound is a number in [0, shortest].
+//    than the shortest accepted variant, or none; lengthLowerBound is a number in [0, shortest];
+//  - for the plane-dependent model: the Dubins-airplane path has no NaN, and a solved one starts
+//    at the start, closes on the goal and keeps its pitch bound; the shortest-flyable path is
+//    no longer than it.
 #include "FuzzCommon.h"
 #include "PathProperties.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/PathFamily.h"
 
 #include <algorithm>
 #include <optional>
@@ -414,6 +419,46 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         if (unitDirections && std::isfinite(best) && best > 0.0)
             FUZZ_CHECK(lb <= best * (1.0 + 1e-9) + 1e-9 * size,
                        "lengthLowerBound %.17g above the shortest variant %.17g", lb, best);
+    }
+    // the other path families: a Dubins-airplane path has no NaN whatever its status; a
+    // solved one starts at the start, closes on the goal and keeps its pitch bound; the
+    // shortest-flyable path is the shorter of the two families'
+    if (contract && unitDirections && m->kind() == csc3d::RadiusModel::Kind::PlaneDependent && m->scale() == 1.0)
+    {
+        csc3d::FlyableOptions fo;
+        fo.maxPitch = in.rarely(3) ? in.number() : csc3d::defaultMaxPitch;
+        csc3d::DubinsAirplaneOptions dao;
+        dao.maxPitch = fo.maxPitch;
+        const csc3d::DubinsAirplanePath da = csc3d::solveDubinsAirplane(*vh, start, goal, dao);
+        for (const csc3d::DubinsAirplanePiece &q : da.pieces)
+            FUZZ_CHECK(!q.start.hasNaN() && !std::isnan(q.heading) && !std::isnan(q.startPitch) &&
+                           !std::isnan(q.endPitch) && !std::isnan(q.radius) && !std::isnan(q.turn) &&
+                           !std::isnan(q.length),
+                       "a Dubins-airplane piece has a NaN field (status %s)", csc3d::dubinsStatusName(da.status));
+        if (da.ok())
+        {
+            const double L = da.length();
+            // the construction's own closure is 1e-6 of the length (docs/dubins-airplane.md)
+            const double size = std::max({1.0, L, (goal.position - start.position).stableNorm(),
+                                          maxAbs(start.position), maxAbs(goal.position), vh->rv()});
+            FUZZ_CHECK(std::isfinite(L) && L >= 0.0, "a solved Dubins-airplane path has length %.17g", L);
+            const csc3d::PathPoint a = da.sample(0.0), b = da.sample(L);
+            FUZZ_CHECK((a.position - start.position).norm() <= 1e-6 * size, "a Dubins-airplane path starts %.3g away",
+                       (a.position - start.position).norm());
+            FUZZ_CHECK((b.position - goal.position).norm() <= 1e-6 * size && (b.tangent - goal.direction).norm() <= 1e-6,
+                       "a Dubins-airplane path ends %.3g from the goal, its tangent %.3g off",
+                       (b.position - goal.position).norm(), (b.tangent - goal.direction).norm());
+            for (const csc3d::DubinsAirplanePiece &q : da.pieces)
+                FUZZ_CHECK(std::abs(q.startPitch) <= dao.maxPitch + 1e-9 && std::abs(q.endPitch) <= dao.maxPitch + 1e-9,
+                           "a Dubins-airplane piece flies at %.17g rad, beyond the bound %.17g",
+                           std::max(std::abs(q.startPitch), std::abs(q.endPitch)), dao.maxPitch);
+        }
+        const csc3d::FlyablePath sf =
+            csc3d::solveFlyable(*vh, *m, start, goal, csc3d::PathFamily::ShortestFlyable, fo);
+        FUZZ_CHECK(!std::isnan(sf.length()), "the shortest-flyable length is NaN");
+        if (da.ok())
+            FUZZ_CHECK(sf.ok() && sf.length() <= da.length() * (1.0 + 1e-12),
+                       "shortest-flyable %.17g is longer than the Dubins-airplane path %.17g", sf.length(), da.length());
     }
     csc3d_fuzz::finishInput();
     return 0;
