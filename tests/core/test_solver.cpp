@@ -385,6 +385,30 @@ TEST_F(Fixture, SolveShortestAsksTheFilterOfTheEmptyPath)
     EXPECT_EQ(accepted.length(), 0.0);
 }
 
+// Identical configurations whose directions differ by rounding, under a load factor a hair above
+// 1 (r(psi) spans many orders of magnitude): the empty path's arcs have the radii of the planes
+// they are stored in (tests/fuzz/regressions/solver/empty_path_radius_of_its_plane).
+TEST_F(Fixture, EmptyPathArcsHaveTheRadiiOfTheirPlanes)
+{
+    const Vehicle steep(73.352378118562598, 1.0000000000000011, 10.097235065232317);
+    const RadiusModel model = RadiusModel::planeDependent(steep, 1.8873884184023804);
+    const CSCSolver s(model);
+    Configuration a, b;
+    a.position = b.position = Eigen::Vector3d(-248320000000000, -730200000000.00012, -82430000000000);
+    a.direction = Eigen::Vector3d(0.99999999999999989, 1.3786728253694748e-18, -2.6179285736304018e-17);
+    b.direction = Eigen::Vector3d(1.0000000000000007, -4.8632283306202668e-16, -2.8797214309934425e-16);
+    const CSCPath p = s.solve(a, b, CSCVariant::ShortShort);
+    ASSERT_TRUE(p.ok());
+    EXPECT_EQ(p.length(), 0.0);
+    for (int k = 0; k < 2; ++k)
+    {
+        const CircularArc &arc = k == 0 ? p.arc1 : p.arc2;
+        const double wanted = model.radius(k, arc.normal());
+        EXPECT_NEAR(arc.radius, wanted, 1e-9 * wanted) << "arc " << k + 1;
+        EXPECT_LT((arc.at(0.0).position - a.position).norm(), 1e-12 * a.position.norm()) << "arc " << k + 1 << " starts at the start";
+    }
+}
+
 // When the filter refuses a variant's shortest root, the solver looks for its longer roots. The
 // rest of a path from a point on its first arc is a root from that point (of the path's variant,
 // but short-first where less than a half turn of a long first arc is left); a filter that refuses
