@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Builds the Debian package of the current tree and tries it on this machine, as a user of the
-# package would: run by hand, as root, on Debian 12 (it installs and removes packages).
+# Builds the Debian package of the current tree and tries it as a user of the package would:
+# run by hand, as root, on Debian 12 (it installs and removes packages).
 #
-#   scripts/check-deb.sh [--keep]
+#   scripts/check-deb.sh [--keep] [--fresh]
 #
 #  1. installs the build dependencies that are missing (scripts/install-deps.sh, and file, which
 #     CPack's dpkg-shlibdeps step needs);
@@ -18,28 +18,53 @@
 #     reached from csc3d's Depends (or is part of the toolchain: build-essential, cmake);
 #  6. removes the package again (apt-get remove), unless --keep.
 #
+# --fresh: steps 3 to 5 run in a fresh Debian 12 root instead of on this machine, which has
+# every dependency installed already, so that a package missing from Depends shows. The root is
+# `debootstrap --variant=minbase bookworm` from the Debian mirror of /etc/apt/sources.list(.d),
+# made once and kept as a tarball in $CSC3D_CHROOT_CACHE (default /var/cache/csc3d-check-deb;
+# outside the tree). Each run unpacks it anew, writes this machine's bookworm, bookworm-updates
+# and bookworm-security entries into its sources.list, mounts /proc and /dev (unmounted on exit),
+# and in it, by chroot: apt-get update, apt-get install --no-install-recommends the package,
+# build-essential and cmake (nothing else), then steps 4 and 5. The root is deleted afterwards,
+# unless --keep. The downloaded .debs are kept in $CSC3D_CHROOT_CACHE/apt-archives for the
+# next run. (--in-root is how the script runs itself inside the root.)
+#
 # Exits non-zero with a message naming the failed step. Environment: JOBS (build parallelism,
-# default nproc).
+# default nproc), CSC3D_CHROOT_CACHE.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$(pwd)
 keep=0
+mode=host
 for arg in "$@"; do
   case "$arg" in
     --keep) keep=1 ;;
+    --fresh) mode=fresh ;;
+    --in-root) mode=in-root ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "check-deb: unknown argument '$arg' (use --keep or --help)" >&2; exit 2 ;;
+    *) echo "check-deb: unknown argument '$arg' (use --keep, --fresh or --help)" >&2; exit 2 ;;
   esac
 done
 
 step="start"
-fail() { echo "check-deb: FAILED at '$step': $*" >&2; exit 1; }
+fail() {
+  echo "check-deb: FAILED at '$step': $*" >&2
+  # Inside the fresh root: the step, for the message of the script outside.
+  if [ "$mode" = in-root ]; then echo "$step" >"$src/failed-step"; fi
+  exit 1
+}
 say() { step="$1"; echo "check-deb: == $1" >&2; }
 [ "$(id -u)" -eq 0 ] || fail "needs root (it installs and removes packages): sudo $0"
 command -v apt-get >/dev/null || fail "needs a Debian system (apt-get)"
+marker=/etc/csc3d-check-deb-root
+if [ "$mode" = in-root ] && [ ! -f "$marker" ]; then
+  fail "--in-root is for the root that --fresh makes (no $marker here)"
+fi
 
 tmp=$(mktemp -d /tmp/csc3d-check-deb.XXXXXX)
 installed=0
+# --fresh: the directories to unmount and delete on exit (the root, a debootstrap under way).
+roots=()
 cleanup() {
   rc=$?
   if [ "$installed" -eq 1 ] && [ "$keep" -eq 0 ]; then
@@ -47,43 +72,169 @@ cleanup() {
     DEBIAN_FRONTEND=noninteractive apt-get remove -y csc3d >/dev/null || {
       echo "check-deb: FAILED to remove the package csc3d" >&2; rc=1; }
   fi
+  for r in ${roots[@]+"${roots[@]}"}; do
+    unmount_under "$r" || rc=1
+    if [ "$keep" -eq 1 ] && [ "$r" = "${root:-}" ]; then
+      echo "check-deb: --keep: the fresh root stays in $r (chroot $r; rm -rf $r deletes it)" >&2
+    else
+      remove_dir "$r" || rc=1
+    fi
+  done
   rm -rf "$tmp"
   if [ "$rc" -eq 0 ]; then
-    echo "check-deb: all checks passed in ${SECONDS} s" >&2
+    echo "check-deb: all checks passed$([ "$mode" != in-root ] || echo " in the fresh root") in ${SECONDS} s" >&2
   fi
   exit "$rc"
 }
 trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
 
-say "build dependencies"
-scripts/install-deps.sh || fail "scripts/install-deps.sh"
-if ! command -v file >/dev/null; then
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends file >/dev/null ||
-    fail "apt-get install file"
-fi
+# The mount points at or below the directory $1, deepest first.
+mounts_under() {
+  awk -v d="$1" '$2 == d || index($2, d "/") == 1 {print $2}' /proc/self/mounts | sort -r
+}
+unmount_under() {
+  local m
+  for m in $(mounts_under "$1"); do
+    umount "$m" 2>/dev/null || umount -l "$m" || {
+      echo "check-deb: FAILED to unmount $m" >&2; return 1; }
+  done
+}
+# Deletes a root, never through a mount (the bind mount of /dev, say) still in it.
+remove_dir() {
+  if [ -n "$(mounts_under "$1")" ]; then
+    echo "check-deb: not deleting $1, it still has mounts: $(mounts_under "$1" | tr '\n' ' ')" >&2
+    return 1
+  fi
+  rm -rf --one-file-system "$1"
+}
 
-say "build the package in build-deb"
-cmake -S . -B build-deb -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr \
-  -DCSC3D_BUILD_TESTS=OFF -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF \
-  -DCSC3D_WITH_PYTHON=ON >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; fail "cmake configure"; }
-cmake --build build-deb -j"${JOBS:-$(nproc)}" >"$tmp/build.log" 2>&1 ||
-  { tail -n 50 "$tmp/build.log" >&2; fail "cmake --build build-deb"; }
-rm -f build-deb/csc3d_*.deb
-(cd build-deb && cpack -G DEB) >"$tmp/cpack.log" 2>&1 || { cat "$tmp/cpack.log" >&2; fail "cpack -G DEB"; }
-debs=(build-deb/csc3d_*.deb)
-[ ${#debs[@]} -eq 1 ] && [ -f "${debs[0]}" ] || fail "cpack made no single csc3d_*.deb: ${debs[*]}"
-deb=$src/${debs[0]}
-echo "check-deb: $(basename "$deb"), $(du -h "$deb" | cut -f1)" >&2
-dpkg-deb -f "$deb" Depends | sed 's/^/check-deb: Depends: /' >&2
+build_package() {
+  say "build dependencies"
+  scripts/install-deps.sh || fail "scripts/install-deps.sh"
+  if ! command -v file >/dev/null; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends file >/dev/null ||
+      fail "apt-get install file"
+  fi
 
-say "apt-get install the package"
-if dpkg-query -W -f='${Status}' csc3d 2>/dev/null | grep -q "install ok installed"; then
-  echo "check-deb: csc3d $(dpkg-query -W -f='${Version}' csc3d) was installed: replaced by this one" >&2
-fi
-installed=1
-# --reinstall: the package just built even when the same version is installed.
-DEBIAN_FRONTEND=noninteractive apt-get install -y --reinstall "$deb" >"$tmp/apt.log" 2>&1 ||
-  { cat "$tmp/apt.log" >&2; fail "apt-get install -y $deb"; }
+  say "build the package in build-deb"
+  cmake -S . -B build-deb -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr \
+    -DCSC3D_BUILD_TESTS=OFF -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF \
+    -DCSC3D_WITH_PYTHON=ON >"$tmp/configure.log" 2>&1 || { cat "$tmp/configure.log" >&2; fail "cmake configure"; }
+  cmake --build build-deb -j"${JOBS:-$(nproc)}" >"$tmp/build.log" 2>&1 ||
+    { tail -n 50 "$tmp/build.log" >&2; fail "cmake --build build-deb"; }
+  rm -f build-deb/csc3d_*.deb
+  (cd build-deb && cpack -G DEB) >"$tmp/cpack.log" 2>&1 || { cat "$tmp/cpack.log" >&2; fail "cpack -G DEB"; }
+  debs=(build-deb/csc3d_*.deb)
+  [ ${#debs[@]} -eq 1 ] && [ -f "${debs[0]}" ] || fail "cpack made no single csc3d_*.deb: ${debs[*]}"
+  deb=$src/${debs[0]}
+  echo "check-deb: $(basename "$deb"), $(du -h "$deb" | cut -f1)" >&2
+  dpkg-deb -f "$deb" Depends | sed 's/^/check-deb: Depends: /' >&2
+}
+
+# --fresh: makes the root (or unpacks the cached one), copies the package, this script and the
+# consumer project into it, and runs the script there with --in-root.
+check_in_fresh_root() {
+  local codename=bookworm cache arch mirror tarball entries boot inner t0
+  cache=${CSC3D_CHROOT_CACHE:-/var/cache/csc3d-check-deb}
+  cache=$(realpath -m "$cache")
+  case "$cache/" in
+    "$src"/*) fail "CSC3D_CHROOT_CACHE=$cache is inside the tree: use a directory outside it" ;;
+  esac
+  mkdir -p "$cache" || fail "mkdir -p $cache"
+  arch=$(dpkg --print-architecture)
+  # This machine's Debian entries for the release, "URI suite component" a line (Debian's
+  # components only: another repository can have a suite named bookworm too).
+  entries=$(apt-get indextargets --format '$(REPO_URI) $(RELEASE) $(COMPONENT)' \
+      'Identifier: Packages' 'Target-Of: deb' |
+    awk -v c="$codename" '($2 == c || $2 == c "-updates" || $2 == c "-security") &&
+                          $3 ~ /^(main|contrib|non-free|non-free-firmware)$/' | sort -u)
+  mirror=$(awk -v c="$codename" '$2 == c {print $1; exit}' <<<"$entries")
+  [ -n "$mirror" ] || fail "/etc/apt/sources.list(.d) has no '$codename' entry: no mirror to use"
+
+  tarball=$cache/$codename-$arch-minbase.tar
+  if [ ! -f "$tarball" ]; then
+    say "debootstrap a Debian 12 root from $mirror (kept as $tarball)"
+    if ! command -v debootstrap >/dev/null; then
+      DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends debootstrap \
+        >"$tmp/apt-debootstrap.log" 2>&1 ||
+        { cat "$tmp/apt-debootstrap.log" >&2; fail "apt-get install debootstrap"; }
+    fi
+    t0=$SECONDS
+    boot=$(mktemp -d "$cache/debootstrap.XXXXXX")
+    roots+=("$boot")
+    debootstrap --variant=minbase --arch="$arch" "$codename" "$boot" "$mirror" \
+      >"$tmp/debootstrap.log" 2>&1 ||
+      { tail -n 30 "$tmp/debootstrap.log" >&2; fail "debootstrap --variant=minbase $codename $boot $mirror"; }
+    unmount_under "$boot" || fail "unmount what debootstrap left mounted in $boot"
+    tar -C "$boot" -cf "$tarball.part" . || fail "tar $boot"
+    mv "$tarball.part" "$tarball"
+    remove_dir "$boot" || fail "delete $boot"
+    echo "check-deb: debootstrap and tarball in $((SECONDS - t0)) s, $(du -h "$tarball" | cut -f1)" >&2
+  fi
+
+  say "a fresh Debian 12 root from $tarball"
+  root=$(mktemp -d "$cache/root.XXXXXX")
+  roots+=("$root")
+  tar -C "$root" -xf "$tarball" || fail "tar -xf $tarball"
+  rm -f "$root"/etc/apt/sources.list "$root"/etc/apt/sources.list.d/*
+  awk '{k = $1 " " $2; c[k] = c[k] " " $3} END {for (k in c) print "deb " k c[k]}' <<<"$entries" |
+    sort >"$root/etc/apt/sources.list"
+  sed 's/^/check-deb: sources.list: /' "$root/etc/apt/sources.list" >&2
+  cp -L /etc/resolv.conf "$root/etc/resolv.conf" || fail "copy /etc/resolv.conf"
+  touch "$root$marker"
+  mkdir -p "$cache/apt-archives/partial"
+  mount -t proc proc "$root/proc" || fail "mount /proc in $root"
+  mount --bind /dev "$root/dev" || fail "mount --bind /dev in $root"
+  mount --bind "$cache/apt-archives" "$root/var/cache/apt/archives" ||
+    fail "mount --bind $cache/apt-archives in $root"
+  inner=$root/tmp/csc3d-check
+  mkdir -p "$inner/scripts" "$inner/tests/ompl"
+  cp scripts/check-deb.sh "$inner/scripts/"
+  cp -r tests/ompl/package_consumer "$inner/tests/ompl/"
+  cp "$deb" "$inner/"
+  chmod -R a+rX "$inner"
+
+  say "in the fresh root"
+  chroot "$root" /usr/bin/env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+      HOME=/root LANG=C.UTF-8 JOBS="${JOBS:-$(nproc)}" \
+      /bin/bash /tmp/csc3d-check/scripts/check-deb.sh --in-root ||
+    { step="in the fresh root: $(cat "$inner/failed-step" 2>/dev/null || echo "chroot")"
+      fail "chroot $root /tmp/csc3d-check/scripts/check-deb.sh --in-root"; }
+}
+
+case "$mode" in
+  host)
+    build_package
+    say "apt-get install the package"
+    if dpkg-query -W -f='${Status}' csc3d 2>/dev/null | grep -q "install ok installed"; then
+      echo "check-deb: csc3d $(dpkg-query -W -f='${Version}' csc3d) was installed: replaced by this one" >&2
+    fi
+    installed=1
+    # --reinstall: the package just built even when the same version is installed.
+    DEBIAN_FRONTEND=noninteractive apt-get install -y --reinstall "$deb" >"$tmp/apt.log" 2>&1 ||
+      { cat "$tmp/apt.log" >&2; fail "apt-get install -y $deb"; }
+    ;;
+  fresh)
+    build_package
+    check_in_fresh_root
+    exit 0
+    ;;
+  in-root)
+    debs=("$src"/csc3d_*.deb)
+    deb=${debs[0]}
+    echo "check-deb: $(dpkg-query -W -f='${Package}\n' | wc -l) packages in the root before" >&2
+    say "apt-get update in the fresh root"
+    apt-get update >"$tmp/apt-update.log" 2>&1 || { cat "$tmp/apt-update.log" >&2; fail "apt-get update"; }
+    say "apt-get install the package, build-essential and cmake in the fresh root"
+    # No Recommends: they could hide a package missing from Depends.
+    (cd "$src" && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
+       "./$(basename "$deb")" build-essential cmake) >"$tmp/apt.log" 2>&1 ||
+      { cat "$tmp/apt.log" >&2; fail "apt-get install -y ./$(basename "$deb") build-essential cmake"; }
+    echo "check-deb: $(grep -c '^Setting up ' "$tmp/apt.log") packages installed in ${SECONDS} s, $(dpkg-query -W -f='${Package}\n' | wc -l) in the root" >&2
+    ;;
+esac
 
 say "the files of the package"
 files=$(dpkg -L csc3d)
