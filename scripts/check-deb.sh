@@ -60,6 +60,12 @@ marker=/etc/csc3d-check-deb-root
 if [ "$mode" = in-root ] && [ ! -f "$marker" ]; then
   fail "--in-root is for the root that --fresh makes (no $marker here)"
 fi
+if [ "$mode" = fresh ]; then
+  cache=$(realpath -m "${CSC3D_CHROOT_CACHE:-/var/cache/csc3d-check-deb}")
+  case "$cache/" in
+    "$src"/*) fail "CSC3D_CHROOT_CACHE=$cache is inside the tree: use a directory outside it" ;;
+  esac
+fi
 
 tmp=$(mktemp -d /tmp/csc3d-check-deb.XXXXXX)
 installed=0
@@ -136,12 +142,7 @@ build_package() {
 # --fresh: makes the root (or unpacks the cached one), copies the package, this script and the
 # consumer project into it, and runs the script there with --in-root.
 check_in_fresh_root() {
-  local codename=bookworm cache arch mirror tarball entries boot inner t0
-  cache=${CSC3D_CHROOT_CACHE:-/var/cache/csc3d-check-deb}
-  cache=$(realpath -m "$cache")
-  case "$cache/" in
-    "$src"/*) fail "CSC3D_CHROOT_CACHE=$cache is inside the tree: use a directory outside it" ;;
-  esac
+  local codename=bookworm arch mirror tarball entries boot inner t0
   mkdir -p "$cache" || fail "mkdir -p $cache"
   arch=$(dpkg --print-architecture)
   # This machine's Debian entries for the release, "URI suite component" a line (Debian's
