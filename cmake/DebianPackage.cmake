@@ -2,7 +2,8 @@
 # -DCMAKE_INSTALL_PREFIX=/usr makes csc3d_<version>_<arch>.deb of everything `cmake --install`
 # puts in the prefix (the static libraries, the headers, the CMake package, the program csc3d and
 # the Python module). Included from cmake/Packaging.cmake, after CSC3D_PACKAGE_HAS_<COMPONENT> is
-# set. scripts/check-deb.sh builds, installs and tries it; docs/ompl.md describes it.
+# set. scripts/check-deb.sh builds, installs and tries it (--fresh: in a fresh Debian 12 root,
+# where only Depends, build-essential and cmake are installed); docs/ompl.md describes it.
 #
 # Depends: the libraries are static, so a consumer of the CMake package links their dependencies
 # itself: the -dev packages of what csc3dConfig.cmake finds again (Eigen3; ompl and Boost; fcl and
