@@ -47,16 +47,17 @@ for arg in "$@"; do
 done
 
 step="start"
+# The file --fresh puts in the root it makes.
+marker=/etc/csc3d-check-deb-root
 fail() {
   echo "check-deb: FAILED at '$step': $*" >&2
   # Inside the fresh root: the step, for the message of the script outside.
-  if [ "$mode" = in-root ]; then echo "$step" >"$src/failed-step"; fi
+  if [ "$mode" = in-root ] && [ -f "$marker" ]; then echo "$step" >"$src/failed-step"; fi
   exit 1
 }
 say() { step="$1"; echo "check-deb: == $1" >&2; }
 [ "$(id -u)" -eq 0 ] || fail "needs root (it installs and removes packages): sudo $0"
 command -v apt-get >/dev/null || fail "needs a Debian system (apt-get)"
-marker=/etc/csc3d-check-deb-root
 if [ "$mode" = in-root ] && [ ! -f "$marker" ]; then
   fail "--in-root is for the root that --fresh makes (no $marker here)"
 fi
