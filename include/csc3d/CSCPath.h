@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace csc3d
@@ -89,6 +90,11 @@ namespace csc3d
         /** \brief Unit tangent (direction of flight). */
         Eigen::Vector3d tangent;
     };
+
+    /** \brief \e n points evenly spaced in arc length over [0, length], both ends included
+        (one point: the start), of a path whose point at arc length s is sample(s). */
+    std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
+                                               std::size_t n);
 
     /** \brief A circular arc in 3D: starts at centre + radius * radial with tangent
         \e startTangent and turns through \e angle about the axis radial x startTangent. */

@@ -100,7 +100,8 @@ namespace csc3d
         return arc2.at(s - b[2]);
     }
 
-    std::vector<PathPoint> CSCPath::samples(std::size_t n) const
+    std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
+                                               std::size_t n)
     {
         std::vector<PathPoint> out;
         if (n == 0)
@@ -111,9 +112,13 @@ namespace csc3d
             out.push_back(sample(0.0));
             return out;
         }
-        const double L = pieceBoundaries()[3];
         for (std::size_t i = 0; i < n; ++i)
-            out.push_back(sample(L * static_cast<double>(i) / static_cast<double>(n - 1)));
+            out.push_back(sample(length * static_cast<double>(i) / static_cast<double>(n - 1)));
         return out;
+    }
+
+    std::vector<PathPoint> CSCPath::samples(std::size_t n) const
+    {
+        return evenlySpacedSamples([this](double s) { return sample(s); }, pieceBoundaries()[3], n);
     }
 }  // namespace csc3d

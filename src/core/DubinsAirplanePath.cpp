@@ -209,19 +209,7 @@ namespace csc3d
 
     std::vector<PathPoint> DubinsAirplanePath::samples(std::size_t n) const
     {
-        std::vector<PathPoint> out;
-        if (n == 0)
-            return out;
-        out.reserve(n);
-        if (n == 1)
-        {
-            out.push_back(sample(0.0));
-            return out;
-        }
-        const double L = pieceBoundaries().back();
-        for (std::size_t i = 0; i < n; ++i)
-            out.push_back(sample(L * static_cast<double>(i) / static_cast<double>(n - 1)));
-        return out;
+        return evenlySpacedSamples([this](double s) { return sample(s); }, pieceBoundaries().back(), n);
     }
 
     std::vector<PathPoint> DubinsAirplanePath::samplesAtSpacing(double spacing) const

@@ -151,29 +151,32 @@ namespace csc3d
         return checkFlyability(vehicle, s, pts, options);
     }
 
+    namespace
+    {
+        /** checkFlyability() of a path's sample() over its length; BadInput unless it is ok. */
+        template <typename Path>
+        FlyabilityReport checkSampled(const Vehicle &vehicle, const Path &path, const FlyabilityOptions &options)
+        {
+            if (!path.ok())
+            {
+                FlyabilityReport r;
+                r.violation = FlyabilityViolation::BadInput;
+                return r;
+            }
+            return checkFlyability(
+                vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+        }
+    }  // namespace
+
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const CSCPath &path, const FlyabilityOptions &options)
     {
-        if (!path.ok())
-        {
-            FlyabilityReport r;
-            r.violation = FlyabilityViolation::BadInput;
-            return r;
-        }
-        return checkFlyability(
-            vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+        return checkSampled(vehicle, path, options);
     }
 
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const DubinsAirplanePath &path,
                                      const FlyabilityOptions &options)
     {
-        if (!path.ok())
-        {
-            FlyabilityReport r;
-            r.violation = FlyabilityViolation::BadInput;
-            return r;
-        }
-        return checkFlyability(
-            vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+        return checkSampled(vehicle, path, options);
     }
 
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const FlyablePath &path, const FlyabilityOptions &options)

@@ -7,6 +7,7 @@
 #include "csc3d/world/World.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -116,6 +117,25 @@ namespace csc3d_world_test
             return e1 + (s - a1) * p.direction;
         const double s2 = s - a1 - p.straight;
         return p.arc2.radius > 0 ? arcAt(p.arc2, std::min(s2 / p.arc2.radius, p.arc2.angle)) : p.arc2.centre;
+    }
+
+    /** Adds \e n buildings b0, b1, ... near random points of a path of length \e L whose point at
+        arc length s is at(s): a third of them within 15 m of its side, the others up to 200 m
+        away, each 5 to 45 m in radius and as tall as its point within 30 m. */
+    template <typename At>
+    void addBuildingsNear(csc3d::World &w, std::mt19937_64 &rng, double L, const At &at, int n)
+    {
+        std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+        for (int i = 0; i < n; ++i)
+        {
+            const Eigen::Vector3d q = at(L * unit(rng));
+            const double radius = 5 + 40 * unit(rng);
+            const double ang = csc3d::pi * u(rng);
+            w.addBuilding("b" + std::to_string(i),
+                          q.head<2>() + (radius + (unit(rng) < 0.3 ? 15 * u(rng) : 200 * unit(rng))) *
+                                            Eigen::Vector2d(std::cos(ang), std::sin(ang)),
+                          radius * std::sqrt(2.0), std::max(1.0, q.z() + 30 * u(rng)));
+        }
     }
 
     /** Point-in-cylinder, closed, grown by g in radius and height: written out afresh here. */

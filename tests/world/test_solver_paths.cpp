@@ -67,16 +67,7 @@ TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
         const double L = p.length();
         World w;
         w.setMinAltitude(20);
-        for (int i = 0; i < 4; ++i)
-        {
-            const Eigen::Vector3d q = p.sample(L * unit(rng)).position;
-            const double radius = 5 + 40 * unit(rng);
-            const double ang = csc3d::pi * u(rng);
-            w.addBuilding("b" + std::to_string(i),
-                          q.head<2>() + (radius + (unit(rng) < 0.3 ? 15 * u(rng) : 200 * unit(rng))) *
-                                            Eigen::Vector2d(std::cos(ang), std::sin(ang)),
-                          radius * std::sqrt(2.0), std::max(1.0, q.z() + 30 * u(rng)));
-        }
+        addBuildingsNear(w, rng, L, [&](double s) { return p.sample(s).position; }, 4);
         ++cases;
         agreeWithSampling(w, w.checkPath(p), L, [&](double s) { return p.sample(s).position; }, tally,
                           "solver case " + std::to_string(k));
