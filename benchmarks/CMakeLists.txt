@@ -17,7 +17,7 @@
 # whenever OMPL is installed, even while the plugin does not.
 find_package(benchmark REQUIRED)
 find_package(ompl QUIET)
-if(NOT ompl_FOUND AND NOT OMPL_FOUND)
+if(NOT ompl_FOUND)
   message(STATUS "benchmarks: OMPL not found, no benchmarks (their baseline is OMPL's DubinsStateSpace)")
   return()
 endif()

@@ -10,7 +10,10 @@ find_package(ompl REQUIRED)
 find_package(Boost REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake)
 csc3d_ompl_link_target(CSC3D_OMPL_LINK GLOBAL)
-message(STATUS "csc3d::ompl: OMPL ${OMPL_VERSION} (linked as ${CSC3D_OMPL_LINK})")
+# ompl_VERSION and ompl_DIR are set by find_package itself (from omplConfigVersion.cmake), for
+# every OMPL release; the OMPL_* variables of omplConfig.cmake differ between releases and are
+# read only in cmake/csc3dOMPLTarget.cmake.
+message(STATUS "csc3d::ompl: OMPL ${ompl_VERSION} from ${ompl_DIR} (linked as ${CSC3D_OMPL_LINK})")
 
 csc3d_add_library(NAME ompl
   SOURCES
