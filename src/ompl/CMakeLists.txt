@@ -25,3 +25,6 @@ csc3d_add_library(NAME ompl
     CSCPathLengthObjective.cpp
     Setup.cpp
   PUBLIC_LINKS csc3d::core ${CSC3D_OMPL_LINK})
+# The release CMake found, for the test that the headers compiled in are that release's
+# (tests/ompl/CMakeLists.txt).
+set_target_properties(csc3d_ompl PROPERTIES CSC3D_OMPL_VERSION "${ompl_VERSION}")

@@ -6,6 +6,10 @@ endif()
 csc3d_add_test(test_ompl OMPL
   SOURCES test_state_space.cpp test_motion_validator.cpp test_nearest_neighbors.cpp
   LIBS csc3d::ompl)
+# The OMPL release CMake found (find_package's ompl_VERSION), against which the test
+# Compat.CompiledAgainstTheOMPLThatCMakeFound checks the headers compiled in.
+get_target_property(_csc3d_ompl_version csc3d_ompl CSC3D_OMPL_VERSION)
+target_compile_definitions(test_ompl PRIVATE CSC3D_EXPECTED_OMPL_VERSION="${_csc3d_ompl_version}")
 
 # Stock planners, 1 s each.
 csc3d_add_test(test_ompl_planners OMPL

@@ -11,6 +11,7 @@
 #include <ompl/util/Exception.h>
 
 #include <array>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
@@ -421,6 +422,21 @@ TEST(CSCStateSpace, SerializationRoundTripsAndPrintStateShowsAll)
     std::ostringstream settings;
     space->printSettings(settings);
     EXPECT_NE(settings.str().find("60 deg"), std::string::npos) << settings.str();
+}
+
+// The OMPL headers compiled in are those of the release CMake found (its ompl_VERSION, passed by
+// tests/ompl/CMakeLists.txt): a build against an OMPL in a prefix of its own has not mixed in
+// another release's headers (e.g. Debian's, /usr/include/ompl-1.5). The version macro of
+// Compat.h agrees with the version string.
+TEST(Compat, CompiledAgainstTheOMPLThatCMakeFound)
+{
+    std::cout << "OMPL headers: " << csc3d::ompl::compat::omplVersionString() << ", found by CMake: "
+              << CSC3D_EXPECTED_OMPL_VERSION << std::endl;
+    EXPECT_STREQ(csc3d::ompl::compat::omplVersionString(), CSC3D_EXPECTED_OMPL_VERSION);
+    EXPECT_TRUE(CSC3D_OMPL_AT_LEAST(OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION, OMPL_PATCH_VERSION));
+    EXPECT_FALSE(CSC3D_OMPL_AT_LEAST(OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION, OMPL_PATCH_VERSION + 1));
+    EXPECT_FALSE(CSC3D_OMPL_AT_LEAST(OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION + 1, 0));
+    EXPECT_TRUE(CSC3D_OMPL_AT_LEAST(1, 5, 0));
 }
 
 TEST(CSCStateSpace, MaxAbsSinPitchAndBoundsExitAreExact)
