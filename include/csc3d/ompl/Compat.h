@@ -11,11 +11,17 @@
       only the numeric macros are used);
     - the `sanityChecks()` flags for an asymmetric space, the same set OMPL's own
       DubinsStateSpace uses;
+    - PathSimplifier's shortcutting between random points of the path, renamed from
+      shortcutPath() to partialShortcutPath() in OMPL 1.7 (partialShortcutPath());
+    - which classes a release has that older ones lack (the CSC3D_OMPL_HAS_* macros), so that
+      the benchmarks and tests that use them name a feature, not a version number;
     - the CMake side (an imported target `ompl::ompl` from OMPL 1.7 on, only variables before)
       is handled in cmake/csc3dOMPLTarget.cmake, not here. */
 
 #include <ompl/base/StateSpace.h>
 #include <ompl/config.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 
 /** \brief OMPL's version as one integer, major * 1000000 + minor * 1000 + patch. */
 #ifdef OMPL_VERSION_VALUE
@@ -31,6 +37,19 @@
 #if !CSC3D_OMPL_AT_LEAST(1, 5, 0)
 #error "csc3d::ompl needs OMPL 1.5 or newer"
 #endif
+
+/** \brief 1 when OMPL has its 3D Dubins airplane spaces ompl::base::OwenStateSpace,
+    VanaStateSpace and VanaOwenStateSpace (`ompl/base/spaces/`, OMPL 1.7 and later), else 0. */
+#define CSC3D_OMPL_HAS_AIRPLANE_SPACES (CSC3D_OMPL_AT_LEAST(1, 7, 0) ? 1 : 0)
+
+/** \brief 1 when OMPL has ompl::geometric::EITstar and EIRMstar
+    (`ompl/geometric/planners/informedtrees/`, OMPL 1.7 and later), else 0. */
+#define CSC3D_OMPL_HAS_EITSTAR (CSC3D_OMPL_AT_LEAST(1, 7, 0) ? 1 : 0)
+
+/** \brief 1 when OMPL has the geometric planners new in 2.0: BLITstar
+    (`planners/lazyinformedtrees/`), AORRTC, AOXRRTConnect, ATRRT and TRRTstar (`planners/rrt/`),
+    else 0. */
+#define CSC3D_OMPL_HAS_2_0_PLANNERS (CSC3D_OMPL_AT_LEAST(2, 0, 0) ? 1 : 0)
 
 namespace csc3d
 {
@@ -50,6 +69,22 @@ namespace csc3d
                 using S = ::ompl::base::StateSpace;
                 return ~static_cast<unsigned int>(S::STATESPACE_INTERPOLATION | S::STATESPACE_TRIANGLE_INEQUALITY |
                                                   S::STATESPACE_DISTANCE_BOUND | S::STATESPACE_DISTANCE_SYMMETRIC);
+            }
+
+            /** \brief Shortens \e path by PathSimplifier's shortcuts between random points of
+                its edges, at most \e maxSteps attempts (0: as many as the path has states), as
+                PathSimplifier::simplify() does; true when the path changed. The function is
+                PathSimplifier::shortcutPath() in OMPL 1.5 and 1.6 and partialShortcutPath() from
+                OMPL 1.7 on (1.7 added ropeShortcutPath(), another algorithm). In a CSCStateSpace
+                the pieces of edges it keeps are not checked (docs/ompl.md). */
+            inline bool partialShortcutPath(::ompl::geometric::PathSimplifier &simplifier,
+                                            ::ompl::geometric::PathGeometric &path, unsigned int maxSteps = 0)
+            {
+#if CSC3D_OMPL_AT_LEAST(1, 7, 0)
+                return simplifier.partialShortcutPath(path, maxSteps);
+#else
+                return simplifier.shortcutPath(path, maxSteps);
+#endif
             }
 
             /** \brief The version of OMPL this was compiled against, "major.minor.patch". */
