@@ -4,6 +4,11 @@
 //     in a 2000 x 2000 x 1000 m box, heading uniform, pitch within +-30 degrees: all pairs, pairs
 //     4 rv to 2 km apart, and close pairs 0.1 rv to 4 rv apart (what RRT* rewiring and PRM
 //     connection ask). Baseline: DubinsStateSpace(rh)::distance on random SE2 pairs.
+//     Where OMPL has them (1.7 and later, CSC3D_OMPL_HAS_AIRPLANE_SPACES), OMPL's 3D Dubins
+//     airplane spaces OwenStateSpace, VanaStateSpace and VanaOwenStateSpace (turning radius rh in
+//     every plane, |pitch| <= 60 degrees) on the pairs of BM_Distance_Box, and after the table
+//     their path lengths on those pairs against the CSC path's (median and 10 / 90 % of the
+//     ratio). On older OMPL these rows are not compiled.
 //  2. Nearest-neighbour queries in trees of n random states: NearestNeighborsCSC (exact) against
 //     OMPL's NearestNeighborsSqrtApprox (what OMPL gives a non-metric space), with the distance
 //     calls per query as a counter.
@@ -20,6 +25,7 @@
 #include "BenchProblems.h"
 
 #include "csc3d/ompl/CSCStateSpace.h"
+#include "csc3d/ompl/Compat.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 #include "csc3d/ompl/Setup.h"
@@ -32,6 +38,11 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#if CSC3D_OMPL_HAS_AIRPLANE_SPACES
+#include <ompl/base/spaces/OwenStateSpace.h>
+#include <ompl/base/spaces/VanaOwenStateSpace.h>
+#include <ompl/base/spaces/VanaStateSpace.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -148,6 +159,136 @@ namespace
     {
         distanceCold(state, 0.1 * vehicle().rv(), 4.0 * vehicle().rv());
     }
+
+    double median(std::vector<double> v)
+    {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    }
+
+#if CSC3D_OMPL_HAS_AIRPLANE_SPACES
+    // ------------------------------------------------------------------ OMPL's 3D Dubins airplanes
+
+    /** The poses of BoxPairs (BM_Distance_Box: uniform in the box, pitch within +-30 degrees) as
+        states of one of OMPL's 3D Dubins airplane spaces, with the turning radius rh of the
+        default vehicle (in every plane: these spaces have one radius) and the bound on the pitch
+        of boxSpace() (CSCStateSpace's default, 60 degrees), as their constructors take them.
+        OwenStateSpace has no pitch (its paths start and end level): the poses' pitch is left
+        out there. */
+    template <class Space>
+    class AirplanePairs
+    {
+    public:
+        AirplanePairs() : space_(std::make_shared<Space>(vehicle().rh(), CSCStateSpace::defaultMaxPitch))
+        {
+            ob::RealVectorBounds b(3);
+            for (int i = 0; i < 3; ++i)
+            {
+                b.setLow(i, kBoxLow[i]);
+                b.setHigh(i, kBoxHigh[i]);
+            }
+            space_->setBounds(b);
+            space_->setup();
+            for (const Pose &q : uniformPairs(23, kPairs, 0.0, 1e9))
+            {
+                ob::State *st = space_->allocState();
+                auto *s = st->as<typename Space::StateType>();
+                (*s)[0] = q.x;
+                (*s)[1] = q.y;
+                (*s)[2] = q.z;
+                s->yaw() = q.heading;
+                if constexpr (!std::is_same<Space, ob::OwenStateSpace>::value)
+                    s->pitch() = q.pitch;
+                states_.push_back(st);
+            }
+        }
+        ~AirplanePairs()
+        {
+            for (ob::State *st : states_)
+                space_->freeState(st);
+        }
+        AirplanePairs(const AirplanePairs &) = delete;
+        AirplanePairs &operator=(const AirplanePairs &) = delete;
+        const Space &space() const { return *space_; }
+        const ob::State *from(std::size_t i) const { return states_[2 * i]; }
+        const ob::State *to(std::size_t i) const { return states_[2 * i + 1]; }
+
+    private:
+        std::shared_ptr<Space> space_;
+        std::vector<ob::State *> states_;
+    };
+
+    template <class Space>
+    void airplaneDistance(benchmark::State &state)
+    {
+        const AirplanePairs<Space> p;
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(p.space().distance(p.from(i), p.to(i)));
+            i = (i + 1) % kPairs;
+        }
+    }
+
+    void BM_OMPL_Owen_Distance(benchmark::State &state) { airplaneDistance<ob::OwenStateSpace>(state); }
+    void BM_OMPL_Vana_Distance(benchmark::State &state) { airplaneDistance<ob::VanaStateSpace>(state); }
+    void BM_OMPL_VanaOwen_Distance(benchmark::State &state) { airplaneDistance<ob::VanaOwenStateSpace>(state); }
+
+    /** The path lengths of one airplane space on the pairs of BM_Distance_Box against the
+        variable-radius CSC path's (\e csc, < 0 where the CSC space has no path): one line of
+        the table of printAirplaneLengths(). */
+    template <class Space>
+    void printAirplaneLengths(const char *name, const std::vector<double> &csc)
+    {
+        const AirplanePairs<Space> p;
+        std::vector<double> ratios;
+        std::size_t found = 0;
+        for (std::size_t i = 0; i < static_cast<std::size_t>(kPairs); ++i)
+        {
+            const auto path = p.space().getPath(p.from(i), p.to(i));
+            if (!path)
+                continue;
+            ++found;
+            if (csc[i] > 0.0)
+                ratios.push_back(path->length() / csc[i]);
+        }
+        std::sort(ratios.begin(), ratios.end());
+        const auto at = [&ratios](double q) {
+            return ratios.empty() ? 0.0 : ratios[static_cast<std::size_t>(q * static_cast<double>(ratios.size() - 1))];
+        };
+        std::cout << "  " << std::left << std::setw(22) << name << std::right << std::setw(6) << found << " / "
+                  << kPairs << std::setw(12) << ratios.size() << std::fixed << std::setprecision(3) << std::setw(10)
+                  << median(ratios) << std::setw(9) << at(0.1) << std::setw(9) << at(0.9) << std::defaultfloat
+                  << "\n";
+    }
+
+    /** After the table: the path lengths of OMPL's airplane spaces on the pairs of
+        BM_Distance_Box, as ratios to the variable-radius CSC path's length on the same pair. */
+    void printAirplaneLengths()
+    {
+        const BoxPairs p(boxSpace(variable()), 0.0, 1e9);
+        std::vector<double> csc;
+        std::size_t found = 0;
+        for (std::size_t i = 0; i < static_cast<std::size_t>(kPairs); ++i)
+        {
+            const double d = p.space().distance(p.from(i), p.to(i));
+            const bool ok = d < p.space().noPathDistance();
+            found += ok;
+            csc.push_back(ok ? d : -1.0);
+        }
+        std::cout << "\npath length / the CSC path's (variable radius), on the " << kPairs
+                  << " pairs of BM_Distance_Box; OMPL's spaces with the turning radius rh = " << std::setprecision(5)
+                  << vehicle().rh() << std::defaultfloat << " m in every plane, |pitch| <= "
+                  << csc3d::radToDeg(CSCStateSpace::defaultMaxPitch)
+                  << " deg (OwenStateSpace: level at both ends):\n"
+                  << "  space                  path found   both found    median     10 %     90 %\n"
+                  << "  " << std::left << std::setw(22) << "CSC variable radius" << std::right << std::setw(6) << found
+                  << " / " << kPairs << "\n";
+        printAirplaneLengths<ob::OwenStateSpace>("OwenStateSpace", csc);
+        printAirplaneLengths<ob::VanaStateSpace>("VanaStateSpace", csc);
+        printAirplaneLengths<ob::VanaOwenStateSpace>("VanaOwenStateSpace", csc);
+    }
+#endif
 
     /** A tree of n random states in the box, as a planner's motions (a state member). */
     struct Motion
@@ -325,12 +466,6 @@ namespace
         return true;
     }
 
-    double median(std::vector<double> v)
-    {
-        std::sort(v.begin(), v.end());
-        return v.empty() ? 0.0 : v[v.size() / 2];
-    }
-
     Problem rrtBox()
     {
         Problem p = emptyBox();
@@ -385,6 +520,11 @@ BENCHMARK(BM_OMPL_Dubins_Distance);
 BENCHMARK(BM_Distance_Box);
 BENCHMARK(BM_Distance_Box_Far);
 BENCHMARK(BM_Distance_Box_Close);
+#if CSC3D_OMPL_HAS_AIRPLANE_SPACES
+BENCHMARK(BM_OMPL_Owen_Distance);
+BENCHMARK(BM_OMPL_Vana_Distance);
+BENCHMARK(BM_OMPL_VanaOwen_Distance);
+#endif
 BENCHMARK(BM_NN_Exact)->Args({1000, 1})->Args({5000, 1})->Args({1000, 20});
 BENCHMARK(BM_NN_SqrtApprox)->Args({1000, 1})->Args({5000, 1})->Args({1000, 20});
 
@@ -414,6 +554,14 @@ int main(int argc, char **argv)
                         {"the same, pairs 4 rv to 2 km apart", "BM_Distance_Box_Far", "BM_OMPL_Dubins_Distance", 1.5},
                         {"the same, close pairs 0.1 rv to 4 rv apart", "BM_Distance_Box_Close",
                          "BM_OMPL_Dubins_Distance", 3.0}});
+#if CSC3D_OMPL_HAS_AIRPLANE_SPACES
+        r.printRatios({{"BM_Distance_Box", "BM_OMPL_Owen_Distance"},
+                       {"BM_Distance_Box", "BM_OMPL_Vana_Distance"},
+                       {"BM_Distance_Box", "BM_OMPL_VanaOwen_Distance"}},
+                      "CSCStateSpace::distance / OMPL's 3D Dubins airplane spaces, the same pairs");
+        if (r.has("BM_OMPL_Owen_Distance") || r.has("BM_OMPL_Vana_Distance") || r.has("BM_OMPL_VanaOwen_Distance"))
+            printAirplaneLengths();
+#endif
     });
     if (rc == 0 && rrt)
         printRrtStar(runs, seconds);
