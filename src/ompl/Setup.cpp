@@ -1,6 +1,7 @@
 #include "csc3d/ompl/Setup.h"
 
 #include "csc3d/ompl/CSCPathLengthObjective.h"
+#include "csc3d/ompl/Compat.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
 #include <ompl/geometric/planners/pdst/PDST.h>
@@ -15,6 +16,15 @@
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
+#if CSC3D_OMPL_HAS_EITSTAR
+#include <ompl/geometric/planners/informedtrees/EITstar.h>
+#endif
+#if CSC3D_OMPL_HAS_2_0_PLANNERS
+#include <ompl/geometric/planners/lazyinformedtrees/BLITstar.h>
+#include <ompl/geometric/planners/rrt/AORRTC.h>
+#include <ompl/geometric/planners/rrt/ATRRT.h>
+#include <ompl/geometric/planners/rrt/TRRTstar.h>
+#endif
 
 #include <array>
 #include <stdexcept>
@@ -83,6 +93,17 @@ namespace csc3d
                    useExact<og::LazyRRT>(planner) || useExact<og::TRRT>(planner) || useExact<og::BiTRRT>(planner);
         }
 
+        namespace
+        {
+            constexpr const char *kEagerRewiring =
+                "with setDelayCC(false) it reuses a neighbour -> new motion's validity for the new -> neighbour "
+                "rewiring; keep the default, delayed collision checking";
+            constexpr const char *kStatesAlongEdges =
+                "it checks an edge by states interpolated along it, never asking the motion validator (which checks "
+                "the whole path exactly, its box and whether there is a path at all), and takes an edge checked one "
+                "way as valid both ways";
+        }  // namespace
+
         const char *invalidPlannerReason(const ob::Planner &planner)
         {
             const ob::Planner *p = &planner;
@@ -99,8 +120,28 @@ namespace csc3d
                 return "its lower-bound graph assumes a symmetric metric and aborts on an assertion";
             if (const auto *star = dynamic_cast<const og::RRTstar *>(p))
                 if (!star->getDelayCC())
-                    return "with setDelayCC(false) it reuses a neighbour -> new motion's validity for the new -> "
-                           "neighbour rewiring; keep the default, delayed collision checking";
+                    return kEagerRewiring;
+            // The planners of newer OMPL releases (docs/ompl.md; CSC3D_OMPL_HAS_* in Compat.h).
+#if CSC3D_OMPL_HAS_EITSTAR
+            // EIRM* derives from EIT*
+            if (dynamic_cast<const og::EITstar *>(p) != nullptr)
+                return kStatesAlongEdges;
+#endif
+#if CSC3D_OMPL_HAS_2_0_PLANNERS
+            if (dynamic_cast<const og::BLITstar *>(p) != nullptr)
+                return kStatesAlongEdges;
+            if (dynamic_cast<const og::AORRTC *>(p) != nullptr)
+                return "from its second search on, its AOXRRTConnect looks for neighbours within a radius measured "
+                       "the other way round from the tree's distances, finds none and goes on with a null motion "
+                       "(the process dies); it would also simplify its paths with PathSimplifier::simplify(), whose "
+                       "shortcuts keep unchecked pieces of edges";
+            if (dynamic_cast<const og::ATRRT *>(p) != nullptr)
+                return "its solution path runs from the goal to the start (it appends its start-to-goal states last "
+                       "to first), so every edge would be flown backwards";
+            if (const auto *star = dynamic_cast<const og::TRRTstar *>(p))
+                if (!star->getDelayCC())
+                    return kEagerRewiring;
+#endif
             return nullptr;
         }
 

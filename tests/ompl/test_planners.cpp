@@ -4,6 +4,7 @@
 #include "OmplTestUtil.h"
 
 #include "csc3d/ompl/CSCPathLengthObjective.h"
+#include "csc3d/ompl/Compat.h"
 #include "csc3d/ompl/Setup.h"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,17 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/util/Console.h>
+#if CSC3D_OMPL_HAS_EITSTAR
+#include <ompl/geometric/planners/informedtrees/EIRMstar.h>
+#include <ompl/geometric/planners/informedtrees/EITstar.h>
+#endif
+#if CSC3D_OMPL_HAS_2_0_PLANNERS
+#include <ompl/geometric/planners/lazyinformedtrees/BLITstar.h>
+#include <ompl/geometric/planners/rrt/AORRTC.h>
+#include <ompl/geometric/planners/rrt/AOXRRTConnect.h>
+#include <ompl/geometric/planners/rrt/ATRRT.h>
+#include <ompl/geometric/planners/rrt/TRRTstar.h>
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -125,6 +137,50 @@ namespace
                     return p;
                 }};
     }
+
+    // The planners of OMPL releases newer than 1.5, where the OMPL in use has them (none with
+    // OMPL 1.5 and 1.6): EIT* and EIRM* from 1.7; BLIT*, AORRTC, AOXRRTConnect, ATRRT and TRRT*
+    // from 2.0 (and TRRT* with setDelayCC(false), which configure() refuses). The survey runs
+    // them all; the tests below take theirs by name.
+    std::vector<PlannerCase> newerPlanners()
+    {
+        std::vector<PlannerCase> v;
+#if CSC3D_OMPL_HAS_EITSTAR
+        v.push_back(plannerCase<og::EITstar>("EITstar"));
+        v.push_back(plannerCase<og::EIRMstar>("EIRMstar"));
+#endif
+#if CSC3D_OMPL_HAS_2_0_PLANNERS
+        v.push_back(plannerCase<og::BLITstar>("BLITstar"));
+        v.push_back(plannerCase<og::AORRTC>("AORRTC"));
+        v.push_back(plannerCase<og::AOXRRTConnect>("AOXRRTConnect"));
+        v.push_back(plannerCase<og::ATRRT>("ATRRT"));
+        v.push_back(plannerCase<og::TRRTstar>("TRRTstar"));
+        v.push_back({"TRRTstar(delayCC=false)", [](const ob::SpaceInformationPtr &si) {
+                         auto p = std::make_shared<og::TRRTstar>(si);
+                         p->setDelayCC(false);
+                         return p;
+                     }});
+#endif
+        return v;
+    }
+
+    // Those of newerPlanners() named in \e names that the OMPL in use has.
+    std::vector<PlannerCase> newerPlanners(const std::vector<std::string> &names)
+    {
+        std::vector<PlannerCase> v;
+        for (const PlannerCase &pc : newerPlanners())
+            if (std::find(names.begin(), names.end(), pc.name) != names.end())
+                v.push_back(pc);
+        return v;
+    }
+
+    // The newer planners that are valid here (forward checks, what configure() picks for them).
+    const std::vector<std::string> kValidNewer{"AOXRRTConnect"};
+    // The newer planners configure() refuses (invalidPlannerReason()).
+    const std::vector<std::string> kRefusedNewer{"EITstar", "EIRMstar", "BLITstar", "AORRTC", "ATRRT",
+                                                 "TRRTstar(delayCC=false)"};
+    // Not refused, not audited: TRRT* checks its edges as RRT* does, but found no path here in 30 s.
+    const std::vector<std::string> kAcceptedNewer{"AOXRRTConnect", "TRRTstar"};
 
     std::vector<PlannerCase> requiredPlanners()
     {
@@ -293,6 +349,10 @@ INSTANTIATE_TEST_SUITE_P(CSCStateSpace, RequiredPlanner, ::testing::ValuesIn(req
                          [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(Bidirectional, RequiredPlanner, ::testing::ValuesIn(bidirectionalPlanners()),
                          [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
+// The valid planners of newer OMPL releases (no case with OMPL 1.5 and 1.6).
+INSTANTIATE_TEST_SUITE_P(NewerOMPL, RequiredPlanner, ::testing::ValuesIn(newerPlanners(kValidNewer)),
+                         [](const ::testing::TestParamInfo<PlannerCase> &info) { return info.param.name; });
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RequiredPlanner);
 
 namespace
 {
@@ -361,7 +421,7 @@ TEST(DirectionAudit, ShortcutPathLeavesPiecesOfEdgesUnchecked)
         if (!p.solve(kTimeLimit))
             continue;
         og::PathSimplifier simplifier(p.ss.getSpaceInformation());
-        if (!simplifier.shortcutPath(p.ss.getSolutionPath(), 100))
+        if (!csc3d::ompl::compat::partialShortcutPath(simplifier, p.ss.getSolutionPath(), 100))
             continue;
         const EdgeAudit a = revalidate(p, false);
         pieces += a.flownUnchecked;
@@ -388,6 +448,68 @@ TEST(DirectionAudit, TreePlannersCheckTheDirectionTheyFly)
     }
 }
 
+// The reason configure() refuses EIT*, EIRM* and BLIT* (OMPL 1.7 and 2.0): they decide whether an
+// edge is valid by states interpolated along it (then take it as valid both ways), and never ask
+// the motion validator: not one motion was checked while they planned.
+TEST(DirectionAudit, EITstarAndBLITstarNeverAskTheMotionValidator)
+{
+    const std::vector<PlannerCase> planners = newerPlanners({"EITstar", "EIRMstar", "BLITstar"});
+    if (planners.empty())
+        GTEST_SKIP() << "OMPL " << csc3d::ompl::compat::omplVersionString() << " has neither EIT* nor BLIT*";
+    for (const PlannerCase &pc : planners)
+    {
+        Problem p(pc, false);
+        ASSERT_TRUE(p.solveToFirstSolution(30.0)) << pc.name << " found no exact solution in 30 s";
+        const EdgeAudit a = revalidate(p, false);
+        std::cout << "[ " << pc.name << " ] " << a.edges << " path edges, " << a.flownUnchecked
+                  << " of them never checked by the motion validator; " << p.recorder->acceptedCount()
+                  << " motions checked in all" << std::endl;
+        EXPECT_GE(a.edges, 1u) << pc.name;
+        EXPECT_EQ(a.flownUnchecked, a.edges) << pc.name;
+        EXPECT_EQ(p.recorder->acceptedCount(), 0u) << pc.name;
+    }
+}
+
+// The reason configure() refuses AORRTC (OMPL 2.0): from its second search on, the AOXRRTConnect
+// it runs looks for a state's neighbours within the distance from the state to the tree's root,
+// measured the other way round from the tree's own distances (which assumes a symmetric distance);
+// it finds none, reports it, and goes on with a null motion: the process dies. (AOXRRTConnect on
+// its own runs only the first search, and is valid.)
+TEST(DirectionAudit, AORRTCDiesWhenItFindsNoNeighbour)
+{
+    const std::vector<PlannerCase> planners = newerPlanners({"AORRTC"});
+    if (planners.empty())
+        GTEST_SKIP() << "OMPL " << csc3d::ompl::compat::omplVersionString() << " has no AORRTC";
+    ::testing::FLAGS_gtest_death_test_style = "threadsafe";
+    EXPECT_DEATH(
+        {
+            for (int attempt = 0; attempt < 6; ++attempt)
+            {
+                Problem p(planners.front(), false);
+                p.solve(kTimeLimit);
+            }
+        },
+        "Failed to find any neighbours");
+}
+
+// The reason configure() refuses ATRRT (OMPL 2.0): its solution path runs from the goal to the
+// start (it appends the states of its cheapest start-to-goal sequence last to first), so every
+// edge would be flown backwards.
+TEST(DirectionAudit, ATRRTReturnsItsPathFromTheGoalToTheStart)
+{
+    const std::vector<PlannerCase> planners = newerPlanners({"ATRRT"});
+    if (planners.empty())
+        GTEST_SKIP() << "OMPL " << csc3d::ompl::compat::omplVersionString() << " has no ATRRT";
+    Problem p(planners.front(), false);
+    ASSERT_TRUE(p.solve(kTimeLimit));
+    const og::PathGeometric &path = p.ss.getSolutionPath();
+    ASSERT_GE(path.getStateCount(), 2u);
+    const ob::State *start = p.ss.getProblemDefinition()->getStartState(0);
+    const ob::State *goal = p.ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    EXPECT_TRUE(p.space->equalStates(path.getState(0), goal));
+    EXPECT_TRUE(p.space->equalStates(path.getState(path.getStateCount() - 1), start));
+}
+
 // configure() refuses the planners the survey found invalid, naming the planner and the reason,
 // and leaves the setup as it was; it accepts the valid ones.
 TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
@@ -406,7 +528,18 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         {std::make_shared<og::LazyLBTRRT>(si), "LazyLBTRRT"},
         {std::make_shared<og::SPARStwo>(si), "SPARStwo"},
         {lazyStar, "RRTstar"}};
-    for (const auto &r : refused)
+    std::vector<std::pair<ob::PlannerPtr, std::string>> refusedAll = refused;
+    for (const PlannerCase &pc : newerPlanners(kRefusedNewer))
+    {
+        refusedAll.emplace_back(pc.make(si), pc.name);
+        // OMPL 2.0.2's AORRTC dies in its destructor when it was never set up
+        if (pc.name == "AORRTC")
+        {
+            refusedAll.back().first->setProblemDefinition(ss.getProblemDefinition());
+            refusedAll.back().first->setup();
+        }
+    }
+    for (const auto &r : refusedAll)
     {
         try
         {
@@ -421,11 +554,13 @@ TEST(DirectionAudit, ConfigureRefusesInvalidPlanners)
         }
         EXPECT_FALSE(ss.getPlanner()) << r.second << ": the setup must be left as it was";
     }
-    for (const ob::PlannerPtr &ok :
-         {ob::PlannerPtr(std::make_shared<og::RRTstar>(si)), ob::PlannerPtr(std::make_shared<og::RRTConnect>(si)),
-          ob::PlannerPtr(std::make_shared<og::PRMstar>(si)), ob::PlannerPtr(std::make_shared<og::TRRT>(si)),
-          ob::PlannerPtr(std::make_shared<og::BiTRRT>(si)), ob::PlannerPtr(std::make_shared<og::FMT>(si)),
-          ob::PlannerPtr(std::make_shared<og::BFMT>(si)), ob::PlannerPtr(std::make_shared<og::SST>(si))})
+    std::vector<ob::PlannerPtr> accepted{
+        std::make_shared<og::RRTstar>(si), std::make_shared<og::RRTConnect>(si), std::make_shared<og::PRMstar>(si),
+        std::make_shared<og::TRRT>(si),    std::make_shared<og::BiTRRT>(si),     std::make_shared<og::FMT>(si),
+        std::make_shared<og::BFMT>(si),    std::make_shared<og::SST>(si)};
+    for (const PlannerCase &pc : newerPlanners(kAcceptedNewer))
+        accepted.push_back(pc.make(si));
+    for (const ob::PlannerPtr &ok : accepted)
     {
         EXPECT_EQ(csc3d::ompl::invalidPlannerReason(*ok), nullptr) << ok->getName();
         EXPECT_NO_THROW(csc3d::ompl::configure(ss, ok)) << ok->getName();
@@ -462,6 +597,10 @@ TEST(DirectionAudit, DISABLED_Survey)
         plannerCase<og::KPIECE1>("KPIECE1"), plannerCase<og::BKPIECE1>("BKPIECE1"),
         plannerCase<og::LBKPIECE1>("LBKPIECE1"), plannerCase<og::STRIDE>("STRIDE"), plannerCase<og::PDST>("PDST"),
         sstCase()};
+    // AORRTC is left out: it dies in this space (DirectionAudit.AORRTCDiesWhenItFindsNoNeighbour).
+    for (const PlannerCase &pc : newerPlanners())
+        if (pc.name != "AORRTC")
+            planners.push_back(pc);
     // CSC3D_SURVEY=name1,name2 restricts the survey to those planners.
     const char *only = std::getenv("CSC3D_SURVEY");
     for (const auto &pc : planners)

@@ -41,7 +41,12 @@ namespace csc3d
             never checked in the direction flown; SPARStwo adds roadmap edges that are never
             checked (pieces of checked motions, from PathSimplifier::shortcutPath); RRT* with
             setDelayCC(false) reuses a reverse motion's validity; LBTRRT and LazyLBTRRT abort on an
-            assertion of their lower-bound graph, which assumes a symmetric metric. */
+            assertion of their lower-bound graph, which assumes a symmetric metric. Where the OMPL
+            in use has them: EIT* and EIRM* (OMPL 1.7) and BLIT* (2.0) check an edge by states
+            interpolated along it, never by the motion validator, and take it as valid both ways;
+            AORRTC (2.0) dies after its neighbour search, which assumes a symmetric distance,
+            finds no neighbour; ATRRT (2.0) returns its path from the goal to the start; TRRT*
+            (2.0) with setDelayCC(false) is refused as RRT* is. */
         const char *invalidPlannerReason(const ::ompl::base::Planner &planner);
 
         /** \brief Gives \e planner the exact NearestNeighborsCSC in place of OMPL's approximate
