@@ -501,7 +501,13 @@ TEST(DirectionAudit, ATRRTReturnsItsPathFromTheGoalToTheStart)
     if (planners.empty())
         GTEST_SKIP() << "OMPL " << csc3d::ompl::compat::omplVersionString() << " has no ATRRT";
     Problem p(planners.front(), false);
-    ASSERT_TRUE(p.solve(kTimeLimit));
+    // ATRRT plans until the time limit whatever the objective says: 1 s at a time, continuing its
+    // graph, until it has a path (at most 30 s), so that the outcome does not depend on the
+    // machine's speed or load
+    bool solved = false;
+    for (int second = 0; second < 30 && !solved; ++second)
+        solved = p.solve(1.0);
+    ASSERT_TRUE(solved) << "ATRRT found no exact solution in 30 s";
     const og::PathGeometric &path = p.ss.getSolutionPath();
     ASSERT_GE(path.getStateCount(), 2u);
     const ob::State *start = p.ss.getProblemDefinition()->getStartState(0);
