@@ -10,7 +10,10 @@ find_package(ompl REQUIRED)
 find_package(Boost REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/csc3dOMPLTarget.cmake)
 csc3d_ompl_link_target(CSC3D_OMPL_LINK GLOBAL)
-message(STATUS "csc3d::ompl: OMPL ${OMPL_VERSION} (linked as ${CSC3D_OMPL_LINK})")
+# ompl_VERSION and ompl_DIR are set by find_package itself (from omplConfigVersion.cmake), for
+# every OMPL release; the OMPL_* variables of omplConfig.cmake differ between releases and are
+# read only in cmake/csc3dOMPLTarget.cmake.
+message(STATUS "csc3d::ompl: OMPL ${ompl_VERSION} from ${ompl_DIR} (linked as ${CSC3D_OMPL_LINK})")
 
 csc3d_add_library(NAME ompl
   SOURCES
@@ -22,3 +25,6 @@ csc3d_add_library(NAME ompl
     CSCPathLengthObjective.cpp
     Setup.cpp
   PUBLIC_LINKS csc3d::core ${CSC3D_OMPL_LINK})
+# The release CMake found, for the test that the headers compiled in are that release's
+# (tests/ompl/CMakeLists.txt).
+set_target_properties(csc3d_ompl PROPERTIES CSC3D_OMPL_VERSION "${ompl_VERSION}")
