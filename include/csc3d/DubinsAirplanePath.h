@@ -127,8 +127,11 @@ namespace csc3d
         /** \brief The curvature 1 / (radius of curvature): 1 / radius for a transition,
             cos^2(gamma) / R for a helix, 0 for a straight piece. */
         double curvature() const;
-        /** \brief A helix piece as the core's Helix (climb = tan(startPitch)), the form the
-            world's exact check takes; meaningful only when kind == DubinsPieceKind::Helix. */
+        /** \brief A helix piece as the core's Helix (makeHelix() with climb = tan(startPitch)),
+            the form the world's exact check takes; meaningful only when kind ==
+            DubinsPieceKind::Helix.
+            \throws std::invalid_argument as makeHelix() for a piece no solved path has (a
+            radius that is not positive, a negative turn, a non-finite field). */
         Helix helix() const;
         /** \brief A transition as the circular arc in the vertical plane of the heading that it
             is; meaningful only when kind == DubinsPieceKind::Transition. */

@@ -122,17 +122,8 @@ namespace csc3d
 
     Helix DubinsAirplanePiece::helix() const
     {
-        Helix h;
-        const Eigen::Vector3d t(std::cos(heading), std::sin(heading), 0.0);
-        // The axis is to the left of the heading for a left turn (sense +1): radial points from
-        // it to the start.
-        h.radial = -static_cast<double>(sense) * Eigen::Vector3d(-t.y(), t.x(), 0.0);
-        h.startTangent = t;
-        h.radius = radius;
-        h.centre = start - radius * h.radial;
-        h.angle = turn;
-        h.climb = std::tan(startPitch);
-        return h;
+        return makeHelix(start, Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.0), sense > 0, radius, turn,
+                         std::tan(startPitch));
     }
 
     CircularArc DubinsAirplanePiece::transitionArc() const

@@ -181,7 +181,6 @@ namespace csc3d
 
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const FlyablePath &path, const FlyabilityOptions &options)
     {
-        return path.family == PathFamily::DubinsAirplane ? checkFlyability(vehicle, path.dubinsAirplane, options)
-                                                         : checkFlyability(vehicle, path.csc, options);
+        return checkSampled(vehicle, path, options);
     }
 }  // namespace csc3d
