@@ -207,6 +207,16 @@ namespace csc3d
             interval may be shorter); nothing for a spacing that is not positive and finite. */
         std::vector<PathPoint> samplesAtSpacing(double spacing) const;
     };
+
+    /** \brief The arc length of the first point of \e path outside the box [lo, hi]
+        (strictly), or +infinity when the whole path is inside (or it is not ok()). Exact: the
+        transitions are circular arcs (firstArcExit()), the helices firstBoxExit(Helix), the
+        straight pieces linear. */
+    double firstBoxExit(const DubinsAirplanePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+
+    /** \brief The largest |flight-path angle| over every point of \e path, radians (each piece
+        changes its pitch monotonically, so the largest of its end pitches); 0 unless ok(). */
+    double maxAbsPitch(const DubinsAirplanePath &path);
 }  // namespace csc3d
 
 #endif

@@ -62,6 +62,12 @@ namespace csc3d
         CircularArc horizontalArc() const;
     };
 
+    /** \brief The length along \e helix of its first point outside the box [lo, hi]
+        (strictly), or +infinity when it stays inside. Exact: the horizontal coordinates repeat
+        every turn, so their first exit lies on the first turn (firstArcExit() of
+        horizontalArc()), and the height is linear in the length. */
+    double firstBoxExit(const Helix &helix, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+
     /** \brief The helix that starts at \e position flying horizontally along \e heading (a
         horizontal unit vector or any nonzero horizontal vector, normalised) and climbs at
         \e climb (tan of the flight-path angle), turning left (\e left true) or right with

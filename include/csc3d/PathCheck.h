@@ -50,7 +50,8 @@ namespace csc3d
         bool valid{true};
         /** \brief Arc length of the first invalid point (infinity when valid). */
         double firstInvalidLength{std::numeric_limits<double>::infinity()};
-        /** \brief Piece holding that point: 0 first arc, 1 straight, 2 second arc; -1 when valid. */
+        /** \brief Piece holding that point: for a CSC path 0 first arc, 1 straight, 2 second
+            arc; for a Dubins-airplane path the index of its piece; -1 when valid. */
         int piece{-1};
         /** \brief What the path hits first (HitKind::None when valid). */
         HitKind hit{HitKind::None};

@@ -42,6 +42,13 @@ namespace csc3d
         the path it holds. */
     struct FlyablePath
     {
+        /** \brief An unsolved CSC path. */
+        FlyablePath() = default;
+        /** \brief The CSC path \e path (implicit: a CSC path is a path of its family). */
+        FlyablePath(const CSCPath &path) : family(PathFamily::CSC), csc(path) {}
+        /** \brief The Dubins-airplane path \e path (implicit, likewise). */
+        FlyablePath(const DubinsAirplanePath &path) : family(PathFamily::DubinsAirplane), dubinsAirplane(path) {}
+
         /** \brief The family of the path held: PathFamily::CSC or PathFamily::DubinsAirplane. */
         PathFamily family{PathFamily::CSC};
         /** \brief The path when family == PathFamily::CSC. */
@@ -56,6 +63,15 @@ namespace csc3d
         /** \brief Position and unit tangent at arc length \e s (clamped to [0, length()]). */
         PathPoint sample(double s) const;
     };
+
+    /** \brief The arc length of the first point of \e path outside the box [lo, hi]
+        (strictly), or +infinity when the whole path is inside: firstBoxExit() of the path held
+        (csc3d/ArcGeometry.h, csc3d/DubinsAirplanePath.h). Exact. */
+    double firstBoxExit(const FlyablePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+
+    /** \brief The largest |flight-path angle| over every point of \e path, radians: maxAbsPitch()
+        of the path held (exact). */
+    double maxAbsPitch(const FlyablePath &path);
 
     /** \brief Options of solveFlyable(). */
     struct FlyableOptions

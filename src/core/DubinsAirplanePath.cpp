@@ -1,5 +1,6 @@
 #include "csc3d/DubinsAirplanePath.h"
 
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -219,5 +220,42 @@ namespace csc3d
         if (L - static_cast<double>(n) * spacing > 1e-12 * std::max(1.0, L) || out.size() < 2)
             out.push_back(sample(L));
         return out;
+    }
+
+    double firstBoxExit(const DubinsAirplanePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        const double inf = std::numeric_limits<double>::infinity();
+        if (!path.ok())
+            return inf;
+        double begin = 0.0;
+        for (const DubinsAirplanePiece &p : path.pieces)
+        {
+            double e = inf;
+            switch (p.kind)
+            {
+                case DubinsPieceKind::Transition:
+                    e = firstArcExit(p.transitionArc(), lo, hi);
+                    break;
+                case DubinsPieceKind::Helix:
+                    e = firstBoxExit(p.helix(), lo, hi);
+                    break;
+                case DubinsPieceKind::Straight:
+                    e = firstSegmentExit(p.start, p.at(0.0).tangent, p.length, lo, hi);
+                    break;
+            }
+            if (e < inf)
+                return begin + std::min(e, p.length);
+            begin += p.length;
+        }
+        return inf;
+    }
+
+    double maxAbsPitch(const DubinsAirplanePath &path)
+    {
+        double m = 0.0;
+        if (path.ok())
+            for (const DubinsAirplanePiece &p : path.pieces)
+                m = std::max({m, std::fabs(p.startPitch), std::fabs(p.endPitch)});
+        return m;
     }
 }  // namespace csc3d

@@ -1,9 +1,11 @@
 #include "csc3d/Helix.h"
 
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -46,6 +48,23 @@ namespace csc3d
         // Below 2 pi, as a CircularArc's angle is: the sliver left out ends at the start point.
         a.angle = std::min(angle, std::nextafter(2.0 * pi, 0.0));
         return a;
+    }
+
+    double firstBoxExit(const Helix &helix, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        const double inf = std::numeric_limits<double>::infinity();
+        const double stretch = std::sqrt(1.0 + helix.climb * helix.climb);  // length per horizontal metre
+        // the height: the start point, then linear in the length
+        const Eigen::Vector3d loZ(-inf, -inf, lo.z()), hiZ(inf, inf, hi.z());
+        const double sinGamma = helix.climb / stretch;
+        double first = firstSegmentExit(helix.centre + helix.radius * helix.radial, Eigen::Vector3d(0.0, 0.0, sinGamma),
+                                        helix.length(), loZ, hiZ);
+        // the horizontal coordinates, on the first turn (the arc keeps the start height)
+        const Eigen::Vector3d loXY(lo.x(), lo.y(), -inf), hiXY(hi.x(), hi.y(), inf);
+        const double h = firstArcExit(helix.horizontalArc(), loXY, hiXY);
+        if (h < inf)
+            first = std::min(first, h * stretch);
+        return first;
     }
 
     Helix makeHelix(const Eigen::Vector3d &position, const Eigen::Vector3d &heading, bool left, double radius,

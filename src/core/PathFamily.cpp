@@ -36,6 +36,17 @@ namespace csc3d
         return family == PathFamily::DubinsAirplane ? dubinsAirplane.sample(s) : csc.sample(s);
     }
 
+    double firstBoxExit(const FlyablePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        return path.family == PathFamily::DubinsAirplane ? firstBoxExit(path.dubinsAirplane, lo, hi)
+                                                         : firstBoxExit(path.csc, lo, hi);
+    }
+
+    double maxAbsPitch(const FlyablePath &path)
+    {
+        return path.family == PathFamily::DubinsAirplane ? maxAbsPitch(path.dubinsAirplane) : maxAbsPitch(path.csc);
+    }
+
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                              const Configuration &goal, PathFamily family, const FlyableOptions &options)
     {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <optional>
 
 namespace ob = ompl::base;
 
@@ -87,18 +88,22 @@ namespace csc3d
                 return false;
             }
 
-            const CSCPath &path = c.path;
+            const FlyablePath &path = c.path;
             const double L = path.length();
             double bad = space_->firstBoundsExit(path);
             if (!wantFirstBad && std::isfinite(bad))
                 return false;
 
+            // the checker's exact check of the whole path, where it has one for its family
+            std::optional<PathCheckResult> exact;
             if (const auto *checker = dynamic_cast<const CSCPathValidityChecker *>(svc.get()))
+                exact = path.family == PathFamily::DubinsAirplane ? checker->checkPath(path.dubinsAirplane)
+                                                                   : std::optional<PathCheckResult>(checker->checkPath(path.csc));
+            if (exact)
             {
-                const PathCheckResult r = checker->checkPath(path);
-                if (!r.valid)
+                if (!exact->valid)
                 {
-                    double at = r.firstInvalidLength;
+                    double at = exact->firstInvalidLength;
                     if (!(at >= 0.0))
                         at = 0.0;  // also NaN
                     bad = std::min(bad, std::min(at, L));
@@ -162,7 +167,7 @@ namespace csc3d
             return true;
         }
 
-        void CSCMotionValidator::findLastValid(const ob::State *s1, const CSCPath &path, double firstBad,
+        void CSCMotionValidator::findLastValid(const ob::State *s1, const FlyablePath &path, double firstBad,
                                                std::pair<ob::State *, double> &lastValid) const
         {
             const double L = path.length();

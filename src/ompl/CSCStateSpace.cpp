@@ -2,6 +2,7 @@
 
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/ArcGeometry.h"
+#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Units.h"
 #include "PairCache.h"
 
@@ -153,6 +154,9 @@ namespace csc3d
         {
             if (!(maxPitch > 0.0 && maxPitch <= halfPi))
                 throw ::ompl::Exception("CSCStateSpace::setMaxPitch: the bound must be in (0, pi/2] radians");
+            if (family_ != PathFamily::CSC && !(maxPitch < halfPi))
+                throw ::ompl::Exception(std::string("CSCStateSpace::setMaxPitch: the ") + pathFamilyName(family_) +
+                                        " family needs a bound below pi/2 radians");
             maxPitch_ = maxPitch;
             ob::RealVectorBounds b(1);
             b.setLow(-maxPitch);
@@ -169,6 +173,9 @@ namespace csc3d
 
         void CSCStateSpace::setRadiusModel(const RadiusModel &model)
         {
+            if (family_ != PathFamily::CSC && model.kind() != RadiusModel::Kind::PlaneDependent)
+                throw ::ompl::Exception(std::string("CSCStateSpace::setRadiusModel: the ") + pathFamilyName(family_) +
+                                        " family needs a plane-dependent radius model (its vehicle)");
             solver_ = std::make_unique<CSCSolver>(model, solver_->options());
             invalidateCache();
         }
@@ -179,7 +186,30 @@ namespace csc3d
             invalidateCache();
         }
 
+        void CSCStateSpace::setPathFamily(PathFamily family)
+        {
+            if (family != PathFamily::CSC)
+            {
+                if (radiusModel().kind() != RadiusModel::Kind::PlaneDependent)
+                    throw ::ompl::Exception(std::string("CSCStateSpace::setPathFamily: the ") + pathFamilyName(family) +
+                                            " family needs a plane-dependent radius model (its vehicle)");
+                if (!(maxPitch_ < halfPi))
+                    throw ::ompl::Exception(std::string("CSCStateSpace::setPathFamily: the ") + pathFamilyName(family) +
+                                            " family needs a pitch bound below pi/2 radians");
+            }
+            family_ = family;
+            invalidateCache();
+        }
+
         // ---------------------------------------------------------------- paths
+
+        DubinsAirplanePath CSCStateSpace::solveAirplane(const Configuration &a, const Configuration &b) const
+        {
+            const RadiusModel &model = radiusModel();
+            DubinsAirplaneOptions o;
+            o.maxPitch = maxPitch_;
+            return solveDubinsAirplane(model.vehicle().withRadiiScaled(model.scale()), a, b, o);
+        }
 
         double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)
         {
@@ -208,20 +238,40 @@ namespace csc3d
             try
             {
                 const Configuration ca(pa, va), cb(pb, vb);
+                const double callerBound = bound;
+                double airplaneLength = std::numeric_limits<double>::infinity();
+                if (family_ != PathFamily::CSC)
+                {
+                    DubinsAirplanePath airplane = solveAirplane(ca, cb);
+                    if (airplane.ok() && std::isfinite(airplane.length()))
+                    {
+                        c.kind = CSCConnection::Kind::Path;
+                        c.path = std::move(airplane);
+                        airplaneLength = c.path.length();
+                        bound = std::min(bound, airplaneLength);  // what a CSC path must beat
+                    }
+                    if (family_ == PathFamily::DubinsAirplane)
+                        return c;
+                }
                 // a single arc, where one joins the pair, bounds what a CSC path must beat
                 CSCPath arc;
                 const bool haveArc = singleArcPath(solver_->radiusModel(), ca, cb, arc) && accepts(arc);
                 const CSCPath p = solver_->solveShortest(ca, cb, [this](const CSCPath &q) { return accepts(q); },
                                                          haveArc ? std::min(arc.length(), bound) : bound);
+                // Beyond the caller's bound when no CSC path (or arc) beats it and no
+                // Dubins-airplane path does (a Dubins-airplane path that beats it is the answer,
+                // or a CSC path shorter than it, which the cutoff above finds).
                 if (beyondBound != nullptr)
-                    *beyondBound = !p.ok() && (!haveArc || !(arc.length() < bound)) &&
+                    *beyondBound = !(airplaneLength < callerBound) && !p.ok() &&
+                                   (!haveArc || !(arc.length() < bound)) &&
                                    (p.status == CSCStatus::BeyondBound || p.status == CSCStatus::Refused);
-                if (p.ok() && std::isfinite(p.length()))
+                // the CSC path on a tie with the Dubins-airplane path (solveFlyable()'s rule)
+                if (p.ok() && std::isfinite(p.length()) && p.length() <= airplaneLength)
                 {
                     c.kind = CSCConnection::Kind::Path;
                     c.path = p;
                 }
-                else if (haveArc)
+                else if (haveArc && arc.length() <= airplaneLength)
                 {
                     c.kind = CSCConnection::Kind::Path;
                     c.path = arc;
@@ -245,7 +295,9 @@ namespace csc3d
         double CSCStateSpace::distanceLowerBound(const Configuration &from, const Configuration &to) const
         {
             // identical states (distance 0) have d = 0 and parallel directions: the bound is 0
-            return std::min(solver_->lengthLowerBound(from, to), noPathDistance());
+            const double bound = family_ == PathFamily::CSC ? solver_->lengthLowerBound(from, to)
+                                                             : (to.position - from.position).norm();
+            return std::min(bound, noPathDistance());
         }
 
         CSCConnection CSCStateSpace::connect(const ob::State *from, const ob::State *to) const
@@ -270,7 +322,7 @@ namespace csc3d
             return c;
         }
 
-        double CSCStateSpace::firstBoundsExit(const CSCPath &path) const
+        double CSCStateSpace::firstBoundsExit(const FlyablePath &path) const
         {
             const ob::RealVectorBounds &b = getBounds();
             const Eigen::Vector3d lo(b.low[0], b.low[1], b.low[2]), hi(b.high[0], b.high[1], b.high[2]);
@@ -289,7 +341,7 @@ namespace csc3d
             getSubspace(1)->enforceBounds(s->components[1]);
         }
 
-        void CSCStateSpace::setStateFromPath(ob::State *state, const CSCPath &path, double s) const
+        void CSCStateSpace::setStateFromPath(ob::State *state, const FlyablePath &path, double s) const
         {
             const PathPoint p = path.sample(s);
             setState(state, p.position, p.tangent);
@@ -384,7 +436,14 @@ namespace csc3d
                 const double d = b.high[i] - b.low[i];
                 d2 += d * d;
             }
-            return std::sqrt(d2) + (4.0 + 4.0 * pi) * radiusModel().maxRadius();
+            const double D = std::sqrt(d2), R = radiusModel().maxRadius();
+            const double csc = D + (4.0 + 4.0 * pi) * R;
+            if (family_ == PathFamily::CSC)
+                return csc;
+            // the Dubins-airplane paths (see the header)
+            const double airplane =
+                (D + (4.0 + 6.0 * pi) * R) / std::cos(maxPitch_) + D / std::sin(maxPitch_) + 2.0 * pi * R;
+            return std::max(csc, airplane);
         }
 
         ob::StateSamplerPtr CSCStateSpace::allocDefaultStateSampler() const
@@ -420,6 +479,7 @@ namespace csc3d
                 << radiusModel().maxRadius() << " m" << std::endl
                 << "  position bounds: [" << b.low[0] << ", " << b.high[0] << "] x [" << b.low[1] << ", "
                 << b.high[1] << "] x [" << b.low[2] << ", " << b.high[2] << "] m" << std::endl
+                << "  path family: " << pathFamilyName(family_) << std::endl
                 << "  |pitch| <= " << radToDeg(maxPitch_) << " deg"
                 << (pitchLimited_ ? ", also along every path" : ", at states only") << std::endl
                 << "  maximum extent " << getMaximumExtent() << " m, no-path distance " << noPathDistance() << " m"

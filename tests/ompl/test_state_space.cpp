@@ -215,7 +215,7 @@ TEST(CSCStateSpace, TailsAndPrefixesAreConsistent)
         for (double f : {0.05, 0.2, 0.4, 0.6, 0.8, 0.95})
         {
             space->interpolate(a, b, f, m.get());
-            const auto piece = static_cast<std::size_t>(c.path.pieceAt(f * L));
+            const auto piece = static_cast<std::size_t>(c.path.csc.pieceAt(f * L));
             ++count[piece];
             if (!(space->distance(m.get(), b) <= (1.0 - f) * L + 1e-6))
                 ++worseTail[piece];
@@ -452,7 +452,7 @@ TEST(CSCStateSpace, MaxAbsSinPitchAndBoundsExitAreExact)
         const CSCConnection c = space->connect(s.states[i], s.states[i + 1]);
         if (c.kind != CSCConnection::Kind::Path)
             continue;
-        const csc3d::CSCPath &p = c.path;
+        const csc3d::CSCPath &p = c.path.csc;
         EXPECT_NEAR(CSCStateSpace::maxAbsSinPitch(p), sampledMaxAbsSinPitch(p), 1e-5);
         // Bounds: the exact first exit against a dense walk.
         const double L = p.length();
@@ -501,7 +501,7 @@ TEST(CSCStateSpace, PitchLimitedPathsStayWithinTheBound)
         if (c.kind != CSCConnection::Kind::Path)
             continue;
         ++paths;
-        EXPECT_LE(sampledMaxAbsSinPitch(c.path), limit + 1e-9);
+        EXPECT_LE(sampledMaxAbsSinPitch(c.path.csc), limit + 1e-9);
     }
     EXPECT_GT(paths, 100);
 }

@@ -2,6 +2,7 @@
 #define CSC3D_OMPL_CSC_MOTION_VALIDATOR_H
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/MotionValidator.h>
@@ -29,14 +30,15 @@ namespace csc3d
             Both
         };
 
-        /** \brief Checks a motion along the actual CSC path of a CSCStateSpace, not along the chord.
+        /** \brief Checks a motion along the actual path of a CSCStateSpace (of its path family), not
+            along the chord.
 
             checkMotion(s1, s2) is true when the space connects s1 to s2 (CSCStateSpace::connect:
             false for a pair with no path), every point of the path lies within the position
             bounds (checked exactly), and the path is valid for the space information's state
             validity checker:
             - when that checker is a CSCPathValidityChecker, by its checkPath() on the whole
-              path (exact);
+              path (exact; for a Dubins-airplane path, when the checker overrides that overload);
             - otherwise by checking states sampled along the path at arc-length spacing at most
               getLongestValidSegmentLength() of the space (the longest valid segment fraction
               times the maximum extent), divided by the valid segment count factor, and s2.
@@ -89,7 +91,7 @@ namespace csc3d
             /** \brief Checks one direction; fills *firstBad (arc length) when invalid and asked. */
             bool checkDirected(const ::ompl::base::State *s1, const ::ompl::base::State *s2, bool wantFirstBad,
                                double *firstBad, CSCConnection *connection) const;
-            void findLastValid(const ::ompl::base::State *s1, const CSCPath &path, double firstBad,
+            void findLastValid(const ::ompl::base::State *s1, const FlyablePath &path, double firstBad,
                                std::pair<::ompl::base::State *, double> &lastValid) const;
             /** \brief Counts one motion in OMPL's valid_ / invalid_, which are plain integers:
                 under a lock, since planners in threads may share one validator. */

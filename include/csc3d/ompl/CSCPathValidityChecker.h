@@ -2,16 +2,19 @@
 #define CSC3D_OMPL_CSC_PATH_VALIDITY_CHECKER_H
 
 #include "csc3d/CSCPath.h"
+#include "csc3d/DubinsAirplanePath.h"
 #include "csc3d/PathCheck.h"
 
 #include <ompl/base/StateValidityChecker.h>
+
+#include <optional>
 
 namespace csc3d
 {
     namespace ompl
     {
         /** \brief A state validity checker that can also check a whole CSC path exactly (every
-            point, not samples). CSCMotionValidator uses checkPath() when the space information's
+            point, not samples), and a Dubins-airplane path where it overrides that overload. CSCMotionValidator uses checkPath() when the space information's
             validity checker is one of these, and falls back to sampling states otherwise. */
         class CSCPathValidityChecker : public ::ompl::base::StateValidityChecker
         {
@@ -29,6 +32,15 @@ namespace csc3d
 
             /** \brief Checks every point of \e path (which must be ok()). */
             virtual PathCheckResult checkPath(const CSCPath &path) const = 0;
+            /** \brief Checks every point of the Dubins-airplane path \e path (which must be
+                ok()), when this checker can: empty by default, and CSCMotionValidator then
+                checks states sampled along the path instead. PathCheckResult::piece is the
+                index of the path's piece. */
+            virtual std::optional<PathCheckResult> checkPath(const DubinsAirplanePath &path) const
+            {
+                (void)path;
+                return std::nullopt;
+            }
         };
     }  // namespace ompl
 }  // namespace csc3d

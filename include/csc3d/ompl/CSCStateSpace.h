@@ -5,6 +5,7 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/ompl/CSCPositionProjection.h"
 #include "csc3d/ompl/CSCStateSampler.h"
@@ -36,17 +37,19 @@ namespace csc3d
             {
                 /** \brief The two states are the same configuration: a motion of length 0. */
                 Identical,
-                /** \brief An ok CSC path joins them (the \e path member). */
+                /** \brief An ok path of the space's family joins them (the \e path member). */
                 Path,
-                /** \brief No CSC variant is ok (or, with pitch-limited paths, none stays within
-                    the flight-path angle bound): there is no motion between them. */
+                /** \brief The space's family has no path between them (no CSC variant is ok or,
+                    with pitch-limited paths, none stays within the flight-path angle bound; no
+                    Dubins-airplane path within the bound): there is no motion between them. */
                 NoPath
             };
 
             /** \brief Which case this is. */
             Kind kind{Kind::NoPath};
-            /** \brief The path; meaningful only when kind == Kind::Path. */
-            CSCPath path;
+            /** \brief The path (a CSC or a Dubins-airplane path, FlyablePath::family says
+                which); meaningful only when kind == Kind::Path. */
+            FlyablePath path;
 
             /** \brief True unless kind == Kind::NoPath. */
             bool connected() const { return kind != Kind::NoPath; }
@@ -120,7 +123,22 @@ namespace csc3d
             the position box (the arcs bulge); CSCMotionValidator rejects such motions.
 
             A default projection onto (x, y, z) is registered, so projection-based planners
-            (KPIECE1, ProjEST, SBL, ...) run. */
+            (KPIECE1, ProjEST, SBL, ...) run.
+
+            <b>Path families</b> (setPathFamily(), docs/dubins-airplane.md): the paths above are
+            those of PathFamily::CSC, the default. With PathFamily::DubinsAirplane the path
+            between two states is the Dubins-airplane path of the radius model's vehicle
+            (solveDubinsAirplane(): helices at rh, a continuous flight-path angle, within
+            [-maxPitch, maxPitch] at every point whatever setPitchLimitedPaths() says); with
+            PathFamily::ShortestFlyable it is the shorter of the CSC path and that path. Both
+            need a plane-dependent radius model (the vehicle; its scale k widens every radius
+            of the Dubins-airplane path too, Vehicle::withRadiiScaled()) and a pitch bound below
+            pi/2. Everything else above holds for every family: distance, interpolation,
+            no-path pairs, caching, bounds, CSCMotionValidator (exact for Dubins-airplane paths
+            when the validity checker overrides CSCPathValidityChecker's overload for them, as
+            FCLValidityChecker does) and NearestNeighborsCSC (with the weaker lower bound of
+            distanceLowerBound()). The sub-path property holds for the Dubins-airplane paths as
+            well, as far as the construction finds the rest of a path (tests/ompl). */
         class CSCStateSpace : public ::ompl::base::CompoundStateSpace
         {
         public:
@@ -222,7 +240,8 @@ namespace csc3d
             /** \brief Sets the bound on |flight-path angle| to \e maxPitch radians, in (0, pi/2].
                 It bounds the states (sampling, satisfiesBounds, enforceBounds) and, when
                 pitch-limited paths are on, every point of a path.
-                \throws ompl::Exception if maxPitch is outside (0, pi/2]. */
+                \throws ompl::Exception if maxPitch is outside (0, pi/2], or is pi/2 when the family
+                is not PathFamily::CSC. */
             void setMaxPitch(double maxPitch);
             /** \brief The bound on |flight-path angle| in radians. */
             double getMaxPitch() const { return maxPitch_; }
@@ -234,7 +253,9 @@ namespace csc3d
             /** \brief Whether paths are pitch-limited. */
             bool getPitchLimitedPaths() const { return pitchLimited_; }
 
-            /** \brief Replaces the radius model (and so the solver). */
+            /** \brief Replaces the radius model (and so the solver).
+                \throws ompl::Exception when the family is not PathFamily::CSC and \e model is not
+                plane-dependent. */
             void setRadiusModel(const RadiusModel &model);
             /** \brief The radius model. */
             const RadiusModel &radiusModel() const { return solver_->radiusModel(); }
@@ -242,6 +263,14 @@ namespace csc3d
             void setSolverOptions(const SolverOptions &options);
             /** \brief The solver used for every pair. */
             const CSCSolver &solver() const { return *solver_; }
+
+            /** \brief Sets the family of the paths between states (PathFamily::CSC, the default;
+                see the class comment).
+                \throws ompl::Exception for another family when the radius model is not
+                plane-dependent or the pitch bound is pi/2. */
+            void setPathFamily(PathFamily family);
+            /** \brief The family of the paths between states. */
+            PathFamily getPathFamily() const { return family_; }
 
             /** @} */
 
@@ -259,8 +288,10 @@ namespace csc3d
 
             /** \brief A lower bound on distance(from, to), in closed form and about a hundred
                 times cheaper than distance() on a pair it has not solved: the core's
-                CSCSolver::lengthLowerBound(), capped at noPathDistance(); 0 for a state with a
-                non-finite value. What NearestNeighborsCSC orders and prunes its candidates by. */
+                CSCSolver::lengthLowerBound() for PathFamily::CSC, the distance between the
+                positions for the other families (the CSC bound rests on the CSC's shape),
+                capped at noPathDistance(); 0 for a state with a non-finite value. What
+                NearestNeighborsCSC orders and prunes its candidates by. */
             double distanceLowerBound(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
             /** \brief The same bound between two configurations. */
             double distanceLowerBound(const Configuration &from, const Configuration &to) const;
@@ -271,13 +302,13 @@ namespace csc3d
                 csc3d::maxAbsSinPitch (csc3d/ArcGeometry.h). */
             static double maxAbsSinPitch(const CSCPath &path);
 
-            /** \brief The arc length of the first point of \e path that lies outside the
-                position bounds by more than kBoundsTolerance, or infinity when the whole path is
-                inside: csc3d::firstBoxExit (csc3d/ArcGeometry.h). */
-            double firstBoundsExit(const CSCPath &path) const;
+            /** \brief The arc length of the first point of \e path (of either family) that lies
+                outside the position bounds by more than kBoundsTolerance, or infinity when the
+                whole path is inside: csc3d::firstBoxExit (csc3d/PathFamily.h), exact. */
+            double firstBoundsExit(const FlyablePath &path) const;
 
             /** \brief Writes the point of \e path at arc length \e s into \e state. */
-            void setStateFromPath(::ompl::base::State *state, const CSCPath &path, double s) const;
+            void setStateFromPath(::ompl::base::State *state, const FlyablePath &path, double s) const;
 
             /** \brief Writes position and direction into \e state (heading wrapped into [-pi, pi)). */
             void setState(::ompl::base::State *state, const Eigen::Vector3d &position,
@@ -315,9 +346,14 @@ namespace csc3d
             unsigned int validSegmentCount(const ::ompl::base::State *state1,
                                            const ::ompl::base::State *state2) const override;
 
-            /** \brief An upper bound on the length of any ok CSC path between two states within the
-                bounds: the diagonal D of the position box plus (4 + 4 pi) times the largest radius
-                (|S| <= D + 2 r1 + 2 r2 and each arc is at most 2 pi r). */
+            /** \brief An upper bound on the length of any ok path between two states within the
+                bounds. For CSC paths, the diagonal D of the position box plus (4 + 4 pi) times
+                the largest radius R (|S| <= D + 2 r1 + 2 r2 and each arc is at most 2 pi r).
+                With the other families, at least (D + (4 + 6 pi) R) / cos(maxPitch) +
+                D / sin(maxPitch) + 2 pi R: a Dubins-airplane path climbs at most at maxPitch
+                along a horizontal Dubins path of at most D + (4 + 6 pi) R (an intermediate
+                turn included) or, with helix turns, over a height of at most D at maxPitch,
+                and its two transitions are at most pi R each. */
             double getMaximumExtent() const override;
 
             /** \brief Sampler: positions uniform in the bounds, directions uniform over the part of
@@ -360,7 +396,12 @@ namespace csc3d
                                     double bound = std::numeric_limits<double>::infinity(),
                                     bool *beyondBound = nullptr) const;
 
+            /** The Dubins-airplane path from \e a to \e b (the radius model's vehicle, widened by
+                its scale; the pitch bound). */
+            DubinsAirplanePath solveAirplane(const Configuration &a, const Configuration &b) const;
+
             std::unique_ptr<CSCSolver> solver_;
+            PathFamily family_{PathFamily::CSC};
             double maxPitch_{defaultMaxPitch};
             bool pitchLimited_{true};
             std::uint64_t cacheKey_{0};

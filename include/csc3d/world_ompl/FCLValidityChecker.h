@@ -29,7 +29,7 @@ namespace csc3d
             A state is valid when it satisfies the state space's bounds and World::isStateValid()
             holds for its position; clearance() is World::clearance() (exact, signed, analytic
             distance to the nearest obstacle, the floor or a face of the bounds); checkPath() is
-            the exact World::checkPath(). Thread-safe, as the world's queries are. */
+            the exact World::checkPath(), for CSC and Dubins-airplane paths. Thread-safe, as the world's queries are. */
         class FCLValidityChecker : public CSCPathValidityChecker
         {
         public:
@@ -86,6 +86,12 @@ namespace csc3d
 
             /** \brief Exact check of every point of \e path (World::checkPath()). */
             PathCheckResult checkPath(const CSCPath &path) const override { return world_->checkPath(path); }
+            /** \brief Exact check of every point of the Dubins-airplane path \e path
+                (World::checkPath()). */
+            std::optional<PathCheckResult> checkPath(const DubinsAirplanePath &path) const override
+            {
+                return world_->checkPath(path);
+            }
 
         private:
             void init()
