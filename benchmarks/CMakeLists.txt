@@ -12,9 +12,11 @@
 #                                                                    (csc3d::ompl, csc3d::world)
 #   bench_ompl_planners   stock planners in the variable- and fixed-radius spaces, OMPL .log files
 #                                                                    (csc3d::ompl, csc3d::world)
+#   bench_families        the path families on demo 07's level pairs against OMPL's OwenStateSpace
+#                         (OMPL 1.7 and later): lengths, flyability, time per pair  (csc3d::core)
 #
-# The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver and bench_world build
-# whenever OMPL is installed, even while the plugin does not.
+# The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver, bench_families and
+# bench_world build whenever OMPL is installed, even while the plugin does not.
 find_package(benchmark REQUIRED)
 find_package(ompl QUIET)
 if(NOT ompl_FOUND)
@@ -34,6 +36,11 @@ endfunction()
 
 # --- the solver beside OMPL's DubinsStateSpace ---------------------------------------------
 csc3d_benchmark(bench_solver csc3d::core)
+
+# --- the path families beside OMPL's OwenStateSpace, on demo 07's pairs ----------------------
+# The pair set and the table are demos/FamilyComparison.h, which demo_07_shortest_flyable prints too.
+csc3d_benchmark(bench_families csc3d::core)
+target_include_directories(bench_families PRIVATE ${PROJECT_SOURCE_DIR}/demos)
 
 # --- the exact path check and its scaling ----------------------------------------------------
 if(TARGET csc3d_world)
