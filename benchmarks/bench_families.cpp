@@ -36,6 +36,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -142,8 +143,8 @@ namespace
         paths from the level start to the level goal: the first and last tangents are the level
         configurations' directions, as for every csc3d row. \e curveFlyable counts the paths
         that pass with the curve's own tangent at the ends too (the pitch jump at the ends left
-        out). */
-    fam::FamilyRow owenRow(int &curveFlyable)
+        out); \e violations counts the first violation of each path with the level ends, by kind. */
+    fam::FamilyRow owenRow(int &curveFlyable, std::map<csc3d::FlyabilityViolation, int> &violations)
     {
         const OwenPairs p;
         const csc3d::FlyabilityOptions check = fam::flyabilityOptions();
@@ -178,7 +179,9 @@ namespace
             points.front().tangent = pairs[i].start.direction;
             points.back().tangent = pairs[i].goal.direction;
             ++row.checked;
-            row.flyable += csc3d::checkFlyabilityUniform(vehicle(), points, fam::kSpacing, length, check).flyable();
+            const csc3d::FlyabilityReport r = csc3d::checkFlyabilityUniform(vehicle(), points, fam::kSpacing, length, check);
+            row.flyable += r.flyable();
+            ++violations[r.violation];
         }
         p.space().freeState(st);
         return row;
@@ -213,8 +216,9 @@ namespace
         std::vector<fam::FamilyRow> rows = fam::solveFamilies(vehicle(), pairSet(), &airplane);
         std::vector<std::string> timeRows(std::begin(kFamilyRows), std::end(kFamilyRows));
         int reference = -1, owenCurve = 0;
+        std::map<csc3d::FlyabilityViolation, int> owenViolations;
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
-        rows.push_back(owenRow(owenCurve));
+        rows.push_back(owenRow(owenCurve, owenViolations));
         timeRows.push_back(kOwenRow);
         reference = static_cast<int>(rows.size()) - 1;
 #endif
@@ -245,6 +249,10 @@ namespace
                     "the yaw and the uniform climb; flyable counts the path from the level start to the level goal "
                     "(the pitch jumps at the ends); the curve alone, ends at its own climb angle: %.1f %% of %d\n",
                     owenFound ? 100.0 * owenCurve / owenFound : 0.0, owenFound);
+        std::printf("OwenStateSpace, the first violation of its paths with the level ends:");
+        for (const auto &v : owenViolations)
+            std::printf(" %s %d;", csc3d::flyabilityViolationName(v.first), v.second);
+        std::printf("\n");
 #else
         std::printf("no Owen rows: OMPL %s has no OwenStateSpace (1.7 and later, CSC3D_OMPL_HAS_AIRPLANE_SPACES)\n",
                     csc3d::ompl::compat::omplVersionString());
