@@ -215,9 +215,10 @@ namespace
         int airplane = 0;
         std::vector<fam::FamilyRow> rows = fam::solveFamilies(vehicle(), pairSet(), &airplane);
         std::vector<std::string> timeRows(std::begin(kFamilyRows), std::end(kFamilyRows));
-        int reference = -1, owenCurve = 0;
-        std::map<csc3d::FlyabilityViolation, int> owenViolations;
+        int reference = -1;
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
+        int owenCurve = 0;
+        std::map<csc3d::FlyabilityViolation, int> owenViolations;
         rows.push_back(owenRow(owenCurve, owenViolations));
         timeRows.push_back(kOwenRow);
         reference = static_cast<int>(rows.size()) - 1;
