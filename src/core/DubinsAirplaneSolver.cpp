@@ -738,7 +738,16 @@ namespace csc3d
         for (DubinsWord w : kWords)
         {
             auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
-            for (double gamma : roots(f, -gmax, gmax, pb.scan, 1e-7 * scale))
+            std::vector<double> gammas = roots(f, -gmax, gmax, pb.scan, 1e-7 * scale);
+            // The pitches of the ends, where a transition vanishes, are tried as roots
+            // themselves: there f may have an isolated root that no scan brackets. The rest of a
+            // path from a point of its turns is such a pair: at its own gamma the horizontal
+            // path is the rest of the turn, and at any other gamma the ends move and the turn
+            // wraps round a whole turn.
+            for (double gamma : {pb.g1, pb.g2})
+                if (std::abs(f(gamma)) <= 1e-7 * scale)
+                    gammas.push_back(gamma);
+            for (double gamma : gammas)
             {
                 Plan plan;
                 plan.gamma = gamma;
