@@ -14,6 +14,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -750,4 +751,105 @@ TEST(DubinsAirplane, MedianLengthsAgainstCSC)
                     "%d\n",
                     level ? "level" : "random", csB.size(), median(daB), median(csB), median(ratioB), daShorterB);
     }
+}
+
+// The path from a point of a path to its goal is the rest of the path, and the path from its
+// start to a point the part before it, on every piece. On a turn that pair has an isolated root
+// at the path's own flight-path angle, the pitch of that end, which the solver tries as a root.
+TEST(DubinsAirplane, TheRestOfAPathIsItsTail)
+{
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(20141215));
+    int count = 0, worseTail = 0, worsePrefix = 0;
+    for (int i = 0; i < 120; ++i)
+    {
+        const auto [a, b] = boxPair(rng, i % 2 == 0, kGmax);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_TRUE(p.ok()) << "pair " << i;
+        const double L = p.length();
+        for (double t : {0.03, 0.25, 0.5, 0.75, 0.97})
+        {
+            const PathPoint m = p.sample(t * L);
+            const Configuration c(m.position, m.tangent);
+            const DubinsAirplanePath tail = solveDubinsAirplane(v, c, b), prefix = solveDubinsAirplane(v, a, c);
+            ++count;
+            worseTail += tail.ok() && tail.length() <= (1.0 - t) * L + 1e-6 * L ? 0 : 1;
+            worsePrefix += prefix.ok() && prefix.length() <= t * L + 1e-6 * L ? 0 : 1;
+        }
+    }
+    EXPECT_LE(worseTail, count / 200) << worseTail << " of " << count;
+    EXPECT_LE(worsePrefix, count / 200) << worsePrefix << " of " << count;
+}
+
+// firstBoxExit() of a helix (several turns, climbing and descending) and of whole paths against
+// a dense walk of their points.
+TEST(DubinsAirplane, BoxExitsOfHelicesAndPathsAreExact)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(20141216));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const Eigen::Vector3d lo(-100.0, -80.0, -50.0), hi(120.0, 90.0, 60.0);
+    auto denseExit = [&](const std::function<PathPoint(double)> &at, double L) {
+        const int n = 40000;
+        for (int k = 0; k <= n; ++k)
+        {
+            const Eigen::Vector3d q = at(L * k / n).position;
+            if ((q.array() < lo.array() - 1e-9).any() || (q.array() > hi.array() + 1e-9).any())
+                return L * k / n;
+        }
+        return std::numeric_limits<double>::infinity();
+    };
+    int exits = 0, inside = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        const Eigen::Vector3d start(-50.0 + 100.0 * u(rng), -40.0 + 80.0 * u(rng), -20.0 + 40.0 * u(rng));
+        const double chi = 2.0 * pi * u(rng);
+        const Helix h = makeHelix(start, Eigen::Vector3d(std::cos(chi), std::sin(chi), 0.0), u(rng) < 0.5,
+                                  10.0 + 60.0 * u(rng), 8.0 * pi * u(rng), -0.6 + 1.2 * u(rng));
+        const double L = h.length();
+        const double dense = denseExit([&](double s) { return h.at(s); }, L);
+        const double exact = firstBoxExit(h, lo, hi);
+        if (std::isfinite(dense))
+        {
+            ++exits;
+            ASSERT_TRUE(std::isfinite(exact)) << "helix " << i;
+            EXPECT_LE(exact, dense + 1e-9);
+            EXPECT_GT(exact, dense - 2.0 * L / 40000) << "helix " << i;
+        }
+        else
+        {
+            ++inside;
+            EXPECT_FALSE(exact < L - 2.0 * L / 40000) << "helix " << i;
+        }
+    }
+    EXPECT_GT(exits, 30);
+    EXPECT_GT(inside, 10);
+
+    // whole paths: a box a path starting inside it mostly leaves
+    const Vehicle v;
+    int pathExits = 0;
+    for (int i = 0; i < 60; ++i)
+    {
+        const auto [a, b] = boxPair(rng, i % 2 == 0, kGmax);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_TRUE(p.ok());
+        const Eigen::Vector3d plo = a.position.array() - 150.0, phi = a.position.array() + 150.0;
+        const int n = 40000;
+        const double L = p.length();
+        double dense = std::numeric_limits<double>::infinity();
+        for (int k = 0; k <= n && !std::isfinite(dense); ++k)
+        {
+            const Eigen::Vector3d q = p.sample(L * k / n).position;
+            if ((q.array() < plo.array()).any() || (q.array() > phi.array()).any())
+                dense = L * k / n;
+        }
+        const double exact = firstBoxExit(p, plo, phi);
+        if (std::isfinite(dense))
+        {
+            ++pathExits;
+            ASSERT_TRUE(std::isfinite(exact));
+            EXPECT_LE(exact, dense + 1e-9);
+            EXPECT_GT(exact, dense - 2.0 * L / n);
+        }
+    }
+    EXPECT_GT(pathExits, 20);
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 
 using namespace csc3d;
@@ -117,4 +118,25 @@ TEST(Configuration, NormalisesAndRefusesBadDirections)
     {
         EXPECT_EQ(std::string(e.what()), "direction is zero");
     }
+}
+
+// withRadiiScaled(k) is the vehicle of RadiusModel::planeDependent(vehicle, k): every r(psi) k
+// times, the load factor kept.
+TEST(Vehicle, WithRadiiScaledScalesEveryRadius)
+{
+    const csc3d::Vehicle v(17.0, 1.4);
+    for (double k : {0.5, 1.0, 1.7, 3.0})
+    {
+        const csc3d::Vehicle w = v.withRadiiScaled(k);
+        const csc3d::RadiusModel m = csc3d::RadiusModel::planeDependent(v, k >= 1.0 ? k : 1.0);
+        EXPECT_DOUBLE_EQ(w.loadFactor(), v.loadFactor());
+        for (double sigma : {0.0, 0.3, 0.7, 1.0})
+        {
+            EXPECT_NEAR(w.turnRadiusFromSinPsi(sigma), k * v.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
+            if (k >= 1.0)
+                EXPECT_NEAR(m.radius(0, sigma, nullptr), w.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
+        }
+    }
+    EXPECT_THROW(v.withRadiiScaled(0.0), std::invalid_argument);
+    EXPECT_THROW(v.withRadiiScaled(std::nan("")), std::invalid_argument);
 }
