@@ -96,6 +96,15 @@ namespace csc3d
     std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
                                                std::size_t n);
 
+    /** \brief The arc lengths at which a path of length \e length is sampled every \e spacing
+        metres: 0, spacing, 2 spacing, ... while below length - 1e-9 max(1, length), then
+        length itself (so the last interval may be shorter, never shorter than that tolerance);
+        just 0 for a length of 0. Empty when spacing is not positive and finite, length is not
+        finite and >= 0, or there would be more than \e maxPoints points. What every sampler at
+        a spacing uses (DubinsAirplanePath::samplesAtSpacing, checkFlyability(), the Python
+        samples(spacing)). */
+    std::vector<double> arcLengthsAtSpacing(double length, double spacing, std::size_t maxPoints);
+
     /** \brief A circular arc in 3D: starts at centre + radius * radial with tangent
         \e startTangent and turns through \e angle about the axis radial x startTangent. */
     struct CircularArc

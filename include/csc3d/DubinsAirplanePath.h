@@ -203,9 +203,12 @@ namespace csc3d
         /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1
             gives the start, n == 0 nothing). */
         std::vector<PathPoint> samples(std::size_t n) const;
-        /** \brief Points at s = 0, spacing, 2 spacing, ... and s = L last (so the last
-            interval may be shorter); nothing for a spacing that is not positive and finite. */
+        /** \brief The points at arcLengthsAtSpacing(L, spacing, kMaxSamples): s = 0, spacing,
+            2 spacing, ... and s = L last (so the last interval may be shorter); nothing for a
+            spacing that is not positive and finite or more than kMaxSamples points. */
         std::vector<PathPoint> samplesAtSpacing(double spacing) const;
+        /** \brief The most points samplesAtSpacing() gives. */
+        static constexpr std::size_t kMaxSamples = 100000000;
     };
 
     /** \brief The arc length of the first point of \e path outside the box [lo, hi]

@@ -51,12 +51,12 @@ namespace csc3d::python
             const double L = path.length();
             if (std::isfinite(L))
             {
-                const double n = std::ceil(L / spacing);
-                if (n > 1e7)
+                constexpr std::size_t maxPoints = 10000000;
+                const std::vector<double> s = arcLengthsAtSpacing(L, spacing, maxPoints);
+                if (s.empty())
                     throw std::invalid_argument("samples: more than 10,000,000 points");
-                for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i)
-                    pts.push_back(path.sample(static_cast<double>(i) * spacing));
-                pts.push_back(path.sample(L));
+                for (double si : s)
+                    pts.push_back(path.sample(si));
             }
             return pointsArray(pts);
         }

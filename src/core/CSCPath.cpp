@@ -117,6 +117,24 @@ namespace csc3d
         return out;
     }
 
+    std::vector<double> arcLengthsAtSpacing(double length, double spacing, std::size_t maxPoints)
+    {
+        std::vector<double> s;
+        if (!(spacing > 0.0) || !std::isfinite(spacing) || !(length >= 0.0) || !std::isfinite(length))
+            return s;
+        const double last = length - 1e-9 * std::max(1.0, length);  // points below this, then length
+        const double steps = std::ceil(std::max(0.0, last) / spacing);
+        if (!(steps + 2.0 <= static_cast<double>(maxPoints)))
+            return s;
+        s.reserve(static_cast<std::size_t>(steps) + 2);
+        s.push_back(0.0);
+        for (std::size_t i = 1; static_cast<double>(i) * spacing < last; ++i)
+            s.push_back(static_cast<double>(i) * spacing);
+        if (length > 0.0)
+            s.push_back(length);
+        return s;
+    }
+
     std::vector<PathPoint> CSCPath::samples(std::size_t n) const
     {
         return evenlySpacedSamples([this](double s) { return sample(s); }, pieceBoundaries()[3], n);

@@ -207,18 +207,10 @@ namespace csc3d
     std::vector<PathPoint> DubinsAirplanePath::samplesAtSpacing(double spacing) const
     {
         std::vector<PathPoint> out;
-        if (!(spacing > 0.0) || !std::isfinite(spacing))
-            return out;
-        const double L = pieceBoundaries().back();
-        const double steps = std::floor(L / spacing);
-        if (steps > 1e8)
-            return out;
-        const std::size_t n = static_cast<std::size_t>(steps);
-        out.reserve(n + 2);
-        for (std::size_t i = 0; i <= n; ++i)
-            out.push_back(sample(static_cast<double>(i) * spacing));
-        if (L - static_cast<double>(n) * spacing > 1e-12 * std::max(1.0, L) || out.size() < 2)
-            out.push_back(sample(L));
+        const std::vector<double> s = arcLengthsAtSpacing(pieceBoundaries().back(), spacing, kMaxSamples);
+        out.reserve(s.size());
+        for (double si : s)
+            out.push_back(sample(si));
         return out;
     }
 

@@ -125,29 +125,17 @@ namespace csc3d
                                      double length, const FlyabilityOptions &options)
     {
         FlyabilityReport r;
-        const double h = options.spacing;
-        if (!sampler || !(h > 0.0) || !std::isfinite(h) || !(length >= 0.0) || !std::isfinite(length) ||
-            length / h > 1e8)
+        const std::vector<double> s =
+            sampler ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
+        if (s.empty())
         {
             r.violation = FlyabilityViolation::BadInput;
             return r;
         }
-        std::vector<double> s;
         std::vector<PathPoint> pts;
-        const std::size_t n = static_cast<std::size_t>(std::floor(length / h));
-        s.reserve(n + 2);
-        pts.reserve(n + 2);
-        for (std::size_t i = 0; i <= n; ++i)
-        {
-            const double si = static_cast<double>(i) * h;
-            s.push_back(si);
+        pts.reserve(s.size());
+        for (double si : s)
             pts.push_back(sampler(si));
-        }
-        if (length - s.back() > 1e-9 * std::max(1.0, length))
-        {
-            s.push_back(length);
-            pts.push_back(sampler(length));
-        }
         return checkFlyability(vehicle, s, pts, options);
     }
 

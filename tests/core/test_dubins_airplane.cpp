@@ -673,7 +673,8 @@ TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
         EXPECT_NEAR(q.tangent.norm(), 1.0, 1e-12);
     const auto spaced = p.samplesAtSpacing(7.0);
     ASSERT_GE(spaced.size(), 2u);
-    EXPECT_EQ(spaced.size(), static_cast<std::size_t>(std::floor(L / 7.0)) + 1 + (std::fmod(L, 7.0) > 1e-9 ? 1 : 0));
+    EXPECT_EQ(spaced.size(), csc3d::arcLengthsAtSpacing(L, 7.0, 1000).size());
+    EXPECT_EQ(spaced.size(), static_cast<std::size_t>(std::ceil(L / 7.0)) + 1);
     EXPECT_TRUE(spaced.back().position.isApprox(p.sample(L).position));
     EXPECT_TRUE(p.samplesAtSpacing(0.0).empty());
     EXPECT_TRUE(p.samplesAtSpacing(std::nan("")).empty());

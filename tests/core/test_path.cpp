@@ -71,3 +71,31 @@ TEST(Path, TangentPointsAndCentres)
         EXPECT_NEAR((P2 - p.tangentPoint2()).norm(), 0.0, 1e-9);
     }
 }
+
+// arcLengthsAtSpacing(): the one place a path is sampled at a spacing. Its edge cases: a length
+// of 0, a length that is a multiple of the spacing up to rounding (no interval shorter than the
+// tolerance), the bound on the points, bad input.
+TEST(ArcLengthsAtSpacing, EdgeCasesAreOne)
+{
+    using csc3d::arcLengthsAtSpacing;
+    EXPECT_EQ(arcLengthsAtSpacing(0.0, 1.0, 10), std::vector<double>({0.0}));
+    EXPECT_EQ(arcLengthsAtSpacing(3.0, 1.0, 10), std::vector<double>({0.0, 1.0, 2.0, 3.0}));
+    EXPECT_EQ(arcLengthsAtSpacing(2.5, 1.0, 10), std::vector<double>({0.0, 1.0, 2.0, 2.5}));
+    for (double eps : {1e-13, -1e-13, 1e-11, -1e-11})
+    {
+        const std::vector<double> s = arcLengthsAtSpacing(30.0 + eps, 10.0, 10);
+        ASSERT_EQ(s.size(), 4u) << eps;
+        EXPECT_EQ(s.back(), 30.0 + eps);
+        for (std::size_t i = 1; i < s.size(); ++i)
+            EXPECT_GT(s[i] - s[i - 1], 1e-9) << eps;
+    }
+    const std::vector<double> tiny = arcLengthsAtSpacing(1e-12, 1.0, 10);
+    EXPECT_EQ(tiny, std::vector<double>({0.0, 1e-12}));
+    EXPECT_EQ(arcLengthsAtSpacing(100.0, 1.0, 102).size(), 101u);
+    EXPECT_TRUE(arcLengthsAtSpacing(100.0, 1.0, 100).empty());
+    EXPECT_TRUE(arcLengthsAtSpacing(1.0, 0.0, 10).empty());
+    EXPECT_TRUE(arcLengthsAtSpacing(1.0, -1.0, 10).empty());
+    EXPECT_TRUE(arcLengthsAtSpacing(std::nan(""), 1.0, 10).empty());
+    EXPECT_TRUE(arcLengthsAtSpacing(1.0, std::numeric_limits<double>::infinity(), 10).empty());
+    EXPECT_TRUE(arcLengthsAtSpacing(-1.0, 1.0, 10).empty());
+}
