@@ -20,6 +20,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace csc3d_bench
@@ -111,6 +112,50 @@ namespace csc3d_bench
         }
         return out;
     }
+
+    /** Pairs of states of an OMPL space, held and freed with it: states 2 i and 2 i + 1 are the
+        pair i (from, to). What every distance benchmark walks through, for csc3d's space and
+        for OMPL's own (a Space with allocState() and freeState()). Movable, not copyable. */
+    template <class Space>
+    class StatePairs
+    {
+    public:
+        /** \e space and \e states, allocated from it, in pairs; frees them on destruction. */
+        StatePairs(std::shared_ptr<Space> space, std::vector<ompl::base::State *> states)
+          : space_(std::move(space)), states_(std::move(states))
+        {
+        }
+        /** \e poses as states of \e space (statesOf()), for csc3d's space. */
+        StatePairs(std::shared_ptr<Space> space, const std::vector<Pose> &poses)
+          : StatePairs(space, statesOf(*space, poses))
+        {
+        }
+        ~StatePairs()
+        {
+            for (ompl::base::State *s : states_)
+                space_->freeState(s);
+        }
+        StatePairs(StatePairs &&other) noexcept
+          : space_(std::move(other.space_)), states_(std::exchange(other.states_, {}))
+        {
+        }
+        StatePairs &operator=(StatePairs &&) = delete;
+        StatePairs(const StatePairs &) = delete;
+        StatePairs &operator=(const StatePairs &) = delete;
+
+        /** The space. */
+        const Space &space() const { return *space_; }
+        /** Number of pairs. */
+        std::size_t size() const { return states_.size() / 2; }
+        /** The first state of pair \e i. */
+        const ompl::base::State *from(std::size_t i) const { return states_[2 * i]; }
+        /** The second state of pair \e i. */
+        const ompl::base::State *to(std::size_t i) const { return states_[2 * i + 1]; }
+
+    private:
+        std::shared_ptr<Space> space_;
+        std::vector<ompl::base::State *> states_;
+    };
 }  // namespace csc3d_bench
 
 #endif

@@ -22,6 +22,7 @@
 // older than 1.7) the table has no ratio column and says so.
 #include "BenchCommon.h"
 #include "BenchDubins.h"
+#include "BenchProblems.h"
 #include "FamilyComparison.h"
 
 #include "csc3d/ompl/Compat.h"
@@ -39,6 +40,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -85,49 +87,33 @@ namespace
 
     /** The pairs as states of OwenStateSpace(rh, kMaxPitch) (one radius, rh, in every plane;
         no pitch in the state: the pairs are level). */
-    class OwenPairs
+    csc3d_bench::StatePairs<ob::OwenStateSpace> owenPairs()
     {
-    public:
-        OwenPairs() : space_(std::make_shared<ob::OwenStateSpace>(vehicle().rh(), fam::kMaxPitch))
-        {
-            ob::RealVectorBounds b(3);
-            b.setLow(0.0);
-            b.setHigh(0, fam::kBoxXY);
-            b.setHigh(1, fam::kBoxXY);
-            b.setHigh(2, fam::kBoxZ);
-            space_->setBounds(b);
-            space_->setup();
-            for (const fam::LevelPair &p : pairSet())
-                for (const csc3d::Configuration *c : {&p.start, &p.goal})
-                {
-                    ob::State *st = space_->allocState();
-                    auto *s = st->as<ob::OwenStateSpace::StateType>();
-                    for (unsigned j = 0; j < 3; ++j)
-                        (*s)[j] = c->position[j];
-                    s->yaw() = std::atan2(c->direction.y(), c->direction.x());
-                    states_.push_back(st);
-                }
-        }
-        ~OwenPairs()
-        {
-            for (ob::State *st : states_)
-                space_->freeState(st);
-        }
-        OwenPairs(const OwenPairs &) = delete;
-        OwenPairs &operator=(const OwenPairs &) = delete;
-        const ob::OwenStateSpace &space() const { return *space_; }
-        std::size_t size() const { return states_.size() / 2; }
-        const ob::State *from(std::size_t i) const { return states_[2 * i]; }
-        const ob::State *to(std::size_t i) const { return states_[2 * i + 1]; }
-
-    private:
-        std::shared_ptr<ob::OwenStateSpace> space_;
-        std::vector<ob::State *> states_;
-    };
+        auto space = std::make_shared<ob::OwenStateSpace>(vehicle().rh(), fam::kMaxPitch);
+        ob::RealVectorBounds b(3);
+        b.setLow(0.0);
+        b.setHigh(0, fam::kBoxXY);
+        b.setHigh(1, fam::kBoxXY);
+        b.setHigh(2, fam::kBoxZ);
+        space->setBounds(b);
+        space->setup();
+        std::vector<ob::State *> states;
+        for (const fam::LevelPair &p : pairSet())
+            for (const csc3d::Configuration *c : {&p.start, &p.goal})
+            {
+                ob::State *st = space->allocState();
+                auto *s = st->as<ob::OwenStateSpace::StateType>();
+                for (unsigned j = 0; j < 3; ++j)
+                    (*s)[j] = c->position[j];
+                s->yaw() = std::atan2(c->direction.y(), c->direction.x());
+                states.push_back(st);
+            }
+        return csc3d_bench::StatePairs<ob::OwenStateSpace>(space, std::move(states));
+    }
 
     void BM_OMPL_Owen_Distance_Level(benchmark::State &state)
     {
-        const OwenPairs p;
+        const auto p = owenPairs();
         std::size_t i = 0;
         for (auto _ : state)
         {
@@ -146,7 +132,7 @@ namespace
         out); \e violations counts the first violation of each path with the level ends, by kind. */
     fam::FamilyRow owenRow(int &curveFlyable, std::map<csc3d::FlyabilityViolation, int> &violations)
     {
-        const OwenPairs p;
+        const auto p = owenPairs();
         const csc3d::FlyabilityOptions check = fam::flyabilityOptions();
         const std::vector<fam::LevelPair> &pairs = pairSet();
         fam::FamilyRow row{"OwenStateSpace (OMPL)", {}, 0, 0, "(flyable: sampled through interpolate())"};

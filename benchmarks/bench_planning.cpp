@@ -114,33 +114,12 @@ namespace
         return out;
     }
 
-    /** States of \e space for the pairs of posesInBox (consecutive states form a pair). */
-    class BoxPairs
-    {
-    public:
-        BoxPairs(std::shared_ptr<CSCStateSpace> space, double minSep, double maxSep) : space_(std::move(space))
-        {
-            states_ = statesOf(*space_, uniformPairs(23, kPairs, minSep, maxSep));
-        }
-        ~BoxPairs()
-        {
-            for (ob::State *s : states_)
-                space_->freeState(s);
-        }
-        BoxPairs(const BoxPairs &) = delete;
-        BoxPairs &operator=(const BoxPairs &) = delete;
-        const CSCStateSpace &space() const { return *space_; }
-        const ob::State *from(std::size_t i) const { return states_[2 * i]; }
-        const ob::State *to(std::size_t i) const { return states_[2 * i + 1]; }
-
-    private:
-        std::shared_ptr<CSCStateSpace> space_;
-        std::vector<ob::State *> states_;
-    };
+    /** The pairs of BM_Distance_Box and its bands in \e space. */
+    using BoxPairs = StatePairs<CSCStateSpace>;
 
     void distanceCold(benchmark::State &state, double minSep, double maxSep)
     {
-        const BoxPairs p(boxSpace(variable()), minSep, maxSep);
+        const BoxPairs p(boxSpace(variable()), uniformPairs(23, kPairs, minSep, maxSep));
         std::size_t i = 0, connected = 0;
         for (auto _ : state)
         {
@@ -176,52 +155,37 @@ namespace
         OwenStateSpace has no pitch (its paths start and end level): the poses' pitch is left
         out there. */
     template <class Space>
-    class AirplanePairs
+    StatePairs<Space> airplanePairs()
     {
-    public:
-        AirplanePairs() : space_(std::make_shared<Space>(vehicle().rh(), CSCStateSpace::defaultMaxPitch))
+        auto space = std::make_shared<Space>(vehicle().rh(), CSCStateSpace::defaultMaxPitch);
+        ob::RealVectorBounds b(3);
+        for (int i = 0; i < 3; ++i)
         {
-            ob::RealVectorBounds b(3);
-            for (int i = 0; i < 3; ++i)
-            {
-                b.setLow(i, kBoxLow[i]);
-                b.setHigh(i, kBoxHigh[i]);
-            }
-            space_->setBounds(b);
-            space_->setup();
-            for (const Pose &q : uniformPairs(23, kPairs, 0.0, 1e9))
-            {
-                ob::State *st = space_->allocState();
-                auto *s = st->as<typename Space::StateType>();
-                (*s)[0] = q.x;
-                (*s)[1] = q.y;
-                (*s)[2] = q.z;
-                s->yaw() = q.heading;
-                if constexpr (!std::is_same<Space, ob::OwenStateSpace>::value)
-                    s->pitch() = q.pitch;
-                states_.push_back(st);
-            }
+            b.setLow(i, kBoxLow[i]);
+            b.setHigh(i, kBoxHigh[i]);
         }
-        ~AirplanePairs()
+        space->setBounds(b);
+        space->setup();
+        std::vector<ob::State *> states;
+        for (const Pose &q : uniformPairs(23, kPairs, 0.0, 1e9))
         {
-            for (ob::State *st : states_)
-                space_->freeState(st);
+            ob::State *st = space->allocState();
+            auto *s = st->as<typename Space::StateType>();
+            (*s)[0] = q.x;
+            (*s)[1] = q.y;
+            (*s)[2] = q.z;
+            s->yaw() = q.heading;
+            if constexpr (!std::is_same<Space, ob::OwenStateSpace>::value)
+                s->pitch() = q.pitch;
+            states.push_back(st);
         }
-        AirplanePairs(const AirplanePairs &) = delete;
-        AirplanePairs &operator=(const AirplanePairs &) = delete;
-        const Space &space() const { return *space_; }
-        const ob::State *from(std::size_t i) const { return states_[2 * i]; }
-        const ob::State *to(std::size_t i) const { return states_[2 * i + 1]; }
-
-    private:
-        std::shared_ptr<Space> space_;
-        std::vector<ob::State *> states_;
-    };
+        return StatePairs<Space>(space, std::move(states));
+    }
 
     template <class Space>
     void airplaneDistance(benchmark::State &state)
     {
-        const AirplanePairs<Space> p;
+        const auto p = airplanePairs<Space>();
         std::size_t i = 0;
         for (auto _ : state)
         {
@@ -240,7 +204,7 @@ namespace
     template <class Space>
     void printAirplaneLengths(const char *name, const std::vector<double> &csc)
     {
-        const AirplanePairs<Space> p;
+        const auto p = airplanePairs<Space>();
         std::vector<double> ratios;
         std::size_t found = 0;
         for (std::size_t i = 0; i < static_cast<std::size_t>(kPairs); ++i)
@@ -266,7 +230,7 @@ namespace
         BM_Distance_Box, as ratios to the variable-radius CSC path's length on the same pair. */
     void printAirplaneLengths()
     {
-        const BoxPairs p(boxSpace(variable()), 0.0, 1e9);
+        const BoxPairs p(boxSpace(variable()), uniformPairs(23, kPairs, 0.0, 1e9));
         std::vector<double> csc;
         std::size_t found = 0;
         for (std::size_t i = 0; i < static_cast<std::size_t>(kPairs); ++i)

@@ -40,31 +40,30 @@ namespace
     class SpacePairs
     {
     public:
-        explicit SpacePairs(const csc3d::RadiusModel &model) : space_(std::make_shared<CSCStateSpace>(model))
+        explicit SpacePairs(const csc3d::RadiusModel &model)
+          : pairs_(boxed(model), poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0)),
+            out_(pairs_.space().allocState())
         {
-            space_->setBounds(Eigen::Vector3d::Constant(-4000.0), Eigen::Vector3d::Constant(4000.0));
-            space_->setup();
-            states_ = statesOf(*space_, poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
-            out_ = space_->allocState();
         }
-        ~SpacePairs()
-        {
-            for (ompl::base::State *st : states_)
-                space_->freeState(st);
-            space_->freeState(out_);
-        }
+        ~SpacePairs() { pairs_.space().freeState(out_); }
         SpacePairs(const SpacePairs &) = delete;
         SpacePairs &operator=(const SpacePairs &) = delete;
 
-        const CSCStateSpace &space() const { return *space_; }
-        const ompl::base::State *from(std::size_t i) const { return states_[2 * i]; }
-        const ompl::base::State *to(std::size_t i) const { return states_[2 * i + 1]; }
+        const CSCStateSpace &space() const { return pairs_.space(); }
+        const ompl::base::State *from(std::size_t i) const { return pairs_.from(i); }
+        const ompl::base::State *to(std::size_t i) const { return pairs_.to(i); }
         ompl::base::State *out() const { return out_; }
         double outX() const { return out_->as<CSCStateSpace::StateType>()->getX(); }
 
     private:
-        std::shared_ptr<CSCStateSpace> space_;
-        std::vector<ompl::base::State *> states_;
+        static std::shared_ptr<CSCStateSpace> boxed(const csc3d::RadiusModel &model)
+        {
+            auto space = std::make_shared<CSCStateSpace>(model);
+            space->setBounds(Eigen::Vector3d::Constant(-4000.0), Eigen::Vector3d::Constant(4000.0));
+            space->setup();
+            return space;
+        }
+        StatePairs<CSCStateSpace> pairs_;
         ompl::base::State *out_;
     };
 
