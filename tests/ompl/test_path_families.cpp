@@ -277,3 +277,33 @@ TEST(PathFamilies, TheRestOfADubinsAirplanePathIsItsTail)
         EXPECT_LE(worsePrefix, count / 100 + 1) << csc3d::pathFamilyName(f) << ": " << worsePrefix << " of " << count;
     }
 }
+
+// Bad states in every family: a non-finite value or a pitch beyond the bound has no path (the
+// finite no-path distance, interpolation to the target), never a NaN or a throw.
+TEST(PathFamilies, BadStatesHaveNoPathAndNoNaN)
+{
+    for (PathFamily f : csc3d::allPathFamilies)
+    {
+        auto space = familySpace(f);
+        ob::ScopedState<CSCStateSpace> a(space), b(space), out(space);
+        setState(a.get(), 100.0, 100.0, 100.0, 0.0, 0.0);
+        for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+        {
+            setState(b.get(), bad, 100.0, 100.0, 0.0, 0.0);
+            EXPECT_EQ(space->distance(a.get(), b.get()), space->noPathDistance()) << csc3d::pathFamilyName(f);
+            EXPECT_EQ(space->distance(b.get(), a.get()), space->noPathDistance()) << csc3d::pathFamilyName(f);
+            EXPECT_EQ(space->distanceLowerBound(a.get(), b.get()), 0.0);
+        }
+        // 80 degrees of pitch, beyond the 60 degree bound of the Dubins-airplane paths
+        setState(b.get(), 900.0, 500.0, 300.0, 30.0, 80.0);
+        const double d = space->distance(a.get(), b.get());
+        EXPECT_TRUE(std::isfinite(d)) << csc3d::pathFamilyName(f);
+        if (f == PathFamily::DubinsAirplane)
+            EXPECT_EQ(d, space->noPathDistance());
+        space->interpolate(a.get(), b.get(), 0.5, out.get());
+        EXPECT_TRUE(out->getPosition().allFinite() && std::isfinite(out->getHeading()) && std::isfinite(out->getPitch()))
+            << csc3d::pathFamilyName(f);
+        if (d == space->noPathDistance())
+            EXPECT_TRUE(space->equalStates(out.get(), b.get()));
+    }
+}
