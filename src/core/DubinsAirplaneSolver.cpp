@@ -185,6 +185,10 @@ namespace csc3d
             double chi1, g1, chi2, g2;
             double gmax, rh;
             int scan;
+            /** The horizontal unit vectors of the two headings, and the sines and cosines of the
+                two end pitches: what endsFor() needs for every gamma, computed once. */
+            Eigen::Vector3d h1{Eigen::Vector3d::UnitX()}, h2{Eigen::Vector3d::UnitX()};
+            double sinG1{0.0}, cosG1{1.0}, sinG2{0.0}, cosG2{1.0};
         };
 
         /** The end of the start transition (P) and the start of the goal transition (Q) for
@@ -194,11 +198,24 @@ namespace csc3d
             Eigen::Vector3d P, Q;
         };
 
+        /** What a transition from pitch \e from to \e to along the heading \e h moves the
+            position by: the end of transitionPiece() in closed form, from the sines and cosines of
+            its pitches (DubinsAirplanePiece::at() with s = length). */
+        Eigen::Vector3d transitionOffset(const Vehicle &v, const Eigen::Vector3d &h, double from, double sinFrom,
+                                         double cosFrom, double to, double sinTo, double cosTo)
+        {
+            if (to == from)
+                return Eigen::Vector3d::Zero();
+            const double r = (to >= from ? 1.0 : -1.0) * transitionRadius(v, from, to);
+            return r * (sinTo - sinFrom) * h + r * (cosFrom - cosTo) * Eigen::Vector3d::UnitZ();
+        }
+
         Ends endsFor(const Problem &pb, double gamma)
         {
+            const double sg = std::sin(gamma), cg = std::cos(gamma);
             Ends e;
-            e.P = transitionPiece(pb.vehicle, pb.p0, pb.chi1, pb.g1, gamma).end().position;
-            e.Q = pb.pf - transitionPiece(pb.vehicle, Eigen::Vector3d::Zero(), pb.chi2, gamma, pb.g2).end().position;
+            e.P = pb.p0 + transitionOffset(pb.vehicle, pb.h1, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
+            e.Q = pb.pf - transitionOffset(pb.vehicle, pb.h2, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
             return e;
         }
 
@@ -731,6 +748,12 @@ namespace csc3d
                    gmax,
                    vehicle.rh(),
                    std::clamp(options.scanPoints, 8, 100000)};
+        pb.h1 = Eigen::Vector3d(std::cos(pb.chi1), std::sin(pb.chi1), 0.0);
+        pb.h2 = Eigen::Vector3d(std::cos(pb.chi2), std::sin(pb.chi2), 0.0);
+        pb.sinG1 = std::sin(pb.g1);
+        pb.cosG1 = std::cos(pb.g1);
+        pb.sinG2 = std::sin(pb.g2);
+        pb.cosG2 = std::cos(pb.g2);
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;
