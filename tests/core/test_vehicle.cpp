@@ -134,7 +134,9 @@ TEST(Vehicle, WithRadiiScaledScalesEveryRadius)
         {
             EXPECT_NEAR(w.turnRadiusFromSinPsi(sigma), k * v.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
             if (k >= 1.0)
+            {
                 EXPECT_NEAR(m.radius(0, sigma, nullptr), w.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
+            }
         }
     }
     EXPECT_THROW(v.withRadiiScaled(0.0), std::invalid_argument);

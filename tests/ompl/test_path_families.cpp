@@ -101,9 +101,13 @@ TEST(PathFamilies, DistanceIsTheFamilysPathLength)
             csc3d::solveDubinsAirplane(vehicle, sa->configuration(), sb->configuration(), o);
         const double dc = csc->distance(a, b), da = airplane->distance(a, b), ds = shortest->distance(a, b);
         if (ref.ok())
+        {
             EXPECT_NEAR(da, ref.length(), 1e-9 * ref.length());
+        }
         else
+        {
             EXPECT_EQ(da, airplane->noPathDistance());
+        }
         EXPECT_NEAR(ds, std::min(dc, da), 1e-9 * ds) << "pair " << i;
         const CSCConnection c = shortest->connect(a, b);
         ASSERT_EQ(c.kind, CSCConnection::Kind::Path);
@@ -238,9 +242,13 @@ TEST(PathFamilies, LowerBoundAndBoundedDistanceHold)
             {
                 const double w = fresh->distanceWithin(a, b, bound);
                 if (d < bound)
+                {
                     EXPECT_NEAR(w, d, 1e-9 * d) << csc3d::pathFamilyName(f) << " pair " << i << " bound " << bound;
+                }
                 else
+                {
                     EXPECT_GE(w, bound * (1.0 - 1e-12)) << csc3d::pathFamilyName(f) << " pair " << i;
+                }
             }
         }
     }
@@ -299,11 +307,15 @@ TEST(PathFamilies, BadStatesHaveNoPathAndNoNaN)
         const double d = space->distance(a.get(), b.get());
         EXPECT_TRUE(std::isfinite(d)) << csc3d::pathFamilyName(f);
         if (f == PathFamily::DubinsAirplane)
+        {
             EXPECT_EQ(d, space->noPathDistance());
+        }
         space->interpolate(a.get(), b.get(), 0.5, out.get());
         EXPECT_TRUE(out->getPosition().allFinite() && std::isfinite(out->getHeading()) && std::isfinite(out->getPitch()))
             << csc3d::pathFamilyName(f);
         if (d == space->noPathDistance())
+        {
             EXPECT_TRUE(space->equalStates(out.get(), b.get()));
+        }
     }
 }

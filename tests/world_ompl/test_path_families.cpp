@@ -108,7 +108,9 @@ TEST(PathFamiliesAmongBuildings, DubinsAirplaneMotionsAreCheckedExactly)
             const double expected = std::min(r.first, exit);
             EXPECT_LE(at, expected + 1e-9) << "pair " << i;
             if (at < expected - 1.0)
+            {
                 EXPECT_LT(world->clearance(c.path.sample(at).position), 1e-6) << "pair " << i;
+            }
             else if (!r.valid)
                 ++both;
         }
@@ -196,7 +198,9 @@ TEST_P(FamilyPlanner, SolvesAndEveryEdgeIsAFlyableClearPath)
             continue;
         ASSERT_EQ(c.kind, CSCConnection::Kind::Path) << "edge " << i;
         if (pc.family != PathFamily::ShortestFlyable)
+        {
             EXPECT_EQ(c.path.family, pc.family) << "edge " << i;
+        }
         EXPECT_TRUE(world->checkPath(c.path).valid) << "edge " << i;
         const BruteResult r = brute(*world, c.path);
         EXPECT_TRUE(r.valid) << "edge " << i << " hits " << r.what << " at " << r.first << " m";
