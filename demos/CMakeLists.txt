@@ -19,6 +19,13 @@ if(TARGET csc3d_ompl)
   target_link_libraries(demo_02_ompl_variable_vs_fixed PRIVATE csc3d::ompl)
   set_target_properties(demo_02_ompl_variable_vs_fixed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+# demo_08_ompl_path_families: RRT* round two buildings in the CSC state space of each path family
+# (csc at rv, csc, dubins-airplane, shortest-flyable), every edge checked as flown.
+if(TARGET csc3d_world_ompl)
+  add_executable(demo_08_ompl_path_families 08_ompl_path_families.cpp)
+  target_link_libraries(demo_08_ompl_path_families PRIVATE csc3d::world_ompl)
+  set_target_properties(demo_08_ompl_path_families PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
 # --- end of the csc3d::ompl demo ----------------------------------------------------------------
 
 # --- csc3d::mission demos (waypoint missions, their reports by csc3d::report) --------------------
