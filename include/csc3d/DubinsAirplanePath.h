@@ -92,6 +92,9 @@ namespace csc3d
         Straight = 2
     };
 
+    /** \brief "transition", "helix" or "straight". */
+    const char *dubinsPieceKindName(DubinsPieceKind k);
+
     /** \brief One piece of a Dubins-airplane path. Every point of it is a closed-form
         function of these fields (at()). */
     struct DubinsAirplanePiece

@@ -14,6 +14,7 @@
 #include "csc3d/Vehicle.h"
 
 #include <array>
+#include <string>
 
 namespace csc3d
 {
@@ -37,6 +38,11 @@ namespace csc3d
 
     /** \brief "csc", "dubins-airplane", "shortest-flyable": the names the command line takes. */
     const char *pathFamilyName(PathFamily family);
+
+    /** \brief The family whose pathFamilyName() is \e name (the inverse of pathFamilyName()).
+        \throws std::invalid_argument for any other name, with a message that lists the valid
+        ones: "unknown path family 'x' (one of csc, dubins-airplane, shortest-flyable)". */
+    PathFamily pathFamilyFromName(const std::string &name);
 
     /** \brief A path of the CSC or the Dubins-airplane family: a small value type, sampled as
         the path it holds. */

@@ -15,32 +15,6 @@ namespace csc3d::python
 {
     namespace
     {
-        PathFamily familyFromName(const std::string &name)
-        {
-            std::string names;
-            for (PathFamily f : allPathFamilies)
-            {
-                if (name == pathFamilyName(f))
-                    return f;
-                names += (names.empty() ? "" : ", ") + std::string(pathFamilyName(f));
-            }
-            throw std::invalid_argument("unknown path family '" + name + "' (one of " + names + ")");
-        }
-
-        const char *pieceKindName(DubinsPieceKind k)
-        {
-            switch (k)
-            {
-                case DubinsPieceKind::Transition:
-                    return "transition";
-                case DubinsPieceKind::Helix:
-                    return "helix";
-                case DubinsPieceKind::Straight:
-                    return "straight";
-            }
-            return "unknown";
-        }
-
         /** Points every \e spacing metres and at the end, N x 6. */
         template <typename P>
         py::array_t<double> samplesEvery(const P &path, double spacing)
@@ -68,7 +42,7 @@ namespace csc3d::python
 
         py::class_<DubinsAirplanePiece>(m, "DubinsAirplanePiece", "One piece of a Dubins-airplane path.")
             .def_property_readonly(
-                "kind", [](const DubinsAirplanePiece &p) { return pieceKindName(p.kind); },
+                "kind", [](const DubinsAirplanePiece &p) { return dubinsPieceKindName(p.kind); },
                 "'transition', 'helix' or 'straight'.")
             .def_readonly("start", &DubinsAirplanePiece::start, "Where it starts.")
             .def_readonly("heading", &DubinsAirplanePiece::heading, "Heading at the start, rad.")
@@ -80,7 +54,7 @@ namespace csc3d::python
             .def("__repr__", [](const DubinsAirplanePiece &p) {
                 std::ostringstream o;
                 o.precision(6);
-                o << "DubinsAirplanePiece(" << pieceKindName(p.kind) << ", length=" << p.length << ")";
+                o << "DubinsAirplanePiece(" << dubinsPieceKindName(p.kind) << ", length=" << p.length << ")";
                 return o.str();
             });
 
@@ -96,6 +70,10 @@ namespace csc3d::python
             .def_readonly("gamma", &DubinsAirplanePath::gamma, "Flight-path angle of the climb, rad.")
             .def_readonly("helix_turns", &DubinsAirplanePath::helixTurns, "Whole helix turns added.")
             .def_readonly("pieces", &DubinsAirplanePath::pieces, "The pieces in flight order.")
+            .def_readonly("start", &DubinsAirplanePath::start, "The start configuration.")
+            .def_readonly("goal", &DubinsAirplanePath::goal, "The goal configuration.")
+            .def_readonly("horizontal_radius", &DubinsAirplanePath::horizontalRadius,
+                          "Horizontal radius R of the helices, m.")
             .def(
                 "sample", [](const DubinsAirplanePath &p, double s) { return pointRow(p.sample(s)); }, py::arg("s"),
                 "Position and tangent at arc length s (clamped), an array x, y, z, tx, ty, tz.")
@@ -140,7 +118,7 @@ namespace csc3d::python
                const std::optional<RadiusModel> &model, double maxPitch) {
                 FlyableOptions o;
                 o.maxPitch = maxPitch;
-                const PathFamily f = familyFromName(family);
+                const PathFamily f = pathFamilyFromName(family);
                 return solveFlyable(vehicle, model ? *model : RadiusModel::planeDependent(vehicle), a, b, f, o);
             },
             py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("family") = "csc",

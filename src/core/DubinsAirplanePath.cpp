@@ -43,6 +43,20 @@ namespace csc3d
         return "unknown";
     }
 
+    const char *dubinsPieceKindName(DubinsPieceKind k)
+    {
+        switch (k)
+        {
+            case DubinsPieceKind::Transition:
+                return "transition";
+            case DubinsPieceKind::Helix:
+                return "helix";
+            case DubinsPieceKind::Straight:
+                return "straight";
+        }
+        return "unknown";
+    }
+
     const char *dubinsStatusName(DubinsAirplaneStatus s)
     {
         switch (s)

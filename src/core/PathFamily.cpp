@@ -5,6 +5,8 @@
 #include "csc3d/DubinsAirplaneSolver.h"
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace csc3d
 {
@@ -20,6 +22,18 @@ namespace csc3d
                 return "shortest-flyable";
         }
         return "unknown";
+    }
+
+    PathFamily pathFamilyFromName(const std::string &name)
+    {
+        std::string names;
+        for (const PathFamily f : allPathFamilies)
+        {
+            if (name == pathFamilyName(f))
+                return f;
+            names += (names.empty() ? "" : ", ") + std::string(pathFamilyName(f));
+        }
+        throw std::invalid_argument("unknown path family '" + name + "' (one of " + names + ")");
     }
 
     bool FlyablePath::ok() const { return family == PathFamily::DubinsAirplane ? dubinsAirplane.ok() : csc.ok(); }
