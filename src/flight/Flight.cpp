@@ -190,8 +190,17 @@ namespace csc3d
             throw std::invalid_argument("missionPath: the mission has segments that were not planned");
         ReferencePath path;
         for (std::size_t i = 0; i < report.segments.size(); ++i)
-            for (const CSCPath &piece : report.segments[i].pieces)
-                path.append(piece, i);
+        {
+            const SegmentReport &segment = report.segments[i];
+            for (const FlyablePath &piece : segment.pieces)
+                if (piece.family != PathFamily::CSC)
+                    throw std::invalid_argument("missionPath: segment " + std::to_string(i + 1) + " (" + segment.from +
+                                                " -> " + segment.to + ") has a " + pathFamilyName(piece.family) +
+                                                " piece; the flight layer follows CSC pieces only (arcs and lines): "
+                                                "plan the mission with the csc family to fly it");
+                else
+                    path.append(piece.csc, i);
+        }
         return path;
     }
 

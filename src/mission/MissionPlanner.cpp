@@ -2,6 +2,7 @@
 
 #include "PlannerFallback.h"
 
+#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -55,21 +56,91 @@ namespace csc3d
         return "failed";
     }
 
+    std::vector<double> pieceRadii(const FlyablePath &path)
+    {
+        if (!path.ok())
+            return {};
+        if (path.family != PathFamily::DubinsAirplane)
+            return {path.csc.r1(), path.csc.r2()};
+        std::vector<double> radii;
+        for (const DubinsAirplanePiece &q : path.dubinsAirplane.pieces)
+            if (q.kind != DubinsPieceKind::Straight)
+                radii.push_back(q.radius);
+        return radii;
+    }
+
+    FlyabilityReport checkChainFlyability(const Vehicle &vehicle, const std::vector<FlyablePath> &pieces,
+                                          const FlyabilityOptions &options)
+    {
+        FlyabilityReport total;
+        if (pieces.empty())
+        {
+            total.violation = FlyabilityViolation::BadInput;
+            return total;
+        }
+        double offset = 0.0;
+        for (std::size_t k = 0; k < pieces.size(); ++k)
+        {
+            const FlyablePath &p = pieces[k];
+            const FlyabilityReport r = checkFlyability(vehicle, p, options);
+            total.minRadiusRatio = std::min(total.minRadiusRatio, r.minRadiusRatio);
+            total.maxAbsPitch = std::max(total.maxAbsPitch, r.maxAbsPitch);
+            if (!r.flyable())
+            {
+                total.violation = r.violation;
+                total.s = offset + r.s;
+                total.index = r.index;
+                total.measured = r.measured;
+                total.allowed = r.allowed;
+                return total;
+            }
+            const double L = p.length();
+            offset += L;
+            if (k + 1 == pieces.size())
+                break;
+            // The join: the construction closes to 1e-6 max(1, L) m and 1e-8 in direction.
+            const PathPoint end = p.sample(L), next = pieces[k + 1].sample(0.0);
+            const double gap = (next.position - end.position).norm(), gapAllowed = 1e-6 * std::max(1.0, L);
+            const double turn = (next.tangent - end.tangent).norm();
+            const double pitchJump = std::abs(std::asin(std::clamp(next.tangent.z(), -1.0, 1.0)) -
+                                              std::asin(std::clamp(end.tangent.z(), -1.0, 1.0)));
+            total.s = offset;
+            if (gap > gapAllowed)
+            {
+                total.violation = FlyabilityViolation::PositionGap;
+                total.measured = gap;
+                total.allowed = gapAllowed;
+                return total;
+            }
+            if (turn > 1e-8)
+            {
+                total.violation = pitchJump > 1e-8 ? FlyabilityViolation::PitchJump : FlyabilityViolation::Curvature;
+                total.measured = pitchJump > 1e-8 ? pitchJump : 0.0;
+                total.allowed = pitchJump > 1e-8 ? 0.0 : vehicle.rh();
+                return total;
+            }
+            total.s = 0.0;
+        }
+        return total;
+    }
+
     double SegmentReport::minRadius() const
     {
         if (pieces.empty())
             return 0.0;
         double r = std::numeric_limits<double>::infinity();
-        for (const CSCPath &p : pieces)
-            r = std::min({r, p.r1(), p.r2()});
-        return r;
+        for (const FlyablePath &p : pieces)
+            for (const double q : pieceRadii(p))
+                r = std::min(r, q);
+        return std::isfinite(r) ? r : 0.0;
     }
 
     double SegmentReport::maxRadius() const
     {
         double r = 0.0;
-        for (const CSCPath &p : pieces)
-            r = std::max({r, p.r1(), p.r2()});
+        for (const FlyablePath &p : pieces)
+            for (const double q : pieceRadii(p))
+                r = std::max(r, q);
         return r;
     }
 
@@ -102,6 +173,13 @@ namespace csc3d
                                                       [&](const SegmentReport &s) { return s.method == method; }));
     }
 
+    std::size_t MissionReport::unflyable() const
+    {
+        return static_cast<std::size_t>(std::count_if(segments.begin(), segments.end(), [](const SegmentReport &s) {
+            return s.ok() && !s.flyability.flyable();
+        }));
+    }
+
     bool hasPlannerFallback()
     {
 #ifdef CSC3D_MISSION_HAS_OMPL
@@ -131,20 +209,33 @@ namespace csc3d
     }
 
     /** The private steps of MissionPlanner::planSegment(): the fallback stages, each adding
-        what it tried to the report and returning true when it joined the segment. */
+        what it tried to the report and returning true when it joined the segment. Every stage
+        works on FlyablePath candidates of the mission's family. */
     struct MissionPlanner::Impl
     {
         /** Why \e path is not acceptable (none when it is): not ok, too steep, or what it hits. */
-        static PathProblem problem(const MissionPlanner &mp, const CSCPath &path)
+        static PathProblem problem(const MissionPlanner &mp, const FlyablePath &path)
         {
             PathProblem p;
             if (!path.ok())
             {
-                p.kind = PathProblem::Kind::Unsolved;
-                p.status = path.status;
+                if (path.family == PathFamily::DubinsAirplane)
+                {
+                    p.kind = PathProblem::Kind::AirplaneUnsolved;
+                    p.airplaneStatus = path.dubinsAirplane.status;
+                }
+                else
+                {
+                    p.kind = PathProblem::Kind::Unsolved;
+                    p.status = path.csc.status;
+                }
                 return p;
             }
-            if (!withinPitch(path, mp.options_.maxPitch))
+            const double bound = mp.pitchBound();
+            const bool steep = path.family == PathFamily::DubinsAirplane
+                                   ? bound < halfPi && maxAbsPitch(path) > bound + 1e-12
+                                   : !withinPitch(path.csc, bound);
+            if (steep)
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);
@@ -161,19 +252,25 @@ namespace csc3d
             return p;
         }
 
-        static void finish(SegmentReport &r, SegmentMethod method, std::vector<CSCPath> pieces)
+        /** The segment joined by \e pieces with \e method: its length, pitch, variant and the
+            flyability check of the whole path at the mission's pitch bound. */
+        static void finish(const MissionPlanner &mp, SegmentReport &r, SegmentMethod method,
+                           std::vector<FlyablePath> pieces)
         {
             r.method = method;
             r.pieces = std::move(pieces);
             r.length = 0.0;
             r.maxPitch = 0.0;
-            for (const CSCPath &p : r.pieces)
+            for (const FlyablePath &p : r.pieces)
             {
                 r.length += p.length();
                 r.maxPitch = std::max(r.maxPitch, maxAbsPitch(p));
             }
-            if (!r.pieces.empty())
-                r.variant = r.pieces.front().variant;
+            if (!r.pieces.empty() && r.pieces.front().family == PathFamily::CSC)
+                r.variant = r.pieces.front().csc.variant;
+            FlyabilityOptions fo;
+            fo.maxPitch = mp.pitchBound();
+            r.flyability = checkChainFlyability(mp.vehicle_, r.pieces, fo);
         }
 
         /** A report of the segment from \e from to \e to with nothing tried yet. */
@@ -186,6 +283,7 @@ namespace csc3d
             r.to = to.name;
             r.start = from.configuration;
             r.goal = to.configuration;
+            r.family = mp.options_.family;
             r.world = mp.world_;
             r.separation = (r.goal.position - r.start.position).norm();
             r.closerThan4rv = !(r.separation > 4.0 * mp.vehicle_.rv());
@@ -210,26 +308,83 @@ namespace csc3d
             return false;
         }
 
-        /** 1. The CSC variants at the vehicle's radii, in order of length. */
+        /** The Dubins-airplane path of the vehicle with its radii scaled by \e k, within the
+            mission's pitch bound. */
+        static FlyablePath airplanePath(const MissionPlanner &mp, const SegmentReport &r, double k)
+        {
+            DubinsAirplaneOptions o;
+            o.maxPitch = mp.pitchBound();
+            return solveDubinsAirplane(k == 1.0 ? mp.vehicle_ : mp.vehicle_.withRadiiScaled(k), r.start, r.goal, o);
+        }
+
+        /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */
+        static SegmentFlag pathFlag(SegmentFlag::Kind kind, const FlyablePath &p, const PathProblem &why)
+        {
+            SegmentFlag f = flag(kind, p.csc.variant, why);
+            f.family = p.family;
+            if (p.family == PathFamily::DubinsAirplane)
+            {
+                f.variant = CSCVariant::ShortShort;
+                f.dubinsAirplane = p.dubinsAirplane;
+            }
+            return f;
+        }
+
+        /** An attempt of \e stage at the path \e p that was not taken for \e why. */
+        static Attempt pathAttempt(FallbackStage stage, const FlyablePath &p, const PathProblem &why)
+        {
+            Attempt a;
+            a.stage = stage;
+            a.family = p.family;
+            a.problem = why;
+            if (p.family == PathFamily::DubinsAirplane)
+                a.dubinsAirplane = p.dubinsAirplane;
+            if (stage == FallbackStage::Variant)
+            {
+                if (p.family == PathFamily::CSC)
+                    a.variant = p.csc.variant;
+                a.length = p.ok() ? p.length() : 0.0;
+            }
+            return a;
+        }
+
+        /** 1. The paths at the vehicle's radii, in order of length: the four CSC variants, the
+            Dubins-airplane path, or both (PathFamily::ShortestFlyable). */
         static bool variants(const MissionPlanner &mp, SegmentReport &r)
         {
-            const CSCSolver solver(mp.radiusModel(1.0), mp.options_.solver);
-            const CSCSolution solution = solver.solve(r.start, r.goal);
-            std::array<int, 4> order{0, 1, 2, 3};
-            std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
-                const bool oi = solution.variants[i].ok(), oj = solution.variants[j].ok();
+            const PathFamily family = mp.options_.family;
+            std::vector<FlyablePath> candidates;
+            if (family != PathFamily::DubinsAirplane)
+            {
+                const CSCSolver solver(mp.radiusModel(1.0), mp.options_.solver);
+                for (const CSCPath &p : solver.solve(r.start, r.goal).variants)
+                    candidates.emplace_back(p);
+            }
+            if (family != PathFamily::CSC)
+                candidates.push_back(airplanePath(mp, r, 1.0));
+            std::vector<std::size_t> order(candidates.size());
+            for (std::size_t i = 0; i < order.size(); ++i)
+                order[i] = i;
+            std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+                const bool oi = candidates[i].ok(), oj = candidates[j].ok();
                 if (oi != oj)
                     return oi;
-                return oi && solution.variants[i].length() < solution.variants[j].length();
+                return oi && candidates[i].length() < candidates[j].length();
             });
+            // The shortest is the first in order when it is ok (the strict argmin of the lengths).
+            const bool anyOk = !order.empty() && candidates[order.front()].ok();
             PathProblem shortestProblem;
+            PathProblem unsolvedAirplane;
             for (std::size_t n = 0; n < order.size(); ++n)
             {
-                const CSCPath &p = solution.variants[order[n]];
-                const bool isShortest = order[n] == solution.shortestIndex;
+                const FlyablePath &p = candidates[order[n]];
+                const bool isShortest = anyOk && n == 0;
                 if (!p.ok())
                 {
-                    r.attempts.push_back(variantAttempt(p, problem(mp, p)));
+                    const PathProblem why = problem(mp, p);
+                    if (p.family == PathFamily::DubinsAirplane)
+                        unsolvedAirplane = why;
+                    r.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
                     continue;
                 }
                 if (!isShortest && !mp.options_.tryOtherVariants)
@@ -237,61 +392,85 @@ namespace csc3d
                 const PathProblem why = problem(mp, p);
                 if (!why)
                 {
-                    finish(r, SegmentMethod::Variant, {p});
+                    finish(mp, r, SegmentMethod::Variant, {p});
                     r.shortestVariant = isShortest;
                     if (!isShortest)
                         r.flags.push_back(
-                            flag(SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem));
+                            pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
                     return true;
                 }
                 if (isShortest)
                     shortestProblem = why;
-                r.attempts.push_back(variantAttempt(p, why));
+                r.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
             }
-            if (solution.ok())
-                r.flags.push_back(flag(SegmentFlag::Kind::ShortestRejected, solution.shortest().variant, shortestProblem));
+            if (anyOk)
+                r.flags.push_back(
+                    pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
             else
-                r.flags.push_back(flag(SegmentFlag::Kind::NoVariantAtUnitScale));
+            {
+                SegmentFlag f = flag(SegmentFlag::Kind::NoVariantAtUnitScale, CSCVariant::ShortShort, unsolvedAirplane);
+                f.family = family;
+                r.flags.push_back(f);
+            }
             return false;
         }
 
-        static Attempt variantAttempt(const CSCPath &p, const PathProblem &why)
+        /** The candidates of the family at turn-radius scale \e k, shortest first: the
+            shortest CSC variant (whatever its pitch, as in the paper), the Dubins-airplane path
+            of Vehicle::withRadiiScaled(k), or (PathFamily::ShortestFlyable) the shortest CSC
+            variant within the pitch bound and the Dubins-airplane path in order of length. */
+        static std::vector<FlyablePath> candidatesAt(const MissionPlanner &mp, const SegmentReport &r, double k)
         {
-            Attempt a;
-            a.stage = FallbackStage::Variant;
-            a.variant = p.variant;
-            a.length = p.ok() ? p.length() : 0.0;
-            a.problem = why;
-            return a;
+            const MissionPlannerOptions &o = mp.options_;
+            const CSCSolver solver(mp.radiusModel(k), o.solver);
+            if (o.family == PathFamily::CSC)
+                return {FlyablePath(solver.solveShortest(r.start, r.goal))};
+            const FlyablePath airplane = airplanePath(mp, r, k);
+            if (o.family == PathFamily::DubinsAirplane)
+                return {airplane};
+            const double bound = mp.pitchBound();
+            const FlyablePath csc(
+                solver.solveShortest(r.start, r.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
+            if (airplane.ok() && (!csc.ok() || airplane.length() < csc.length()))
+                return {airplane, csc};
+            return {csc, airplane};
         }
 
-        /** 2. A wider turn: the smallest k whose shortest variant clears. */
+        /** The first of \e candidates that clears (true), or false and \e why of the first. */
+        static bool firstClear(const MissionPlanner &mp, const std::vector<FlyablePath> &candidates, FlyablePath &path,
+                               PathProblem &why)
+        {
+            for (std::size_t i = 0; i < candidates.size(); ++i)
+            {
+                const PathProblem p = problem(mp, candidates[i]);
+                if (!p)
+                {
+                    path = candidates[i];
+                    return true;
+                }
+                if (i == 0)
+                    why = p;
+            }
+            return false;
+        }
+
+        /** 2. A wider turn: the smallest k whose shortest path (of the family) clears. */
         static bool widerTurn(const MissionPlanner &mp, SegmentReport &r)
         {
             const MissionPlannerOptions &o = mp.options_;
-            auto shortestAt = [&](double k) {
-                const CSCSolver s(mp.radiusModel(k), o.solver);
-                return s.solveShortest(r.start, r.goal);
-            };
             double lo = 1.0, hi = 1.0;
             PathProblem lastProblem;
-            CSCPath best;
+            FlyablePath best;
             for (int i = 1;; ++i)
             {
                 hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
-                const CSCPath p = shortestAt(hi);
-                lastProblem = problem(mp, p);
-                if (!lastProblem)
-                {
-                    best = p;
+                const std::vector<FlyablePath> candidates = candidatesAt(mp, r, hi);
+                if (firstClear(mp, candidates, best, lastProblem))
                     break;
-                }
                 if (hi >= o.maxScale)
                 {
-                    Attempt a;
-                    a.stage = FallbackStage::WiderTurn;
+                    Attempt a = pathAttempt(FallbackStage::WiderTurn, candidates.front(), lastProblem);
                     a.scale = hi;
-                    a.problem = lastProblem;
                     r.attempts.push_back(a);
                     return false;
                 }
@@ -300,36 +479,35 @@ namespace csc3d
             while (hi - lo > o.scaleTolerance)
             {
                 const double mid = 0.5 * (lo + hi);
-                const CSCPath p = shortestAt(mid);
-                if (!problem(mp, p))
-                {
+                PathProblem why;
+                if (firstClear(mp, candidatesAt(mp, r, mid), best, why))
                     hi = mid;
-                    best = p;
-                }
                 else
                     lo = mid;
             }
-            finish(r, SegmentMethod::WiderTurn, {best});
+            finish(mp, r, SegmentMethod::WiderTurn, {best});
             r.scale = hi;
             r.shortestVariant = true;
             return true;
         }
 
-        /** 3. A sampling planner in the CSC state space. */
+        /** 3. A sampling planner in the CSC state space, with the paths of the family. */
         static bool planner(const MissionPlanner &mp, SegmentReport &r)
         {
             Attempt a;
             a.stage = FallbackStage::Planner;
+            a.family = mp.options_.family;
 #ifdef CSC3D_MISSION_HAS_OMPL
             const MissionPlannerOptions &o = mp.options_;
             const mission_detail::FallbackRequest q{
-                mp.world_, mp.radiusModel(1.0), o, mp.vehicle_.rv(), r.start, r.goal, r.from + " -> " + r.to};
+                mp.world_, mp.radiusModel(1.0), mp.vehicle_, o, mp.pitchBound(), mp.vehicle_.rv(),
+                r.start,   r.goal,              r.from + " -> " + r.to};
             r.planner = o.planner;
             mission_detail::FallbackResult f = mission_detail::runPlanner(q);
             r.plannerStates = f.states;
             if (f.ok)
             {
-                finish(r, SegmentMethod::Planner, std::move(f.pieces));
+                finish(mp, r, SegmentMethod::Planner, std::move(f.pieces));
                 r.flags.push_back(flag(SegmentFlag::Kind::Pieces, CSCVariant::ShortShort, {}, r.pieces.size()));
                 return true;
             }
@@ -372,6 +550,19 @@ namespace csc3d
             throw std::invalid_argument("MissionPlanner: plannerMarginRv must be positive");
         if (o.radii == RadiusModel::Kind::Given)
             throw std::invalid_argument("MissionPlanner: radii must be plane-dependent or fixed");
+        if (std::find(allPathFamilies.begin(), allPathFamilies.end(), o.family) == allPathFamilies.end())
+            throw std::invalid_argument("MissionPlanner: unknown path family " +
+                                        std::to_string(static_cast<int>(o.family)));
+        if (o.family != PathFamily::CSC)
+        {
+            if (o.radii != RadiusModel::Kind::PlaneDependent)
+                throw std::invalid_argument(std::string("MissionPlanner: the ") + pathFamilyName(o.family) +
+                                            " family needs plane-dependent radii (the Dubins-airplane path is "
+                                            "the vehicle's own), not fixed ones");
+            if (!(pitchBound() < halfPi))
+                throw std::invalid_argument(std::string("MissionPlanner: the ") + pathFamilyName(o.family) +
+                                            " family needs a pitch bound below pi/2: maxPitch or plannerMaxPitch");
+        }
         if (o.tryPlanner && hasPlannerFallback())
         {
             const std::vector<std::string> names = availablePlanners();
@@ -400,6 +591,13 @@ namespace csc3d
         if (options_.radii == RadiusModel::Kind::Fixed)
             return RadiusModel::fixed(k * vehicle_.rv());
         return RadiusModel::planeDependent(vehicle_, k);
+    }
+
+    double MissionPlanner::pitchBound() const
+    {
+        if (options_.family == PathFamily::CSC || options_.maxPitch < halfPi)
+            return options_.maxPitch;
+        return options_.plannerMaxPitch;
     }
 
     SegmentReport MissionPlanner::planSegment(const Waypoint &from, const Waypoint &to, std::size_t index) const
@@ -431,6 +629,8 @@ namespace csc3d
         MissionReport report;
         report.vehicle = vehicle_;
         report.radii = options_.radii;
+        report.family = options_.family;
+        report.maxPitch = pitchBound();
         for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
         {
             report.segments.push_back(planSegment(waypoints[i], waypoints[i + 1], i));

@@ -2,6 +2,7 @@
 // through a subsequence of states (the shortcut applied to a planner's solution).
 #include "PlannerFallback.h"
 
+#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>
@@ -11,14 +12,39 @@ namespace csc3d
 {
     namespace mission_detail
     {
-        CSCPath PieceFinder::find(const Configuration &a, const Configuration &b) const
+        FlyablePath PieceFinder::find(const Configuration &a, const Configuration &b) const
         {
-            return solver->solveShortest(
-                a, b, [this](const CSCPath &p) { return withinPitch(p, maxPitch) && world->checkPath(p).valid; });
+            FlyablePath csc, airplane;
+            if (family != PathFamily::DubinsAirplane)
+            {
+                csc = solver->solveShortest(
+                    a, b, [this](const CSCPath &p) { return withinPitch(p, maxPitch) && world->checkPath(p).valid; });
+                if (family == PathFamily::CSC)
+                    return csc;
+            }
+            DubinsAirplaneOptions o;
+            o.maxPitch = maxPitch;
+            airplane = solveDubinsAirplane(*vehicle, a, b, o);
+            const bool airplaneClears = airplane.ok() && world->checkPath(airplane).valid;
+            if (family == PathFamily::DubinsAirplane)
+                return airplaneClears ? airplane : FlyablePath();
+            if (airplaneClears && (!csc.ok() || airplane.length() < csc.length()))
+                return airplane;
+            return csc;
         }
 
-        std::vector<CSCPath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
-                                           bool shortcut)
+        const Configuration &pathStart(const FlyablePath &path)
+        {
+            return path.family == PathFamily::DubinsAirplane ? path.dubinsAirplane.start : path.csc.start;
+        }
+
+        const Configuration &pathGoal(const FlyablePath &path)
+        {
+            return path.family == PathFamily::DubinsAirplane ? path.dubinsAirplane.goal : path.csc.goal;
+        }
+
+        std::vector<FlyablePath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
+                                               bool shortcut)
         {
             const std::size_t n = states.size();
             if (n < 2)
@@ -28,7 +54,7 @@ namespace csc3d
             // only consecutive states are joined.
             std::vector<double> dist(n, inf);
             std::vector<std::size_t> prev(n, 0);
-            std::vector<CSCPath> via(n);
+            std::vector<FlyablePath> via(n);
             dist[0] = 0.0;
             for (std::size_t j = 1; j < n; ++j)
             {
@@ -41,7 +67,7 @@ namespace csc3d
                     const double chord = (states[j].position - states[i].position).norm();
                     if (dist[i] + chord >= dist[j])
                         continue;
-                    CSCPath p = finder.find(states[i], states[j]);
+                    FlyablePath p = finder.find(states[i], states[j]);
                     if (!p.ok())
                         continue;
                     const double d = dist[i] + p.length();
@@ -55,21 +81,21 @@ namespace csc3d
             }
             if (!(dist[n - 1] < inf))
                 return {};
-            std::vector<CSCPath> chain;
+            std::vector<FlyablePath> chain;
             for (std::size_t j = n - 1; j > 0; j = prev[j])
                 chain.push_back(via[j]);
             std::reverse(chain.begin(), chain.end());
             return chain;
         }
 
-        std::vector<CSCPath> refineChain(std::vector<CSCPath> chain, const PieceFinder &finder, double step,
+        std::vector<FlyablePath> refineChain(std::vector<FlyablePath> chain, const PieceFinder &finder, double step,
                                          int rounds)
         {
             if (chain.empty() || !(step > 0.0))
                 return chain;
-            auto total = [](const std::vector<CSCPath> &c) {
+            auto total = [](const std::vector<FlyablePath> &c) {
                 double l = 0.0;
-                for (const CSCPath &p : c)
+                for (const FlyablePath &p : c)
                     l += p.length();
                 return l;
             };
@@ -86,8 +112,8 @@ namespace csc3d
                 std::vector<Node> nodes;
                 for (std::size_t k = 0; k < chain.size(); ++k)
                 {
-                    const CSCPath &p = chain[k];
-                    nodes.push_back({p.start, static_cast<long>(k)});
+                    const FlyablePath &p = chain[k];
+                    nodes.push_back({pathStart(p), static_cast<long>(k)});
                     const double L = p.length();
                     const int inner = static_cast<int>(std::floor(L / step - 0.25));
                     for (int m = 1; m <= inner; ++m)
@@ -96,11 +122,11 @@ namespace csc3d
                         nodes.push_back({Configuration(q.position, q.tangent), -1});
                     }
                 }
-                nodes.push_back({chain.back().goal, static_cast<long>(chain.size())});
+                nodes.push_back({pathGoal(chain.back()), static_cast<long>(chain.size())});
                 const std::size_t n = nodes.size();
                 std::vector<double> dist(n, inf);
                 std::vector<std::size_t> prev(n, 0);
-                std::vector<CSCPath> via(n);
+                std::vector<FlyablePath> via(n);
                 dist[0] = 0.0;
                 // index of each anchor among the nodes
                 std::vector<std::size_t> anchorNode(chain.size() + 1, 0);
@@ -128,7 +154,7 @@ namespace csc3d
                         const double chord = (nodes[j].c.position - nodes[i].c.position).norm();
                         if (dist[i] + chord >= dist[j] - 1e-9)
                             continue;
-                        CSCPath p = finder.find(nodes[i].c, nodes[j].c);
+                        FlyablePath p = finder.find(nodes[i].c, nodes[j].c);
                         if (!p.ok())
                             continue;
                         if (dist[i] + p.length() < dist[j] - 1e-9)
@@ -141,7 +167,7 @@ namespace csc3d
                 }
                 if (!(dist[n - 1] < inf))
                     return chain;  // not reached: the original pieces always join the anchors
-                std::vector<CSCPath> better;
+                std::vector<FlyablePath> better;
                 for (std::size_t j = n - 1; j > 0; j = prev[j])
                     better.push_back(via[j]);
                 std::reverse(better.begin(), better.end());

@@ -103,10 +103,10 @@ namespace csc3d
                 return o.str();
             }
 
-            double chainLength(const std::vector<CSCPath> &chain)
+            double chainLength(const std::vector<FlyablePath> &chain)
             {
                 double l = 0.0;
-                for (const CSCPath &p : chain)
+                for (const FlyablePath &p : chain)
                     l += p.length();
                 return l;
             }
@@ -193,13 +193,15 @@ namespace csc3d
                     hi.z() = lo.z() + margin;
             }
 
-            /** The pitch bound of states and pieces: the options' one, raised to the
-                waypoints' own pitch when steeper. */
+            /** The pitch bound of states and pieces: the smaller of the planner's and the
+                mission's, raised to the waypoints' own pitch when steeper; below pi/2 for the
+                families other than PathFamily::CSC (their paths need one). */
             double pitchBound(const FallbackRequest &request)
             {
                 const MissionPlannerOptions &o = request.options;
                 const double steepest = std::max(std::abs(request.start.pitch()), std::abs(request.goal.pitch()));
-                return std::min(halfPi, std::max(std::min(o.plannerMaxPitch, o.maxPitch), steepest + 1e-9));
+                const double top = o.family == PathFamily::CSC ? halfPi : halfPi - 1e-9;
+                return std::min(top, std::max(std::min(o.plannerMaxPitch, request.missionPitch), steepest + 1e-9));
             }
 
             /** The states of the planner's solution, the ends exactly the waypoints and with
@@ -267,13 +269,13 @@ namespace csc3d
 
             /** Runs the planner up to plannerSolutions times within the deadline and keeps the
                 shortest chain of pieces that clears; counts the solutions whose pieces did not. */
-            std::vector<CSCPath> bestChain(og::SimpleSetup &ss, const FallbackRequest &request,
+            std::vector<FlyablePath> bestChain(og::SimpleSetup &ss, const FallbackRequest &request,
                                            const PieceFinder &finder, const ob::PlannerTerminationCondition &ptc,
                                            FallbackResult &result)
             {
                 const MissionPlannerOptions &o = request.options;
                 const double refineStep = o.refineStepRv * request.rv;
-                std::vector<CSCPath> best;
+                std::vector<FlyablePath> best;
                 for (int run = 0; run < o.plannerSolutions && !ptc(); ++run)
                 {
                     if (run > 0)
@@ -284,7 +286,7 @@ namespace csc3d
                     const std::vector<Configuration> unique =
                         solutionStates(ss.getSolutionPath(), request.start, request.goal);
                     result.states = std::max(result.states, unique.size());
-                    std::vector<CSCPath> chain = shortestChain(unique, finder, o.shortcut);
+                    std::vector<FlyablePath> chain = shortestChain(unique, finder, o.shortcut);
                     if (chain.empty())
                     {
                         ++result.rejected;
@@ -322,6 +324,7 @@ namespace csc3d
             auto space = std::make_shared<ompl::CSCStateSpace>(request.model, o.solver);
             space->setBounds(lo, hi);
             space->setMaxPitch(maxPitch);
+            space->setPathFamily(o.family);
             og::SimpleSetup ss(space);
             const ob::SpaceInformationPtr si = ss.getSpaceInformation();
             ss.setStateValidityChecker(std::make_shared<ompl::FCLValidityChecker>(si, request.world));
@@ -342,10 +345,10 @@ namespace csc3d
 
             // Every point of a piece within the same pitch bound, and clear of the world.
             const CSCSolver solver(request.model, o.solver);
-            const PieceFinder finder{&world, &solver, maxPitch};
+            const PieceFinder finder{&world, &solver, &request.vehicle, o.family, maxPitch};
             Deadline deadline(request);
             const ob::PlannerTerminationCondition ptc = deadline.condition();
-            std::vector<CSCPath> best = bestChain(ss, request, finder, ptc, result);
+            std::vector<FlyablePath> best = bestChain(ss, request, finder, ptc, result);
             if (!best.empty())
             {
                 result.ok = true;

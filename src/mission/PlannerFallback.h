@@ -6,6 +6,8 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/PathFamily.h"
+#include "csc3d/Vehicle.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/Units.h"
 #include "csc3d/RadiusModel.h"
@@ -21,22 +23,34 @@ namespace csc3d
 {
     namespace mission_detail
     {
-        /** The best collision-free CSC path between two configurations, as the mission needs it:
-            the shortest ok variant whose flight-path angle stays within a bound and which clears
-            the world. */
+        /** The best collision-free path of a family between two configurations, as the
+            mission needs it: the shortest whose flight-path angle stays within a bound and which
+            clears the world. */
         struct PieceFinder
         {
             /** The world checked against. */
             const World *world{nullptr};
-            /** The solver (its radius model). */
+            /** The solver (its radius model) of the CSC paths. */
             const CSCSolver *solver{nullptr};
-            /** The bound on the flight-path angle, radians (pi/2 or more: no bound). */
+            /** The vehicle of the Dubins-airplane paths. */
+            const Vehicle *vehicle{nullptr};
+            /** The family of the pieces. */
+            PathFamily family{PathFamily::CSC};
+            /** The bound on the flight-path angle, radians (pi/2 or more: no bound; below pi/2
+                for the families other than PathFamily::CSC). */
             double maxPitch{halfPi};
 
-            /** The shortest variant from \e a to \e b within the pitch bound that clears the
-                world (CSCSolver::solveShortest), or a path that is not ok. */
-            CSCPath find(const Configuration &a, const Configuration &b) const;
+            /** The shortest path of the family from \e a to \e b within the pitch bound that
+                clears the world: the shortest such CSC variant (CSCSolver::solveShortest), the
+                Dubins-airplane path when it clears, or the shorter of the two that clear; a path
+                that is not ok when there is none. */
+            FlyablePath find(const Configuration &a, const Configuration &b) const;
         };
+
+        /** The start configuration of the path \e path holds. */
+        const Configuration &pathStart(const FlyablePath &path);
+        /** The goal configuration of the path \e path holds. */
+        const Configuration &pathGoal(const FlyablePath &path);
 
         /** What the planner fallback is asked to do: one segment, planned with the mission's
             options (MissionPlannerOptions: the planner, its limits, the pitch bounds, the
@@ -45,10 +59,14 @@ namespace csc3d
         {
             /** The world, shared with the validity checker. */
             std::shared_ptr<const World> world;
-            /** Radii of every piece. */
+            /** Radii of every CSC piece. */
             RadiusModel model{RadiusModel::fixed(1.0)};
-            /** The mission's options. */
+            /** The vehicle (of the Dubins-airplane pieces). */
+            Vehicle vehicle;
+            /** The mission's options (its family among them). */
             MissionPlannerOptions options;
+            /** The mission's pitch bound, radians (MissionPlanner::pitchBound()). */
+            double missionPitch{halfPi};
             /** The vehicle's rv, metres: the unit of plannerMarginRv and refineStepRv. */
             double rv{1.0};
             /** The two waypoints. */
@@ -62,8 +80,8 @@ namespace csc3d
         {
             /** True when pieces holds a chain from start to goal. */
             bool ok{false};
-            /** The chain of CSC pieces, each checked exactly. */
-            std::vector<CSCPath> pieces;
+            /** The chain of pieces of the family, each checked exactly. */
+            std::vector<FlyablePath> pieces;
             /** States of the planner's solution before shortcutting. */
             std::size_t states{0};
             /** Why not, when not ok. */
@@ -87,15 +105,15 @@ namespace csc3d
         /** The shortest chain through a subsequence of \e states (first and last always kept)
             whose consecutive pairs \e finder joins: a shortest path over the states. Empty when
             the first and last cannot be joined at all. */
-        std::vector<CSCPath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
-                                           bool shortcut);
+        std::vector<FlyablePath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
+                                               bool shortcut);
         /** Improves a chain of pieces locally: nodes at the piece boundaries and every \e step
             metres along the pieces, then the shortest chain over those nodes whose edges are
             either \e finder's pieces or the original pieces between consecutive boundaries (so
             the result is never longer than \e chain). Repeated up to \e rounds times while it
             shortens the chain by more than 0.1 %. */
-        std::vector<CSCPath> refineChain(std::vector<CSCPath> chain, const PieceFinder &finder, double step,
-                                         int rounds);
+        std::vector<FlyablePath> refineChain(std::vector<FlyablePath> chain, const PieceFinder &finder, double step,
+                                             int rounds);
     }  // namespace mission_detail
 }  // namespace csc3d
 

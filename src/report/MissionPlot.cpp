@@ -146,8 +146,9 @@ namespace csc3d
             reports.push_back(options.compare);
         for (const MissionReport *r : reports)
             for (const SegmentReport &s : r->segments)
-                for (const CSCPath &p : s.pieces)
-                    for (const PathPoint &q : p.samples(64))
+                for (const FlyablePath &p : s.pieces)  // arcs and helices alike, sampled
+                    for (const PathPoint &q :
+                         evenlySpacedSamples([&p](double t) { return p.sample(t); }, p.length(), 64))
                         grow(q.position);
         if (!(lo.x() <= hi.x()))
         {

@@ -115,6 +115,61 @@ namespace csc3d
 
         std::string pieceCount(std::size_t n) { return std::to_string(n) + (n == 1 ? " piece" : " pieces"); }
 
+        /** The name of a candidate path: its CSC variant, or "Dubins-airplane" and its word. */
+        std::string candidateName(PathFamily family, CSCVariant variant, const DubinsAirplanePath &airplane)
+        {
+            if (family == PathFamily::DubinsAirplane)
+                return "Dubins-airplane " + airplane.wordName();
+            return variantName(variant);
+        }
+
+        /** What a family's paths are called in a sentence: "CSC variant", "Dubins-airplane
+            path", "CSC variant or Dubins-airplane path". */
+        std::string candidateKind(PathFamily family)
+        {
+            switch (family)
+            {
+                case PathFamily::DubinsAirplane:
+                    return "Dubins-airplane path";
+                case PathFamily::ShortestFlyable:
+                    return "CSC variant or Dubins-airplane path";
+                case PathFamily::CSC:
+                    break;
+            }
+            return "CSC variant";
+        }
+
+        /** What a family's pieces are called: "CSC pieces", "Dubins-airplane pieces", "pieces". */
+        std::string piecesKind(PathFamily family)
+        {
+            switch (family)
+            {
+                case PathFamily::DubinsAirplane:
+                    return "Dubins-airplane pieces";
+                case PathFamily::ShortestFlyable:
+                    return "pieces";
+                case PathFamily::CSC:
+                    break;
+            }
+            return "CSC pieces";
+        }
+
+        /** The family of the pieces of \e s: one name, or "mixed" with the counts. */
+        std::string familyCell(const SegmentReport &s)
+        {
+            if (!s.ok())
+                return "-";
+            std::size_t airplane = 0;
+            for (const FlyablePath &p : s.pieces)
+                airplane += p.family == PathFamily::DubinsAirplane ? 1 : 0;
+            if (airplane == 0)
+                return pathFamilyName(PathFamily::CSC);
+            if (airplane == s.pieces.size())
+                return pathFamilyName(PathFamily::DubinsAirplane);
+            return "mixed (" + std::to_string(s.pieces.size() - airplane) + " csc, " + std::to_string(airplane) +
+                   " dubins-airplane)";
+        }
+
         /** Why the planner found no path, without the word "planner". */
         std::string plannerFailureText(const Attempt &a, const std::string &planner)
         {
@@ -125,8 +180,8 @@ namespace csc3d
                 case PlannerFailure::OutsideSearchBox:
                     return "a waypoint lies outside the planner's search box";
                 case PlannerFailure::PiecesDoNotClear:
-                    return planner + " found " + std::to_string(a.rejected) +
-                           " solution(s) whose rebuilt CSC pieces did not clear the world";
+                    return planner + " found " + std::to_string(a.rejected) + " solution(s) whose rebuilt " +
+                           piecesKind(a.family) + " did not clear the world";
                 case PlannerFailure::TimeLimit:
                     return planner + " found no path within the time limit (" + seconds(a.seconds) + ")";
                 case PlannerFailure::GaveUp:
@@ -160,8 +215,8 @@ namespace csc3d
         {
             if (!s.ok())
                 return "-";
-            if (s.pieces.size() == 1)
-                return fixed(s.pieces[0].r1(), 1) + " / " + fixed(s.pieces[0].r2(), 1);
+            if (s.pieces.size() == 1 && s.pieces[0].family == PathFamily::CSC)
+                return fixed(s.pieces[0].csc.r1(), 1) + " / " + fixed(s.pieces[0].csc.r2(), 1);
             return fixed(s.minRadius(), 1) + " .. " + fixed(s.maxRadius(), 1);
         }
 
@@ -171,7 +226,8 @@ namespace csc3d
                 return "-";
             if (s.method == SegmentMethod::Planner)
                 return pieceCount(s.pieces.size());
-            return variantName(s.variant);
+            const FlyablePath &p = s.pieces.front();
+            return candidateName(p.family, p.csc.variant, p.dubinsAirplane);
         }
 
         std::string notes(const SegmentReport &s)
@@ -184,11 +240,38 @@ namespace csc3d
                     continue;
                 n += (n.empty() ? "" : "; ") + flagText(f, s);
             }
+            if (s.ok() && !s.flyability.flyable())
+                n += std::string(n.empty() ? "" : "; ") + flyabilityText(s.flyability);
             if (!s.ok())
                 n += std::string(n.empty() ? "" : "; ") + "no path (see below)";
             return n;
         }
     }  // namespace
+
+    std::string flyabilityText(const FlyabilityReport &report)
+    {
+        if (report.flyable())
+            return "flyable";
+        std::string t = std::string("not flyable: ") + flyabilityViolationName(report.violation) + " at s = " +
+                        metres(report.s);
+        switch (report.violation)
+        {
+            case FlyabilityViolation::Curvature:
+                t += " (radius " + metres(report.measured) + ", at least " + metres(report.allowed) + ")";
+                break;
+            case FlyabilityViolation::PitchBound:
+            case FlyabilityViolation::PitchJump:
+                t += " (" + number(radToDeg(report.measured), 3) + " deg, at most " +
+                     number(radToDeg(report.allowed), 3) + " deg)";
+                break;
+            case FlyabilityViolation::PositionGap:
+                t += " (" + metres(report.measured) + ")";
+                break;
+            default:
+                break;
+        }
+        return t;
+    }
 
     std::string problemText(const PathProblem &problem, const World *world)
     {
@@ -196,6 +279,8 @@ namespace csc3d
         {
             case PathProblem::Kind::Unsolved:
                 return std::string("no path (") + statusName(problem.status) + ")";
+            case PathProblem::Kind::AirplaneUnsolved:
+                return std::string("no path (") + dubinsStatusName(problem.airplaneStatus) + ")";
             case PathProblem::Kind::TooSteep:
                 return "climbs or dives at " + number(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
             case PathProblem::Kind::Hits:
@@ -230,10 +315,12 @@ namespace csc3d
             case SegmentFlag::Kind::CloserThan4rv:
                 return "closer than 4 rv";
             case SegmentFlag::Kind::ShortestRejected:
-                return "shortest " + std::string(variantName(flag.variant)) + " " +
+                return "shortest " + candidateName(flag.family, flag.variant, flag.dubinsAirplane) + " " +
                        problemText(flag.problem, segment.world.get());
             case SegmentFlag::Kind::NoVariantAtUnitScale:
-                return "no CSC variant at k = 1";
+                if (flag.family == PathFamily::DubinsAirplane)
+                    return "no Dubins-airplane path at k = 1: " + problemText(flag.problem, segment.world.get());
+                return "no " + candidateKind(flag.family) + " at k = 1";
             case SegmentFlag::Kind::Pieces:
                 break;
         }
@@ -246,13 +333,23 @@ namespace csc3d
         switch (attempt.stage)
         {
             case FallbackStage::Variant:
-                if (attempt.problem.kind == PathProblem::Kind::Unsolved)
-                    return std::string(variantName(attempt.variant)) + ": " + problemText(attempt.problem, world);
-                return std::string(variantName(attempt.variant)) + " (" + metres(attempt.length) +
-                       "): " + problemText(attempt.problem, world);
+            {
+                const std::string name = candidateName(attempt.family, attempt.variant, attempt.dubinsAirplane);
+                if (attempt.problem.kind == PathProblem::Kind::Unsolved ||
+                    attempt.problem.kind == PathProblem::Kind::AirplaneUnsolved)
+                    return name + ": " + problemText(attempt.problem, world);
+                return name + " (" + metres(attempt.length) + "): " + problemText(attempt.problem, world);
+            }
             case FallbackStage::WiderTurn:
+            {
+                const std::string what = segment.family == PathFamily::CSC
+                                             ? std::string("the shortest variant")
+                                             : attempt.family == PathFamily::DubinsAirplane
+                                                   ? std::string("the Dubins-airplane path")
+                                                   : std::string("the shortest CSC variant");
                 return "no wider turn with k up to " + number(attempt.scale) + " clears (at k = " +
-                       number(attempt.scale) + " the shortest variant " + problemText(attempt.problem, world) + ")";
+                       number(attempt.scale) + " " + what + " " + problemText(attempt.problem, world) + ")";
+            }
             case FallbackStage::Planner:
                 break;
         }
@@ -285,11 +382,16 @@ namespace csc3d
                    " is not a valid position (" + invalidPositionText(segment.failure.hit, world) + ")";
         if (segment.failure.kind != SegmentFailure::Kind::NoPath)
             return std::string();
-        std::string summary = "no CSC variant exists between them";
+        std::string summary = "no " + candidateKind(segment.family) + " exists between them";
         for (const SegmentFlag &f : segment.flags)
+        {
             if (f.kind == SegmentFlag::Kind::ShortestRejected)
-                summary = "no CSC variant clears (the shortest, " + std::string(variantName(f.variant)) + ", " +
-                          problemText(f.problem, world) + ")";
+                summary = "no " + candidateKind(segment.family) + " clears (the shortest, " +
+                          candidateName(f.family, f.variant, f.dubinsAirplane) + ", " + problemText(f.problem, world) +
+                          ")";
+            else if (f.kind == SegmentFlag::Kind::NoVariantAtUnitScale && f.family == PathFamily::DubinsAirplane)
+                summary += " (" + problemText(f.problem, world) + ")";
+        }
         for (const Attempt &a : segment.attempts)
         {
             if (a.stage == FallbackStage::WiderTurn)
@@ -309,28 +411,57 @@ namespace csc3d
 
     void printMissionTable(std::ostream &out, const MissionReport &report)
     {
-        Table t({{"#", true},
-                 {"from", false},
-                 {"to", false},
-                 {"method", false},
-                 {"variant", false},
-                 {"k", true},
-                 {"radii (m)", true},
-                 {"length (m)", true},
-                 {"time (ms)", true},
-                 {"notes", false}});
+        // The CSC table is the paper's; the other families add a column with each segment's.
+        const bool families = report.family != PathFamily::CSC;
+        std::vector<std::pair<std::string, bool>> columns{{"#", true},        {"from", false},      {"to", false},
+                                                          {"method", false},  {"variant", false},   {"k", true},
+                                                          {"radii (m)", true}, {"length (m)", true}, {"time (ms)", true},
+                                                          {"notes", false}};
+        if (families)
+            columns.insert(columns.begin() + 4, {"family", false});
+        Table t(columns);
         for (const SegmentReport &s : report.segments)
-            t.row({std::to_string(s.index + 1), s.from, s.to, methodName(s.method), variantCell(s),
-                   s.ok() ? fixed(s.scale, s.method == SegmentMethod::WiderTurn ? 3 : 0) : "-", radii(s),
-                   s.ok() ? fixed(s.length, 1) : "-", milliseconds(s.timeMs), notes(s)});
+        {
+            std::vector<std::string> cells{std::to_string(s.index + 1),
+                                           s.from,
+                                           s.to,
+                                           methodName(s.method),
+                                           variantCell(s),
+                                           s.ok() ? fixed(s.scale, s.method == SegmentMethod::WiderTurn ? 3 : 0) : "-",
+                                           radii(s),
+                                           s.ok() ? fixed(s.length, 1) : "-",
+                                           milliseconds(s.timeMs),
+                                           notes(s)};
+            if (families)
+                cells.insert(cells.begin() + 4, familyCell(s));
+            t.row(cells);
+        }
         t.rule();
         const std::size_t planned = report.segments.size() - report.failures();
-        t.row({"", "total", "", "", "", "", "", fixed(report.totalLength, 1), milliseconds(report.totalTimeMs),
-               std::to_string(planned) + " of " + std::to_string(report.segments.size()) + " segments planned"});
+        std::vector<std::string> total{"",
+                                       "total",
+                                       "",
+                                       "",
+                                       "",
+                                       "",
+                                       "",
+                                       fixed(report.totalLength, 1),
+                                       milliseconds(report.totalTimeMs),
+                                       std::to_string(planned) + " of " + std::to_string(report.segments.size()) +
+                                           " segments planned"};
+        if (families)
+            total.insert(total.begin() + 4, "");
+        t.row(total);
         t.print(out);
         out << "methods: " << report.count(SegmentMethod::Variant) << " variant, "
             << report.count(SegmentMethod::WiderTurn) << " wider-turn, " << report.count(SegmentMethod::Planner)
             << " planner, " << report.failures() << " failed\n";
+        // Said for the CSC family only when a path fails it (the paper's table is unchanged).
+        if (families || report.unflyable() > 0)
+            out << "family " << pathFamilyName(report.family) << ", pitch bound "
+                << (report.maxPitch < halfPi ? fixed(radToDeg(report.maxPitch), 1) + " deg" : std::string("none"))
+                << "; flyability check: " << planned - report.unflyable() << " of " << planned
+                << " planned segments flyable\n";
         for (const SegmentReport &s : report.segments)
             if (!s.ok())
                 out << "failed: " << failureText(s) << '\n';

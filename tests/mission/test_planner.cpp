@@ -123,7 +123,7 @@ TEST(MissionPlanner, WiderTurnSmallestScaleThatClears)
     const CSCSolution atK = variantsAt(planner, s.start, s.goal, s.scale);
     EXPECT_NEAR(atK.shortest().length(), s.length, 1e-9 * s.length);
     const Vehicle v = m.vehicle;
-    const CSCPath &p = s.pieces[0];
+    const CSCPath &p = s.pieces[0].csc;
     EXPECT_NEAR(p.r1(), s.scale * v.turnRadiusForNormal(p.arc1.normal()), 1e-9 * p.r1());
     EXPECT_NEAR(p.r2(), s.scale * v.turnRadiusForNormal(p.arc2.normal()), 1e-9 * p.r2());
 
@@ -159,7 +159,7 @@ TEST(MissionPlanner, PlannerGoesRoundWhatNothingElseClears)
     // A CSC path is never shorter than the chord; the drum forces a detour.
     EXPECT_GT(s.length, (s.goal.position - s.start.position).norm());
     EXPECT_LE(s.maxPitch, o.plannerMaxPitch + 1e-9);
-    for (const CSCPath &p : s.pieces)
+    for (const FlyablePath &p : s.pieces)
         EXPECT_TRUE(m.world.checkPath(p).valid);
     expectContinuous(m.waypoints, r);
     expectBruteForceFree(m.world, r);
@@ -309,8 +309,9 @@ TEST(MissionPlanner, FixedRadiusModeUsesRvEverywhere)
     EXPECT_EQ(r.radii, RadiusModel::Kind::Fixed);
     EXPECT_STREQ(r.radiusModelName(), "fixed");
     for (const SegmentReport &s : r.segments)
-        for (const CSCPath &p : s.pieces)
+        for (const FlyablePath &piece : s.pieces)
         {
+            const CSCPath &p = piece.csc;
             EXPECT_NEAR(p.r1(), s.scale * m.vehicle.rv(), 1e-9);
             EXPECT_NEAR(p.r2(), s.scale * m.vehicle.rv(), 1e-9);
         }

@@ -182,7 +182,9 @@ namespace csc3d
                          const World *world = nullptr);
 
     /** \brief The pieces of every segment of \e report, tagged with their segment index.
-        \throws std::invalid_argument unless report.ok(). */
+        \throws std::invalid_argument unless report.ok(), or when a piece is not a CSC path
+        (a Dubins-airplane piece: the guidance follows arcs and lines only; the message names
+        the segment). */
     ReferencePath missionPath(const MissionReport &report);
 
     /** \brief The shortest CSC path of \e model between each consecutive pair of \e waypoints,
@@ -192,7 +194,8 @@ namespace csc3d
     bool shortestChain(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out);
 
     /** \brief Flies the planned mission \e report in \e world (flyPath of missionPath()).
-        \throws std::invalid_argument unless report.ok(), or as flyPath. */
+        \throws std::invalid_argument unless report.ok(), as missionPath() for a piece that is
+        not a CSC path, or as flyPath. */
     FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options);
 }  // namespace csc3d
 

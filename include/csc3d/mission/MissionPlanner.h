@@ -10,6 +10,9 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/DubinsAirplanePath.h"
+#include "csc3d/Flyability.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/world/Mission.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
@@ -26,12 +29,16 @@ namespace csc3d
     /** \brief How a segment of a mission was joined. */
     enum class SegmentMethod
     {
-        /** \brief A CSC variant at the vehicle's own radii: the shortest one, or when that
-            collides the next in order of length that clears. */
+        /** \brief A path at the vehicle's own radii: the shortest CSC variant, or when that
+            collides the next in order of length that clears (PathFamily::CSC); the
+            Dubins-airplane path (PathFamily::DubinsAirplane); the first of both families'
+            candidates in order of length that clears (PathFamily::ShortestFlyable). */
         Variant,
-        /** \brief The shortest CSC variant with both arcs widened to k r(psi), k > 1. */
+        /** \brief The shortest path of the family with every radius widened k times, k > 1
+            (both arcs k r(psi); the Dubins-airplane path of Vehicle::withRadiiScaled(k)). */
         WiderTurn,
-        /** \brief A chain of CSC pieces found by a sampling planner in the CSC state space. */
+        /** \brief A chain of pieces of the family found by a sampling planner in the CSC state
+            space (CSCStateSpace::setPathFamily()). */
         Planner,
         /** \brief No path was found: see SegmentReport::failure and failureText(). */
         Failed
@@ -50,6 +57,10 @@ namespace csc3d
         RadiusModel::Kind radii{RadiusModel::Kind::PlaneDependent};
         /** \brief Solver settings for every CSC path. */
         SolverOptions solver{};
+        /** \brief The family of every path of the mission (PathFamily::CSC, the paper's, by
+            default). The other families need plane-dependent radii (the Dubins-airplane path
+            is the vehicle's) and a pitch bound below pi/2: see MissionPlanner::pitchBound(). */
+        PathFamily family{PathFamily::CSC};
 
         /** \brief Try the other CSC variants, in order of length, when the shortest collides. */
         bool tryOtherVariants{true};
@@ -117,8 +128,10 @@ namespace csc3d
         {
             /** \brief None: the path is acceptable. */
             None,
-            /** \brief The solver found no path (see status). */
+            /** \brief The CSC solver found no path (see status). */
             Unsolved,
+            /** \brief The Dubins-airplane construction found no path (see airplaneStatus). */
+            AirplaneUnsolved,
             /** \brief Its flight-path angle goes beyond MissionPlannerOptions::maxPitch (see
                 pitch). */
             TooSteep,
@@ -130,6 +143,8 @@ namespace csc3d
         Kind kind{Kind::None};
         /** \brief The solver's status, for Kind::Unsolved. */
         CSCStatus status{CSCStatus::Ok};
+        /** \brief The Dubins-airplane construction's status, for Kind::AirplaneUnsolved. */
+        DubinsAirplaneStatus airplaneStatus{DubinsAirplaneStatus::Solved};
         /** \brief The largest |flight-path angle| of the path, radians, for Kind::TooSteep. */
         double pitch{0.0};
         /** \brief What the path hits first, for Kind::Hits. */
@@ -153,7 +168,7 @@ namespace csc3d
         UnknownPlanner,
         /** \brief A waypoint lies outside the planner's search box. */
         OutsideSearchBox,
-        /** \brief Every solution found was rebuilt as CSC pieces that did not clear the world
+        /** \brief Every solution found was rebuilt as pieces that did not clear the world
             (Attempt::rejected of them). */
         PiecesDoNotClear,
         /** \brief No solution within the time limit (Attempt::seconds). */
@@ -168,7 +183,8 @@ namespace csc3d
     /** \brief The fallback stages of a segment, in the order they are tried. */
     enum class FallbackStage
     {
-        /** \brief The CSC variants at the vehicle's own radii (k = 1). */
+        /** \brief The paths at the vehicle's own radii (k = 1): the CSC variants, the
+            Dubins-airplane path, or both (SegmentMethod::Variant). */
         Variant,
         /** \brief Wider turns, k > 1. */
         WiderTurn,
@@ -181,14 +197,21 @@ namespace csc3d
     {
         /** \brief The stage it belongs to. */
         FallbackStage stage{FallbackStage::Variant};
-        /** \brief The variant tried (FallbackStage::Variant). */
+        /** \brief The family of the path tried (FallbackStage::Variant and
+            FallbackStage::WiderTurn): PathFamily::CSC or PathFamily::DubinsAirplane; for
+            FallbackStage::Planner the family of the pieces it looked for (the mission's). */
+        PathFamily family{PathFamily::CSC};
+        /** \brief The variant tried (FallbackStage::Variant, family PathFamily::CSC). */
         CSCVariant variant{CSCVariant::ShortShort};
+        /** \brief The Dubins-airplane path tried (family PathFamily::DubinsAirplane): its word
+            (DubinsAirplanePath::wordName()) and status. */
+        DubinsAirplanePath dubinsAirplane;
         /** \brief Length of the variant tried, metres (FallbackStage::Variant, when solved). */
         double length{0.0};
         /** \brief The largest turn-radius scale k tried (FallbackStage::WiderTurn). */
         double scale{1.0};
         /** \brief Why the path tried was not taken: the variant's (FallbackStage::Variant) or
-            the shortest variant's at the largest k (FallbackStage::WiderTurn). */
+            the shortest path's at the largest k (FallbackStage::WiderTurn). */
         PathProblem problem;
         /** \brief Why the planner found no path (FallbackStage::Planner). */
         PlannerFailure plannerFailure{PlannerFailure::None};
@@ -207,9 +230,11 @@ namespace csc3d
         {
             /** \brief The waypoints are closer than 4 rv. */
             CloserThan4rv,
-            /** \brief The shortest variant (variant) was not taken (problem says why). */
+            /** \brief The shortest path at k = 1 (variant, or dubinsAirplane when family is
+                PathFamily::DubinsAirplane) was not taken (problem says why). */
             ShortestRejected,
-            /** \brief No CSC variant exists at k = 1. */
+            /** \brief No path of the family exists at k = 1 (no CSC variant; or no
+                Dubins-airplane path, problem says why). */
             NoVariantAtUnitScale,
             /** \brief The planner's chain has pieces pieces. */
             Pieces
@@ -217,9 +242,15 @@ namespace csc3d
 
         /** \brief The kind of remark. */
         Kind kind{Kind::CloserThan4rv};
-        /** \brief The shortest variant (Kind::ShortestRejected). */
+        /** \brief The family of the shortest path (Kind::ShortestRejected). */
+        PathFamily family{PathFamily::CSC};
+        /** \brief The shortest variant (Kind::ShortestRejected, family PathFamily::CSC). */
         CSCVariant variant{CSCVariant::ShortShort};
-        /** \brief Why it was not taken (Kind::ShortestRejected). */
+        /** \brief The shortest Dubins-airplane path (Kind::ShortestRejected, family
+            PathFamily::DubinsAirplane): its word and status. */
+        DubinsAirplanePath dubinsAirplane;
+        /** \brief Why it was not taken (Kind::ShortestRejected; for Kind::NoVariantAtUnitScale
+            of a Dubins-airplane path, why it was not found). */
         PathProblem problem;
         /** \brief Number of pieces (Kind::Pieces). */
         std::size_t pieces{0};
@@ -263,15 +294,23 @@ namespace csc3d
         Configuration goal;
         /** \brief How the segment was joined (SegmentMethod::Failed when it was not). */
         SegmentMethod method{SegmentMethod::Failed};
-        /** \brief The variant of the single piece of a variant or wider-turn segment. */
+        /** \brief The family the segment was planned with (MissionPlannerOptions::family); each
+            piece says its own (FlyablePath::family: with PathFamily::ShortestFlyable, a CSC or
+            a Dubins-airplane path). */
+        PathFamily family{PathFamily::CSC};
+        /** \brief The variant of the single piece of a variant or wider-turn segment when it
+            is a CSC path (for a Dubins-airplane piece, its word: pieces.front().dubinsAirplane). */
         CSCVariant variant{CSCVariant::ShortShort};
-        /** \brief True when that variant is the shortest of the four (at its k). */
+        /** \brief True when that path is the shortest candidate at its k (the shortest of the
+            four variants; the only Dubins-airplane path; the shortest of both families'
+            candidates). */
         bool shortestVariant{false};
         /** \brief The turn-radius scale k (1 unless the method is wider-turn). */
         double scale{1.0};
-        /** \brief The CSC pieces, start to goal: one for variant and wider-turn, one or more
-            for planner, none when failed. Piece i ends exactly where piece i + 1 starts. */
-        std::vector<CSCPath> pieces;
+        /** \brief The pieces, start to goal, each a path of the family (a CSC path or a
+            Dubins-airplane path, FlyablePath::family): one for variant and wider-turn, one or
+            more for planner, none when failed. Piece i ends exactly where piece i + 1 starts. */
+        std::vector<FlyablePath> pieces;
         /** \brief Total length of the pieces, metres (0 when failed). */
         double length{0.0};
         /** \brief Wall-clock time spent on the segment, milliseconds. */
@@ -281,8 +320,13 @@ namespace csc3d
         /** \brief True when the waypoints are closer than 4 rv, where a CSC path is not
             assured (docs/method.md section 7). */
         bool closerThan4rv{false};
-        /** \brief Largest |flight-path angle| over every point of the pieces, radians. */
+        /** \brief Largest |flight-path angle| over every point of the pieces, radians
+            (maxAbsPitch(FlyablePath)). */
         double maxPitch{0.0};
+        /** \brief The flyability check of the whole path of the segment, every piece and every
+            join (checkChainFlyability()), for the mission's vehicle at the pitch bound
+            MissionPlanner::pitchBound(); FlyabilityViolation::BadInput when failed (no path). */
+        FlyabilityReport flyability{FlyabilityViolation::BadInput};
         /** \brief The planner that was run (empty when none ran). */
         std::string planner;
         /** \brief States of the planner's solution before shortcutting (0 when none ran). */
@@ -300,9 +344,12 @@ namespace csc3d
 
         /** \brief True unless the method is SegmentMethod::Failed. */
         bool ok() const { return method != SegmentMethod::Failed; }
-        /** \brief Smallest arc radius over the pieces (0 when failed). */
+        /** \brief Smallest radius over the pieces (0 when failed): the arcs' radii r1, r2 of a
+            CSC piece; of a Dubins-airplane piece the horizontal radius of its helices and the
+            radii of its transition arcs (pieceRadii()); 0 too when no piece has a radius (a
+            Dubins-airplane path that is one straight climb). */
         double minRadius() const;
-        /** \brief Largest arc radius over the pieces (0 when failed). */
+        /** \brief Largest radius over the pieces, as minRadius() (0 when failed). */
         double maxRadius() const;
         /** \brief Position and tangent at arc length \e s from the segment's start, clamped to
             [0, length]; \e piece, when given, receives the index of the piece. Requires ok(). */
@@ -316,6 +363,11 @@ namespace csc3d
         Vehicle vehicle;
         /** \brief Which radii were used (MissionPlannerOptions::radii). */
         RadiusModel::Kind radii{RadiusModel::Kind::PlaneDependent};
+        /** \brief The family of the paths (MissionPlannerOptions::family). */
+        PathFamily family{PathFamily::CSC};
+        /** \brief The pitch bound of the paths and of the flyability check, radians
+            (MissionPlanner::pitchBound()). */
+        double maxPitch{halfPi};
         /** \brief One per consecutive pair of waypoints, in order. */
         std::vector<SegmentReport> segments;
         /** \brief Sum of the lengths of the segments that were planned. */
@@ -329,6 +381,9 @@ namespace csc3d
         std::size_t failures() const;
         /** \brief Number of segments joined with \e method. */
         std::size_t count(SegmentMethod method) const;
+        /** \brief Number of planned segments whose path fails the flyability check
+            (SegmentReport::flyability). */
+        std::size_t unflyable() const;
         /** \brief "plane-dependent" or "fixed". */
         const char *radiusModelName() const { return RadiusModel::kindName(radii); }
     };
@@ -359,7 +414,8 @@ namespace csc3d
             \throws std::invalid_argument when an option is out of range (maxScale < 1,
             scaleStep or scaleTolerance not positive, plannerTimeLimit not positive,
             plannerSolutions < 1, a pitch bound outside (0, pi/2], an unknown planner,
-            radii RadiusModel::Kind::Given). */
+            radii RadiusModel::Kind::Given; with a family other than PathFamily::CSC, fixed
+            radii or both pitch bounds pi/2). */
         MissionPlanner(const Vehicle &vehicle, World world, MissionPlannerOptions options = {});
         /** \brief A planner for the vehicle and world of \e mission. */
         explicit MissionPlanner(const Mission &mission, MissionPlannerOptions options = {});
@@ -381,6 +437,15 @@ namespace csc3d
             in every plane with RadiusModel::Kind::Fixed. */
         RadiusModel radiusModel(double k = 1.0) const;
 
+        /** \brief The bound on |flight-path angle| every path of the mission keeps and the
+            flyability check applies, radians. With PathFamily::CSC, MissionPlannerOptions::maxPitch
+            (pi/2, no bound, by default: the paper's paths). With the other families, which need
+            a bound below pi/2, maxPitch when it is below pi/2 and plannerMaxPitch (60 degrees
+            by default) otherwise; with PathFamily::ShortestFlyable the CSC candidates keep it
+            too. (The planner fallback keeps the smaller of this and plannerMaxPitch, raised to
+            a steeper waypoint.) */
+        double pitchBound() const;
+
         /** \brief Plans every segment of \e waypoints (at least two).
             \throws std::invalid_argument with fewer than two waypoints. */
         MissionReport plan(const std::vector<Waypoint> &waypoints) const;
@@ -397,6 +462,24 @@ namespace csc3d
         std::shared_ptr<const World> world_;
         MissionPlannerOptions options_;
     };
+
+    /** \brief The radii of \e path (FlyablePath): r1 and r2 of a CSC path; of a
+        Dubins-airplane path the horizontal radius R of each helix and the radius of each
+        transition arc, in flight order (straight pieces have none). Empty unless ok(). */
+    std::vector<double> pieceRadii(const FlyablePath &path);
+
+    /** \brief The flyability check of a chain of pieces, start to goal, as one path: each
+        piece by checkFlyability() (csc3d/Flyability.h: radius of curvature against r(psi) of the
+        normal's elevation, pitch changes, the pitch bound of \e options), and each join: the end
+        of a piece must be the start of the next to the construction's closure, 1e-6 max(1, L)
+        metres of the piece's length L in position (else FlyabilityViolation::PositionGap) and
+        1e-8 in the unit tangent (else FlyabilityViolation::PitchJump when the flight-path angle
+        jumps, FlyabilityViolation::Curvature with a measured radius of 0 for a kink). The first
+        violation along the chain is returned, its \e s counted from the chain's start (its
+        \e index is the interval's within its piece); minRadiusRatio and maxAbsPitch are over the
+        whole chain. BadInput for an empty chain or a piece that is not ok. */
+    FlyabilityReport checkChainFlyability(const Vehicle &vehicle, const std::vector<FlyablePath> &pieces,
+                                          const FlyabilityOptions &options = FlyabilityOptions());
 
     /** \brief The stock OMPL planners MissionPlannerOptions::planner accepts (empty when the
         library was built without OMPL). */

@@ -22,6 +22,11 @@ namespace csc3d
         (NaN when fixed is not positive). */
     double savingPercent(double variable, double fixed);
 
+    /** \brief The text of the flyability check \e report: "flyable", or "not flyable: "
+        and the violation, where and its measured and allowed values ("not flyable: curvature
+        at s = 12.5 m (radius 80.1 m, at least 95.3 m)"). */
+    std::string flyabilityText(const FlyabilityReport &report);
+
     /** \brief The text of \e problem: "no path (<status>)", "climbs or dives at 61.2 degrees,
         beyond the bound" or "hits tower-a at s = 412.3 m", naming what is hit as
         World::hitName() of \e world does (by its kind alone when \e world is null). */
@@ -47,10 +52,14 @@ namespace csc3d
     std::string failureText(const SegmentReport &segment);
 
     /** \brief Prints the per-segment table of \e report (like the paper's Table 3): #, from, to,
-        method, variant (or the number of pieces of a planner segment), k, radii (r1 / r2 of a
-        single piece; the smallest .. largest of a planner chain), length, compute time and
-        notes (flagTexts()); then the totals, and one line per failed segment with its
-        failureText(). */
+        method, variant (or the number of pieces of a planner segment; the word of a
+        Dubins-airplane path), k, radii (r1 / r2 of a single CSC piece; the smallest .. largest
+        of a planner chain or a Dubins-airplane path, pieceRadii()), length, compute time and
+        notes (flagTexts(), and flyabilityText() of a path that fails the check); then the
+        totals, and one line per failed segment with its failureText(). With a family other
+        than PathFamily::CSC, a column "family" after "method" (csc, dubins-airplane or mixed)
+        and a line with the family, the pitch bound and how many planned segments pass the
+        flyability check (that line also for the CSC family when one fails it). */
     void printMissionTable(std::ostream &out, const MissionReport &report);
 
     /** \brief Prints the lengths of \e variable and \e fixed (two reports of the same
