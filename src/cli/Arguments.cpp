@@ -64,10 +64,23 @@ namespace csc3d::cli
         const std::set<std::string> &valuedOptions()
         {
             static const std::set<std::string> names{"--start",        "--goal",  "--airspeed", "--load-factor",
-                                                     "--gravity",      "--fixed-radius", "--radii", "--samples"};
+                                                     "--gravity",      "--fixed-radius", "--radii", "--samples",
+                                                     "--family"};
             return names;
         }
     }  // namespace
+
+    PathFamily parseFamily(const std::string &text)
+    {
+        try
+        {
+            return pathFamilyFromName(text);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ArgumentError("--family", e.what());
+        }
+    }
 
     double parseNumber(const std::string &text, const std::string &argument)
     {
@@ -302,6 +315,15 @@ namespace csc3d::cli
 
         if (auto it = values.find("--samples"); it != values.end())
             result.samples = parseSampleCount(it->second, it->first);
+        if (auto it = values.find("--family"); it != values.end())
+        {
+            result.family = parseFamily(it->second);
+            if (result.family != PathFamily::CSC && result.radiusChoice != RadiusModel::Kind::PlaneDependent)
+                throw ArgumentError("--family", std::string(pathFamilyName(result.family)) + " cannot be combined with " +
+                                                    (result.radiusChoice == RadiusModel::Kind::Fixed ? "--fixed-radius"
+                                                                                                     : "--radii") +
+                                                    " (the Dubins-airplane path flies the vehicle's own radii)");
+        }
         return result;
     }
 
@@ -349,6 +371,13 @@ namespace csc3d::cli
                "  --fixed-radius R         one radius R in every plane (R = rv is the flyable\n"
                "                           conventional path)\n"
                "  --radii R1,R2            radius R1 for the first arc and R2 for the second\n"
+               "\n"
+               "Path family (default csc: the four variants above):\n"
+               "  --family NAME            dubins-airplane: the Dubins-airplane path of the\n"
+               "                           vehicle; shortest-flyable: the shorter of that and\n"
+               "                           the shortest CSC variant, both within a pitch bound\n"
+               "                           of 60 deg; prints the path, its pieces and its\n"
+               "                           flyability check (\"path\", \"flyability\" in JSON)\n"
                "\n"
                "Output:\n"
                "  --samples N              also give N evenly spaced points x,y,z,tx,ty,tz along\n"

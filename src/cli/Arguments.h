@@ -2,6 +2,7 @@
 #define CSC3D_CLI_ARGUMENTS_H
 
 #include "csc3d/Configuration.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
 
@@ -64,6 +65,11 @@ namespace csc3d::cli
     OptionWords splitOptions(const std::vector<std::string> &args, const std::set<std::string> &flags,
                              const std::set<std::string> &valued, bool allowPositional);
 
+    /** \brief The path family named \e text (--family of "csc3d solve" and "csc3d plan":
+        csc, dubins-airplane, shortest-flyable; csc3d::pathFamilyFromName()).
+        \throws ArgumentError naming "--family" for another name, listing the valid ones. */
+    PathFamily parseFamily(const std::string &text);
+
     /** \brief Parses one decimal number strictly: the whole of \e text must be consumed, no
         leading or trailing blanks, no hexadecimal, and the value must be finite ("nan", "inf"
         and overflowing values are rejected).
@@ -115,6 +121,9 @@ namespace csc3d::cli
         std::optional<std::size_t> samples;
         /** \brief --json: print one JSON object instead of a table. */
         bool json{false};
+        /** \brief --family NAME: csc (the default: the four variants), dubins-airplane or
+            shortest-flyable (the path solveFlyable() finds). */
+        PathFamily family{PathFamily::CSC};
 
         /** \brief The radius model these arguments ask for. Does not throw for arguments that
             parseSolveArguments() returned. */

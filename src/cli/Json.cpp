@@ -1,5 +1,8 @@
 #include "Json.h"
 
+#include "csc3d/PathFamily.h"
+#include "csc3d/Units.h"
+
 #include <cmath>
 
 namespace csc3d::cli
@@ -48,6 +51,69 @@ namespace csc3d::cli
         j["centres"] = nlohmann::json::array({jsonVector(path.arc1.centre), jsonVector(path.arc2.centre)});
         j["residual"] = jsonNumber(path.residual);
         j["iterations"] = path.iterations;
+        return j;
+    }
+
+    nlohmann::json dubinsAirplaneJson(const DubinsAirplanePath &path)
+    {
+        nlohmann::json j;
+        j["family"] = pathFamilyName(PathFamily::DubinsAirplane);
+        j["word"] = path.wordName();
+        j["status"] = dubinsStatusName(path.status);
+        j["length"] = jsonNumber(path.length());
+        j["altitude_case"] = altitudeCaseName(path.altitudeCase);
+        j["gamma"] = jsonNumber(path.gamma);
+        j["horizontal_radius"] = jsonNumber(path.horizontalRadius);
+        j["helix_turns"] = path.helixTurns;
+        nlohmann::json pieces = nlohmann::json::array();
+        for (const DubinsAirplanePiece &q : path.pieces)
+        {
+            nlohmann::json p;
+            p["kind"] = dubinsPieceKindName(q.kind);
+            p["start"] = jsonVector(q.start);
+            p["heading"] = jsonNumber(q.heading);
+            p["start_pitch"] = jsonNumber(q.startPitch);
+            p["end_pitch"] = jsonNumber(q.endPitch);
+            p["radius"] = jsonNumber(q.radius);
+            p["sense"] = q.sense;
+            p["turn"] = jsonNumber(q.turn);
+            p["length"] = jsonNumber(q.length);
+            pieces.push_back(std::move(p));
+        }
+        j["pieces"] = std::move(pieces);
+        return j;
+    }
+
+    nlohmann::json flyabilityJson(const FlyabilityReport &report)
+    {
+        nlohmann::json j;
+        j["flyable"] = report.flyable();
+        j["violation"] = flyabilityViolationName(report.violation);
+        j["s"] = jsonNumber(report.s);
+        j["measured"] = jsonNumber(report.measured);
+        j["allowed"] = jsonNumber(report.allowed);
+        j["min_radius_ratio"] = jsonNumber(report.minRadiusRatio);
+        j["max_pitch_deg"] = jsonNumber(radToDeg(report.maxAbsPitch));
+        return j;
+    }
+
+    nlohmann::json flyableSolveJson(const SolveArguments &arguments, double maxPitch, const FlyablePath &path,
+                                    const FlyabilityReport &flyability, const std::vector<PathPoint> *samples)
+    {
+        nlohmann::json j;
+        j["vehicle"] = vehicleJson(arguments.vehicle);
+        j["family"] = pathFamilyName(arguments.family);
+        j["max_pitch_deg"] = jsonNumber(radToDeg(maxPitch));
+        j["start"] = configurationJson(arguments.start);
+        j["goal"] = configurationJson(arguments.goal);
+        j["separation"] = jsonNumber((arguments.goal.position - arguments.start.position).norm());
+        nlohmann::json p =
+            path.family == PathFamily::DubinsAirplane ? dubinsAirplaneJson(path.dubinsAirplane) : pathJson(path.csc);
+        p["family"] = pathFamilyName(path.family);
+        j["path"] = std::move(p);
+        j["flyability"] = path.ok() ? flyabilityJson(flyability) : nlohmann::json(nullptr);
+        if (samples)
+            j["samples"] = path.ok() ? samplesJson(*samples) : nlohmann::json(nullptr);
         return j;
     }
 

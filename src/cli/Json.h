@@ -6,6 +6,9 @@
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Configuration.h"
+#include "csc3d/DubinsAirplanePath.h"
+#include "csc3d/Flyability.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/RadiusModel.h"
 #include "csc3d/Vehicle.h"
 
@@ -34,6 +37,26 @@ namespace csc3d::cli
         "direction", "tangent_points": [P1, P2], "centres": [O1, O2], "residual", "iterations"}.
         Non-finite numbers (e.g. the length of a path that is not ok) are null. */
     nlohmann::json pathJson(const CSCPath &path);
+
+    /** \brief One Dubins-airplane path: {"family": "dubins-airplane", "word" (as flown,
+        DubinsAirplanePath::wordName()), "status" (csc3d::dubinsStatusName()), "length",
+        "altitude_case", "gamma" (radians), "horizontal_radius", "helix_turns", "pieces": [{"kind"
+        ("transition", "helix", "straight"), "start", "heading", "start_pitch", "end_pitch",
+        "radius", "sense", "turn", "length"}]}. Non-finite numbers are null. */
+    nlohmann::json dubinsAirplaneJson(const DubinsAirplanePath &path);
+
+    /** \brief The flyability check \e report: {"flyable", "violation"
+        (csc3d::flyabilityViolationName()), "s", "measured", "allowed", "min_radius_ratio",
+        "max_pitch_deg"}. */
+    nlohmann::json flyabilityJson(const FlyabilityReport &report);
+
+    /** \brief The result of "csc3d solve --family NAME" for a family other than csc:
+        {"vehicle", "family", "max_pitch_deg", "start", "goal", "separation", "path" (pathJson()
+        or dubinsAirplaneJson(), with "family"; its status says why when it is not ok),
+        "flyability" (flyabilityJson(), null when there is no path)} and, when \e samples is not
+        null, "samples" (null when there is no path). */
+    nlohmann::json flyableSolveJson(const SolveArguments &arguments, double maxPitch, const FlyablePath &path,
+                                    const FlyabilityReport &flyability, const std::vector<PathPoint> *samples);
 
     /** \brief Points along a path as [[x, y, z, tx, ty, tz], ...]. */
     nlohmann::json samplesJson(const std::vector<PathPoint> &samples);

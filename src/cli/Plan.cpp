@@ -32,7 +32,7 @@ namespace csc3d::cli
         const std::set<std::string> &valuedOptions()
         {
             static const std::set<std::string> names{"--csv",       "--spacing",   "--plot", "--planner",
-                                                     "--time-limit", "--max-scale", "--seed"};
+                                                     "--time-limit", "--max-scale", "--seed", "--family"};
             return names;
         }
 
@@ -89,6 +89,7 @@ namespace csc3d::cli
         o.plannerTimeLimit = timeLimit;
         o.maxScale = maxScale;
         o.tryPlanner = !noPlanner;
+        o.family = family;
         return o;
     }
 
@@ -203,6 +204,16 @@ namespace csc3d::cli
                     throw ArgumentError("--planner", "cannot be combined with --no-planner");
                 result.planner = parsePlanner(it->second);
             }
+            if (auto it = words.values.find("--family"); it != words.values.end())
+            {
+                result.family = parseFamily(it->second);
+                if (result.family != PathFamily::CSC && (result.fixedRadius || result.compare))
+                    throw ArgumentError("--family", std::string(pathFamilyName(result.family)) +
+                                                        " cannot be combined with " +
+                                                        (result.fixedRadius ? "--fixed-radius" : "--compare") +
+                                                        " (the fixed radius rv is a CSC baseline; the "
+                                                        "Dubins-airplane path flies the vehicle's own radii)");
+            }
         }
     }  // namespace
 
@@ -280,6 +291,11 @@ namespace csc3d::cli
           << d.plannerTimeLimit << "; at most " << maxTimeLimit
           << ")\n"
              "  --no-planner         stop after the wider turn\n"
+             "  --family NAME        the paths: csc (default, the paper's), dubins-airplane\n"
+             "                       or shortest-flyable (the shorter of the two); the\n"
+             "                       others keep a pitch bound of "
+          << radToDeg(d.plannerMaxPitch)
+          << " deg (docs/mission.md)\n"
              "  --seed N             seed of the planner's random numbers (default 1)\n"
              "\n"
              "Output:\n"
@@ -310,11 +326,13 @@ namespace csc3d::cli
         return o.str();
     }
 
-    nlohmann::json pieceJson(const CSCPath &path)
+    nlohmann::json pieceJson(const FlyablePath &path)
     {
-        nlohmann::json j = pathJson(path);
-        j["start"] = configurationArray(path.start);
-        j["goal"] = configurationArray(path.goal);
+        const bool airplane = path.family == PathFamily::DubinsAirplane;
+        nlohmann::json j = airplane ? dubinsAirplaneJson(path.dubinsAirplane) : pathJson(path.csc);
+        j["family"] = pathFamilyName(path.family);
+        j["start"] = configurationArray(airplane ? path.dubinsAirplane.start : path.csc.start);
+        j["goal"] = configurationArray(airplane ? path.dubinsAirplane.goal : path.csc.goal);
         return j;
     }
 
@@ -325,10 +343,14 @@ namespace csc3d::cli
         j["from"] = s.from;
         j["to"] = s.to;
         j["method"] = methodName(s.method);
-        if (s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn)
+        if ((s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn) &&
+            s.pieces.front().family == PathFamily::DubinsAirplane)
+            j["variant"] = s.pieces.front().dubinsAirplane.wordName();
+        else if (s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn)
             j["variant"] = variantName(s.variant);
         else
             j["variant"] = nullptr;
+        j["family"] = pathFamilyName(s.family);
         j["k"] = jsonNumber(s.scale);
         j["length"] = s.ok() ? jsonNumber(s.length) : nlohmann::json(nullptr);
         j["time_ms"] = jsonNumber(s.timeMs);
@@ -339,8 +361,9 @@ namespace csc3d::cli
         j["flags"] = flagTexts(s);
         j["attempts"] = attemptTexts(s);
         j["failure"] = s.ok() ? nlohmann::json(nullptr) : nlohmann::json(failureText(s));
+        j["flyability"] = s.ok() ? flyabilityJson(s.flyability) : nlohmann::json(nullptr);
         nlohmann::json pieces = nlohmann::json::array();
-        for (const CSCPath &p : s.pieces)
+        for (const FlyablePath &p : s.pieces)
             pieces.push_back(pieceJson(p));
         j["pieces"] = std::move(pieces);
         return j;
@@ -350,6 +373,8 @@ namespace csc3d::cli
     {
         nlohmann::json j;
         j["radius_model"] = report.radiusModelName();
+        j["family"] = pathFamilyName(report.family);
+        j["max_pitch_deg"] = report.maxPitch < halfPi ? jsonNumber(radToDeg(report.maxPitch)) : nlohmann::json(nullptr);
         nlohmann::json segments = nlohmann::json::array();
         for (const SegmentReport &s : report.segments)
             segments.push_back(segmentJson(s));
@@ -358,6 +383,7 @@ namespace csc3d::cli
         j["total_time_ms"] = jsonNumber(report.totalTimeMs);
         j["ok"] = report.ok();
         j["failures"] = report.failures();
+        j["unflyable"] = report.unflyable();
         return j;
     }
 

@@ -41,6 +41,9 @@ namespace csc3d::cli
         double maxScale{MissionPlannerOptions().maxScale};
         /** \brief --no-planner: stop after the wider turn. */
         bool noPlanner{false};
+        /** \brief --family NAME: the family of every path (csc, the default; dubins-airplane;
+            shortest-flyable). */
+        PathFamily family{PathFamily::CSC};
         /** \brief --seed N: seed of the planner's random numbers (default 1, so that runs
             repeat). */
         unsigned long seed{1};
@@ -55,7 +58,8 @@ namespace csc3d::cli
         \throws ArgumentError naming the argument at fault: no mission file or more than one,
         unknown option, missing value, repeated option, --fixed-radius with --compare, a bad
         number, a --time-limit above maxTimeLimit, a --max-scale above maxMaxScale, an unknown
-        planner. */
+        planner, an unknown --family (the message lists the names), a --family other than csc
+        with --fixed-radius or --compare. */
     PlanArguments parsePlanArguments(const std::vector<std::string> &args);
 
     /** \brief Checks that the CSV points of --spacing \e spacing over \e length metres of
@@ -67,18 +71,22 @@ namespace csc3d::cli
     /** \brief The usage text of "csc3d plan". */
     std::string planUsage();
 
-    /** \brief One CSC piece of a planned segment: the core's path object (pathJson()) with
-        "start" and "goal" as [x, y, z, vx, vy, vz]. */
-    nlohmann::json pieceJson(const CSCPath &path);
+    /** \brief One piece of a planned segment: the core's path object (pathJson() of a CSC
+        path, dubinsAirplaneJson() of a Dubins-airplane path) with "family" (pathFamilyName())
+        and "start" and "goal" as [x, y, z, vx, vy, vz]. */
+    nlohmann::json pieceJson(const FlyablePath &path);
 
     /** \brief One segment: {"segment" (1-based), "from", "to", "method", "variant" (null for
         planner and failed segments), "k", "length", "time_ms", "separation",
         "closer_than_4rv", "max_pitch_deg", "planner", "flags", "attempts", "failure",
-        "pieces"}. */
+        "pieces"}, and "family" (the family planned with) and "flyability" (flyabilityJson(),
+        null when failed). "variant" is the word of a Dubins-airplane piece. */
     nlohmann::json segmentJson(const SegmentReport &segment);
 
     /** \brief A whole report: {"radius_model", "segments", "total_length", "total_time_ms",
-        "ok", "failures"}. */
+        "ok", "failures"}, and "family", "max_pitch_deg" (the bound of the paths and the
+        flyability check; null for none) and "unflyable" (planned segments that fail the
+        check). */
     nlohmann::json reportJson(const MissionReport &report);
 
     /** \brief A mission planned as "csc3d plan" plans it. */

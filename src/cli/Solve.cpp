@@ -4,11 +4,59 @@
 #include "Text.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Flyability.h"
+#include "csc3d/PathFamily.h"
 
 namespace csc3d::cli
 {
+    namespace
+    {
+        /** After the table: the CSV of --samples, or why there are none. */
+        void printSamplesAfterTable(std::ostream &out, const SolveArguments &arguments, bool ok,
+                                    const std::vector<PathPoint> &samples, const char *none)
+        {
+            if (!arguments.samples)
+                return;
+            out << '\n';
+            if (ok)
+                printSamplesCsv(out, samples);
+            else
+                out << "samples: none (" << none << ")\n";
+        }
+
+        /** "csc3d solve --family NAME" for a family other than csc: the path solveFlyable()
+            finds within the default pitch bound, and its flyability check. */
+        int runFlyable(const SolveArguments &arguments, std::ostream &out)
+        {
+            const FlyableOptions options;
+            const FlyablePath path = solveFlyable(arguments.vehicle, arguments.radiusModel(), arguments.start,
+                                                  arguments.goal, arguments.family, options);
+            FlyabilityOptions check;
+            check.maxPitch = options.maxPitch;
+            const FlyabilityReport flyability =
+                path.ok() ? checkFlyability(arguments.vehicle, path, check) : FlyabilityReport{FlyabilityViolation::BadInput};
+            std::vector<PathPoint> samples;
+            if (arguments.samples && path.ok())
+                samples = evenlySpacedSamples([&path](double s) { return path.sample(s); }, path.length(),
+                                              *arguments.samples);
+            if (arguments.json)
+            {
+                out << flyableSolveJson(arguments, options.maxPitch, path, flyability,
+                                        arguments.samples ? &samples : nullptr)
+                           .dump(2)
+                    << '\n';
+                return 0;
+            }
+            printFlyableReport(out, arguments, options.maxPitch, path, flyability);
+            printSamplesAfterTable(out, arguments, path.ok(), samples, "no path");
+            return 0;
+        }
+    }  // namespace
+
     int runSolve(const SolveArguments &arguments, std::ostream &out)
     {
+        if (arguments.family != PathFamily::CSC)
+            return runFlyable(arguments, out);
         const RadiusModel model = arguments.radiusModel();
         const CSCSolver solver(model);
         const CSCSolution solution = solver.solve(arguments.start, arguments.goal);
@@ -24,14 +72,7 @@ namespace csc3d::cli
             return 0;
         }
         printSolveTable(out, arguments, model, solution);
-        if (arguments.samples)
-        {
-            out << '\n';
-            if (solution.ok())
-                printSamplesCsv(out, samples);
-            else
-                out << "samples: none (no variant has a valid path)\n";
-        }
+        printSamplesAfterTable(out, arguments, solution.ok(), samples, "no variant has a valid path");
         return 0;
     }
 

@@ -1,7 +1,9 @@
 #include "Text.h"
 
 #include "csc3d/Units.h"
+#include "csc3d/report/MissionOutput.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -65,20 +67,77 @@ namespace csc3d::cli
             return text + ")";
         }
 
+        void printVehicle(std::ostream &out, const Vehicle &vehicle)
+        {
+            out << "vehicle: airspeed " << exactNumber(vehicle.airspeed()) << " m/s, load factor "
+                << exactNumber(vehicle.loadFactor()) << ", gravity " << exactNumber(vehicle.gravity())
+                << " m/s^2; rh " << fixed(vehicle.rh(), 3) << " m, rv " << fixed(vehicle.rv(), 3) << " m\n";
+        }
+
+        void printEnds(std::ostream &out, const SolveArguments &arguments)
+        {
+            out << "start: position " << vectorText(arguments.start.position) << ", direction "
+                << vectorText(arguments.start.direction) << "\n";
+            out << "goal:  position " << vectorText(arguments.goal.position) << ", direction "
+                << vectorText(arguments.goal.direction) << "\n";
+        }
     }  // namespace
+
+    void printFlyableReport(std::ostream &out, const SolveArguments &arguments, double maxPitch,
+                            const FlyablePath &path, const FlyabilityReport &flyability)
+    {
+        printVehicle(out, arguments.vehicle);
+        out << "family: " << pathFamilyName(arguments.family) << " (pitch bound " << fixed(radToDeg(maxPitch), 1)
+            << " deg)\n";
+        printEnds(out, arguments);
+        out << "separation: " << fixed((arguments.goal.position - arguments.start.position).norm(), 3) << " m\n\n";
+        const bool airplane = path.family == PathFamily::DubinsAirplane;
+        if (!path.ok())
+        {
+            out << "no path: "
+                << (airplane ? dubinsStatusName(path.dubinsAirplane.status) : statusName(path.csc.status)) << "\n";
+            return;
+        }
+        out << "path: " << pathFamilyName(path.family) << " "
+            << (airplane ? path.dubinsAirplane.wordName() : std::string(variantName(path.csc.variant))) << ", "
+            << fixed(path.length(), 4) << " m, largest |pitch| " << fixed(radToDeg(maxAbsPitch(path)), 3) << " deg\n";
+        const std::size_t widths[] = {10, 12, 12, 12, 12};
+        const char *headers[] = {"piece", "length [m]", "radius [m]", "pitch0 [deg]", "pitch1 [deg]"};
+        std::string header = "  " + padRight(headers[0], widths[0]);
+        for (int c = 1; c < 5; ++c)
+            header += " " + padLeft(headers[c], widths[c]);
+        out << header << "\n";
+        auto row = [&](const std::string &kind, double length, double radius, double pitch0, double pitch1) {
+            std::string line = "  " + padRight(kind, widths[0]);
+            const std::string cells[] = {fixed(length, 3), fixed(radius, 3), fixed(radToDeg(pitch0), 3),
+                                         fixed(radToDeg(pitch1), 3)};
+            for (int c = 1; c < 5; ++c)
+                line += " " + padLeft(cells[c - 1], widths[c]);
+            out << line << "\n";
+        };
+        const double none = std::numeric_limits<double>::quiet_NaN();
+        if (airplane)
+            for (const DubinsAirplanePiece &q : path.dubinsAirplane.pieces)
+                row(dubinsPieceKindName(q.kind), q.length, q.kind == DubinsPieceKind::Straight ? none : q.radius,
+                    q.startPitch, q.endPitch);
+        else
+        {
+            const CSCPath &p = path.csc;
+            const auto b = p.pieceBoundaries();
+            const auto pitchAt = [&p](double s) { return std::asin(std::clamp(p.sample(s).tangent.z(), -1.0, 1.0)); };
+            row("arc", b[1] - b[0], p.r1(), pitchAt(b[0]), pitchAt(b[1]));
+            row("straight", b[2] - b[1], none, pitchAt(b[1]), pitchAt(b[2]));
+            row("arc", b[3] - b[2], p.r2(), pitchAt(b[2]), pitchAt(b[3]));
+        }
+        out << "\nflyability check: " << flyabilityText(flyability) << "\n";
+    }
 
     void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
                          const CSCSolution &solution)
     {
-        const Vehicle &vehicle = arguments.vehicle;
-        out << "vehicle: airspeed " << exactNumber(vehicle.airspeed()) << " m/s, load factor "
-            << exactNumber(vehicle.loadFactor()) << ", gravity " << exactNumber(vehicle.gravity())
-            << " m/s^2; rh " << fixed(vehicle.rh(), 3) << " m, rv " << fixed(vehicle.rv(), 3) << " m\n";
+        printVehicle(out, arguments.vehicle);
         out << "radius model: " << modelText(model) << "\n";
-        out << "start: position " << vectorText(arguments.start.position) << ", direction "
-            << vectorText(arguments.start.direction) << "\n";
-        out << "goal:  position " << vectorText(arguments.goal.position) << ", direction "
-            << vectorText(arguments.goal.direction) << "\n";
+        printEnds(out, arguments);
         const double separation = (arguments.goal.position - arguments.start.position).norm();
         const double bound = 4.0 * model.maxRadius();
         out << "separation: " << fixed(separation, 3) << " m; 4 x largest radius = " << fixed(bound, 3) << " m";

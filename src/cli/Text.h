@@ -5,6 +5,8 @@
 
 #include "csc3d/CSCPath.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/Flyability.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/RadiusModel.h"
 
 #include <ostream>
@@ -24,6 +26,14 @@ namespace csc3d::cli
         of a variant that is not ok are printed as '-'. */
     void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
                          const CSCSolution &solution);
+
+    /** \brief Prints the readable report of "csc3d solve --family NAME" for a family other than
+        csc: the vehicle, the family and its pitch bound, the two configurations and their
+        separation, then \e path (solveFlyable()): its family, word or variant, length and
+        one line per piece (kind, length, radius, pitch at its ends), and \e flyability (the
+        check of the path; the reason when it is not ok). */
+    void printFlyableReport(std::ostream &out, const SolveArguments &arguments, double maxPitch,
+                            const FlyablePath &path, const FlyabilityReport &flyability);
 
     /** \brief Prints points as CSV: a header line "x,y,z,tx,ty,tz", then one line per point,
         numbers at full round-trip precision. */
