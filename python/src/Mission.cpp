@@ -4,6 +4,7 @@
 
 #include "Plan.h"
 
+#include "csc3d/PathFamily.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"
 
@@ -53,7 +54,7 @@ namespace csc3d::python
         }
 
         MissionReport planWith(const Mission &mission, bool fixedRadius, const std::string &planner, double timeLimit,
-                               double maxScale, bool noPlanner, unsigned long seed)
+                               double maxScale, bool noPlanner, unsigned long seed, const std::string &family)
         {
             cli::PlanArguments arguments;
             arguments.mission = mission.file;
@@ -63,6 +64,7 @@ namespace csc3d::python
             arguments.maxScale = maxScale;
             arguments.noPlanner = noPlanner;
             arguments.seed = seed;
+            arguments.family = pathFamilyFromName(family);
             setPlannerSeed(arguments.seed);
             py::gil_scoped_release release;
             return MissionPlanner(mission, arguments.plannerOptions()).plan(mission);
@@ -83,15 +85,33 @@ namespace csc3d::python
             .def_property_readonly(
                 "variant",
                 [](const SegmentReport &s) -> py::object {
-                    if (s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn)
-                        return py::str(variantName(s.variant));
-                    return py::none();
+                    if (s.method != SegmentMethod::Variant && s.method != SegmentMethod::WiderTurn)
+                        return py::none();
+                    if (s.pieces.front().family == PathFamily::DubinsAirplane)
+                        return py::str(s.pieces.front().dubinsAirplane.wordName());
+                    return py::str(variantName(s.variant));
                 },
-                "The variant of a variant or wider-turn segment, else None.")
+                "The variant of a variant or wider-turn segment (the word of a Dubins-airplane path), else None.")
+            .def_property_readonly(
+                "family", [](const SegmentReport &s) { return pathFamilyName(s.family); },
+                "The family the segment was planned with: 'csc', 'dubins-airplane' or 'shortest-flyable'.")
             .def_readonly("shortest_variant", &SegmentReport::shortestVariant,
                           "True when that variant is the shortest of the four.")
             .def_readonly("scale", &SegmentReport::scale, "The turn-radius scale k (1 unless wider-turn).")
-            .def_readonly("pieces", &SegmentReport::pieces, "The CSC pieces (Paths), start to goal.")
+            .def_property_readonly(
+                "pieces",
+                [](const SegmentReport &s) {
+                    py::list out;
+                    for (const FlyablePath &p : s.pieces)
+                        out.append(p.family == PathFamily::DubinsAirplane ? py::cast(p.dubinsAirplane) : py::cast(p.csc));
+                    return out;
+                },
+                "The pieces, start to goal: each a Path (csc) or a DubinsAirplanePath (dubins-airplane).")
+            .def_readonly("flyable_pieces", &SegmentReport::pieces,
+                          "The same pieces as FlyablePaths (each with its family).")
+            .def_readonly("flyability", &SegmentReport::flyability,
+                          "The flyability check of the segment's whole path (a FlyabilityReport), at the "
+                          "mission's pitch bound.")
             .def_readonly("length", &SegmentReport::length, "Total length, m (0 when failed).")
             .def_readonly("time_ms", &SegmentReport::timeMs, "Time spent on the segment, ms.")
             .def_readonly("separation", &SegmentReport::separation, "Distance between the waypoints, m.")
@@ -109,8 +129,9 @@ namespace csc3d::python
                 [](const SegmentReport &s) -> py::object { return s.ok() ? py::object(py::none()) : py::object(py::str(failureText(s))); },
                 "Why the segment failed, as one line, or None.")
             .def_property_readonly("ok", &SegmentReport::ok, "True unless the method is 'failed'.")
-            .def_property_readonly("min_radius", &SegmentReport::minRadius, "Smallest arc radius of the pieces.")
-            .def_property_readonly("max_radius", &SegmentReport::maxRadius, "Largest arc radius of the pieces.")
+            .def_property_readonly("min_radius", &SegmentReport::minRadius,
+                                   "Smallest radius of the pieces (arcs; helices' horizontal and transitions' radii).")
+            .def_property_readonly("max_radius", &SegmentReport::maxRadius, "Largest radius of the pieces, likewise.")
             .def(
                 "sample",
                 [](const SegmentReport &s, double at) {
@@ -139,6 +160,12 @@ namespace csc3d::python
             .def_readonly("total_time_ms", &MissionReport::totalTimeMs, "Time of the whole mission, ms.")
             .def_property_readonly("ok", &MissionReport::ok, "True when every segment was planned.")
             .def_property_readonly("failures", &MissionReport::failures, "Number of failed segments.")
+            .def_property_readonly(
+                "family", [](const MissionReport &r) { return pathFamilyName(r.family); }, "The family of the paths.")
+            .def_readonly("max_pitch", &MissionReport::maxPitch,
+                          "The pitch bound of the paths and the flyability check, rad (pi/2: none).")
+            .def_property_readonly("unflyable", &MissionReport::unflyable,
+                                   "Number of planned segments that fail the flyability check.")
             .def(
                 "count", [](const MissionReport &r, const std::string &method) {
                     for (SegmentMethod s : {SegmentMethod::Variant, SegmentMethod::WiderTurn, SegmentMethod::Planner,
@@ -176,8 +203,11 @@ namespace csc3d::python
                                    "a sampling planner.")
             .def(py::init([](const Vehicle &vehicle, const World &world, const std::string &radii, bool tryOtherVariants,
                              bool tryWiderTurn, double maxScale, bool tryPlanner, const std::string &planner,
-                             double plannerTimeLimit, int plannerSolutions, double maxPitch) {
+                             double plannerTimeLimit, int plannerSolutions, double maxPitch, const std::string &family,
+                             double plannerMaxPitch) {
                      MissionPlannerOptions o;
+                     o.family = pathFamilyFromName(family);
+                     o.plannerMaxPitch = plannerMaxPitch;
                      o.radii = radiiFromName(radii);
                      o.tryOtherVariants = tryOtherVariants;
                      o.tryWiderTurn = tryWiderTurn;
@@ -197,9 +227,15 @@ namespace csc3d::python
                  py::arg("planner") = MissionPlannerOptions().planner,
                  py::arg("planner_time_limit") = MissionPlannerOptions().plannerTimeLimit,
                  py::arg("planner_solutions") = MissionPlannerOptions().plannerSolutions,
-                 py::arg("max_pitch") = MissionPlannerOptions().maxPitch,
-                 "A planner for the vehicle in the world; radii 'plane-dependent' (r(psi)) or 'fixed' (rv). "
-                 "Raises ValueError for an option out of range.")
+                 py::arg("max_pitch") = MissionPlannerOptions().maxPitch, py::arg("family") = "csc",
+                 py::arg("planner_max_pitch") = MissionPlannerOptions().plannerMaxPitch,
+                 "A planner for the vehicle in the world; radii 'plane-dependent' (r(psi)) or 'fixed' (rv); family "
+                 "'csc', 'dubins-airplane' or 'shortest-flyable'. Raises ValueError for an option out of range.")
+            .def_property_readonly("pitch_bound", &MissionPlanner::pitchBound,
+                                   "The pitch bound every path keeps and the flyability check applies, rad.")
+            .def_property_readonly(
+                "family", [](const MissionPlanner &p) { return pathFamilyName(p.options().family); },
+                "The family of the paths.")
             .def_property_readonly("vehicle", &MissionPlanner::vehicle, "The vehicle.")
             .def_property_readonly("world", &MissionPlanner::world, "The world.")
             .def("radius_model", &MissionPlanner::radiusModel, py::arg("k") = 1.0,
@@ -219,24 +255,24 @@ namespace csc3d::python
         m.def(
             "plan_mission",
             [](const Mission &mission, bool fixedRadius, const std::string &planner, double timeLimit, double maxScale,
-               bool noPlanner, unsigned long seed) {
-                return planWith(mission, fixedRadius, planner, timeLimit, maxScale, noPlanner, seed);
+               bool noPlanner, unsigned long seed, const std::string &family) {
+                return planWith(mission, fixedRadius, planner, timeLimit, maxScale, noPlanner, seed, family);
             },
             py::arg("mission"), py::kw_only(), py::arg("fixed_radius") = false,
             py::arg("planner") = cli::PlanArguments().planner, py::arg("time_limit") = cli::PlanArguments().timeLimit,
             py::arg("max_scale") = cli::PlanArguments().maxScale, py::arg("no_planner") = false,
-            py::arg("seed") = cli::PlanArguments().seed,
+            py::arg("seed") = cli::PlanArguments().seed, py::arg("family") = "csc",
             "Plans a Mission as `csc3d plan` does, with the same options and fallbacks: a MissionReport.");
         m.def(
             "plan_mission",
             [](const std::string &path, bool fixedRadius, const std::string &planner, double timeLimit,
-               double maxScale, bool noPlanner, unsigned long seed) {
-                return planWith(Mission::load(path), fixedRadius, planner, timeLimit, maxScale, noPlanner, seed);
+               double maxScale, bool noPlanner, unsigned long seed, const std::string &family) {
+                return planWith(Mission::load(path), fixedRadius, planner, timeLimit, maxScale, noPlanner, seed, family);
             },
             py::arg("mission"), py::kw_only(), py::arg("fixed_radius") = false,
             py::arg("planner") = cli::PlanArguments().planner, py::arg("time_limit") = cli::PlanArguments().timeLimit,
             py::arg("max_scale") = cli::PlanArguments().maxScale, py::arg("no_planner") = false,
-            py::arg("seed") = cli::PlanArguments().seed, "Loads the mission file at that path, then plans it.");
+            py::arg("seed") = cli::PlanArguments().seed, py::arg("family") = "csc", "Loads the mission file at that path, then plans it.");
         m.def(
             "comparison_table",
             [](const MissionReport &variable, const MissionReport &fixed) {

@@ -140,6 +140,8 @@ namespace csc3d::python
                  "Exact check of every point of a FlyablePath of either family: a PathCheck.")
             .def("check_path", py::overload_cast<const CSCPath &>(&World::checkPath, py::const_), py::arg("path"),
                  "Exact check of every point of a Path (not samples): a PathCheck.")
+            .def("check_path", py::overload_cast<const DubinsAirplanePath &>(&World::checkPath, py::const_),
+                 py::arg("path"), "Exact check of every point of a DubinsAirplanePath: a PathCheck.")
             .def("__repr__", [](const World &w) {
                 std::ostringstream s;
                 s.precision(6);

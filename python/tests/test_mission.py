@@ -120,3 +120,38 @@ def test_a_mission_built_in_python():
         csc3d.MissionPlanner(csc3d.Vehicle(), world, radii="given")
     with pytest.raises(ValueError):
         planner.plan(waypoints[:1])
+
+
+@pytest.mark.parametrize("family", ["dubins-airplane", "shortest-flyable"])
+def test_a_mission_of_another_family(family):
+    mission = csc3d.Mission.load(TOUR)
+    report = csc3d.plan_mission(mission, family=family, time_limit=1.0)
+    assert report.family == family and report.max_pitch < np.pi / 2
+    world = mission.world
+    assert report.unflyable == 0
+    for seg in report.segments:
+        assert seg.family == family
+        if not seg.ok:
+            continue
+        assert seg.flyability.flyable and seg.flyability.max_abs_pitch <= report.max_pitch + 1e-9
+        assert seg.pieces[0].start.position.tolist() == seg.start.position.tolist()
+        assert seg.pieces[-1].goal.position.tolist() == seg.goal.position.tolist()
+        for a, b in zip(seg.flyable_pieces, seg.flyable_pieces[1:]):
+            assert np.allclose(a.sample(a.length), b.sample(0), atol=1e-6)
+        for piece, held in zip(seg.flyable_pieces, seg.pieces):
+            if family == "dubins-airplane":
+                assert piece.family == "dubins-airplane" and isinstance(held, csc3d.DubinsAirplanePath)
+            assert world.check_path(piece).valid and world.check_path(held).valid
+        assert seg.min_radius > 0 and seg.max_radius >= seg.min_radius
+    d = report.to_dict()
+    assert d["family"] == family and d["unflyable"] == 0
+    for s, seg in zip(d["segments"], report.segments):
+        assert s["family"] == family
+        assert [p["family"] for p in s["pieces"]] == [p.family for p in seg.flyable_pieces]
+        if seg.ok:
+            assert s["flyability"]["flyable"]
+    assert "flyability check" in report.table()
+    with pytest.raises(ValueError, match="unknown path family"):
+        csc3d.plan_mission(mission, family="dubins")
+    with pytest.raises(ValueError, match="plane-dependent"):
+        csc3d.MissionPlanner(mission.vehicle, world, family=family, radii="fixed")
