@@ -7,8 +7,8 @@ if(NOT TARGET csc3d_mission)
 endif()
 
 csc3d_add_test(test_mission
-  SOURCES test_planner.cpp
-  LIBS csc3d::report csc3d::mission csc3d::world csc3d::core)
+  SOURCES test_planner.cpp test_families.cpp
+  LIBS csc3d::report csc3d::flight csc3d::mission csc3d::world csc3d::core)
 target_include_directories(test_mission PRIVATE ${PROJECT_SOURCE_DIR}/tests/world)
 target_compile_definitions(test_mission PRIVATE
   CSC3D_MISSION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,6 +2,9 @@
 // exit status, output and files; rebuild every --json piece from its printed numbers.
 #include "CliRun.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/PathFamily.h"
+#include "csc3d/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>
@@ -347,4 +350,116 @@ TEST(PlanCli, ObstaclesNamedLikeTheLimitsAreObstacles)
         EXPECT_TRUE(contains(t.out, waypointName)) << t.out;
         std::remove(mission.c_str());
     }
+}
+
+// --family end to end: the JSON says the family of the report, each segment and each piece, a
+// Dubins-airplane piece rebuilds (solved again from its start and goal) to its reported length
+// and word, every planned segment passes the flyability check, and the table has the family
+// column; an unknown family is refused, naming the valid ones.
+TEST(PlanCli, FamilyOptionEndToEnd)
+{
+    const std::string m = shipped("a_free_space.yaml");
+    for (const char *family : {"csc", "dubins-airplane", "shortest-flyable"})
+    {
+        const CliRun r = plan({m, "--json", "--family", family, "--time-limit", "1"});
+        ASSERT_EQ(r.status, 0) << family << ": " << r.err;
+        const json j = json::parse(r.out);
+        EXPECT_EQ(j["family"], family);
+        EXPECT_EQ(j["unflyable"], 0);
+        if (std::string(family) == "csc")
+            EXPECT_TRUE(j["max_pitch_deg"].is_null());  // the paper's paths: no bound
+        else
+            EXPECT_NEAR(j["max_pitch_deg"].get<double>(), 60.0, 1e-9);
+        for (const json &s : j["segments"])
+        {
+            EXPECT_EQ(s["family"], family);
+            ASSERT_TRUE(s["flyability"].is_object()) << s.dump();
+            EXPECT_TRUE(s["flyability"]["flyable"].get<bool>()) << s.dump();
+            double sum = 0.0;
+            for (const json &p : s["pieces"])
+            {
+                sum += p["length"].get<double>();
+                if (std::string(family) != "shortest-flyable")
+                {
+                    EXPECT_EQ(p["family"], family);
+                }
+                if (p["family"] != "dubins-airplane")
+                    continue;
+                csc3d::DubinsAirplaneOptions o;
+                o.maxPitch = csc3d::degToRad(j["max_pitch_deg"].get<double>());
+                const csc3d::DubinsAirplanePath again =
+                    csc3d::solveDubinsAirplane(csc3d::Vehicle(15, 1.2002), configuration(p["start"]),
+                                               configuration(p["goal"]), o);
+                ASSERT_TRUE(again.ok());
+                EXPECT_NEAR(again.length(), p["length"].get<double>(), 1e-9 * again.length());
+                EXPECT_EQ(again.wordName(), p["word"]);
+                if (s["pieces"].size() == 1)
+                {
+                    EXPECT_EQ(s["variant"], p["word"]);
+                }
+            }
+            EXPECT_NEAR(sum, s["length"].get<double>(), 1e-9 * sum);
+        }
+        const CliRun table = plan({m, "--family", family, "--time-limit", "1"});
+        ASSERT_EQ(table.status, 0) << table.err;
+        EXPECT_EQ(contains(table.out, "flyability check: 5 of 5 planned segments flyable"),
+                  std::string(family) != "csc")
+            << table.out;
+    }
+    const CliRun bad = plan({m, "--family", "dubins"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(contains(bad.err, "unknown path family 'dubins' (one of csc, dubins-airplane, shortest-flyable)"))
+        << bad.err;
+    EXPECT_EQ(bad.out, "");
+    const CliRun fixed = plan({m, "--family", "dubins-airplane", "--fixed-radius"});
+    EXPECT_EQ(fixed.status, 2);
+    EXPECT_TRUE(contains(fixed.err, "cannot be combined with --fixed-radius")) << fixed.err;
+    // The default family writes what it always wrote: the same JSON with and without --family csc
+    // but for the times.
+    json a = json::parse(plan({m, "--json"}).out), b = json::parse(plan({m, "--json", "--family", "csc"}).out);
+    for (json *x : {&a, &b})
+    {
+        x->erase("total_time_ms");
+        for (json &s : (*x)["segments"])
+            s.erase("time_ms");
+    }
+    EXPECT_EQ(a, b);
+}
+
+// "csc3d solve --family": the path found, its pieces and its flyability, as text and JSON.
+TEST(PlanCli, SolveFamilyEndToEnd)
+{
+    const std::vector<std::string> ends{"solve", "--start", "0,0,100,1,0,0", "--goal", "600,300,250,0,1,0"};
+    for (const char *family : {"dubins-airplane", "shortest-flyable"})
+    {
+        std::vector<std::string> args = ends;
+        args.insert(args.end(), {"--family", family, "--json", "--samples", "5"});
+        const CliRun r = csc3d_test::runProgram(CSC3D_CLI_PATH, args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const json j = json::parse(r.out);
+        EXPECT_EQ(j["family"], family);
+        EXPECT_TRUE(j["flyability"]["flyable"].get<bool>());
+        EXPECT_EQ(j["samples"].size(), 5u);
+        const csc3d::FlyablePath expect = csc3d::solveFlyable(
+            csc3d::Vehicle(), csc3d::RadiusModel::planeDependent(csc3d::Vehicle()),
+            configuration(json::array({0, 0, 100, 1, 0, 0})), configuration(json::array({600, 300, 250, 0, 1, 0})),
+            csc3d::pathFamilyFromName(family));
+        EXPECT_EQ(j["path"]["family"], csc3d::pathFamilyName(expect.family));
+        EXPECT_NEAR(j["path"]["length"].get<double>(), expect.length(), 1e-9 * expect.length());
+        std::vector<std::string> text = ends;
+        text.insert(text.end(), {"--family", family});
+        const CliRun t = csc3d_test::runProgram(CSC3D_CLI_PATH, text);
+        ASSERT_EQ(t.status, 0) << t.err;
+        EXPECT_TRUE(contains(t.out, "flyability check: flyable")) << t.out;
+        EXPECT_TRUE(contains(t.out, std::string("family: ") + family)) << t.out;
+    }
+    std::vector<std::string> bad = ends;
+    bad.insert(bad.end(), {"--family", "nope"});
+    const CliRun r = csc3d_test::runProgram(CSC3D_CLI_PATH, bad);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(contains(r.err, "one of csc, dubins-airplane, shortest-flyable")) << r.err;
+    // The default family prints the four variants exactly as without --family.
+    std::vector<std::string> csc = ends;
+    csc.insert(csc.end(), {"--family", "csc"});
+    EXPECT_EQ(csc3d_test::runProgram(CSC3D_CLI_PATH, csc).out, csc3d_test::runProgram(CSC3D_CLI_PATH, ends).out);
 }
