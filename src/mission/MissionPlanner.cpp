@@ -2,7 +2,6 @@
 
 #include "PlannerFallback.h"
 
-#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -252,9 +251,8 @@ namespace csc3d
             return p;
         }
 
-        /** The segment joined by \e pieces with \e method: its length, pitch, variant and the
-            flyability check of the whole path at the mission's pitch bound. */
-        static void finish(const MissionPlanner &mp, SegmentReport &r, SegmentMethod method,
+        /** The segment joined by \e pieces with \e method: its length, pitch and variant. */
+        static void finish(SegmentReport &r, SegmentMethod method,
                            std::vector<FlyablePath> pieces)
         {
             r.method = method;
@@ -268,9 +266,6 @@ namespace csc3d
             }
             if (!r.pieces.empty() && r.pieces.front().family == PathFamily::CSC)
                 r.variant = r.pieces.front().csc.variant;
-            FlyabilityOptions fo;
-            fo.maxPitch = mp.pitchBound();
-            r.flyability = checkChainFlyability(mp.vehicle_, r.pieces, fo);
         }
 
         /** A report of the segment from \e from to \e to with nothing tried yet. */
@@ -312,9 +307,8 @@ namespace csc3d
             mission's pitch bound. */
         static FlyablePath airplanePath(const MissionPlanner &mp, const SegmentReport &r, double k)
         {
-            DubinsAirplaneOptions o;
-            o.maxPitch = mp.pitchBound();
-            return solveDubinsAirplane(k == 1.0 ? mp.vehicle_ : mp.vehicle_.withRadiiScaled(k), r.start, r.goal, o);
+            return mission_detail::airplanePath(k == 1.0 ? mp.vehicle_ : mp.vehicle_.withRadiiScaled(k), r.start,
+                                                r.goal, mp.pitchBound());
         }
 
         /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */
@@ -392,7 +386,7 @@ namespace csc3d
                 const PathProblem why = problem(mp, p);
                 if (!why)
                 {
-                    finish(mp, r, SegmentMethod::Variant, {p});
+                    finish(r, SegmentMethod::Variant, {p});
                     r.shortestVariant = isShortest;
                     if (!isShortest)
                         r.flags.push_back(
@@ -485,7 +479,7 @@ namespace csc3d
                 else
                     lo = mid;
             }
-            finish(mp, r, SegmentMethod::WiderTurn, {best});
+            finish(r, SegmentMethod::WiderTurn, {best});
             r.scale = hi;
             r.shortestVariant = true;
             return true;
@@ -507,7 +501,7 @@ namespace csc3d
             r.plannerStates = f.states;
             if (f.ok)
             {
-                finish(mp, r, SegmentMethod::Planner, std::move(f.pieces));
+                finish(r, SegmentMethod::Planner, std::move(f.pieces));
                 r.flags.push_back(flag(SegmentFlag::Kind::Pieces, CSCVariant::ShortShort, {}, r.pieces.size()));
                 return true;
             }
@@ -616,6 +610,13 @@ namespace csc3d
                 r.failure.kind = SegmentFailure::Kind::NoPath;
         }
         r.timeMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        // The check is the report's, not the planning's: outside the time of the segment.
+        if (joined)
+        {
+            FlyabilityOptions fo;
+            fo.maxPitch = pitchBound();
+            r.flyability = checkChainFlyability(vehicle_, r.pieces, fo);
+        }
         return r;
     }
 

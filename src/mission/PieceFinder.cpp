@@ -22,15 +22,24 @@ namespace csc3d
                 if (family == PathFamily::CSC)
                     return csc;
             }
-            DubinsAirplaneOptions o;
-            o.maxPitch = maxPitch;
-            airplane = solveDubinsAirplane(*vehicle, a, b, o);
+            airplane = airplanePath(*vehicle, a, b, maxPitch);
             const bool airplaneClears = airplane.ok() && world->checkPath(airplane).valid;
             if (family == PathFamily::DubinsAirplane)
                 return airplaneClears ? airplane : FlyablePath();
             if (airplaneClears && (!csc.ok() || airplane.length() < csc.length()))
                 return airplane;
             return csc;
+        }
+
+        FlyablePath airplanePath(const Vehicle &vehicle, const Configuration &a, const Configuration &b,
+                                 double maxPitch)
+        {
+            DubinsAirplaneOptions o;
+            o.maxPitch = maxPitch;
+            FlyablePath p = solveDubinsAirplane(vehicle, a, b, o);
+            p.dubinsAirplane.start = a;
+            p.dubinsAirplane.goal = b;
+            return p;
         }
 
         const Configuration &pathStart(const FlyablePath &path)

@@ -47,6 +47,13 @@ namespace csc3d
             FlyablePath find(const Configuration &a, const Configuration &b) const;
         };
 
+        /** The Dubins-airplane path of \e vehicle from \e a to \e b within \e maxPitch
+            (solveDubinsAirplane()), its ends set to \e a and \e b exactly: the construction
+            normalises their directions again, which may round the last bit, and a mission's
+            pieces start and end exactly at its waypoints and at each other. */
+        FlyablePath airplanePath(const Vehicle &vehicle, const Configuration &a, const Configuration &b,
+                                 double maxPitch);
+
         /** The start configuration of the path \e path holds. */
         const Configuration &pathStart(const FlyablePath &path);
         /** The goal configuration of the path \e path holds. */

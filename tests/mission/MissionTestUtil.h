@@ -199,10 +199,8 @@ namespace csc3d_mission_test
                     expectCscPiece(p.csc, label);
                 if (k + 1 < s.pieces.size())
                 {
-                    // The same configuration; a Dubins-airplane path keeps its ends' directions
-                    // normalised again, which may round the last bit.
                     EXPECT_EQ(goalOf(p).position, startOf(s.pieces[k + 1]).position) << label;
-                    EXPECT_LT((goalOf(p).direction - startOf(s.pieces[k + 1]).direction).norm(), 1e-15) << label;
+                    EXPECT_EQ(goalOf(p).direction, startOf(s.pieces[k + 1]).direction) << label;
                 }
             }
             EXPECT_NEAR(total, s.length, 1e-9 * std::max(1.0, total));

@@ -45,7 +45,9 @@ namespace
     {
         return {dataFile("close_pair.yaml"),       dataFile("other_variant.yaml"),  dataFile("wider_turn.yaml"),
                 dataFile("unsolvable.yaml"),       shippedFile("a_free_space.yaml"), shippedFile("b_other_variant.yaml"),
-                shippedFile("c_wider_turn.yaml"), shippedFile("tour.yaml")};
+                shippedFile("c_wider_turn.yaml"), shippedFile("d_planner.yaml"),   shippedFile("tour.yaml"),
+                shippedFile("city.yaml"),         shippedFile("downtown.yaml"),    shippedFile("e_city.yaml"),
+                dataFile("planner.yaml")};
     }
 
     /** Checks the pieces of every planned segment: the family asked for, the pitch bound, and
@@ -89,10 +91,12 @@ namespace
     }
 }  // namespace
 
-// Every family on every test and shipped mission: continuous, clear, flyable.
-TEST(MissionFamilies, EveryFamilyPlansContinuousClearFlyablePaths)
+namespace
 {
-    for (const PathFamily family : allPathFamilies)
+    /** Plans every test and shipped mission with \e family and checks every segment: continuous,
+        clear, flyable. */
+    void expectEveryMissionPlansWell(PathFamily family)
+    {
         for (const std::string &file : missionFiles())
         {
             SCOPED_TRACE(std::string(pathFamilyName(family)) + " " + file);
@@ -103,6 +107,18 @@ TEST(MissionFamilies, EveryFamilyPlansContinuousClearFlyablePaths)
             expectBruteForceFree(m.world, r);
             expectFamilyAndFlyable(planner, r, file);
         }
+    }
+}  // namespace
+
+// Every family on every test and shipped mission (one test each, so that they run in parallel).
+TEST(MissionFamilies, CscPlansContinuousClearFlyablePaths) { expectEveryMissionPlansWell(PathFamily::CSC); }
+TEST(MissionFamilies, DubinsAirplanePlansContinuousClearFlyablePaths)
+{
+    expectEveryMissionPlansWell(PathFamily::DubinsAirplane);
+}
+TEST(MissionFamilies, ShortestFlyablePlansContinuousClearFlyablePaths)
+{
+    expectEveryMissionPlansWell(PathFamily::ShortestFlyable);
 }
 
 // The variant stage of shortest-flyable takes the first of both families' candidates that

@@ -313,7 +313,8 @@ namespace csc3d
         std::vector<FlyablePath> pieces;
         /** \brief Total length of the pieces, metres (0 when failed). */
         double length{0.0};
-        /** \brief Wall-clock time spent on the segment, milliseconds. */
+        /** \brief Wall-clock time spent on planning the segment, milliseconds (the flyability
+            check after it is not counted). */
         double timeMs{0.0};
         /** \brief Distance between the two waypoints. */
         double separation{0.0};
