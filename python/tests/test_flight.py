@@ -76,3 +76,11 @@ def test_bad_input_raises_value_error_with_the_message_of_the_library(flown):
         csc3d.fly_mission(report, mission, wind=(100.0, 0.0, 0.0))
     with pytest.raises(TypeError):
         csc3d.fly_mission(report, mission, 50.0)  # rate is keyword-only
+
+
+def test_a_dubins_airplane_mission_is_refused_naming_the_segment():
+    mission = csc3d.Mission.load(MISSION)
+    report = csc3d.plan_mission(mission, family="dubins-airplane", no_planner=True)
+    assert report.ok
+    with pytest.raises(ValueError, match=r"segment 1 \(W1 -> W2\).*CSC pieces only"):
+        csc3d.fly_mission(report, mission)

@@ -398,6 +398,10 @@ namespace csc3d
         3. a stock OMPL planner in the CSC state space (csc3d::ompl::CSCStateSpace with the
            world's FCLValidityChecker and the exact CSCMotionValidator) within a time limit;
            its solution is shortcut and rebuilt as a chain of CSC pieces, each re-checked.
+        With MissionPlannerOptions::family other than PathFamily::CSC the same three stages run
+        on the paths of that family (SegmentMethod; docs/mission.md, "Path families in a
+        mission"), all within pitchBound(). Every planned segment is then checked for
+        flyability (SegmentReport::flyability).
         Pairs closer than 4 rv go through the same steps (the solver tries several starts
         for them, and the planner joins pairs that have no CSC path at all) and are flagged.
         Every segment starts exactly at its first waypoint's configuration and ends exactly
