@@ -123,35 +123,21 @@ namespace csc3d
             return variantName(variant);
         }
 
-        /** What a family's paths are called in a sentence: "CSC variant", "Dubins-airplane
-            path", "CSC variant or Dubins-airplane path". */
-        std::string candidateKind(PathFamily family)
+        /** What a family's paths are called in a sentence ("CSC variant", "Dubins-airplane
+            path", "CSC variant or Dubins-airplane path") or, with \e pieces, its pieces ("CSC
+            pieces", "Dubins-airplane pieces", "pieces"). */
+        std::string familyNoun(PathFamily family, bool pieces = false)
         {
             switch (family)
             {
                 case PathFamily::DubinsAirplane:
-                    return "Dubins-airplane path";
+                    return pieces ? "Dubins-airplane pieces" : "Dubins-airplane path";
                 case PathFamily::ShortestFlyable:
-                    return "CSC variant or Dubins-airplane path";
+                    return pieces ? "pieces" : "CSC variant or Dubins-airplane path";
                 case PathFamily::CSC:
                     break;
             }
-            return "CSC variant";
-        }
-
-        /** What a family's pieces are called: "CSC pieces", "Dubins-airplane pieces", "pieces". */
-        std::string piecesKind(PathFamily family)
-        {
-            switch (family)
-            {
-                case PathFamily::DubinsAirplane:
-                    return "Dubins-airplane pieces";
-                case PathFamily::ShortestFlyable:
-                    return "pieces";
-                case PathFamily::CSC:
-                    break;
-            }
-            return "CSC pieces";
+            return pieces ? "CSC pieces" : "CSC variant";
         }
 
         /** The family of the pieces of \e s: one name, or "mixed" with the counts. */
@@ -181,7 +167,7 @@ namespace csc3d
                     return "a waypoint lies outside the planner's search box";
                 case PlannerFailure::PiecesDoNotClear:
                     return planner + " found " + std::to_string(a.rejected) + " solution(s) whose rebuilt " +
-                           piecesKind(a.family) + " did not clear the world";
+                           familyNoun(a.family, true) + " did not clear the world";
                 case PlannerFailure::TimeLimit:
                     return planner + " found no path within the time limit (" + seconds(a.seconds) + ")";
                 case PlannerFailure::GaveUp:
@@ -320,7 +306,7 @@ namespace csc3d
             case SegmentFlag::Kind::NoVariantAtUnitScale:
                 if (flag.family == PathFamily::DubinsAirplane)
                     return "no Dubins-airplane path at k = 1: " + problemText(flag.problem, segment.world.get());
-                return "no " + candidateKind(flag.family) + " at k = 1";
+                return "no " + familyNoun(flag.family) + " at k = 1";
             case SegmentFlag::Kind::Pieces:
                 break;
         }
@@ -382,11 +368,11 @@ namespace csc3d
                    " is not a valid position (" + invalidPositionText(segment.failure.hit, world) + ")";
         if (segment.failure.kind != SegmentFailure::Kind::NoPath)
             return std::string();
-        std::string summary = "no " + candidateKind(segment.family) + " exists between them";
+        std::string summary = "no " + familyNoun(segment.family) + " exists between them";
         for (const SegmentFlag &f : segment.flags)
         {
             if (f.kind == SegmentFlag::Kind::ShortestRejected)
-                summary = "no " + candidateKind(segment.family) + " clears (the shortest, " +
+                summary = "no " + familyNoun(segment.family) + " clears (the shortest, " +
                           candidateName(f.family, f.variant, f.dubinsAirplane) + ", " + problemText(f.problem, world) +
                           ")";
             else if (f.kind == SegmentFlag::Kind::NoVariantAtUnitScale && f.family == PathFamily::DubinsAirplane)
