@@ -346,3 +346,26 @@ TEST(CliLimits, PlanOptionBounds)
             }
         }
 }
+
+// --family of solve and plan: every name pathFamilyName() gives reads back to its family, the
+// default is csc, and a bad name or a combination that cannot work names --family.
+TEST(CliParse, FamilyOption)
+{
+    EXPECT_EQ(parseSolveArguments(withBase({})).family, csc3d::PathFamily::CSC);
+    for (const csc3d::PathFamily f : csc3d::allPathFamilies)
+    {
+        EXPECT_EQ(parseSolveArguments(withBase({"--family", csc3d::pathFamilyName(f)})).family, f);
+        EXPECT_EQ(csc3d::cli::parsePlanArguments({"m.yaml", "--family", csc3d::pathFamilyName(f)}).family, f);
+        EXPECT_EQ(csc3d::cli::parsePlanArguments({"m.yaml", "--family", csc3d::pathFamilyName(f)})
+                      .plannerOptions()
+                      .family,
+                  f);
+    }
+    std::string message;
+    EXPECT_EQ(faultOf(withBase({"--family", "CSC"}), &message), "--family");
+    EXPECT_TRUE(lowerContains(message, "one of csc, dubins-airplane, shortest-flyable")) << message;
+    EXPECT_EQ(faultOf(withBase({"--family", "dubins-airplane", "--fixed-radius", "100"}), &message), "--family");
+    EXPECT_EQ(faultOf(withBase({"--family", "csc", "--fixed-radius", "100"})), "<no error>");
+    for (const char *flag : {"--fixed-radius", "--compare"})
+        EXPECT_THROW(csc3d::cli::parsePlanArguments({"m.yaml", flag, "--family", "shortest-flyable"}), ArgumentError);
+}
