@@ -6,7 +6,8 @@
 #   scripts/sanitize-tests.sh [extra ctest arguments]
 #
 # Left out (all of them still run in the plain build of scripts/run-tests.sh):
-#   Speed.*, MissionPlanner.PlannerGoesRoundWhatNothingElseClears
+#   Speed.*, MissionPlanner.PlannerGoesRoundWhatNothingElseClears,
+#   MissionFamilies.DubinsAirplanePlannerChainIsRevalidatedPieceByPiece
 #                                 wall-clock limits, which a sanitized build does not meet
 #   ShortestRoot.*                the solver against the brute-force many-start reference search
 #                                 (2.5 minutes under the sanitizers); no code path of its own
@@ -47,7 +48,7 @@ built=$(date +%s)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
-exclude='^(Speed\..*|MissionPlanner\.PlannerGoesRoundWhatNothingElseClears|ShortestRoot\..*'
+exclude='^(Speed\..*|MissionPlanner\.PlannerGoesRoundWhatNothingElseClears|MissionFamilies\.DubinsAirplanePlannerChainIsRevalidatedPieceByPiece|ShortestRoot\..*'
 exclude+='|RandomWorlds\.ExactCheckAgreesWithDenseSampling|RandomWorlds\.GrazingWithinOneCentimetre'
 exclude+='|Properties\.FixedRadiusTenThousandWellSeparatedPairs|Properties\.AnotherVehicle'
 exclude+='|Properties\.LengthMatchesFineSamplingOnAFewPairs|ompl_package_consumer|docs\.readme_code_blocks|.*_NOT_BUILT)$'
