@@ -98,7 +98,7 @@ namespace csc3d
         }
 
         std::vector<FlyablePath> refineChain(std::vector<FlyablePath> chain, const PieceFinder &finder, double step,
-                                         int rounds)
+                                             int rounds)
         {
             if (chain.empty() || !(step > 0.0))
                 return chain;
