@@ -271,3 +271,27 @@ TEST(MissionFamilies, ReportsSayTheFamilyAndFlightRefusesDubinsAirplanePieces)
     EXPECT_FALSE(contains(csc.str(), "family")) << csc.str();
     EXPECT_FALSE(contains(csc.str(), "flyability")) << csc.str();
 }
+
+// The flyability check passes the paper's CSC paths at the vehicle's own radii r(psi) and the
+// fixed-radius paths at rv (the radius flyable in every plane), wider turns included.
+TEST(MissionFamilies, CscPathsAtOwnRadiiAndAtRvAreFlyable)
+{
+    for (const char *file : {"a_free_space.yaml", "b_other_variant.yaml", "c_wider_turn.yaml"})
+        for (const RadiusModel::Kind radii : {RadiusModel::Kind::PlaneDependent, RadiusModel::Kind::Fixed})
+        {
+            const Mission m = Mission::load(shippedFile(file));
+            MissionPlannerOptions o = familyOptions(PathFamily::CSC);
+            o.radii = radii;
+            o.tryPlanner = false;
+            const MissionReport r = MissionPlanner(m, o).plan(m);
+            for (const SegmentReport &s : r.segments)
+                if (s.ok())
+                {
+                    EXPECT_TRUE(s.flyability.flyable())
+                        << file << " " << RadiusModel::kindName(radii) << " " << s.from << ": "
+                        << flyabilityText(s.flyability);
+                    EXPECT_GE(s.flyability.minRadiusRatio, 1.0 - 1e-3) << file << " " << s.from;
+                }
+            EXPECT_EQ(r.unflyable(), 0u) << file;
+        }
+}
