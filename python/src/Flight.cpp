@@ -51,7 +51,7 @@ namespace csc3d::python
             FlightOptions options;
             options.rate = rate;
             options.wind = wind;
-            FlownMission f{FlightReport{}, plan, std::make_shared<World>(mission.world)};
+            FlownMission f{FlightReport(), plan, std::make_shared<World>(mission.world)};
             py::gil_scoped_release release;
             f.flight = flyMission(plan, *f.world, options);
             return f;
