@@ -14,6 +14,7 @@
 #include "csc3d/Vehicle.h"
 
 #include <array>
+#include <vector>
 #include <string>
 
 namespace csc3d
@@ -78,6 +79,12 @@ namespace csc3d
     /** \brief The largest |flight-path angle| over every point of \e path, radians: maxAbsPitch()
         of the path held (exact). */
     double maxAbsPitch(const FlyablePath &path);
+
+    /** \brief The radii of \e path (FlyablePath): r1 and r2 of a CSC path; of a
+        Dubins-airplane path the horizontal radius R of each helix and the radius of each
+        transition arc, in flight order (straight pieces have none). Empty unless ok(). */
+    std::vector<double> pieceRadii(const FlyablePath &path);
+
 
     /** \brief Options of solveFlyable(). */
     struct FlyableOptions

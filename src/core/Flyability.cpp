@@ -171,4 +171,61 @@ namespace csc3d
     {
         return checkSampled(vehicle, path, options);
     }
+
+    FlyabilityReport checkChainFlyability(const Vehicle &vehicle, const std::vector<FlyablePath> &pieces,
+                                          const FlyabilityOptions &options)
+    {
+        FlyabilityReport total;
+        if (pieces.empty() ||
+            std::any_of(pieces.begin(), pieces.end(), [](const FlyablePath &p) { return !p.ok(); }))
+        {
+            total.violation = FlyabilityViolation::BadInput;
+            return total;
+        }
+        double offset = 0.0;
+        for (std::size_t k = 0; k < pieces.size(); ++k)
+        {
+            const FlyablePath &p = pieces[k];
+            const FlyabilityReport r = checkFlyability(vehicle, p, options);
+            total.minRadiusRatio = std::min(total.minRadiusRatio, r.minRadiusRatio);
+            total.maxAbsPitch = std::max(total.maxAbsPitch, r.maxAbsPitch);
+            if (!r.flyable())
+            {
+                total.violation = r.violation;
+                total.s = offset + r.s;
+                total.index = r.index;
+                total.measured = r.measured;
+                total.allowed = r.allowed;
+                return total;
+            }
+            const double L = p.length();
+            offset += L;
+            if (k + 1 == pieces.size())
+                break;
+            // The join: the construction closes to 1e-6 max(1, L) m and 1e-8 in direction.
+            const PathPoint end = p.sample(L), next = pieces[k + 1].sample(0.0);
+            const double gap = (next.position - end.position).norm(), gapAllowed = 1e-6 * std::max(1.0, L);
+            const double turn = (next.tangent - end.tangent).norm();
+            const double pitchJump = std::abs(std::asin(std::clamp(next.tangent.z(), -1.0, 1.0)) -
+                                              std::asin(std::clamp(end.tangent.z(), -1.0, 1.0)));
+            total.s = offset;
+            if (gap > gapAllowed)
+            {
+                total.violation = FlyabilityViolation::PositionGap;
+                total.measured = gap;
+                total.allowed = gapAllowed;
+                return total;
+            }
+            if (turn > 1e-8)
+            {
+                total.violation = pitchJump > 1e-8 ? FlyabilityViolation::PitchJump : FlyabilityViolation::Curvature;
+                total.measured = pitchJump > 1e-8 ? pitchJump : 0.0;
+                total.allowed = pitchJump > 1e-8 ? 0.0 : vehicle.rh();
+                return total;
+            }
+            total.s = 0.0;
+        }
+        return total;
+    }
+
 }  // namespace csc3d

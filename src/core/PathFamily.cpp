@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace csc3d
 {
@@ -59,6 +60,19 @@ namespace csc3d
     double maxAbsPitch(const FlyablePath &path)
     {
         return path.family == PathFamily::DubinsAirplane ? maxAbsPitch(path.dubinsAirplane) : maxAbsPitch(path.csc);
+    }
+
+    std::vector<double> pieceRadii(const FlyablePath &path)
+    {
+        if (!path.ok())
+            return {};
+        if (path.family != PathFamily::DubinsAirplane)
+            return {path.csc.r1(), path.csc.r2()};
+        std::vector<double> radii;
+        for (const DubinsAirplanePiece &q : path.dubinsAirplane.pieces)
+            if (q.kind != DubinsPieceKind::Straight)
+                radii.push_back(q.radius);
+        return radii;
     }
 
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,

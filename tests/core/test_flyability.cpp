@@ -197,3 +197,36 @@ TEST(Flyability, PitchJumpBoundGapAndBadInput)
     // claiming a narrower spacing than the samples have is a gap
     EXPECT_EQ(checkFlyabilityUniform(v, pts, 0.9).violation, FlyabilityViolation::PositionGap);
 }
+
+// checkChainFlyability(): a chain split at a point of a path passes, and a chain whose pieces do
+// not meet fails at the join, with the kind of the break (a gap, a pitch jump, a kink) and its
+// arc length from the chain's start.
+TEST(Flyability, ChainsAreCheckedAtTheirJoins)
+{
+    const Vehicle v;
+    const CSCSolver solver(RadiusModel::planeDependent(v));
+    const Configuration a({0, 0, 100}, {1, 0, 0}), m({700, 200, 180}, {0.6, 0.8, 0.05}), b({900, 900, 250}, {0, 1, 0});
+    const CSCPath first = solver.solveShortest(a, m), second = solver.solveShortest(m, b);
+    ASSERT_TRUE(first.ok() && second.ok());
+    const std::vector<FlyablePath> chain{first, second};
+    const FlyabilityReport ok = checkChainFlyability(v, chain);
+    EXPECT_TRUE(ok.flyable());
+    EXPECT_GE(ok.minRadiusRatio, 1.0 - 1e-3);
+
+    // the second piece from a point 1 m away: a gap at the join
+    const CSCPath moved = solver.solveShortest(Configuration(m.position + Eigen::Vector3d(0, 1, 0), m.direction), b);
+    ASSERT_TRUE(moved.ok());
+    const FlyabilityReport gap = checkChainFlyability(v, {first, moved});
+    EXPECT_EQ(gap.violation, FlyabilityViolation::PositionGap);
+    EXPECT_NEAR(gap.s, first.length(), 1e-9);
+    EXPECT_NEAR(gap.measured, 1.0, 1e-6);
+
+    // the second piece leaving with another pitch: a pitch jump; with another heading: a kink
+    const CSCPath steeper = solver.solveShortest(Configuration(m.position, {0.6, 0.8, 0.3}), b);
+    const CSCPath turned = solver.solveShortest(Configuration(m.position, {0.8, 0.6, 0.05}), b);
+    ASSERT_TRUE(steeper.ok() && turned.ok());
+    EXPECT_EQ(checkChainFlyability(v, {first, steeper}).violation, FlyabilityViolation::PitchJump);
+    EXPECT_EQ(checkChainFlyability(v, {first, turned}).violation, FlyabilityViolation::Curvature);
+    EXPECT_EQ(checkChainFlyability(v, {}).violation, FlyabilityViolation::BadInput);
+    EXPECT_EQ(checkChainFlyability(v, {first, CSCPath()}).violation, FlyabilityViolation::BadInput);
+}

@@ -468,23 +468,6 @@ namespace csc3d
         MissionPlannerOptions options_;
     };
 
-    /** \brief The radii of \e path (FlyablePath): r1 and r2 of a CSC path; of a
-        Dubins-airplane path the horizontal radius R of each helix and the radius of each
-        transition arc, in flight order (straight pieces have none). Empty unless ok(). */
-    std::vector<double> pieceRadii(const FlyablePath &path);
-
-    /** \brief The flyability check of a chain of pieces, start to goal, as one path: each
-        piece by checkFlyability() (csc3d/Flyability.h: radius of curvature against r(psi) of the
-        normal's elevation, pitch changes, the pitch bound of \e options), and each join: the end
-        of a piece must be the start of the next to the construction's closure, 1e-6 max(1, L)
-        metres of the piece's length L in position (else FlyabilityViolation::PositionGap) and
-        1e-8 in the unit tangent (else FlyabilityViolation::PitchJump when the flight-path angle
-        jumps, FlyabilityViolation::Curvature with a measured radius of 0 for a kink). The first
-        violation along the chain is returned, its \e s counted from the chain's start (its
-        \e index is the interval's within its piece); minRadiusRatio and maxAbsPitch are over the
-        whole chain. BadInput for an empty chain or a piece that is not ok. */
-    FlyabilityReport checkChainFlyability(const Vehicle &vehicle, const std::vector<FlyablePath> &pieces,
-                                          const FlyabilityOptions &options = FlyabilityOptions());
 
     /** \brief The stock OMPL planners MissionPlannerOptions::planner accepts (empty when the
         library was built without OMPL). */
