@@ -151,9 +151,9 @@ namespace csc3d
     public:
         /** \brief Whether a path was found, and why not. */
         DubinsAirplaneStatus status{DubinsAirplaneStatus::Unsolved};
-        /** \brief Start configuration (its direction normalised). */
+        /** \brief Start configuration, as given to the solver. */
         Configuration start;
-        /** \brief Goal configuration (its direction normalised). */
+        /** \brief Goal configuration, as given to the solver. */
         Configuration goal;
         /** \brief The word of the horizontal Dubins path. With an intermediate turn, its first
             (last) letter is the sense of the partial turn flown on the start (goal) circle, and

@@ -69,6 +69,10 @@ namespace csc3d
         double length() const;
         /** \brief Position and unit tangent at arc length \e s (clamped to [0, length()]). */
         PathPoint sample(double s) const;
+        /** \brief The start configuration of the path held. */
+        const Configuration &start() const;
+        /** \brief The goal configuration of the path held. */
+        const Configuration &goal() const;
     };
 
     /** \brief The arc length of the first point of \e path outside the box [lo, hi]
@@ -85,6 +89,12 @@ namespace csc3d
         transition arc, in flight order (straight pieces have none). Empty unless ok(). */
     std::vector<double> pieceRadii(const FlyablePath &path);
 
+
+    /** \brief Whether every point of \e path keeps |flight-path angle| <= \e maxPitch: withinPitch()
+        of a CSC path (csc3d/ArcGeometry.h); for a Dubins-airplane path its maxAbsPitch() within
+        1e-12 rad of the bound, the tolerance its solver takes the end pitches with. Always true
+        for a bound of pi/2 or more. */
+    bool withinPitch(const FlyablePath &path, double maxPitch);
 
     /** \brief Options of solveFlyable(). */
     struct FlyableOptions

@@ -334,8 +334,8 @@ namespace csc3d::cli
         const bool airplane = path.family == PathFamily::DubinsAirplane;
         nlohmann::json j = airplane ? dubinsAirplaneJson(path.dubinsAirplane) : pathJson(path.csc);
         j["family"] = pathFamilyName(path.family);
-        j["start"] = configurationArray(airplane ? path.dubinsAirplane.start : path.csc.start);
-        j["goal"] = configurationArray(airplane ? path.dubinsAirplane.goal : path.csc.goal);
+        j["start"] = configurationArray(path.start());
+        j["goal"] = configurationArray(path.goal());
         return j;
     }
 

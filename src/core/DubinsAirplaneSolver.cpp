@@ -728,9 +728,9 @@ namespace csc3d
             out.status = DubinsAirplaneStatus::InvalidInput;
             return out;
         }
-        out.start.direction = start.direction / n1;
-        out.goal.direction = goal.direction / n2;
-        const Eigen::Vector3d &v1 = out.start.direction, &v2 = out.goal.direction;
+        // The path keeps the configurations as given (as a CSCPath does): the construction works
+        // on unit copies of their directions.
+        const Eigen::Vector3d v1 = start.direction / n1, v2 = goal.direction / n2;
         const double g1 = std::asin(std::clamp(v1.z(), -1.0, 1.0));
         const double g2 = std::asin(std::clamp(v2.z(), -1.0, 1.0));
         if (std::abs(g1) > gmax + 1e-12 || std::abs(g2) > gmax + 1e-12)
@@ -788,8 +788,8 @@ namespace csc3d
             out.status = DubinsAirplaneStatus::NoPathWithinPitch;
             return out;
         }
-        best.start = out.start;
-        best.goal = out.goal;
+        best.start = start;
+        best.goal = goal;
         return best;
     }
 }  // namespace csc3d

@@ -51,6 +51,16 @@ namespace csc3d
         return family == PathFamily::DubinsAirplane ? dubinsAirplane.sample(s) : csc.sample(s);
     }
 
+    const Configuration &FlyablePath::start() const
+    {
+        return family == PathFamily::DubinsAirplane ? dubinsAirplane.start : csc.start;
+    }
+
+    const Configuration &FlyablePath::goal() const
+    {
+        return family == PathFamily::DubinsAirplane ? dubinsAirplane.goal : csc.goal;
+    }
+
     double firstBoxExit(const FlyablePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
     {
         return path.family == PathFamily::DubinsAirplane ? firstBoxExit(path.dubinsAirplane, lo, hi)
@@ -73,6 +83,13 @@ namespace csc3d
             if (q.kind != DubinsPieceKind::Straight)
                 radii.push_back(q.radius);
         return radii;
+    }
+
+    bool withinPitch(const FlyablePath &path, double maxPitch)
+    {
+        if (path.family != PathFamily::DubinsAirplane)
+            return withinPitch(path.csc, maxPitch);
+        return !(maxPitch < halfPi) || maxAbsPitch(path.dubinsAirplane) <= maxPitch + 1e-12;
     }
 
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,

@@ -162,11 +162,7 @@ namespace csc3d
                 }
                 return p;
             }
-            const double bound = mp.pitchBound();
-            const bool steep = path.family == PathFamily::DubinsAirplane
-                                   ? bound < halfPi && maxAbsPitch(path) > bound + 1e-12
-                                   : !withinPitch(path.csc, bound);
-            if (steep)
+            if (!withinPitch(path, mp.pitchBound()))
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);
@@ -239,8 +235,7 @@ namespace csc3d
             mission's pitch bound. */
         static FlyablePath airplanePath(const MissionPlanner &mp, const SegmentReport &r, double k)
         {
-            return mission_detail::airplanePath(k == 1.0 ? mp.vehicle_ : mp.vehicle_.withRadiiScaled(k), r.start,
-                                                r.goal, mp.pitchBound());
+            return mission_detail::airplanePath(mp.vehicle_.withRadiiScaled(k), r.start, r.goal, mp.pitchBound());
         }
 
         /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */

@@ -36,20 +36,7 @@ namespace csc3d
         {
             DubinsAirplaneOptions o;
             o.maxPitch = maxPitch;
-            FlyablePath p = solveDubinsAirplane(vehicle, a, b, o);
-            p.dubinsAirplane.start = a;
-            p.dubinsAirplane.goal = b;
-            return p;
-        }
-
-        const Configuration &pathStart(const FlyablePath &path)
-        {
-            return path.family == PathFamily::DubinsAirplane ? path.dubinsAirplane.start : path.csc.start;
-        }
-
-        const Configuration &pathGoal(const FlyablePath &path)
-        {
-            return path.family == PathFamily::DubinsAirplane ? path.dubinsAirplane.goal : path.csc.goal;
+            return solveDubinsAirplane(vehicle, a, b, o);
         }
 
         std::vector<FlyablePath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,
@@ -122,7 +109,7 @@ namespace csc3d
                 for (std::size_t k = 0; k < chain.size(); ++k)
                 {
                     const FlyablePath &p = chain[k];
-                    nodes.push_back({pathStart(p), static_cast<long>(k)});
+                    nodes.push_back({p.start(), static_cast<long>(k)});
                     const double L = p.length();
                     const int inner = static_cast<int>(std::floor(L / step - 0.25));
                     for (int m = 1; m <= inner; ++m)
@@ -131,7 +118,7 @@ namespace csc3d
                         nodes.push_back({Configuration(q.position, q.tangent), -1});
                     }
                 }
-                nodes.push_back({pathGoal(chain.back()), static_cast<long>(chain.size())});
+                nodes.push_back({chain.back().goal(), static_cast<long>(chain.size())});
                 const std::size_t n = nodes.size();
                 std::vector<double> dist(n, inf);
                 std::vector<std::size_t> prev(n, 0);

@@ -48,16 +48,9 @@ namespace csc3d
         };
 
         /** The Dubins-airplane path of \e vehicle from \e a to \e b within \e maxPitch
-            (solveDubinsAirplane()), its ends set to \e a and \e b exactly: the construction
-            normalises their directions again, which may round the last bit, and a mission's
-            pieces start and end exactly at its waypoints and at each other. */
+            (solveDubinsAirplane()), as a FlyablePath. */
         FlyablePath airplanePath(const Vehicle &vehicle, const Configuration &a, const Configuration &b,
                                  double maxPitch);
-
-        /** The start configuration of the path \e path holds. */
-        const Configuration &pathStart(const FlyablePath &path);
-        /** The goal configuration of the path \e path holds. */
-        const Configuration &pathGoal(const FlyablePath &path);
 
         /** What the planner fallback is asked to do: one segment, planned with the mission's
             options (MissionPlannerOptions: the planner, its limits, the pitch bounds, the

@@ -26,18 +26,6 @@ namespace csc3d_mission_test
     /** Sample spacing of the brute force, metres. */
     constexpr double kBruteStep = 0.05;
 
-    /** The start configuration of the path \e path holds. */
-    inline const csc3d::Configuration &startOf(const csc3d::FlyablePath &path)
-    {
-        return path.family == csc3d::PathFamily::DubinsAirplane ? path.dubinsAirplane.start : path.csc.start;
-    }
-
-    /** The goal configuration of the path \e path holds. */
-    inline const csc3d::Configuration &goalOf(const csc3d::FlyablePath &path)
-    {
-        return path.family == csc3d::PathFamily::DubinsAirplane ? path.dubinsAirplane.goal : path.csc.goal;
-    }
-
     /** Position and tangent of the Dubins-airplane piece \e q after arc length \e s, written out
         afresh here from its fields (not DubinsAirplanePiece::at()): a straight line at the
         heading and pitch; a helix about a vertical axis (horizontal radius R, turned s cos(gamma)
@@ -182,10 +170,10 @@ namespace csc3d_mission_test
                 continue;
             ASSERT_FALSE(s.pieces.empty());
             const csc3d::Configuration &a = waypoints[i].configuration, &b = waypoints[i + 1].configuration;
-            EXPECT_EQ(startOf(s.pieces.front()).position, a.position) << s.from;
-            EXPECT_EQ(startOf(s.pieces.front()).direction, a.direction) << s.from;
-            EXPECT_EQ(goalOf(s.pieces.back()).position, b.position) << s.to;
-            EXPECT_EQ(goalOf(s.pieces.back()).direction, b.direction) << s.to;
+            EXPECT_EQ(s.pieces.front().start().position, a.position) << s.from;
+            EXPECT_EQ(s.pieces.front().start().direction, a.direction) << s.from;
+            EXPECT_EQ(s.pieces.back().goal().position, b.position) << s.to;
+            EXPECT_EQ(s.pieces.back().goal().direction, b.direction) << s.to;
             double total = 0.0;
             for (std::size_t k = 0; k < s.pieces.size(); ++k)
             {
@@ -199,8 +187,8 @@ namespace csc3d_mission_test
                     expectCscPiece(p.csc, label);
                 if (k + 1 < s.pieces.size())
                 {
-                    EXPECT_EQ(goalOf(p).position, startOf(s.pieces[k + 1]).position) << label;
-                    EXPECT_EQ(goalOf(p).direction, startOf(s.pieces[k + 1]).direction) << label;
+                    EXPECT_EQ(p.goal().position, s.pieces[k + 1].start().position) << label;
+                    EXPECT_EQ(p.goal().direction, s.pieces[k + 1].start().direction) << label;
                 }
             }
             EXPECT_NEAR(total, s.length, 1e-9 * std::max(1.0, total));

@@ -184,7 +184,7 @@ TEST(MissionFamilies, DubinsAirplanePlannerChainIsRevalidatedPieceByPiece)
         const FlyablePath &p = s.pieces[k];
         SCOPED_TRACE("piece " + std::to_string(k + 1));
         ASSERT_EQ(p.family, PathFamily::DubinsAirplane);
-        const DubinsAirplanePath again = solveDubinsAirplane(m.vehicle, startOf(p), goalOf(p), dao);
+        const DubinsAirplanePath again = solveDubinsAirplane(m.vehicle, p.start(), p.goal(), dao);
         ASSERT_TRUE(again.ok());
         EXPECT_NEAR(again.length(), p.length(), 1e-9 * p.length());
         EXPECT_EQ(again.wordName(), p.dubinsAirplane.wordName());
