@@ -260,9 +260,11 @@ namespace csc3d
                                                          haveArc ? std::min(arc.length(), bound) : bound);
                 // Beyond the caller's bound when no CSC path (or arc) beats it and no
                 // Dubins-airplane path does (a Dubins-airplane path that beats it is the answer,
-                // or a CSC path shorter than it, which the cutoff above finds).
+                // or a CSC path shorter than it, which the cutoff above finds). Without a bound,
+                // every variant refused is the answer: no path, which is cached like any other.
                 if (beyondBound != nullptr)
-                    *beyondBound = !(airplaneLength < callerBound) && !p.ok() &&
+                    *beyondBound = callerBound < std::numeric_limits<double>::infinity() &&
+                                   !(airplaneLength < callerBound) && !p.ok() &&
                                    (!haveArc || !(arc.length() < bound)) &&
                                    (p.status == CSCStatus::BeyondBound || p.status == CSCStatus::Refused);
                 // the CSC path on a tie with the Dubins-airplane path (solveFlyable()'s rule)
