@@ -183,6 +183,11 @@ namespace csc3d
         /** \brief True when the intermediate turn comes before the last turn, false after the
             first. */
         bool intermediateTurnAtEnd{false};
+        /** \brief True when the turns are flown at the end pitches and the climb on the
+            straight segment, between two transitions there (a low-case path of a CSC word; gamma
+            is the straight's flight-path angle). False when the whole horizontal path is flown at
+            gamma, with the transitions at the two ends. */
+        bool climbOnStraight{false};
         /** \brief The pieces in flight order; pieces of zero length are left out. */
         std::vector<DubinsAirplanePiece> pieces;
 

@@ -69,6 +69,8 @@ namespace csc3d::python
             .def_property_readonly("word", &DubinsAirplanePath::wordName, "The Dubins word as flown ('LSL', 'RLSR').")
             .def_readonly("gamma", &DubinsAirplanePath::gamma, "Flight-path angle of the climb, rad.")
             .def_readonly("helix_turns", &DubinsAirplanePath::helixTurns, "Whole helix turns added.")
+            .def_readonly("climb_on_straight", &DubinsAirplanePath::climbOnStraight,
+                          "True when the turns are flown at the end pitches and the climb on the straight.")
             .def_readonly("pieces", &DubinsAirplanePath::pieces, "The pieces in flight order.")
             .def_readonly("start", &DubinsAirplanePath::start, "The start configuration.")
             .def_readonly("goal", &DubinsAirplanePath::goal, "The goal configuration.")

@@ -30,7 +30,12 @@ def test_the_dubins_airplane_path_and_its_pieces():
     assert p.word in ("LSL", "RSR", "LSR", "RSL", "LRL", "RLR") or len(p.word) == 4
     assert sum(q.length for q in p.pieces) == pytest.approx(p.length)
     assert {q.kind for q in p.pieces} <= {"transition", "helix", "straight"}
-    assert p.pieces[0].kind == "transition"  # level start, climbing path: a pull-up first
+    # level start, climbing path: a pull-up first, or a level turn and the pull-up on the straight
+    kinds = [q.kind for q in p.pieces]
+    if p.climb_on_straight:
+        assert kinds[0] == "helix" and p.pieces[0].start_pitch == 0.0 and "transition" in kinds
+    else:
+        assert kinds[0] == "transition"
     assert abs(p.gamma) < math.pi / 3
     pts = p.samples(spacing=2.0)
     assert pts.shape[1] == 6 and len(pts) == math.ceil(p.length / 2.0) + 1

@@ -65,6 +65,7 @@ namespace csc3d::cli
         j["gamma"] = jsonNumber(path.gamma);
         j["horizontal_radius"] = jsonNumber(path.horizontalRadius);
         j["helix_turns"] = path.helixTurns;
+        j["climb_on_straight"] = path.climbOnStraight;
         nlohmann::json pieces = nlohmann::json::array();
         for (const DubinsAirplanePiece &q : path.pieces)
         {

@@ -359,6 +359,70 @@ namespace csc3d
             return p.kind == DubinsPieceKind::Helix ? p.heading + p.sense * p.turn : p.heading;
         }
 
+        /** Appends pieces to a path in flight order, each from where the last one ended. */
+        struct PieceWriter
+        {
+            DubinsAirplanePath &path;
+            /** Where the next piece starts, and its heading. */
+            Eigen::Vector3d pos;
+            double chi;
+
+            void add(DubinsAirplanePiece p)
+            {
+                p.start = pos;
+                p.heading = chi;
+                pos = p.end().position;
+                chi = headingAfter(p);
+                if (p.length > 0.0)
+                    path.pieces.push_back(p);
+            }
+            /** A turn of horizontal radius \e R through \e turn radians at the flight-path angle
+                \e pitch. */
+            void helix(double R, double pitch, int sense, double turn)
+            {
+                DubinsAirplanePiece p;
+                p.kind = DubinsPieceKind::Helix;
+                p.startPitch = p.endPitch = pitch;
+                p.radius = R;
+                p.sense = sense;
+                p.turn = turn;
+                p.length = R * turn / std::cos(pitch);
+                add(p);
+            }
+            /** A straight climb at \e pitch over the horizontal length \e horizontal. */
+            void straight(double pitch, double horizontal)
+            {
+                DubinsAirplanePiece p;
+                p.kind = DubinsPieceKind::Straight;
+                p.startPitch = p.endPitch = pitch;
+                p.length = horizontal / std::cos(pitch);
+                add(p);
+            }
+            void transition(const Vehicle &v, double from, double to) { add(transitionPiece(v, pos, chi, from, to)); }
+        };
+
+        /** Sets \e path Solved when its pieces end on the goal configuration (1e-6 max(1, L) m in
+            position, 1e-8 in direction). */
+        void closeOnGoal(const Problem &pb, DubinsAirplanePath &path)
+        {
+            // Sampled end against the goal.
+            const PathPoint end = path.pieces.empty() ? PathPoint{pb.p0, Eigen::Vector3d::Zero()}
+                                                      : path.pieces.back().end();
+            const Eigen::Vector3d endDir = path.pieces.empty()
+                                               ? Eigen::Vector3d(std::cos(pb.g1) * std::cos(pb.chi1),
+                                                                 std::cos(pb.g1) * std::sin(pb.chi1), std::sin(pb.g1))
+                                               : end.tangent;
+            const Eigen::Vector3d goalDir(std::cos(pb.g2) * std::cos(pb.chi2), std::cos(pb.g2) * std::sin(pb.chi2),
+                                          std::sin(pb.g2));
+            double L = 0.0;
+            for (const auto &p : path.pieces)
+                L += p.length;
+            const bool closes = (end.position - pb.pf).norm() <= 1e-6 * std::max(1.0, L) &&
+                                (endDir - goalDir).norm() <= 1e-8 && std::isfinite(L);
+            if (closes)
+                path.status = DubinsAirplaneStatus::Solved;
+        }
+
         /** Builds the pieces of \e plan and checks that they close on the goal; Solved or
             NoPathWithinPitch. */
         DubinsAirplanePath build(const Problem &pb, const Plan &plan)
@@ -375,37 +439,10 @@ namespace csc3d
             path.restWord = plan.intermediate ? plan.restWord : plan.word;
             path.status = DubinsAirplaneStatus::NoPathWithinPitch;
 
-            Eigen::Vector3d pos = pb.p0;
-            double chi = pb.chi1;
-            const double g = plan.gamma, cg = std::cos(g);
-            auto append = [&](DubinsAirplanePiece p) {
-                p.start = pos;
-                p.heading = chi;
-                const PathPoint e = p.end();
-                pos = e.position;
-                chi = headingAfter(p);
-                if (p.length > 0.0)
-                    path.pieces.push_back(p);
-            };
-            auto helix = [&](int sense, double turn) {
-                DubinsAirplanePiece p;
-                p.kind = DubinsPieceKind::Helix;
-                p.startPitch = p.endPitch = g;
-                p.radius = plan.R;
-                p.sense = sense;
-                p.turn = turn;
-                p.length = plan.R * turn / cg;
-                append(p);
-            };
-            auto straight = [&](double horizontal) {
-                DubinsAirplanePiece p;
-                p.kind = DubinsPieceKind::Straight;
-                p.startPitch = p.endPitch = g;
-                p.length = horizontal / cg;
-                append(p);
-            };
-
-            append(transitionPiece(pb.vehicle, pos, chi, pb.g1, g));
+            PieceWriter out{path, pb.p0, pb.chi1};
+            const double g = plan.gamma;
+            auto helix = [&](int sense, double turn) { out.helix(plan.R, g, sense, turn); };
+            out.transition(pb.vehicle, pb.g1, g);
             const Ends e = endsFor(pb, g);
             DubinsWord w = plan.word;
             const int s1 = firstSense(w), s2 = lastSense(w);
@@ -429,13 +466,13 @@ namespace csc3d
                 w = plan.restWord;
             }
             Turns t;
-            if (!dubins2D(pos.head<2>(), chi, target, chiTarget, plan.R, w, t))
+            if (!dubins2D(out.pos.head<2>(), out.chi, target, chiTarget, plan.R, w, t))
                 return path;
             helix(firstSense(w), t.a1 + extraStart);
             if (isCCC(w))
                 helix(-firstSense(w), t.mid);
             else
-                straight(t.mid);
+                out.straight(g, t.mid);
             if (plan.intermediate && plan.intermediateAtEnd)
             {
                 helix(lastSense(w), t.a2);
@@ -443,24 +480,53 @@ namespace csc3d
             }
             else
                 helix(lastSense(w), t.a2 + extraEnd);
-            append(transitionPiece(pb.vehicle, pos, chi, g, pb.g2));
+            out.transition(pb.vehicle, g, pb.g2);
 
-            // Sampled end against the goal.
-            const PathPoint end = path.pieces.empty() ? PathPoint{pb.p0, Eigen::Vector3d::Zero()}
-                                                      : path.pieces.back().end();
-            const Eigen::Vector3d endDir = path.pieces.empty()
-                                               ? Eigen::Vector3d(std::cos(pb.g1) * std::cos(pb.chi1),
-                                                                 std::cos(pb.g1) * std::sin(pb.chi1), std::sin(pb.g1))
-                                               : end.tangent;
-            const Eigen::Vector3d goalDir(std::cos(pb.g2) * std::cos(pb.chi2), std::cos(pb.g2) * std::sin(pb.chi2),
-                                          std::sin(pb.g2));
-            double L = 0.0;
-            for (const auto &p : path.pieces)
-                L += p.length;
-            const bool closes = (end.position - pb.pf).norm() <= 1e-6 * std::max(1.0, L) &&
-                                (endDir - goalDir).norm() <= 1e-8 && std::isfinite(L);
-            if (closes)
-                path.status = DubinsAirplaneStatus::Solved;
+            closeOnGoal(pb, path);
+            return path;
+        }
+
+        /** The climb on the straight segment (docs/dubins-airplane.md section 4, "Climbing on
+            the straight"): the height a straight of horizontal length \e Ls climbs when it pulls up
+            or pushes over from the start pitch to \e gamma, flies straight at \e gamma and turns
+            to the goal pitch, minus the height \e H it must climb; NaN when the two transitions do
+            not fit in \e Ls. */
+        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        {
+            const double sg = std::sin(gamma), cg = std::cos(gamma);
+            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+            const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
+            const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
+            const double rest = Ls - o1.x() - o2.x();
+            if (rest < 0.0)
+                return std::numeric_limits<double>::quiet_NaN();
+            return o1.z() + o2.z() + rest * sg / cg - H;
+        }
+
+        /** The path of word \e w (turns \e t of the horizontal Dubins path between the
+            configurations) with its turns flown at the end pitches and the straight segment at
+            \e gamma, joined to them by transitions on the straight. */
+        DubinsAirplanePath buildStraightClimb(const Problem &pb, DubinsWord w, const Turns &t, double gamma)
+        {
+            DubinsAirplanePath path;
+            path.word = path.restWord = w;
+            path.altitudeCase = DubinsAltitudeCase::Low;
+            path.gamma = gamma;
+            path.horizontalRadius = pb.rh;
+            path.climbOnStraight = true;
+            path.status = DubinsAirplaneStatus::NoPathWithinPitch;
+            PieceWriter out{path, pb.p0, pb.chi1};
+            out.helix(pb.rh, pb.g1, firstSense(w), t.a1);
+            const double sg = std::sin(gamma), cg = std::cos(gamma);
+            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+            const double rest =
+                t.mid - transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg).x() -
+                transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2).x();
+            out.transition(pb.vehicle, pb.g1, gamma);
+            out.straight(gamma, std::max(0.0, rest));
+            out.transition(pb.vehicle, gamma, pb.g2);
+            out.helix(pb.rh, pb.g2, lastSense(w), t.a2);
+            closeOnGoal(pb, path);
             return path;
         }
 
@@ -778,6 +844,19 @@ namespace csc3d
                 plan.word = w;
                 keep(best, build(pb, plan));
             }
+        }
+        // Low, climbing on the straight: the horizontal Dubins path between the configurations
+        // with its turns at the end pitches (no transition before or after a turn) and the rest
+        // of the climb on the straight segment.
+        for (DubinsWord w : kWords)
+        {
+            Turns t;
+            if (isCCC(w) || !dubins2D(pb.p0.head<2>(), pb.chi1, pb.pf.head<2>(), pb.chi2, pb.rh, w, t))
+                continue;
+            const double H = (pb.pf.z() - pb.p0.z()) - pb.rh * (t.a1 * pb.sinG1 / pb.cosG1 + t.a2 * pb.sinG2 / pb.cosG2);
+            auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, H, gamma); };
+            for (double gamma : roots(f, -gmax, gmax, pb.scan, 1e-7 * scale))
+                keep(best, buildStraightClimb(pb, w, t, gamma));
         }
         // Medium and high: too steep for a word at gamma_max.
         keep(best, steepCase(pb, 1));

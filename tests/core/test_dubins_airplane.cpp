@@ -44,9 +44,11 @@ namespace
     /** Length of the 2D Dubins path of word index w (0 LSL, 1 RSR, 2 LSR, 3 RSL, 4 RLR, 5 LRL)
         in the normalised form of Shkel and Lumelsky (2001) as written in the widely used
         dubins.c of A. Walker: alpha, beta the headings relative to the line of the two points,
-        d their distance over R. Infinity when the word has no path. */
+        d their distance over R. Infinity when the word has no path. \e segments, when given,
+        gets the three normalised segment lengths (t, p, q: turn angles and, for a CSC word, the
+        straight's length over R). */
     double walkerLength(const Eigen::Vector2d &p0, double chi0, const Eigen::Vector2d &p1, double chi1, double R,
-                        int w)
+                        int w, std::array<double, 3> *segments = nullptr)
     {
         const Eigen::Vector2d D = p1 - p0;
         const double d = D.norm() / R;
@@ -127,6 +129,8 @@ namespace
         }
         // A turn within rounding of a whole turn is no turn.
         auto snap = [](double a) { return a > 2 * pi - 1e-9 ? 0.0 : a; };
+        if (segments)
+            *segments = {snap(t), p, snap(q)};
         return R * (snap(t) + p + snap(q));
     }
 
@@ -169,7 +173,8 @@ namespace
     }
 
     /** The shortest length the construction can give, computed independently: per word, the
-        roots gamma of the height balance on a fine scan refined by bisection; and where the
+        roots gamma of the height balance on a fine scan refined by bisection, with the whole
+        path at gamma or (a CSC word) only its straight segment; and where the
         climb is too steep, the length of a path at gamma_max whose Dubins part climbs the rest
         exactly (|dz| / sin gamma_max). */
     struct Reference
@@ -235,6 +240,53 @@ namespace
                         const double Lh = walkerLength(m.P.head<2>(), chi1, m.Q.head<2>(), chi2, rh, w);
                         ref.low = std::min(ref.low, m.transitions + Lh / std::cos(lo));
                     }
+                }
+                x0 = x1;
+                f0 = f1;
+            }
+        }
+        // Climbing on the straight: the turns of the 2D Dubins path between the two positions
+        // flown at the end pitches, and the straight of a CSC word pulling up (pushing over) to
+        // g, straight at g, and over to the goal pitch.
+        for (int w = 0; w < 4; ++w)
+        {
+            std::array<double, 3> seg{};
+            if (!std::isfinite(walkerLength(a.position.head<2>(), chi1, b.position.head<2>(), chi2, rh, w, &seg)))
+                continue;
+            const double Ls = rh * seg[1];
+            const double H = (b.position.z() - a.position.z()) - rh * (seg[0] * std::tan(g1) + seg[2] * std::tan(g2));
+            const double turns = rh * seg[0] / std::cos(g1) + rh * seg[2] / std::cos(g2);
+            auto F = [&](double g, double *length) {
+                const RefTransition t1 = refTransition(v, g1, g), t2 = refTransition(v, g, g2);
+                const double rest = Ls - t1.horizontal - t2.horizontal;
+                if (rest < 0.0)
+                    return std::numeric_limits<double>::quiet_NaN();
+                if (length)
+                    *length = turns + t1.length + t2.length + rest / std::cos(g);
+                return t1.height + t2.height + rest * std::tan(g) - H;
+            };
+            const int n = 1000;
+            double x0 = -gmax, f0 = F(x0, nullptr);
+            for (int i = 1; i <= n; ++i)
+            {
+                const double x1 = -gmax + 2 * gmax * i / n, f1 = F(x1, nullptr);
+                if (std::isfinite(f0) && std::isfinite(f1) && (f0 <= 0) != (f1 <= 0))
+                {
+                    double lo = x0, hi = x1, flo = f0;
+                    for (int it = 0; it < 100; ++it)
+                    {
+                        const double m = 0.5 * (lo + hi), fm = F(m, nullptr);
+                        if ((fm <= 0) == (flo <= 0))
+                        {
+                            lo = m;
+                            flo = fm;
+                        }
+                        else
+                            hi = m;
+                    }
+                    double length = 0.0;
+                    if (std::abs(F(lo, &length)) < 1e-5)
+                        ref.low = std::min(ref.low, length);
                 }
                 x0 = x1;
                 f0 = f1;
@@ -379,6 +431,55 @@ TEST(DubinsAirplane, RandomBoxPairsHaveEveryProperty)
     }
     EXPECT_GT(cases[0], 100);
     EXPECT_LE(fallbacks, 3);
+}
+
+TEST(DubinsAirplane, ClimbingOnTheStraightKeepsTheHorizontalDubinsPath)
+{
+    // A path that climbs on the straight flies its turns at the end pitches: seen from above it
+    // is the 2D Dubins path of its word between the two positions (the textbook formulas), and
+    // its transitions lie on the straight segment.
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(20140604));
+    int onStraight = 0;
+    for (int i = 0; i < 300; ++i)
+    {
+        const auto [a, b] = boxPair(rng, i % 2 == 0, kGmax);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_TRUE(p.ok()) << "pair " << i;
+        if (!p.climbOnStraight)
+            continue;
+        ++onStraight;
+        EXPECT_EQ(p.altitudeCase, DubinsAltitudeCase::Low);
+        EXPECT_NE(p.word, DubinsWord::RLR);
+        EXPECT_NE(p.word, DubinsWord::LRL);
+        double horizontal = 0.0;
+        bool straightSeen = false;
+        for (std::size_t k = 0; k < p.pieces.size(); ++k)
+        {
+            const DubinsAirplanePiece &q = p.pieces[k];
+            switch (q.kind)
+            {
+                case DubinsPieceKind::Helix:
+                    horizontal += q.radius * q.turn;
+                    EXPECT_NEAR(q.startPitch, straightSeen ? b.pitch() : a.pitch(), 1e-12) << "pair " << i;
+                    break;
+                case DubinsPieceKind::Straight:
+                    horizontal += q.length * std::cos(q.startPitch);
+                    straightSeen = true;
+                    break;
+                case DubinsPieceKind::Transition:
+                    horizontal += q.radius * std::abs(std::sin(q.endPitch) - std::sin(q.startPitch));
+                    // on the straight: the heading is the straight's, not turning
+                    EXPECT_TRUE(k > 0 || q.startPitch == a.pitch()) << "pair " << i;
+                    break;
+            }
+        }
+        const double d2 = walkerLength(a.position.head<2>(), a.heading(), b.position.head<2>(), b.heading(), v.rh(),
+                                       static_cast<int>(p.word));
+        EXPECT_NEAR(horizontal, d2, 1e-7 * std::max(1.0, d2)) << "pair " << i << " " << p.wordName();
+    }
+    // on pairs like these the climb is usually cheapest on the straight
+    EXPECT_GT(onStraight, 100) << onStraight << " of 300";
 }
 
 TEST(DubinsAirplane, CloseSteepPairsHaveEveryProperty)
