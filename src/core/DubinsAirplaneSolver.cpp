@@ -848,10 +848,13 @@ namespace csc3d
         // Low, climbing on the straight: the horizontal Dubins path between the configurations
         // with its turns at the end pitches (no transition before or after a turn) and the rest
         // of the climb on the straight segment.
+        // A path is at least as long as its plan view: a word whose horizontal length is not
+        // below the best path so far cannot give a shorter one.
         for (DubinsWord w : kWords)
         {
             Turns t;
-            if (isCCC(w) || !dubins2D(pb.p0.head<2>(), pb.chi1, pb.pf.head<2>(), pb.chi2, pb.rh, w, t))
+            if (isCCC(w) || !dubins2D(pb.p0.head<2>(), pb.chi1, pb.pf.head<2>(), pb.chi2, pb.rh, w, t) ||
+                (best.ok() && horizontalLength(t, pb.rh, w) >= best.length()))
                 continue;
             const double H = (pb.pf.z() - pb.p0.z()) - pb.rh * (t.a1 * pb.sinG1 / pb.cosG1 + t.a2 * pb.sinG2 / pb.cosG2);
             auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, H, gamma); };
