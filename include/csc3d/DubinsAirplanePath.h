@@ -3,8 +3,9 @@
 
 /** \file
     \brief A Dubins-airplane path (docs/dubins-airplane.md): a horizontal Dubins path flown as
-    helices and straight climbs at one flight-path angle gamma, joined to the two
-    configurations by arcs in the vertical plane that make the flight-path angle continuous.
+    helices and straight climbs at a flight-path angle gamma (the whole path, or its straight
+    segment with the turns at the end pitches), with arcs in the vertical plane that make the
+    flight-path angle continuous where it changes.
     A small value type: sampling is a pure function of it. Part of csc3d::core. */
 
 #include "csc3d/CSCPath.h"

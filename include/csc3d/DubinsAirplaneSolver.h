@@ -34,9 +34,10 @@ namespace csc3d
     double transitionRadius(const Vehicle &vehicle, double fromPitch, double toPitch);
 
     /** \brief The shortest Dubins-airplane path the construction of docs/dubins-airplane.md
-        finds from \e start to \e goal for \e vehicle: transition arcs at both ends, the
-        horizontal Dubins path at rh (or wider, high case) flown at one flight-path angle gamma
-        found by a 1-D root search so that the path closes in height, with whole helix turns
+        finds from \e start to \e goal for \e vehicle: transition arcs at both ends and the
+        horizontal Dubins path at rh (or wider, high case) flown at one flight-path angle gamma,
+        or the turns at the end pitches and the climb, between two transitions, on the straight
+        segment; gamma found by a 1-D root search so that the path closes in height, with whole helix turns
         or an intermediate turn when the climb is too steep for the Dubins length at
         gamma_max. Never throws, never loops without bound, no NaN in a solved path; a path
         whose status is not Solved says why (invalid input, an end pitch beyond the bound, no
