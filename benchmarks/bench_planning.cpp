@@ -413,7 +413,14 @@ namespace
         if (pid == 0)
         {
             close(fds[0]);
+            // The parent has drawn random numbers already, so OMPL reports that "random number
+            // generation already started"; it reseeds its seed generator all the same, and every
+            // generator the run creates (planner, samplers) is created after this and draws its
+            // seed from it. The message is silenced, not the reseeding.
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(seed);
+            ompl::msg::setLogLevel(level);
             const RrtResult r = rrtStar(problem, kind, seconds);
             const ssize_t n = write(fds[1], &r, sizeof r);
             _exit(n == static_cast<ssize_t>(sizeof r) ? 0 : 1);
