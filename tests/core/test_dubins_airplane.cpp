@@ -172,6 +172,40 @@ namespace
         return {r * sc * h / 3.0, r * ss * h / 3.0, r * (hi - lo)};
     }
 
+    /** The roots of F on [-gmax, gmax]: a scan of 1000 intervals, each sign change bisected, and
+        kept where |F| < 1e-5 (a sign change across a jump is no root). */
+    template <class F>
+    std::vector<double> scanRoots(const F &f, double gmax)
+    {
+        std::vector<double> out;
+        const int n = 1000;
+        double x0 = -gmax, f0 = f(x0);
+        for (int i = 1; i <= n; ++i)
+        {
+            const double x1 = -gmax + 2 * gmax * i / n, f1 = f(x1);
+            if (std::isfinite(f0) && std::isfinite(f1) && (f0 <= 0) != (f1 <= 0))
+            {
+                double lo = x0, hi = x1, flo = f0;
+                for (int it = 0; it < 100; ++it)
+                {
+                    const double m = 0.5 * (lo + hi), fm = f(m);
+                    if ((fm <= 0) == (flo <= 0))
+                    {
+                        lo = m;
+                        flo = fm;
+                    }
+                    else
+                        hi = m;
+                }
+                if (std::abs(f(lo)) < 1e-5)
+                    out.push_back(lo);
+            }
+            x0 = x1;
+            f0 = f1;
+        }
+        return out;
+    }
+
     /** The shortest length the construction can give, computed independently: per word, the
         roots gamma of the height balance on a fine scan refined by bisection, with the whole
         path at gamma or (a CSC word) only its straight segment; and where the
@@ -215,34 +249,11 @@ namespace
                 const double Lh = walkerLength(m.P.head<2>(), chi1, m.Q.head<2>(), chi2, rh, w);
                 return (m.Q.z() - m.P.z()) - Lh * std::tan(g);
             };
-            const int n = 1000;
-            double x0 = -gmax, f0 = F(x0);
-            for (int i = 1; i <= n; ++i)
+            for (double g : scanRoots(F, gmax))
             {
-                const double x1 = -gmax + 2 * gmax * i / n, f1 = F(x1);
-                if (std::isfinite(f0) && std::isfinite(f1) && (f0 <= 0) != (f1 <= 0))
-                {
-                    double lo = x0, hi = x1, flo = f0;
-                    for (int it = 0; it < 100; ++it)
-                    {
-                        const double m = 0.5 * (lo + hi), fm = F(m);
-                        if ((fm <= 0) == (flo <= 0))
-                        {
-                            lo = m;
-                            flo = fm;
-                        }
-                        else
-                            hi = m;
-                    }
-                    if (std::abs(F(lo)) < 1e-5)
-                    {
-                        const Mid m = mid(lo);
-                        const double Lh = walkerLength(m.P.head<2>(), chi1, m.Q.head<2>(), chi2, rh, w);
-                        ref.low = std::min(ref.low, m.transitions + Lh / std::cos(lo));
-                    }
-                }
-                x0 = x1;
-                f0 = f1;
+                const Mid m = mid(g);
+                const double Lh = walkerLength(m.P.head<2>(), chi1, m.Q.head<2>(), chi2, rh, w);
+                ref.low = std::min(ref.low, m.transitions + Lh / std::cos(g));
             }
         }
         // Climbing on the straight: the turns of the 2D Dubins path between the two positions
@@ -265,31 +276,11 @@ namespace
                     *length = turns + t1.length + t2.length + rest / std::cos(g);
                 return t1.height + t2.height + rest * std::tan(g) - H;
             };
-            const int n = 1000;
-            double x0 = -gmax, f0 = F(x0, nullptr);
-            for (int i = 1; i <= n; ++i)
+            for (double g : scanRoots([&](double x) { return F(x, nullptr); }, gmax))
             {
-                const double x1 = -gmax + 2 * gmax * i / n, f1 = F(x1, nullptr);
-                if (std::isfinite(f0) && std::isfinite(f1) && (f0 <= 0) != (f1 <= 0))
-                {
-                    double lo = x0, hi = x1, flo = f0;
-                    for (int it = 0; it < 100; ++it)
-                    {
-                        const double m = 0.5 * (lo + hi), fm = F(m, nullptr);
-                        if ((fm <= 0) == (flo <= 0))
-                        {
-                            lo = m;
-                            flo = fm;
-                        }
-                        else
-                            hi = m;
-                    }
-                    double length = 0.0;
-                    if (std::abs(F(lo, &length)) < 1e-5)
-                        ref.low = std::min(ref.low, length);
-                }
-                x0 = x1;
-                f0 = f1;
+                double length = 0.0;
+                F(g, &length);
+                ref.low = std::min(ref.low, length);
             }
         }
         for (int side = -1; side <= 1; side += 2)
