@@ -203,6 +203,14 @@ namespace csc3d
     {
         if (pieces.empty() || !(s > 0.0))  // also a NaN s
             return {start.position, start.direction};
+        // At the length or beyond: the end of the last piece. Pieces far shorter than the
+        // length's rounding (a turn at a radius of 1e-19 m after a long straight) vanish from
+        // the sum, and at(s - begin) would give their start instead of the goal's tangent.
+        double total = 0.0;
+        for (const DubinsAirplanePiece &p : pieces)
+            total += p.length;
+        if (s >= total)
+            return pieces.back().end();
         double begin = 0.0;
         for (std::size_t i = 0; i + 1 < pieces.size(); ++i)
         {

@@ -595,6 +595,35 @@ TEST(DubinsAirplane, DegenerateCases)
         ASSERT_EQ(p.pieces.size(), 1u);
         EXPECT_EQ(p.pieces[0].kind, DubinsPieceKind::Straight);
     }
+    // goal straight ahead and higher, level ends: no turn; a pull-up (rv), a straight climb
+    // and a push-over (rh), all on the straight
+    {
+        const Configuration a({0, 0, 50}, {1, 0, 0}), b({500, 0, 110}, {1, 0, 0});
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0);
+        ASSERT_EQ(p.pieces.size(), 3u);
+        EXPECT_EQ(p.pieces[0].kind, DubinsPieceKind::Transition);
+        EXPECT_NEAR(p.pieces[0].radius, v.rv(), 1e-9);
+        EXPECT_EQ(p.pieces[1].kind, DubinsPieceKind::Straight);
+        EXPECT_EQ(p.pieces[2].kind, DubinsPieceKind::Transition);
+        EXPECT_NEAR(p.pieces[2].radius, v.rh(), 1e-9);
+        const double ref = referenceLength(v, a, b, kGmax);
+        EXPECT_NEAR(p.length(), ref, 1e-6 * ref);
+    }
+    // a turn at each end and a climb: the turns stay level and the climb is on the straight
+    {
+        const Configuration a({0, 0, 50}, {0, 1, 0}), b({800, 0, 150}, {0, -1, 0});
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0);
+        EXPECT_TRUE(p.climbOnStraight);
+        ASSERT_GE(p.pieces.size(), 4u);
+        EXPECT_EQ(p.pieces.front().kind, DubinsPieceKind::Helix);
+        EXPECT_EQ(p.pieces.front().startPitch, 0.0);
+        EXPECT_EQ(p.pieces.back().kind, DubinsPieceKind::Helix);
+        EXPECT_EQ(p.pieces.back().startPitch, 0.0);
+        const double ref = referenceLength(v, a, b, kGmax);
+        EXPECT_NEAR(p.length(), ref, 1e-6 * ref);
+    }
     // goal straight ahead along a climb: the straight climb itself
     {
         const Eigen::Vector3d d = dirOf(0.7, degToRad(30.0));
@@ -781,6 +810,25 @@ TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
     const DubinsAirplanePath copy = p;
     EXPECT_EQ(copy.sample(123.0).position, p.sample(123.0).position);
     EXPECT_EQ(copy.wordName(), p.wordName());
+
+    // A last piece far shorter than the rounding of the length (a quarter turn at 1e-19 m after
+    // 20 km of straight): sample(L) is still the end of the path, with its tangent.
+    DubinsAirplanePath tiny;
+    tiny.status = DubinsAirplaneStatus::Solved;
+    DubinsAirplanePiece straight;
+    straight.kind = DubinsPieceKind::Straight;
+    straight.length = 2e4;
+    DubinsAirplanePiece turn;
+    turn.kind = DubinsPieceKind::Helix;
+    turn.start = straight.end().position;
+    turn.radius = 1e-19;
+    turn.turn = pi / 2;
+    turn.length = turn.radius * turn.turn;
+    tiny.pieces = {straight, turn};
+    tiny.start = Configuration(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX());
+    ASSERT_EQ(tiny.length(), 2e4);  // the turn vanishes from the sum
+    EXPECT_LT((tiny.sample(tiny.length()).tangent - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+    EXPECT_LT((tiny.sample(1e9).tangent - Eigen::Vector3d::UnitY()).norm(), 1e-12);
 }
 
 TEST(DubinsAirplane, MedianLengthsAgainstCSC)
