@@ -14,6 +14,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <random>
@@ -471,6 +472,7 @@ TEST(DubinsAirplane, ClimbingOnTheStraightKeepsTheHorizontalDubinsPath)
     }
     // on pairs like these the climb is usually cheapest on the straight
     EXPECT_GT(onStraight, 100) << onStraight << " of 300";
+    std::printf("[ measure ] %d of 300 paths climb on the straight\n", onStraight);
 }
 
 TEST(DubinsAirplane, CloseSteepPairsHaveEveryProperty)
