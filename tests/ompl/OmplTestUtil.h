@@ -31,6 +31,29 @@ namespace csc3d_ompl_test
     namespace ob = ::ompl::base;
     using csc3d::ompl::CSCStateSpace;
 
+    /** \e n random states of \e space, drawn by its own sampler (repeatable under the test
+        seed), freed with the holder. */
+    struct SampledStates
+    {
+        SampledStates(const std::shared_ptr<CSCStateSpace> &space, unsigned int n) : space_(space)
+        {
+            auto sampler = space->allocDefaultStateSampler();
+            for (unsigned int i = 0; i < n; ++i)
+            {
+                states.push_back(space->allocState());
+                sampler->sampleUniform(states.back());
+            }
+        }
+        ~SampledStates()
+        {
+            for (auto *s : states)
+                space_->freeState(s);
+        }
+        SampledStates(const SampledStates &) = delete;
+        SampledStates &operator=(const SampledStates &) = delete;
+        std::shared_ptr<CSCStateSpace> space_;
+        std::vector<ob::State *> states;
+    };
 
     /** Sets OMPL's log level to warnings for the whole test binary, so that its informational
         messages do not drown the test output. */

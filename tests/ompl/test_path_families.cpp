@@ -26,29 +26,6 @@ namespace
         return space;
     }
 
-    /** \e n random states of \e space (its sampler: positions in the box, |pitch| <= 60 deg). */
-    struct States
-    {
-        States(const std::shared_ptr<CSCStateSpace> &space, unsigned int n) : space_(space)
-        {
-            auto sampler = space->allocDefaultStateSampler();
-            for (unsigned int i = 0; i < n; ++i)
-            {
-                states.push_back(space->allocState());
-                sampler->sampleUniform(states.back());
-            }
-        }
-        ~States()
-        {
-            for (auto *s : states)
-                space_->freeState(s);
-        }
-        States(const States &) = delete;
-        States &operator=(const States &) = delete;
-        std::shared_ptr<CSCStateSpace> space_;
-        std::vector<ob::State *> states;
-    };
-
     const std::array<PathFamily, 2> kOtherFamilies{PathFamily::DubinsAirplane, PathFamily::ShortestFlyable};
 }  // namespace
 
@@ -91,7 +68,7 @@ TEST(PathFamilies, DistanceIsTheFamilysPathLength)
     const csc3d::Vehicle vehicle;
     csc3d::DubinsAirplaneOptions o;
     o.maxPitch = airplane->getMaxPitch();
-    States s(csc, 160);
+    SampledStates s(csc, 160);
     int airplaneShorter = 0, cscShorter = 0;
     for (std::size_t i = 0; i + 1 < s.states.size(); i += 2)
     {
@@ -137,7 +114,7 @@ TEST(PathFamilies, InterpolationFollowsTheFlyablePath)
     for (PathFamily f : kOtherFamilies)
     {
         auto space = familySpace(f);
-        States s(space, 80);
+        SampledStates s(space, 80);
         ob::ScopedState<CSCStateSpace> out(space);
         int checked = 0;
         for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
@@ -173,7 +150,7 @@ TEST(PathFamilies, BoundsExitOfDubinsAirplanePathsIsExact)
     space->setBounds(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(600.0, 600.0, 600.0));
     space->setPathFamily(PathFamily::DubinsAirplane);
     space->setup();
-    States s(space, 160);
+    SampledStates s(space, 160);
     int exits = 0, inside = 0, helices = 0;
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
     {
@@ -224,7 +201,7 @@ TEST(PathFamilies, LowerBoundAndBoundedDistanceHold)
     for (PathFamily f : csc3d::allPathFamilies)
     {
         auto space = familySpace(f);
-        States s(space, 200);
+        SampledStates s(space, 200);
         for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
         {
             const ob::State *a = s.states[i], *b = s.states[i + 1];
@@ -264,7 +241,7 @@ TEST(PathFamilies, TheRestOfADubinsAirplanePathIsItsTail)
     for (PathFamily f : kOtherFamilies)
     {
         auto space = familySpace(f);
-        States s(space, 300);
+        SampledStates s(space, 300);
         ob::ScopedState<CSCStateSpace> m(space);
         int count = 0, worseTail = 0, worsePrefix = 0;
         for (std::size_t i = 0; i + 1 < s.states.size(); i += 2)

@@ -20,27 +20,6 @@ using csc3d::ompl::CSCConnection;
 
 namespace
 {
-    // Random states of the space (its own sampler), repeatable.
-    struct Sampled
-    {
-        explicit Sampled(const std::shared_ptr<CSCStateSpace> &space, unsigned int n) : space_(space)
-        {
-            auto sampler = space->allocDefaultStateSampler();
-            for (unsigned int i = 0; i < n; ++i)
-            {
-                states.push_back(space->allocState());
-                sampler->sampleUniform(states.back());
-            }
-        }
-        ~Sampled()
-        {
-            for (auto *s : states)
-                space_->freeState(s);
-        }
-        std::shared_ptr<CSCStateSpace> space_;
-        std::vector<ob::State *> states;
-    };
-
     struct NoPathPair
     {
         std::shared_ptr<CSCStateSpace> space = variableSpace();
@@ -91,7 +70,7 @@ TEST(CSCStateSpace, DistanceToItselfIsZero)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 200);
+    SampledStates s(space, 200);
     for (auto *st : s.states)
         EXPECT_EQ(space->distance(st, st), 0.0);
     // A copy too, and a heading of -pi against +pi (the same direction).
@@ -106,7 +85,7 @@ TEST(CSCStateSpace, InterpolationEndpointsAreExact)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 100);
+    SampledStates s(space, 100);
     ob::ScopedState<CSCStateSpace> out(space);
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
     {
@@ -141,7 +120,7 @@ TEST(CSCStateSpace, DistanceIsTheShortestFeasibleCoreLength)
     for (const auto &space : {variableSpace(), fixedSpace()})
     {
         space->setup();
-        Sampled s(space, 120);
+        SampledStates s(space, 120);
         int compared = 0, missed = 0;
         for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
         {
@@ -170,7 +149,7 @@ TEST(CSCStateSpace, InterpolatedStateLiesOnThePathAtFractionOfLength)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 80);
+    SampledStates s(space, 80);
     ob::ScopedState<CSCStateSpace> out(space);
     int checked = 0;
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
@@ -202,7 +181,7 @@ TEST(CSCStateSpace, TailsAndPrefixesAreConsistent)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 600);
+    SampledStates s(space, 600);
     ob::ScopedState<CSCStateSpace> m(space);
     std::array<int, 3> count{}, worseTail{}, worsePrefix{};
     for (std::size_t i = 0; i + 1 < s.states.size(); i += 2)
@@ -445,7 +424,7 @@ TEST(CSCStateSpace, MaxAbsSinPitchAndBoundsExitAreExact)
     space->setBounds(Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(600.0, 600.0, 600.0));
     space->setPitchLimitedPaths(false);
     space->setup();
-    Sampled s(space, 150);
+    SampledStates s(space, 150);
     int exits = 0, inside = 0;
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
     {
@@ -492,7 +471,7 @@ TEST(CSCStateSpace, PitchLimitedPathsStayWithinTheBound)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 200);
+    SampledStates s(space, 200);
     const double limit = std::sin(space->getMaxPitch());
     int paths = 0;
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
@@ -510,7 +489,7 @@ TEST(CSCStateSpace, CacheGivesTheSameAnswersAcrossThreads)
 {
     auto space = variableSpace();
     space->setup();
-    Sampled s(space, 60);
+    SampledStates s(space, 60);
     std::vector<double> expected;
     for (std::size_t i = 0; i + 1 < s.states.size(); ++i)
         expected.push_back(space->distance(s.states[i], s.states[i + 1]));
