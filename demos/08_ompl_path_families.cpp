@@ -10,6 +10,7 @@
 //   demo_08_ompl_path_families [seconds] [runs]
 //     seconds: RRT* planning time per run (default 2)
 //     runs:    runs per space, the shortest solution kept (default 3)
+#include "ReadmeScene.h"
 #include "csc3d/Flyability.h"
 #include "csc3d/PathFamily.h"
 #include "csc3d/Units.h"
@@ -18,7 +19,6 @@
 #include "csc3d/world/World.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
 
-#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -55,19 +55,10 @@ namespace
         double maxPitchDeg{0.0};
     };
 
-    std::shared_ptr<csc3d::World> scene()
-    {
-        auto world = std::make_shared<csc3d::World>();
-        world->addBuilding("hall", {900, 850}, 300, 700, 10);
-        world->addCylinder("tower", {1300, 1250}, 60, 900);
-        world->setMinAltitude(50);
-        return world;
-    }
-
     Outcome plan(const Row &row, double seconds, int runs)
     {
         const csc3d::Vehicle vehicle;
-        const auto world = scene();
+        const auto world = csc3d_demo::readmeWorld();
         Outcome best;
         for (int run = 0; run < runs; ++run)
         {
@@ -79,14 +70,7 @@ namespace
             ss.setStateValidityChecker(
                 std::make_shared<csc3d::ompl::FCLValidityChecker>(ss.getSpaceInformation(), world));
             csc3d::ompl::configure(ss, std::make_shared<og::RRTstar>(ss.getSpaceInformation()));
-            ob::ScopedState<CSCStateSpace> start(space), goal(space);
-            start->setXYZ(200, 200, 100);
-            start->setHeading(0.0);
-            start->setPitch(0.0);
-            goal->setXYZ(1600, 1500, 400);
-            goal->setHeading(csc3d::halfPi);
-            goal->setPitch(0.0);
-            ss.setStartAndGoalStates(start, goal);
+            csc3d_demo::setReadmeStartAndGoal(ss, space);
             if (ss.solve(seconds) != ob::PlannerStatus::EXACT_SOLUTION)
                 continue;
             const og::PathGeometric &path = ss.getSolutionPath();

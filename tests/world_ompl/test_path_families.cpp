@@ -2,6 +2,7 @@
 // Dubins-airplane motion exactly (against a brute force written out in the test), and stock
 // planners in the space of each family return paths whose every edge, flown from state i to
 // state i + 1, clears the buildings by the brute force and passes the flyability check.
+#include "ReadmeScene.h"
 #include "TestSeed.h"
 #include "WorldTestUtil.h"
 #include "csc3d/Flyability.h"
@@ -12,6 +13,7 @@
 #include "csc3d/world_ompl/FCLValidityChecker.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
@@ -35,17 +37,6 @@ using namespace csc3d_world_test;
 
 namespace
 {
-    /** Two buildings across the way from (200, 200, 100) to (1600, 1500, 400), a minimum altitude,
-        in a 2 km box: the README's scene. */
-    std::shared_ptr<csc3d::World> scene()
-    {
-        auto world = std::make_shared<csc3d::World>();
-        world->addBuilding("hall", {900, 850}, 300, 700, 10);
-        world->addCylinder("tower", {1300, 1250}, 60, 900);
-        world->setMinAltitude(50);
-        return world;
-    }
-
     std::shared_ptr<CSCStateSpace> familySpace(PathFamily family)
     {
         auto space = std::make_shared<CSCStateSpace>(csc3d::RadiusModel::planeDependent(csc3d::Vehicle()));
@@ -167,19 +158,12 @@ TEST_P(FamilyPlanner, SolvesAndEveryEdgeIsAFlyableClearPath)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const FamilyPlannerCase &pc = GetParam();
-    auto world = scene();
+    auto world = csc3d_demo::readmeWorld();
     auto space = familySpace(pc.family);
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker(std::make_shared<csc3d::ompl::FCLValidityChecker>(ss.getSpaceInformation(), world));
     csc3d::ompl::configure(ss, pc.make(ss.getSpaceInformation()));
-    ob::ScopedState<CSCStateSpace> start(space), goal(space);
-    start->setXYZ(200, 200, 100);
-    start->setHeading(0.0);
-    start->setPitch(0.0);
-    goal->setXYZ(1600, 1500, 400);
-    goal->setHeading(csc3d::halfPi);
-    goal->setPitch(0.0);
-    ss.setStartAndGoalStates(start, goal);
+    csc3d_demo::setReadmeStartAndGoal(ss, space);
     ss.setup();
     // the first exact solution (an infinite cost threshold stops the optimising planners there)
     ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(
@@ -209,8 +193,9 @@ TEST_P(FamilyPlanner, SolvesAndEveryEdgeIsAFlyableClearPath)
         sum += c.path.length();
     }
     EXPECT_NEAR(path.length(), sum, 1e-6 * sum);
-    EXPECT_TRUE(space->equalStates(path.getState(0), start.get()));
-    EXPECT_TRUE(space->equalStates(path.getState(path.getStateCount() - 1), goal.get()));
+    EXPECT_TRUE(space->equalStates(path.getState(0), ss.getProblemDefinition()->getStartState(0)));
+    EXPECT_TRUE(space->equalStates(path.getState(path.getStateCount() - 1),
+                                   ss.getGoal()->as<ob::GoalState>()->getState()));
 }
 
 INSTANTIATE_TEST_SUITE_P(PathFamilies, FamilyPlanner, ::testing::ValuesIn(familyPlannerCases()),
