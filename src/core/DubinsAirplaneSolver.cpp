@@ -486,21 +486,33 @@ namespace csc3d
             return path;
         }
 
-        /** The climb on the straight segment (docs/dubins-airplane.md section 4, "Climbing on
-            the straight"): the height a straight of horizontal length \e Ls climbs when it pulls up
-            or pushes over from the start pitch to \e gamma, flies straight at \e gamma and turns
-            to the goal pitch, minus the height \e H it must climb; NaN when the two transitions do
-            not fit in \e Ls. */
-        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        /** The straight segment of a climb on the straight (docs/dubins-airplane.md sections 1
+            and 3), of horizontal length \e Ls: it pulls up or pushes over from the start pitch to
+            \e gamma, flies straight at \e gamma, and turns to the goal pitch. \e straight is the
+            horizontal length left between the two transitions (negative when they do not fit),
+            \e rise the height the transitions climb. */
+        struct StraightClimb
+        {
+            double straight, rise;
+        };
+
+        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
         {
             const double sg = std::sin(gamma), cg = std::cos(gamma);
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
             const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
             const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
-            const double rest = Ls - o1.x() - o2.x();
-            if (rest < 0.0)
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z()};
+        }
+
+        /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
+            must climb; NaN when the two transitions do not fit in \e Ls. */
+        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        {
+            const StraightClimb c = straightClimb(pb, Ls, gamma);
+            if (c.straight < 0.0)
                 return std::numeric_limits<double>::quiet_NaN();
-            return o1.z() + o2.z() + rest * sg / cg - H;
+            return c.rise + c.straight * std::tan(gamma) - H;
         }
 
         /** The path of word \e w (turns \e t of the horizontal Dubins path between the
@@ -517,13 +529,8 @@ namespace csc3d
             path.status = DubinsAirplaneStatus::NoPathWithinPitch;
             PieceWriter out{path, pb.p0, pb.chi1};
             out.helix(pb.rh, pb.g1, firstSense(w), t.a1);
-            const double sg = std::sin(gamma), cg = std::cos(gamma);
-            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
-            const double rest =
-                t.mid - transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg).x() -
-                transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2).x();
             out.transition(pb.vehicle, pb.g1, gamma);
-            out.straight(gamma, std::max(0.0, rest));
+            out.straight(gamma, std::max(0.0, straightClimb(pb, t.mid, gamma).straight));
             out.transition(pb.vehicle, gamma, pb.g2);
             out.helix(pb.rh, pb.g2, lastSense(w), t.a2);
             closeOnGoal(pb, path);
@@ -847,9 +854,8 @@ namespace csc3d
         }
         // Low, climbing on the straight: the horizontal Dubins path between the configurations
         // with its turns at the end pitches (no transition before or after a turn) and the rest
-        // of the climb on the straight segment.
-        // A path is at least as long as its plan view: a word whose horizontal length is not
-        // below the best path so far cannot give a shorter one.
+        // of the climb on the straight segment. A path is at least as long as its plan view, so
+        // a word whose horizontal length is not below the best path so far is not tried.
         for (DubinsWord w : kWords)
         {
             Turns t;
