@@ -203,14 +203,6 @@ namespace csc3d
     {
         if (pieces.empty() || !(s > 0.0))  // also a NaN s
             return {start.position, start.direction};
-        // At the length or beyond: the end of the last piece. Pieces far shorter than the
-        // length's rounding (a turn at a radius of 1e-19 m after a long straight) vanish from
-        // the sum, and at(s - begin) would give their start instead of the goal's tangent.
-        double total = 0.0;
-        for (const DubinsAirplanePiece &p : pieces)
-            total += p.length;
-        if (s >= total)
-            return pieces.back().end();
         double begin = 0.0;
         for (std::size_t i = 0; i + 1 < pieces.size(); ++i)
         {
@@ -218,6 +210,11 @@ namespace csc3d
                 return pieces[i].at(s - begin);
             begin += pieces[i].length;
         }
+        // At the length or beyond: the end of the last piece. Pieces far shorter than the
+        // length's rounding (a turn at a radius of 1e-19 m after a long straight) vanish from
+        // the sum, and at(s - begin) would give their start instead of the goal's tangent.
+        if (s >= begin + pieces.back().length)
+            return pieces.back().end();
         return pieces.back().at(s - begin);
     }
 
