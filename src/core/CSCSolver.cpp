@@ -191,22 +191,28 @@ namespace csc3d
         };
 
         Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim,
-                    const KnownRoots &known)
+                    const KnownRoots &known, const Evaluation *atStart = nullptr)
         {
             Root root;
             Evaluation ev;
             // the primary start takes one fixed-point step, q = X(x0); the other starts keep
             // their direction, so that each explores its own basin, with S = X(x0) . x0
-            evaluate(pb, x0, ev);
+            if (atStart != nullptr)
+                ev = *atStart;
+            else
+                evaluate(pb, x0, ev);
             Eigen::Vector3d q = x0 * std::max(pb.D.norm(), 1.0);
             if (fixedPointStart && ev.X.norm() > lim.minStraight && finite(ev.X))
                 q = ev.X;
             else if (!fixedPointStart && std::isfinite(ev.X.dot(x0)))
                 q = x0 * std::max(ev.X.dot(x0), 0.05 * std::max(pb.D.norm(), 1.0));
             double qn = q.norm();
-            Eigen::Vector3d x = offSingular(q / qn, pb.v1, pb.v2);
+            // a start kept as it is (a unit direction off the half turns) is evaluated already
+            const Eigen::Vector3d kept = fixedPointStart ? Eigen::Vector3d(q / qn) : x0;
+            Eigen::Vector3d x = offSingular(kept, pb.v1, pb.v2);
             q = x * qn;
-            evaluate(pb, x, ev);
+            if (fixedPointStart || x != x0 || std::abs(x0.squaredNorm() - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+                evaluate(pb, x, ev);
             Eigen::Vector3d H = q - ev.X;
             double hn = H.norm();
             int it = 0;
@@ -405,6 +411,33 @@ namespace csc3d
             return std::max(byChord, byTurn) * (1.0 - 1e-12) - 1e-9;
         }
 
+        /** What an arc turning \e theta in sense \e s adds to x . D in the length of a root,
+            per unit radius (docs/method.md section 11): theta - sin theta for a short arc,
+            2 pi - theta + sin theta for a long one. Both are at least 0; the first increases
+            and is convex on [0, pi], the second decreases. */
+        double rootTurnTerm(double s, double theta)
+        {
+            return s > 0 ? theta - std::sin(theta) : 2.0 * pi - theta + std::sin(theta);
+        }
+
+        /** The least rootTurnTerm of an arc whose tangent turns through between thetaLow and
+            thetaHigh (clamped to [0, pi]). */
+        double leastRootTurnTerm(double s, double thetaLow, double thetaHigh)
+        {
+            return s > 0 ? rootTurnTerm(s, std::max(0.0, thetaLow)) : rootTurnTerm(s, std::min(pi, thetaHigh));
+        }
+
+        /** A lower bound on the length of a root x that lies within \e cap of a direction at
+            angle \e angleToD from D (|D| = d), from the root's length
+            L = x . D + r1 h1 + r2 h2 (docs/method.md section 11), with h_i at least \e h1,
+            \e h2 and the radii at least \e r1, \e r2. */
+        double boundFromProjection(double d, double angleToD, double cap, double r1, double r2, double h1, double h2)
+        {
+            const double along = d * std::cos(std::min(pi, angleToD + cap));
+            // a margin for rounding: the bound must never exceed a length the solver reports
+            return (along + r1 * h1 + r2 * h2) * (1.0 - 1e-12) - 1e-9;
+        }
+
         /** The smallest radius arc \e arc can have in a plane tilted by at least psiLow: the
             plane holds the arc's tangents, so it is tilted at least as steeply as each of them
             climbs (docs/method.md section 11), and r(psi) grows with psi. */
@@ -475,7 +508,17 @@ namespace csc3d
         double variantBound(const PairBounds &p, CSCVariant variant)
         {
             const TurnBounds t = turnBounds(p, variant);
-            return std::max(0.0, boundFromTurns(p.d, p.r1, p.r2, t.phi1, t.phi2, t.together));
+            const double s1 = static_cast<double>(firstArcSense(variant));
+            const double s2 = static_cast<double>(secondArcSense(variant));
+            // the root's length: x within beta of unit(D), each arc's turn within beta of alpha_i;
+            // short-short arcs turn at least the angle between v1 and v2 together, and
+            // h(theta) = theta - sin theta is convex: h(theta1) + h(theta2) >= 2 h(angle / 2)
+            double turns = p.r1 * leastRootTurnTerm(s1, p.alpha1 - p.beta, p.alpha1 + p.beta) +
+                           p.r2 * leastRootTurnTerm(s2, p.alpha2 - p.beta, p.alpha2 + p.beta);
+            if (variant == CSCVariant::ShortShort)
+                turns = std::max(turns, 2.0 * std::min(p.r1, p.r2) * rootTurnTerm(1.0, 0.5 * t.together));
+            const double byProjection = boundFromProjection(p.d, 0.0, p.beta, 1.0, 1.0, turns, 0.0);
+            return std::max({0.0, boundFromTurns(p.d, p.r1, p.r2, t.phi1, t.phi2, t.together), byProjection});
         }
 
     }  // namespace
@@ -500,6 +543,18 @@ namespace csc3d
         std::array<bool, kSphereStarts> ready{};
         std::array<Eigen::Vector3d, kSphereStarts> x, c1, c2;
         std::array<double, kSphereStarts> theta1, theta2;
+        /** Each arc's terms at each direction: a Newton run started there needs no evaluation. */
+        std::array<ArcTerm, kSphereStarts> arc1, arc2;
+
+        /** The evaluation of one variant's X at lattice direction k. */
+        Evaluation evaluationAt(int k, const Problem &pb) const
+        {
+            Evaluation ev;
+            ev.a1 = arc1[k];
+            ev.a2 = arc2[k];
+            ev.X = pb.D - pb.s1 * c1[k] - pb.s2 * c2[k];
+            return ev;
+        }
 
         /** Whether lattice direction k is within the cone {e : e . D >= minCosToD |D|}. */
         static bool inCone(int k, const Eigen::Vector3d &D, double minCosToD)
@@ -512,18 +567,18 @@ namespace csc3d
                      const Eigen::Vector3d &D, double minCosToD)
         {
             const auto &dirs = sphereDirections();
-            ArcTerm a;
             for (int k = 0; k < kSphereStarts; ++k)
             {
                 if (ready[k] || !inCone(k, D, minCosToD))
                     continue;
                 x[k] = offSingular(dirs[k], v1, v2);
+                ArcTerm &a = arc1[k], &b = arc2[k];
                 evaluateArc(model, 0, v1, x[k], a);
                 c1[k] = a.r * (a.sn * v1 + (1.0 - a.c) * a.e);
                 theta1[k] = std::atan2(a.sn, a.c);
-                evaluateArc(model, 1, v2, x[k], a);
-                c2[k] = a.r * (a.sn * v2 + (1.0 - a.c) * a.e);
-                theta2[k] = std::atan2(a.sn, a.c);
+                evaluateArc(model, 1, v2, x[k], b);
+                c2[k] = b.r * (b.sn * v2 + (1.0 - b.c) * b.e);
+                theta2[k] = std::atan2(b.sn, b.c);
                 ready[k] = true;
             }
         }
@@ -537,6 +592,7 @@ namespace csc3d
         {
             Eigen::Vector3d x;
             double bound;
+            int lattice;  // its lattice direction
         };
 
         /** Starting directions from all over the sphere: X(x) is evaluated on the Fibonacci
@@ -578,8 +634,13 @@ namespace csc3d
                 const double climb = steepness(e) - cell;
                 const double r1 = leastRadius(*pb.model, 0, std::max(steepness(pb.v1), climb));
                 const double r2 = leastRadius(*pb.model, 1, std::max(steepness(pb.v2), climb));
-                out[n++] = {e, boundFromTurns(d, r1, r2, leastTurn(pb.s1, t1 - cell, t1 + cell),
-                                              leastTurn(pb.s2, t2 - cell, t2 + cell), 0.0)};
+                const double angleToD = d > 0.0 ? std::acos(std::max(-1.0, std::min(1.0, e.dot(pb.D) / d))) : 0.0;
+                const double bound =
+                    std::max(boundFromTurns(d, r1, r2, leastTurn(pb.s1, t1 - cell, t1 + cell),
+                                            leastTurn(pb.s2, t2 - cell, t2 + cell), 0.0),
+                             boundFromProjection(d, angleToD, cell, r1, r2, leastRootTurnTerm(pb.s1, t1 - cell, t1 + cell),
+                                                 leastRootTurnTerm(pb.s2, t2 - cell, t2 + cell)));
+                out[n++] = {e, bound, k};
             }
             std::sort(out, out + n, [](const ScreenedStart &a, const ScreenedStart &b) { return a.bound < b.bound; });
             return n;
@@ -736,8 +797,8 @@ namespace csc3d
         bool anyReversed = false, anyRefused = false;
         int totalIterations = 0;
         KnownRoots known;
-        auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary) {
-            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra, known);
+        auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary, const Evaluation *atStart = nullptr) {
+            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra, known, atStart);
             totalIterations += r.iterations;
             anyReversed = anyReversed || (!r.converged && !(r.S > minStraight) && !known.near(r.x));
             if (r.converged)
@@ -776,7 +837,8 @@ namespace csc3d
             {
                 if (starts[i].bound >= std::min(best.length, cutoff))
                     break;
-                tryStart(starts[i].x, false);
+                const Evaluation atStart = screen.evaluationAt(starts[i].lattice, pb);
+                tryStart(starts[i].x, false, &atStart);
             }
         };
 
@@ -818,8 +880,17 @@ namespace csc3d
             if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
                 continue;
             const double halfTurn = pi - 0.6;
-            const double bound = boundFromTurns(d, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
-                                                i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0);
+            // the same from the root's length, x within 0.6 of -v_i: arc i turns pi - 0.6 or
+            // more, the other arc within 0.6 of the angle between its tangent and -v_i
+            const double alphaI = i == 0 ? pair.alpha1 : pair.alpha2;
+            const double thetaOther = pi - pair.between;
+            const double hI = leastRootTurnTerm(i == 0 ? s1 : s2, halfTurn, pi);
+            const double hOther = leastRootTurnTerm(i == 0 ? s2 : s1, thetaOther - 0.6, thetaOther + 0.6);
+            const double bound =
+                std::max(boundFromTurns(d, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
+                                        i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0),
+                         boundFromProjection(d, pi - alphaI, 0.6, pair.r1, pair.r2, i == 0 ? hI : hOther,
+                                             i == 0 ? hOther : hI));
             if ((best.converged && best.length <= bound) || cutoff <= bound)
                 continue;
             std::array<Eigen::Vector3d, 3> seeds;

@@ -284,6 +284,37 @@ TEST_F(Fixture, LengthLowerBoundHoldsForEveryVariant)
     }
 }
 
+// The identity the lower bounds of docs/method.md section 11 rest on: a root's length is
+// x . D + r1 h(s1, theta1) + r2 h(s2, theta2), h = theta - sin theta (short arc) or
+// 2 pi - theta + sin theta (long arc), from the path's own direction, radii and angles; close
+// pairs included, whose lattice cells that bound prunes.
+TEST_F(Fixture, RootLengthFromItsDirection)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(44));
+    int roots = 0;
+    for (int i = 0; i < 600; ++i)
+    {
+        const bool close = i % 2 == 0;
+        const auto pr = csc3d_test::randomPair(rng, close ? 0.1 * vehicle.rv() : 5.0 * vehicle.rv(),
+                                               close ? 4.0 * vehicle.rv() : 2500.0, 1.0);
+        const Eigen::Vector3d D = pr.second.position - pr.first.position;
+        for (const CSCPath &p : solver.solve(pr.first, pr.second).variants)
+        {
+            if (!p.ok())
+                continue;
+            auto h = [](ArcSense s, double theta) {
+                return s == ArcSense::Short ? theta - std::sin(theta) : 2.0 * pi - theta + std::sin(theta);
+            };
+            const double fromDirection = p.direction.dot(D) + p.arc1.radius * h(firstArcSense(p.variant), p.theta1) +
+                                         p.arc2.radius * h(secondArcSense(p.variant), p.theta2);
+            ASSERT_NEAR(fromDirection, p.length(), 1e-7 * std::max(1.0, p.length()))
+                << "pair " << i << " " << variantName(p.variant);
+            ++roots;
+        }
+    }
+    EXPECT_GT(roots, 1500);
+}
+
 // The filtered, bounded solveShortest returns the shortest accepted root below the bound, and
 // says why there is none. Two oracles: the four variants' shortest roots (solve()): it is never
 // longer than the shortest of them that the filter accepts; and, on every fifth pair, every root
