@@ -162,7 +162,14 @@ namespace csc3d
         {
             double tol, minStraight;
             int maxIterations, lineSearchSteps;
+            /** Give up a run that has stopped closing in: after kStagnantFrom iterations, |H|
+                still above kStagnantResidual |q| and above kStagnantRatio of what it was two
+                iterations back. */
+            bool giveUpStagnant;
         };
+        constexpr int kStagnantFrom = 6;
+        constexpr double kStagnantResidual = 2.0;
+        constexpr double kStagnantRatio = 0.8;
 
         /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
             a trust region and a backtracking line search on |H|; a damped fixed-point step
@@ -180,14 +187,18 @@ namespace csc3d
                 if (n < capacity)
                     x[n++] = r;
             }
-            bool near(const Eigen::Vector3d &r) const
+            bool near(const Eigen::Vector3d &r, double radius = kSameRoot) const
             {
-                constexpr double kSameRoot = 1e-4;
                 for (int i = 0; i < n; ++i)
-                    if ((x[i] - r).squaredNorm() < kSameRoot * kSameRoot)
+                    if ((x[i] - r).squaredNorm() < radius * radius)
                         return true;
                 return false;
             }
+            static constexpr double kSameRoot = 1e-4;
+            /** An iterate this close to a root found (radians), with |H| below kConvergingResidual
+                |q|, is in that root's basin of quadratic convergence: it is given up too. */
+            static constexpr double kBasin = 1e-2;
+            static constexpr double kConvergingResidual = 1e-2;
         };
 
         Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim,
@@ -218,6 +229,7 @@ namespace csc3d
             int it = 0;
             Evaluation trial;
             int stalled = 0;  // consecutive iterations in which no Newton step descended
+            std::array<double, 2> earlier{hn, hn};  // |H| two iterations and one iteration back
             for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
                 // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
@@ -292,11 +304,17 @@ namespace csc3d
                 ev = trial;
                 H = Ht;
                 hn = htn;
-                if (known.near(x))
+                if (known.near(x) || (hn < KnownRoots::kConvergingResidual * qn && known.near(x, KnownRoots::kBasin)))
                 {
                     ++it;
                     break;
                 }
+                if (lim.giveUpStagnant && it + 1 >= kStagnantFrom && hn > kStagnantResidual * qn && hn > kStagnantRatio * earlier[0])
+                {
+                    ++it;
+                    break;
+                }
+                earlier = {earlier[1], hn};
             }
             root.x = x;
             root.iterations = it;
@@ -778,8 +796,8 @@ namespace csc3d
         }
 
         const Problem pb{&model_, D, v1, v2, s1, s2};
-        const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12};
-        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3};
+        const NewtonLimits primary{tol, minStraight, options_.maxIterations, 12, false};
+        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true};
         // The path of a root, its status from its closure and its straight segment.
         auto pathOf = [&](const Root &r) {
             CSCPath p = pathForDirection(start, goal, variant, r.x);
