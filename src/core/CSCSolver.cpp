@@ -732,6 +732,10 @@ namespace csc3d
         /** Out: no root was accepted and the shortest found is refused (asked even beyond the
             cutoff): another root may be accepted. */
         bool shortestRefused{false};
+        /** Out: a well-separated pair whose usual starts found no root at all: the caller
+            screens the cone where its roots lie in a second search, if the variant can still
+            win then (solve() screens it at once). */
+        bool unsolved{false};
         /** The roots found by the first search, which the second (screenIfRefused) does not
             repeat: it screens the sphere only, abandoning Newton runs that near these. */
         KnownRoots known;
@@ -844,6 +848,13 @@ namespace csc3d
             }
             best = r;
         };
+        // The cone where a well-separated pair's roots lie, within asin(4 rmax / d) of unit(D)
+        // (docs/method.md section 11), grown by a lattice cell: the cosine of its half-angle.
+        auto cosOfRootCone = [&] {
+            const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
+            const double cone = std::asin(a) + latticeCellRadius();
+            return cone < pi ? std::cos(cone) : -2.0;
+        };
         std::array<ScreenedStart, kMaxScreenedStarts> starts;
         // Screened starts, in increasing order of the lower bound on a root in their lattice
         // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
@@ -868,10 +879,8 @@ namespace csc3d
             // pair's roots lie (within asin(4 rmax / d) of unit(D), see below), grown by a
             // cell. A close pair's first search screened the whole sphere already.
             known = filtered->known;
-            const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
-            const double cone = std::asin(a) + latticeCellRadius();
             if (!close)
-                tryScreened(cone < pi ? std::cos(cone) : -2.0);
+                tryScreened(cosOfRootCone());
             if (!best.converged)
                 return fail(CSCStatus::NotConverged);
             CSCPath p = std::move(bestPath);
@@ -929,8 +938,13 @@ namespace csc3d
         if (!close && !shortestFound.converged)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
-            // turn): screen the whole sphere, as for a close pair
-            tryScreened(-2.0);
+            // turn, or the variant has no root): screen the cone where the roots lie; in a
+            // filtered search, only once the other variants have had their usual starts, and
+            // only if this one can still beat them
+            if (filtered != nullptr)
+                filtered->unsolved = true;
+            else
+                tryScreened(cosOfRootCone());
         }
         if (filtered != nullptr)
         {
@@ -1014,9 +1028,11 @@ namespace csc3d
         std::size_t next = 0;
         CSCPath shortShort;
         shortShort.status = CSCStatus::Unsolved;
-        // Two passes: the usual starts for every variant that can win, then the whole sphere for
-        // those whose shortest root the filter refused (a longer root may pass), with the best
-        // accepted length of the first pass as their cutoff.
+        // Two passes: the usual starts for every variant that can win, then, with the best
+        // accepted length of the first pass as their cutoff, the cone where a well-separated
+        // pair's roots lie for the variants whose shortest root the filter refused (a longer
+        // root may pass) or whose usual starts found no root (a close pair's first pass
+        // screened the whole sphere already).
         std::array<FilteredSearch, 4> searches;
         auto consider = [&](const CSCPath &p) {
             if (!p.ok())
@@ -1046,7 +1062,7 @@ namespace csc3d
         }
         for (std::size_t i = 0; i < next; ++i)
         {
-            if (!searches[i].shortestRefused || !(order[i].first < bestLength))
+            if (!(searches[i].shortestRefused || searches[i].unsolved) || !(order[i].first < bestLength))
                 continue;
             searches[i].screenIfRefused = true;
             consider(solveVariant(start, goal, order[i].second, screen, bestLength, &searches[i]));
