@@ -9,7 +9,7 @@
 #
 #   BINARY          bench_solver bench_space bench_world bench_mission bench_planning
 #                   bench_families (default: all six)
-#   --repetitions   repetitions of every row, medians reported (default 5)
+#   --repetitions   repetitions of every row, interleaved, medians reported (default 5)
 #   --filter        --benchmark_filter, e.g. 'Dubins|PathCheck_500'
 #   --quick         a smoke run: one repetition, 0.05 s per row
 #   --out DIR       also write DIR/<binary>.txt (what is printed) and DIR/<binary>.json
@@ -58,7 +58,11 @@ flags=()
 if [ "$quick" -eq 1 ]; then
   flags+=(--benchmark_min_time=0.05)
 elif [ "$repetitions" -gt 1 ]; then
-  flags+=(--benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true)
+  # repetitions of all rows interleaved in random order: on a shared machine whose speed drifts
+  # by a fifth within minutes, rows run back to back would see different machines, and the
+  # ratios to the Dubins baseline of the same run would carry that drift
+  flags+=(--benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true
+          --benchmark_enable_random_interleaving=true)
 fi
 [ -n "$filter" ] && flags+=(--benchmark_filter="$filter")
 [ -n "$out" ] && mkdir -p "$out"
