@@ -218,11 +218,12 @@ namespace csc3d
             else if (!fixedPointStart && std::isfinite(ev.X.dot(x0)))
                 q = x0 * std::max(ev.X.dot(x0), 0.05 * std::max(pb.D.norm(), 1.0));
             double qn = q.norm();
-            // a start kept as it is (a unit direction off the half turns) is evaluated already
-            const Eigen::Vector3d kept = fixedPointStart ? Eigen::Vector3d(q / qn) : x0;
-            Eigen::Vector3d x = offSingular(kept, pb.v1, pb.v2);
+            // another start keeps its direction as it is when that is a unit vector; a start left
+            // where it was (off the half turns already) is evaluated already
+            const bool keep = !fixedPointStart && std::abs(x0.squaredNorm() - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
+            Eigen::Vector3d x = offSingular(keep ? x0 : Eigen::Vector3d(q / qn), pb.v1, pb.v2);
             q = x * qn;
-            if (fixedPointStart || x != x0 || std::abs(x0.squaredNorm() - 1.0) > 4.0 * std::numeric_limits<double>::epsilon())
+            if (x != x0)
                 evaluate(pb, x, ev);
             Eigen::Vector3d H = q - ev.X;
             double hn = H.norm();
@@ -721,12 +722,13 @@ namespace csc3d
         return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity(), nullptr);
     }
 
-    /** A variant's search with a caller's filter: the filter, whether to screen the whole sphere
-        when the shortest root found is refused, and what the search found. */
+    /** A variant's search with a caller's filter: the filter, whether this is the second search
+        (the cone of the roots only, for a variant whose shortest root was refused or whose usual
+        starts found none), and what the search found. */
     struct CSCSolver::FilteredSearch
     {
         const PathFilter *accept{nullptr};
-        bool screenIfRefused{false};
+        bool secondSearch{false};
         /** Out: some root below the cutoff was refused and none accepted. */
         bool refused{false};
         /** Out: no root was accepted and the shortest found is refused (asked even beyond the
@@ -736,7 +738,7 @@ namespace csc3d
             screens the cone where its roots lie in a second search, if the variant can still
             win then (solve() screens it at once). */
         bool unsolved{false};
-        /** The roots found by the first search, which the second (screenIfRefused) does not
+        /** The roots found by the first search, which the second (secondSearch) does not
             repeat: it screens the sphere only, abandoning Newton runs that near these. */
         KnownRoots known;
     };
@@ -875,10 +877,10 @@ namespace csc3d
             }
         };
 
-        if (filtered != nullptr && filtered->screenIfRefused)
+        if (filtered != nullptr && filtered->secondSearch)
         {
-            // The second search of a variant whose shortest root was refused. The usual starts
-            // were tried; now the lattice's directions in the cone where a well-separated
+            // The second search of a variant whose shortest root was refused, or whose usual
+            // starts found no root. The usual starts were tried; now the lattice's directions in the cone where a well-separated
             // pair's roots lie (within asin(4 rmax / d) of unit(D), see below), grown by a
             // cell. A close pair's first search screened the whole sphere already.
             known = filtered->known;
@@ -1067,7 +1069,7 @@ namespace csc3d
         {
             if (!(searches[i].shortestRefused || searches[i].unsolved) || !(order[i].first < bestLength))
                 continue;
-            searches[i].screenIfRefused = true;
+            searches[i].secondSearch = true;
             consider(solveVariant(start, goal, order[i].second, screen, bestLength, &searches[i]));
         }
         if (found)
