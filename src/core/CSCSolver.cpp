@@ -124,6 +124,16 @@ namespace csc3d
             return M;
         }
 
+        /** Whether the straight direction of \e ev is within 0.2 rad of a half turn of either arc
+            (x close to -v_i), where X swings quickly and a Newton run's course says little of
+            where it ends: a run there is not given up for leaving the roots behind, nor for a
+            Newton step that lands next to a root found. */
+        bool nextToHalfTurn(const Evaluation &ev)
+        {
+            static const double cosNear = std::cos(pi - 0.2);
+            return ev.a1.c <= cosNear || ev.a2.c <= cosNear;
+        }
+
         bool finite(const Eigen::Vector3d &v)
         {
             return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
@@ -166,14 +176,25 @@ namespace csc3d
                 still above kStagnantResidual |q| and above kStagnantRatio of what it was two
                 iterations back. */
             bool giveUpStagnant;
+            /** Give up a run that is leaving the roots behind: from leaving.from iterations on,
+                its closure |H| / |q| above leaving.closure and grown kLeavingRises iterations
+                running (the straight segment shrinks faster than the run closes). */
+            struct Leaving
+            {
+                int from;
+                double closure;
+            } leaving;
         };
         constexpr int kStagnantFrom = 6;
         constexpr double kStagnantResidual = 2.0;
         constexpr double kStagnantRatio = 0.8;
+        constexpr int kLeavingRises = 3;
+        /** When a run leaving the roots behind is given up. A screened start or a seed: after 4
+            iterations, at a closure above 30 (runs that turn back and converge were seen to
+            reach 25). The first start, which finds most roots and some slowly: after 10, above 1. */
+        constexpr NewtonLimits::Leaving kLeavingExtra{4, 30.0};
+        constexpr NewtonLimits::Leaving kLeavingPrimary{10, 1.0};
 
-        /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
-            a trust region and a backtracking line search on |H|; a damped fixed-point step
-            where no step descends. */
         /** Roots of one variant found so far: a start whose iterate comes within kSameRoot
             (radians) of one of them is converging to it, and is given up. */
         struct KnownRoots
@@ -201,6 +222,10 @@ namespace csc3d
             static constexpr double kConvergingResidual = 1e-2;
         };
 
+        /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
+            a trust region and a backtracking line search on |H|; a damped fixed-point step
+            where no step descends. A run that converges to a root in \e known, stagnates or
+            leaves the roots behind is given up (docs/method.md section 5). */
         Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim,
                     const KnownRoots &known, const Evaluation *atStart = nullptr)
         {
@@ -231,6 +256,8 @@ namespace csc3d
             Evaluation trial;
             int stalled = 0;  // consecutive iterations in which no Newton step descended
             std::array<double, 2> earlier{hn, hn};  // |H| two iterations and one iteration back
+            double closure = hn / qn;  // |H| / |q|, and for how many iterations running it grew
+            int rises = 0;
             for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
                 // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
@@ -246,16 +273,30 @@ namespace csc3d
                 double det;
                 J.computeInverseAndDetWithCheck(Jinv, det, invertible, 1e-14);
                 Eigen::Vector3d delta = -H;  // a fixed-point step, where J is singular
+                bool newtonStep = false;
                 if (invertible)
                 {
                     const Eigen::Vector3d nd = -(Jinv * H);
-                    if (finite(nd))
+                    newtonStep = finite(nd);
+                    if (newtonStep)
                         delta = nd;
                 }
                 // a trust region: steps of more than a fraction of |q| leap between the basins
                 // of different roots
                 const double maxStep = 0.3 * qn;
                 const double dn = delta.norm();
+                // a whole Newton step inside the trust region that lands next to a root found
+                // already: the run is converging to it
+                if (newtonStep && known.n > 0 && dn <= maxStep && !nextToHalfTurn(ev))
+                {
+                    const Eigen::Vector3d landing = q + delta;
+                    const double ln = landing.norm();
+                    if (ln > lim.minStraight && known.near(landing / ln, KnownRoots::kBasin))
+                    {
+                        ++it;
+                        break;
+                    }
+                }
                 if (dn > maxStep)
                     delta *= maxStep / dn;
                 double alpha = 1.0;
@@ -316,6 +357,15 @@ namespace csc3d
                     break;
                 }
                 earlier = {earlier[1], hn};
+                const double nextClosure = hn / qn;
+                rises = nextClosure > closure ? rises + 1 : 0;
+                closure = nextClosure;
+                if (it + 1 >= lim.leaving.from && closure > lim.leaving.closure && rises >= kLeavingRises &&
+                    !nextToHalfTurn(ev))
+                {
+                    ++it;
+                    break;
+                }
             }
             root.x = x;
             root.iterations = it;
@@ -806,8 +856,8 @@ namespace csc3d
         // the screened starts do: 12 halvings cost up to 12 evaluations an iteration where the
         // first start is lost (measured on 8 x 3000 close pairs: the same shortest roots).
         const bool close = d < options_.multiStartSeparation * model_.maxRadius();
-        const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false};
-        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true};
+        const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary};
+        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra};
         // The path of a root, its status from its closure and its straight segment.
         auto pathOf = [&](const Root &r) {
             CSCPath p = pathForDirection(start, goal, variant, r.x);
