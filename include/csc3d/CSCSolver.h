@@ -51,6 +51,13 @@ namespace csc3d
         /** \brief A solver whose arc radii come from \e model. */
         explicit CSCSolver(const RadiusModel &model, const SolverOptions &options = SolverOptions());
 
+        /** \brief The angular radius (radians) of a cell of the screening lattice (docs/method.md
+            section 5): every direction of the sphere lies within it of one of the lattice's 64
+            directions, with a margin. It is 1.25 times the largest angle from 20,000 directions
+            spread over the sphere to their nearest lattice direction; the lattice's true
+            covering radius is 0.3407 rad. */
+        static constexpr double screeningCellRadius = 0.4185563562563468;
+
         /** \brief The radius model. */
         const RadiusModel &radiusModel() const { return model_; }
         /** \brief The options. */

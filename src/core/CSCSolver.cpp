@@ -439,29 +439,13 @@ namespace csc3d
 
         constexpr std::size_t kMaxScreenedStarts = 12;
 
-        /** The largest angle from a point of the sphere to its nearest lattice direction (the
-            lattice's covering radius), measured once on a much finer lattice, with a margin. */
-        double latticeCellRadius()
-        {
-            static const double radius = [] {
-                const auto &dirs = sphereDirections();
-                constexpr int fine = 20000;
-                const double golden = pi * (3.0 - std::sqrt(5.0));
-                double worst = 1.0;
-                for (int i = 0; i < fine; ++i)
-                {
-                    const double z = 1.0 - (2.0 * i + 1.0) / fine;
-                    const double rr = std::sqrt(1.0 - z * z);
-                    const Eigen::Vector3d p(rr * std::cos(golden * i), rr * std::sin(golden * i), z);
-                    double nearest = -1.0;
-                    for (const Eigen::Vector3d &d : dirs)
-                        nearest = std::max(nearest, p.dot(d));
-                    worst = std::min(worst, nearest);
-                }
-                return 1.25 * std::acos(worst);
-            }();
-            return radius;
-        }
+        // CSCSolver::screeningCellRadius is that of this lattice (tests/core/test_solver.cpp
+        // measures it again)
+        static_assert(kSphereStarts == 64, "CSCSolver::screeningCellRadius is measured for 64 directions");
+
+        /** The largest angle from a point of the sphere to its nearest lattice direction, with a
+            margin (CSCSolver::screeningCellRadius). */
+        constexpr double latticeCellRadius() { return CSCSolver::screeningCellRadius; }
 
         /** f(phi) = phi - 2 sin(phi / 2): how much an arc turning phi is longer than its chord
             (increasing and convex on [0, 2 pi]). */

@@ -9,10 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace csc3d;
 
@@ -505,4 +507,32 @@ TEST_F(Fixture, RoundingNoiseAtStraightAheadAndHalfTurns)
         solveChecked(Configuration(p0, v), Configuration(p0 - 900.0 * v, -v));
         solveChecked(Configuration(p0, v), Configuration(p0 - 900.0 * v, v));
     }
+}
+
+// The cells of the screening lattice cover the sphere: every direction lies within
+// screeningCellRadius of one of the 64 lattice directions (docs/method.md section 5), measured
+// again here on 200,000 directions, and the margin stays about a quarter.
+TEST(Solver, ScreeningCellsCoverTheSphere)
+{
+    auto fibonacci = [](int i, int n) {
+        const double z = 1.0 - (2.0 * i + 1.0) / n;
+        const double r = std::sqrt(1.0 - z * z), phi = i * pi * (3.0 - std::sqrt(5.0));
+        return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+    };
+    std::vector<Eigen::Vector3d> lattice;
+    for (int i = 0; i < 64; ++i)
+        lattice.push_back(fibonacci(i, 64));
+    constexpr int fine = 200000;
+    double worst = 0.0;  // the largest angle to the nearest lattice direction
+    for (int i = 0; i < fine; ++i)
+    {
+        const Eigen::Vector3d p = fibonacci(i, fine);
+        double nearest = -1.0;
+        for (const Eigen::Vector3d &d : lattice)
+            nearest = std::max(nearest, p.dot(d));
+        worst = std::max(worst, std::acos(std::min(1.0, nearest)));
+    }
+    EXPECT_GT(worst, 0.33);
+    EXPECT_GE(CSCSolver::screeningCellRadius, 1.2 * worst) << "covering radius " << worst;
+    EXPECT_LE(CSCSolver::screeningCellRadius, 1.3 * worst) << "covering radius " << worst;
 }
