@@ -85,7 +85,9 @@ TEST(PathFamily, EachFamilyIsItsSolversAndTheShortestIsTheShorter)
         ASSERT_EQ(d.ok(), ref2.ok());
         ASSERT_TRUE(d.ok() || pitched) << k << ": the Dubins-airplane path exists for every level pair";
         if (d.ok())
+        {
             ASSERT_NEAR(d.length(), ref2.length(), 1e-9);
+        }
         // The shorter of the two.
         ASSERT_TRUE(s.ok()) << k;
         ASSERT_DOUBLE_EQ(s.length(), std::min(c.length(), d.length())) << k;
