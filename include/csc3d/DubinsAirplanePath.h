@@ -142,6 +142,25 @@ namespace csc3d
         CircularArc transitionArc() const;
     };
 
+    /** \brief The word of a Dubins-airplane path as flown (DubinsAirplanePath::flownWord()): what
+        names the path in a report, without the path. */
+    struct DubinsFlownWord
+    {
+        /** \brief The word of the horizontal Dubins path (DubinsAirplanePath::word). */
+        DubinsWord word{DubinsWord::LSL};
+        /** \brief The word flown after the partial first turn, or before the partial last turn
+            (DubinsAirplanePath::restWord). */
+        DubinsWord restWord{DubinsWord::LSL};
+        /** \brief Whether an intermediate turn is flown (DubinsAirplanePath::intermediateTurn). */
+        bool intermediateTurn{false};
+        /** \brief Whether it comes before the last turn (DubinsAirplanePath::intermediateTurnAtEnd). */
+        bool intermediateTurnAtEnd{false};
+
+        /** \brief dubinsWordName(word) without an intermediate turn; with one, the partial turn's
+            letter before dubinsWordName(restWord) ("RLSR") or after it ("RSLR"). */
+        std::string name() const;
+    };
+
     /** \brief A Dubins-airplane path between two configurations (docs/dubins-airplane.md):
         start transition, the horizontal Dubins path at flight-path angle gamma (with helix
         turns or an intermediate turn in the medium and high cases), goal transition. A small
@@ -196,10 +215,10 @@ namespace csc3d
         bool ok() const { return status == DubinsAirplaneStatus::Solved; }
         /** \brief Sum of the pieces' lengths (infinity unless ok()). */
         double length() const;
-        /** \brief The word as flown: dubinsWordName(word) without an intermediate turn; with
-            one, the partial turn's letter before dubinsWordName(restWord) ("RLSR") or after it
-            ("RSLR"). */
-        std::string wordName() const;
+        /** \brief The word as flown: word, restWord and where the intermediate turn is. */
+        DubinsFlownWord flownWord() const { return {word, restWord, intermediateTurn, intermediateTurnAtEnd}; }
+        /** \brief flownWord().name(): "LSR", or "RLSR" or "RSLR" with an intermediate turn. */
+        std::string wordName() const { return flownWord().name(); }
         /** \brief Arc lengths where pieces meet: 0, the end of each piece (pieces.size() + 1
             values). */
         std::vector<double> pieceBoundaries() const;

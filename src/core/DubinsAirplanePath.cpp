@@ -165,7 +165,7 @@ namespace csc3d
         return sum;
     }
 
-    std::string DubinsAirplanePath::wordName() const
+    std::string DubinsFlownWord::name() const
     {
         const std::string w = dubinsWordName(word);
         if (!intermediateTurn)

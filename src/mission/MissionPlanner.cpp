@@ -246,7 +246,7 @@ namespace csc3d
             if (p.family == PathFamily::DubinsAirplane)
             {
                 f.variant = CSCVariant::ShortShort;
-                f.dubinsAirplane = p.dubinsAirplane;
+                f.airplaneWord = p.dubinsAirplane.flownWord();
             }
             return f;
         }
@@ -259,7 +259,7 @@ namespace csc3d
             a.family = p.family;
             a.problem = why;
             if (p.family == PathFamily::DubinsAirplane)
-                a.dubinsAirplane = p.dubinsAirplane;
+                a.airplaneWord = p.dubinsAirplane.flownWord();
             if (stage == FallbackStage::Variant)
             {
                 if (p.family == PathFamily::CSC)

@@ -116,10 +116,10 @@ namespace csc3d
         std::string pieceCount(std::size_t n) { return std::to_string(n) + (n == 1 ? " piece" : " pieces"); }
 
         /** The name of a candidate path: its CSC variant, or "Dubins-airplane" and its word. */
-        std::string candidateName(PathFamily family, CSCVariant variant, const DubinsAirplanePath &airplane)
+        std::string candidateName(PathFamily family, CSCVariant variant, const DubinsFlownWord &airplane)
         {
             if (family == PathFamily::DubinsAirplane)
-                return "Dubins-airplane " + airplane.wordName();
+                return "Dubins-airplane " + airplane.name();
             return variantName(variant);
         }
 
@@ -213,7 +213,7 @@ namespace csc3d
             if (s.method == SegmentMethod::Planner)
                 return pieceCount(s.pieces.size());
             const FlyablePath &p = s.pieces.front();
-            return candidateName(p.family, p.csc.variant, p.dubinsAirplane);
+            return candidateName(p.family, p.csc.variant, p.dubinsAirplane.flownWord());
         }
 
         std::string notes(const SegmentReport &s)
@@ -301,7 +301,7 @@ namespace csc3d
             case SegmentFlag::Kind::CloserThan4rv:
                 return "closer than 4 rv";
             case SegmentFlag::Kind::ShortestRejected:
-                return "shortest " + candidateName(flag.family, flag.variant, flag.dubinsAirplane) + " " +
+                return "shortest " + candidateName(flag.family, flag.variant, flag.airplaneWord) + " " +
                        problemText(flag.problem, segment.world.get());
             case SegmentFlag::Kind::NoVariantAtUnitScale:
                 if (flag.family == PathFamily::DubinsAirplane)
@@ -320,7 +320,7 @@ namespace csc3d
         {
             case FallbackStage::Variant:
             {
-                const std::string name = candidateName(attempt.family, attempt.variant, attempt.dubinsAirplane);
+                const std::string name = candidateName(attempt.family, attempt.variant, attempt.airplaneWord);
                 if (attempt.problem.kind == PathProblem::Kind::Unsolved ||
                     attempt.problem.kind == PathProblem::Kind::AirplaneUnsolved)
                     return name + ": " + problemText(attempt.problem, world);
@@ -373,7 +373,7 @@ namespace csc3d
         {
             if (f.kind == SegmentFlag::Kind::ShortestRejected)
                 summary = "no " + familyNoun(segment.family) + " clears (the shortest, " +
-                          candidateName(f.family, f.variant, f.dubinsAirplane) + ", " + problemText(f.problem, world) +
+                          candidateName(f.family, f.variant, f.airplaneWord) + ", " + problemText(f.problem, world) +
                           ")";
             else if (f.kind == SegmentFlag::Kind::NoVariantAtUnitScale && f.family == PathFamily::DubinsAirplane)
                 summary += " (" + problemText(f.problem, world) + ")";

@@ -197,6 +197,43 @@ TEST(MissionFamilies, DubinsAirplanePlannerChainIsRevalidatedPieceByPiece)
     expectBruteForceFree(m.world, r);
 }
 
+// A rejected Dubins-airplane path is named by its word alone: the remark and the attempt carry
+// the word of the path the variant stage tried, which the report prints.
+TEST(MissionFamilies, ARejectedDubinsAirplanePathIsNamedByItsWord)
+{
+    const Mission m = Mission::load(dataFile("planner.yaml"));
+    MissionPlannerOptions o = familyOptions(PathFamily::DubinsAirplane);
+    o.tryWiderTurn = false;
+    o.tryPlanner = false;
+    const MissionPlanner planner(m, o);
+    const MissionReport r = planner.plan(m);
+    ASSERT_EQ(r.segments.size(), 1u);
+    const SegmentReport &s = r.segments[0];
+    ASSERT_EQ(s.method, SegmentMethod::Failed);
+    DubinsAirplaneOptions dao;
+    dao.maxPitch = planner.pitchBound();
+    const DubinsAirplanePath tried = solveDubinsAirplane(m.vehicle, s.start, s.goal, dao);
+    ASSERT_TRUE(tried.ok());
+    ASSERT_FALSE(m.world.checkPath(tried).valid) << "the segment's Dubins-airplane path clears: pick another mission";
+    const DubinsFlownWord word = tried.flownWord();
+    bool flagged = false;
+    for (const SegmentFlag &f : s.flags)
+        if (f.kind == SegmentFlag::Kind::ShortestRejected)
+        {
+            flagged = true;
+            EXPECT_EQ(f.family, PathFamily::DubinsAirplane);
+            EXPECT_EQ(f.airplaneWord.word, word.word);
+            EXPECT_EQ(f.airplaneWord.restWord, word.restWord);
+            EXPECT_EQ(f.airplaneWord.intermediateTurn, word.intermediateTurn);
+            EXPECT_EQ(f.airplaneWord.name(), tried.wordName());
+        }
+    EXPECT_TRUE(flagged);
+    ASSERT_FALSE(s.attempts.empty());
+    EXPECT_EQ(s.attempts[0].family, PathFamily::DubinsAirplane);
+    EXPECT_EQ(s.attempts[0].airplaneWord.name(), tried.wordName());
+    EXPECT_TRUE(contains(failureText(s), "Dubins-airplane " + tried.wordName())) << failureText(s);
+}
+
 // A Dubins-airplane path the construction cannot find is said as data: the attempt's problem is
 // PathProblem::Kind::AirplaneUnsolved with the construction's status.
 TEST(MissionFamilies, AnUnsolvedDubinsAirplanePathSaysWhy)

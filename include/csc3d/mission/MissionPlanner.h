@@ -203,9 +203,9 @@ namespace csc3d
         PathFamily family{PathFamily::CSC};
         /** \brief The variant tried (FallbackStage::Variant, family PathFamily::CSC). */
         CSCVariant variant{CSCVariant::ShortShort};
-        /** \brief The Dubins-airplane path tried (family PathFamily::DubinsAirplane): its word
-            (DubinsAirplanePath::wordName()) and status. */
-        DubinsAirplanePath dubinsAirplane;
+        /** \brief The word of the Dubins-airplane path tried (family PathFamily::DubinsAirplane);
+            why it was not taken, and its status where it was not found, are in problem. */
+        DubinsFlownWord airplaneWord;
         /** \brief Length of the variant tried, metres (FallbackStage::Variant, when solved). */
         double length{0.0};
         /** \brief The largest turn-radius scale k tried (FallbackStage::WiderTurn). */
@@ -230,7 +230,7 @@ namespace csc3d
         {
             /** \brief The waypoints are closer than 4 rv. */
             CloserThan4rv,
-            /** \brief The shortest path at k = 1 (variant, or dubinsAirplane when family is
+            /** \brief The shortest path at k = 1 (variant, or airplaneWord when family is
                 PathFamily::DubinsAirplane) was not taken (problem says why). */
             ShortestRejected,
             /** \brief No path of the family exists at k = 1 (no CSC variant; or no
@@ -246,9 +246,9 @@ namespace csc3d
         PathFamily family{PathFamily::CSC};
         /** \brief The shortest variant (Kind::ShortestRejected, family PathFamily::CSC). */
         CSCVariant variant{CSCVariant::ShortShort};
-        /** \brief The shortest Dubins-airplane path (Kind::ShortestRejected, family
-            PathFamily::DubinsAirplane): its word and status. */
-        DubinsAirplanePath dubinsAirplane;
+        /** \brief The word of the shortest Dubins-airplane path (Kind::ShortestRejected, family
+            PathFamily::DubinsAirplane). */
+        DubinsFlownWord airplaneWord;
         /** \brief Why it was not taken (Kind::ShortestRejected; for Kind::NoVariantAtUnitScale
             of a Dubins-airplane path, why it was not found). */
         PathProblem problem;
