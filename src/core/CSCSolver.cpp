@@ -922,7 +922,10 @@ namespace csc3d
                 tryScreened(cosOfRootCone());
             if (!best.converged)
                 return fail(CSCStatus::NotConverged);
-            CSCPath p = std::move(bestPath);
+            // the path was built for the filter, where there is one
+            CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
+            if (!p.ok())
+                return fail(CSCStatus::NotConverged);
             p.iterations = totalIterations;
             return p;
         }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -535,4 +536,35 @@ TEST(Solver, ScreeningCellsCoverTheSphere)
     EXPECT_GT(worst, 0.33);
     EXPECT_GE(CSCSolver::screeningCellRadius, 1.2 * worst) << "covering radius " << worst;
     EXPECT_LE(CSCSolver::screeningCellRadius, 1.3 * worst) << "covering radius " << worst;
+}
+
+// A well-separated variant whose usual starts find no root is screened over the cone of its
+// roots after the other variants (solveShortest's second pass). The root that screen finds is the
+// answer when it is the shortest, with and without a bound: these pairs (found by the soak: the
+// goal along the first tangent, facing back) have their shortest root, short-long, only there.
+TEST(Solver, SolveShortestTakesTheRootOfTheSecondPass)
+{
+    const CSCSolver solver(RadiusModel::planeDependent(Vehicle()));
+    const std::array<std::array<Eigen::Vector3d, 2>, 2> pairs{{
+        {Eigen::Vector3d(-61.836479152501397, 122.17186300876733, 382.86727117881674),
+         Eigen::Vector3d(520.37862391338217, 20.043468928011549, 1055.0635674610451)},
+        {Eigen::Vector3d(563.8404694088033, 950.52462728762612, -295.94583547222135),
+         Eigen::Vector3d(780.50375107980449, 1454.253407479021, -503.42622811210185)},
+    }};
+    for (const auto &pq : pairs)
+    {
+        const Eigen::Vector3d v = (pq[1] - pq[0]).normalized();
+        const Configuration a(pq[0], v), b(pq[1], -v);
+        const CSCSolution all = solver.solve(a, b);
+        ASSERT_TRUE(all.ok());
+        const CSCPath &shortest = all.shortest();
+        const CSCPath s = solver.solveShortest(a, b);
+        ASSERT_TRUE(s.ok());
+        EXPECT_EQ(s.variant, shortest.variant);
+        EXPECT_NEAR(s.length(), shortest.length(), 1e-9 * shortest.length());
+        const CSCPath bounded = solver.solveShortest(a, b, CSCSolver::PathFilter(), 1.01 * shortest.length());
+        ASSERT_TRUE(bounded.ok());
+        EXPECT_NEAR(bounded.length(), shortest.length(), 1e-9 * shortest.length());
+        EXPECT_EQ(csc3d_test::checkPath(s, solver.radiusModel()), "");
+    }
 }
