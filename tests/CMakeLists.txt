@@ -34,3 +34,8 @@ endforeach()
 
 # README's code blocks.
 add_subdirectory(docs)
+
+# The soak program (tests/soak; scripts/soak.sh runs it long, on 100,000 pairs and more): built
+# with the suite so that it follows the library, and run here on a few thousand pairs.
+add_subdirectory(soak)
+add_test(NAME soak.short COMMAND csc3d_soak --pairs 4000)

@@ -23,6 +23,7 @@
 #include "RandomPairs.h"
 
 #include "csc3d/CSCSolver.h"
+#include "csc3d/PathFamily.h"
 
 #ifdef CSC3D_SOAK_WITH_OMPL
 #include "csc3d/Units.h"
@@ -53,6 +54,7 @@
 namespace
 {
     using csc3d::CSCPath;
+    using csc3d::PathFamily;
     using csc3d::CSCSolution;
     using csc3d::CSCSolver;
     using csc3d::Configuration;
@@ -566,17 +568,24 @@ namespace
                 case CSCConnection::Kind::Path:
                 {
                     ++report.omplPath;
-                    const std::string why = verifyConnectionPath(c.path, space.radiusModel(), ca, cb);
+                    // the space of the soak joins pairs by CSC paths (PathFamily::CSC)
+                    if (c.path.family != PathFamily::CSC)
+                    {
+                        report.fail("ompl: a connection of the CSC space is not a CSC path", where);
+                        break;
+                    }
+                    const CSCPath &path = c.path.csc;
+                    const std::string why = verifyConnectionPath(path, space.radiusModel(), ca, cb);
                     if (!why.empty())
                     {
-                        const bool noise = onlyArcPlaneNoise(c.path, why);
+                        const bool noise = onlyArcPlaneNoise(path, why);
                         report.fail(std::string("ompl: connection path fails its checks") +
-                                        (noise ? arcPlaneNoiseShape(c.path) : ""),
+                                        (noise ? arcPlaneNoiseShape(path) : ""),
                                     where + "\n  " + why, noise ? "arc-plane-noise" : "");
                     }
-                    if (d != c.path.length())
+                    if (d != path.length())
                         report.fail("ompl: distance is not the path's length", where);
-                    if (space.getPitchLimitedPaths() && CSCStateSpace::maxAbsSinPitch(c.path) > limit)
+                    if (space.getPitchLimitedPaths() && CSCStateSpace::maxAbsSinPitch(path) > limit)
                         report.fail("ompl: path steeper than the pitch bound", where);
                     if (d > bestFeasible + 1e-9 * scale)
                         report.fail("ompl: distance longer than the solver's shortest feasible variant",
