@@ -40,9 +40,10 @@ start=$(date +%s)
 scripts/install-deps.sh
 source scripts/sanitized-build.sh
 sanitized_configure "$build" CSC3D_SANITIZE -O2
-# the test binaries this build defines, less the planner tests (see above)
+# the test binaries this build defines, less the planner tests (see above), and the soak
+# program that soak.short runs
 sanitized_build "$build" "$jobs" test_core test_cli test_world test_world_ompl test_ompl test_mission test_report \
-  test_mission_cli test_dubins_airplane readme_core_example
+  test_mission_cli test_dubins_airplane readme_core_example csc3d_soak
 built=$(date +%s)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}

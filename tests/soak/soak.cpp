@@ -251,7 +251,8 @@ namespace
                 {
                     static const Vector3d axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
                     const double step = std::pow(10.0, pick(4));  // 1, 10, 100 or 1000 m grid
-                    auto grid = [&] { return Vector3d(pick(11) - 5, pick(11) - 5, pick(11) - 5) * step; };
+                    // a Vector3d, not Eigen's expression of a temporary that ends with the lambda
+                    auto grid = [&]() -> Vector3d { return Vector3d(pick(11) - 5, pick(11) - 5, pick(11) - 5) * step; };
                     return {Configuration(grid(), axes[pick(6)]), Configuration(grid(), axes[pick(6)])};
                 }
                 case AlongSeparation:
