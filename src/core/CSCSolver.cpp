@@ -439,13 +439,10 @@ namespace csc3d
 
         constexpr std::size_t kMaxScreenedStarts = 12;
 
-        // CSCSolver::screeningCellRadius is that of this lattice (tests/core/test_solver.cpp
-        // measures it again)
+        // CSCSolver::screeningCellRadius, the angle from any direction to its nearest lattice
+        // direction with a margin, is that of this lattice (tests/core/test_solver.cpp measures
+        // it again)
         static_assert(kSphereStarts == 64, "CSCSolver::screeningCellRadius is measured for 64 directions");
-
-        /** The largest angle from a point of the sphere to its nearest lattice direction, with a
-            margin (CSCSolver::screeningCellRadius). */
-        constexpr double latticeCellRadius() { return CSCSolver::screeningCellRadius; }
 
         /** f(phi) = phi - 2 sin(phi / 2): how much an arc turning phi is longer than its chord
             (increasing and convex on [0, 2 pi]). */
@@ -669,7 +666,7 @@ namespace csc3d
                 misfit[k] = {std::isfinite(cosAngle) ? -cosAngle : 2.0, k};
             }
             std::sort(misfit.begin(), misfit.end());
-            const double cell = latticeCellRadius();
+            const double cell = CSCSolver::screeningCellRadius;
             const double d = pb.D.norm();
             std::size_t n = 0;
             for (const auto &m : misfit)
@@ -892,7 +889,7 @@ namespace csc3d
         // (docs/method.md section 11), grown by a lattice cell: the cosine of its half-angle.
         auto cosOfRootCone = [&] {
             const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
-            const double cone = std::asin(a) + latticeCellRadius();
+            const double cone = std::asin(a) + screeningCellRadius;
             return cone < pi ? std::cos(cone) : -2.0;
         };
         std::array<ScreenedStart, kMaxScreenedStarts> starts;
@@ -914,9 +911,10 @@ namespace csc3d
         if (filtered != nullptr && filtered->secondSearch)
         {
             // The second search of a variant whose shortest root was refused, or whose usual
-            // starts found no root. The usual starts were tried; now the lattice's directions in the cone where a well-separated
-            // pair's roots lie (within asin(4 rmax / d) of unit(D), see below), grown by a
-            // cell. A close pair's first search screened the whole sphere already.
+            // starts found no root. The usual starts were tried; now the lattice's directions in
+            // the cone where a well-separated pair's roots lie (within asin(4 rmax / d) of
+            // unit(D), see below), grown by a cell. A close pair's first search screened the
+            // whole sphere already.
             known = filtered->known;
             if (!close)
                 tryScreened(cosOfRootCone());
