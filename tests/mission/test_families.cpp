@@ -38,6 +38,15 @@ namespace
         return o;
     }
 
+    /** familyOptions() with the variant stage alone: no wider turn, no planner. */
+    MissionPlannerOptions variantStageOptions(PathFamily family)
+    {
+        MissionPlannerOptions o = familyOptions(family);
+        o.tryWiderTurn = false;
+        o.tryPlanner = false;
+        return o;
+    }
+
     bool contains(const std::string &s, const std::string &part) { return s.find(part) != std::string::npos; }
 
     /** The missions every family is planned on. */
@@ -129,9 +138,7 @@ TEST(MissionFamilies, ShortestFlyableVariantStageIsNeverLongerThanEitherFamily)
     for (const std::string &file : missionFiles())
     {
         const Mission m = Mission::load(file);
-        MissionPlannerOptions o = familyOptions(PathFamily::ShortestFlyable);
-        o.tryWiderTurn = false;
-        o.tryPlanner = false;
+        const MissionPlannerOptions o = variantStageOptions(PathFamily::ShortestFlyable);
         const MissionPlanner sf(m, o);
         MissionPlannerOptions c = o;
         c.family = PathFamily::CSC;
@@ -202,9 +209,7 @@ TEST(MissionFamilies, DubinsAirplanePlannerChainIsRevalidatedPieceByPiece)
 TEST(MissionFamilies, ARejectedDubinsAirplanePathIsNamedByItsWord)
 {
     const Mission m = Mission::load(dataFile("planner.yaml"));
-    MissionPlannerOptions o = familyOptions(PathFamily::DubinsAirplane);
-    o.tryWiderTurn = false;
-    o.tryPlanner = false;
+    const MissionPlannerOptions o = variantStageOptions(PathFamily::DubinsAirplane);
     const MissionPlanner planner(m, o);
     const MissionReport r = planner.plan(m);
     ASSERT_EQ(r.segments.size(), 1u);
@@ -239,9 +244,7 @@ TEST(MissionFamilies, ARejectedDubinsAirplanePathIsNamedByItsWord)
 TEST(MissionFamilies, AnUnsolvedDubinsAirplanePathSaysWhy)
 {
     const Mission m = Mission::load(shippedFile("a_free_space.yaml"));
-    MissionPlannerOptions o = familyOptions(PathFamily::DubinsAirplane);
-    o.tryWiderTurn = false;
-    o.tryPlanner = false;
+    const MissionPlannerOptions o = variantStageOptions(PathFamily::DubinsAirplane);
     const MissionPlanner planner(m, o);
     Waypoint a = m.waypoints[0], b = m.waypoints[1];
     a.configuration = Configuration::fromHeadingPitch(a.configuration.position, 0.0, degToRad(75.0));
