@@ -450,15 +450,23 @@ namespace csc3d
 
         /** A lower bound on the length of a path |D| = d apart whose arcs, of radius at least
             r1 and r2, turn at least phi1 and phi2, and together at least minTotal (docs/method.md
-            section 11): L >= d + sum r_i f(phi_i) and L >= sum r_i phi_i. */
-        double boundFromTurns(double d, double r1, double r2, double phi1, double phi2, double minTotal)
+            section 11): L >= d + sum r_i f(phi_i) and L >= sum r_i phi_i, given each arc's
+            f(phi_i) = turnExcess(phi_i) as \e excess1 and \e excess2. */
+        double boundFromTurnExcess(double d, double r1, double r2, double phi1, double excess1, double phi2,
+                                   double excess2, double minTotal)
         {
             const double rmin = std::min(r1, r2);
-            const double byChord = d + std::max(r1 * turnExcess(phi1) + r2 * turnExcess(phi2),
-                                                2.0 * rmin * turnExcess(0.5 * minTotal));
+            const double together = minTotal > 0.0 ? 2.0 * rmin * turnExcess(0.5 * minTotal) : 0.0;
+            const double byChord = d + std::max(r1 * excess1 + r2 * excess2, together);
             const double byTurn = std::max(r1 * phi1 + r2 * phi2, rmin * minTotal);
             // a margin for rounding: the bound must never exceed a length the solver reports
             return std::max(byChord, byTurn) * (1.0 - 1e-12) - 1e-9;
+        }
+
+        /** boundFromTurnExcess, the turn excesses computed from phi1 and phi2. */
+        double boundFromTurns(double d, double r1, double r2, double phi1, double phi2, double minTotal)
+        {
+            return boundFromTurnExcess(d, r1, r2, phi1, turnExcess(phi1), phi2, turnExcess(phi2), minTotal);
         }
 
         /** What an arc turning \e theta in sense \e s adds to x . D in the length of a root,
@@ -632,6 +640,63 @@ namespace csc3d
                 ready[k] = true;
             }
         }
+
+        /** What bounds the roots in the lattice cell of direction k, for every variant: the
+            least radius of each arc, the largest cosine of the angle to D (as an angle), and for
+            each arc and sense the least turn, its turnExcess and its leastRootTurnTerm. Each part
+            is computed the first time a variant asks for it, and kept for the pair. */
+        struct CellBounds
+        {
+            double r1, r2, angleToD;
+            /** [arc][0 for a short arc, 1 for a long one]. */
+            std::array<std::array<double, 2>, 2> turn, excess, rootTerm;
+        };
+        std::array<CellBounds, kSphereStarts> cellBounds;
+        /** Which parts of cellBounds[k] are computed: bit 0 the pair's part, bit 1 + 2 arc + j
+            the part of arc (0, 1) in sense j. (Flags alone are cleared: a screen is made for
+            every pair.) */
+        std::array<unsigned char, kSphereStarts> cellBoundsReady{};
+        /** steepness() of v1 and v2, once computed. */
+        bool steepnessReady{false};
+        double steep1{0.0}, steep2{0.0};
+
+        /** The bounds of lattice cell k (prepared) for arcs of senses s1 and s2. */
+        const CellBounds &cellBoundsFor(int k, const Problem &pb)
+        {
+            const double cell = CSCSolver::screeningCellRadius;
+            CellBounds &b = cellBounds[k];
+            unsigned char &ready = cellBoundsReady[k];
+            if (!(ready & 1u))
+            {
+                if (!steepnessReady)
+                {
+                    steep1 = steepness(pb.v1);
+                    steep2 = steepness(pb.v2);
+                    steepnessReady = true;
+                }
+                const Eigen::Vector3d &e = x[k];
+                const double d = pb.D.norm();
+                const double climb = steepness(e) - cell;
+                b.r1 = leastRadius(*pb.model, 0, std::max(steep1, climb));
+                b.r2 = leastRadius(*pb.model, 1, std::max(steep2, climb));
+                b.angleToD = d > 0.0 ? std::acos(std::max(-1.0, std::min(1.0, e.dot(pb.D) / d))) : 0.0;
+                ready |= 1u;
+            }
+            for (int arc = 0; arc < 2; ++arc)
+            {
+                const double s = arc == 0 ? pb.s1 : pb.s2;
+                const int j = s > 0 ? 0 : 1;
+                const unsigned char bit = static_cast<unsigned char>(1u << (1 + 2 * arc + j));
+                if (ready & bit)
+                    continue;
+                const double t = arc == 0 ? theta1[k] : theta2[k];
+                b.turn[arc][j] = leastTurn(s, t - cell, t + cell);
+                b.excess[arc][j] = turnExcess(b.turn[arc][j]);
+                b.rootTerm[arc][j] = leastRootTurnTerm(s, t - cell, t + cell);
+                ready |= bit;
+            }
+            return b;
+        }
     };
 
     namespace
@@ -650,46 +715,39 @@ namespace csc3d
             to x are kept (a root's basin holds such a direction), in increasing order of the
             lower bound on the length of a root in their lattice cell. Returns how many. */
         template <class Screen>
-        std::size_t screenedStarts(const Problem &pb, const Screen &screen, ScreenedStart *out, double minCosToD)
+        std::size_t screenedStarts(const Problem &pb, Screen &screen, ScreenedStart *out, double minCosToD)
         {
+            // the candidates: lattice directions in the cone where X(x) is within 60 degrees of x
             std::array<std::pair<double, int>, kSphereStarts> misfit;
+            std::size_t candidates = 0;
             for (int k = 0; k < kSphereStarts; ++k)
             {
                 if (!Screen::inCone(k, pb.D, minCosToD))
-                {
-                    misfit[k] = {3.0, k};  // outside the cone where the roots lie: not a start
-                    continue;
-                }
+                    continue;  // outside the cone where the roots lie: not a start
                 const Eigen::Vector3d X = pb.D - pb.s1 * screen.c1[k] - pb.s2 * screen.c2[k];
                 const double Xn = X.norm();
                 const double cosAngle = Xn > 0.0 ? X.dot(screen.x[k]) / Xn : -1.0;
-                misfit[k] = {std::isfinite(cosAngle) ? -cosAngle : 2.0, k};
+                if (std::isfinite(cosAngle) && -cosAngle <= 0.5)
+                    misfit[candidates++] = {-cosAngle, k};
             }
-            std::sort(misfit.begin(), misfit.end());
+            std::sort(misfit.begin(), misfit.begin() + candidates);
             const double cell = CSCSolver::screeningCellRadius;
             const double d = pb.D.norm();
+            const int j1 = pb.s1 > 0 ? 0 : 1, j2 = pb.s2 > 0 ? 0 : 1;
             std::size_t n = 0;
-            for (const auto &m : misfit)
+            for (std::size_t c = 0; c < candidates && n < kMaxScreenedStarts; ++c)
             {
-                if (n >= kMaxScreenedStarts || m.first > 0.5)
-                    break;
-                const int k = m.second;
+                const int k = misfit[c].second;
                 const Eigen::Vector3d &e = screen.x[k];
                 bool distinct = true;
                 for (std::size_t j = 0; j < n && distinct; ++j)
                     distinct = e.dot(out[j].x) < 0.98;
                 if (!distinct)
                     continue;
-                const double t1 = screen.theta1[k], t2 = screen.theta2[k];
-                const double climb = steepness(e) - cell;
-                const double r1 = leastRadius(*pb.model, 0, std::max(steepness(pb.v1), climb));
-                const double r2 = leastRadius(*pb.model, 1, std::max(steepness(pb.v2), climb));
-                const double angleToD = d > 0.0 ? std::acos(std::max(-1.0, std::min(1.0, e.dot(pb.D) / d))) : 0.0;
-                const double bound =
-                    std::max(boundFromTurns(d, r1, r2, leastTurn(pb.s1, t1 - cell, t1 + cell),
-                                            leastTurn(pb.s2, t2 - cell, t2 + cell), 0.0),
-                             boundFromProjection(d, angleToD, cell, r1, r2, leastRootTurnTerm(pb.s1, t1 - cell, t1 + cell),
-                                                 leastRootTurnTerm(pb.s2, t2 - cell, t2 + cell)));
+                const auto &b = screen.cellBoundsFor(k, pb);
+                const double bound = std::max(
+                    boundFromTurnExcess(d, b.r1, b.r2, b.turn[0][j1], b.excess[0][j1], b.turn[1][j2], b.excess[1][j2], 0.0),
+                    boundFromProjection(d, b.angleToD, cell, b.r1, b.r2, b.rootTerm[0][j1], b.rootTerm[1][j2]));
                 out[n++] = {e, bound, k};
             }
             std::sort(out, out + n, [](const ScreenedStart &a, const ScreenedStart &b) { return a.bound < b.bound; });
