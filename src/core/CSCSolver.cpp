@@ -600,7 +600,6 @@ namespace csc3d
 
         std::array<bool, kSphereStarts> ready{};
         std::array<Eigen::Vector3d, kSphereStarts> x, c1, c2;
-        std::array<double, kSphereStarts> theta1, theta2;
         /** Each arc's terms at each direction: a Newton run started there needs no evaluation. */
         std::array<ArcTerm, kSphereStarts> arc1, arc2;
 
@@ -633,10 +632,8 @@ namespace csc3d
                 ArcTerm &a = arc1[k], &b = arc2[k];
                 evaluateArc(model, 0, v1, x[k], a);
                 c1[k] = a.r * (a.sn * v1 + (1.0 - a.c) * a.e);
-                theta1[k] = std::atan2(a.sn, a.c);
                 evaluateArc(model, 1, v2, x[k], b);
                 c2[k] = b.r * (b.sn * v2 + (1.0 - b.c) * b.e);
-                theta2[k] = std::atan2(b.sn, b.c);
                 ready[k] = true;
             }
         }
@@ -689,7 +686,8 @@ namespace csc3d
                 const unsigned char bit = static_cast<unsigned char>(1u << (1 + 2 * arc + j));
                 if (ready & bit)
                     continue;
-                const double t = arc == 0 ? theta1[k] : theta2[k];
+                const ArcTerm &term = arc == 0 ? arc1[k] : arc2[k];
+                const double t = std::atan2(term.sn, term.c);  // the angle from the arc's tangent to x
                 b.turn[arc][j] = leastTurn(s, t - cell, t + cell);
                 b.excess[arc][j] = turnExcess(b.turn[arc][j]);
                 b.rootTerm[arc][j] = leastRootTurnTerm(s, t - cell, t + cell);
