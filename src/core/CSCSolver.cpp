@@ -62,8 +62,9 @@ namespace csc3d
                 // e = v x n / |n| (= (x - c v) / sn for unit v): perpendicular to v and to the
                 // normal n by construction, so that the arc's plane, its radius (from n) and its
                 // centre stay consistent even where n is rounding noise (x within 1e-16 of +-v)
-                a.e = v.cross(n) / a.sn;
-                a.sigma = std::min(1.0, std::sqrt(h2) / a.sn);
+                const double inverse = 1.0 / a.sn;
+                a.e = v.cross(n) * inverse;
+                a.sigma = std::min(1.0, std::sqrt(h2) * inverse);
             }
             else
             {
@@ -84,14 +85,15 @@ namespace csc3d
             if (!a.planeDefined)
                 return Eigen::Vector3d::Zero();
             // grad theta = (c x - v) / sn on the sphere, and d tan(theta/2)/d theta = (1 + t^2) / 2
-            Eigen::Vector3d g = (a.r * 0.5 * (1.0 + a.t * a.t) / a.sn) * (a.c * x - v);
+            const double inverseSn = 1.0 / a.sn;
+            Eigen::Vector3d g = (a.r * 0.5 * (1.0 + a.t * a.t) * inverseSn) * (a.c * x - v);
             if (a.drds != 0.0 && a.sigma > 1e-12 && a.sigma < 1.0)
             {
                 // sigma = sqrt(1 - uz^2), uz = nz / sn; grad nz = v x ez, grad sn = (x - c v) / sn = e.
                 // At sigma = 0 (a horizontal plane) r has a kink; the zero subgradient is used.
-                const double uz = a.nz / a.sn;
+                const double uz = a.nz * inverseSn;
                 const Eigen::Vector3d gnz(v.y(), -v.x(), 0.0);
-                g += (a.t * -a.drds * uz / (a.sigma * a.sn)) * (gnz - uz * a.e);
+                g += (a.t * -a.drds * uz * inverseSn / a.sigma) * (gnz - uz * a.e);
             }
             return g;
         }
