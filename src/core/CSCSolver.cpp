@@ -820,8 +820,10 @@ namespace csc3d
         bool secondSearch{false};
         /** Out: some root below the cutoff was refused and none accepted. */
         bool refused{false};
-        /** Out: no root was accepted and the shortest found is refused (asked even beyond the
-            cutoff): another root may be accepted. */
+        /** Out: no root was accepted, the shortest found is refused (asked even beyond the
+            cutoff), and a half turn of either arc lies in the cone of the roots: a longer root
+            may be accepted. (A well-separated pair's longer roots lie next to a half turn,
+            docs/method.md section 5.) */
         bool shortestRefused{false};
         /** Out: a well-separated pair whose usual starts found no root at all: the caller
             screens the cone where its roots lie in a second search, if the variant can still
@@ -1047,9 +1049,16 @@ namespace csc3d
         if (filtered != nullptr)
         {
             filtered->refused = anyRefused && !best.converged;
-            // the filter refused the shortest root: the caller may screen the sphere for
-            // another (a second search, with the cutoff of every variant's first)
-            filtered->shortestRefused = shortestRefused && !best.converged && !close;
+            // the filter refused the shortest root: the caller may screen the cone of the roots
+            // for another (a second search, with the cutoff of every variant's first). Every
+            // longer root of a well-separated pair that search found lay within 0.62 rad of a
+            // half turn (x next to -v_i, where the chord of arc i swings), with that half turn in
+            // the cone (docs/method.md section 5): where neither is, the search is not asked.
+            auto halfTurnInRootCone = [&] {
+                const double cosCone = cosOfRootCone();
+                return (-v1).dot(D) >= cosCone * d || (-v2).dot(D) >= cosCone * d;
+            };
+            filtered->shortestRefused = shortestRefused && !best.converged && !close && halfTurnInRootCone();
             filtered->known = known;
         }
         if (!best.converged)

@@ -568,3 +568,42 @@ TEST(Solver, SolveShortestTakesTheRootOfTheSecondPass)
         EXPECT_EQ(csc3d_test::checkPath(s, solver.radiusModel()), "");
     }
 }
+
+// What lets a pitch-limited search skip the screen for a longer root (docs/method.md section 5):
+// a well-separated pair whose half turns x = -v_i both lie outside the cone of its roots (grown
+// by a lattice cell) has one root a variant, so the shortest root is the only one. Checked with
+// the independent many-start search, whose every root must be the solver's.
+TEST_F(Fixture, WellSeparatedVariantWithNoHalfTurnInTheConeHasOneRoot)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(71));
+    int pairs = 0, variants = 0;
+    for (int i = 0; i < 4000 && pairs < 120; ++i)
+    {
+        const auto pr = csc3d_test::randomPair(rng, 5.0 * vehicle.rv(), 17.0 * vehicle.rv(), degToRad(60));
+        const Eigen::Vector3d D = pr.second.position - pr.first.position;
+        const double d = D.norm();
+        const double cosCone = std::cos(std::asin(std::min(1.0, 4.0 * model.maxRadius() / d)) + CSCSolver::screeningCellRadius);
+        if ((-pr.first.direction).dot(D) >= cosCone * d || (-pr.second.direction).dot(D) >= cosCone * d)
+            continue;
+        ++pairs;
+        const CSCSolution sol = solver.solve(pr.first, pr.second);
+        for (CSCVariant var : allVariants)
+        {
+            const CSCPath &p = sol.variants[static_cast<int>(var)];
+            const auto roots = csc3d_test::referenceRootsWithDirections(model, pr.first, pr.second, var, 48);
+            if (roots.empty())
+                continue;
+            ++variants;
+            ASSERT_TRUE(p.ok()) << "pair " << i << " variant " << variantName(var);
+            for (const auto &r : roots)
+            {
+                EXPECT_LT((r.x - p.direction).norm(), 1e-6) << "pair " << i << " variant " << variantName(var)
+                                                            << ": a second root of length " << r.length
+                                                            << " beside " << p.length();
+                EXPECT_NEAR(r.length, p.length(), 1e-6 * d) << "pair " << i;
+            }
+        }
+    }
+    EXPECT_EQ(pairs, 120);
+    EXPECT_GT(variants, 400);
+}
