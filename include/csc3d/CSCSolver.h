@@ -22,8 +22,9 @@ namespace csc3d
         /** \brief When |pf - p0| is below this many times the largest radius, the solver also
             starts from directions screened over the whole sphere and keeps the shortest valid
             root: several roots far apart are common for close pairs and still occur just beyond
-            4 rv. Farther pairs get seeds next to the half turns only (and the screening when
-            those fail). 0 disables the screening. */
+            4 rv, next to a half turn. Beyond 4 rv a pair with neither half turn in the cone of
+            its roots is solved as a farther one. Farther pairs get seeds next to the half turns
+            only (and the screening when those fail). 0 disables the screening. */
         double multiStartSeparation{5.0};
     };
 

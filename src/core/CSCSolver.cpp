@@ -893,10 +893,21 @@ namespace csc3d
         }
 
         const Problem pb{&model_, D, v1, v2, s1, s2};
+        // The cone where a well-separated pair's roots lie, within asin(4 rmax / d) of unit(D)
+        // (docs/method.md section 11), grown by a lattice cell: the cosine of its half-angle;
+        // and whether a half turn of either arc (x = -v_i) lies in it, next to which alone such
+        // a pair's variant can have a second root (docs/method.md section 5).
+        const double rmax = model_.maxRadius();
+        const double rootCone = std::asin(std::min(1.0, 4.0 * rmax / d)) + screeningCellRadius;
+        const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
+        const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
+        // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
+        // 4 rmax, where the cone is narrower than a hemisphere grown by a cell, a pair with
+        // neither half turn in it has one root a variant and is solved as a well-separated one.
         // A close pair's screen follows its first start, which then backtracks no further than
         // the screened starts do: 12 halvings cost up to 12 evaluations an iteration where the
         // first start is lost (measured on 8 x 3000 close pairs: the same shortest roots).
-        const bool close = d < options_.multiStartSeparation * model_.maxRadius();
+        const bool close = d < options_.multiStartSeparation * rmax && (d <= 4.0 * rmax || halfTurnInRootCone);
         const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary};
         const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra};
         // The path of a root, its status from its closure and its straight segment.
@@ -945,13 +956,6 @@ namespace csc3d
             }
             best = r;
         };
-        // The cone where a well-separated pair's roots lie, within asin(4 rmax / d) of unit(D)
-        // (docs/method.md section 11), grown by a lattice cell: the cosine of its half-angle.
-        auto cosOfRootCone = [&] {
-            const double a = std::min(1.0, 4.0 * model_.maxRadius() / d);
-            const double cone = std::asin(a) + screeningCellRadius;
-            return cone < pi ? std::cos(cone) : -2.0;
-        };
         std::array<ScreenedStart, kMaxScreenedStarts> starts;
         // Screened starts, in increasing order of the lower bound on a root in their lattice
         // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
@@ -977,7 +981,7 @@ namespace csc3d
             // whole sphere already.
             known = filtered->known;
             if (!close)
-                tryScreened(cosOfRootCone());
+                tryScreened(cosRootCone);
             if (!best.converged)
                 return fail(CSCStatus::NotConverged);
             // the path was built for the filter, where there is one
@@ -999,7 +1003,7 @@ namespace csc3d
         // caller's cutoff below it, needs no seeds.
         const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
         const TurnBounds turns = turnBounds(pair, variant);
-        const double a = d > 0.0 ? std::min(1.0, 4.0 * model_.maxRadius() / d) : 1.0;
+        const double a = d > 0.0 ? std::min(1.0, 4.0 * rmax / d) : 1.0;
         const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
         for (int i = 0; i < 2; ++i)
         {
@@ -1044,7 +1048,7 @@ namespace csc3d
             if (filtered != nullptr)
                 filtered->unsolved = true;
             else
-                tryScreened(cosOfRootCone());
+                tryScreened(cosRootCone);
         }
         if (filtered != nullptr)
         {
@@ -1054,11 +1058,7 @@ namespace csc3d
             // longer root of a well-separated pair that search found lay within 0.62 rad of a
             // half turn (x next to -v_i, where the chord of arc i swings), with that half turn in
             // the cone (docs/method.md section 5): where neither is, the search is not asked.
-            auto halfTurnInRootCone = [&] {
-                const double cosCone = cosOfRootCone();
-                return (-v1).dot(D) >= cosCone * d || (-v2).dot(D) >= cosCone * d;
-            };
-            filtered->shortestRefused = shortestRefused && !best.converged && !close && halfTurnInRootCone();
+            filtered->shortestRefused = shortestRefused && !best.converged && !close && halfTurnInRootCone;
             filtered->known = known;
         }
         if (!best.converged)

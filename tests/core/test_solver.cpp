@@ -569,17 +569,21 @@ TEST(Solver, SolveShortestTakesTheRootOfTheSecondPass)
     }
 }
 
-// What lets a pitch-limited search skip the screen for a longer root (docs/method.md section 5):
-// a well-separated pair whose half turns x = -v_i both lie outside the cone of its roots (grown
-// by a lattice cell) has one root a variant, so the shortest root is the only one. Checked with
+// What lets the solver skip the screens for further roots (docs/method.md section 5): a pair
+// more than 4 rmax apart whose half turns x = -v_i both lie outside the cone of its roots (grown
+// by a lattice cell) has one root a variant, so a pair 4 to 5 rmax apart is then solved as a
+// well-separated one, and a pitch-limited search does not screen for a longer root. Checked with
 // the independent many-start search, whose every root must be the solver's.
 TEST_F(Fixture, WellSeparatedVariantWithNoHalfTurnInTheConeHasOneRoot)
 {
     std::mt19937_64 rng(csc3d_test::seedFor(71));
     int pairs = 0, variants = 0;
-    for (int i = 0; i < 4000 && pairs < 120; ++i)
+    for (int i = 0; i < 8000 && pairs < 160; ++i)
     {
-        const auto pr = csc3d_test::randomPair(rng, 5.0 * vehicle.rv(), 17.0 * vehicle.rv(), degToRad(60));
+        // pairs 4 to 5 rmax apart, and 5 to 17
+        const bool near = i % 2 == 0;
+        const auto pr = csc3d_test::randomPair(rng, (near ? 4.0 : 5.0) * vehicle.rv(),
+                                               (near ? 5.0 : 17.0) * vehicle.rv(), degToRad(60));
         const Eigen::Vector3d D = pr.second.position - pr.first.position;
         const double d = D.norm();
         const double cosCone = std::cos(std::asin(std::min(1.0, 4.0 * model.maxRadius() / d)) + CSCSolver::screeningCellRadius);
@@ -604,6 +608,6 @@ TEST_F(Fixture, WellSeparatedVariantWithNoHalfTurnInTheConeHasOneRoot)
             }
         }
     }
-    EXPECT_EQ(pairs, 120);
-    EXPECT_GT(variants, 400);
+    EXPECT_EQ(pairs, 160);
+    EXPECT_GT(variants, 550);
 }
