@@ -191,6 +191,11 @@ namespace csc3d
         constexpr double kStagnantResidual = 2.0;
         constexpr double kStagnantRatio = 0.8;
         constexpr int kLeavingRises = 3;
+        /** Two local minima of |H| whose directions agree to kSameMinimumAngle (radians) and
+            closures |H| / |q| to kSameMinimum (relative) are one: a run that reaches it again
+            after leaving it has entered a cycle. */
+        constexpr double kSameMinimumAngle = 1e-2;
+        constexpr double kSameMinimum = 0.05;
         /** When a run leaving the roots behind is given up. A screened start or a seed: after 4
             iterations, at a closure above 30 (runs that turn back and converge were seen to
             reach 25). The first start, which finds most roots and some slowly: after 10, above 1. */
@@ -260,6 +265,29 @@ namespace csc3d
             std::array<double, 2> earlier{hn, hn};  // |H| two iterations and one iteration back
             double closure = hn / qn;  // |H| / |q|, and for how many iterations running it grew
             int rises = 0;
+            // the local minima of |H| the run has left by a fixed-point step
+            struct
+            {
+                std::array<Eigen::Vector3d, 8> x;
+                std::array<double, 8> closure;
+                int n{0};
+                void add(const Eigen::Vector3d &at, double c)
+                {
+                    if (n < 8)
+                    {
+                        x[n] = at;
+                        closure[n++] = c;
+                    }
+                }
+                bool contains(const Eigen::Vector3d &at, double c) const
+                {
+                    for (int m = 0; m < n; ++m)
+                        if ((at - x[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle &&
+                            std::abs(c - closure[m]) <= kSameMinimum * closure[m])
+                            return true;
+                    return false;
+                }
+            } minima;
             for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
                 // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
@@ -325,8 +353,22 @@ namespace csc3d
                 stalled = accepted ? 0 : stalled + 1;
                 if (!accepted)
                 {
-                    // no descent: a damped fixed-point step x <- unit(x + unit(X)) keeps the
-                    // iteration moving (docs/method.md section 4), Newton resumes from there
+                    // no descent: the run sits in a local minimum of |H|. One it has left by a
+                    // fixed-point step before (the same direction and closure, to
+                    // kSameMinimumAngle and kSameMinimum) is a cycle: the run comes back to it
+                    // again and again, and is given up.
+                    if (stalled == 1)
+                    {
+                        const double here = hn / qn;
+                        if (minima.contains(x, here))
+                        {
+                            ++it;
+                            break;
+                        }
+                        minima.add(x, here);
+                    }
+                    // a damped fixed-point step x <- unit(x + unit(X)) keeps the iteration moving
+                    // (docs/method.md section 4), Newton resumes from there
                     const double Xn = ev.X.norm();
                     if (!(Xn > lim.minStraight) || !finite(ev.X))
                         break;
