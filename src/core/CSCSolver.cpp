@@ -191,11 +191,9 @@ namespace csc3d
         constexpr double kStagnantResidual = 2.0;
         constexpr double kStagnantRatio = 0.8;
         constexpr int kLeavingRises = 3;
-        /** Two local minima of |H| whose directions agree to kSameMinimumAngle (radians) and
-            closures |H| / |q| to kSameMinimum (relative) are one: a run that reaches it again
-            after leaving it has entered a cycle. */
-        constexpr double kSameMinimumAngle = 1e-2;
-        constexpr double kSameMinimum = 0.05;
+        /** Two local minima of |H| whose directions agree to this (radians) are one: a run that
+            reaches it again after leaving it has entered a cycle. */
+        constexpr double kSameMinimumAngle = 3e-2;
         /** When a run leaving the roots behind is given up. A screened start or a seed: after 4
             iterations, at a closure above 30 (runs that turn back and converge were seen to
             reach 25). The first start, which finds most roots and some slowly: after 10, above 1. */
@@ -269,21 +267,16 @@ namespace csc3d
             struct
             {
                 std::array<Eigen::Vector3d, 8> x;
-                std::array<double, 8> closure;
                 int n{0};
-                void add(const Eigen::Vector3d &at, double c)
+                void add(const Eigen::Vector3d &at)
                 {
                     if (n < 8)
-                    {
-                        x[n] = at;
-                        closure[n++] = c;
-                    }
+                        x[n++] = at;
                 }
-                bool contains(const Eigen::Vector3d &at, double c) const
+                bool contains(const Eigen::Vector3d &at) const
                 {
                     for (int m = 0; m < n; ++m)
-                        if ((at - x[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle &&
-                            std::abs(c - closure[m]) <= kSameMinimum * closure[m])
+                        if ((at - x[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle)
                             return true;
                     return false;
                 }
@@ -354,18 +347,16 @@ namespace csc3d
                 if (!accepted)
                 {
                     // no descent: the run sits in a local minimum of |H|. One it has left by a
-                    // fixed-point step before (the same direction and closure, to
-                    // kSameMinimumAngle and kSameMinimum) is a cycle: the run comes back to it
-                    // again and again, and is given up.
+                    // fixed-point step before (the same direction, to kSameMinimumAngle) is a
+                    // cycle: the run comes back to it again and again, and is given up.
                     if (stalled == 1)
                     {
-                        const double here = hn / qn;
-                        if (minima.contains(x, here))
+                        if (minima.contains(x))
                         {
                             ++it;
                             break;
                         }
-                        minima.add(x, here);
+                        minima.add(x);
                     }
                     // a damped fixed-point step x <- unit(x + unit(X)) keeps the iteration moving
                     // (docs/method.md section 4), Newton resumes from there
