@@ -15,7 +15,9 @@ namespace csc3d
         precision on all pairs tested. */
     struct SolverOptions
     {
-        /** \brief Closure tolerance, relative to max(1 m, |pf - p0|). */
+        /** \brief Closure tolerance, relative to max(1 m, |pf - p0|, the largest radius): a
+            close pair's arcs, not its separation, set the size of its path and of the rounding
+            in its closure. */
         double relativeTolerance{1e-13};
         /** \brief Newton iterations per start before giving up on it. */
         int maxIterations{40};

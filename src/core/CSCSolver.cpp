@@ -141,6 +141,11 @@ namespace csc3d
             return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
         }
 
+        /** The length the solver's tolerances are relative to: the separation, or the largest
+            radius where the pair is closer than that (a close pair's arcs set the size of its
+            path, and of the rounding in X), and at least 1 m. */
+        double lengthScale(const RadiusModel &model, double d) { return std::max({1.0, d, model.maxRadius()}); }
+
         /** Moves a start direction off the singular half-turn points x = -v1, x = -v2. */
         Eigen::Vector3d offSingular(Eigen::Vector3d x, const Eigen::Vector3d &v1, const Eigen::Vector3d &v2)
         {
@@ -831,7 +836,7 @@ namespace csc3d
         path.arc2.angle = s2 > 0 ? path.theta2 : 2.0 * pi - path.theta2;
         // a short arc of zero angle has an undefined plane; a long one is a full loop in the
         // least-tilted plane through the tangent (see leastTiltPerpendicular)
-        const double scale = std::max(1.0, pb.D.norm());
+        const double scale = lengthScale(model_, pb.D.norm());
         const bool closes = path.residual <= 10.0 * options_.relativeTolerance * scale && path.straight > 1e-9 * scale &&
                             path.arc1.centre.allFinite() && path.arc2.centre.allFinite();
         path.status = closes ? CSCStatus::Ok : CSCStatus::NotConverged;
@@ -878,7 +883,7 @@ namespace csc3d
         const Eigen::Vector3d &v1 = start.direction, &v2 = goal.direction;
         const Eigen::Vector3d D = goal.position - start.position;
         const double d = D.norm();
-        const double scale = std::max(1.0, d);
+        const double scale = lengthScale(model_, d);
         const double tol = options_.relativeTolerance * scale;
         const double minStraight = 1e-9 * scale;
 

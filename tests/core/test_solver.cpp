@@ -611,3 +611,34 @@ TEST_F(Fixture, WellSeparatedVariantWithNoHalfTurnInTheConeHasOneRoot)
     EXPECT_EQ(pairs, 160);
     EXPECT_GT(variants, 550);
 }
+
+// Coincident positions, different directions: the path is a pair of loops whose size is set by
+// the radii, not by the separation (0), and so is the rounding of its closure. Every such pair
+// has a CSC path (docs/method.md section 7), and a solve bounded just above the shortest finds
+// it. (With a tolerance relative to the separation alone, 1e-13 m, converged roots were refused
+// as unclosed, and some such pairs had no path: 11 of 6667 in the soak, pair 17 here.)
+TEST(SolverCoincident, EveryPairWithCoincidentPositionsHasAPath)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(72));
+    std::uniform_real_distribution<double> speed(10.0, 40.0), load(1.05, 2.0), u(-1000.0, 1000.0);
+    int pairs = 0;
+    for (int i = 0; i < 1500; ++i)
+    {
+        const Vehicle v(speed(rng), load(rng));
+        const CSCSolver s(RadiusModel::planeDependent(v));
+        const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+        const Configuration a(p, csc3d_test::randomDirection(rng, halfPi));
+        const Configuration b(p, csc3d_test::randomDirection(rng, halfPi));
+        if (a.direction.dot(b.direction) > 1.0 - 1e-9)
+            continue;
+        ++pairs;
+        const CSCSolution sol = s.solve(a, b);
+        ASSERT_TRUE(sol.ok()) << "pair " << i;
+        const double best = sol.shortest().length();
+        const CSCPath bounded = s.solveShortest(a, b, CSCSolver::PathFilter(), 1.01 * best);
+        ASSERT_TRUE(bounded.ok()) << "pair " << i << ": " << statusName(bounded.status);
+        EXPECT_LE(bounded.length(), best * (1.0 + 1e-9)) << "pair " << i;
+        EXPECT_EQ(csc3d_test::checkPath(sol.shortest(), s.radiusModel()), "") << "pair " << i;
+    }
+    EXPECT_GT(pairs, 1400);
+}
