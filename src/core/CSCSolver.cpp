@@ -271,17 +271,17 @@ namespace csc3d
             // the local minima of |H| the run has left by a fixed-point step
             struct
             {
-                std::array<Eigen::Vector3d, 8> x;
+                std::array<Eigen::Vector3d, 8> directions;
                 int n{0};
                 void add(const Eigen::Vector3d &at)
                 {
                     if (n < 8)
-                        x[n++] = at;
+                        directions[n++] = at;
                 }
                 bool contains(const Eigen::Vector3d &at) const
                 {
                     for (int m = 0; m < n; ++m)
-                        if ((at - x[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle)
+                        if ((at - directions[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle)
                             return true;
                     return false;
                 }
