@@ -205,12 +205,13 @@ namespace csc3d
         constexpr NewtonLimits::Leaving kLeavingExtra{4, 30.0};
         constexpr NewtonLimits::Leaving kLeavingPrimary{10, 1.0};
 
-        /** Roots of one variant found so far: a start whose iterate comes within kSameRoot
-            (radians) of one of them is converging to it, and is given up. */
-        struct KnownRoots
+        /** Directions on the sphere, at most \e Capacity (those beyond are not kept), and
+            whether one lies within an angle of a given direction. */
+        template <int Capacity>
+        struct DirectionSet
         {
-            static constexpr int capacity = 24;
-            std::array<Eigen::Vector3d, capacity> x;
+            static constexpr int capacity = Capacity;
+            std::array<Eigen::Vector3d, Capacity> x;
             int n{0};
 
             void add(const Eigen::Vector3d &r)
@@ -218,12 +219,22 @@ namespace csc3d
                 if (n < capacity)
                     x[n++] = r;
             }
-            bool near(const Eigen::Vector3d &r, double radius = kSameRoot) const
+            bool near(const Eigen::Vector3d &r, double radius) const
             {
                 for (int i = 0; i < n; ++i)
                     if ((x[i] - r).squaredNorm() < radius * radius)
                         return true;
                 return false;
+            }
+        };
+
+        /** Roots of one variant found so far: a start whose iterate comes within kSameRoot
+            (radians) of one of them is converging to it, and is given up. */
+        struct KnownRoots : DirectionSet<24>
+        {
+            bool near(const Eigen::Vector3d &r, double radius = kSameRoot) const
+            {
+                return DirectionSet<24>::near(r, radius);
             }
             static constexpr double kSameRoot = 1e-4;
             /** An iterate this close to a root found (radians), with |H| below kConvergingResidual
@@ -268,24 +279,7 @@ namespace csc3d
             std::array<double, 2> earlier{hn, hn};  // |H| two iterations and one iteration back
             double closure = hn / qn;  // |H| / |q|, and for how many iterations running it grew
             int rises = 0;
-            // the local minima of |H| the run has left by a fixed-point step
-            struct
-            {
-                std::array<Eigen::Vector3d, 8> directions;
-                int n{0};
-                void add(const Eigen::Vector3d &at)
-                {
-                    if (n < 8)
-                        directions[n++] = at;
-                }
-                bool contains(const Eigen::Vector3d &at) const
-                {
-                    for (int m = 0; m < n; ++m)
-                        if ((at - directions[m]).squaredNorm() < kSameMinimumAngle * kSameMinimumAngle)
-                            return true;
-                    return false;
-                }
-            } minima;
+            DirectionSet<8> minima;  // the local minima of |H| the run has left by a fixed-point step
             for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
             {
                 // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
@@ -356,7 +350,7 @@ namespace csc3d
                     // cycle: the run comes back to it again and again, and is given up.
                     if (stalled == 1)
                     {
-                        if (minima.contains(x))
+                        if (minima.near(x, kSameMinimumAngle))
                         {
                             ++it;
                             break;
@@ -679,7 +673,7 @@ namespace csc3d
         }
 
         /** What bounds the roots in the lattice cell of direction k, for every variant: the
-            least radius of each arc, the largest cosine of the angle to D (as an angle), and for
+            least radius of each arc, the angle from the cell's direction to D, and for
             each arc and sense the least turn, its turnExcess and its leastRootTurnTerm. Each part
             is computed the first time a variant asks for it, and kept for the pair. */
         struct CellBounds
@@ -936,7 +930,8 @@ namespace csc3d
         // and whether a half turn of either arc (x = -v_i) lies in it, next to which alone such
         // a pair's variant can have a second root (docs/method.md section 5).
         const double rmax = model_.maxRadius();
-        const double rootCone = std::asin(std::min(1.0, 4.0 * rmax / d)) + screeningCellRadius;
+        const double rootConeSine = d > 0.0 ? std::min(1.0, 4.0 * rmax / d) : 1.0;  // of asin(4 rmax / d)
+        const double rootCone = std::asin(rootConeSine) + screeningCellRadius;
         const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
         const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
         // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
@@ -994,6 +989,17 @@ namespace csc3d
             }
             best = r;
         };
+        // The answer: the best root's path (built already for the filter, where there is one),
+        // or a failure with \e none when no root qualifies.
+        auto finish = [&](CSCStatus none) {
+            if (!best.converged)
+                return fail(none);
+            CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
+            if (!p.ok())
+                return fail(CSCStatus::NotConverged);
+            p.iterations = totalIterations;
+            return p;
+        };
         std::array<ScreenedStart, kMaxScreenedStarts> starts;
         // Screened starts, in increasing order of the lower bound on a root in their lattice
         // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
@@ -1020,14 +1026,7 @@ namespace csc3d
             known = filtered->known;
             if (!close)
                 tryScreened(cosRootCone);
-            if (!best.converged)
-                return fail(CSCStatus::NotConverged);
-            // the path was built for the filter, where there is one
-            CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
-            if (!p.ok())
-                return fail(CSCStatus::NotConverged);
-            p.iterations = totalIterations;
-            return p;
+            return finish(CSCStatus::NotConverged);
         }
         tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
@@ -1041,7 +1040,7 @@ namespace csc3d
         // caller's cutoff below it, needs no seeds.
         const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
         const TurnBounds turns = turnBounds(pair, variant);
-        const double a = d > 0.0 ? std::min(1.0, 4.0 * rmax / d) : 1.0;
+        const double a = rootConeSine;
         const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
         for (int i = 0; i < 2; ++i)
         {
@@ -1099,13 +1098,7 @@ namespace csc3d
             filtered->shortestRefused = shortestRefused && !best.converged && !close && halfTurnInRootCone;
             filtered->known = known;
         }
-        if (!best.converged)
-            return fail(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
-        CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
-        p.iterations = totalIterations;
-        if (!p.ok())
-            return fail(CSCStatus::NotConverged);
-        return p;
+        return finish(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
     }
 
     CSCSolution CSCSolver::solve(const Configuration &start, const Configuration &goal) const
