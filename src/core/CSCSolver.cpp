@@ -415,7 +415,7 @@ namespace csc3d
 
         constexpr double kSeedScales[3] = {1.0, 0.3, 3.0};
 
-        /** Starting directions (three; returns how many) for the roots that lie near a half turn of arc \e i (x close to
+        /** Starting directions (up to three; returns how many) for the roots that lie near a half turn of arc \e i (x close to
             -v_i), where X(x) swings quickly and the root's basin is narrow. There the chord of
             arc i tends to 2 s_i r_i e with e the unit perpendicular part of x, so X_perp = m -
             2 s_i r_i e with m the part of D - (other chord) perpendicular to v_i; a root needs
@@ -444,13 +444,19 @@ namespace csc3d
             // first-order argument, trusted only where the straight segment is long)
             if (wellSeparated && eps < -0.05)
                 return 0;
-            // the estimate is first-order: a few distances around it
+            // the estimate is first-order: a few distances around it, each once (where eps is
+            // large or tiny the scaled distances clamp to the same one, whose run would repeat)
+            std::array<double, 3> distances{};
+            int n = 0;
             for (int k = 0; k < 3; ++k)
             {
                 const double t = std::max(1e-6, std::min(0.5, kSeedScales[k] * std::abs(eps)));
-                out[k] = (x + t * e).normalized();
+                if (std::find(distances.begin(), distances.begin() + n, t) != distances.begin() + n)
+                    continue;
+                distances[n] = t;
+                out[n++] = (x + t * e).normalized();
             }
-            return 3;
+            return n;
         }
 
         /** Deterministic directions spread over the sphere (a Fibonacci lattice). */
