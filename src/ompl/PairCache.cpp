@@ -6,6 +6,8 @@ namespace csc3d
 {
     namespace ompl
     {
+        PairCache::PairCache() : sets_(kSets), next_(kSets, 0) {}
+
         std::size_t PairCache::setOf(std::uint64_t key, const StateValues &a, const StateValues &b)
         {
             std::uint64_t h = key * 0x9E3779B97F4A7C15ull;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace csc3d
 {
@@ -19,14 +20,20 @@ namespace csc3d
 
         /** A hash table of kSets sets of kWays entries each, the least recently inserted of a
             set replaced first. A planner's iteration asks each of its neighbour pairs several
-            times (nearest neighbours, cost, motion check, interpolation), for tens of
-            neighbours. An entry is keyed by the space's cache key (which changes whenever
-            the space's settings do) and the two states' values. */
+            times (nearest neighbours, cost, motion check, interpolation). OMPL's RRT* takes
+            k = 230 ln(n + 1) neighbours in this 5-dimensional space, the whole tree below
+            about 1,700 states and some 2,000 beyond: its nearest-neighbour search solves the k
+            pairs toward the new state and its cost loop asks them again right after, so the
+            table holds several times that many (about 5 MB, allocated on a thread's first
+            use). An entry is keyed by the space's cache key (which changes whenever the
+            space's settings do) and the two states' values. */
         class PairCache
         {
         public:
-            static constexpr std::size_t kSets = 128;
+            static constexpr std::size_t kSets = 2048;
             static constexpr std::size_t kWays = 4;
+
+            PairCache();
 
             /** The connection cached for (key, a, b), or null. */
             const CSCConnection *find(std::uint64_t key, const StateValues &a, const StateValues &b) const;
@@ -48,8 +55,8 @@ namespace csc3d
 
             static std::size_t setOf(std::uint64_t key, const StateValues &a, const StateValues &b);
 
-            std::array<std::array<Entry, kWays>, kSets> sets_;
-            std::array<std::uint8_t, kSets> next_{};
+            std::vector<std::array<Entry, kWays>> sets_;
+            std::vector<std::uint8_t> next_;
         };
     }  // namespace ompl
 }  // namespace csc3d
