@@ -52,6 +52,10 @@ namespace csc3d
         orthonormal). */
     Eigen::Vector3d arcTangent(const CircularArc &arc, double angle);
 
+    /** \brief Point and unit tangent of \e arc after turning through \e angle radians: arcPoint()
+        and arcTangent() (normalised) from one sine and cosine, what sampling a path needs. */
+    PathPoint arcPathPoint(const CircularArc &arc, double angle);
+
     /** \brief The tight axis-aligned bounding box [lo, hi] of \e arc: its end points and the
         interior extremes of each coordinate (within kBoxAngleSlack of the ends counts as
         interior). An arc of radius 0 is its centre. */

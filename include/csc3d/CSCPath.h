@@ -126,6 +126,8 @@ namespace csc3d
         Eigen::Vector3d normal() const { return radial.cross(startTangent); }
         /** \brief Position and tangent after arc length \e s from the start (not clamped). */
         PathPoint at(double s) const;
+        /** \brief The position of at(s), without its tangent. */
+        Eigen::Vector3d positionAt(double s) const;
     };
 
     /** \brief One CSC path between two configurations: arc, straight segment, arc. A small
@@ -180,6 +182,9 @@ namespace csc3d
         /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1 gives
             the start). */
         std::vector<PathPoint> samples(std::size_t n) const;
+        /** \brief sample(s[i]) for every i, the same points, with the pieces' boundaries and the
+            straight segment's start computed once for all (what a check of many points needs). */
+        std::vector<PathPoint> samplesAt(const std::vector<double> &s) const;
     };
 }  // namespace csc3d
 

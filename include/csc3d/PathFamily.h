@@ -69,6 +69,8 @@ namespace csc3d
         double length() const;
         /** \brief Position and unit tangent at arc length \e s (clamped to [0, length()]). */
         PathPoint sample(double s) const;
+        /** \brief sample(s[i]) for every i (CSCPath::samplesAt() for a CSC path). */
+        std::vector<PathPoint> samplesAt(const std::vector<double> &s) const;
         /** \brief The start configuration of the path held. */
         const Configuration &start() const;
         /** \brief The goal configuration of the path held. */

@@ -62,14 +62,33 @@ namespace csc3d
         }
     }  // namespace
 
+    namespace
+    {
+        /** The point and the tangent of an arc at an angle of cosine \e c and sine \e s. */
+        Eigen::Vector3d pointFromCosSin(const CircularArc &arc, double c, double s)
+        {
+            return arc.centre + arc.radius * (c * arc.radial + s * arc.startTangent);
+        }
+        Eigen::Vector3d tangentFromCosSin(const CircularArc &arc, double c, double s)
+        {
+            return c * arc.startTangent - s * arc.radial;
+        }
+    }  // namespace
+
     Eigen::Vector3d arcPoint(const CircularArc &arc, double angle)
     {
-        return arc.centre + arc.radius * (std::cos(angle) * arc.radial + std::sin(angle) * arc.startTangent);
+        return pointFromCosSin(arc, std::cos(angle), std::sin(angle));
     }
 
     Eigen::Vector3d arcTangent(const CircularArc &arc, double angle)
     {
-        return std::cos(angle) * arc.startTangent - std::sin(angle) * arc.radial;
+        return tangentFromCosSin(arc, std::cos(angle), std::sin(angle));
+    }
+
+    PathPoint arcPathPoint(const CircularArc &arc, double angle)
+    {
+        const double c = std::cos(angle), s = std::sin(angle);
+        return {pointFromCosSin(arc, c, s), tangentFromCosSin(arc, c, s).normalized()};
     }
 
     void arcBoundingBox(const CircularArc &arc, Eigen::Vector3d &lo, Eigen::Vector3d &hi)

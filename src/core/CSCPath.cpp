@@ -55,8 +55,14 @@ namespace csc3d
     {
         if (!(radius > 0.0))
             return {centre, startTangent};
-        const double phi = s / radius;
-        return {arcPoint(*this, phi), arcTangent(*this, phi).normalized()};
+        return arcPathPoint(*this, s / radius);
+    }
+
+    Eigen::Vector3d CircularArc::positionAt(double s) const
+    {
+        if (!(radius > 0.0))
+            return centre;
+        return arcPoint(*this, s / radius);
     }
 
     double CSCPath::length() const
@@ -83,21 +89,39 @@ namespace csc3d
         return 2;
     }
 
-    PathPoint CSCPath::sample(double s) const
+    namespace
     {
-        const auto b = pieceBoundaries();
-        if (!(s > 0.0))  // also catches NaN
-            return {start.position, start.direction};
-        if (s >= b[3])
-            return arc2.at(arc2.length());
-        if (s < b[1])
-            return arc1.at(s);
-        if (s < b[2])
+        /** CSCPath::sample(s) given the path's pieceBoundaries() \e b and, when known, the start
+            of its straight segment (else computed here, for a point on the straight only). */
+        PathPoint sampleOf(const CSCPath &path, const std::array<double, 4> &b, const Eigen::Vector3d *straightStart,
+                           double s)
         {
-            const Eigen::Vector3d p1 = arc1.at(b[1]).position;
-            return {p1 + (s - b[1]) * direction, direction};
+            if (!(s > 0.0))  // also catches NaN
+                return {path.start.position, path.start.direction};
+            if (s >= b[3])
+                return path.arc2.at(path.arc2.length());
+            if (s < b[1])
+                return path.arc1.at(s);
+            if (s < b[2])
+            {
+                const Eigen::Vector3d p1 = straightStart != nullptr ? *straightStart : path.arc1.positionAt(b[1]);
+                return {p1 + (s - b[1]) * path.direction, path.direction};
+            }
+            return path.arc2.at(s - b[2]);
         }
-        return arc2.at(s - b[2]);
+    }  // namespace
+
+    PathPoint CSCPath::sample(double s) const { return sampleOf(*this, pieceBoundaries(), nullptr, s); }
+
+    std::vector<PathPoint> CSCPath::samplesAt(const std::vector<double> &s) const
+    {
+        const std::array<double, 4> b = pieceBoundaries();
+        const Eigen::Vector3d straightStart = arc1.positionAt(b[1]);
+        std::vector<PathPoint> out;
+        out.reserve(s.size());
+        for (double si : s)
+            out.push_back(sampleOf(*this, b, &straightStart, si));
+        return out;
     }
 
     std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,

@@ -59,13 +59,10 @@ namespace csc3d
             return violation(r, FlyabilityViolation::BadInput, 0.0, 0, 0.0, 0.0);
         const double rh = vehicle.rh();
         const bool bounded = options.maxPitch < halfPi;
-        auto checkPoint = [&](std::size_t i, FlyabilityReport &out) {
-            if (!finitePoint(points[i]) || !std::isfinite(s[i]))
-            {
-                out = violation(out, FlyabilityViolation::NonFinite, s[i], i, 0.0, 0.0);
-                return false;
-            }
-            const double g = std::abs(pitchOf(points[i].tangent));
+        // Each sample's pitch and unit tangent are computed once, for the sample's own check and
+        // for both intervals it ends.
+        auto pitchWithinBound = [&](std::size_t i, double pitch, FlyabilityReport &out) {
+            const double g = std::abs(pitch);
             out.maxAbsPitch = std::max(out.maxAbsPitch, g);
             if (bounded && g > options.maxPitch + options.pitchTolerance)
             {
@@ -74,8 +71,12 @@ namespace csc3d
             }
             return true;
         };
-        if (!checkPoint(0, r))
+        if (!finitePoint(points[0]) || !std::isfinite(s[0]))
+            return violation(r, FlyabilityViolation::NonFinite, s[0], 0, 0.0, 0.0);
+        double pitchA = pitchOf(points[0].tangent);
+        if (!pitchWithinBound(0, pitchA, r))
             return r;
+        Eigen::Vector3d ta = points[0].tangent.normalized();
         for (std::size_t i = 0; i + 1 < points.size(); ++i)
         {
             const double ds = s[i + 1] - s[i];
@@ -89,12 +90,16 @@ namespace csc3d
             const double gapAllowed = ds * (1.0 + 1e-9) + 1e-9;
             if (gap > gapAllowed)
                 return violation(r, FlyabilityViolation::PositionGap, mid, i, gap, gapAllowed);
-            const Eigen::Vector3d ta = a.tangent.normalized(), tb = b.tangent.normalized();
-            const double dPitch = std::abs(pitchOf(tb) - pitchOf(ta));
+            // along a straight segment the tangent is the same vector at every sample: the same
+            // unit tangent and pitch, and no turn (atan2(0, 1) = 0)
+            const bool sameTangent = b.tangent == a.tangent;
+            const Eigen::Vector3d tb = sameTangent ? ta : Eigen::Vector3d(b.tangent.normalized());
+            const double pitchB = sameTangent ? pitchA : pitchOf(b.tangent);
+            const double dPitch = std::abs(pitchB - pitchA);
             const double dPitchAllowed = ds / rh * (1.0 + options.radiusTolerance) + options.pitchTolerance;
             if (dPitch > dPitchAllowed)
                 return violation(r, FlyabilityViolation::PitchJump, mid, i, dPitch, dPitchAllowed);
-            const double dTheta = std::atan2(ta.cross(tb).norm(), ta.dot(tb));
+            const double dTheta = sameTangent ? 0.0 : std::atan2(ta.cross(tb).norm(), ta.dot(tb));
             if (dTheta > options.straightAngle)
             {
                 const double radius = ds / dTheta;
@@ -104,8 +109,10 @@ namespace csc3d
                 if (radius < allowed * (1.0 - options.radiusTolerance))
                     return violation(r, FlyabilityViolation::Curvature, mid, i, radius, allowed);
             }
-            if (!checkPoint(i + 1, r))
+            if (!pitchWithinBound(i + 1, pitchB, r))
                 return r;
+            ta = tb;
+            pitchA = pitchB;
         }
         return r;
     }
@@ -121,38 +128,54 @@ namespace csc3d
         return checkFlyability(vehicle, s, points, options);
     }
 
-    FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
-                                     double length, const FlyabilityOptions &options)
-    {
-        FlyabilityReport r;
-        const std::vector<double> s =
-            sampler ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
-        if (s.empty())
-        {
-            r.violation = FlyabilityViolation::BadInput;
-            return r;
-        }
-        std::vector<PathPoint> pts;
-        pts.reserve(s.size());
-        for (double si : s)
-            pts.push_back(sampler(si));
-        return checkFlyability(vehicle, s, pts, options);
-    }
-
     namespace
     {
-        /** checkFlyability() of a path's sample() over its length; BadInput unless it is ok. */
-        template <typename Path>
-        FlyabilityReport checkSampled(const Vehicle &vehicle, const Path &path, const FlyabilityOptions &options)
+        /** checkFlyability() of the points \e sampleAll gives at arcLengthsAtSpacing() of
+            \e length; BadInput when there are none (or \e valid is false). */
+        template <typename SampleAll>
+        FlyabilityReport checkAtSpacing(const Vehicle &vehicle, bool valid, double length,
+                                        const FlyabilityOptions &options, const SampleAll &sampleAll)
         {
-            if (!path.ok())
+            const std::vector<double> s =
+                valid ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
+            if (s.empty())
             {
                 FlyabilityReport r;
                 r.violation = FlyabilityViolation::BadInput;
                 return r;
             }
-            return checkFlyability(
-                vehicle, [&path](double s) { return path.sample(s); }, path.length(), options);
+            return checkFlyability(vehicle, s, sampleAll(s), options);
+        }
+
+        /** The points of \e path at the arc lengths \e s. */
+        std::vector<PathPoint> pointsAt(const CSCPath &path, const std::vector<double> &s) { return path.samplesAt(s); }
+        std::vector<PathPoint> pointsAt(const FlyablePath &path, const std::vector<double> &s) { return path.samplesAt(s); }
+        std::vector<PathPoint> pointsAt(const DubinsAirplanePath &path, const std::vector<double> &s)
+        {
+            return FlyablePath(path).samplesAt(s);
+        }
+    }  // namespace
+
+    FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
+                                     double length, const FlyabilityOptions &options)
+    {
+        return checkAtSpacing(vehicle, static_cast<bool>(sampler), length, options, [&](const std::vector<double> &s) {
+            std::vector<PathPoint> pts;
+            pts.reserve(s.size());
+            for (double si : s)
+                pts.push_back(sampler(si));
+            return pts;
+        });
+    }
+
+    namespace
+    {
+        /** checkFlyability() of a path's points over its length; BadInput unless it is ok. */
+        template <typename Path>
+        FlyabilityReport checkSampled(const Vehicle &vehicle, const Path &path, const FlyabilityOptions &options)
+        {
+            return checkAtSpacing(vehicle, path.ok(), path.ok() ? path.length() : 0.0, options,
+                                  [&path](const std::vector<double> &s) { return pointsAt(path, s); });
         }
     }  // namespace
 

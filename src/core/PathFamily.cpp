@@ -51,6 +51,17 @@ namespace csc3d
         return family == PathFamily::DubinsAirplane ? dubinsAirplane.sample(s) : csc.sample(s);
     }
 
+    std::vector<PathPoint> FlyablePath::samplesAt(const std::vector<double> &s) const
+    {
+        if (family != PathFamily::DubinsAirplane)
+            return csc.samplesAt(s);
+        std::vector<PathPoint> out;
+        out.reserve(s.size());
+        for (double si : s)
+            out.push_back(dubinsAirplane.sample(si));
+        return out;
+    }
+
     const Configuration &FlyablePath::start() const
     {
         return family == PathFamily::DubinsAirplane ? dubinsAirplane.start : csc.start;
