@@ -42,7 +42,10 @@ namespace csc3d
 
         bool finitePoint(const PathPoint &p)
         {
-            return p.position.allFinite() && p.tangent.allFinite() && std::abs(p.tangent.norm() - 1.0) <= 1e-6;
+            // |tangent| within 1e-6 of 1, compared squared
+            constexpr double lo = (1.0 - 1e-6) * (1.0 - 1e-6), hi = (1.0 + 1e-6) * (1.0 + 1e-6);
+            const double n2 = p.tangent.squaredNorm();
+            return p.position.allFinite() && p.tangent.allFinite() && n2 >= lo && n2 <= hi;
         }
 
         double pitchOf(const Eigen::Vector3d &t)
@@ -86,10 +89,10 @@ namespace csc3d
                 return violation(r, FlyabilityViolation::NonFinite, s[i + 1], i + 1, 0.0, 0.0);
             const double mid = s[i] + 0.5 * ds;
             const PathPoint &a = points[i], &b = points[i + 1];
-            const double gap = (b.position - a.position).norm();
+            const double gap2 = (b.position - a.position).squaredNorm();
             const double gapAllowed = ds * (1.0 + 1e-9) + 1e-9;
-            if (gap > gapAllowed)
-                return violation(r, FlyabilityViolation::PositionGap, mid, i, gap, gapAllowed);
+            if (gap2 > gapAllowed * gapAllowed)
+                return violation(r, FlyabilityViolation::PositionGap, mid, i, std::sqrt(gap2), gapAllowed);
             // along a straight segment the tangent is the same vector at every sample: the same
             // unit tangent and pitch, and no turn (atan2(0, 1) = 0)
             const bool sameTangent = b.tangent == a.tangent;
