@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <type_traits>
 #include <vector>
 
 namespace csc3d_bench
@@ -113,6 +114,11 @@ namespace csc3d_bench
         return out;
     }
 
+    /** Makes every pair new to \e space's per-thread cache again: setting its own solver
+        options invalidates the cache (CSCStateSpace, "Caching"). What a cold row does each time
+        it starts its pairs over, since the cache holds thousands of pairs. */
+    inline void forgetSolvedPairs(csc3d::ompl::CSCStateSpace &space) { space.setSolverOptions(space.solver().options()); }
+
     /** Pairs of states of an OMPL space, held and freed with it: states 2 i and 2 i + 1 are the
         pair i (from, to). What every distance benchmark walks through, for csc3d's space and
         for OMPL's own (a Space with allocState() and freeState()). Movable, not copyable. */
@@ -151,6 +157,17 @@ namespace csc3d_bench
         const ompl::base::State *from(std::size_t i) const { return states_[2 * i]; }
         /** The second state of pair \e i. */
         const ompl::base::State *to(std::size_t i) const { return states_[2 * i + 1]; }
+        /** The pair after pair \e i, in turn. When the turn starts over, csc3d's space forgets
+            the pairs it has solved (forgetSolvedPairs()): a cold row's every pair is new to the
+            space's cache, whatever the cache holds. */
+        std::size_t next(std::size_t i) const
+        {
+            if (i + 1 < size())
+                return i + 1;
+            if constexpr (std::is_same<Space, csc3d::ompl::CSCStateSpace>::value)
+                forgetSolvedPairs(*space_);
+            return 0;
+        }
 
     private:
         std::shared_ptr<Space> space_;

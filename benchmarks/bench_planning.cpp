@@ -126,7 +126,7 @@ namespace
             const double d = p.space().distance(p.from(i), p.to(i));
             connected += d < p.space().noPathDistance();
             benchmark::DoNotOptimize(d);
-            i = (i + 1) % kPairs;
+            i = p.next(i);
         }
         state.counters["connected"] = benchmark::Counter(static_cast<double>(connected) / state.iterations());
     }
@@ -290,6 +290,8 @@ namespace
             else
                 nn.nearestK(&motions[q], static_cast<std::size_t>(k), out);
             q = q + 1 < motions.size() ? q + 1 : n;
+            if (q == n)  // the queries start over: their pairs new to the space's cache again
+                forgetSolvedPairs(*space);
             ++queries;
         }
         // the exact structure computes most distances through the space's bounded distance,

@@ -52,6 +52,8 @@ namespace
         const CSCStateSpace &space() const { return pairs_.space(); }
         const ompl::base::State *from(std::size_t i) const { return pairs_.from(i); }
         const ompl::base::State *to(std::size_t i) const { return pairs_.to(i); }
+        /** StatePairs::next(): the pair after \e i, every pair new to the cache on each pass. */
+        std::size_t next(std::size_t i) const { return pairs_.next(i); }
         ompl::base::State *out() const { return out_; }
         double outX() const { return out_->as<CSCStateSpace::StateType>()->getX(); }
 
@@ -80,7 +82,7 @@ namespace
             const double d = p.space().distance(p.from(i), p.to(i));
             connected += d < noPath;
             benchmark::DoNotOptimize(d);
-            i = (i + 1) % kPairs;
+            i = p.next(i);
         }
         state.counters["connected"] = benchmark::Counter(static_cast<double>(connected) / state.iterations());
     }
@@ -102,7 +104,7 @@ namespace
         {
             p.space().interpolate(p.from(i), p.to(i), t, p.out());
             benchmark::DoNotOptimize(p.outX());
-            i = (i + 1) % kPairs;
+            i = p.next(i);
             t = t > 0.85 ? 0.1 : t + 0.07;
         }
     }
@@ -142,7 +144,7 @@ namespace
             benchmark::DoNotOptimize(p.space().distance(p.from(i), p.to(i)));
             p.space().interpolate(p.from(i), p.to(i), 0.37, p.out());
             benchmark::DoNotOptimize(p.outX());
-            i = (i + 1) % kPairs;
+            i = p.next(i);
         }
     }
 }  // namespace
