@@ -20,8 +20,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace csc3d_bench

@@ -96,6 +96,11 @@ namespace csc3d
     std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
                                                std::size_t n);
 
+    /** \brief sample(s[i]) for every i: the points at the arc lengths \e s of a path whose
+        point at arc length s is sample(s). */
+    std::vector<PathPoint> samplesAtArcLengths(const std::function<PathPoint(double)> &sample,
+                                               const std::vector<double> &s);
+
     /** \brief The arc lengths at which a path of length \e length is sampled every \e spacing
         metres: 0, spacing, 2 spacing, ... while below length - 1e-9 max(1, length), then
         length itself (so the last interval may be shorter, never shorter than that tolerance);

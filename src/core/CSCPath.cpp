@@ -141,6 +141,16 @@ namespace csc3d
         return out;
     }
 
+    std::vector<PathPoint> samplesAtArcLengths(const std::function<PathPoint(double)> &sample,
+                                               const std::vector<double> &s)
+    {
+        std::vector<PathPoint> out;
+        out.reserve(s.size());
+        for (double si : s)
+            out.push_back(sample(si));
+        return out;
+    }
+
     std::vector<double> arcLengthsAtSpacing(double length, double spacing, std::size_t maxPoints)
     {
         std::vector<double> s;

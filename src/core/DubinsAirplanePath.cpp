@@ -225,12 +225,8 @@ namespace csc3d
 
     std::vector<PathPoint> DubinsAirplanePath::samplesAtSpacing(double spacing) const
     {
-        std::vector<PathPoint> out;
-        const std::vector<double> s = arcLengthsAtSpacing(pieceBoundaries().back(), spacing, kMaxSamples);
-        out.reserve(s.size());
-        for (double si : s)
-            out.push_back(sample(si));
-        return out;
+        return samplesAtArcLengths([this](double s) { return sample(s); },
+                                   arcLengthsAtSpacing(pieceBoundaries().back(), spacing, kMaxSamples));
     }
 
     double firstBoxExit(const DubinsAirplanePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)

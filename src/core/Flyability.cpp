@@ -155,20 +155,15 @@ namespace csc3d
         std::vector<PathPoint> pointsAt(const FlyablePath &path, const std::vector<double> &s) { return path.samplesAt(s); }
         std::vector<PathPoint> pointsAt(const DubinsAirplanePath &path, const std::vector<double> &s)
         {
-            return FlyablePath(path).samplesAt(s);
+            return samplesAtArcLengths([&path](double si) { return path.sample(si); }, s);
         }
     }  // namespace
 
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
                                      double length, const FlyabilityOptions &options)
     {
-        return checkAtSpacing(vehicle, static_cast<bool>(sampler), length, options, [&](const std::vector<double> &s) {
-            std::vector<PathPoint> pts;
-            pts.reserve(s.size());
-            for (double si : s)
-                pts.push_back(sampler(si));
-            return pts;
-        });
+        return checkAtSpacing(vehicle, static_cast<bool>(sampler), length, options,
+                              [&sampler](const std::vector<double> &s) { return samplesAtArcLengths(sampler, s); });
     }
 
     namespace

@@ -55,11 +55,7 @@ namespace csc3d
     {
         if (family != PathFamily::DubinsAirplane)
             return csc.samplesAt(s);
-        std::vector<PathPoint> out;
-        out.reserve(s.size());
-        for (double si : s)
-            out.push_back(dubinsAirplane.sample(si));
-        return out;
+        return samplesAtArcLengths([this](double si) { return dubinsAirplane.sample(si); }, s);
     }
 
     const Configuration &FlyablePath::start() const

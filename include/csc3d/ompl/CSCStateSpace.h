@@ -114,7 +114,8 @@ namespace csc3d
             <b>Caching</b>: recently solved pairs (8192, in a hash table) are kept per thread (thread_local, keyed by
             the two states' values and by this space's settings), so that distance() followed by
             interpolate() on the same pair, a motion validator sampling a motion, or RRT*'s cost
-            loop after its nearest-neighbour search over thousands of states, solve the pair once. Changing the radius model, the solver options or the pitch settings
+            loop after its nearest-neighbour search over thousands of states, solve the pair
+            once. Changing the radius model, the solver options or the pitch settings
             invalidates the cache. Settings must not be changed while a planner is running.
 
             <b>Bounds</b>: setBounds() sets the position bounds (finite, required before setup()).
