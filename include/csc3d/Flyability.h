@@ -117,12 +117,17 @@ namespace csc3d
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
                                      double length, const FlyabilityOptions &options = FlyabilityOptions());
 
-    /** \brief checkFlyability() of a CSC path (its sample()); BadInput unless path.ok(). */
+    /** \brief checkFlyability() of a CSC path's points: on each arc at its start, every
+        options.spacing from it and at its end; on the straight segment at its two ends, as one
+        interval (every point of it has one tangent and lies on that chord, so points between
+        could add no interval that fails). Every junction of pieces is a sample, so no interval
+        straddles one. BadInput unless path.ok(). */
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const CSCPath &path,
                                      const FlyabilityOptions &options = FlyabilityOptions());
 
-    /** \brief checkFlyability() of a Dubins-airplane path (its sample()); BadInput unless
-        path.ok(). */
+    /** \brief checkFlyability() of a Dubins-airplane path's points, as for a CSC path:
+        transitions and helices at options.spacing, each straight piece at its ends. BadInput
+        unless path.ok(). */
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const DubinsAirplanePath &path,
                                      const FlyabilityOptions &options = FlyabilityOptions());
     /** \brief checkFlyability() of the path of either family that \e path holds. */

@@ -1,6 +1,7 @@
 #include "csc3d/Flyability.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace csc3d
@@ -168,12 +169,81 @@ namespace csc3d
 
     namespace
     {
-        /** checkFlyability() of a path's points over its length; BadInput unless it is ok. */
+        /** The arc lengths at which a path of pieces meeting at \e b (0 first, increasing, the
+            length last) is checked: each curved piece at its start, every \e spacing from it
+            and at its end; a piece for which straight(k) holds at its two ends only. Along a
+            straight piece every point has the one tangent and lies on the chord, so points
+            between its ends would add intervals that cannot fail. A piece shorter than
+            1e-9 max(1, L) is merged into its neighbour (as arcLengthsAtSpacing() treats the
+            last interval). Empty on a bad spacing or more than \e maxPoints points. */
+        template <typename IsStraight>
+        std::vector<double> pieceArcLengths(const std::vector<double> &b, const IsStraight &straight, double spacing,
+                                            std::size_t maxPoints)
+        {
+            std::vector<double> s;
+            if (!(spacing > 0.0) || !std::isfinite(spacing) || b.empty() || !std::isfinite(b.back()))
+                return s;
+            const double length = b.back(), tol = 1e-9 * std::max(1.0, length);
+            double points = 1.0;
+            for (std::size_t k = 0; k + 1 < b.size(); ++k)
+                points += straight(k) ? 1.0 : std::ceil(std::max(0.0, b[k + 1] - b[k]) / spacing) + 1.0;
+            if (!(points <= static_cast<double>(maxPoints)))
+                return s;
+            s.reserve(static_cast<std::size_t>(points));
+            s.push_back(0.0);
+            for (std::size_t k = 0; k + 1 < b.size(); ++k)
+            {
+                const double from = b[k], to = b[k + 1];
+                if (!(to - s.back() > tol))
+                    continue;
+                if (!straight(k))
+                    for (std::size_t j = 1; from + static_cast<double>(j) * spacing < to - tol; ++j)
+                        s.push_back(from + static_cast<double>(j) * spacing);
+                s.push_back(to);
+            }
+            if (s.size() > 1)
+                s.back() = length;
+            else if (length > 0.0)
+                s.push_back(length);
+            return s;
+        }
+
+        /** The arc lengths at which \e path is checked: its arcs at \e spacing, its straight
+            segment at its ends. */
+        std::vector<double> checkedArcLengths(const CSCPath &path, double spacing)
+        {
+            const std::array<double, 4> b = path.pieceBoundaries();
+            return pieceArcLengths(std::vector<double>(b.begin(), b.end()), [](std::size_t k) { return k == 1; },
+                                   spacing, DubinsAirplanePath::kMaxSamples);
+        }
+        /** The same for a Dubins-airplane path: transitions and helices at \e spacing, straight
+            pieces at their ends. */
+        std::vector<double> checkedArcLengths(const DubinsAirplanePath &path, double spacing)
+        {
+            return pieceArcLengths(
+                path.pieceBoundaries(),
+                [&path](std::size_t k) { return path.pieces[k].kind == DubinsPieceKind::Straight; }, spacing,
+                DubinsAirplanePath::kMaxSamples);
+        }
+        std::vector<double> checkedArcLengths(const FlyablePath &path, double spacing)
+        {
+            return path.family == PathFamily::DubinsAirplane ? checkedArcLengths(path.dubinsAirplane, spacing)
+                                                             : checkedArcLengths(path.csc, spacing);
+        }
+
+        /** checkFlyability() of a path's points at checkedArcLengths(); BadInput unless it is
+            ok. */
         template <typename Path>
         FlyabilityReport checkSampled(const Vehicle &vehicle, const Path &path, const FlyabilityOptions &options)
         {
-            return checkAtSpacing(vehicle, path.ok(), path.ok() ? path.length() : 0.0, options,
-                                  [&path](const std::vector<double> &s) { return pointsAt(path, s); });
+            const std::vector<double> s = path.ok() ? checkedArcLengths(path, options.spacing) : std::vector<double>();
+            if (s.empty())
+            {
+                FlyabilityReport r;
+                r.violation = FlyabilityViolation::BadInput;
+                return r;
+            }
+            return checkFlyability(vehicle, s, pointsAt(path, s), options);
         }
     }  // namespace
 

@@ -89,8 +89,9 @@ TEST(Flyability, FixedRadiusRhFailsInSteepPlanes)
             {
                 ++failed;
                 EXPECT_EQ(r.violation, FlyabilityViolation::Curvature);
-                // rh, or more on an interval that is partly straight
-                EXPECT_GE(r.measured, v.rh() * (1 - 1e-6));
+                // rh itself: every junction of pieces is a sample, so no interval is partly
+                // straight and the radius of an interval on the arc is exact
+                EXPECT_NEAR(r.measured, v.rh(), 1e-6 * v.rh());
                 EXPECT_LT(r.measured, r.allowed);
                 EXPECT_GT(r.allowed, v.rh());
                 EXPECT_LE(r.allowed, v.rv() + 1e-9);
@@ -102,6 +103,48 @@ TEST(Flyability, FixedRadiusRhFailsInSteepPlanes)
         }
     }
     EXPECT_GT(failed, 10);
+}
+
+TEST(Flyability, PiecesAtTheirOwnSamplesAgreeWithTheUniformSampling)
+{
+    // A CSC path is checked along its arcs and at its straight's two ends; the same path as a
+    // sampling function is checked every 0.5 m from start to goal, straight and junctions
+    // included. The two must agree on every pair: same verdict, and the same closest approach
+    // to the load factor, for flyable paths and for paths at rh in every plane, which fail in
+    // steep planes. The closest approach agrees to 1e-2 only: the allowed radius follows the
+    // normal's elevation, which turns with the tangent along a tilted arc, and the two
+    // samplings place their intervals up to 0.5 m apart (0.5 % is seen).
+    const Vehicle v;
+    const CSCSolver variable(RadiusModel::planeDependent(v)), tight(RadiusModel::fixed(v.rh()));
+    std::mt19937_64 rng(csc3d_test::seedFor(77005));
+    int compared = 0, failing = 0;
+    for (int i = 0; i < 60; ++i)
+    {
+        const auto [a, b] = csc3d_test::randomPair(rng, 200.0, 1500.0, defaultMaxPitch);
+        for (const CSCSolver *solver : {&variable, &tight})
+        {
+            const CSCPath p = solver->solveShortest(a, b);
+            if (!p.ok())
+                continue;
+            ++compared;
+            const FlyabilityReport byPieces = checkFlyability(v, p, noBound());
+            const FlyabilityReport uniform =
+                checkFlyability(v, std::function<PathPoint(double)>([&p](double s) { return p.sample(s); }), p.length(),
+                                noBound());
+            ASSERT_EQ(uniform.violation == FlyabilityViolation::BadInput, false) << i;
+            EXPECT_EQ(byPieces.flyable(), uniform.flyable()) << i << ": " << flyabilityViolationName(byPieces.violation)
+                                                             << " vs " << flyabilityViolationName(uniform.violation);
+            if (!uniform.flyable())
+            {
+                ++failing;
+                EXPECT_EQ(byPieces.violation, uniform.violation) << i;
+            }
+            else
+                EXPECT_NEAR(byPieces.minRadiusRatio, uniform.minRadiusRatio, 1e-2 * uniform.minRadiusRatio) << i;
+        }
+    }
+    EXPECT_GT(compared, 100);
+    EXPECT_GT(failing, 5);
 }
 
 TEST(Flyability, VehicleLimitsAreTheBoundary)
