@@ -357,13 +357,38 @@ namespace csc3d
             return {csc, airplane};
         }
 
-        /** The first of \e candidates that clears (true), or false and \e why of the first. */
+        /** problem(), or a hit of obstacle \e hint when the path hits it (checked alone, without
+            the broad phase): a path that hits it does not clear, whatever it hits first. For the
+            wider turn's scan and bisection, whose neighbouring paths mostly hit the same
+            building; the hit reported is then that one, not necessarily the first. */
+        static PathProblem problemHinted(const MissionPlanner &mp, const FlyablePath &path, int hint)
+        {
+            if (hint >= 0 && path.ok() && withinPitch(path, mp.pitchBound()))
+            {
+                const PathCheckResult r = mp.world_->checkPathAgainst(path, hint);
+                if (!r.valid)
+                {
+                    PathProblem p;
+                    p.kind = PathProblem::Kind::Hits;
+                    p.hit = r.hit;
+                    p.obstacle = r.obstacle;
+                    p.at = r.firstInvalidLength;
+                    return p;
+                }
+            }
+            return problem(mp, path);
+        }
+
+        /** The first of \e candidates that clears (true), or false and \e why of the first.
+            With \e hint (an obstacle index, -1 for none) each candidate is first checked
+            against that obstacle alone (problemHinted()): the answer is the same, and \e why
+            may name that obstacle rather than the first hit. */
         static bool firstClear(const MissionPlanner &mp, const std::vector<FlyablePath> &candidates, FlyablePath &path,
-                               PathProblem &why)
+                               PathProblem &why, int hint = -1)
         {
             for (std::size_t i = 0; i < candidates.size(); ++i)
             {
-                const PathProblem p = problem(mp, candidates[i]);
+                const PathProblem p = problemHinted(mp, candidates[i], hint);
                 if (!p)
                 {
                     path = candidates[i];
@@ -382,12 +407,22 @@ namespace csc3d
             double lo = 1.0, hi = 1.0;
             PathProblem lastProblem;
             FlyablePath best;
+            // the obstacle the last path hit: the next is checked against it first. Not at the
+            // scan's last step, whose problem is reported and must be the first hit.
+            int hint = -1;
+            auto hintFrom = [&hint](const PathProblem &p) {
+                if (p.kind == PathProblem::Kind::Hits && p.hit == HitKind::Obstacle)
+                    hint = p.obstacle;
+            };
+            if (!r.attempts.empty())
+                hintFrom(r.attempts.front().problem);  // the shortest path at k = 1
             for (int i = 1;; ++i)
             {
                 hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
                 const std::vector<FlyablePath> candidates = candidatesAt(mp, r, hi);
-                if (firstClear(mp, candidates, best, lastProblem))
+                if (firstClear(mp, candidates, best, lastProblem, hi >= o.maxScale ? -1 : hint))
                     break;
+                hintFrom(lastProblem);
                 if (hi >= o.maxScale)
                 {
                     Attempt a = pathAttempt(FallbackStage::WiderTurn, candidates.front(), lastProblem);
@@ -401,10 +436,13 @@ namespace csc3d
             {
                 const double mid = 0.5 * (lo + hi);
                 PathProblem why;
-                if (firstClear(mp, candidatesAt(mp, r, mid), best, why))
+                if (firstClear(mp, candidatesAt(mp, r, mid), best, why, hint))
                     hi = mid;
                 else
+                {
                     lo = mid;
+                    hintFrom(why);
+                }
             }
             finish(r, SegmentMethod::WiderTurn, {best});
             r.scale = hi;

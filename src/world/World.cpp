@@ -393,13 +393,20 @@ namespace csc3d
     // ---------------------------------------------------------------------------------------
     // Path checks
 
-    void World::checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r) const
+    void World::checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r, int only) const
     {
         FirstHit first;
-        first.keep(firstArcBelow(arc, 2, floor() - kTolerance), {floorKind()});
-        if (hasBounds_)
-            first.keep(firstArcExit(arc, (lo_.array() - kTolerance).matrix(), (hi_.array() + kTolerance).matrix()), {HitKind::Bounds});
-        if (!obstacles_.empty())
+        if (only >= 0)
+            first.keep(firstArcHit(arc, obstacles_[static_cast<std::size_t>(only)], kTolerance, first.best),
+                       {HitKind::Obstacle, only});
+        else
+        {
+            first.keep(firstArcBelow(arc, 2, floor() - kTolerance), {floorKind()});
+            if (hasBounds_)
+                first.keep(firstArcExit(arc, (lo_.array() - kTolerance).matrix(), (hi_.array() + kTolerance).matrix()),
+                           {HitKind::Bounds});
+        }
+        if (only < 0 && !obstacles_.empty())
         {
             Eigen::Vector3d lo, hi;
             arcBoundingBox(arc, lo, hi);
@@ -415,17 +422,23 @@ namespace csc3d
     }
 
     void World::checkSegmentPiece(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double len, int piece,
-                                  double offset, PathCheckResult &r) const
+                                  double offset, PathCheckResult &r, int only) const
     {
         FirstHit first;
-        const Eigen::Vector3d up = Eigen::Vector3d::Constant(kInf);
-        first.keep(firstSegmentExit(a, d, len, Eigen::Vector3d(-kInf, -kInf, floor() - kTolerance), up),
-                   {floorKind()});
-        if (hasBounds_)
-            first.keep(firstSegmentExit(a, d, len, (lo_.array() - kTolerance).matrix(),
-                                        (hi_.array() + kTolerance).matrix()),
-                       {HitKind::Bounds});
-        if (!obstacles_.empty())
+        if (only >= 0)
+            first.keep(firstSegmentHit(a, d, len, obstacles_[static_cast<std::size_t>(only)], kTolerance, first.best),
+                       {HitKind::Obstacle, only});
+        else
+        {
+            const Eigen::Vector3d up = Eigen::Vector3d::Constant(kInf);
+            first.keep(firstSegmentExit(a, d, len, Eigen::Vector3d(-kInf, -kInf, floor() - kTolerance), up),
+                       {floorKind()});
+            if (hasBounds_)
+                first.keep(firstSegmentExit(a, d, len, (lo_.array() - kTolerance).matrix(),
+                                            (hi_.array() + kTolerance).matrix()),
+                           {HitKind::Bounds});
+        }
+        if (only < 0 && !obstacles_.empty())
         {
             const Eigen::Vector3d b = a + len * d;
             const double g = kTolerance + kBroadPhaseSlack;
@@ -439,8 +452,15 @@ namespace csc3d
             keepFirst(r, offset + first.best, piece, first.what);
     }
 
-    void World::checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r) const
+    void World::checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r, int only) const
     {
+        if (only >= 0)
+        {
+            const double s = firstHelixHit(helix, obstacles_[static_cast<std::size_t>(only)], kTolerance, kInf);
+            if (s < kInf)
+                keepFirst(r, offset + s, piece, {HitKind::Obstacle, only});
+            return;
+        }
         // Horizontally the helix is its horizontal arc (within one turn it reaches every
         // position it ever will); its height is linear in the length along it.
         const double L = helix.length();
@@ -491,7 +511,9 @@ namespace csc3d
         return r;
     }
 
-    PathCheckResult World::checkPath(const DubinsAirplanePath &path) const
+    PathCheckResult World::checkPath(const DubinsAirplanePath &path) const { return checkPathIn(path, -1); }
+
+    PathCheckResult World::checkPathIn(const DubinsAirplanePath &path, int only) const
     {
         PathCheckResult r;
         if (!path.ok())
@@ -514,13 +536,13 @@ namespace csc3d
             switch (p.kind)
             {
                 case DubinsPieceKind::Transition:
-                    checkArcPiece(p.transitionArc(), piece, offset, r);
+                    checkArcPiece(p.transitionArc(), piece, offset, r, only);
                     break;
                 case DubinsPieceKind::Helix:
-                    checkHelixPiece(p.helix(), piece, offset, r);
+                    checkHelixPiece(p.helix(), piece, offset, r, only);
                     break;
                 case DubinsPieceKind::Straight:
-                    checkSegmentPiece(p.start, p.at(0.0).tangent, p.length, piece, offset, r);
+                    checkSegmentPiece(p.start, p.at(0.0).tangent, p.length, piece, offset, r, only);
                     break;
             }
             offset += p.length;
@@ -531,6 +553,14 @@ namespace csc3d
     PathCheckResult World::checkPath(const FlyablePath &path) const
     {
         return path.family == PathFamily::DubinsAirplane ? checkPath(path.dubinsAirplane) : checkPath(path.csc);
+    }
+
+    PathCheckResult World::checkPathAgainst(const FlyablePath &path, int obstacle) const
+    {
+        if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
+            return PathCheckResult();
+        return path.family == PathFamily::DubinsAirplane ? checkPathIn(path.dubinsAirplane, obstacle)
+                                                         : checkPathIn(path.csc, obstacle);
     }
 
     PathCheckResult World::checkArc(const CircularArc &arc) const
@@ -561,7 +591,9 @@ namespace csc3d
         return r;
     }
 
-    PathCheckResult World::checkPath(const CSCPath &path) const
+    PathCheckResult World::checkPath(const CSCPath &path) const { return checkPathIn(path, -1); }
+
+    PathCheckResult World::checkPathIn(const CSCPath &path, int only) const
     {
         PathCheckResult r;
         if (!path.ok())
@@ -580,14 +612,14 @@ namespace csc3d
             return r;
         }
         const double l1 = a1.length();
-        checkArcPiece(a1, 0, 0.0, r);
+        checkArcPiece(a1, 0, 0.0, r, only);
         if (!r.valid)
             return r;
         const Eigen::Vector3d p1 = arcPoint(a1, a1.radius > 0.0 ? a1.angle : 0.0);
-        checkSegmentPiece(p1, path.direction, std::max(0.0, path.straight), 1, l1, r);
+        checkSegmentPiece(p1, path.direction, std::max(0.0, path.straight), 1, l1, r, only);
         if (!r.valid)
             return r;
-        checkArcPiece(a2, 2, l1 + std::max(0.0, path.straight), r);
+        checkArcPiece(a2, 2, l1 + std::max(0.0, path.straight), r, only);
         return r;
     }
 }  // namespace csc3d

@@ -1,10 +1,12 @@
 // The exact path check on paths from the core solver, sampled with the core's own
 // CSCPath::sample(): checks that the checker's view of the arcs and the straight segment is the
-// path the core means.
+// path the core means, and that the check against one obstacle alone agrees with the whole one.
 #include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
 #include "csc3d/CSCSolver.h"
+#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/PathFamily.h"
 #include "csc3d/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
 #include "csc3d/world/World.h"
@@ -78,4 +80,58 @@ TEST(SolverPaths, ExactCheckAgreesWithTheCoresSampling)
     EXPECT_GT(cases, 250);
     EXPECT_GT(tally.valid, 20);
     EXPECT_GT(tally.invalid, 20);
+}
+
+TEST(SolverPaths, OneObstacleAloneAgreesWithTheWholeCheck)
+{
+    // checkPathAgainst(path, i) tests obstacle i alone, without the broad phase. For every
+    // obstacle of a world around a path (CSC and Dubins-airplane paths): it hits exactly the
+    // obstacles along the path that the whole check would find first if the others were
+    // gone, so (a) the obstacle checkPath() reports is hit alone at the same arc length and
+    // (b) any obstacle hit alone is hit no earlier than checkPath()'s first invalid length.
+    const Vehicle vehicle;
+    const CSCSolver solver(RadiusModel::planeDependent(vehicle));
+    std::mt19937_64 rng(csc3d_test::seedFor(29));
+    std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+    int invalid = 0, valid = 0, aloneHits = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        const Eigen::Vector3d p0(500 * u(rng), 500 * u(rng), 200 + 100 * u(rng));
+        const Eigen::Vector3d pf = p0 + (400 + 600 * unit(rng)) * direction(csc3d::pi * u(rng), 0.2 * u(rng));
+        const Configuration a(p0, direction(csc3d::pi * u(rng), 0.3 * u(rng)));
+        const Configuration b(pf, direction(csc3d::pi * u(rng), 0.3 * u(rng)));
+        const FlyablePath path = k % 2 == 0 ? FlyablePath(solver.solveShortest(a, b))
+                                            : FlyablePath(solveDubinsAirplane(vehicle, a, b));
+        if (!path.ok())
+            continue;
+        World w;
+        addBuildingsNear(w, rng, path.length(), [&](double s) { return path.sample(s).position; }, 6);
+        const PathCheckResult whole = w.checkPath(path);
+        (whole.valid ? valid : invalid)++;
+        for (int i = 0; i < static_cast<int>(w.obstacles().size()); ++i)
+        {
+            const PathCheckResult alone = w.checkPathAgainst(path, i);
+            if (alone.valid)
+            {
+                EXPECT_FALSE(!whole.valid && whole.hit == HitKind::Obstacle && whole.obstacle == i)
+                    << k << ": the first hit, obstacle " << i << ", is not found alone";
+                continue;
+            }
+            ++aloneHits;
+            EXPECT_EQ(alone.hit, HitKind::Obstacle);
+            EXPECT_EQ(alone.obstacle, i);
+            ASSERT_FALSE(whole.valid) << k << ": obstacle " << i << " is hit alone, the world is clear";
+            EXPECT_GE(alone.firstInvalidLength, whole.firstInvalidLength - 1e-9) << k;
+            if (whole.hit == HitKind::Obstacle && whole.obstacle == i)
+            {
+                EXPECT_NEAR(alone.firstInvalidLength, whole.firstInvalidLength, 1e-9) << k;
+                EXPECT_EQ(alone.piece, whole.piece) << k;
+            }
+        }
+        EXPECT_TRUE(w.checkPathAgainst(path, -1).valid);
+        EXPECT_TRUE(w.checkPathAgainst(path, static_cast<int>(w.obstacles().size())).valid);
+    }
+    EXPECT_GT(invalid, 30);
+    EXPECT_GT(valid, 20);
+    EXPECT_GT(aloneHits, 40);
 }

@@ -147,6 +147,14 @@ namespace csc3d
         PathCheckResult checkPath(const DubinsAirplanePath &path) const;
         /** \brief checkPath() of the path of either family that \e path holds. */
         PathCheckResult checkPath(const FlyablePath &path) const;
+        /** \brief checkPath() against obstacle \e obstacle alone (an index in obstacles()),
+            without the broad phase, the floor, the bounds or any other obstacle: the first point
+            of \e path in that obstacle grown by kTolerance, by the same exact test checkPath()
+            applies to each candidate. So a hit here means checkPath() finds the path invalid
+            (at that point or before it). For asking whether a path still hits what a
+            neighbouring path hit. A valid result for an index out of range; the path must be
+            ok() with finite fields (else as checkPath()). */
+        PathCheckResult checkPathAgainst(const FlyablePath &path, int obstacle) const;
 
         /** \brief Indices of the obstacles whose axis-aligned bounding box overlaps the box
             [lo, hi], found through the FCL broad phase (in no particular order). */
@@ -156,10 +164,14 @@ namespace csc3d
         struct BroadPhase;
         void rebuild();
         void registerLast();
-        void checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r) const;
+        // The checks of a path and of its pieces: against the whole world when \e only is
+        // negative, else against obstacle \e only alone (checkPathAgainst()).
+        PathCheckResult checkPathIn(const CSCPath &path, int only) const;
+        PathCheckResult checkPathIn(const DubinsAirplanePath &path, int only) const;
+        void checkArcPiece(const CircularArc &arc, int piece, double offset, PathCheckResult &r, int only = -1) const;
         void checkSegmentPiece(const Eigen::Vector3d &a, const Eigen::Vector3d &d, double len, int piece,
-                               double offset, PathCheckResult &r) const;
-        void checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r) const;
+                               double offset, PathCheckResult &r, int only = -1) const;
+        void checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r, int only = -1) const;
 
         std::vector<Obstacle> obstacles_;
         std::unique_ptr<BroadPhase> broad_;
