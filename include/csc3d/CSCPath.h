@@ -191,6 +191,12 @@ namespace csc3d
             straight segment's start computed once for all (what a check of many points needs). */
         std::vector<PathPoint> samplesAt(const std::vector<double> &s) const;
     };
+
+    /** \brief \e path magnified \e k times about the point \e about: every position p (the
+        configurations', the arcs' centres) becomes about + k (p - about), and the radii, the
+        straight segment and the residual grow k times; directions, planes and angles stay. A
+        path of radii r(psi) becomes the path of radii k r(psi) in the same planes. */
+    CSCPath magnified(const CSCPath &path, const Eigen::Vector3d &about, double k);
 }  // namespace csc3d
 
 #endif

@@ -8,6 +8,7 @@
 #include <array>
 #include <functional>
 #include <limits>
+#include <memory>
 
 namespace csc3d
 {
@@ -118,13 +119,44 @@ namespace csc3d
                                  const Eigen::Vector3d &x) const;
 
     private:
+        friend class ScaledPairSolver;
         struct PairScreen;
         struct FilteredSearch;
+        CSCPath solveShortestWith(const Configuration &start, const Configuration &goal, const PathFilter &accept,
+                                  double bound, PairScreen &screen) const;
         CSCPath solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
                              PairScreen &screen, double cutoff, FilteredSearch *filtered) const;
 
         RadiusModel model_;
         SolverOptions options_;
+    };
+
+    /** \brief The shortest CSC path between one pair at many turn-radius scales k, every radius
+        k r(psi): the wider turn's scan (docs/method.md section 10). The path at radii k r(psi)
+        from p0 to pf is the path at r(psi) from p0 to p0 + (pf - p0) / k, magnified k times
+        about p0 (the planes' radii depend on their tilt alone, and the solver's tolerances are
+        relative). So the screen of a close pair (docs/method.md section 5), which depends on
+        the directions alone, is computed once for every k. Not thread-safe: it keeps that
+        screen. */
+    class ScaledPairSolver
+    {
+    public:
+        /** \brief For the pair \e start, \e goal, at the radii of \e solver scaled. */
+        ScaledPairSolver(const CSCSolver &solver, const Configuration &start, const Configuration &goal);
+        ~ScaledPairSolver();
+        ScaledPairSolver(ScaledPairSolver &&) noexcept;
+        ScaledPairSolver &operator=(ScaledPairSolver &&) noexcept;
+
+        /** \brief The shortest ok variant at radii k r(psi) from the start to the goal: what a
+            solver of the same options with every radius k times as large gives as
+            solveShortest(start, goal), to rounding.
+            \throws std::invalid_argument unless \e k is finite and positive. */
+        CSCPath solveShortest(double k);
+
+    private:
+        CSCSolver solver_;
+        Configuration start_, goal_;
+        std::unique_ptr<CSCSolver::PairScreen> screen_;
     };
 }  // namespace csc3d
 

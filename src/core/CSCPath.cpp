@@ -169,6 +169,22 @@ namespace csc3d
         return s;
     }
 
+    CSCPath magnified(const CSCPath &path, const Eigen::Vector3d &about, double k)
+    {
+        CSCPath p = path;
+        auto grow = [&](Eigen::Vector3d &v) { v = about + k * (v - about); };
+        grow(p.start.position);
+        grow(p.goal.position);
+        for (CircularArc *a : {&p.arc1, &p.arc2})
+        {
+            grow(a->centre);
+            a->radius *= k;
+        }
+        p.straight *= k;
+        p.residual *= k;
+        return p;
+    }
+
     std::vector<PathPoint> CSCPath::samples(std::size_t n) const
     {
         return evenlySpacedSamples([this](double s) { return sample(s); }, pieceBoundaries()[3], n);

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace csc3d
 {
@@ -629,6 +631,10 @@ namespace csc3d
         bool boundsReady{false};
         PairBounds bounds;
 
+        /** Forgets what depends on the separation |D| (the pair's bounds), keeping what depends
+            on the directions alone: for the same pair with D scaled (ScaledPairSolver). */
+        void forgetSeparation() { boundsReady = false; }
+
         const PairBounds &boundsFor(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
                                     const Eigen::Vector3d &v2)
         {
@@ -1153,8 +1159,14 @@ namespace csc3d
     CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal, const PathFilter &accept,
                                      double bound) const
     {
-        // the variants in increasing order of their lower bounds
         PairScreen screen;
+        return solveShortestWith(start, goal, accept, bound, screen);
+    }
+
+    CSCPath CSCSolver::solveShortestWith(const Configuration &start, const Configuration &goal,
+                                         const PathFilter &accept, double bound, PairScreen &screen) const
+    {
+        // the variants in increasing order of their lower bounds
         std::array<std::pair<double, CSCVariant>, 4> order;
         const Eigen::Vector3d D = goal.position - start.position;
         const bool finiteInput = D.allFinite() && start.direction.allFinite() && goal.direction.allFinite();
@@ -1225,5 +1237,31 @@ namespace csc3d
             return none;
         }
         return shortShort;  // every variant solved and none ok: its status says why
+    }
+
+    ScaledPairSolver::ScaledPairSolver(const CSCSolver &solver, const Configuration &start, const Configuration &goal)
+      : solver_(solver), start_(start), goal_(goal), screen_(std::make_unique<CSCSolver::PairScreen>())
+    {
+    }
+
+    ScaledPairSolver::~ScaledPairSolver() = default;
+    ScaledPairSolver::ScaledPairSolver(ScaledPairSolver &&) noexcept = default;
+    ScaledPairSolver &ScaledPairSolver::operator=(ScaledPairSolver &&) noexcept = default;
+
+    CSCPath ScaledPairSolver::solveShortest(double k)
+    {
+        if (!(k > 0.0) || !std::isfinite(k))
+            throw std::invalid_argument("ScaledPairSolver::solveShortest: the scale must be finite and positive, got " +
+                                        std::to_string(k));
+        const Eigen::Vector3d &p0 = start_.position;
+        Configuration goal = goal_;
+        goal.position = p0 + (goal_.position - p0) / k;
+        screen_->forgetSeparation();
+        CSCPath p = magnified(solver_.solveShortestWith(start_, goal, CSCSolver::PathFilter(),
+                                                        std::numeric_limits<double>::infinity(), *screen_),
+                              p0, k);
+        p.start = start_;
+        p.goal = goal_;
+        return p;
     }
 }  // namespace csc3d

@@ -339,13 +339,15 @@ namespace csc3d
         /** The candidates of the family at turn-radius scale \e k, shortest first: the
             shortest CSC variant (whatever its pitch, as in the paper), the Dubins-airplane path
             of Vehicle::withRadiiScaled(k), or (PathFamily::ShortestFlyable) the shortest CSC
-            variant within the pitch bound and the Dubins-airplane path in order of length. */
-        static std::vector<FlyablePath> candidatesAt(const MissionPlanner &mp, const SegmentReport &r, double k)
+            variant within the pitch bound and the Dubins-airplane path in order of length. The
+            CSC family's path comes from \e scaled, the segment's pair at every k. */
+        static std::vector<FlyablePath> candidatesAt(const MissionPlanner &mp, const SegmentReport &r, double k,
+                                                     ScaledPairSolver &scaled)
         {
             const MissionPlannerOptions &o = mp.options_;
-            const CSCSolver solver(mp.radiusModel(k), o.solver);
             if (o.family == PathFamily::CSC)
-                return {FlyablePath(solver.solveShortest(r.start, r.goal))};
+                return {FlyablePath(scaled.solveShortest(k))};
+            const CSCSolver solver(mp.radiusModel(k), o.solver);
             const FlyablePath airplane = airplanePath(mp, r, k);
             if (o.family == PathFamily::DubinsAirplane)
                 return {airplane};
@@ -416,10 +418,11 @@ namespace csc3d
             };
             if (!r.attempts.empty())
                 hintFrom(r.attempts.front().problem);  // the shortest path at k = 1
+            ScaledPairSolver scaled(CSCSolver(mp.radiusModel(1.0), o.solver), r.start, r.goal);
             for (int i = 1;; ++i)
             {
                 hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
-                const std::vector<FlyablePath> candidates = candidatesAt(mp, r, hi);
+                const std::vector<FlyablePath> candidates = candidatesAt(mp, r, hi, scaled);
                 if (firstClear(mp, candidates, best, lastProblem, hi >= o.maxScale ? -1 : hint))
                     break;
                 hintFrom(lastProblem);
@@ -436,7 +439,7 @@ namespace csc3d
             {
                 const double mid = 0.5 * (lo + hi);
                 PathProblem why;
-                if (firstClear(mp, candidatesAt(mp, r, mid), best, why, hint))
+                if (firstClear(mp, candidatesAt(mp, r, mid, scaled), best, why, hint))
                     hi = mid;
                 else
                 {

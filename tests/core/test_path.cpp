@@ -48,6 +48,32 @@ TEST(Path, PiecesSamplesAndEndpoints)
     EXPECT_TRUE(p.samples(0).empty());
 }
 
+TEST(Path, MagnifiedIsThePathScaledAboutAPoint)
+{
+    // every point of the magnified path at arc length k s is about + k (p(s) - about), with the
+    // same tangent; its length is k L and its arcs k r(psi) in the same planes
+    const Vehicle v;
+    const CSCPath p = CSCSolver(RadiusModel::planeDependent(v))
+                          .solveShortest(Configuration({10, -20, 100}, {1, 0, 0}), Configuration({300, 200, 150}, {0, 1, 0.2}));
+    ASSERT_TRUE(p.ok());
+    const Eigen::Vector3d about(10, -20, 100);
+    for (double k : {1.0, 1.7, 2.3})
+    {
+        const CSCPath q = magnified(p, about, k);
+        ASSERT_TRUE(q.ok());
+        EXPECT_NEAR(q.length(), k * p.length(), 1e-9 * p.length());
+        EXPECT_NEAR(q.r1(), k * p.r1(), 1e-12 * p.r1());
+        EXPECT_EQ(q.arc1.normal(), p.arc1.normal());
+        EXPECT_EQ(csc3d_test::checkPath(q, RadiusModel::planeDependent(v, k)), "") << k;
+        for (double f : {0.0, 0.1, 0.5, 0.9, 1.0})
+        {
+            const PathPoint a = p.sample(f * p.length()), b = q.sample(f * q.length());
+            EXPECT_LT((b.position - (about + k * (a.position - about))).norm(), 1e-9 * (1 + k * p.length())) << k << " " << f;
+            EXPECT_LT((b.tangent - a.tangent).norm(), 1e-12) << k << " " << f;
+        }
+    }
+}
+
 TEST(Path, TangentPointsAndCentres)
 {
     const Vehicle v;

@@ -251,6 +251,47 @@ TEST(Solver, SolveShortestAgreesWithTheFourVariants)
     }
 }
 
+// ScaledPairSolver: one pair at many turn-radius scales, its screen kept from scale to scale,
+// gives the path a solver of the scaled radii gives, and that path is a valid path of those radii
+// (closure at the real goal, tangent continuity, each arc's radius its plane's k r(psi)). Close
+// pairs, where the screen is kept, and far ones; scales asked out of order; both models.
+TEST(Solver, ScaledPairSolverMatchesASolverOfTheScaledRadii)
+{
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(37));
+    std::uniform_real_distribution<double> scale(1.0, 3.0);
+    int compared = 0;
+    for (int m = 0; m < 2; ++m)
+    {
+        const RadiusModel base = m == 0 ? RadiusModel::planeDependent(v) : RadiusModel::fixed(v.rv());
+        for (int i = 0; i < 150; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, i % 2 ? 0.1 * v.rv() : 3 * v.rv(), i % 2 ? 4 * v.rv() : 2000, 1.0);
+            ScaledPairSolver scaled(CSCSolver(base), pr.first, pr.second);
+            for (int j = 0; j < 4; ++j)
+            {
+                const double k = j == 0 ? 1.0 : scale(rng);
+                const RadiusModel model =
+                    m == 0 ? RadiusModel::planeDependent(v, k) : RadiusModel::fixed(k * v.rv());
+                const CSCPath direct = CSCSolver(model).solveShortest(pr.first, pr.second);
+                const CSCPath p = scaled.solveShortest(k);
+                ASSERT_EQ(p.ok(), direct.ok()) << i << " k " << k;
+                if (!p.ok())
+                    continue;
+                ++compared;
+                EXPECT_EQ(p.variant, direct.variant) << i << " k " << k;
+                EXPECT_NEAR(p.length(), direct.length(), 1e-9 * direct.length()) << i << " k " << k;
+                EXPECT_EQ(csc3d_test::checkPath(p, model), "") << i << " k " << k;
+                EXPECT_LT((p.goal.position - pr.second.position).norm(), 1e-12 * (1 + pr.second.position.norm()));
+            }
+        }
+    }
+    EXPECT_GT(compared, 1000);
+    ScaledPairSolver s(CSCSolver(RadiusModel::planeDependent(v)), Configuration(), Configuration());
+    EXPECT_THROW(s.solveShortest(0.0), std::invalid_argument);
+    EXPECT_THROW(s.solveShortest(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+}
+
 // lengthLowerBound is a lower bound of every variant's length, for every kind of radius model,
 // close and far pairs; and it is not vacuous: on far pairs it is within a few radii of the
 // shortest length.
