@@ -147,9 +147,13 @@ namespace csc3d
         ScaledPairSolver(ScaledPairSolver &&) noexcept;
         ScaledPairSolver &operator=(ScaledPairSolver &&) noexcept;
 
-        /** \brief The shortest ok variant at radii k r(psi) from the start to the goal: what a
-            solver of the same options with every radius k times as large gives as
-            solveShortest(start, goal), to rounding.
+        /** \brief The shortest ok variant at radii k r(psi) from the start to the goal:
+            exactly magnified(solveShortest(start, goal at p0 + (pf - p0) / k), p0, k) of the
+            solver, with the start and goal as given; so, to rounding, what
+            CSCSolver(model.scaled(k), options).solveShortest(start, goal) gives. (At a
+            degenerate pair, such as exactly opposite directions with the goal straight ahead,
+            rounding can lead either solve to a different root, as it can a solve of the pair
+            moved by a picometre.)
             \throws std::invalid_argument unless \e k is finite and positive. */
         CSCPath solveShortest(double k);
 

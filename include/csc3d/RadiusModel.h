@@ -35,6 +35,12 @@ namespace csc3d
             \throws std::invalid_argument unless both are finite and at least 1e-6 m. */
         static RadiusModel given(double r1, double r2);
 
+        /** \brief The model with every radius \e k times as large: a plane-dependent model of
+            scale k scale(), a fixed or given one of k times its radii.
+            \throws std::invalid_argument as the factories do (a plane-dependent scale below 1,
+            a radius below 1e-6 m, a non-finite one). */
+        RadiusModel scaled(double k) const;
+
         /** \brief The kind of this model. */
         Kind kind() const { return kind_; }
         /** \brief kindName(kind()): "plane-dependent", "fixed" or "given". */

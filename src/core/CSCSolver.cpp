@@ -631,9 +631,16 @@ namespace csc3d
         bool boundsReady{false};
         PairBounds bounds;
 
-        /** Forgets what depends on the separation |D| (the pair's bounds), keeping what depends
-            on the directions alone: for the same pair with D scaled (ScaledPairSolver). */
-        void forgetSeparation() { boundsReady = false; }
+        /** Forgets what depends on D (the pair's bounds, each cell's angle to D), keeping what
+            depends on the directions alone (the lattice's arcs, the cells' turns): for the same
+            pair with D scaled (ScaledPairSolver). What it keeps is what a new screen would
+            compute again, bit for bit. */
+        void forgetSeparation()
+        {
+            boundsReady = false;
+            for (unsigned char &ready : cellBoundsReady)
+                ready = static_cast<unsigned char>(ready & ~1u);
+        }
 
         const PairBounds &boundsFor(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
                                     const Eigen::Vector3d &v2)

@@ -63,6 +63,20 @@ namespace csc3d
         return m;
     }
 
+    RadiusModel RadiusModel::scaled(double k) const
+    {
+        switch (kind_)
+        {
+            case Kind::PlaneDependent:
+                return planeDependent(vehicle_, k * scale_);
+            case Kind::Fixed:
+                return fixed(k * r1_);
+            case Kind::Given:
+                break;
+        }
+        return given(k * r1_, k * r2_);
+    }
+
     std::string RadiusModel::name() const { return kindName(kind_); }
 
     const char *RadiusModel::kindName(Kind kind)

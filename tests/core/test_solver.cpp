@@ -271,8 +271,8 @@ TEST(Solver, ScaledPairSolverMatchesASolverOfTheScaledRadii)
             for (int j = 0; j < 4; ++j)
             {
                 const double k = j == 0 ? 1.0 : scale(rng);
-                const RadiusModel model =
-                    m == 0 ? RadiusModel::planeDependent(v, k) : RadiusModel::fixed(k * v.rv());
+                const RadiusModel model = base.scaled(k);
+                EXPECT_EQ(model.maxRadius(), m == 0 ? RadiusModel::planeDependent(v, k).maxRadius() : k * v.rv());
                 const CSCPath direct = CSCSolver(model).solveShortest(pr.first, pr.second);
                 const CSCPath p = scaled.solveShortest(k);
                 ASSERT_EQ(p.ok(), direct.ok()) << i << " k " << k;
@@ -287,6 +287,15 @@ TEST(Solver, ScaledPairSolverMatchesASolverOfTheScaledRadii)
         }
     }
     EXPECT_GT(compared, 1000);
+    // RadiusModel::scaled(): every radius k times, in every plane
+    const RadiusModel given = RadiusModel::given(10.0, 20.0).scaled(2.0);
+    EXPECT_EQ(given.radius(0, Eigen::Vector3d::UnitZ()), 20.0);
+    EXPECT_EQ(given.radius(1, Eigen::Vector3d::UnitX()), 40.0);
+    const RadiusModel planes = RadiusModel::planeDependent(v, 1.5).scaled(2.0);
+    EXPECT_EQ(planes.scale(), 3.0);
+    EXPECT_NEAR(planes.radius(0, Eigen::Vector3d(0.6, 0.0, 0.8)), 3.0 * v.turnRadiusForNormal({0.6, 0.0, 0.8}), 1e-12);
+    EXPECT_THROW(RadiusModel::planeDependent(v).scaled(0.5), std::invalid_argument);
+    EXPECT_THROW(RadiusModel::fixed(1.0).scaled(std::numeric_limits<double>::infinity()), std::invalid_argument);
     ScaledPairSolver s(CSCSolver(RadiusModel::planeDependent(v)), Configuration(), Configuration());
     EXPECT_THROW(s.solveShortest(0.0), std::invalid_argument);
     EXPECT_THROW(s.solveShortest(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);

@@ -11,7 +11,9 @@
 // 4 times the largest radius must have an ok variant (docs/method.md section 7). Each OMPL connection is
 // verified in the same way, against the solver's variants, and at the interpolated states; every
 // 1000 pairs, NearestNeighborsCSC (nearest, nearestK, nearestR) against a brute force over the
-// last 256 states of the pitch-limited space.
+// last 256 states of the pitch-limited space. Every fourth pair also at two turn-radius scales
+// through ScaledPairSolver, against a new solve of the pair scaled, and checked as a path of the
+// scaled radii.
 //
 //   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--examples K] [--tolerate NAME[,NAME]]
 //
@@ -324,7 +326,7 @@ namespace
         std::array<std::uint64_t, kPairKinds> pairsByKind{}, pairsWithoutPath{};
         std::map<std::string, std::uint64_t> failures, known;  // by kind
         std::uint64_t omplPairs{0}, omplPath{0}, omplIdentical{0}, omplNoPath{0}, omplInterpolations{0};
-        std::uint64_t omplBounded{0}, boundedSolves{0}, nnQueries{0};
+        std::uint64_t omplBounded{0}, boundedSolves{0}, scaledSolves{0}, nnQueries{0};
         int examplesShown{0}, examplesWanted{10};
         std::string tolerate;
         PairKind currentKind{WellSeparated};  // the kind of the pair being soaked
@@ -791,6 +793,34 @@ int main(int argc, char **argv)
             if (!(best < bound) && bounded.ok() && !(bounded.length() < bound))
                 report.fail("bounded solve returns a path beyond its bound", describePair(i, kind, a, b, mc.name));
         }
+        // every fourth pair at two turn-radius scales k in [1, 3]: ScaledPairSolver, whose screen
+        // is kept from one k to the next, must give exactly what a new solve of the pair with
+        // the goal at p0 + D / k gives, magnified k times, and a valid path of the radii k r
+        if (i % 4 == 0)
+        {
+            const double k0 = source.uniform(1.0, 3.0), k1 = source.uniform(1.0, 3.0);
+            csc3d::ScaledPairSolver scaled(solver, a, b);
+            for (double k : {k0, k1})
+            {
+                Configuration near = b;
+                near.position = a.position + (b.position - a.position) / k;
+                const CSCPath fresh = csc3d::magnified(solver.solveShortest(a, near), a.position, k);
+                const CSCPath p = scaled.solveShortest(k);
+                ++report.scaledSolves;
+                const std::string where = describePair(i, kind, a, b, mc.name) + "\n  k " + std::to_string(k);
+                if (!csc3d_test::noNaN(p))
+                    report.fail("scaled pair solve: a field is NaN", where);
+                else if (p.ok() != fresh.ok() || (p.ok() && (p.length() != fresh.length() || p.variant != fresh.variant)))
+                    report.fail("scaled pair solve differs from a new solve of the pair scaled", where);
+                else if (p.ok())
+                {
+                    const std::string why = checkVariant(p, mc.model.scaled(k));
+                    if (!why.empty())
+                        report.fail("scaled pair solve's path fails its checks", where + ": " + why,
+                                    onlyArcPlaneNoise(p, why) ? "arc-plane-noise" : "");
+                }
+            }
+        }
         if (sol.ok())
         {
             ++report.pairsWithPath;
@@ -842,6 +872,8 @@ int main(int argc, char **argv)
                     static_cast<unsigned long long>(report.nnQueries));
     std::printf("bounded solves (solveShortest with a bound) checked: %llu\n",
                 static_cast<unsigned long long>(report.boundedSolves));
+    std::printf("scaled pair solves (ScaledPairSolver) checked: %llu\n",
+                static_cast<unsigned long long>(report.scaledSolves));
     if (!report.known.empty())
     {
         std::printf("known bug (--tolerate %s), not counted as failures:\n", report.tolerate.c_str());
