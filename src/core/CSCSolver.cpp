@@ -309,9 +309,9 @@ namespace csc3d
                 // of different roots
                 const double maxStep = 0.3 * qn;
                 const double dn = delta.norm();
-                // a whole Newton step inside the trust region that lands next to a root found
-                // already: the run is converging to it
-                if (newtonStep && known.n > 0 && dn <= maxStep && !nextToHalfTurn(ev))
+                // a whole Newton step that lands next to a root found already, inside the trust
+                // region or beyond it: the run is heading for that root (docs/method.md section 5)
+                if (newtonStep && known.n > 0 && !nextToHalfTurn(ev))
                 {
                     const Eigen::Vector3d landing = q + delta;
                     const double ln = landing.norm();
