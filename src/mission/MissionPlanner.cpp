@@ -168,7 +168,13 @@ namespace csc3d
                 p.pitch = maxAbsPitch(path);
                 return p;
             }
-            const PathCheckResult r = mp.world_->checkPath(path);
+            return hitProblem(mp.world_->checkPath(path));
+        }
+
+        /** The problem a path check reports: none when valid, else what is hit and where. */
+        static PathProblem hitProblem(const PathCheckResult &r)
+        {
+            PathProblem p;
             if (!r.valid)
             {
                 p.kind = PathProblem::Kind::Hits;
@@ -367,16 +373,9 @@ namespace csc3d
         {
             if (hint >= 0 && path.ok() && withinPitch(path, mp.pitchBound()))
             {
-                const PathCheckResult r = mp.world_->checkPathAgainst(path, hint);
-                if (!r.valid)
-                {
-                    PathProblem p;
-                    p.kind = PathProblem::Kind::Hits;
-                    p.hit = r.hit;
-                    p.obstacle = r.obstacle;
-                    p.at = r.firstInvalidLength;
+                const PathProblem p = hitProblem(mp.world_->checkPathAgainst(path, hint));
+                if (p)
                     return p;
-                }
             }
             return problem(mp, path);
         }
