@@ -134,14 +134,12 @@ namespace csc3d
 
     namespace
     {
-        /** checkFlyability() of the points \e sampleAll gives at arcLengthsAtSpacing() of
-            \e length; BadInput when there are none (or \e valid is false). */
+        /** checkFlyability() of the points \e sampleAll gives at the arc lengths \e s;
+            BadInput when there are none (a bad spacing, too many points, a path not ok). */
         template <typename SampleAll>
-        FlyabilityReport checkAtSpacing(const Vehicle &vehicle, bool valid, double length,
-                                        const FlyabilityOptions &options, const SampleAll &sampleAll)
+        FlyabilityReport checkAt(const Vehicle &vehicle, const std::vector<double> &s, const FlyabilityOptions &options,
+                                 const SampleAll &sampleAll)
         {
-            const std::vector<double> s =
-                valid ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
             if (s.empty())
             {
                 FlyabilityReport r;
@@ -163,8 +161,10 @@ namespace csc3d
     FlyabilityReport checkFlyability(const Vehicle &vehicle, const std::function<PathPoint(double)> &sampler,
                                      double length, const FlyabilityOptions &options)
     {
-        return checkAtSpacing(vehicle, static_cast<bool>(sampler), length, options,
-                              [&sampler](const std::vector<double> &s) { return samplesAtArcLengths(sampler, s); });
+        const std::vector<double> s =
+            sampler ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
+        return checkAt(vehicle, s, options,
+                       [&sampler](const std::vector<double> &at) { return samplesAtArcLengths(sampler, at); });
     }
 
     namespace
@@ -237,13 +237,7 @@ namespace csc3d
         FlyabilityReport checkSampled(const Vehicle &vehicle, const Path &path, const FlyabilityOptions &options)
         {
             const std::vector<double> s = path.ok() ? checkedArcLengths(path, options.spacing) : std::vector<double>();
-            if (s.empty())
-            {
-                FlyabilityReport r;
-                r.violation = FlyabilityViolation::BadInput;
-                return r;
-            }
-            return checkFlyability(vehicle, s, pointsAt(path, s), options);
+            return checkAt(vehicle, s, options, [&path](const std::vector<double> &at) { return pointsAt(path, at); });
         }
     }  // namespace
 

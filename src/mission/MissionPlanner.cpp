@@ -549,9 +549,9 @@ namespace csc3d
 
     RadiusModel MissionPlanner::radiusModel(double k) const
     {
-        if (options_.radii == RadiusModel::Kind::Fixed)
-            return RadiusModel::fixed(k * vehicle_.rv());
-        return RadiusModel::planeDependent(vehicle_, k);
+        const RadiusModel base = options_.radii == RadiusModel::Kind::Fixed ? RadiusModel::fixed(vehicle_.rv())
+                                                                            : RadiusModel::planeDependent(vehicle_);
+        return base.scaled(k);
     }
 
     double MissionPlanner::pitchBound() const
