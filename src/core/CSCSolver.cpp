@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -604,21 +605,43 @@ namespace csc3d
             return t;
         }
 
-        /** The lower bound on the length of every path of \e variant. */
-        double variantBound(const PairBounds &p, CSCVariant variant)
+        /** The lower bounds on the length of every path of each variant, indexed by the
+            variant: the terms of each arc in each sense (a short arc, a long one) are shared by
+            the two variants that have it. */
+        std::array<double, 4> variantBounds(const PairBounds &p)
         {
-            const TurnBounds t = turnBounds(p, variant);
-            const double s1 = static_cast<double>(firstArcSense(variant));
-            const double s2 = static_cast<double>(secondArcSense(variant));
-            // the root's length: x within beta of unit(D), each arc's turn within beta of alpha_i;
-            // short-short arcs turn at least the angle between v1 and v2 together, and
-            // h(theta) = theta - sin theta is convex: h(theta1) + h(theta2) >= 2 h(angle / 2)
-            double turns = p.r1 * leastRootTurnTerm(s1, p.alpha1 - p.beta, p.alpha1 + p.beta) +
-                           p.r2 * leastRootTurnTerm(s2, p.alpha2 - p.beta, p.alpha2 + p.beta);
-            if (variant == CSCVariant::ShortShort)
-                turns = std::max(turns, 2.0 * std::min(p.r1, p.r2) * rootTurnTerm(1.0, 0.5 * t.together));
-            const double byProjection = boundFromProjection(p.d, 0.0, p.beta, 1.0, 1.0, turns, 0.0);
-            return std::max({0.0, boundFromTurns(p.d, p.r1, p.r2, t.phi1, t.phi2, t.together), byProjection});
+            // [arc][0 for a short arc, 1 for a long one]: the least turn, its turnExcess and the
+            // least rootTurnTerm, x within beta of unit(D) and each arc's turn within beta of alpha_i
+            double phi[2][2], excess[2][2], rootTerm[2][2];
+            for (int arc = 0; arc < 2; ++arc)
+            {
+                const double alpha = arc == 0 ? p.alpha1 : p.alpha2;
+                for (int j = 0; j < 2; ++j)
+                {
+                    const double s = j == 0 ? 1.0 : -1.0;
+                    phi[arc][j] = leastTurn(s, alpha - p.beta, alpha + p.beta);
+                    excess[arc][j] = turnExcess(phi[arc][j]);
+                    rootTerm[arc][j] = leastRootTurnTerm(s, alpha - p.beta, alpha + p.beta);
+                }
+            }
+            std::array<double, 4> bounds;
+            for (CSCVariant variant : allVariants)
+            {
+                const int j1 = firstArcSense(variant) == ArcSense::Short ? 0 : 1;
+                const int j2 = secondArcSense(variant) == ArcSense::Short ? 0 : 1;
+                // the root's length; short-short arcs turn v1 into v2 between them (theta1 +
+                // theta2 >= angle(v1, v2)), and h(theta) = theta - sin theta is convex:
+                // h(theta1) + h(theta2) >= 2 h(angle / 2)
+                double turns = p.r1 * rootTerm[0][j1] + p.r2 * rootTerm[1][j2];
+                const double together = variant == CSCVariant::ShortShort ? p.between : 0.0;
+                if (variant == CSCVariant::ShortShort)
+                    turns = std::max(turns, 2.0 * std::min(p.r1, p.r2) * rootTurnTerm(1.0, 0.5 * together));
+                const double byProjection = boundFromProjection(p.d, 0.0, p.beta, 1.0, 1.0, turns, 0.0);
+                const double byTurns = boundFromTurnExcess(p.d, p.r1, p.r2, phi[0][j1], excess[0][j1], phi[1][j2],
+                                                           excess[1][j2], together);
+                bounds[static_cast<int>(variant)] = std::max({0.0, byTurns, byProjection});
+            }
+            return bounds;
         }
 
     }  // namespace
@@ -1143,7 +1166,7 @@ namespace csc3d
         const Eigen::Vector3d D = goal.position - start.position;
         if (!D.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite())
             return 0.0;
-        return variantBound(pairBounds(model_, D, start.direction, goal.direction), variant);
+        return variantBounds(pairBounds(model_, D, start.direction, goal.direction))[static_cast<int>(variant)];
     }
 
     double CSCSolver::lengthLowerBound(const Configuration &start, const Configuration &goal) const
@@ -1151,11 +1174,8 @@ namespace csc3d
         const Eigen::Vector3d D = goal.position - start.position;
         if (!D.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite())
             return 0.0;
-        const PairBounds p = pairBounds(model_, D, start.direction, goal.direction);
-        double b = std::numeric_limits<double>::infinity();
-        for (CSCVariant v : allVariants)
-            b = std::min(b, variantBound(p, v));
-        return b;
+        const std::array<double, 4> b = variantBounds(pairBounds(model_, D, start.direction, goal.direction));
+        return *std::min_element(b.begin(), b.end());
     }
 
     CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal) const
@@ -1177,11 +1197,11 @@ namespace csc3d
         std::array<std::pair<double, CSCVariant>, 4> order;
         const Eigen::Vector3d D = goal.position - start.position;
         const bool finiteInput = D.allFinite() && start.direction.allFinite() && goal.direction.allFinite();
+        const std::array<double, 4> bounds =
+            finiteInput ? variantBounds(screen.boundsFor(model_, D, start.direction, goal.direction))
+                        : std::array<double, 4>{};
         for (int i = 0; i < 4; ++i)
-            order[i] = {finiteInput ? variantBound(screen.boundsFor(model_, D, start.direction, goal.direction),
-                                                   allVariants[i])
-                                    : 0.0,
-                        allVariants[i]};
+            order[i] = {bounds[static_cast<int>(allVariants[i])], allVariants[i]};
         std::sort(order.begin(), order.end(),
                   [](const auto &a, const auto &b) { return a.first < b.first || (a.first == b.first && a.second < b.second); });
 
@@ -1247,7 +1267,7 @@ namespace csc3d
     }
 
     ScaledPairSolver::ScaledPairSolver(const CSCSolver &solver, const Configuration &start, const Configuration &goal)
-      : solver_(solver), start_(start), goal_(goal), screen_(std::make_unique<CSCSolver::PairScreen>())
+      : solver_(solver), start_(start), goal_(goal), screen_(new CSCSolver::PairScreen)
     {
     }
 
