@@ -539,6 +539,32 @@ namespace csc3d
             return (along + r1 * h1 + r2 * h2) * (1.0 - 1e-12) - 1e-9;
         }
 
+        /** A lower bound on the length of a short-short root x that lies within \e cap of a
+            direction at angle \e angleToD from D (|D| = d), from what its arcs must reach across
+            x (docs/method.md section 11). The part of D across x, d sin phi (phi the angle from
+            D to x), is at most the arcs' reaches p_i = r_i (1 - cos theta_i), each at most
+            2 rmax; an arc that reaches p adds at least rmax F(p / rmax) to the root's length
+            L = x . D + sum r_i (theta_i - sin theta_i), with F(u) = theta - sin theta at
+            cos theta = 1 - u, convex. So L >= w(phi) = d cos phi + 2 rmax F(d sin phi / (2 rmax)),
+            and S > 0 needs phi < pi / 2. On [0, pi / 2] w rises while sin phi < d / (4 rmax) and
+            falls beyond: its least over the cap's range of phi is at an end. Infinity where no
+            short-short root can lie. */
+        double boundFromReach(double d, double angleToD, double cap, double rmax)
+        {
+            const double phiLow = std::max(0.0, angleToD - cap);
+            if (phiLow >= 0.5 * pi || d * std::sin(phiLow) > 4.0 * rmax)
+                return std::numeric_limits<double>::infinity();
+            const double phiHigh = std::min(0.5 * pi, angleToD + cap);
+            auto w = [d, rmax](double phi) {
+                // u = 1 - cos theta of each arc, clamped where phi reaches past the arcs' reach
+                const double u = std::min(2.0, d * std::sin(phi) / (2.0 * rmax));
+                const double excess = std::acos(1.0 - u) - std::sqrt(u * (2.0 - u));  // theta - sin theta
+                return d * std::cos(phi) + 2.0 * rmax * excess;
+            };
+            // a margin for rounding: the bound must never exceed a length the solver reports
+            return std::min(w(phiLow), w(phiHigh)) * (1.0 - 1e-12) - 1e-9;
+        }
+
         /** The smallest radius arc \e arc can have in a plane tilted by at least psiLow: the
             plane holds the arc's tangents, so it is tilted at least as steeply as each of them
             climbs (docs/method.md section 11), and r(psi) grows with psi. */
@@ -808,6 +834,8 @@ namespace csc3d
             const double cell = CSCSolver::screeningCellRadius;
             const double d = pb.D.norm();
             const int j1 = pb.s1 > 0 ? 0 : 1, j2 = pb.s2 > 0 ? 0 : 1;
+            const bool shortShort = pb.s1 > 0 && pb.s2 > 0;
+            const double rmax = pb.model->maxRadius();
             std::size_t n = 0;
             for (std::size_t c = 0; c < candidates && n < kMaxScreenedStarts; ++c)
             {
@@ -819,9 +847,11 @@ namespace csc3d
                 if (!distinct)
                     continue;
                 const auto &b = screen.cellBoundsFor(k, pb);
-                const double bound = std::max(
+                double bound = std::max(
                     boundFromTurnExcess(d, b.r1, b.r2, b.turn[0][j1], b.excess[0][j1], b.turn[1][j2], b.excess[1][j2], 0.0),
                     boundFromProjection(d, b.angleToD, cell, b.r1, b.r2, b.rootTerm[0][j1], b.rootTerm[1][j2]));
+                if (shortShort)
+                    bound = std::max(bound, boundFromReach(d, b.angleToD, cell, rmax));
                 out[n++] = {e, bound, k};
             }
             std::sort(out, out + n, [](const ScreenedStart &a, const ScreenedStart &b) { return a.bound < b.bound; });
@@ -1096,11 +1126,14 @@ namespace csc3d
             const double thetaOther = pi - pair.between;
             const double hI = leastRootTurnTerm(i == 0 ? s1 : s2, halfTurn, pi);
             const double hOther = leastRootTurnTerm(i == 0 ? s2 : s1, thetaOther - 0.6, thetaOther + 0.6);
-            const double bound =
+            double bound =
                 std::max(boundFromTurns(d, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
                                         i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0),
                          boundFromProjection(d, pi - alphaI, 0.6, pair.r1, pair.r2, i == 0 ? hI : hOther,
                                              i == 0 ? hOther : hI));
+            // and from what the arcs must reach across x there
+            if (variant == CSCVariant::ShortShort)
+                bound = std::max(bound, boundFromReach(d, pi - alphaI, 0.6, rmax));
             if ((best.converged && best.length <= bound) || cutoff <= bound)
                 continue;
             std::array<Eigen::Vector3d, 3> seeds;

@@ -10,6 +10,7 @@
 #include "csc3d/Units.h"
 
 #include <gtest/gtest.h>
+#include <functional>
 #include <map>
 
 using namespace csc3d;
@@ -108,7 +109,9 @@ TEST(Properties, LengthMatchesFineSamplingOnAFewPairs)
 // finds a root, and no longer than the shortest of them.
 namespace
 {
-    void noShorterRoot(const RadiusModel &model, double minSep, double maxSep, int pairs, std::uint64_t seed,
+    using PairMaker = std::function<std::pair<Configuration, Configuration>(std::mt19937_64 &)>;
+
+    void noShorterRoot(const RadiusModel &model, const PairMaker &makePair, int pairs, std::uint64_t seed,
                        int referenceStarts = 96)
     {
         std::mt19937_64 rng(csc3d_test::seedFor(seed));
@@ -116,7 +119,7 @@ namespace
         int compared = 0, misses = 0;
         for (int i = 0; i < pairs; ++i)
         {
-            const auto pr = csc3d_test::randomPair(rng, minSep, maxSep, kPitch60);
+            const auto pr = makePair(rng);
             for (CSCVariant var : allVariants)
             {
                 const std::vector<double> roots = csc3d_test::referenceRoots(model, pr.first, pr.second, var, referenceStarts);
@@ -144,6 +147,14 @@ namespace
         EXPECT_EQ(misses, 0);
         EXPECT_GT(compared, pairs);  // the search itself must have found roots to compare with
     }
+
+    void noShorterRoot(const RadiusModel &model, double minSep, double maxSep, int pairs, std::uint64_t seed,
+                       int referenceStarts = 96)
+    {
+        noShorterRoot(
+            model, [=](std::mt19937_64 &rng) { return csc3d_test::randomPair(rng, minSep, maxSep, kPitch60); }, pairs,
+            seed, referenceStarts);
+    }
 }  // namespace
 
 TEST(ShortestRoot, WellSeparatedPlaneDependent)
@@ -164,6 +175,18 @@ TEST(ShortestRoot, ClosePairsPlaneDependent)
 {
     const Vehicle v;
     noShorterRoot(RadiusModel::planeDependent(v), 0.5 * v.rv(), 4.0 * v.rv(), 150, 12, 200);
+}
+
+// Close pairs whose shortest path runs nearly straight, a few metres longer than the
+// separation: there the bound from the arcs' reach across x (docs/method.md section 11) rules
+// out most of the sphere's screened starts and the half-turn seeds of the short-short variant.
+TEST(ShortestRoot, NearlyStraightClosePairsPlaneDependent)
+{
+    const Vehicle v;
+    noShorterRoot(
+        RadiusModel::planeDependent(v),
+        [&](std::mt19937_64 &rng) { return csc3d_test::nearlyStraightPair(rng, 2.0 * v.rv(), 5.0 * v.rv(), 0.35); },
+        150, 15, 200);
 }
 
 TEST(ShortestRoot, FixedRadius)

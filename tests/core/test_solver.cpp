@@ -368,6 +368,49 @@ TEST_F(Fixture, RootLengthFromItsDirection)
     EXPECT_GT(roots, 1500);
 }
 
+// What the bound from the arcs' reach (docs/method.md section 11) rests on, at every short-short
+// root the solver finds, from the path's own direction, radii and angles: its straight runs
+// forward of D (phi < pi / 2), the part of D across x is at most r1 (1 - cos theta1) + r2 (1 -
+// cos theta2), and the length is at least d cos phi + 2 rmax F(d sin phi / (2 rmax)), F(u) =
+// theta - sin theta at cos theta = 1 - u. Nearly straight close pairs included, where the bound
+// is within a few metres of the length.
+TEST_F(Fixture, ReachBoundHoldsAtEveryShortShortRoot)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(48));
+    for (const RadiusModel &m : {RadiusModel::planeDependent(vehicle), RadiusModel::fixed(vehicle.rv())})
+    {
+        const CSCSolver s(m);
+        const double rmax = m.maxRadius();
+        int roots = 0, tight = 0;
+        for (int i = 0; i < 900; ++i)
+        {
+            const auto pr = i % 3 == 0   ? csc3d_test::randomPair(rng, 0.1 * vehicle.rv(), 4.0 * vehicle.rv(), 1.0)
+                            : i % 3 == 1 ? csc3d_test::nearlyStraightPair(rng, 2.0 * vehicle.rv(), 5.0 * vehicle.rv(), 0.35)
+                                         : csc3d_test::randomPair(rng, 4.0 * vehicle.rv(), 2500.0, 1.0);
+            const CSCPath p = s.solve(pr.first, pr.second, CSCVariant::ShortShort);
+            if (!p.ok())
+                continue;
+            const Eigen::Vector3d D = pr.second.position - pr.first.position;
+            const double d = D.norm();
+            const double along = p.direction.dot(D);
+            const double across = (D - along * p.direction).norm();
+            ASSERT_GT(along, 0.0) << "pair " << i;
+            const double reach = p.arc1.radius * (1.0 - std::cos(p.theta1)) + p.arc2.radius * (1.0 - std::cos(p.theta2));
+            ASSERT_LE(across, reach + 1e-7 * std::max(1.0, d)) << "pair " << i;
+            const double u = across / (2.0 * rmax);
+            ASSERT_LE(u, 2.0 + 1e-9) << "pair " << i;
+            const double theta = std::acos(1.0 - std::min(2.0, u));
+            const double bound = along + 2.0 * rmax * (theta - std::sin(theta));
+            ASSERT_LE(bound, p.length() + 1e-7 * std::max(1.0, p.length())) << "pair " << i << " " << m.name();
+            ++roots;
+            tight += p.length() - bound < 0.05 * (p.length() - d) + 1e-6;
+        }
+        EXPECT_GT(roots, 500) << m.name();
+        // the bound is close at nearly straight roots (a fixed radius rmax in every plane)
+        EXPECT_GT(tight, 0) << m.name();
+    }
+}
+
 // The filtered, bounded solveShortest returns the shortest accepted root below the bound, and
 // says why there is none. Two oracles: the four variants' shortest roots (solve()): it is never
 // longer than the shortest of them that the filter accepts; and, on every fifth pair, every root
