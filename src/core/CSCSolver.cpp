@@ -817,7 +817,7 @@ namespace csc3d
         template <class Screen>
         std::size_t screenedStarts(const Problem &pb, Screen &screen, ScreenedStart *out, double minCosToD)
         {
-            // the candidates: lattice directions in the cone where X(x) is within 60 degrees of x
+            // the candidates: lattice directions in the cone where X(x) is within 120 degrees of x (cos >= -0.5)
             std::array<std::pair<double, int>, kSphereStarts> misfit;
             std::size_t candidates = 0;
             for (int k = 0; k < kSphereStarts; ++k)
