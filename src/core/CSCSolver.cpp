@@ -558,8 +558,7 @@ namespace csc3d
             auto w = [d, rmax](double phi) {
                 // u = 1 - cos theta of each arc, clamped where phi reaches past the arcs' reach
                 const double u = std::min(2.0, d * std::sin(phi) / (2.0 * rmax));
-                const double excess = std::acos(1.0 - u) - std::sqrt(u * (2.0 - u));  // theta - sin theta
-                return d * std::cos(phi) + 2.0 * rmax * excess;
+                return d * std::cos(phi) + 2.0 * rmax * rootTurnTerm(1.0, std::acos(1.0 - u));
             };
             // a margin for rounding: the bound must never exceed a length the solver reports
             return std::min(w(phiLow), w(phiHigh)) * (1.0 - 1e-12) - 1e-9;
