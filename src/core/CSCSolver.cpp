@@ -618,15 +618,27 @@ namespace csc3d
             double phi1, phi2, together;
         };
 
+        /** The least turn of arc \e arc (0, 1) in sense \e s: x within beta of unit(D), the arc's
+            tangent within beta of its angle alpha to D. */
+        double arcLeastTurn(const PairBounds &p, int arc, double s)
+        {
+            const double alpha = arc == 0 ? p.alpha1 : p.alpha2;
+            return leastTurn(s, alpha - p.beta, alpha + p.beta);
+        }
+
+        /** The least turn of both arcs of \e variant together: the short-short arcs turn v1 into
+            v2 between them, theta1 + theta2 >= angle(v1, v2); 0 for the others. */
+        double togetherTurn(const PairBounds &p, CSCVariant variant)
+        {
+            return variant == CSCVariant::ShortShort ? p.between : 0.0;
+        }
+
         TurnBounds turnBounds(const PairBounds &p, CSCVariant variant)
         {
-            const double s1 = static_cast<double>(firstArcSense(variant));
-            const double s2 = static_cast<double>(secondArcSense(variant));
             TurnBounds t;
-            t.phi1 = leastTurn(s1, p.alpha1 - p.beta, p.alpha1 + p.beta);
-            t.phi2 = leastTurn(s2, p.alpha2 - p.beta, p.alpha2 + p.beta);
-            // the short-short arcs turn v1 into v2 between them: theta1 + theta2 >= angle(v1, v2)
-            t.together = variant == CSCVariant::ShortShort ? p.between : 0.0;
+            t.phi1 = arcLeastTurn(p, 0, static_cast<double>(firstArcSense(variant)));
+            t.phi2 = arcLeastTurn(p, 1, static_cast<double>(secondArcSense(variant)));
+            t.together = togetherTurn(p, variant);
             return t;
         }
 
@@ -635,8 +647,8 @@ namespace csc3d
             the two variants that have it. */
         std::array<double, 4> variantBounds(const PairBounds &p)
         {
-            // [arc][0 for a short arc, 1 for a long one]: the least turn, its turnExcess and the
-            // least rootTurnTerm, x within beta of unit(D) and each arc's turn within beta of alpha_i
+            // [arc][0 for a short arc, 1 for a long one]: the arc's least turn, its turnExcess and
+            // its least rootTurnTerm, each arc's turn within beta of alpha_i
             double phi[2][2], excess[2][2], rootTerm[2][2];
             for (int arc = 0; arc < 2; ++arc)
             {
@@ -644,7 +656,7 @@ namespace csc3d
                 for (int j = 0; j < 2; ++j)
                 {
                     const double s = j == 0 ? 1.0 : -1.0;
-                    phi[arc][j] = leastTurn(s, alpha - p.beta, alpha + p.beta);
+                    phi[arc][j] = arcLeastTurn(p, arc, s);
                     excess[arc][j] = turnExcess(phi[arc][j]);
                     rootTerm[arc][j] = leastRootTurnTerm(s, alpha - p.beta, alpha + p.beta);
                 }
@@ -654,11 +666,10 @@ namespace csc3d
             {
                 const int j1 = firstArcSense(variant) == ArcSense::Short ? 0 : 1;
                 const int j2 = secondArcSense(variant) == ArcSense::Short ? 0 : 1;
-                // the root's length; short-short arcs turn v1 into v2 between them (theta1 +
-                // theta2 >= angle(v1, v2)), and h(theta) = theta - sin theta is convex:
-                // h(theta1) + h(theta2) >= 2 h(angle / 2)
+                const double together = togetherTurn(p, variant);
+                // the root's length; for the short-short arcs, h(theta) = theta - sin theta is
+                // convex: h(theta1) + h(theta2) >= 2 h(together / 2)
                 double turns = p.r1 * rootTerm[0][j1] + p.r2 * rootTerm[1][j2];
-                const double together = variant == CSCVariant::ShortShort ? p.between : 0.0;
                 if (variant == CSCVariant::ShortShort)
                     turns = std::max(turns, 2.0 * std::min(p.r1, p.r2) * rootTurnTerm(1.0, 0.5 * together));
                 const double byProjection = boundFromProjection(p.d, 0.0, p.beta, 1.0, 1.0, turns, 0.0);
