@@ -603,6 +603,16 @@ namespace csc3d
             };
             p.alpha1 = p.d > 0.0 ? angle(v1, D) : 0.0;
             p.alpha2 = p.d > 0.0 ? angle(v2, D) : 0.0;
+            // and then within what the chords can reach (docs/method.md section 11): arc i turns
+            // its tangent through theta_i <= alpha_i + beta, so its chord is at most
+            // 2 rmax sin(theta_i / 2)
+            if (p.d > 4.0 * rmax)
+            {
+                const double reach = 2.0 * rmax *
+                                     (std::sin(0.5 * std::min(pi, p.alpha1 + p.beta)) +
+                                      std::sin(0.5 * std::min(pi, p.alpha2 + p.beta)));
+                p.beta = std::min(p.beta, std::asin(std::min(1.0, reach / p.d)));
+            }
             // each arc's plane holds its end tangent and x, which climbs at least steepness(D) - beta
             const double climb = p.d > 0.0 ? steepness(D / p.d) - p.beta : 0.0;
             p.r1 = leastRadius(model, 0, std::max(steepness(v1), climb));
@@ -1016,6 +1026,13 @@ namespace csc3d
         const double rootCone = std::asin(rootConeSine) + screeningCellRadius;
         const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
         const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
+        // The cone the screens search beyond 4 rmax: within the pair's beta of unit(D), which
+        // bounds each chord by its arc's turn as well (pairBounds), grown by a lattice cell.
+        // (Which pairs are close and which half turns lie in the cone above are measured rules,
+        // docs/method.md section 5, and keep asin(4 rmax / d).)
+        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
+        const double screenCone = pair.beta + screeningCellRadius;
+        const double cosScreenCone = d > 4.0 * rmax && screenCone < pi ? std::cos(screenCone) : -2.0;
         // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
         // 4 rmax, where the cone is narrower than a hemisphere grown by a cell, a pair with
         // neither half turn in it has one root a variant and is solved as a well-separated one.
@@ -1107,20 +1124,19 @@ namespace csc3d
             // whole sphere already.
             known = filtered->known;
             if (!close)
-                tryScreened(cosRootCone);
+                tryScreened(cosScreenCone);
             return finish(CSCStatus::NotConverged);
         }
         tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
-        // directions over the whole sphere
+        // directions over the whole sphere (beyond 4 rmax, over the cone of the roots)
         if (close)
-            tryScreened(-2.0);
+            tryScreened(cosScreenCone);
         // Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair
         // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
         // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, which
         // bounds its length from below (boundFromTurns): a root already shorter than that, or a
         // caller's cutoff below it, needs no seeds.
-        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
         const TurnBounds turns = turnBounds(pair, variant);
         const double a = rootConeSine;
         const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
@@ -1170,7 +1186,7 @@ namespace csc3d
             if (filtered != nullptr)
                 filtered->unsolved = true;
             else
-                tryScreened(cosRootCone);
+                tryScreened(cosScreenCone);
         }
         if (filtered != nullptr)
         {

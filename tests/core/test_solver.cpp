@@ -4,6 +4,7 @@
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "ReferenceSolver.h"
+#include "csc3d/ArcGeometry.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/Units.h"
 
@@ -703,6 +704,58 @@ TEST_F(Fixture, WellSeparatedVariantWithNoHalfTurnInTheConeHasOneRoot)
     }
     EXPECT_EQ(pairs, 160);
     EXPECT_GT(variants, 550);
+}
+
+// The cone the screens search and the pair's bounds take beyond 4 rmax (docs/method.md section
+// 11): a root's straight direction lies within beta0 = asin(4 rmax / d) of unit(D), so arc i
+// turns its tangent through theta_i <= alpha_i + beta0 and its chord is at most
+// 2 rmax sin(theta_i / 2); the root then lies within asin(that reach / d) of unit(D). Checked at
+// every root the independent many-start search finds, premise and conclusion, for pairs 4 to
+// 17 rmax apart with and without a half turn near D, for two radius models.
+TEST_F(Fixture, EveryFarRootLiesWithinTheChordsReach)
+{
+    std::mt19937_64 rng(csc3d_test::seedFor(73));
+    for (const RadiusModel &m : {model, RadiusModel::fixed(vehicle.rv())})
+    {
+        const CSCSolver paths(m);
+        const double rmax = m.maxRadius();
+        int roots = 0, tighter = 0;
+        for (int i = 0; i < 120; ++i)
+        {
+            const auto pr = csc3d_test::randomPair(rng, 4.0 * rmax, (i % 2 == 0 ? 6.0 : 17.0) * rmax, degToRad(60));
+            const Eigen::Vector3d D = pr.second.position - pr.first.position;
+            const double d = D.norm();
+            const Eigen::Vector3d u = D / d;
+            const double beta0 = std::asin(4.0 * rmax / d);
+            const double alpha1 = std::acos(std::max(-1.0, std::min(1.0, pr.first.direction.dot(u))));
+            const double alpha2 = std::acos(std::max(-1.0, std::min(1.0, pr.second.direction.dot(u))));
+            const double reach = 2.0 * rmax *
+                                 (std::sin(0.5 * std::min(pi, alpha1 + beta0)) + std::sin(0.5 * std::min(pi, alpha2 + beta0)));
+            const double beta = std::asin(std::min(1.0, reach / d));
+            tighter += beta < beta0 - 1e-3;
+            for (CSCVariant var : allVariants)
+                for (const auto &r : csc3d_test::referenceRootsWithDirections(m, pr.first, pr.second, var, 48))
+                {
+                    ++roots;
+                    const double phi = std::acos(std::max(-1.0, std::min(1.0, r.x.dot(u))));
+                    ASSERT_LE(phi, beta0 + 1e-9) << "pair " << i << " variant " << variantName(var);
+                    // each chord within its reach: the root's arcs, from the path at that direction
+                    const CSCPath p = paths.pathForDirection(pr.first, pr.second, var, r.x);
+                    for (int k = 0; k < 2; ++k)
+                    {
+                        const CircularArc &arc = k == 0 ? p.arc1 : p.arc2;
+                        const double alpha = k == 0 ? alpha1 : alpha2;
+                        const double chord = (arcPoint(arc, arc.angle) - arcPoint(arc, 0.0)).norm();
+                        EXPECT_LE(chord, 2.0 * rmax * std::sin(0.5 * std::min(pi, alpha + beta0)) + 1e-9 * d)
+                            << "pair " << i << " variant " << variantName(var) << " arc " << k + 1;
+                    }
+                    EXPECT_LE(phi, beta + 1e-9) << "pair " << i << " variant " << variantName(var) << ": " << phi
+                                                << " rad from D, reach " << beta;
+                }
+        }
+        EXPECT_GT(roots, 400);
+        EXPECT_GT(tighter, 30) << "the chords' reach narrows the cone for some pairs";
+    }
 }
 
 // Coincident positions, different directions: the path is a pair of loops whose size is set by
