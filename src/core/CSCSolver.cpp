@@ -1026,13 +1026,13 @@ namespace csc3d
         const double rootCone = std::asin(rootConeSine) + screeningCellRadius;
         const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
         const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
-        // The cone the screens search beyond 4 rmax: within the pair's beta of unit(D), which
-        // bounds each chord by its arc's turn as well (pairBounds), grown by a lattice cell.
-        // (Which pairs are close and which half turns lie in the cone above are measured rules,
-        // docs/method.md section 5, and keep asin(4 rmax / d).)
+        // The cone the screens search: within the pair's beta of unit(D), which bounds each chord
+        // by its arc's turn as well (pairBounds), grown by a lattice cell; the whole sphere up to
+        // 4 rmax, where beta is pi. (Which pairs are close and which half turns lie in the cone
+        // above are measured rules, docs/method.md section 5, and keep asin(4 rmax / d).)
         const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
         const double screenCone = pair.beta + screeningCellRadius;
-        const double cosScreenCone = d > 4.0 * rmax && screenCone < pi ? std::cos(screenCone) : -2.0;
+        const double cosScreenCone = screenCone < pi ? std::cos(screenCone) : -2.0;
         // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
         // 4 rmax, where the cone is narrower than a hemisphere grown by a cell, a pair with
         // neither half turn in it has one root a variant and is solved as a well-separated one.
