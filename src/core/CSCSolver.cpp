@@ -588,6 +588,10 @@ namespace csc3d
         struct PairBounds
         {
             double d, beta, alpha1, alpha2, r1, r2, between;
+            /** min(1, 4 rmax / d): the sine of the cone's half-angle before its narrowing,
+                asin(4 rmax / d) beyond 4 rmax (1 up to it, and at d = 0), which the measured rules
+                of solveVariant() keep (docs/method.md section 5). */
+            double chordSine;
         };
 
         PairBounds pairBounds(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
@@ -597,7 +601,8 @@ namespace csc3d
             p.d = D.norm();
             // x lies within beta of unit(D): |D - S x| is at most the two chords, 4 rmax
             const double rmax = model.maxRadius();
-            p.beta = p.d > 4.0 * rmax ? std::asin(4.0 * rmax / p.d) : pi;
+            p.chordSine = p.d > 0.0 ? std::min(1.0, 4.0 * rmax / p.d) : 1.0;
+            p.beta = p.d > 4.0 * rmax ? std::asin(p.chordSine) : pi;
             auto angle = [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
                 return std::atan2(a.cross(b).norm(), a.dot(b));
             };
@@ -1022,7 +1027,8 @@ namespace csc3d
         // and whether a half turn of either arc (x = -v_i) lies in it, next to which alone such
         // a pair's variant can have a second root (docs/method.md section 5).
         const double rmax = model_.maxRadius();
-        const double rootConeSine = d > 0.0 ? std::min(1.0, 4.0 * rmax / d) : 1.0;  // of asin(4 rmax / d)
+        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
+        const double rootConeSine = pair.chordSine;  // of asin(4 rmax / d)
         const double rootCone = std::asin(rootConeSine) + screeningCellRadius;
         const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
         const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
@@ -1030,7 +1036,6 @@ namespace csc3d
         // by its arc's turn as well (pairBounds), grown by a lattice cell; the whole sphere up to
         // 4 rmax, where beta is pi. (Which pairs are close and which half turns lie in the cone
         // above are measured rules, docs/method.md section 5, and keep asin(4 rmax / d).)
-        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
         const double screenCone = pair.beta + screeningCellRadius;
         const double cosScreenCone = screenCone < pi ? std::cos(screenCone) : -2.0;
         // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
