@@ -117,16 +117,54 @@ namespace csc3d
                    (pb.s2 * ev.a2.r) * (ev.a2.sn * pb.v2 + (1.0 - ev.a2.c) * ev.a2.e);
         }
 
-        /** M = dX/dx at x (only its action on the tangent plane matters):
-            d/dx [r t (v + x)] = r t I + (v + x) grad(r t)^T. */
-        Eigen::Matrix3d jacobianOfX(const Problem &pb, const Eigen::Vector3d &x, const Evaluation &ev)
+        /** The Newton step of H(q) = q - X(q / |q|) at q = qn x: the solution of J delta = -H
+            with J = I - M (I - x x^T) / qn and M = dX/dx = -a I - sum_i s_i (v_i + x) g_i^T
+            (d/dx [r t (v + x)] = r t I + (v + x) grad(r t)^T, g_i = grad(r_i t_i) of
+            chordScaleGradient, a = s1 r1 t1 + s2 r2 t2). The g_i are tangent to the sphere at x,
+            so J = A + u1 g1^T + u2 g2^T with A = alpha I + (1 - alpha) x x^T, alpha = 1 + a / qn,
+            u_i = s_i (v_i + x) / qn: a matrix inverted in closed form plus a rank-2 update,
+            solved by Woodbury's identity with a 2 x 2 system (docs/method.md section 4). False
+            where J is singular (|det J| <= 1e-14). */
+        bool newtonStepOf(const Problem &pb, const Eigen::Vector3d &x, const Evaluation &ev, double qn,
+                          const Eigen::Vector3d &H, Eigen::Vector3d &step)
         {
             const Eigen::Vector3d g1 = chordScaleGradient(ev.a1, pb.v1, x);
             const Eigen::Vector3d g2 = chordScaleGradient(ev.a2, pb.v2, x);
-            Eigen::Matrix3d M = -(pb.s1 * ev.a1.r * ev.a1.t + pb.s2 * ev.a2.r * ev.a2.t) * Eigen::Matrix3d::Identity();
-            M.noalias() -= (pb.s1 * (pb.v1 + x)) * g1.transpose();
-            M.noalias() -= (pb.s2 * (x + pb.v2)) * g2.transpose();
-            return M;
+            const double a = pb.s1 * ev.a1.r * ev.a1.t + pb.s2 * ev.a2.r * ev.a2.t;
+            const double inverseQn = 1.0 / qn;
+            const double alpha = 1.0 + a * inverseQn;
+            const Eigen::Vector3d u1 = (pb.s1 * inverseQn) * (pb.v1 + x);
+            const Eigen::Vector3d u2 = (pb.s2 * inverseQn) * (x + pb.v2);
+            if (!(std::abs(alpha) > 1e-8))
+            {
+                // A is singular (J need not be): the full 3 x 3 system
+                Eigen::Matrix3d J = alpha * Eigen::Matrix3d::Identity() + (1.0 - alpha) * x * x.transpose();
+                J.noalias() += u1 * g1.transpose();
+                J.noalias() += u2 * g2.transpose();
+                bool invertible = false;
+                Eigen::Matrix3d Jinv;
+                double det;
+                J.computeInverseAndDetWithCheck(Jinv, det, invertible, 1e-14);
+                if (invertible)
+                    step = -(Jinv * H);
+                return invertible;
+            }
+            // A^-1 w = w / alpha + (1 - 1 / alpha) (x . w) x  (A x = x, A w = alpha w across x)
+            const double inverseAlpha = 1.0 / alpha;
+            const double along = 1.0 - inverseAlpha;
+            auto solveA = [&](const Eigen::Vector3d &w) -> Eigen::Vector3d {
+                return inverseAlpha * w + (along * x.dot(w)) * x;
+            };
+            const Eigen::Vector3d y = solveA(H), w1 = solveA(u1), w2 = solveA(u2);
+            // C = I + V^T A^-1 U, V = [g1 g2], U = [u1 u2]; det J = det A det C, det A = alpha^2
+            const double c11 = 1.0 + g1.dot(w1), c12 = g1.dot(w2), c21 = g2.dot(w1), c22 = 1.0 + g2.dot(w2);
+            const double detC = c11 * c22 - c12 * c21;
+            if (!(std::abs(alpha * alpha * detC) > 1e-14))
+                return false;
+            const double b1 = g1.dot(y), b2 = g2.dot(y);
+            const double z1 = (c22 * b1 - c12 * b2) / detC, z2 = (c11 * b2 - c21 * b1) / detC;
+            step = -(y - z1 * w1 - z2 * w2);
+            return true;
         }
 
         /** Whether the straight direction of \e ev is within 0.2 rad of a half turn of either arc
@@ -289,23 +327,11 @@ namespace csc3d
                 // a half turn, typically): give it up rather than creep with fixed-point steps
                 if (stalled >= 4)
                     break;
-                // J = I - M (I - x x^T) / |q|
-                const Eigen::Matrix3d M = jacobianOfX(pb, x, ev);
-                const Eigen::Matrix3d J =
-                    Eigen::Matrix3d::Identity() - (M - (M * x) * x.transpose()) * (1.0 / qn);
-                bool invertible = false;
-                Eigen::Matrix3d Jinv;
-                double det;
-                J.computeInverseAndDetWithCheck(Jinv, det, invertible, 1e-14);
                 Eigen::Vector3d delta = -H;  // a fixed-point step, where J is singular
-                bool newtonStep = false;
-                if (invertible)
-                {
-                    const Eigen::Vector3d nd = -(Jinv * H);
-                    newtonStep = finite(nd);
-                    if (newtonStep)
-                        delta = nd;
-                }
+                Eigen::Vector3d nd;
+                const bool newtonStep = newtonStepOf(pb, x, ev, qn, H, nd) && finite(nd);
+                if (newtonStep)
+                    delta = nd;
                 // a trust region: steps of more than a fraction of |q| leap between the basins
                 // of different roots
                 const double maxStep = 0.3 * qn;
