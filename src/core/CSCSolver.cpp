@@ -232,6 +232,9 @@ namespace csc3d
                 int from;
                 double closure;
             } leaving;
+            /** Give up a run whose whole Newton step would land within this angle (radians) of a
+                root found (kLanding, or kSecondSearchLanding). */
+            double landing;
         };
         constexpr int kStagnantFrom = 6;
         constexpr double kStagnantResidual = 2.0;
@@ -245,6 +248,15 @@ namespace csc3d
             reach 25). The first start, which finds most roots and some slowly: after 10, above 1. */
         constexpr NewtonLimits::Leaving kLeavingExtra{4, 30.0};
         constexpr NewtonLimits::Leaving kLeavingPrimary{10, 1.0};
+        /** A whole Newton step that lands this close to a root found (radians) heads for it. Twice
+            as wide already loses a close pair's shortest root now and then (docs/method.md
+            section 5). */
+        constexpr double kLanding = 1e-2;
+        /** The same in the second search of a well-separated pair, which seeks a longer root next
+            to a half turn of the cone where nearly every run heads for the root the first search
+            found: five times as wide kept every pitch-limited length and every tail of a path
+            found, twice that lost tails (docs/method.md section 5). */
+        constexpr double kSecondSearchLanding = 5e-2;
 
         /** Directions on the sphere, at most \e Capacity (those beyond are not kept), and
             whether one lies within an angle of a given direction. */
@@ -342,7 +354,7 @@ namespace csc3d
                 {
                     const Eigen::Vector3d landing = q + delta;
                     const double ln = landing.norm();
-                    if (ln > lim.minStraight && known.near(landing / ln, KnownRoots::kBasin))
+                    if (ln > lim.minStraight && known.near(landing / ln, lim.landing))
                     {
                         ++it;
                         break;
@@ -1071,8 +1083,11 @@ namespace csc3d
         // the screened starts do: 12 halvings cost up to 12 evaluations an iteration where the
         // first start is lost (measured on 8 x 3000 close pairs: the same shortest roots).
         const bool close = d < options_.multiStartSeparation * rmax && (d <= 4.0 * rmax || halfTurnInRootCone);
-        const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary};
-        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra};
+        const bool secondSearch = filtered != nullptr && filtered->secondSearch;
+        const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary,
+                                   kLanding};
+        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra,
+                                 secondSearch ? kSecondSearchLanding : kLanding};
         // The path of a root, its status from its closure and its straight segment.
         auto pathOf = [&](const Root &r) {
             CSCPath p = pathForDirection(start, goal, variant, r.x);
@@ -1146,7 +1161,7 @@ namespace csc3d
             }
         };
 
-        if (filtered != nullptr && filtered->secondSearch)
+        if (secondSearch)
         {
             // The second search of a variant whose shortest root was refused, or whose usual
             // starts found no root. The usual starts were tried; now the lattice's directions in
