@@ -233,7 +233,7 @@ namespace csc3d
                 double closure;
             } leaving;
             /** Give up a run whose whole Newton step would land within this angle (radians) of a
-                root found (kLanding, or kSecondSearchLanding). */
+                root found (kLanding, or kWellSeparatedLanding). */
             double landing;
         };
         constexpr int kStagnantFrom = 6;
@@ -252,11 +252,11 @@ namespace csc3d
             as wide already loses a close pair's shortest root now and then (docs/method.md
             section 5). */
         constexpr double kLanding = 1e-2;
-        /** The same in the second search of a well-separated pair, which seeks a longer root next
-            to a half turn of the cone where nearly every run heads for the root the first search
-            found: five times as wide kept every pitch-limited length and every tail of a path
-            found, twice that lost tails (docs/method.md section 5). */
-        constexpr double kSecondSearchLanding = 5e-2;
+        /** The same for the screened starts, seeds and second search of a pair more than 4 rmax
+            apart, whose roots lie in the cone of what the chords reach and whose runs nearly all
+            head for the root the first start found: five times as wide kept every length and
+            every tail of a path found, ten times lost some (docs/method.md section 5). */
+        constexpr double kWellSeparatedLanding = 5e-2;
 
         /** Directions on the sphere, at most \e Capacity (those beyond are not kept), and
             whether one lies within an angle of a given direction. */
@@ -1087,7 +1087,7 @@ namespace csc3d
         const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary,
                                    kLanding};
         const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra,
-                                 secondSearch ? kSecondSearchLanding : kLanding};
+                                 d > 4.0 * rmax ? kWellSeparatedLanding : kLanding};
         // The path of a root, its status from its closure and its straight segment.
         auto pathOf = [&](const Root &r) {
             CSCPath p = pathForDirection(start, goal, variant, r.x);
