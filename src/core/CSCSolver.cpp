@@ -778,20 +778,32 @@ namespace csc3d
             return ev;
         }
 
-        /** Whether lattice direction k is within the cone {e : e . D >= minCosToD |D|}. */
-        static bool inCone(int k, const Eigen::Vector3d &D, double minCosToD)
+        /** Which lattice directions lie within the cone {e : e . D >= minCosToD |D|} (all of
+            them where minCosToD < -1). */
+        struct Cone
         {
-            return minCosToD < -1.0 || sphereDirections()[k].dot(D) >= minCosToD * D.norm();
-        }
+            Cone(const Eigen::Vector3d &D, double minCosToD)
+              : D(D), minDot(minCosToD * D.norm()), whole(minCosToD < -1.0), dirs(sphereDirections())
+            {
+            }
+            bool contains(int k) const { return whole || dirs[k].dot(D) >= minDot; }
+
+        private:
+            const Eigen::Vector3d &D;
+            double minDot;
+            bool whole;
+            const std::array<Eigen::Vector3d, kSphereStarts> &dirs;
+        };
 
         /** Computes the lattice directions in the cone that are not yet computed. */
         void prepare(const RadiusModel &model, const Eigen::Vector3d &v1, const Eigen::Vector3d &v2,
                      const Eigen::Vector3d &D, double minCosToD)
         {
             const auto &dirs = sphereDirections();
+            const Cone cone(D, minCosToD);
             for (int k = 0; k < kSphereStarts; ++k)
             {
-                if (ready[k] || !inCone(k, D, minCosToD))
+                if (ready[k] || !cone.contains(k))
                     continue;
                 x[k] = offSingular(dirs[k], v1, v2);
                 ArcTerm &a = arc1[k], &b = arc2[k];
@@ -810,13 +822,15 @@ namespace csc3d
         struct CellBounds
         {
             double r1, r2, angleToD;
+            /** Each arc's angle from its tangent to the cell's direction. */
+            std::array<double, 2> angle;
             /** [arc][0 for a short arc, 1 for a long one]. */
             std::array<std::array<double, 2>, 2> turn, excess, rootTerm;
         };
         std::array<CellBounds, kSphereStarts> cellBounds;
         /** Which parts of cellBounds[k] are computed: bit 0 the pair's part, bit 1 + 2 arc + j
-            the part of arc (0, 1) in sense j. (Flags alone are cleared: a screen is made for
-            every pair.) */
+            the part of arc (0, 1) in sense j, bit 5 + arc the angle of arc (0, 1). (Flags alone
+            are cleared: a screen is made for every pair.) */
         std::array<unsigned char, kSphereStarts> cellBoundsReady{};
         /** steepness() of v1 and v2, once computed. */
         bool steepnessReady{false};
@@ -851,8 +865,14 @@ namespace csc3d
                 const unsigned char bit = static_cast<unsigned char>(1u << (1 + 2 * arc + j));
                 if (ready & bit)
                     continue;
-                const ArcTerm &term = arc == 0 ? arc1[k] : arc2[k];
-                const double t = std::atan2(term.sn, term.c);  // the angle from the arc's tangent to x
+                const unsigned char angleBit = static_cast<unsigned char>(1u << (5 + arc));
+                if (!(ready & angleBit))
+                {
+                    const ArcTerm &term = arc == 0 ? arc1[k] : arc2[k];
+                    b.angle[arc] = std::atan2(term.sn, term.c);
+                    ready |= angleBit;
+                }
+                const double t = b.angle[arc];
                 b.turn[arc][j] = leastTurn(s, t - cell, t + cell);
                 b.excess[arc][j] = turnExcess(b.turn[arc][j]);
                 b.rootTerm[arc][j] = leastRootTurnTerm(s, t - cell, t + cell);
@@ -883,9 +903,10 @@ namespace csc3d
             // the candidates: lattice directions in the cone where X(x) is within 120 degrees of x (cos >= -0.5)
             std::array<std::pair<double, int>, kSphereStarts> misfit;
             std::size_t candidates = 0;
+            const typename Screen::Cone cone(pb.D, minCosToD);
             for (int k = 0; k < kSphereStarts; ++k)
             {
-                if (!Screen::inCone(k, pb.D, minCosToD))
+                if (!cone.contains(k))
                     continue;  // outside the cone where the roots lie: not a start
                 const Eigen::Vector3d X = pb.D - pb.s1 * screen.c1[k] - pb.s2 * screen.c2[k];
                 const double Xn = X.norm();
