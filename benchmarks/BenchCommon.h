@@ -49,17 +49,23 @@ namespace csc3d_bench
         return v;
     }
 
-    /** kPairs random pairs (2 kPairs poses, consecutive poses form a pair): starts uniform in
+    /** The plane-dependent radius model of vehicle(): the variable radius of every row. */
+    inline csc3d::RadiusModel variableRadius() { return csc3d::RadiusModel::planeDependent(vehicle()); }
+
+    /** The conventional model: vehicle()'s rv in every plane. */
+    inline csc3d::RadiusModel fixedRadius() { return csc3d::RadiusModel::fixed(vehicle().rv()); }
+
+    /** \e n random pairs (2 n poses, consecutive poses form a pair): starts uniform in
         the cube [-1000, 1000]^3, goals at a separation uniform in [minSep, maxSep] in a
         direction uniform on the sphere, headings uniform, pitch uniform in +-maxPitch. The
         poses of bench_solver since its first figures (the same seed gives the same pairs). */
-    inline std::vector<Pose> poses(std::uint64_t seed, double maxPitch, double minSep, double maxSep)
+    inline std::vector<Pose> poses(std::uint64_t seed, double maxPitch, double minSep, double maxSep, int n = kPairs)
     {
         std::mt19937_64 rng(seed);
         std::uniform_real_distribution<double> u(-1000, 1000), h(-csc3d::pi, csc3d::pi), g(-maxPitch, maxPitch),
             s(minSep, maxSep), z(-1, 1);
         std::vector<Pose> out;
-        for (int i = 0; i < kPairs; ++i)
+        for (int i = 0; i < n; ++i)
         {
             const Pose a{u(rng), u(rng), u(rng), h(rng), g(rng)};
             // the goal at a chosen separation, in a random direction
@@ -122,7 +128,7 @@ namespace csc3d_bench
             using csc3d_bench::baseline::BM_Solve_PlaneDependent. */
         inline void BM_Solve_PlaneDependent(benchmark::State &state)
         {
-            const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
+            const csc3d::CSCSolver solver(variableRadius());
             const std::vector<csc3d::Configuration> c =
                 configs(poses(7, csc3d::degToRad(60.0), 4.0 * vehicle().rv(), 2000.0));
             std::size_t i = 0;

@@ -1,5 +1,6 @@
-// The planning problems of the OMPL benchmarks (bench_ompl_planners, bench_planning): an empty
-// box, and a segment of a mission file in its world.
+// The planning problems of the OMPL benchmarks (bench_ompl_planners, bench_planning,
+// bench_workloads): an empty box, and a segment of a mission file in its world; the random pairs
+// of the box that the distance rows ask; and the RRT* runs of bench_planning.
 #ifndef CSC3D_BENCH_PROBLEMS_H
 #define CSC3D_BENCH_PROBLEMS_H
 
@@ -12,12 +13,21 @@
 #include "csc3d/Vehicle.h"
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCStateSpace.h"
+#include "csc3d/ompl/Setup.h"
+#include "csc3d/world_ompl/FCLValidityChecker.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -112,6 +122,161 @@ namespace csc3d_bench
             out.push_back(st);
         }
         return out;
+    }
+
+    /** The box of the distance rows and of the RRT* runs of bench_planning: 2 km x 2 km x 1 km. */
+    inline Eigen::Vector3d boxLow() { return {0.0, 0.0, 0.0}; }
+    inline Eigen::Vector3d boxHigh() { return {2000.0, 2000.0, 1000.0}; }
+
+    /** A CSCStateSpace of \e model bounded to the box. */
+    inline std::shared_ptr<CSCStateSpace> boxSpace(const csc3d::RadiusModel &model)
+    {
+        auto space = std::make_shared<CSCStateSpace>(model);
+        space->setBounds(boxLow(), boxHigh());
+        space->setup();
+        return space;
+    }
+
+    /** \e n pairs of poses, each pose uniform in the box (heading uniform, pitch within
+        +-30 degrees), kept when their separation lies in [minSep, maxSep]: the uniform
+        distribution, conditioned on the separation. The pairs of BM_Distance_Box (seed 23,
+        separation 0 to 1e9) and of its bands; the first n pairs of a seed are the same
+        whatever n. */
+    inline std::vector<Pose> uniformPairs(std::uint64_t seed, int n, double minSep, double maxSep)
+    {
+        const Eigen::Vector3d lo = boxLow(), hi = boxHigh();
+        const double pitch = csc3d::degToRad(30.0);
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), uz(lo.z(), hi.z()),
+            h(-csc3d::pi, csc3d::pi), g(-pitch, pitch);
+        std::vector<Pose> out;
+        while (static_cast<int>(out.size()) < 2 * n)
+        {
+            const Pose a{ux(rng), uy(rng), uz(rng), h(rng), g(rng)}, b{ux(rng), uy(rng), uz(rng), h(rng), g(rng)};
+            const double d = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+            if (d < minSep || d > maxSep)
+            {
+                // close pairs are rare among uniform ones: move b to a random point at a
+                // separation in the band, which keeps a uniform and the direction uniform
+                if (maxSep > 1000.0)
+                    continue;
+                std::uniform_real_distribution<double> s(minSep, maxSep), z(-1.0, 1.0);
+                const double zz = z(rng), phi = h(rng), r = std::sqrt(1.0 - zz * zz), dd = s(rng);
+                const Pose c{a.x + dd * r * std::cos(phi), a.y + dd * r * std::sin(phi), a.z + dd * zz, b.heading,
+                             b.pitch};
+                if (c.x < lo.x() || c.x > hi.x() || c.y < lo.y() || c.y > hi.y() || c.z < lo.z() || c.z > hi.z())
+                    continue;
+                out.push_back(a);
+                out.push_back(c);
+                continue;
+            }
+            out.push_back(a);
+            out.push_back(b);
+        }
+        return out;
+    }
+
+    /** The empty box of bench_planning's RRT* runs: (200, 200, 100) heading 0 to
+        (1600, 1500, 400) heading pi/2. */
+    inline Problem rrtBox()
+    {
+        Problem p = emptyBox();
+        p.description = "empty 2 km x 2 km x 1 km box, (200, 200, 100) heading 0 to (1600, 1500, 400) heading pi/2";
+        p.start = csc3d::Configuration::fromHeadingPitch({200.0, 200.0, 100.0}, 0.0, 0.0);
+        p.goal = csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, csc3d::halfPi, 0.0);
+        return p;
+    }
+
+    /** The spaces bench_planning runs RRT* in. */
+    enum class SpaceKind
+    {
+        VariableExactNN,
+        VariableDefaultNN,
+        FixedExactNN,
+        Dubins2D
+    };
+
+    inline const char *kindName(SpaceKind k)
+    {
+        switch (k)
+        {
+            case SpaceKind::VariableExactNN:
+                return "CSC variable radius, NearestNeighborsCSC";
+            case SpaceKind::VariableDefaultNN:
+                return "CSC variable radius, OMPL default NN";
+            case SpaceKind::FixedExactNN:
+                return "CSC fixed rv, NearestNeighborsCSC";
+            case SpaceKind::Dubins2D:
+                return "OMPL DubinsStateSpace(rh), 2D";
+        }
+        return "";
+    }
+
+    /** RRT* on \e problem in a space of \e kind, set up and ready to solve. */
+    struct RrtStarRun
+    {
+        std::unique_ptr<ompl::geometric::SimpleSetup> setup;
+        std::shared_ptr<ompl::geometric::RRTstar> planner;
+    };
+
+    /** RRT* on \e problem: in csc3d's space with its validity checker and csc3d::ompl::configure()
+        (with the planner, which installs NearestNeighborsCSC, or without it for OMPL's default
+        nearest neighbours), or in OMPL's DubinsStateSpace(rh) in 2D (the world at the mean
+        altitude of the two waypoints, OMPL's path-length objective). */
+    inline RrtStarRun rrtStarRun(const Problem &problem, SpaceKind kind)
+    {
+        namespace ob = ompl::base;
+        namespace og = ompl::geometric;
+        RrtStarRun run;
+        if (kind == SpaceKind::Dubins2D)
+        {
+            auto space = std::make_shared<ob::DubinsStateSpace>(vehicle().rh());
+            ob::RealVectorBounds b(2);
+            b.setLow(0, problem.lo.x());
+            b.setLow(1, problem.lo.y());
+            b.setHigh(0, problem.hi.x());
+            b.setHigh(1, problem.hi.y());
+            space->setBounds(b);
+            run.setup = std::make_unique<og::SimpleSetup>(space);
+            const auto world = problem.world;
+            const double z = 0.5 * (problem.start.position.z() + problem.goal.position.z());
+            // the world at the mean altitude of the two waypoints: the same obstacles in 2D
+            run.setup->setStateValidityChecker([world, z](const ob::State *s) {
+                const auto *st = s->as<ob::SE2StateSpace::StateType>();
+                return world->isStateValid(Eigen::Vector3d(st->getX(), st->getY(), z));
+            });
+            run.setup->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+            ob::ScopedState<ob::DubinsStateSpace> start(space), goal(space);
+            start->setXY(problem.start.position.x(), problem.start.position.y());
+            start->setYaw(problem.start.heading());
+            goal->setXY(problem.goal.position.x(), problem.goal.position.y());
+            goal->setYaw(problem.goal.heading());
+            run.setup->setStartAndGoalStates(start, goal);
+            run.setup->setOptimizationObjective(
+                std::make_shared<ob::PathLengthOptimizationObjective>(run.setup->getSpaceInformation()));
+            run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
+            run.setup->setPlanner(run.planner);
+            return run;
+        }
+        auto space = std::make_shared<CSCStateSpace>(kind == SpaceKind::FixedExactNN ? fixedRadius() : variableRadius());
+        space->setBounds(problem.lo, problem.hi);
+        space->setMaxPitch(problem.maxPitch);
+        run.setup = std::make_unique<og::SimpleSetup>(space);
+        run.setup->setStateValidityChecker(
+            std::make_shared<csc3d::ompl::FCLValidityChecker>(run.setup->getSpaceInformation(), problem.world));
+        run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
+        if (kind == SpaceKind::VariableDefaultNN)
+        {
+            run.setup->setPlanner(run.planner);
+            csc3d::ompl::configure(*run.setup);
+        }
+        else
+            csc3d::ompl::configure(*run.setup, run.planner);
+        ob::ScopedState<CSCStateSpace> start(space), goal(space);
+        start->setConfiguration(problem.start);
+        goal->setConfiguration(problem.goal);
+        run.setup->setStartAndGoalStates(start, goal);
+        return run;
     }
 
     /** Makes every pair new to \e space's per-thread cache again: setting its own solver

@@ -46,7 +46,7 @@ namespace csc3d_bench
     inline const std::vector<csc3d::CSCPath> &flightPaths()
     {
         static const std::vector<csc3d::CSCPath> paths = [] {
-            const csc3d::CSCSolver solver(csc3d::RadiusModel::planeDependent(vehicle()));
+            const csc3d::CSCSolver solver(variableRadius());
             const std::vector<csc3d::Configuration> c =
                 configs(posesInBox(13, kPairs, flightBoxMin(), flightBoxMax(), csc3d::degToRad(30.0),
                                    4.0 * vehicle().rv(), 2000.0));

@@ -32,6 +32,7 @@
 // (segments not joined by their shortest variant: another variant or a wider turn).
 #include "BenchCommon.h"
 #include "BenchDubins.h"
+#include "BenchMissions.h"
 #include "BenchWorlds.h"
 
 #include "csc3d/CSCSolver.h"
@@ -58,14 +59,6 @@ namespace
 {
     /** The mission of the city target: (e), e_city.yaml (city.yaml when there is no (e)). */
     std::string cityMission = "e_city";
-
-    csc3d::MissionPlannerOptions withoutPlanner(csc3d::RadiusModel::Kind radii)
-    {
-        csc3d::MissionPlannerOptions o;
-        o.radii = radii;
-        o.tryPlanner = false;
-        return o;
-    }
 
     struct Tally
     {

@@ -65,61 +65,12 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    const Eigen::Vector3d kBoxLow(0.0, 0.0, 0.0), kBoxHigh(2000.0, 2000.0, 1000.0);
-    const double kPitch30 = csc3d::degToRad(30.0);
-
-    std::shared_ptr<CSCStateSpace> boxSpace(const csc3d::RadiusModel &model)
-    {
-        auto space = std::make_shared<CSCStateSpace>(model);
-        space->setBounds(kBoxLow, kBoxHigh);
-        space->setup();
-        return space;
-    }
-
-    csc3d::RadiusModel variable() { return csc3d::RadiusModel::planeDependent(vehicle()); }
-
-    /** \e n pairs of poses, each pose uniform in the box (heading uniform, pitch within
-        +-30 degrees), kept when their separation lies in [minSep, maxSep]: the uniform
-        distribution, conditioned on the separation. */
-    std::vector<Pose> uniformPairs(std::uint64_t seed, int n, double minSep, double maxSep)
-    {
-        std::mt19937_64 rng(seed);
-        std::uniform_real_distribution<double> ux(kBoxLow.x(), kBoxHigh.x()), uy(kBoxLow.y(), kBoxHigh.y()),
-            uz(kBoxLow.z(), kBoxHigh.z()), h(-csc3d::pi, csc3d::pi), g(-kPitch30, kPitch30);
-        std::vector<Pose> out;
-        while (static_cast<int>(out.size()) < 2 * n)
-        {
-            const Pose a{ux(rng), uy(rng), uz(rng), h(rng), g(rng)}, b{ux(rng), uy(rng), uz(rng), h(rng), g(rng)};
-            const double d = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
-            if (d < minSep || d > maxSep)
-            {
-                // close pairs are rare among uniform ones: move b to a random point at a
-                // separation in the band, which keeps a uniform and the direction uniform
-                if (maxSep > 1000.0)
-                    continue;
-                std::uniform_real_distribution<double> s(minSep, maxSep), z(-1.0, 1.0);
-                const double zz = z(rng), phi = h(rng), r = std::sqrt(1.0 - zz * zz), dd = s(rng);
-                const Pose c{a.x + dd * r * std::cos(phi), a.y + dd * r * std::sin(phi), a.z + dd * zz, b.heading,
-                             b.pitch};
-                if (c.x < kBoxLow.x() || c.x > kBoxHigh.x() || c.y < kBoxLow.y() || c.y > kBoxHigh.y() ||
-                    c.z < kBoxLow.z() || c.z > kBoxHigh.z())
-                    continue;
-                out.push_back(a);
-                out.push_back(c);
-                continue;
-            }
-            out.push_back(a);
-            out.push_back(b);
-        }
-        return out;
-    }
-
     /** The pairs of BM_Distance_Box and its bands in \e space. */
     using BoxPairs = StatePairs<CSCStateSpace>;
 
     void distanceCold(benchmark::State &state, double minSep, double maxSep)
     {
-        const BoxPairs p(boxSpace(variable()), uniformPairs(23, kPairs, minSep, maxSep));
+        const BoxPairs p(boxSpace(variableRadius()), uniformPairs(23, kPairs, minSep, maxSep));
         std::size_t i = 0, connected = 0;
         for (auto _ : state)
         {
@@ -161,8 +112,8 @@ namespace
         ob::RealVectorBounds b(3);
         for (int i = 0; i < 3; ++i)
         {
-            b.setLow(i, kBoxLow[i]);
-            b.setHigh(i, kBoxHigh[i]);
+            b.setLow(i, boxLow()[i]);
+            b.setHigh(i, boxHigh()[i]);
         }
         space->setBounds(b);
         space->setup();
@@ -230,7 +181,7 @@ namespace
         BM_Distance_Box, as ratios to the variable-radius CSC path's length on the same pair. */
     void printAirplaneLengths()
     {
-        const BoxPairs p(boxSpace(variable()), uniformPairs(23, kPairs, 0.0, 1e9));
+        const BoxPairs p(boxSpace(variableRadius()), uniformPairs(23, kPairs, 0.0, 1e9));
         std::vector<double> csc;
         std::size_t found = 0;
         for (std::size_t i = 0; i < static_cast<std::size_t>(kPairs); ++i)
@@ -263,7 +214,7 @@ namespace
     template <template <typename> class NN>
     void nearestQueries(benchmark::State &state)
     {
-        const auto space = boxSpace(variable());
+        const auto space = boxSpace(variableRadius());
         const std::size_t n = static_cast<std::size_t>(state.range(0));
         const int k = static_cast<int>(state.range(1));
         std::vector<Motion> motions;
@@ -313,91 +264,14 @@ namespace
         double iterations, cost;
     };
 
-    enum class SpaceKind
-    {
-        VariableExactNN,
-        VariableDefaultNN,
-        FixedExactNN,
-        Dubins2D
-    };
-
-    const char *kindName(SpaceKind k)
-    {
-        switch (k)
-        {
-            case SpaceKind::VariableExactNN:
-                return "CSC variable radius, NearestNeighborsCSC";
-            case SpaceKind::VariableDefaultNN:
-                return "CSC variable radius, OMPL default NN";
-            case SpaceKind::FixedExactNN:
-                return "CSC fixed rv, NearestNeighborsCSC";
-            case SpaceKind::Dubins2D:
-                return "OMPL DubinsStateSpace(rh), 2D";
-        }
-        return "";
-    }
-
     /** One RRT* run of \e seconds; iterations and the best cost found (infinity if none). */
     RrtResult rrtStar(const Problem &problem, SpaceKind kind, double seconds)
     {
-        std::shared_ptr<og::RRTstar> planner;
-        std::unique_ptr<og::SimpleSetup> ss;
-        if (kind == SpaceKind::Dubins2D)
-        {
-            auto space = std::make_shared<ob::DubinsStateSpace>(vehicle().rh());
-            ob::RealVectorBounds b(2);
-            b.setLow(0, problem.lo.x());
-            b.setLow(1, problem.lo.y());
-            b.setHigh(0, problem.hi.x());
-            b.setHigh(1, problem.hi.y());
-            space->setBounds(b);
-            ss = std::make_unique<og::SimpleSetup>(space);
-            const auto world = problem.world;
-            const double z = 0.5 * (problem.start.position.z() + problem.goal.position.z());
-            // the world at the mean altitude of the two waypoints: the same obstacles in 2D
-            ss->setStateValidityChecker([world, z](const ob::State *s) {
-                const auto *st = s->as<ob::SE2StateSpace::StateType>();
-                return world->isStateValid(Eigen::Vector3d(st->getX(), st->getY(), z));
-            });
-            ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-            ob::ScopedState<ob::DubinsStateSpace> start(space), goal(space);
-            start->setXY(problem.start.position.x(), problem.start.position.y());
-            start->setYaw(problem.start.heading());
-            goal->setXY(problem.goal.position.x(), problem.goal.position.y());
-            goal->setYaw(problem.goal.heading());
-            ss->setStartAndGoalStates(start, goal);
-            ss->setOptimizationObjective(
-                std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation()));
-            planner = std::make_shared<og::RRTstar>(ss->getSpaceInformation());
-            ss->setPlanner(planner);
-        }
-        else
-        {
-            const csc3d::RadiusModel model = kind == SpaceKind::FixedExactNN ? csc3d::RadiusModel::fixed(vehicle().rv())
-                                                                             : variable();
-            auto space = std::make_shared<CSCStateSpace>(model);
-            space->setBounds(problem.lo, problem.hi);
-            space->setMaxPitch(problem.maxPitch);
-            ss = std::make_unique<og::SimpleSetup>(space);
-            ss->setStateValidityChecker(
-                std::make_shared<csc3d::ompl::FCLValidityChecker>(ss->getSpaceInformation(), problem.world));
-            planner = std::make_shared<og::RRTstar>(ss->getSpaceInformation());
-            if (kind == SpaceKind::VariableDefaultNN)
-            {
-                ss->setPlanner(planner);
-                csc3d::ompl::configure(*ss);
-            }
-            else
-                csc3d::ompl::configure(*ss, planner);
-            ob::ScopedState<CSCStateSpace> start(space), goal(space);
-            start->setConfiguration(problem.start);
-            goal->setConfiguration(problem.goal);
-            ss->setStartAndGoalStates(start, goal);
-        }
-        ss->solve(seconds);
-        const double cost = ss->haveExactSolutionPath() ? planner->bestCost().value()
-                                                        : std::numeric_limits<double>::infinity();
-        return {static_cast<double>(planner->numIterations()), cost};
+        RrtStarRun run = rrtStarRun(problem, kind);
+        run.setup->solve(seconds);
+        const double cost = run.setup->haveExactSolutionPath() ? run.planner->bestCost().value()
+                                                               : std::numeric_limits<double>::infinity();
+        return {static_cast<double>(run.planner->numIterations()), cost};
     }
 
     /** One run in a child process with its own OMPL seed: a run that aborts (Debian's OMPL 1.5
@@ -437,15 +311,6 @@ namespace
             return false;
         out = r;
         return true;
-    }
-
-    Problem rrtBox()
-    {
-        Problem p = emptyBox();
-        p.description = "empty 2 km x 2 km x 1 km box, (200, 200, 100) heading 0 to (1600, 1500, 400) heading pi/2";
-        p.start = csc3d::Configuration::fromHeadingPitch({200.0, 200.0, 100.0}, 0.0, 0.0);
-        p.goal = csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, csc3d::halfPi, 0.0);
-        return p;
     }
 
     void printRrtStar(int runs, double seconds)

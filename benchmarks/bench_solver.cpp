@@ -61,11 +61,11 @@ namespace
     // pairs beyond 4 rv (458 m) up to the box size, as a planner's long edges
     void BM_Solve_PlaneDependent(benchmark::State &state)
     {
-        solveLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 4.0 * vehicle().rv(), 2000.0);
+        solveLoop(state, variableRadius(), 4.0 * vehicle().rv(), 2000.0);
     }
     void BM_Solve_Fixed(benchmark::State &state)
     {
-        solveLoop(state, csc3d::RadiusModel::fixed(vehicle().rv()), 4.0 * vehicle().rv(), 2000.0);
+        solveLoop(state, fixedRadius(), 4.0 * vehicle().rv(), 2000.0);
     }
     void BM_Solve_Given(benchmark::State &state)
     {
@@ -76,30 +76,30 @@ namespace
     double farSeparation() { return csc3d::SolverOptions().multiStartSeparation * vehicle().rv(); }
     void BM_Solve_PlaneDependent_Far(benchmark::State &state)
     {
-        solveLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), farSeparation(), 2000.0);
+        solveLoop(state, variableRadius(), farSeparation(), 2000.0);
     }
     void BM_SolveShortest_PlaneDependent_Far(benchmark::State &state)
     {
-        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), farSeparation(), 2000.0);
+        shortestLoop(state, variableRadius(), farSeparation(), 2000.0);
     }
     // pairs closer than 4 rv, where the solver screens the sphere for several roots
     void BM_Solve_PlaneDependent_Close(benchmark::State &state)
     {
-        solveLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
+        solveLoop(state, variableRadius(), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
     }
 
     // the shortest variant only, as CSCStateSpace::distance needs it
     void BM_SolveShortest_PlaneDependent(benchmark::State &state)
     {
-        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 4.0 * vehicle().rv(), 2000.0);
+        shortestLoop(state, variableRadius(), 4.0 * vehicle().rv(), 2000.0);
     }
     void BM_SolveShortest_Fixed(benchmark::State &state)
     {
-        shortestLoop(state, csc3d::RadiusModel::fixed(vehicle().rv()), 4.0 * vehicle().rv(), 2000.0);
+        shortestLoop(state, fixedRadius(), 4.0 * vehicle().rv(), 2000.0);
     }
     void BM_SolveShortest_PlaneDependent_Close(benchmark::State &state)
     {
-        shortestLoop(state, csc3d::RadiusModel::planeDependent(vehicle()), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
+        shortestLoop(state, variableRadius(), 0.5 * vehicle().rv(), 4.0 * vehicle().rv());
     }
 }  // namespace
 

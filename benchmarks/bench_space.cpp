@@ -69,9 +69,6 @@ namespace
         ompl::base::State *out_;
     };
 
-    csc3d::RadiusModel variable() { return csc3d::RadiusModel::planeDependent(vehicle()); }
-    csc3d::RadiusModel fixed() { return csc3d::RadiusModel::fixed(vehicle().rv()); }
-
     void distanceCold(benchmark::State &state, const csc3d::RadiusModel &model)
     {
         const SpacePairs p(model);
@@ -126,18 +123,18 @@ namespace
         }
     }
 
-    void BM_Space_Distance_Cold(benchmark::State &state) { distanceCold(state, variable()); }
-    void BM_Space_Distance_Cold_Fixed(benchmark::State &state) { distanceCold(state, fixed()); }
-    void BM_Space_Distance_Warm(benchmark::State &state) { distanceWarm(state, variable()); }
-    void BM_Space_Distance_Warm_Fixed(benchmark::State &state) { distanceWarm(state, fixed()); }
-    void BM_Space_Interpolate_Cold(benchmark::State &state) { interpolateCold(state, variable()); }
-    void BM_Space_Interpolate_Cold_Fixed(benchmark::State &state) { interpolateCold(state, fixed()); }
-    void BM_Space_Interpolate_Warm(benchmark::State &state) { interpolateWarm(state, variable()); }
-    void BM_Space_Interpolate_Warm_Fixed(benchmark::State &state) { interpolateWarm(state, fixed()); }
+    void BM_Space_Distance_Cold(benchmark::State &state) { distanceCold(state, variableRadius()); }
+    void BM_Space_Distance_Cold_Fixed(benchmark::State &state) { distanceCold(state, fixedRadius()); }
+    void BM_Space_Distance_Warm(benchmark::State &state) { distanceWarm(state, variableRadius()); }
+    void BM_Space_Distance_Warm_Fixed(benchmark::State &state) { distanceWarm(state, fixedRadius()); }
+    void BM_Space_Interpolate_Cold(benchmark::State &state) { interpolateCold(state, variableRadius()); }
+    void BM_Space_Interpolate_Cold_Fixed(benchmark::State &state) { interpolateCold(state, fixedRadius()); }
+    void BM_Space_Interpolate_Warm(benchmark::State &state) { interpolateWarm(state, variableRadius()); }
+    void BM_Space_Interpolate_Warm_Fixed(benchmark::State &state) { interpolateWarm(state, fixedRadius()); }
 
     void BM_Space_DistanceThenInterpolate(benchmark::State &state)
     {
-        const SpacePairs p(variable());
+        const SpacePairs p(variableRadius());
         std::size_t i = 0;
         for (auto _ : state)
         {
