@@ -14,6 +14,10 @@
 #                                                                    (csc3d::ompl, csc3d::world)
 #   bench_families        the path families on demo 07's level pairs against OMPL's OwenStateSpace
 #                         (OMPL 1.7 and later): lengths, flyability, time per pair  (csc3d::core)
+#   bench_workloads       fixed workloads of the rows above, for counting instructions under
+#                         callgrind (scripts/instructions.sh) and for comparing two builds'
+#                         answers (scripts/compare-lengths.sh)
+#                                                         (csc3d::ompl, csc3d::mission, csc3d::world)
 #
 # The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver, bench_families and
 # bench_world build whenever OMPL is installed, even while the plugin does not.
@@ -59,4 +63,20 @@ endif()
 # --- whole missions and their scaling --------------------------------------------------------
 if(TARGET csc3d_mission)
   csc3d_benchmark(bench_mission csc3d::mission csc3d::world csc3d::core)
+endif()
+
+# --- fixed workloads, for counting instructions (scripts/instructions.sh) and comparing two
+# builds' answers (scripts/compare-lengths.sh) ------------------------------------------------
+if(TARGET csc3d_ompl AND TARGET csc3d_world AND TARGET csc3d_mission)
+  csc3d_benchmark(bench_workloads csc3d::ompl csc3d::mission csc3d::world csc3d::core)
+endif()
+if(TARGET bench_workloads AND CSC3D_BUILD_TESTS)
+  # the premise of compare-lengths.sh: a build gives the same lengths to the bit, run after run
+  add_test(NAME bench_workloads.same_lengths_run_after_run
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/compare-lengths.sh --same ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}
+                   "0.1 4 300 31" "5 17 300 37")
+  # a band of separations no pair in the box can have is refused at once, not drawn for ever
+  add_test(NAME bench_workloads.refuses_a_band_beyond_the_box
+           COMMAND sh -c "\"$<TARGET_FILE:bench_workloads>\" band 4 18 3 2>/dev/null; test $? -eq 2")
+  set_tests_properties(bench_workloads.refuses_a_band_beyond_the_box PROPERTIES TIMEOUT 20)
 endif()
