@@ -20,9 +20,16 @@
 //                                     +-30 degrees) LO to HI rv apart: the core solver's four
 //                                     variants' lengths and its shortest path within a 60 degree
 //                                     pitch bound (-1 where there is none), to 17 digits
+//   bench_workloads tails SEED N      the sub-path property on the paths of N pairs uniform in
+//                                     the box (pitch within +-30 degrees, seed SEED): from six
+//                                     points along each path (5, 20, 40, 60, 80, 95 %), the space's
+//                                     distance to the goal against the rest of the path; prints,
+//                                     for the first arc, the straight and the second arc, the
+//                                     tails asked and those with no path as short (a search that
+//                                     misses the rest of a path it found)
 //
 // N = 0 sets the workload up and stops: its count is the start-up that instructions.sh
-// subtracts. Bad arguments print the usage and exit with status 2.
+// subtracts (a workload's last argument is its N). Bad arguments print the usage and exit with status 2.
 #include "BenchCommon.h"
 #include "BenchMissions.h"
 #include "BenchProblems.h"
@@ -38,6 +45,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -58,7 +66,7 @@ namespace
     {
         std::fprintf(stderr,
                      "usage: bench_workloads box N | far N | close N | band LO HI N | city N | rrt N\n"
-                     "                       | lengths LO HI N SEED\n"
+                     "                       | lengths LO HI N SEED | tails SEED N\n"
                      "  N: 0 to %ld (0: set up only); LO, HI: separations in rv, 0 <= LO < HI, HI <= %g\n"
                      "  for band (pairs inside the box), HI <= 1000 for lengths; SEED: 0 to 2^32 - 1\n",
                      kMaxCount, kMaxBand);
@@ -152,6 +160,34 @@ namespace
             std::printf(" %.17g\n", limited.ok() ? limited.length() : -1.0);
         }
     }
+    void tails(long n, unsigned long seed)
+    {
+        const auto space = boxSpace(variableRadius());
+        const std::vector<Pose> p = uniformPairs(seed, static_cast<int>(n), 0.0, 1e9);
+        ompl::base::State *from = space->allocState(), *to = space->allocState(), *mid = space->allocState();
+        std::array<long, 3> asked{}, missed{};
+        for (long i = 0; i < n; ++i)
+        {
+            from->as<CSCStateSpace::StateType>()->setConfiguration(config(p[2 * i]));
+            to->as<CSCStateSpace::StateType>()->setConfiguration(config(p[2 * i + 1]));
+            const csc3d::ompl::CSCConnection c = space->connect(from, to);
+            if (c.kind != csc3d::ompl::CSCConnection::Kind::Path)
+                continue;
+            const double length = c.path.length();
+            for (double f : {0.05, 0.2, 0.4, 0.6, 0.8, 0.95})
+            {
+                space->interpolate(from, to, f, mid);
+                // boxSpace() is of the CSC family: three pieces
+                const auto piece = static_cast<std::size_t>(c.path.csc.pieceAt(f * length));
+                ++asked[piece];
+                missed[piece] += !(space->distance(mid, to) <= (1.0 - f) * length + 1e-6);
+            }
+        }
+        std::printf("tails missed: first arc %ld of %ld, straight %ld of %ld, second arc %ld of %ld\n", missed[0],
+                    asked[0], missed[1], asked[1], missed[2], asked[2]);
+        for (ompl::base::State *s : {from, to, mid})
+            space->freeState(s);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -178,6 +214,13 @@ int main(int argc, char **argv)
                 city(n);
             else
                 rrt(n);
+            return 0;
+        }
+        double seed2 = 0.0;
+        if (mode == "tails" && argc == 4 && parse(argv[2], 0.0, 4294967295.0, seed2) && parseCount(argv[3], n) &&
+            seed2 == static_cast<double>(static_cast<unsigned long>(seed2)))
+        {
+            tails(n, static_cast<unsigned long>(seed2));
             return 0;
         }
         const bool band = mode == "band" && argc == 5, dump = mode == "lengths" && argc == 6;
