@@ -16,7 +16,7 @@
 set -euo pipefail
 same=0
 if [ "${1:-}" = "--same" ]; then same=1; shift; fi
-[ $# -ge 2 ] || { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ $# -ge 2 ] || { awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 base="$1/bin/bench_workloads"
 new="$2/bin/bench_workloads"
 shift 2

@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --build) build_dir=$2; shift 2 ;;
     --base) base_dir=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "instructions.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) workloads+=("$1"); shift ;;
   esac
