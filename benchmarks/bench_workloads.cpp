@@ -2,8 +2,8 @@
 // (scripts/instructions.sh) and to compare two builds' answers (scripts/compare-lengths.sh).
 // On a shared machine a time drifts by a fifth within minutes; an instruction count does not,
 // so two builds of the solver compare to a tenth of a per cent. Each workload prints a
-// checksum of what it computed (a sum of lengths, or the tree's size and cost), the same for
-// two builds that compute the same.
+// checksum of what it computed (a sum of lengths, counts, or RRT*'s iterations and best cost),
+// the same for two builds that compute the same.
 //
 //   bench_workloads box N             CSCStateSpace::distance on the first N pairs of
 //                                     BM_Distance_Box (bench_planning)
@@ -49,7 +49,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <string>
 
@@ -85,12 +84,23 @@ namespace
         return true;
     }
 
+    /** A count of pairs, plans or iterations: a whole number in [0, kMaxCount]. */
     bool parseCount(const char *text, long &out)
     {
         double v;
         if (!parse(text, 0.0, static_cast<double>(kMaxCount), v) || v != static_cast<double>(static_cast<long>(v)))
             return false;
         out = static_cast<long>(v);
+        return true;
+    }
+
+    /** A seed: a whole number in [0, 2^32 - 1]. */
+    bool parseSeed(const char *text, unsigned long &out)
+    {
+        double v;
+        if (!parse(text, 0.0, 4294967295.0, v) || v != static_cast<double>(static_cast<unsigned long>(v)))
+            return false;
+        out = static_cast<unsigned long>(v);
         return true;
     }
 
@@ -160,6 +170,7 @@ namespace
             std::printf(" %.17g\n", limited.ok() ? limited.length() : -1.0);
         }
     }
+
     void tails(long n, unsigned long seed)
     {
         const auto space = boxSpace(variableRadius());
@@ -197,7 +208,8 @@ int main(int argc, char **argv)
     const std::string mode = argv[1];
     const double rv = vehicle().rv();
     long n = 0;
-    double lo = 0.0, hi = 0.0, seed = 0.0;
+    unsigned long seed = 0;
+    double lo = 0.0, hi = 0.0;
     try
     {
         const bool counted = mode == "box" || mode == "far" || mode == "close" || mode == "city" || mode == "rrt";
@@ -216,22 +228,20 @@ int main(int argc, char **argv)
                 rrt(n);
             return 0;
         }
-        double seed2 = 0.0;
-        if (mode == "tails" && argc == 4 && parse(argv[2], 0.0, 4294967295.0, seed2) && parseCount(argv[3], n) &&
-            seed2 == static_cast<double>(static_cast<unsigned long>(seed2)))
+        if (mode == "tails" && argc == 4 && parseSeed(argv[2], seed) && parseCount(argv[3], n))
         {
-            tails(n, static_cast<unsigned long>(seed2));
+            tails(n, seed);
             return 0;
         }
+        const double widest = mode == "band" ? kMaxBand : 1000.0;
         const bool band = mode == "band" && argc == 5, dump = mode == "lengths" && argc == 6;
-        if ((band || dump) && parse(argv[2], 0.0, band ? kMaxBand : 1000.0, lo) &&
-            parse(argv[3], 0.0, band ? kMaxBand : 1000.0, hi) && lo < hi && parseCount(argv[4], n) &&
-            (!dump || (parse(argv[5], 0.0, 4294967295.0, seed) && seed == static_cast<double>(static_cast<unsigned long>(seed)))))
+        if ((band || dump) && parse(argv[2], 0.0, widest, lo) && parse(argv[3], 0.0, widest, hi) && lo < hi &&
+            parseCount(argv[4], n) && (band || parseSeed(argv[5], seed)))
         {
             if (band)
                 distances(posesInBox(23, static_cast<int>(n), boxLow(), boxHigh(), csc3d::degToRad(30.0), lo * rv, hi * rv));
             else
-                lengths(n, lo * rv, hi * rv, static_cast<unsigned long>(seed));
+                lengths(n, lo * rv, hi * rv, seed);
             return 0;
         }
     }
