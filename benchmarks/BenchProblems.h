@@ -49,14 +49,18 @@ namespace csc3d_bench
         double maxPitch{CSCStateSpace::defaultMaxPitch};
     };
 
+    /** The box of the empty-box problems and of the distance rows: 2 km x 2 km x 1 km. */
+    inline Eigen::Vector3d boxLow() { return {0.0, 0.0, 0.0}; }
+    inline Eigen::Vector3d boxHigh() { return {2000.0, 2000.0, 1000.0}; }
+
     inline Problem emptyBox()
     {
         Problem p;
         p.name = "empty-box";
         p.description = "empty 2 km x 2 km x 1 km box, (300, 300, 100) east to (500, 450, 700) west";
         p.world = std::make_shared<csc3d::World>();
-        p.lo = Eigen::Vector3d(0.0, 0.0, 0.0);
-        p.hi = Eigen::Vector3d(2000.0, 2000.0, 1000.0);
+        p.lo = boxLow();
+        p.hi = boxHigh();
         p.world->setBounds(p.lo, p.hi);
         p.start = csc3d::Configuration::fromHeadingPitch({300.0, 300.0, 100.0}, 0.0, 0.0);
         p.goal = csc3d::Configuration::fromHeadingPitch({500.0, 450.0, 700.0}, csc3d::pi, 0.0);
@@ -123,10 +127,6 @@ namespace csc3d_bench
         }
         return out;
     }
-
-    /** The box of the distance rows and of the RRT* runs of bench_planning: 2 km x 2 km x 1 km. */
-    inline Eigen::Vector3d boxLow() { return {0.0, 0.0, 0.0}; }
-    inline Eigen::Vector3d boxHigh() { return {2000.0, 2000.0, 1000.0}; }
 
     /** A CSCStateSpace of \e model bounded to the box. */
     inline std::shared_ptr<CSCStateSpace> boxSpace(const csc3d::RadiusModel &model)
