@@ -12,7 +12,9 @@
 #   --base DIR    a build to compare with, built already and configured alike; for an older
 #                 commit REV: git worktree add /tmp/base REV,
 #                 cmake -S /tmp/base -B /tmp/base/build -DCMAKE_BUILD_TYPE=Release,
-#                 cmake --build /tmp/base/build --target bench_workloads
+#                 cmake --build /tmp/base/build --target bench_workloads (for a commit
+#                 older than bench_workloads, copy this tree's benchmarks/ into the worktree
+#                 first: the workloads use the library's public API only)
 #   WORKLOAD      bench_workloads' arguments, quoted, ending in the count: 'close 300' (default:
 #                 the rows of RESULTS.md's table, 'box 2000' 'close 300' 'band 4 5 500'
 #                 'band 5 8 1000' 'band 8 17 1000' 'city 5' 'rrt 200'; 'tails 1 2000' as well
