@@ -8,6 +8,9 @@
 #
 #   scripts/compare-lengths.sh [--same] BASE_BUILD_DIR NEW_BUILD_DIR [SET ...]
 #
+#   BASE_BUILD_DIR, NEW_BUILD_DIR   builds with the target bench_workloads built (relative
+#            paths are from the current directory: unlike scripts/instructions.sh, this
+#            script builds nothing and stays where it is called)
 #   SET      'LO HI N SEED': N pairs LO to HI rv apart (default: '0.1 4 10000 31'
 #            '0.1 2 10000 34' '4 6 10000 35' '5 17 10000 37' '5 30 10000 38')
 #   --same   fail when any length differs (a change meant to give the same results to the bit)

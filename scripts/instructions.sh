@@ -20,6 +20,9 @@
 #                 'band 5 8 1000' 'band 8 17 1000' 'city 5' 'rrt 200'; 'tails 1 2000' as well
 #                 checks the rest of paths)
 #
+#   Relative paths are from the repository's root, as in every script here that builds: the
+#   script runs there.
+#
 # Needs valgrind (apt-get install valgrind). Environment: JOBS (default: nproc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
