@@ -1,5 +1,6 @@
 # csc3d::ompl (the OMPL state space plugin): CSCStateSpace, CSCMotionValidator,
-# CSCPathLengthObjective and the setup helpers. Written against OMPL 1.5; builds with 1.6 - 2.0
+# CSCPathLengthObjective, the setup helpers and the planner BoundedRRTstar. Written against
+# OMPL 1.5; builds with 1.6 - 2.0
 # (version-specific code: include/csc3d/ompl/Compat.h and cmake/csc3dOMPLTarget.cmake).
 option(CSC3D_WITH_OMPL "Build the OMPL plugin csc3d::ompl" ON)
 if(NOT CSC3D_WITH_OMPL)
@@ -24,6 +25,7 @@ csc3d_add_library(NAME ompl
     CSCMotionValidator.cpp
     CSCPathLengthObjective.cpp
     Setup.cpp
+    BoundedRRTstar.cpp
   PUBLIC_LINKS csc3d::core ${CSC3D_OMPL_LINK})
 # The release CMake found, for the test that the headers compiled in are that release's
 # (tests/ompl/CMakeLists.txt).

@@ -3,6 +3,7 @@
 // group of tests shows which planners use an edge in a direction that was never checked.
 #include "OmplTestUtil.h"
 
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCPathLengthObjective.h"
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/ompl/Setup.h"
@@ -188,7 +189,8 @@ namespace
                 plannerCase<og::RRTstar>("RRTstar"), plannerCase<og::PRMstar>("PRMstar"),
                 plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1"),
                 plannerCase<og::EST>("EST"),         plannerCase<og::LazyPRMstar>("LazyPRMstar"),
-                marchingTreesCase<og::FMT>("FMT"),   sstCase()};
+                marchingTreesCase<og::FMT>("FMT"),   sstCase(),
+                plannerCase<csc3d::ompl::BoundedRRTstar>("BoundedRRTstar")};
     }
 
     // Bidirectional planners that check goal-tree edges away from the goal: valid with the
@@ -434,11 +436,12 @@ TEST(DirectionAudit, ShortcutPathLeavesPiecesOfEdgesUnchecked)
 
 // Tree planners check every edge in the direction it is flown, even with forward-only checks:
 // RRTConnect checks goal-tree edges from child to parent; RRT* (with its default delayed
-// collision checking) re-checks a rewired edge in the new direction.
+// collision checking) and BoundedRRTstar re-check a rewired edge in the new direction.
 TEST(DirectionAudit, TreePlannersCheckTheDirectionTheyFly)
 {
     for (const auto &pc : {plannerCase<og::RRTConnect>("RRTConnect"), plannerCase<og::RRTstar>("RRTstar"),
-                           plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1")})
+                           plannerCase<og::BITstar>("BITstar"), plannerCase<og::KPIECE1>("KPIECE1"),
+                           plannerCase<csc3d::ompl::BoundedRRTstar>("BoundedRRTstar")})
     {
         Problem p(pc, false);
         ASSERT_TRUE(p.solve(kTimeLimit)) << pc.name;

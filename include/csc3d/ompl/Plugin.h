@@ -3,8 +3,9 @@
 
 /** \file
     \brief Everything of the OMPL plugin csc3d::ompl (link csc3d::ompl): the CSC state space, its
-    motion validator, the path-length objective and the setup helpers. */
+    motion validator, the path-length objective, the setup helpers and the planner BoundedRRTstar. */
 
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCMotionValidator.h"
 #include "csc3d/ompl/CSCPathLengthObjective.h"
 #include "csc3d/ompl/CSCPathValidityChecker.h"

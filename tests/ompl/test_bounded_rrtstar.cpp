@@ -1,0 +1,223 @@
+// BoundedRRTstar: RRT* that rules neighbour pairs out by lower bounds of their CSC length. With
+// the bounds it must build, from the same random numbers, the very tree it builds solving every
+// pair in full (its parent choice and its rewiring decide alike); each tree edge must be a valid
+// motion in the direction flown, of the length the edge records; and the planner must refuse what
+// it cannot plan in.
+#include "OmplTestUtil.h"
+#include "TestSeed.h"
+
+#include "csc3d/ompl/BoundedRRTstar.h"
+#include "csc3d/ompl/CSCPathLengthObjective.h"
+#include "csc3d/ompl/Setup.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+using namespace csc3d_ompl_test;
+using csc3d::ompl::BoundedRRTstar;
+namespace og = ompl::geometric;
+
+namespace
+{
+    /** A tower: a vertical cylinder of radius 150 m about (1000, 900), up to 1500 m. */
+    bool outsideTower(const ob::State *s)
+    {
+        const auto *st = s->as<CSCStateSpace::StateType>();
+        return std::hypot(st->getX() - 1000.0, st->getY() - 900.0) > 150.0 || st->getZ() > 1500.0;
+    }
+
+    /** One run of the planner: \e iterations iterations from OMPL's seed \e seed, start
+        (200, 200, 100) heading 0, goal (1600, 1500, 400) heading 90 deg. */
+    struct PlannerRun
+    {
+        std::shared_ptr<CSCStateSpace> space = variableSpace();
+        og::SimpleSetup ss{space};
+        std::shared_ptr<BoundedRRTstar> planner;
+
+        PlannerRun(unsigned seed, bool useBounds, bool tower, double rewireFactor, unsigned iterations)
+        {
+            // the same generators, created in the same order, draw the same numbers; OMPL
+            // complains that generation has started and reseeds all the same
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(seed);
+            ompl::msg::setLogLevel(level);
+            if (tower)
+                ss.setStateValidityChecker(&outsideTower);
+            else
+                ss.setStateValidityChecker([](const ob::State *) { return true; });
+            planner = std::make_shared<BoundedRRTstar>(ss.getSpaceInformation());
+            planner->setUseBounds(useBounds);
+            planner->setRewireFactor(rewireFactor);
+            csc3d::ompl::configure(ss, planner);
+            ob::ScopedState<CSCStateSpace> start(space), goal(space);
+            setState(start.get(), 200, 200, 100, 0, 0);
+            setState(goal.get(), 1600, 1500, 400, 90, 0);
+            ss.setStartAndGoalStates(start, goal);
+            ss.setup();
+            // never satisfied: the run lasts its iterations
+            ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
+            ss.solve(ob::PlannerTerminationCondition([this, iterations] { return planner->numIterations() >= iterations; }));
+        }
+    };
+
+    /** A tree edge: the states' values (x, y, z, heading, pitch) and the recorded length. */
+    struct Edge
+    {
+        std::vector<double> from, to;
+        double length;
+    };
+
+    std::vector<double> valuesOf(const CSCStateSpace &space, const ob::State *s)
+    {
+        std::vector<double> v;
+        space.copyToReals(v, s);
+        return v;
+    }
+
+    /** Every edge of the planner's tree, in its order. */
+    std::vector<Edge> edgesOf(const PlannerRun &run)
+    {
+        ob::PlannerData data(run.ss.getSpaceInformation());
+        run.planner->getPlannerData(data);
+        std::vector<Edge> edges;
+        for (unsigned int v = 0; v < data.numVertices(); ++v)
+        {
+            std::vector<unsigned int> out;
+            data.getEdges(v, out);
+            for (unsigned int w : out)
+            {
+                ob::Cost weight;
+                data.getEdgeWeight(v, w, &weight);
+                edges.push_back({valuesOf(*run.space, data.getVertex(v).getState()),
+                                 valuesOf(*run.space, data.getVertex(w).getState()), weight.value()});
+            }
+        }
+        return edges;
+    }
+}  // namespace
+
+// The bounds change what is solved, never what is decided: with them the planner builds the tree
+// (every edge, its length, and the best path's cost) it builds solving every pair in full, from the
+// same seed, in an empty box and around a tower, with OMPL's rewire factor (the whole tree is the
+// neighbourhood) and with a small one (k nearest out of a larger tree), while it solves fewer pairs.
+TEST(BoundedRRTstar, BuildsTheTreeOfTheExhaustiveSearch)
+{
+    struct Case
+    {
+        bool tower;
+        double rewireFactor;
+        unsigned iterations;
+    };
+    for (const Case c : {Case{false, 1.1, 150}, Case{true, 1.1, 150}, Case{true, 0.02, 400}})
+        for (unsigned seed : {static_cast<unsigned>(csc3d_test::seedFor(11)), static_cast<unsigned>(csc3d_test::seedFor(12))})
+        {
+            SCOPED_TRACE("tower " + std::to_string(c.tower) + ", rewire factor " + std::to_string(c.rewireFactor) +
+                         ", seed " + std::to_string(seed));
+            const PlannerRun bounded(seed, true, c.tower, c.rewireFactor, c.iterations);
+            const PlannerRun exhaustive(seed, false, c.tower, c.rewireFactor, c.iterations);
+            const std::vector<Edge> a = edgesOf(bounded), b = edgesOf(exhaustive);
+            ASSERT_EQ(a.size(), b.size());
+            ASSERT_GT(a.size(), 20u);
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                EXPECT_EQ(a[i].from, b[i].from) << "edge " << i;
+                EXPECT_EQ(a[i].to, b[i].to) << "edge " << i;
+                EXPECT_EQ(a[i].length, b[i].length) << "edge " << i;
+            }
+            EXPECT_EQ(bounded.planner->bestCost().value(), exhaustive.planner->bestCost().value());
+            // the bounds do rule pairs out, and the exhaustive search rules none out
+            EXPECT_GT(bounded.planner->numPairsRuledOut(), 0u);
+            EXPECT_EQ(exhaustive.planner->numPairsRuledOut(), 0u);
+            EXPECT_LT(bounded.planner->numPairsSolved(), exhaustive.planner->numPairsSolved() / 2);
+            std::cout << "  pairs solved: " << bounded.planner->numPairsSolved() << " with the bounds ("
+                      << bounded.planner->numPairsRuledOut() << " ruled out), "
+                      << exhaustive.planner->numPairsSolved() << " without" << std::endl;
+        }
+}
+
+// Every edge of the tree, flown from parent to child, is a valid motion (a fresh space and
+// motion validator, nothing cached), as long as the edge records (the length its child's cost
+// rests on); the path returned runs from the start to the goal and costs what the planner reports.
+TEST(BoundedRRTstar, EveryTreeEdgeIsAValidMotionOfItsRecordedLength)
+{
+    const PlannerRun run(static_cast<unsigned>(csc3d_test::seedFor(13)), true, true, 1.1, 300);
+    ASSERT_TRUE(run.ss.haveExactSolutionPath());
+
+    auto fresh = variableSpace();
+    auto si = std::make_shared<ob::SpaceInformation>(fresh);
+    si->setStateValidityChecker(&outsideTower);
+    si->setMotionValidator(std::make_shared<csc3d::ompl::CSCMotionValidator>(si));
+    si->setup();
+    ob::State *a = fresh->allocState(), *b = fresh->allocState();
+    const std::vector<Edge> edges = edgesOf(run);
+    ASSERT_GT(edges.size(), 50u);
+    for (std::size_t i = 0; i < edges.size(); ++i)
+    {
+        fresh->copyFromReals(a, edges[i].from);
+        fresh->copyFromReals(b, edges[i].to);
+        EXPECT_TRUE(si->checkMotion(a, b)) << "edge " << i;
+        EXPECT_NEAR(fresh->distance(a, b), edges[i].length, 1e-9 * std::max(1.0, edges[i].length)) << "edge " << i;
+        EXPECT_LT(edges[i].length, run.planner->getRange() + 1e-9) << "edge " << i;
+    }
+    fresh->freeState(a);
+    fresh->freeState(b);
+
+    const og::PathGeometric &path = run.ss.getSolutionPath();
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        sum += fresh->distance(path.getState(i), path.getState(i + 1));
+    EXPECT_NEAR(sum, run.planner->bestCost().value(), 1e-6 * sum);
+    EXPECT_TRUE(run.space->equalStates(path.getState(0), run.ss.getProblemDefinition()->getStartState(0)));
+    const ob::State *goal = run.ss.getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    EXPECT_TRUE(run.space->equalStates(path.getState(path.getStateCount() - 1), goal));
+}
+
+// It plans in a CSCStateSpace for path length only, and says so.
+TEST(BoundedRRTstar, RefusesOtherSpacesAndObjectives)
+{
+    auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
+    plane->setBounds(0.0, 1.0);
+    auto planeSi = std::make_shared<ob::SpaceInformation>(plane);
+    BoundedRRTstar inPlane(planeSi);
+    try
+    {
+        inPlane.setup();
+        ADD_FAILURE() << "setup() accepted a RealVectorStateSpace";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("CSCStateSpace"), std::string::npos) << e.what();
+    }
+
+    og::SimpleSetup ss(variableSpace());
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    auto planner = std::make_shared<BoundedRRTstar>(ss.getSpaceInformation());
+    ss.setPlanner(planner);
+    ss.setOptimizationObjective(std::make_shared<ob::MaximizeMinClearanceObjective>(ss.getSpaceInformation()));
+    ob::ScopedState<CSCStateSpace> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    setState(start.get(), 200, 200, 100, 0, 0);
+    setState(goal.get(), 1600, 1500, 400, 90, 0);
+    ss.setStartAndGoalStates(start, goal);
+    try
+    {
+        ss.setup();
+        ADD_FAILURE() << "setup() accepted a clearance objective";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("path length"), std::string::npos) << e.what();
+    }
+}
