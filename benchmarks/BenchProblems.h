@@ -12,6 +12,7 @@
 #include "csc3d/world/Mission.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/world/World.h"
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Setup.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
@@ -187,13 +188,15 @@ namespace csc3d_bench
         return p;
     }
 
-    /** The spaces bench_planning runs RRT* in. */
+    /** The spaces bench_planning runs RRT* in, and the planner. */
     enum class SpaceKind
     {
         VariableExactNN,
         VariableDefaultNN,
         FixedExactNN,
-        Dubins2D
+        Dubins2D,
+        VariableBounded,
+        FixedBounded
     };
 
     inline const char *kindName(SpaceKind k)
@@ -208,20 +211,63 @@ namespace csc3d_bench
                 return "CSC fixed rv, NearestNeighborsCSC";
             case SpaceKind::Dubins2D:
                 return "OMPL DubinsStateSpace(rh), 2D";
+            case SpaceKind::VariableBounded:
+                return "CSC variable radius, BoundedRRTstar";
+            case SpaceKind::FixedBounded:
+                return "CSC fixed rv, BoundedRRTstar";
         }
         return "";
+    }
+
+    /** A SimpleSetup for \e problem in csc3d's space of radius model \e model: the problem's
+        bounds and pitch bound, its world's FCLValidityChecker, its start and goal (brought within
+        the bounds). What every CSC planner of the benchmarks plans in; the caller configures it
+        (csc3d::ompl::configure(), with its planner or without). */
+    inline std::unique_ptr<ompl::geometric::SimpleSetup> cscSetup(const Problem &problem,
+                                                                  const csc3d::RadiusModel &model)
+    {
+        auto space = std::make_shared<CSCStateSpace>(model);
+        space->setBounds(problem.lo, problem.hi);
+        space->setMaxPitch(problem.maxPitch);
+        auto ss = std::make_unique<ompl::geometric::SimpleSetup>(space);
+        ss->setStateValidityChecker(
+            std::make_shared<csc3d::ompl::FCLValidityChecker>(ss->getSpaceInformation(), problem.world));
+        ompl::base::ScopedState<CSCStateSpace> start(space), goal(space);
+        start->setConfiguration(problem.start);
+        goal->setConfiguration(problem.goal);
+        space->enforceBounds(start.get());
+        space->enforceBounds(goal.get());
+        ss->setStartAndGoalStates(start, goal);
+        return ss;
     }
 
     /** RRT* on \e problem in a space of \e kind, set up and ready to solve. */
     struct RrtStarRun
     {
         std::unique_ptr<ompl::geometric::SimpleSetup> setup;
-        std::shared_ptr<ompl::geometric::RRTstar> planner;
+        /** OMPL's RRT*, or csc3d's BoundedRRTstar for the kinds that name it. */
+        ompl::base::PlannerPtr planner;
+
+        /** The planner's iterations so far. */
+        unsigned int iterations() const
+        {
+            if (const auto *b = dynamic_cast<const csc3d::ompl::BoundedRRTstar *>(planner.get()))
+                return b->numIterations();
+            return static_cast<const ompl::geometric::RRTstar &>(*planner).numIterations();
+        }
+        /** The cost of its best path (infinite before the first). */
+        double bestCost() const
+        {
+            if (const auto *b = dynamic_cast<const csc3d::ompl::BoundedRRTstar *>(planner.get()))
+                return b->bestCost().value();
+            return static_cast<const ompl::geometric::RRTstar &>(*planner).bestCost().value();
+        }
     };
 
     /** RRT* on \e problem: in csc3d's space with its validity checker and csc3d::ompl::configure()
         (with the planner, which installs NearestNeighborsCSC, or without it for OMPL's default
-        nearest neighbours), or in OMPL's DubinsStateSpace(rh) in 2D (the world at the mean
+        nearest neighbours; OMPL's RRT* or csc3d's BoundedRRTstar), or in OMPL's
+        DubinsStateSpace(rh) in 2D (the world at the mean
         altitude of the two waypoints, OMPL's path-length objective). */
     inline RrtStarRun rrtStarRun(const Problem &problem, SpaceKind kind)
     {
@@ -258,13 +304,12 @@ namespace csc3d_bench
             run.setup->setPlanner(run.planner);
             return run;
         }
-        auto space = std::make_shared<CSCStateSpace>(kind == SpaceKind::FixedExactNN ? fixedRadius() : variableRadius());
-        space->setBounds(problem.lo, problem.hi);
-        space->setMaxPitch(problem.maxPitch);
-        run.setup = std::make_unique<og::SimpleSetup>(space);
-        run.setup->setStateValidityChecker(
-            std::make_shared<csc3d::ompl::FCLValidityChecker>(run.setup->getSpaceInformation(), problem.world));
-        run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
+        const bool fixed = kind == SpaceKind::FixedExactNN || kind == SpaceKind::FixedBounded;
+        run.setup = cscSetup(problem, fixed ? fixedRadius() : variableRadius());
+        if (kind == SpaceKind::VariableBounded || kind == SpaceKind::FixedBounded)
+            run.planner = std::make_shared<csc3d::ompl::BoundedRRTstar>(run.setup->getSpaceInformation());
+        else
+            run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
         if (kind == SpaceKind::VariableDefaultNN)
         {
             run.setup->setPlanner(run.planner);
@@ -272,10 +317,6 @@ namespace csc3d_bench
         }
         else
             csc3d::ompl::configure(*run.setup, run.planner);
-        ob::ScopedState<CSCStateSpace> start(space), goal(space);
-        start->setConfiguration(problem.start);
-        goal->setConfiguration(problem.goal);
-        run.setup->setStartAndGoalStates(start, goal);
         return run;
     }
 

@@ -21,8 +21,8 @@
 //              FCL cylinders, floor, bounds), its two waypoints
 // Spaces: variable (r(psi) of each arc's plane, the paper's method) and fixed (rv in every
 // plane, the conventional baseline). Default planners: RRT, RRTstar, PRMstar, BITstar, KPIECE1,
-// EST; "all" adds the others the plugin's tests validate in this space: RRTConnect,
-// LazyPRMstar, BiEST. Every motion is checked exactly (CSCMotionValidator with the world's
+// EST and csc3d's BoundedRRTstar; "all" adds the others the plugin's tests validate in this
+// space: RRTConnect, LazyPRMstar, BiEST. Every motion is checked exactly (CSCMotionValidator with the world's
 // FCLValidityChecker); roadmap planners get motions checked in both directions.
 #include "BenchProblems.h"
 
@@ -31,6 +31,7 @@
 #include "csc3d/Units.h"
 #include "csc3d/Vehicle.h"
 #include "csc3d/world/World.h"
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
@@ -93,13 +94,14 @@ namespace
             {"PRMstar", factory<og::PRMstar>()},   {"BITstar", factory<og::BITstar>()},
             {"KPIECE1", factory<og::KPIECE1>()},   {"EST", factory<og::EST>()},
             {"RRTConnect", factory<og::RRTConnect>()}, {"LazyPRMstar", factory<og::LazyPRMstar>()},
-            {"BiEST", factory<og::BiEST>()}};
+            {"BiEST", factory<og::BiEST>()},       {"BoundedRRTstar", factory<csc3d::ompl::BoundedRRTstar>()}};
         return table;
     }
 
-    const std::vector<std::string> defaultPlanners{"RRT", "RRTstar", "PRMstar", "BITstar", "KPIECE1", "EST"};
+    const std::vector<std::string> defaultPlanners{"RRT",     "RRTstar", "PRMstar",
+                                                   "BITstar", "KPIECE1", "EST", "BoundedRRTstar"};
     const std::vector<std::string> allPlanners{"RRT",     "RRTstar",    "PRMstar",     "BITstar", "KPIECE1",
-                                               "EST",     "RRTConnect", "LazyPRMstar", "BiEST"};
+                                               "EST",     "RRTConnect", "LazyPRMstar", "BiEST",   "BoundedRRTstar"};
 
     std::vector<std::string> split(const std::string &s)
     {
@@ -136,7 +138,8 @@ namespace
                   << " [--runs N] [--time SECONDS] [--memory MB] [--planners LIST|all]\n"
                      "       [--problems empty-box,city] [--spaces variable,fixed] [--mission FILE.yaml]\n"
                      "       [--segment K] [--seed N] [--out DIR] [--no-simplify] [--progress]\n"
-                     "planners: RRT RRTstar PRMstar BITstar KPIECE1 EST (default), RRTConnect LazyPRMstar BiEST\n";
+                     "planners: RRT RRTstar PRMstar BITstar KPIECE1 EST BoundedRRTstar (default), RRTConnect\n"
+                     "          LazyPRMstar BiEST\n";
         return 2;
     }
 
@@ -146,20 +149,10 @@ namespace
     {
         const csc3d::RadiusModel model = spaceName == "fixed" ? csc3d::RadiusModel::fixed(vehicle.rv())
                                                               : csc3d::RadiusModel::planeDependent(vehicle);
-        auto space = std::make_shared<CSCStateSpace>(model);
-        space->setBounds(problem.lo, problem.hi);
-        space->setMaxPitch(problem.maxPitch);
-        og::SimpleSetup ss(space);
+        const std::unique_ptr<og::SimpleSetup> setup = csc3d_bench::cscSetup(problem, model);
+        og::SimpleSetup &ss = *setup;
         const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-        ss.setStateValidityChecker(std::make_shared<csc3d::ompl::FCLValidityChecker>(si, problem.world));
         const std::shared_ptr<csc3d::ompl::CSCMotionValidator> validator = csc3d::ompl::configure(ss);
-
-        ob::ScopedState<CSCStateSpace> start(space), goal(space);
-        start->setConfiguration(problem.start);
-        goal->setConfiguration(problem.goal);
-        space->enforceBounds(start.get());
-        space->enforceBounds(goal.get());
-        ss.setStartAndGoalStates(start, goal);
 
         // One word: ompl_benchmark_statistics keeps the last word of the experiment's name.
         const std::string experiment = problem.name + ":" + spaceName + "-radius";

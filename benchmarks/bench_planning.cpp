@@ -269,9 +269,9 @@ namespace
     {
         RrtStarRun run = rrtStarRun(problem, kind);
         run.setup->solve(seconds);
-        const double cost = run.setup->haveExactSolutionPath() ? run.planner->bestCost().value()
-                                                               : std::numeric_limits<double>::infinity();
-        return {static_cast<double>(run.planner->numIterations()), cost};
+        const double cost =
+            run.setup->haveExactSolutionPath() ? run.bestCost() : std::numeric_limits<double>::infinity();
+        return {static_cast<double>(run.iterations()), cost};
     }
 
     /** One run in a child process with its own OMPL seed: a run that aborts (Debian's OMPL 1.5
@@ -323,7 +323,7 @@ namespace
             std::cout << "  " << problem.description << "\n";
             double dubinsIterations = 0.0;
             for (SpaceKind kind : {SpaceKind::Dubins2D, SpaceKind::VariableExactNN, SpaceKind::VariableDefaultNN,
-                                   SpaceKind::FixedExactNN})
+                                   SpaceKind::FixedExactNN, SpaceKind::VariableBounded, SpaceKind::FixedBounded})
             {
                 std::vector<double> iterations, costs;
                 int aborted = 0;

@@ -15,6 +15,7 @@
 //                                     planner fallback (BM_Mission_e_city), loaded once
 //   bench_workloads rrt N             N iterations of RRT* in bench_planning's empty box,
 //                                     variable radius, NearestNeighborsCSC, OMPL seed 1
+//   bench_workloads bounded-rrt N     the same with csc3d's BoundedRRTstar
 //   bench_workloads lengths LO HI N SEED
 //                                     one line a pair of bench_solver's poses (pitch within
 //                                     +-30 degrees) LO to HI rv apart: the core solver's four
@@ -64,7 +65,7 @@ namespace
     int usage()
     {
         std::fprintf(stderr,
-                     "usage: bench_workloads box N | far N | close N | band LO HI N | city N | rrt N\n"
+                     "usage: bench_workloads box N | far N | close N | band LO HI N | city N | rrt N | bounded-rrt N\n"
                      "                       | lengths LO HI N SEED | tails SEED N\n"
                      "  N: 0 to %ld (0: set up only); LO, HI: separations in rv, 0 <= LO < HI, HI <= %g\n"
                      "  for band (pairs inside the box), HI <= 1000 for lengths; SEED: 0 to 2^32 - 1\n",
@@ -137,11 +138,11 @@ namespace
         std::printf("plans %ld failed segments %ld length %.17g\n", n, failed, sum);
     }
 
-    void rrt(long n)
+    void rrt(long n, SpaceKind kind)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         ompl::RNG::setSeed(1);
-        RrtStarRun run = rrtStarRun(rrtBox(), SpaceKind::VariableExactNN);
+        RrtStarRun run = rrtStarRun(rrtBox(), kind);
         run.setup->setup();
         if (n > 0)
         {
@@ -149,8 +150,7 @@ namespace
             run.setup->solve(ompl::base::PlannerTerminationCondition(iterations));
         }
         const bool solved = run.setup->haveExactSolutionPath();
-        std::printf("iterations %u cost %.17g\n", run.planner->numIterations(),
-                    solved ? run.planner->bestCost().value() : -1.0);
+        std::printf("iterations %u cost %.17g\n", run.iterations(), solved ? run.bestCost() : -1.0);
     }
 
     void lengths(long n, double minSep, double maxSep, unsigned long seed)
@@ -212,7 +212,8 @@ int main(int argc, char **argv)
     double lo = 0.0, hi = 0.0;
     try
     {
-        const bool counted = mode == "box" || mode == "far" || mode == "close" || mode == "city" || mode == "rrt";
+        const bool counted = mode == "box" || mode == "far" || mode == "close" || mode == "city" || mode == "rrt" ||
+                             mode == "bounded-rrt";
         if (counted && argc == 3 && parseCount(argv[2], n))
         {
             const int pairs = static_cast<int>(n);
@@ -225,7 +226,7 @@ int main(int argc, char **argv)
             else if (mode == "city")
                 city(n);
             else
-                rrt(n);
+                rrt(n, mode == "rrt" ? SpaceKind::VariableExactNN : SpaceKind::VariableBounded);
             return 0;
         }
         if (mode == "tails" && argc == 4 && parseSeed(argv[2], seed) && parseCount(argv[3], n))

@@ -17,8 +17,8 @@
 #                 first: the workloads use the library's public API only)
 #   WORKLOAD      bench_workloads' arguments, quoted, ending in the count: 'close 300' (default:
 #                 the rows of RESULTS.md's table, 'box 2000' 'close 300' 'band 4 5 500'
-#                 'band 5 8 1000' 'band 8 17 1000' 'city 5' 'rrt 200'; 'tails 1 2000' as well
-#                 checks the rest of paths)
+#                 'band 5 8 1000' 'band 8 17 1000' 'city 5' 'rrt 200' 'bounded-rrt 200';
+#                 'tails 1 2000' as well checks the rest of paths)
 #
 #   Relative paths are from the repository's root, as in every script here that builds: the
 #   script runs there.
@@ -40,7 +40,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ ${#workloads[@]} -eq 0 ] && workloads=('box 2000' 'close 300' 'band 4 5 500' 'band 5 8 1000' 'band 8 17 1000'
-                                         'city 5' 'rrt 200')
+                                         'city 5' 'rrt 200' 'bounded-rrt 200')
 command -v valgrind >/dev/null || { echo "instructions.sh: needs valgrind (apt-get install valgrind)" >&2; exit 1; }
 
 scripts/install-deps.sh
