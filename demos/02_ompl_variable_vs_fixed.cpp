@@ -4,7 +4,8 @@
 // length saved.
 //
 //   demo_02_ompl_variable_vs_fixed [planner] [seconds] [runs]
-//     planner: RRTstar (default), BITstar, PRMstar, LazyPRMstar, RRTConnect, RRT, KPIECE1, EST
+//     planner: RRTstar (default), BITstar, PRMstar, LazyPRMstar, RRTConnect, RRT, KPIECE1, EST,
+//              BoundedRRTstar (csc3d's RRT* that solves only the pairs that can change its tree)
 //     seconds: planning time per run (default 2)
 //     runs:    runs per space; the shortest path of the runs is reported (default 3)
 #include "csc3d/Units.h"
@@ -56,6 +57,8 @@ namespace
             return std::make_shared<og::KPIECE1>(si);
         if (name == "EST")
             return std::make_shared<og::EST>(si);
+        if (name == "BoundedRRTstar")
+            return std::make_shared<csc3d::ompl::BoundedRRTstar>(si);
         return nullptr;
     }
 
@@ -130,7 +133,8 @@ int main(int argc, char **argv)
         if (!makePlanner(plannerName, probe))
         {
             std::cerr << "unknown planner '" << plannerName
-                      << "' (RRTstar, BITstar, PRMstar, LazyPRMstar, RRTConnect, RRT, KPIECE1, EST)" << std::endl;
+                      << "' (RRTstar, BITstar, PRMstar, LazyPRMstar, RRTConnect, RRT, KPIECE1, EST, BoundedRRTstar)"
+                      << std::endl;
             return 2;
         }
     }

@@ -4,6 +4,7 @@
 #include "PlannerFallback.h"
 
 #include "csc3d/Units.h"
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
 #include "csc3d/ompl/Setup.h"
@@ -82,7 +83,8 @@ namespace csc3d
                         }};
             }
 
-            /** The planners offered: those the OMPL plugin's tests validate in the CSC space. */
+            /** The planners offered: those the OMPL plugin's tests validate in the CSC space, and
+                the plugin's own BoundedRRTstar. */
             const std::vector<std::pair<const char *, Factory>> &factories()
             {
                 static const std::vector<std::pair<const char *, Factory>> table = {
@@ -91,7 +93,8 @@ namespace csc3d
                     entry<og::KPIECE1>("KPIECE1"),       entry<og::EST>("EST"),
                     entry<og::BiEST>("BiEST"),           entry<og::PRMstar>("PRMstar"),
                     entry<og::LazyPRMstar>("LazyPRMstar"), marchingTrees<og::FMT>("FMT"),
-                    marchingTrees<og::BFMT>("BFMT"),     sst()};
+                    marchingTrees<og::BFMT>("BFMT"),     sst(),
+                    entry<csc3d::ompl::BoundedRRTstar>("BoundedRRTstar")};
                 return table;
             }
 

@@ -135,34 +135,40 @@ TEST(MissionPlanner, WiderTurnSmallestScaleThatClears)
 }
 
 // Fallback 3: nothing but the planner gets round the drum; a chain of CSC pieces, each clear by
-// the brute force, within the time limit and the pitch bound.
+// the brute force, within the time limit and the pitch bound. With the default planner and with
+// csc3d's BoundedRRTstar.
 TEST(MissionPlanner, PlannerGoesRoundWhatNothingElseClears)
 {
     if (!hasPlannerFallback())
         GTEST_SKIP() << "built without the planner fallback (no OMPL)";
     const Mission m = Mission::load(dataFile("planner.yaml"));
-    const MissionPlannerOptions o = testOptions();
-    const MissionPlanner planner(m, o);
-    const auto t0 = std::chrono::steady_clock::now();
-    const MissionReport r = planner.plan(m);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_EQ(r.segments.size(), 1u);
-    const SegmentReport &s = r.segments[0];
-    ASSERT_EQ(s.method, SegmentMethod::Planner) << failureText(s);
-    EXPECT_EQ(s.planner, o.planner);
-    EXPECT_GE(s.pieces.size(), 2u);
-    EXPECT_GE(s.plannerStates, 2u);
-    EXPECT_LT(seconds, o.plannerTimeLimit + 1.0);
-    // What was tried first: four variants and the wider turns.
-    ASSERT_GE(s.attempts.size(), 2u);
-    EXPECT_TRUE(contains(attemptTexts(s).back(), "no wider turn with k up to 3 clears")) << attemptTexts(s).back();
-    // A CSC path is never shorter than the chord; the drum forces a detour.
-    EXPECT_GT(s.length, (s.goal.position - s.start.position).norm());
-    EXPECT_LE(s.maxPitch, o.plannerMaxPitch + 1e-9);
-    for (const FlyablePath &p : s.pieces)
-        EXPECT_TRUE(m.world.checkPath(p).valid);
-    expectContinuous(m.waypoints, r);
-    expectBruteForceFree(m.world, r);
+    for (const std::string &name : {testOptions().planner, std::string("BoundedRRTstar")})
+    {
+        SCOPED_TRACE(name);
+        MissionPlannerOptions o = testOptions();
+        o.planner = name;
+        const MissionPlanner planner(m, o);
+        const auto t0 = std::chrono::steady_clock::now();
+        const MissionReport r = planner.plan(m);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ASSERT_EQ(r.segments.size(), 1u);
+        const SegmentReport &s = r.segments[0];
+        ASSERT_EQ(s.method, SegmentMethod::Planner) << failureText(s);
+        EXPECT_EQ(s.planner, o.planner);
+        EXPECT_GE(s.pieces.size(), 2u);
+        EXPECT_GE(s.plannerStates, 2u);
+        EXPECT_LT(seconds, o.plannerTimeLimit + 1.0);
+        // What was tried first: four variants and the wider turns.
+        ASSERT_GE(s.attempts.size(), 2u);
+        EXPECT_TRUE(contains(attemptTexts(s).back(), "no wider turn with k up to 3 clears")) << attemptTexts(s).back();
+        // A CSC path is never shorter than the chord; the drum forces a detour.
+        EXPECT_GT(s.length, (s.goal.position - s.start.position).norm());
+        EXPECT_LE(s.maxPitch, o.plannerMaxPitch + 1e-9);
+        for (const FlyablePath &p : s.pieces)
+            EXPECT_TRUE(m.world.checkPath(p).valid);
+        expectContinuous(m.waypoints, r);
+        expectBruteForceFree(m.world, r);
+    }
 }
 
 // Pairs closer than 4 rv are planned and flagged.
