@@ -97,7 +97,8 @@ namespace csc3d
 
             if (!pdef_)
             {
-                log(::ompl::msg::LOG_INFO, getName() + ": problem definition is not set, deferring setup completion...");
+                log(::ompl::msg::LOG_INFO,
+                    getName() + ": problem definition is not set, deferring setup completion...");
                 setup_ = false;
                 return;
             }
@@ -105,8 +106,8 @@ namespace csc3d
                 pdef_->setOptimizationObjective(std::make_shared<CSCPathLengthObjective>(si_));
             opt_ = pdef_->getOptimizationObjective();
             if (dynamic_cast<const ob::PathLengthOptimizationObjective *>(opt_.get()) == nullptr)
-                throw ::ompl::Exception(getName() + ": it optimizes path length only (a PathLengthOptimizationObjective), "
-                                                    "not \"" +
+                throw ::ompl::Exception(getName() +
+                                        ": it optimizes path length only (a PathLengthOptimizationObjective), not \"" +
                                         opt_->getDescription() + "\"");
             bestCost_ = opt_->infiniteCost();
         }
@@ -306,7 +307,8 @@ namespace csc3d
             }
             if (!sampler_)
                 sampler_ = si_->allocStateSampler();
-            log(::ompl::msg::LOG_INFO, getName() + ": Started planning with " + std::to_string(nn_->size()) + " states.");
+            log(::ompl::msg::LOG_INFO,
+                getName() + ": Started planning with " + std::to_string(nn_->size()) + " states.");
 
             Motion sample;
             sample.state = si_->allocState();

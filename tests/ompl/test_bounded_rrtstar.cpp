@@ -69,7 +69,8 @@ namespace
             ss.setup();
             // never satisfied: the run lasts its iterations
             ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
-            ss.solve(ob::PlannerTerminationCondition([this, iterations] { return planner->numIterations() >= iterations; }));
+            ss.solve(ob::PlannerTerminationCondition(
+                [this, iterations] { return planner->numIterations() >= iterations; }));
         }
     };
 
@@ -122,7 +123,8 @@ TEST(BoundedRRTstar, BuildsTheTreeOfTheExhaustiveSearch)
         unsigned iterations;
     };
     for (const Case c : {Case{false, 1.1, 150}, Case{true, 1.1, 150}, Case{true, 0.02, 400}})
-        for (unsigned seed : {static_cast<unsigned>(csc3d_test::seedFor(11)), static_cast<unsigned>(csc3d_test::seedFor(12))})
+        for (const auto seed : {static_cast<unsigned>(csc3d_test::seedFor(11)),
+                                static_cast<unsigned>(csc3d_test::seedFor(12))})
         {
             SCOPED_TRACE("tower " + std::to_string(c.tower) + ", rewire factor " + std::to_string(c.rewireFactor) +
                          ", seed " + std::to_string(seed));
