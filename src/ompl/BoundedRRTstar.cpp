@@ -152,6 +152,18 @@ namespace csc3d
             return space_->distanceWithin(a->state, b->state, bound * (1.0 + 1e-12) + 1e-9);
         }
 
+        double BoundedRRTstar::lowerBound(const Motion *a, const Motion *b, double threshold) const
+        {
+            // the straight line first: a lower bound of every path (and of the no-path distance,
+            // both states being within the bounds) a hundredth of the cost of the CSC bound
+            const Eigen::Vector3d pa = a->state->as<CSCStateSpace::StateType>()->getPosition();
+            const Eigen::Vector3d pb = b->state->as<CSCStateSpace::StateType>()->getPosition();
+            const double chord = (pa - pb).norm();
+            if (std::isfinite(chord) && !(chord < threshold))
+                return chord;
+            return space_->distanceLowerBound(a->state, b->state);
+        }
+
         void BoundedRRTstar::neighbours(Motion *motion, std::vector<Motion *> &nbh) const
         {
             const std::size_t n = nn_->size();
@@ -210,7 +222,8 @@ namespace csc3d
             {
                 if (nbh[i] == from)
                     continue;
-                const double lower = nbh[i]->cost.value() + space_->distanceLowerBound(nbh[i]->state, motion->state);
+                const double lower =
+                    nbh[i]->cost.value() + lowerBound(nbh[i], motion, kept - nbh[i]->cost.value());
                 if (lower < kept)
                     bounded.push_back({lower, i});
                 else
@@ -254,8 +267,7 @@ namespace csc3d
                     continue;
                 // x's cost may have dropped already, through a neighbour rewired before it
                 const double margin = x->cost.value() - motion->cost.value();
-                if (useBounds_ &&
-                    !(motion->cost.value() + space_->distanceLowerBound(motion->state, x->state) < x->cost.value()))
+                if (useBounds_ && !(motion->cost.value() + lowerBound(motion, x, margin) < x->cost.value()))
                 {
                     ++pairsRuledOut_;
                     continue;

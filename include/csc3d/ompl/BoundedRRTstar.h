@@ -131,6 +131,9 @@ namespace csc3d
             void chooseParent(Motion *motion, const std::vector<Motion *> &nbh);
             /** Rewires the neighbours that \e motion gives a cheaper path. True when any was. */
             bool rewire(Motion *motion, const std::vector<Motion *> &nbh);
+            /** A lower bound of distance(a, b): the straight line where it reaches \e threshold
+                already, else CSCStateSpace::distanceLowerBound(). */
+            double lowerBound(const Motion *a, const Motion *b, double threshold) const;
             /** distance(a, b) where it is less than \e bound, else some value at least that
                 (exact when bounds are off). */
             double lengthWithin(const Motion *a, const Motion *b, double bound);
