@@ -46,8 +46,10 @@ namespace
         og::SimpleSetup ss{space};
         std::shared_ptr<BoundedRRTstar> planner;
 
-        PlannerRun(unsigned seed, bool useBounds, bool tower, double rewireFactor, unsigned iterations)
+        PlannerRun(unsigned seed, bool useBounds, bool tower, double rewireFactor, unsigned iterations,
+                   csc3d::PathFamily family = csc3d::PathFamily::CSC)
         {
+            space->setPathFamily(family);
             // the same generators, created in the same order, draw the same numbers; OMPL
             // complains that generation has started and reseeds all the same
             const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
@@ -113,7 +115,9 @@ namespace
 // The bounds change what is solved, never what is decided: with them the planner builds the tree
 // (every edge, its length, and the best path's cost) it builds solving every pair in full, from the
 // same seed, in an empty box and around a tower, with OMPL's rewire factor (the whole tree is the
-// neighbourhood) and with a small one (k nearest out of a larger tree), while it solves fewer pairs.
+// neighbourhood) and with a small one (k nearest out of a larger tree), and with the shorter of the
+// CSC and the Dubins-airplane path for each pair (whose lower bound is the straight line), while it
+// solves fewer pairs.
 TEST(BoundedRRTstar, BuildsTheTreeOfTheExhaustiveSearch)
 {
     struct Case
@@ -121,15 +125,19 @@ TEST(BoundedRRTstar, BuildsTheTreeOfTheExhaustiveSearch)
         bool tower;
         double rewireFactor;
         unsigned iterations;
+        csc3d::PathFamily family;
     };
-    for (const Case c : {Case{false, 1.1, 150}, Case{true, 1.1, 150}, Case{true, 0.02, 400}})
+    for (const Case c : {Case{false, 1.1, 150, csc3d::PathFamily::CSC}, Case{true, 1.1, 150, csc3d::PathFamily::CSC},
+                         Case{true, 0.02, 400, csc3d::PathFamily::CSC},
+                         Case{true, 1.1, 100, csc3d::PathFamily::ShortestFlyable}})
         for (const auto seed : {static_cast<unsigned>(csc3d_test::seedFor(11)),
                                 static_cast<unsigned>(csc3d_test::seedFor(12))})
         {
             SCOPED_TRACE("tower " + std::to_string(c.tower) + ", rewire factor " + std::to_string(c.rewireFactor) +
-                         ", seed " + std::to_string(seed));
-            const PlannerRun bounded(seed, true, c.tower, c.rewireFactor, c.iterations);
-            const PlannerRun exhaustive(seed, false, c.tower, c.rewireFactor, c.iterations);
+                         ", path family " + std::to_string(static_cast<int>(c.family)) + ", seed " +
+                         std::to_string(seed));
+            const PlannerRun bounded(seed, true, c.tower, c.rewireFactor, c.iterations, c.family);
+            const PlannerRun exhaustive(seed, false, c.tower, c.rewireFactor, c.iterations, c.family);
             const std::vector<Edge> a = edgesOf(bounded), b = edgesOf(exhaustive);
             ASSERT_EQ(a.size(), b.size());
             ASSERT_GT(a.size(), 20u);
