@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
-# Runs stock OMPL planners in the variable-radius and the fixed-radius (rv) CSC state spaces with
-# ompl::tools::Benchmark (benchmarks/bench_ompl_planners.cpp): two problems (an empty 2 km box;
-# the first segment of the city mission demos/missions/e_city.yaml) x planners RRT, RRTstar,
-# PRMstar, BITstar, KPIECE1, EST x the two spaces. It writes OMPL's .log files, turns them into
-# an SQLite database with Debian's ompl_benchmark_statistics (package ompl-demos) that Planner
-# Arena (plannerarena.org) loads, and prints a summary: solved %, median time and median path
-# length per problem, planner and space.
+# Runs stock OMPL planners, and csc3d's BoundedRRTstar, in the variable-radius and the
+# fixed-radius (rv) CSC state spaces with ompl::tools::Benchmark
+# (benchmarks/bench_ompl_planners.cpp): two problems (an empty 2 km box; the first segment of the
+# city mission demos/missions/e_city.yaml) x planners RRT, RRTstar, PRMstar, BITstar, KPIECE1,
+# EST, BoundedRRTstar x the two spaces. It writes OMPL's .log files, turns them into an SQLite
+# database with Debian's ompl_benchmark_statistics (package ompl-demos) that Planner Arena
+# (plannerarena.org) loads, and prints a summary: solved %, median time and median path length
+# per problem, planner and space.
 #
 #   scripts/ompl-benchmark.sh [--runs N] [--time SECONDS] [--out DIR] [--planners LIST|all]
 #                             [other bench_ompl_planners arguments]
 #
-# Defaults: 10 runs of at most 1 s per planner, space and problem (about 3 minutes in all);
+# Defaults: 10 runs of at most 1 s per planner, space and problem (about 4 minutes in all);
 # --planners all adds RRTConnect, LazyPRMstar and BiEST; --out defaults to
 # build-bench/ompl-benchmark. bench_ompl_planners --help lists the other arguments (--mission,
 # --segment, --problems, --spaces, --seed, --no-simplify).
@@ -25,7 +26,7 @@ args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) args+=("$1"); shift ;;
   esac
 done
