@@ -11,7 +11,10 @@
 // 4 times the largest radius must have an ok variant (docs/method.md section 7). Each OMPL connection is
 // verified in the same way, against the solver's variants, and at the interpolated states; every
 // 1000 pairs, NearestNeighborsCSC (nearest, nearestK, nearestR) against a brute force over the
-// last 256 states of the pitch-limited space. Every fourth pair also at two turn-radius scales
+// last 256 states of the pitch-limited space; every 20,000 pairs from the 2,000th, BoundedRRTstar
+// between two random states of a 2 km box, whose tree with its lower bounds must be the one it
+// builds solving every pair in full, each edge a valid motion of its recorded length. Every
+// fourth pair also at two turn-radius scales
 // through ScaledPairSolver, against a new solve of the pair scaled, and checked as a path of the
 // scaled radii.
 //
@@ -29,11 +32,16 @@
 
 #ifdef CSC3D_SOAK_WITH_OMPL
 #include "csc3d/Units.h"
+#include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
+#include "csc3d/ompl/Setup.h"
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #endif
 
 #include <algorithm>
@@ -326,7 +334,7 @@ namespace
         std::array<std::uint64_t, kPairKinds> pairsByKind{}, pairsWithoutPath{};
         std::map<std::string, std::uint64_t> failures, known;  // by kind
         std::uint64_t omplPairs{0}, omplPath{0}, omplIdentical{0}, omplNoPath{0}, omplInterpolations{0};
-        std::uint64_t omplBounded{0}, boundedSolves{0}, scaledSolves{0}, nnQueries{0};
+        std::uint64_t omplBounded{0}, boundedSolves{0}, scaledSolves{0}, nnQueries{0}, plannerRuns{0};
         int examplesShown{0}, examplesWanted{10};
         std::string tolerate;
         PairKind currentKind{WellSeparated};  // the kind of the pair being soaked
@@ -665,10 +673,110 @@ namespace
             }
             if (index % 1000 == 999 && pool_.size() == kPool)
                 checkNearestNeighbors(index, report);
+            if (index % kPlannerEvery == 1999)  // also in the suite's short soak (soak.short)
+                checkPlanner(index, report);
         }
 
     private:
         static constexpr std::size_t kPool = 256;
+        static constexpr std::uint64_t kPlannerEvery = 20000;
+
+        /** A tree edge: the two states' values and the length the planner recorded. */
+        struct TreeEdge
+        {
+            std::vector<double> from, to;
+            double length;
+        };
+
+        /** BoundedRRTstar's tree after \e iterations between \e start and \e goal in an empty
+            2 km box, from OMPL's seed \e seed, with or without its lower bounds. */
+        static std::vector<TreeEdge> plannerTree(const Configuration &start, const Configuration &goal,
+                                                 std::uint32_t seed, bool useBounds, unsigned iterations)
+        {
+            namespace og = ::ompl::geometric;
+            auto space = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(Vehicle()));
+            space->setBounds(Vector3d::Zero(), Vector3d(2000.0, 2000.0, 1000.0));
+            og::SimpleSetup ss(space);
+            ss.setStateValidityChecker([](const ob::State *) { return true; });
+            // OMPL complains that generation has started, and reseeds all the same
+            const ::ompl::msg::LogLevel level = ::ompl::msg::getLogLevel();
+            ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);
+            ::ompl::RNG::setSeed(seed);
+            auto planner = std::make_shared<csc3d::ompl::BoundedRRTstar>(ss.getSpaceInformation());
+            planner->setUseBounds(useBounds);
+            csc3d::ompl::configure(ss, planner);
+            ob::ScopedState<CSCStateSpace> s(space), g(space);
+            s->setConfiguration(start);
+            g->setConfiguration(goal);
+            ss.setStartAndGoalStates(s, g);
+            ss.setup();
+            ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
+            ss.solve(ob::PlannerTerminationCondition([&] { return planner->numIterations() >= iterations; }));
+            ::ompl::msg::setLogLevel(level);
+            ob::PlannerData data(ss.getSpaceInformation());
+            planner->getPlannerData(data);
+            std::vector<TreeEdge> edges;
+            for (unsigned int v = 0; v < data.numVertices(); ++v)
+            {
+                std::vector<unsigned int> out;
+                data.getEdges(v, out);
+                for (unsigned int w : out)
+                {
+                    ob::Cost weight;
+                    data.getEdgeWeight(v, w, &weight);
+                    TreeEdge e;
+                    space->copyToReals(e.from, data.getVertex(v).getState());
+                    space->copyToReals(e.to, data.getVertex(w).getState());
+                    e.length = weight.value();
+                    edges.push_back(std::move(e));
+                }
+            }
+            return edges;
+        }
+
+        /** Every kPlannerEvery pairs from the 2,000th: BoundedRRTstar between two random states of a 2 km box
+            builds, with its lower bounds, the tree it builds solving every pair in full, and every
+            edge of it is a valid motion (a fresh space and validator) of the length recorded. */
+        void checkPlanner(std::uint64_t index, Report &report)
+        {
+            ++report.plannerRuns;
+            std::mt19937_64 rng(index);
+            std::uniform_real_distribution<double> xy(0.0, 2000.0), z(50.0, 950.0), heading(-csc3d::pi, csc3d::pi);
+            const Configuration start = Configuration::fromHeadingPitch({xy(rng), xy(rng), z(rng)}, heading(rng), 0.0);
+            const Configuration goal = Configuration::fromHeadingPitch({xy(rng), xy(rng), z(rng)}, heading(rng), 0.0);
+            const std::string where = "pair " + std::to_string(index) + ": BoundedRRTstar from " +
+                                      vec(start.position) + " to " + vec(goal.position);
+            const auto seed = static_cast<std::uint32_t>(index % 4000000000u + 1);
+            const std::vector<TreeEdge> bounded = plannerTree(start, goal, seed, true, 80);
+            const std::vector<TreeEdge> exhaustive = plannerTree(start, goal, seed, false, 80);
+            bool same = bounded.size() == exhaustive.size();
+            for (std::size_t i = 0; same && i < bounded.size(); ++i)
+                same = bounded[i].from == exhaustive[i].from && bounded[i].to == exhaustive[i].to &&
+                       bounded[i].length == exhaustive[i].length;
+            if (!same)
+                report.fail("ompl: BoundedRRTstar's tree differs from its exhaustive search's", where);
+
+            auto space = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(Vehicle()));
+            space->setBounds(Vector3d::Zero(), Vector3d(2000.0, 2000.0, 1000.0));
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            si->setStateValidityChecker([](const ob::State *) { return true; });
+            si->setMotionValidator(std::make_shared<csc3d::ompl::CSCMotionValidator>(si));
+            si->setup();
+            ob::ScopedState<CSCStateSpace> a(space), b(space);
+            for (const TreeEdge &e : bounded)
+            {
+                space->copyFromReals(a.get(), e.from);
+                space->copyFromReals(b.get(), e.to);
+                const double d = space->distance(a.get(), b.get());
+                if (!si->checkMotion(a.get(), b.get()) || !(std::abs(d - e.length) <= 1e-9 * std::max(1.0, d)))
+                {
+                    report.fail("ompl: a BoundedRRTstar tree edge is not a valid motion of its recorded length",
+                                where + "\n  recorded " + std::to_string(e.length) + ", distance " +
+                                    std::to_string(d));
+                    break;
+                }
+            }
+        }
 
         void checkNearestNeighbors(std::uint64_t index, Report &report)
         {
@@ -870,6 +978,9 @@ int main(int argc, char **argv)
         std::printf("OMPL space: %llu nearest-neighbour queries (nearest, 5 nearest, within a radius) checked "
                     "against a brute force\n",
                     static_cast<unsigned long long>(report.nnQueries));
+    if (withOmpl)
+        std::printf("OMPL space: BoundedRRTstar trees checked against the exhaustive search and edge by edge: %llu\n",
+                    static_cast<unsigned long long>(report.plannerRuns));
     std::printf("bounded solves (solveShortest with a bound) checked: %llu\n",
                 static_cast<unsigned long long>(report.boundedSolves));
     std::printf("scaled pair solves (ScaledPairSolver) checked: %llu\n",
