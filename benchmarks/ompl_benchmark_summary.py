@@ -94,8 +94,9 @@ def main(argv):
     if pairs:
         print()
         print("median solution length, variable radius / fixed radius (below 1: the variable-radius path is shorter):")
+        width = max(12, max(len(planner) for _, planner, _, _ in pairs))
         for problem, planner, ratio, simplified in pairs:
-            print("  %-12s %-12s %6.3f   simplified %s" % (problem, planner, ratio, fmt(simplified, "6.3f")))
+            print("  %-12s %-*s %6.3f   simplified %s" % (problem, width, planner, ratio, fmt(simplified, "6.3f")))
     return 0
 
 
