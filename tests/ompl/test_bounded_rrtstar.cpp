@@ -231,3 +231,65 @@ TEST(BoundedRRTstar, RefusesOtherSpacesAndObjectives)
         EXPECT_NE(std::string(e.what()).find("path length"), std::string::npos) << e.what();
     }
 }
+
+// solve() goes on from the tree it has; clear() starts over; a run that reaches no goal reports
+// the state nearest to it as an approximate path; an invalid start is refused.
+TEST(BoundedRRTstar, GoesOnStartsOverAndReportsWhatItReached)
+{
+    auto space = variableSpace();
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker(&outsideTower);
+    auto planner = std::make_shared<BoundedRRTstar>(ss.getSpaceInformation());
+    csc3d::ompl::configure(ss, planner);
+    ob::ScopedState<CSCStateSpace> start(space), goal(space);
+    setState(start.get(), 200, 200, 100, 0, 0);
+    setState(goal.get(), 1600, 1500, 400, 90, 0);
+    ss.setStartAndGoalStates(start, goal);
+    ss.setup();
+    ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
+    const auto until = [&](unsigned n) {
+        return ob::PlannerTerminationCondition([&planner, n] { return planner->numIterations() >= n; });
+    };
+    const auto treeSize = [&] {
+        ob::PlannerData data(ss.getSpaceInformation());
+        planner->getPlannerData(data);
+        return data.numVertices();
+    };
+
+    // steps of 20 m: three iterations cannot reach a goal 1.9 km away
+    planner->setRange(20.0);
+    const ob::PlannerStatus first = ss.solve(until(3));
+    EXPECT_EQ(first, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    ASSERT_TRUE(ss.haveSolutionPath());
+    EXPECT_FALSE(ss.haveExactSolutionPath());
+    EXPECT_TRUE(space->equalStates(ss.getSolutionPath().getState(0), start.get()));
+    EXPECT_FALSE(std::isfinite(planner->bestCost().value()));
+    const unsigned int afterFirst = treeSize();
+
+    planner->setRange(0.0);  // OMPL's default again, from the next setup
+    planner->clear();
+    EXPECT_EQ(planner->numIterations(), 0u);
+    EXPECT_EQ(treeSize(), 0u);
+    ss.getProblemDefinition()->clearSolutionPaths();
+    planner->setup();
+    EXPECT_GT(planner->getRange(), 100.0);
+    ASSERT_EQ(ss.solve(until(200)), ob::PlannerStatus::EXACT_SOLUTION);
+    const double cost200 = planner->bestCost().value();
+    const unsigned int size200 = treeSize();
+    EXPECT_GT(size200, afterFirst);
+    // on from there: more states, a path no longer
+    ss.solve(until(400));
+    EXPECT_EQ(planner->numIterations(), 400u);
+    EXPECT_GT(treeSize(), size200);
+    EXPECT_LE(planner->bestCost().value(), cost200);
+
+    // a start inside the tower
+    og::SimpleSetup bad(space);
+    bad.setStateValidityChecker(&outsideTower);
+    auto badPlanner = std::make_shared<BoundedRRTstar>(bad.getSpaceInformation());
+    csc3d::ompl::configure(bad, badPlanner);
+    ob::ScopedState<CSCStateSpace> inside(space);
+    setState(inside.get(), 1000, 900, 100, 0, 0);
+    bad.setStartAndGoalStates(inside, goal);
+    EXPECT_EQ(bad.solve(0.1), ob::PlannerStatus::INVALID_START);
+}
