@@ -71,8 +71,29 @@ namespace csc3d
 
         BoundedRRTstar::~BoundedRRTstar() { freeMemory(); }
 
+        void BoundedRRTstar::setGoalBias(double goalBias)
+        {
+            if (!(goalBias >= 0.0 && goalBias <= 1.0))
+                throw ::ompl::Exception(getName() + "::setGoalBias: the goal bias must be in [0, 1], not " +
+                                        std::to_string(goalBias));
+            goalBias_ = goalBias;
+        }
+
+        void BoundedRRTstar::setRange(double distance)
+        {
+            if (!(distance >= 0.0 && std::isfinite(distance)))
+                throw ::ompl::Exception(getName() + "::setRange: the range must be finite and at least 0 (0: OMPL's "
+                                                    "default), not " +
+                                        std::to_string(distance));
+            maxDistance_ = distance;
+        }
+
         void BoundedRRTstar::setRewireFactor(double rewireFactor)
         {
+            if (!(rewireFactor > 0.0 && std::isfinite(rewireFactor)))
+                throw ::ompl::Exception(getName() + "::setRewireFactor: the rewire factor must be finite and above 0, "
+                                                    "not " +
+                                        std::to_string(rewireFactor));
             rewireFactor_ = rewireFactor;
             const auto dim = static_cast<double>(si_->getStateDimension());
             // OMPL's k_rrt: rewire factor x 2^(d + 1) e (1 + 1/d)
@@ -115,6 +136,7 @@ namespace csc3d
         void BoundedRRTstar::clear()
         {
             ob::Planner::clear();
+            setup_ = false;  // the range and the objective are set up again
             sampler_.reset();
             freeMemory();
             if (nn_)

@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -195,12 +196,38 @@ TEST(BoundedRRTstar, EveryTreeEdgeIsAValidMotionOfItsRecordedLength)
     EXPECT_TRUE(run.space->equalStates(path.getState(path.getStateCount() - 1), goal));
 }
 
-// It plans in a CSCStateSpace for path length only, and says so.
-TEST(BoundedRRTstar, RefusesOtherSpacesAndObjectives)
+// It plans in a CSCStateSpace for path length only, takes sensible settings only, and says so.
+TEST(BoundedRRTstar, RefusesOtherSpacesObjectivesAndSettings)
 {
+    {
+        og::SimpleSetup ss(variableSpace());
+        BoundedRRTstar p(ss.getSpaceInformation());
+        const auto refused = [](const std::function<void()> &set, const std::string &what) {
+            try
+            {
+                set();
+                ADD_FAILURE() << "accepted: " << what;
+            }
+            catch (const ompl::Exception &e)
+            {
+                EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+            }
+        };
+        refused([&] { p.setGoalBias(1.5); }, "goal bias");
+        refused([&] { p.setGoalBias(std::nan("")); }, "goal bias");
+        refused([&] { p.setRange(-1.0); }, "range");
+        refused([&] { p.setRange(std::numeric_limits<double>::infinity()); }, "range");
+        refused([&] { p.setRewireFactor(0.0); }, "rewire factor");
+        refused([&] { p.setRewireFactor(std::nan("")); }, "rewire factor");
+        EXPECT_EQ(p.getGoalBias(), 0.05);
+        EXPECT_EQ(p.getRewireFactor(), 1.1);
+        EXPECT_EQ(p.getRange(), 0.0);
+    }
+
     auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
     plane->setBounds(0.0, 1.0);
     auto planeSi = std::make_shared<ob::SpaceInformation>(plane);
+    planeSi->setStateValidityChecker([](const ob::State *) { return true; });
     BoundedRRTstar inPlane(planeSi);
     try
     {
@@ -271,9 +298,8 @@ TEST(BoundedRRTstar, GoesOnStartsOverAndReportsWhatItReached)
     EXPECT_EQ(planner->numIterations(), 0u);
     EXPECT_EQ(treeSize(), 0u);
     ss.getProblemDefinition()->clearSolutionPaths();
-    planner->setup();
-    EXPECT_GT(planner->getRange(), 100.0);
     ASSERT_EQ(ss.solve(until(200)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(planner->getRange(), 100.0);
     const double cost200 = planner->bestCost().value();
     const unsigned int size200 = treeSize();
     EXPECT_GT(size200, afterFirst);

@@ -75,19 +75,22 @@ namespace csc3d
                 parent to child, weighted by its CSC length. */
             void getPlannerData(::ompl::base::PlannerData &data) const override;
 
-            /** \brief Sets the probability of sampling the goal (0.05 by default). */
-            void setGoalBias(double goalBias) { goalBias_ = goalBias; }
+            /** \brief Sets the probability of sampling the goal (0.05 by default).
+                \throws ompl::Exception unless it is in [0, 1]. */
+            void setGoalBias(double goalBias);
             /** \brief The probability of sampling the goal. */
             double getGoalBias() const { return goalBias_; }
 
             /** \brief Sets the longest edge, measured in the direction flown (OMPL's default
-                range when 0: a fifth of the space's maximum extent). */
-            void setRange(double distance) { maxDistance_ = distance; }
+                range when 0, set by setup(): a fifth of the space's maximum extent).
+                \throws ompl::Exception unless it is finite and at least 0. */
+            void setRange(double distance);
             /** \brief The longest edge. */
             double getRange() const { return maxDistance_; }
 
             /** \brief Sets the factor of k_rrt, the neighbour count's coefficient (1.1 by
-                default, as in OMPL's RRT*). */
+                default, as in OMPL's RRT*). \throws ompl::Exception unless it is finite and
+                above 0. */
             void setRewireFactor(double rewireFactor);
             /** \brief The factor of k_rrt. */
             double getRewireFactor() const { return rewireFactor_; }
