@@ -3,6 +3,7 @@
 // pair in full (its parent choice and its rewiring decide alike); each tree edge must be a valid
 // motion in the direction flown, of the length the edge records; and the planner must refuse what
 // it cannot plan in.
+#include "BoundedPlannerRun.h"
 #include "OmplTestUtil.h"
 #include "TestSeed.h"
 
@@ -39,78 +40,29 @@ namespace
         return std::hypot(st->getX() - 1000.0, st->getY() - 900.0) > 150.0 || st->getZ() > 1500.0;
     }
 
-    /** One run of the planner: \e iterations iterations from OMPL's seed \e seed, start
-        (200, 200, 100) heading 0, goal (1600, 1500, 400) heading 90 deg. */
-    struct PlannerRun
-    {
-        std::shared_ptr<CSCStateSpace> space = variableSpace();
-        og::SimpleSetup ss{space};
-        std::shared_ptr<BoundedRRTstar> planner;
+    const csc3d::Configuration kStart = csc3d::Configuration::fromHeadingPitch({200.0, 200.0, 100.0}, 0.0, 0.0);
+    const csc3d::Configuration kGoal =
+        csc3d::Configuration::fromHeadingPitch({1600.0, 1500.0, 400.0}, csc3d::degToRad(90.0), 0.0);
 
+    /** The planner from kStart to kGoal after \e iterations iterations from OMPL's seed \e seed. */
+    struct PlannerRun : csc3d_test::BoundedPlannerRun
+    {
         PlannerRun(unsigned seed, bool useBounds, bool tower, double rewireFactor, unsigned iterations,
                    csc3d::PathFamily family = csc3d::PathFamily::CSC)
+          : BoundedPlannerRun(withFamily(family), tower ? ob::StateValidityCheckerFn(&outsideTower) : everywhere,
+                              kStart, kGoal, seed, useBounds, rewireFactor)
         {
+            runTo(iterations);
+        }
+
+        static std::shared_ptr<CSCStateSpace> withFamily(csc3d::PathFamily family)
+        {
+            auto space = variableSpace();
             space->setPathFamily(family);
-            // the same generators, created in the same order, draw the same numbers; OMPL
-            // complains that generation has started and reseeds all the same
-            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            ompl::RNG::setSeed(seed);
-            ompl::msg::setLogLevel(level);
-            if (tower)
-                ss.setStateValidityChecker(&outsideTower);
-            else
-                ss.setStateValidityChecker([](const ob::State *) { return true; });
-            planner = std::make_shared<BoundedRRTstar>(ss.getSpaceInformation());
-            planner->setUseBounds(useBounds);
-            planner->setRewireFactor(rewireFactor);
-            csc3d::ompl::configure(ss, planner);
-            ob::ScopedState<CSCStateSpace> start(space), goal(space);
-            setState(start.get(), 200, 200, 100, 0, 0);
-            setState(goal.get(), 1600, 1500, 400, 90, 0);
-            ss.setStartAndGoalStates(start, goal);
-            ss.setup();
-            // never satisfied: the run lasts its iterations
-            ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
-            ss.solve(ob::PlannerTerminationCondition(
-                [this, iterations] { return planner->numIterations() >= iterations; }));
+            return space;
         }
+        static bool everywhere(const ob::State *) { return true; }
     };
-
-    /** A tree edge: the states' values (x, y, z, heading, pitch) and the recorded length. */
-    struct Edge
-    {
-        std::vector<double> from, to;
-        double length;
-    };
-
-    std::vector<double> valuesOf(const CSCStateSpace &space, const ob::State *s)
-    {
-        std::vector<double> v;
-        space.copyToReals(v, s);
-        return v;
-    }
-
-    /** Every edge of the planner's tree, in its order. */
-    std::vector<Edge> edgesOf(const PlannerRun &run)
-    {
-        ob::PlannerData data(run.ss.getSpaceInformation());
-        run.planner->getPlannerData(data);
-        std::vector<Edge> edges;
-        for (unsigned int v = 0; v < data.numVertices(); ++v)
-        {
-            std::vector<unsigned int> out;
-            data.getEdges(v, out);
-            for (unsigned int w : out)
-            {
-                ob::Cost weight;
-                data.getEdgeWeight(v, w, &weight);
-                edges.push_back({valuesOf(*run.space, data.getVertex(v).getState()),
-                                 valuesOf(*run.space, data.getVertex(w).getState()), weight.value()});
-            }
-        }
-        return edges;
-    }
 }  // namespace
 
 // The bounds change what is solved, never what is decided: with them the planner builds the tree
@@ -139,15 +91,15 @@ TEST(BoundedRRTstar, BuildsTheTreeOfTheExhaustiveSearch)
                          std::to_string(seed));
             const PlannerRun bounded(seed, true, c.tower, c.rewireFactor, c.iterations, c.family);
             const PlannerRun exhaustive(seed, false, c.tower, c.rewireFactor, c.iterations, c.family);
-            const std::vector<Edge> a = edgesOf(bounded), b = edgesOf(exhaustive);
-            ASSERT_EQ(a.size(), b.size());
+            const std::vector<csc3d_test::TreeEdge> a = bounded.edges(), b = exhaustive.edges();
             ASSERT_GT(a.size(), 20u);
-            for (std::size_t i = 0; i < a.size(); ++i)
-            {
-                EXPECT_EQ(a[i].from, b[i].from) << "edge " << i;
-                EXPECT_EQ(a[i].to, b[i].to) << "edge " << i;
-                EXPECT_EQ(a[i].length, b[i].length) << "edge " << i;
-            }
+            EXPECT_TRUE(csc3d_test::sameTree(a, b));
+            for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+                if (a[i].from != b[i].from || a[i].to != b[i].to || a[i].length != b[i].length)
+                {
+                    ADD_FAILURE() << "the trees part at edge " << i << " of " << a.size() << " and " << b.size();
+                    break;
+                }
             EXPECT_EQ(bounded.planner->bestCost().value(), exhaustive.planner->bestCost().value());
             // the bounds do rule pairs out, and the exhaustive search rules none out
             EXPECT_GT(bounded.planner->numPairsRuledOut(), 0u);
@@ -173,7 +125,7 @@ TEST(BoundedRRTstar, EveryTreeEdgeIsAValidMotionOfItsRecordedLength)
     si->setMotionValidator(std::make_shared<csc3d::ompl::CSCMotionValidator>(si));
     si->setup();
     ob::State *a = fresh->allocState(), *b = fresh->allocState();
-    const std::vector<Edge> edges = edgesOf(run);
+    const std::vector<csc3d_test::TreeEdge> edges = run.edges();
     ASSERT_GT(edges.size(), 50u);
     for (std::size_t i = 0; i < edges.size(); ++i)
     {
@@ -263,59 +215,42 @@ TEST(BoundedRRTstar, RefusesOtherSpacesObjectivesAndSettings)
 // the state nearest to it as an approximate path; an invalid start is refused.
 TEST(BoundedRRTstar, GoesOnStartsOverAndReportsWhatItReached)
 {
-    auto space = variableSpace();
-    og::SimpleSetup ss(space);
-    ss.setStateValidityChecker(&outsideTower);
-    auto planner = std::make_shared<BoundedRRTstar>(ss.getSpaceInformation());
-    csc3d::ompl::configure(ss, planner);
-    ob::ScopedState<CSCStateSpace> start(space), goal(space);
-    setState(start.get(), 200, 200, 100, 0, 0);
-    setState(goal.get(), 1600, 1500, 400, 90, 0);
-    ss.setStartAndGoalStates(start, goal);
-    ss.setup();
-    ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
-    const auto until = [&](unsigned n) {
-        return ob::PlannerTerminationCondition([&planner, n] { return planner->numIterations() >= n; });
-    };
-    const auto treeSize = [&] {
-        ob::PlannerData data(ss.getSpaceInformation());
-        planner->getPlannerData(data);
-        return data.numVertices();
-    };
+    csc3d_test::BoundedPlannerRun run(variableSpace(), &outsideTower, kStart, kGoal,
+                                      static_cast<unsigned>(csc3d_test::seedFor(14)));
+    og::SimpleSetup &ss = run.ss;
+    const auto &space = run.space;
+    const auto &planner = run.planner;
+    const ob::State *start = ss.getProblemDefinition()->getStartState(0);
 
     // steps of 20 m: three iterations cannot reach a goal 1.9 km away
     planner->setRange(20.0);
-    const ob::PlannerStatus first = ss.solve(until(3));
+    const ob::PlannerStatus first = run.runTo(3);
     EXPECT_EQ(first, ob::PlannerStatus::APPROXIMATE_SOLUTION);
     ASSERT_TRUE(ss.haveSolutionPath());
     EXPECT_FALSE(ss.haveExactSolutionPath());
-    EXPECT_TRUE(space->equalStates(ss.getSolutionPath().getState(0), start.get()));
+    EXPECT_TRUE(space->equalStates(ss.getSolutionPath().getState(0), start));
     EXPECT_FALSE(std::isfinite(planner->bestCost().value()));
-    const unsigned int afterFirst = treeSize();
+    const unsigned int afterFirst = run.treeSize();
 
     planner->setRange(0.0);  // OMPL's default again, from the next setup
     planner->clear();
     EXPECT_EQ(planner->numIterations(), 0u);
-    EXPECT_EQ(treeSize(), 0u);
+    EXPECT_EQ(run.treeSize(), 0u);
     ss.getProblemDefinition()->clearSolutionPaths();
-    ASSERT_EQ(ss.solve(until(200)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(run.runTo(200), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GT(planner->getRange(), 100.0);
     const double cost200 = planner->bestCost().value();
-    const unsigned int size200 = treeSize();
+    const unsigned int size200 = run.treeSize();
     EXPECT_GT(size200, afterFirst);
     // on from there: more states, a path no longer
-    ss.solve(until(400));
+    run.runTo(400);
     EXPECT_EQ(planner->numIterations(), 400u);
-    EXPECT_GT(treeSize(), size200);
+    EXPECT_GT(run.treeSize(), size200);
     EXPECT_LE(planner->bestCost().value(), cost200);
 
     // a start inside the tower
-    og::SimpleSetup bad(space);
-    bad.setStateValidityChecker(&outsideTower);
-    auto badPlanner = std::make_shared<BoundedRRTstar>(bad.getSpaceInformation());
-    csc3d::ompl::configure(bad, badPlanner);
-    ob::ScopedState<CSCStateSpace> inside(space);
-    setState(inside.get(), 1000, 900, 100, 0, 0);
-    bad.setStartAndGoalStates(inside, goal);
-    EXPECT_EQ(bad.solve(0.1), ob::PlannerStatus::INVALID_START);
+    csc3d_test::BoundedPlannerRun bad(variableSpace(), &outsideTower,
+                                      csc3d::Configuration::fromHeadingPitch({1000.0, 900.0, 100.0}, 0.0, 0.0), kGoal,
+                                      static_cast<unsigned>(csc3d_test::seedFor(15)));
+    EXPECT_EQ(bad.runTo(10), ob::PlannerStatus::INVALID_START);
 }

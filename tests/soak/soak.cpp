@@ -26,22 +26,21 @@
 // tests/fuzz/regressions/README.md) apart, as known, instead of as failures.
 #include "PathProperties.h"
 #include "RandomPairs.h"
+#ifdef CSC3D_SOAK_WITH_OMPL
+#include "BoundedPlannerRun.h"
+#endif
 
 #include "csc3d/CSCSolver.h"
 #include "csc3d/PathFamily.h"
 
 #ifdef CSC3D_SOAK_WITH_OMPL
 #include "csc3d/Units.h"
-#include "csc3d/ompl/BoundedRRTstar.h"
+#include "csc3d/ompl/CSCMotionValidator.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
-#include "csc3d/ompl/Setup.h"
 
-#include <ompl/base/PlannerData.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #endif
 
 #include <algorithm>
@@ -681,59 +680,6 @@ namespace
         static constexpr std::size_t kPool = 256;
         static constexpr std::uint64_t kPlannerEvery = 20000;
 
-        /** A tree edge: the two states' values and the length the planner recorded. */
-        struct TreeEdge
-        {
-            std::vector<double> from, to;
-            double length;
-        };
-
-        /** BoundedRRTstar's tree after \e iterations between \e start and \e goal in an empty
-            2 km box, from OMPL's seed \e seed, with or without its lower bounds. */
-        static std::vector<TreeEdge> plannerTree(const Configuration &start, const Configuration &goal,
-                                                 std::uint32_t seed, bool useBounds, unsigned iterations)
-        {
-            namespace og = ::ompl::geometric;
-            auto space = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(Vehicle()));
-            space->setBounds(Vector3d::Zero(), Vector3d(2000.0, 2000.0, 1000.0));
-            og::SimpleSetup ss(space);
-            ss.setStateValidityChecker([](const ob::State *) { return true; });
-            // OMPL complains that generation has started, and reseeds all the same
-            const ::ompl::msg::LogLevel level = ::ompl::msg::getLogLevel();
-            ::ompl::msg::setLogLevel(::ompl::msg::LOG_NONE);
-            ::ompl::RNG::setSeed(seed);
-            auto planner = std::make_shared<csc3d::ompl::BoundedRRTstar>(ss.getSpaceInformation());
-            planner->setUseBounds(useBounds);
-            csc3d::ompl::configure(ss, planner);
-            ob::ScopedState<CSCStateSpace> s(space), g(space);
-            s->setConfiguration(start);
-            g->setConfiguration(goal);
-            ss.setStartAndGoalStates(s, g);
-            ss.setup();
-            ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(ob::Cost(0.0));
-            ss.solve(ob::PlannerTerminationCondition([&] { return planner->numIterations() >= iterations; }));
-            ::ompl::msg::setLogLevel(level);
-            ob::PlannerData data(ss.getSpaceInformation());
-            planner->getPlannerData(data);
-            std::vector<TreeEdge> edges;
-            for (unsigned int v = 0; v < data.numVertices(); ++v)
-            {
-                std::vector<unsigned int> out;
-                data.getEdges(v, out);
-                for (unsigned int w : out)
-                {
-                    ob::Cost weight;
-                    data.getEdgeWeight(v, w, &weight);
-                    TreeEdge e;
-                    space->copyToReals(e.from, data.getVertex(v).getState());
-                    space->copyToReals(e.to, data.getVertex(w).getState());
-                    e.length = weight.value();
-                    edges.push_back(std::move(e));
-                }
-            }
-            return edges;
-        }
-
         /** Every kPlannerEvery pairs from the 2,000th: BoundedRRTstar between two random states of a 2 km box
             builds, with its lower bounds, the tree it builds solving every pair in full, and every
             edge of it is a valid motion (a fresh space and validator) of the length recorded. */
@@ -747,23 +693,30 @@ namespace
             const std::string where = "pair " + std::to_string(index) + ": BoundedRRTstar from " +
                                       vec(start.position) + " to " + vec(goal.position);
             const auto seed = static_cast<std::uint32_t>(index % 4000000000u + 1);
-            const std::vector<TreeEdge> bounded = plannerTree(start, goal, seed, true, 80);
-            const std::vector<TreeEdge> exhaustive = plannerTree(start, goal, seed, false, 80);
-            bool same = bounded.size() == exhaustive.size();
-            for (std::size_t i = 0; same && i < bounded.size(); ++i)
-                same = bounded[i].from == exhaustive[i].from && bounded[i].to == exhaustive[i].to &&
-                       bounded[i].length == exhaustive[i].length;
-            if (!same)
+            const auto boxSpace = [] {
+                auto space = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(Vehicle()));
+                space->setBounds(Vector3d::Zero(), Vector3d(2000.0, 2000.0, 1000.0));
+                return space;
+            };
+            const auto everywhere = [](const ob::State *) { return true; };
+            std::vector<csc3d_test::TreeEdge> trees[2];
+            for (const bool useBounds : {true, false})
+            {
+                csc3d_test::BoundedPlannerRun run(boxSpace(), everywhere, start, goal, seed, useBounds);
+                run.runTo(80);
+                trees[useBounds ? 0 : 1] = run.edges();
+            }
+            const std::vector<csc3d_test::TreeEdge> &bounded = trees[0];
+            if (!csc3d_test::sameTree(bounded, trees[1]))
                 report.fail("ompl: BoundedRRTstar's tree differs from its exhaustive search's", where);
 
-            auto space = std::make_shared<CSCStateSpace>(RadiusModel::planeDependent(Vehicle()));
-            space->setBounds(Vector3d::Zero(), Vector3d(2000.0, 2000.0, 1000.0));
+            const auto space = boxSpace();
             auto si = std::make_shared<ob::SpaceInformation>(space);
             si->setStateValidityChecker([](const ob::State *) { return true; });
             si->setMotionValidator(std::make_shared<csc3d::ompl::CSCMotionValidator>(si));
             si->setup();
             ob::ScopedState<CSCStateSpace> a(space), b(space);
-            for (const TreeEdge &e : bounded)
+            for (const csc3d_test::TreeEdge &e : bounded)
             {
                 space->copyFromReals(a.get(), e.from);
                 space->copyFromReals(b.get(), e.to);
