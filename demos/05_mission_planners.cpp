@@ -1,11 +1,12 @@
-// 05: which stock OMPL planner the mission planner's last fallback should use, by measurement.
+// 05: which OMPL planner the mission planner's last fallback should use, by measurement.
 //
 //   demo_05_mission_planners [RUNS] [MISSIONS_DIR]
 //
 // The segments of the shipped missions that only a planner gets through (tour W4 -> W5, mission
 // (d), three segments of the city (e) and one of city.yaml) are planned RUNS times (default 5)
 // with each candidate: stock planners that stop at their first solution, the same collecting
-// several solutions, and the asymptotically optimal ones, which use their whole time limit.
+// several solutions, and the asymptotically optimal ones (with csc3d's BoundedRRTstar), which use
+// their whole time limit.
 // Every result is rebuilt as CSC pieces and checked exactly. Printed per candidate: the share of
 // runs that found a path, the mean length relative to the shortest path any candidate found for
 // that segment, and the mean and largest compute time of the segment.
@@ -69,6 +70,7 @@ int main(int argc, char **argv)
         {"BITstar, 1 s", "BITstar", 1, 1.0, 0.5},
         {"PRMstar, 1 s", "PRMstar", 1, 1.0, 0.5},
         {"LazyPRMstar, 1 s", "LazyPRMstar", 1, 1.0, 0.5},
+        {"BoundedRRTstar (csc3d), 1 s", "BoundedRRTstar", 1, 1.0, 0.5},
     };
     if (!csc3d::hasPlannerFallback())
     {
