@@ -285,7 +285,8 @@ namespace csc3d
             bool rewired = false;
             for (Motion *x : nbh)
             {
-                if (x == motion->parent)
+                // a start state keeps cost 0 and no parent
+                if (x == motion->parent || x->parent == nullptr)
                     continue;
                 // x's cost may have dropped already, through a neighbour rewired before it
                 const double margin = x->cost.value() - motion->cost.value();
