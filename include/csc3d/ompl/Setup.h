@@ -54,7 +54,8 @@ namespace csc3d
             their state: RRT, RRT* (and InformedRRT*, SORRT*), RRTConnect, LazyRRT, TRRT, BiTRRT.
             The planner is set up again (OMPL's setNearestNeighbors() does so), which sets up its
             SpaceInformation if it was not: set the state validity checker before. Returns false,
-            and changes nothing, for other planners or spaces. */
+            and changes nothing, for other planners or spaces (BoundedRRTstar among them: it
+            always uses NearestNeighborsCSC). */
         bool installNearestNeighbors(const ::ompl::base::PlannerPtr &planner);
 
         /** \brief Sets \e planner on \e ss, configures \e ss with the motion directions that
