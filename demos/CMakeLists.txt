@@ -25,6 +25,11 @@ if(TARGET csc3d_world_ompl)
   add_executable(demo_08_ompl_path_families 08_ompl_path_families.cpp)
   target_link_libraries(demo_08_ompl_path_families PRIVATE csc3d::world_ompl)
   set_target_properties(demo_08_ompl_path_families PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  # demo_09_ompl_bounded_rrtstar: OMPL's RRT* against csc3d's BoundedRRTstar in the same scene and
+  # time, variable and fixed radius: iterations, pairs solved, length, every edge checked as flown.
+  add_executable(demo_09_ompl_bounded_rrtstar 09_ompl_bounded_rrtstar.cpp)
+  target_link_libraries(demo_09_ompl_bounded_rrtstar PRIVATE csc3d::world_ompl)
+  set_target_properties(demo_09_ompl_bounded_rrtstar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
 # --- end of the csc3d::ompl demo ----------------------------------------------------------------
 
