@@ -141,7 +141,6 @@ namespace csc3d
             freeMemory();
             if (nn_)
                 nn_->clear();
-            startMotions_.clear();
             goalMotions_.clear();
             bestGoalMotion_ = nullptr;
             bestCost_ = ob::Cost(kInfinity);
@@ -295,7 +294,7 @@ namespace csc3d
                     ++pairsRuledOut_;
                     continue;
                 }
-                const double length = lengthWithin(motion, x, useBounds_ ? std::min(margin, maxDistance_) : kInfinity);
+                const double length = lengthWithin(motion, x, std::min(margin, maxDistance_));
                 const double cost = motion->cost.value() + length;
                 if (!(length < maxDistance_ && cost < x->cost.value()) || !si_->checkMotion(motion->state, x->state))
                     continue;
@@ -333,7 +332,6 @@ namespace csc3d
                 m->cost = opt_->identityCost();
                 m->index = motionsAdded_++;
                 nn_->add(m);
-                startMotions_.push_back(m);
             }
             if (nn_->size() == 0)
             {

@@ -148,7 +148,6 @@ namespace csc3d
             std::shared_ptr<NearestNeighborsCSC<Motion *>> nn_;
             ::ompl::base::OptimizationObjectivePtr opt_;
             ::ompl::RNG rng_;
-            std::vector<Motion *> startMotions_;
             std::vector<Motion *> goalMotions_;
             Motion *bestGoalMotion_{nullptr};
             ::ompl::base::Cost bestCost_;
