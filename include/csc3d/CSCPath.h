@@ -92,7 +92,9 @@ namespace csc3d
     };
 
     /** \brief \e n points evenly spaced in arc length over [0, length], both ends included
-        (one point: the start), of a path whose point at arc length s is sample(s). */
+        (one point: the start), of a path whose point at arc length s is sample(s).
+        \throws std::invalid_argument, before allocating, when \e n is above
+        PathBounds::maxSamples (csc3d/Bounds.h). */
     std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
                                                std::size_t n);
 
@@ -107,7 +109,8 @@ namespace csc3d
         just 0 for a length of 0. Empty when spacing is not positive and finite, length is not
         finite and >= 0, or there would be more than \e maxPoints points. What every sampler at
         a spacing uses (DubinsAirplanePath::samplesAtSpacing, checkFlyability(), the Python
-        samples(spacing)). */
+        samples(spacing)); those that return the points check the spacing first with
+        checkSpacing() (csc3d/Bounds.h) and pass PathBounds::maxSamples + 2 here. */
     std::vector<double> arcLengthsAtSpacing(double length, double spacing, std::size_t maxPoints);
 
     /** \brief A circular arc in 3D: starts at centre + radius * radial with tangent
@@ -185,7 +188,7 @@ namespace csc3d
         /** \brief Position and unit tangent at arc length \e s, clamped to [0, length()]. */
         PathPoint sample(double s) const;
         /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1 gives
-            the start). */
+            the start). \throws std::invalid_argument for \e n above PathBounds::maxSamples. */
         std::vector<PathPoint> samples(std::size_t n) const;
         /** \brief sample(s[i]) for every i, the same points, with the pieces' boundaries and the
             straight segment's start computed once for all (what a check of many points needs). */

@@ -31,6 +31,11 @@ namespace csc3d
         double multiStartSeparation{5.0};
     };
 
+    /** \brief Whether docs/method.md section 7 assures a path of some variant from \e start to
+        \e goal: their separation is above 4 times the model's largest radius and within
+        PathBounds::maxSeparation (the range the solver serves). */
+    bool pathExistenceAssured(const RadiusModel &model, const Configuration &start, const Configuration &goal);
+
     /** \brief The four CSC variants between two configurations. */
     struct CSCSolution
     {
@@ -68,7 +73,10 @@ namespace csc3d
         const SolverOptions &options() const { return options_; }
 
         /** \brief All four variants from \e start to \e goal. Never throws for valid
-            configurations; no NaN in any field. */
+            configurations within range; no NaN in any field.
+            \throws std::invalid_argument for a pair beyond PathBounds::maxSeparation or a
+            coordinate beyond PathBounds::maxCoordinate (checkPairInRange(), csc3d/Bounds.h), as
+            every solve of this class and ScaledPairSolver do. */
         CSCSolution solve(const Configuration &start, const Configuration &goal) const;
 
         /** \brief The shortest ok variant from \e start to \e goal (what a planner's distance

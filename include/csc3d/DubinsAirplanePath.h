@@ -229,14 +229,14 @@ namespace csc3d
             start configuration for a path without pieces or a NaN \e s. */
         PathPoint sample(double s) const;
         /** \brief \e n evenly spaced points from s = 0 to s = L inclusive (n >= 2; n == 1
-            gives the start, n == 0 nothing). */
+            gives the start, n == 0 nothing). \throws std::invalid_argument for \e n above
+            PathBounds::maxSamples. */
         std::vector<PathPoint> samples(std::size_t n) const;
-        /** \brief The points at arcLengthsAtSpacing(L, spacing, kMaxSamples): s = 0, spacing,
-            2 spacing, ... and s = L last (so the last interval may be shorter); nothing for a
-            spacing that is not positive and finite or more than kMaxSamples points. */
+        /** \brief The points at s = 0, spacing, 2 spacing, ... and s = L last (so the last
+            interval may be shorter: arcLengthsAtSpacing()).
+            \throws std::invalid_argument, before allocating, for a spacing that is not positive
+            and finite or for L / spacing above PathBounds::maxSamples (checkSpacing()). */
         std::vector<PathPoint> samplesAtSpacing(double spacing) const;
-        /** \brief The most points samplesAtSpacing() gives. */
-        static constexpr std::size_t kMaxSamples = 100000000;
     };
 
     /** \brief The arc length of the first point of \e path outside the box [lo, hi]

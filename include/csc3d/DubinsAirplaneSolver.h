@@ -39,9 +39,11 @@ namespace csc3d
         or the turns at the end pitches and the climb, between two transitions, on the straight
         segment; gamma found by a 1-D root search so that the path closes in height, with whole helix turns
         or an intermediate turn when the climb is too steep for the Dubins length at
-        gamma_max. Never throws, never loops without bound, no NaN in a solved path; a path
+        gamma_max. Never loops without bound, no NaN in a solved path; a path
         whose status is not Solved says why (invalid input, an end pitch beyond the bound, no
-        path found within the bound). */
+        path found within the bound).
+        \throws std::invalid_argument for a pair out of range (checkPairInRange(),
+        csc3d/Bounds.h): the only exception. */
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal,
                                            const DubinsAirplaneOptions &options = DubinsAirplaneOptions());

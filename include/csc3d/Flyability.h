@@ -53,7 +53,9 @@ namespace csc3d
     /** \brief Tolerances of checkFlyability(). */
     struct FlyabilityOptions
     {
-        /** \brief Spacing of the samples (metres) when a sampling function is checked. */
+        /** \brief Spacing of the samples (metres) when a sampling function is checked. One that
+            is not positive and finite, or that gives more than PathBounds::maxCheckedSamples
+            points (csc3d/Bounds.h), is reported as FlyabilityViolation::BadInput. */
         double spacing{0.5};
         /** \brief The bound on |flight-path angle|, radians (pi/2 or more: no bound). */
         double maxPitch{defaultMaxPitch};

@@ -112,7 +112,8 @@ namespace csc3d
         the Dubins-airplane path of \e vehicle (solveDubinsAirplane()), or, for
         PathFamily::ShortestFlyable, the shorter of those that are ok (the CSC path on a tie).
         When none is ok, the result is not ok and holds the CSC path (or, for
-        PathFamily::DubinsAirplane, the Dubins-airplane path), whose status says why. */
+        PathFamily::DubinsAirplane, the Dubins-airplane path), whose status says why.
+        \throws std::invalid_argument for a pair out of range (checkPairInRange()). */
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                              const Configuration &goal, PathFamily family,
                              const FlyableOptions &options = FlyableOptions());

@@ -2,6 +2,7 @@
 // path, a path of either family, solve_flyable() and the flyability check.
 #include "Bindings.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Flyability.h"
 #include "csc3d/PathFamily.h"
@@ -15,23 +16,21 @@ namespace csc3d::python
 {
     namespace
     {
-        /** Points every \e spacing metres and at the end, N x 6. */
+        /** Points every \e spacing metres and at the end, N x 6; the spacing checked first
+            (checkSpacing(): ValueError naming it and PathBounds::maxSamples). */
         template <typename P>
         py::array_t<double> samplesEvery(const P &path, double spacing)
         {
-            if (!(spacing > 0.0) || !std::isfinite(spacing))
-                throw std::invalid_argument("samples: spacing must be positive and finite");
             std::vector<PathPoint> pts;
             const double L = path.length();
             if (std::isfinite(L))
             {
-                constexpr std::size_t maxPoints = 10000000;
-                const std::vector<double> s = arcLengthsAtSpacing(L, spacing, maxPoints);
-                if (s.empty())
-                    throw std::invalid_argument("samples: more than 10,000,000 points");
-                for (double si : s)
+                checkSpacing(spacing, L, "samples: spacing");
+                for (double si : arcLengthsAtSpacing(L, spacing, PathBounds::maxSamples + 2))
                     pts.push_back(path.sample(si));
             }
+            else if (!(spacing > 0.0) || !std::isfinite(spacing))
+                checkSpacing(spacing, 0.0, "samples: spacing");
             return pointsArray(pts);
         }
     }  // namespace

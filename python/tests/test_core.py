@@ -47,6 +47,19 @@ def test_bad_inputs_raise_value_error():
         csc3d.Solver().solve_variant(START, GOAL, "short")
 
 
+def test_sizes_and_ranges_beyond_the_bounds_raise_value_error():
+    path = csc3d.Solver().solve(START, GOAL).shortest
+    with pytest.raises(ValueError, match=r"samples: n = 1000001 .*PathBounds::maxSamples = 1000000"):
+        path.samples(n=1000001)
+    far = csc3d.Configuration(position=(1e300, 0, 100), direction=(0, 1, 0))
+    beyond = csc3d.Configuration(position=(500001, 0, 100), direction=(0, 1, 0))
+    for goal, bound in ((far, "PathBounds::maxCoordinate"), (beyond, "PathBounds::maxSeparation = 500000 m")):
+        with pytest.raises(ValueError, match=bound):
+            csc3d.Solver().solve(START, goal)
+        with pytest.raises(ValueError, match=bound):
+            csc3d.solve_flyable(START, goal, family="dubins-airplane")
+
+
 def test_radius_models():
     v = csc3d.Vehicle()
     m = csc3d.RadiusModel.plane_dependent(v, scale=2.0)

@@ -68,3 +68,6 @@ def test_bad_input_raises_value_error():
         csc3d.solve_flyable(START, GOAL, family="owen")
     with pytest.raises(ValueError, match="spacing"):
         csc3d.solve_flyable(START, GOAL).samples(spacing=0.0)
+    for family in csc3d.FAMILIES:
+        with pytest.raises(ValueError, match=r"samples: spacing = .*PathBounds::maxSamples = 1000000"):
+            csc3d.solve_flyable(START, GOAL, family=family).samples(spacing=1e-12)

@@ -60,6 +60,11 @@ def test_the_dense_path_stays_clear_and_runs_through_the_waypoints(tour):
     assert full[-1, 0] == pytest.approx(report.total_length) and set(full[:, 7]) == {1, 2, 3, 4, 5}
     with pytest.raises(ValueError, match="spacing must be finite and positive"):
         report.samples(spacing=0.0)
+    # a spacing that would give more points than the library's bound: a ValueError naming the
+    # spacing and the bound, not a MemoryError
+    for spacing in (1e-12, 1e-300, report.total_length / 1.01e6):
+        with pytest.raises(ValueError, match=r"missionSamples: spacing = .*PathBounds::maxSamples = 1000000"):
+            report.samples(spacing=spacing)
 
 
 def test_the_report_is_the_one_of_csc3d_plan_json(tour):

@@ -1,5 +1,7 @@
 #include "Arguments.h"
 
+#include "csc3d/Bounds.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -252,6 +254,21 @@ namespace csc3d::cli
         // Pass 3: the values.
         result.start = parseConfiguration(values["--start"], "--start");
         result.goal = parseConfiguration(values["--goal"], "--goal");
+        const std::pair<const char *, std::pair<const Configuration *, const Configuration *>> ranges[] = {
+            {"--start", {&result.start, &result.start}},
+            {"--goal", {&result.goal, &result.goal}},
+            {"--goal", {&result.start, &result.goal}}};
+        for (const auto &[option, pair] : ranges)
+        {
+            try
+            {
+                checkPairInRange(*pair.first, *pair.second, "");
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError(option, coreMessage(e));
+            }
+        }
 
         const Vehicle defaults;
         double airspeed = defaults.airspeed();

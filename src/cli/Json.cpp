@@ -138,7 +138,7 @@ namespace csc3d::cli
         j["goal"] = configurationJson(arguments.goal);
         const double separation = (arguments.goal.position - arguments.start.position).norm();
         j["separation"] = jsonNumber(separation);
-        j["existence_assured"] = separation > 4.0 * model.maxRadius();
+        j["existence_assured"] = pathExistenceAssured(model, arguments.start, arguments.goal);
         nlohmann::json variants = nlohmann::json::array();
         for (const CSCPath &path : solution.variants)
             variants.push_back(pathJson(path));

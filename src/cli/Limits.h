@@ -1,6 +1,8 @@
 #ifndef CSC3D_CLI_LIMITS_H
 #define CSC3D_CLI_LIMITS_H
 
+#include "csc3d/Bounds.h"
+
 #include <cstddef>
 
 // The bounds of the options of "csc3d solve" and "csc3d plan" that size the work or the
@@ -12,8 +14,9 @@ namespace csc3d::cli
 {
     /** \brief The most points along a path that one run writes: the largest --samples of
         "csc3d solve", and the largest number of points that the --spacing of "csc3d plan"
-        may give over the planned length (length / spacing). */
-    constexpr std::size_t maxSamples = 1000000;
+        may give over the planned length (length / spacing). The library's own bound, so that
+        what the command line takes the library takes too. */
+    constexpr std::size_t maxSamples = PathBounds::maxSamples;
 
     /** \brief The largest --time-limit of "csc3d plan", in seconds per planner run. */
     constexpr double maxTimeLimit = 3600.0;

@@ -141,10 +141,12 @@ namespace csc3d::cli
         const double separation = (arguments.goal.position - arguments.start.position).norm();
         const double bound = 4.0 * model.maxRadius();
         out << "separation: " << fixed(separation, 3) << " m; 4 x largest radius = " << fixed(bound, 3) << " m";
-        if (separation > bound)
+        if (!pathExistenceAssured(model, arguments.start, arguments.goal))
+            out << " (closer than that: a path is not assured)\n";
+        else if (solution.shortestIndex >= 0)
             out << " (a path of some variant is assured)\n";
         else
-            out << " (closer than that: a path is not assured)\n";
+            out << " (a path of some variant is assured, yet the solver found none)\n";
         out << "\n";
 
         const std::size_t widths[] = {13, 12, 10, 10, 12, 12, 12};

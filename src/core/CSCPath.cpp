@@ -1,10 +1,12 @@
 #include "csc3d/CSCPath.h"
 
 #include "csc3d/ArcGeometry.h"
+#include "csc3d/Bounds.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace csc3d
 {
@@ -127,6 +129,7 @@ namespace csc3d
     std::vector<PathPoint> evenlySpacedSamples(const std::function<PathPoint(double)> &sample, double length,
                                                std::size_t n)
     {
+        checkSampleCount(static_cast<double>(n), "samples: n", std::to_string(n));
         std::vector<PathPoint> out;
         if (n == 0)
             return out;

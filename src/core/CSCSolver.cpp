@@ -1,5 +1,6 @@
 #include "csc3d/CSCSolver.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/Units.h"
 
 #include <Eigen/Dense>
@@ -995,6 +996,7 @@ namespace csc3d
 
     CSCPath CSCSolver::solve(const Configuration &start, const Configuration &goal, CSCVariant variant) const
     {
+        checkPairInRange(start, goal, "CSCSolver::solve");
         PairScreen screen;
         return solveVariant(start, goal, variant, screen, std::numeric_limits<double>::infinity(), nullptr);
     }
@@ -1269,8 +1271,15 @@ namespace csc3d
         return finish(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
     }
 
+    bool pathExistenceAssured(const RadiusModel &model, const Configuration &start, const Configuration &goal)
+    {
+        const double separation = (goal.position - start.position).norm();
+        return separation > 4.0 * model.maxRadius() && separation <= PathBounds::maxSeparation;
+    }
+
     CSCSolution CSCSolver::solve(const Configuration &start, const Configuration &goal) const
     {
+        checkPairInRange(start, goal, "CSCSolver::solve");
         CSCSolution sol;
         PairScreen screen;
         double best = std::numeric_limits<double>::infinity();
@@ -1312,6 +1321,7 @@ namespace csc3d
     CSCPath CSCSolver::solveShortest(const Configuration &start, const Configuration &goal, const PathFilter &accept,
                                      double bound) const
     {
+        checkPairInRange(start, goal, "CSCSolver::solveShortest");
         PairScreen screen;
         return solveShortestWith(start, goal, accept, bound, screen);
     }
@@ -1395,6 +1405,7 @@ namespace csc3d
     ScaledPairSolver::ScaledPairSolver(const CSCSolver &solver, const Configuration &start, const Configuration &goal)
       : solver_(solver), start_(start), goal_(goal), screen_(new CSCSolver::PairScreen)
     {
+        checkPairInRange(start, goal, "ScaledPairSolver");
     }
 
     ScaledPairSolver::~ScaledPairSolver() = default;

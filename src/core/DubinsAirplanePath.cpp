@@ -1,6 +1,7 @@
 #include "csc3d/DubinsAirplanePath.h"
 
 #include "csc3d/ArcGeometry.h"
+#include "csc3d/Bounds.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -225,8 +226,10 @@ namespace csc3d
 
     std::vector<PathPoint> DubinsAirplanePath::samplesAtSpacing(double spacing) const
     {
+        const double length = pieceBoundaries().back();
+        checkSpacing(spacing, length, "samplesAtSpacing: spacing");
         return samplesAtArcLengths([this](double s) { return sample(s); },
-                                   arcLengthsAtSpacing(pieceBoundaries().back(), spacing, kMaxSamples));
+                                   arcLengthsAtSpacing(length, spacing, PathBounds::maxSamples + 2));
     }
 
     double firstBoxExit(const DubinsAirplanePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)

@@ -1,5 +1,7 @@
 #include "csc3d/DubinsAirplaneSolver.h"
 
+#include "csc3d/Bounds.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -788,6 +790,7 @@ namespace csc3d
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal, const DubinsAirplaneOptions &options)
     {
+        checkPairInRange(start, goal, "solveDubinsAirplane");
         DubinsAirplanePath out;
         out.start = start;
         out.goal = goal;

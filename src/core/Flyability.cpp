@@ -1,5 +1,7 @@
 #include "csc3d/Flyability.h"
 
+#include "csc3d/Bounds.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -162,7 +164,7 @@ namespace csc3d
                                      double length, const FlyabilityOptions &options)
     {
         const std::vector<double> s =
-            sampler ? arcLengthsAtSpacing(length, options.spacing, DubinsAirplanePath::kMaxSamples) : std::vector<double>();
+            sampler ? arcLengthsAtSpacing(length, options.spacing, PathBounds::maxCheckedSamples) : std::vector<double>();
         return checkAt(vehicle, s, options,
                        [&sampler](const std::vector<double> &at) { return samplesAtArcLengths(sampler, at); });
     }
@@ -214,7 +216,7 @@ namespace csc3d
         {
             const std::array<double, 4> b = path.pieceBoundaries();
             return pieceArcLengths(std::vector<double>(b.begin(), b.end()), [](std::size_t k) { return k == 1; },
-                                   spacing, DubinsAirplanePath::kMaxSamples);
+                                   spacing, PathBounds::maxCheckedSamples);
         }
         /** The same for a Dubins-airplane path: transitions and helices at \e spacing, straight
             pieces at their ends. */
@@ -223,7 +225,7 @@ namespace csc3d
             return pieceArcLengths(
                 path.pieceBoundaries(),
                 [&path](std::size_t k) { return path.pieces[k].kind == DubinsPieceKind::Straight; }, spacing,
-                DubinsAirplanePath::kMaxSamples);
+                PathBounds::maxCheckedSamples);
         }
         std::vector<double> checkedArcLengths(const FlyablePath &path, double spacing)
         {

@@ -1,6 +1,7 @@
 // The per-segment table, the comparison table and the CSV samples of a mission report.
 #include "csc3d/report/MissionOutput.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -490,9 +491,17 @@ namespace csc3d
 
     std::vector<MissionSample> missionSamples(const MissionReport &report, double spacing)
     {
-        if (!(spacing > 0.0) || !std::isfinite(spacing))
-            throw std::invalid_argument("missionSamples: the spacing must be finite and positive");
+        double planned = 0.0;
+        std::size_t ends = 0;
+        for (const SegmentReport &seg : report.segments)
+            if (seg.ok())
+            {
+                planned += seg.length;
+                ends += 2;
+            }
+        checkSpacing(spacing, planned, "missionSamples: spacing");
         std::vector<MissionSample> samples;
+        samples.reserve(static_cast<std::size_t>(std::ceil(planned / spacing)) + ends);
         auto add = [&](double s, const PathPoint &p, std::size_t segment, std::size_t piece) {
             samples.push_back(MissionSample{s, p, segment, piece});
         };

@@ -1,5 +1,6 @@
 #include "csc3d/world/Mission.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/Units.h"
 
 #include <yaml-cpp/yaml.h>
@@ -439,6 +440,18 @@ namespace csc3d
                         if (pitch < -90.0 || pitch > 90.0)
                             fail(pin, c + ": field 'pitch' must be in [-90, 90] degrees, got " + pin.Scalar());
                         w.configuration = Configuration::fromHeadingPitch(p, degToRad(heading), degToRad(pitch));
+                    }
+                    try  // within what the solvers serve, alone and from the waypoint before
+                    {
+                        if (m.waypoints.empty())
+                            checkPairInRange(w.configuration, w.configuration, c);
+                        else
+                            checkPairInRange(m.waypoints.back().configuration, w.configuration,
+                                             c + " (from waypoint '" + m.waypoints.back().name + "')");
+                    }
+                    catch (const std::invalid_argument &err)
+                    {
+                        fail(pn, err.what());
                     }
                     const Hit hit = m.world.collidingWith(p);
                     if (hit)

@@ -598,6 +598,26 @@ TEST(CliEndToEnd, CloseConfigurationsAreFlagged)
     EXPECT_NE(text.out.find("not assured"), std::string::npos) << text.out;
 }
 
+TEST(CliEndToEnd, PairsOutOfRangeAreRefused)
+{
+    // A goal 1e300 m away is refused with exit status 2 before anything is solved or printed;
+    // the farthest pair within range is solved, and its existence is assured.
+    for (const char *goal : {"1e300,0,100,0,1,0", "500001,0,100,0,1,0"})
+    {
+        const CliRun r = runCli({"solve", "--start", "0,0,100,1,0,0", "--goal", goal});
+        EXPECT_EQ(r.status, 2) << goal;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+        EXPECT_EQ(r.err.rfind("csc3d: --goal: ", 0), 0u) << r.err;
+        EXPECT_NE(r.err.find("PathBounds::max"), std::string::npos) << r.err;
+    }
+    const CliRun edge = runCli({"solve", "--start", "0,0,100,1,0,0", "--goal", "500000,0,100,0,1,0"});
+    EXPECT_EQ(edge.status, 0) << edge.err;
+    EXPECT_NE(edge.out.find("(a path of some variant is assured)"), std::string::npos) << edge.out;
+    const json j = parseRun(runCli({"solve", "--start", "0,0,100,1,0,0", "--goal", "500000,0,100,0,1,0", "--json"}));
+    EXPECT_EQ(j["existence_assured"], true);
+    EXPECT_FALSE(j["shortest"].is_null());
+}
+
 TEST(CliEndToEnd, TableRowsAgreeWithJson)
 {
     // Several problems, some close enough that variants fail: each table row carries its

@@ -4,6 +4,7 @@
 // transitions.
 #include "TestSeed.h"
 #include "csc3d/ArcGeometry.h"
+#include "csc3d/Bounds.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Flyability.h"
@@ -709,9 +710,10 @@ TEST(DubinsAirplane, BadInputGivesAStatus)
     bad = good;
     bad.direction.y() = inf;
     expectStatus(far, bad, DubinsAirplaneStatus::InvalidInput);
+    // a finite coordinate beyond what the solver serves is refused with an error
     bad = good;
     bad.position.z() = 1e300;
-    expectStatus(bad, far, DubinsAirplaneStatus::InvalidInput);
+    EXPECT_THROW(solveDubinsAirplane(v, bad, far), std::invalid_argument);
     // beyond the bound at an end
     expectStatus(Configuration({0, 0, 0}, dirOf(0.0, degToRad(61.0))), far,
                  DubinsAirplaneStatus::EndPitchBeyondBound);
@@ -742,12 +744,12 @@ TEST(DubinsAirplane, ExtremeInputsCloseOrSayWhy)
         double gmax;
     };
     const std::vector<Case> cases{
-        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({1e9, -3e8, 5e4}, {0, 1, 0}), kGmax},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({4e5, -2.5e5, 5e4}, {0, 1, 0}), kGmax},
         {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({300, 200, 50}, {0, -1, 0}), degToRad(0.5)},
         {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({30, 20, 900}, {0, -1, 0}), degToRad(89.0)},
         {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({1e-9, 1e-9, 1e-9}, {1, 1e-9, 0}), kGmax},
         {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({0, 0, 1e-6}, {-1, 0, 0}), kGmax},
-        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({0, 0, 1e7}, {1, 0, 0}), degToRad(1e-4)},
+        {Configuration({0, 0, 0}, {1, 0, 0}), Configuration({0, 0, 4e5}, {1, 0, 0}), degToRad(1e-4)},
     };
     for (std::size_t i = 0; i < cases.size(); ++i)
     {
@@ -799,8 +801,13 @@ TEST(DubinsAirplane, SamplingIsAFunctionOfTheValue)
     EXPECT_EQ(spaced.size(), csc3d::arcLengthsAtSpacing(L, 7.0, 1000).size());
     EXPECT_EQ(spaced.size(), static_cast<std::size_t>(std::ceil(L / 7.0)) + 1);
     EXPECT_TRUE(spaced.back().position.isApprox(p.sample(L).position));
-    EXPECT_TRUE(p.samplesAtSpacing(0.0).empty());
-    EXPECT_TRUE(p.samplesAtSpacing(std::nan("")).empty());
+    // a bad spacing, or one that gives more than PathBounds::maxSamples points, is refused
+    // before anything is allocated
+    EXPECT_THROW(p.samplesAtSpacing(0.0), std::invalid_argument);
+    EXPECT_THROW(p.samplesAtSpacing(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(p.samplesAtSpacing(L / (static_cast<double>(csc3d::PathBounds::maxSamples) * 1.01)),
+                 std::invalid_argument);
+    EXPECT_THROW(p.samples(csc3d::PathBounds::maxSamples + 1), std::invalid_argument);
     // clamped outside [0, L], NaN gives the start
     EXPECT_EQ(p.sample(-5.0).position, a.position);
     EXPECT_TRUE(p.sample(1e9).position.isApprox(p.sample(L).position));

@@ -522,9 +522,13 @@ TEST_F(Fixture, EmptyPathArcsHaveTheRadiiOfTheirPlanes)
     const RadiusModel model = RadiusModel::planeDependent(steep, 1.8873884184023804);
     const CSCSolver s(model);
     Configuration a, b;
+    // found by the fuzzer at coordinates beyond PathBounds::maxCoordinate, which the solver now
+    // refuses; the same pair within range
     a.position = b.position = Eigen::Vector3d(-248320000000000, -730200000000.00012, -82430000000000);
     a.direction = Eigen::Vector3d(0.99999999999999989, 1.3786728253694748e-18, -2.6179285736304018e-17);
     b.direction = Eigen::Vector3d(1.0000000000000007, -4.8632283306202668e-16, -2.8797214309934425e-16);
+    EXPECT_THROW(s.solve(a, b, CSCVariant::ShortShort), std::invalid_argument);
+    a.position = b.position = a.position * 1e-7;
     const CSCPath p = s.solve(a, b, CSCVariant::ShortShort);
     ASSERT_TRUE(p.ok());
     EXPECT_EQ(p.length(), 0.0);
@@ -533,7 +537,9 @@ TEST_F(Fixture, EmptyPathArcsHaveTheRadiiOfTheirPlanes)
         const CircularArc &arc = k == 0 ? p.arc1 : p.arc2;
         const double wanted = model.radius(k, arc.normal());
         EXPECT_NEAR(arc.radius, wanted, 1e-9 * wanted) << "arc " << k + 1;
-        EXPECT_LT((arc.at(0.0).position - a.position).norm(), 1e-12 * a.position.norm()) << "arc " << k + 1 << " starts at the start";
+        // to the rounding of the larger of the coordinates and the radius (about 1e18 m here)
+        EXPECT_LT((arc.at(0.0).position - a.position).norm(), 1e-12 * std::max(a.position.norm(), arc.radius))
+            << "arc " << k + 1 << " starts at the start";
     }
 }
 

@@ -27,6 +27,7 @@
 #include "FuzzCommon.h"
 #include "PathProperties.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/PathFamily.h"
@@ -349,6 +350,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     };
     const bool contract = withinContract(start.direction) && withinContract(goal.direction);
 
+    // a pair out of the solvers' range (a finite coordinate beyond PathBounds::maxCoordinate,
+    // a finite separation beyond PathBounds::maxSeparation) is refused by every solver with
+    // std::invalid_argument, and by nothing else
+    bool outOfRange = false;
+    for (const csc3d::Configuration *c : {&start, &goal})
+        for (int i = 0; i < 3; ++i)
+            outOfRange |= std::isfinite(c->position[i]) && std::abs(c->position[i]) > csc3d::PathBounds::maxCoordinate;
+    const double separation = (goal.position - start.position).norm();
+    outOfRange |= std::isfinite(separation) && separation > csc3d::PathBounds::maxSeparation;
+    if (outOfRange)
+    {
+        const csc3d::CSCSolver refusing(*m, opts);
+        auto refuses = [](const auto &call) {
+            try
+            {
+                call();
+            }
+            catch (const std::invalid_argument &)
+            {
+                return true;
+            }
+            return false;
+        };
+        FUZZ_CHECK(refuses([&] { refusing.solve(start, goal); }), "solve took a pair out of range");
+        FUZZ_CHECK(refuses([&] { refusing.solveShortest(start, goal); }), "solveShortest took a pair out of range");
+        FUZZ_CHECK(refuses([&] { csc3d::solveDubinsAirplane(*vh, start, goal); }),
+                   "solveDubinsAirplane took a pair out of range");
+        return 0;
+    }
     // known bug "norm-overflow" (same place): beyond about 1e154 m the solver's norms overflow,
     // and a pair so far apart is taken for identical configurations
     const double coordinates = std::max(maxAbs(start.position), maxAbs(goal.position));

@@ -1,6 +1,7 @@
 // The reports of a mission: the table, the comparison, the CSV samples and the gnuplot picture.
 #include "MissionTestUtil.h"
 
+#include "csc3d/Bounds.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <gtest/gtest.h>
@@ -133,6 +134,27 @@ TEST(MissionOutput, CsvSamplesFollowThePathAtTheSpacing)
     EXPECT_GT(rows, static_cast<int>(p.report.totalLength / 2.5));
     EXPECT_EQ(missionSamples(p.report, 2.5).size(), static_cast<std::size_t>(rows)) << "the CSV writes the samples";
     EXPECT_THROW(writeSamplesCsv(out, p.report, 0.0), std::invalid_argument);
+    // a spacing that gives more than PathBounds::maxSamples points over the planned length is
+    // refused before any point is made or any line written (not a std::bad_alloc)
+    for (double spacing : {1e-12, 1e-300, p.report.totalLength / (static_cast<double>(PathBounds::maxSamples) * 1.01)})
+    {
+        std::ostringstream csv;
+        try
+        {
+            writeSamplesCsv(csv, p.report, spacing);
+            ADD_FAILURE() << "spacing " << spacing << " was taken";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_TRUE(contains(e.what(), "missionSamples: spacing = ")) << e.what();
+            EXPECT_TRUE(contains(e.what(), "PathBounds::maxSamples = 1000000")) << e.what();
+        }
+        EXPECT_TRUE(csv.str().empty());
+        EXPECT_THROW(missionSamples(p.report, spacing), std::invalid_argument);
+    }
+    const double least = p.report.totalLength / static_cast<double>(PathBounds::maxSamples);
+    EXPECT_LE(missionSamples(p.report, least * (1.0 + 1e-9)).size(),
+              PathBounds::maxSamples + 2 * p.report.segments.size());
 }
 
 TEST(MissionOutput, PlotScriptHasEveryLayer)

@@ -83,12 +83,16 @@ namespace csc3d
     /** \brief Points along the planned segments of \e report: the start of the mission, the arc
         lengths spacing, 2 spacing, ... of the whole mission, and the end of every segment (and
         the start of a segment that follows a failed one). Failed segments have no points.
-        \throws std::invalid_argument unless spacing is finite and positive. */
+        \throws std::invalid_argument before allocating or writing, unless spacing is finite
+        and positive and the planned length over it is at most PathBounds::maxSamples
+        (csc3d/Bounds.h). */
     std::vector<MissionSample> missionSamples(const MissionReport &report, double spacing);
 
     /** \brief Writes missionSamples() as CSV: a header "s,x,y,z,tx,ty,tz,segment,piece", then
         one line per point; segment and piece are 1-based (segment as in the table).
-        \throws std::invalid_argument unless spacing is finite and positive. */
+        \throws std::invalid_argument before allocating or writing, unless spacing is finite
+        and positive and the planned length over it is at most PathBounds::maxSamples
+        (csc3d/Bounds.h). */
     void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing);
 
     /** \brief Failure to draw a picture: gnuplot missing or failing. what() says what to do

@@ -1,0 +1,60 @@
+#include "csc3d/Bounds.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace csc3d
+{
+    namespace
+    {
+        std::string prefix(const std::string &what) { return what.empty() ? what : what + ": "; }
+    }  // namespace
+
+    void checkSampleCount(double points, const std::string &argument, const std::string &value)
+    {
+        if (points <= static_cast<double>(PathBounds::maxSamples))
+            return;
+        std::ostringstream o;
+        o << argument << " = " << value << " gives " << points << " points, more than the PathBounds::maxSamples = "
+          << PathBounds::maxSamples << " one call returns";
+        throw std::invalid_argument(o.str());
+    }
+
+    void checkSpacing(double spacing, double length, const std::string &argument)
+    {
+        std::ostringstream value;
+        value << spacing << " m";
+        if (!(spacing > 0.0) || !std::isfinite(spacing))
+            throw std::invalid_argument(argument + " = " + value.str() + ": the spacing must be finite and positive");
+        if (!(length >= 0.0) || !std::isfinite(length))
+            throw std::invalid_argument(argument + ": the length to sample is not finite");
+        value << " over " << length << " m";
+        checkSampleCount(length / spacing, argument, value.str());
+    }
+
+    void checkPairInRange(const Configuration &start, const Configuration &goal, const std::string &what)
+    {
+        for (const Configuration *c : {&start, &goal})
+            for (int i = 0; i < 3; ++i)
+            {
+                const double x = c->position[i];
+                if (!std::isfinite(x) || std::abs(x) <= PathBounds::maxCoordinate)
+                    continue;
+                std::ostringstream o;
+                o << prefix(what) << "the " << (&start == &goal ? "" : c == &start ? "start " : "goal ")
+                  << "position has a coordinate of " << x
+                  << " m, beyond the PathBounds::maxCoordinate = " << PathBounds::maxCoordinate
+                  << " m the solvers serve";
+                throw std::invalid_argument(o.str());
+            }
+        const double separation = (goal.position - start.position).norm();
+        if (std::isfinite(separation) && separation > PathBounds::maxSeparation)
+        {
+            std::ostringstream o;
+            o << prefix(what) << "start and goal are " << separation << " m apart, more than the PathBounds::maxSeparation = "
+              << PathBounds::maxSeparation << " m the solvers serve";
+            throw std::invalid_argument(o.str());
+        }
+    }
+}  // namespace csc3d
