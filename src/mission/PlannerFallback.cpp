@@ -56,35 +56,9 @@ namespace csc3d
                 return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
             }
 
-            /** FMT or BFMT with the settings of the OMPL plugin's tests (docs/ompl.md): 100
-                samples and a connection radius. With OMPL's defaults (1000 samples) a run took
-                20 to 30 s there, whatever the time limit. */
-            template <class P>
-            std::pair<const char *, Factory> marchingTrees(const char *name)
-            {
-                return {name, [](const ob::SpaceInformationPtr &si) {
-                            auto p = std::make_shared<P>(si);
-                            p->setNumSamples(100);
-                            p->setNearestK(false);
-                            p->setRadiusMultiplier(12.0);
-                            return ob::PlannerPtr(p);
-                        }};
-            }
-
-            /** SST with the settings of the OMPL plugin's tests: steps of up to 500 m (OMPL's
-                default is 5 m) and a goal bias of 0.2. */
-            std::pair<const char *, Factory> sst()
-            {
-                return {"SST", [](const ob::SpaceInformationPtr &si) {
-                            auto p = std::make_shared<og::SST>(si);
-                            p->setRange(500.0);
-                            p->setGoalBias(0.2);
-                            return ob::PlannerPtr(p);
-                        }};
-            }
-
             /** The planners offered: those the OMPL plugin's tests validate in the CSC space, and
-                the plugin's own BoundedRRTstar. */
+                the plugin's own BoundedRRTstar; ompl::configure() gives FMT, BFMT and SST the
+                settings measured for the space (ompl::applyMeasuredSettings()). */
             const std::vector<std::pair<const char *, Factory>> &factories()
             {
                 static const std::vector<std::pair<const char *, Factory>> table = {
@@ -92,8 +66,8 @@ namespace csc3d
                     entry<og::RRTstar>("RRTstar"),       entry<og::BITstar>("BITstar"),
                     entry<og::KPIECE1>("KPIECE1"),       entry<og::EST>("EST"),
                     entry<og::BiEST>("BiEST"),           entry<og::PRMstar>("PRMstar"),
-                    entry<og::LazyPRMstar>("LazyPRMstar"), marchingTrees<og::FMT>("FMT"),
-                    marchingTrees<og::BFMT>("BFMT"),     sst(),
+                    entry<og::LazyPRMstar>("LazyPRMstar"), entry<og::FMT>("FMT"),
+                    entry<og::BFMT>("BFMT"),             entry<og::SST>("SST"),
                     entry<csc3d::ompl::BoundedRRTstar>("BoundedRRTstar")};
                 return table;
             }

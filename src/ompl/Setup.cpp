@@ -4,6 +4,8 @@
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/pdst/PDST.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
@@ -16,6 +18,7 @@
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sst/SST.h>
 #if CSC3D_OMPL_HAS_EITSTAR
 #include <ompl/geometric/planners/informedtrees/EITstar.h>
 #endif
@@ -95,6 +98,69 @@ namespace csc3d
 
         namespace
         {
+            /** FMT*'s or BFMT*'s settings where they are OMPL's (those of \e fresh). */
+            template <class P>
+            int marchingTreeSettings(P &p, const P &fresh)
+            {
+                int changed = 0;
+                if (p.getNumSamples() == fresh.getNumSamples())
+                {
+                    p.setNumSamples(MeasuredSettings::marchingTreeSamples);
+                    ++changed;
+                }
+                if (p.getNearestK() == fresh.getNearestK() && p.getNearestK())
+                {
+                    p.setNearestK(false);
+                    ++changed;
+                }
+                if (p.getRadiusMultiplier() == fresh.getRadiusMultiplier())
+                {
+                    p.setRadiusMultiplier(MeasuredSettings::marchingTreeRadiusMultiplier);
+                    ++changed;
+                }
+                return changed;
+            }
+
+            template <class P>
+            int marchingTreeSettings(const ob::PlannerPtr &planner)
+            {
+                auto *p = dynamic_cast<P *>(planner.get());
+                return p == nullptr ? 0 : marchingTreeSettings(*p, P(planner->getSpaceInformation()));
+            }
+
+            int sstSettings(const ob::PlannerPtr &planner)
+            {
+                auto *p = dynamic_cast<og::SST *>(planner.get());
+                if (p == nullptr)
+                    return 0;
+                const og::SST fresh(planner->getSpaceInformation());
+                int changed = 0;
+                if (p->getRange() == fresh.getRange())
+                {
+                    p->setRange(MeasuredSettings::sstRangeFraction *
+                                planner->getSpaceInformation()->getStateSpace()->getMaximumExtent());
+                    ++changed;
+                }
+                if (p->getGoalBias() == fresh.getGoalBias())
+                {
+                    p->setGoalBias(MeasuredSettings::sstGoalBias);
+                    ++changed;
+                }
+                return changed;
+            }
+        }  // namespace
+
+        int applyMeasuredSettings(const ob::PlannerPtr &planner)
+        {
+            if (!planner || !std::dynamic_pointer_cast<CSCStateSpace>(planner->getSpaceInformation()->getStateSpace()))
+                return 0;
+            // BFMT does not derive from FMT
+            return marchingTreeSettings<og::FMT>(planner) + marchingTreeSettings<og::BFMT>(planner) +
+                   sstSettings(planner);
+        }
+
+        namespace
+        {
             constexpr const char *kEagerRewiring =
                 "with setDelayCC(false) it reuses a neighbour -> new motion's validity for the new -> neighbour "
                 "rewiring; keep the default, delayed collision checking";
@@ -154,6 +220,7 @@ namespace csc3d
                                             " is not valid in a CSC state space: " + why);
             ss.setPlanner(planner);
             auto mv = configure(ss, requiredMotionDirections(planner->getName()));
+            applyMeasuredSettings(planner);
             installNearestNeighbors(planner);
             return mv;
         }

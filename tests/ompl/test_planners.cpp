@@ -94,37 +94,16 @@ namespace
         return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }, seconds};
     }
 
-    // FMT* and BFMT* with the settings that find a path here (docs/ompl.md): 100 samples instead
-    // of 1000 (every neighbourhood is a scan of all samples, and the time limit is looked at only
-    // between expansions: 1000 samples take 20 to 30 s), and a connection radius (multiplier 12)
-    // instead of the k nearest. They stop at their first path, after 0.5 to 1 s; 3 s is a margin.
+    // FMT*, BFMT* and SST with OMPL's defaults: configure() gives them the settings measured
+    // for the space (applyMeasuredSettings()). FMT* and BFMT* stop at their first path, after
+    // 0.5 to 1 s (3 s is a margin); SST runs until the time limit.
     template <class P>
     PlannerCase marchingTreesCase(const std::string &name)
     {
-        return {name,
-                [](const ob::SpaceInformationPtr &si) {
-                    auto p = std::make_shared<P>(si);
-                    p->setNumSamples(100);
-                    p->setNearestK(false);
-                    p->setRadiusMultiplier(12.0);
-                    return p;
-                },
-                3.0};
+        return plannerCase<P>(name, 3.0);
     }
 
-    // SST with steps of up to 500 m (OMPL's default range is 5 m: some 240 steps to the goal) and
-    // a goal bias of 0.2 (instead of 0.05). It runs until the time limit.
-    PlannerCase sstCase()
-    {
-        return {"SST",
-                [](const ob::SpaceInformationPtr &si) {
-                    auto p = std::make_shared<og::SST>(si);
-                    p->setRange(500.0);
-                    p->setGoalBias(0.2);
-                    return p;
-                },
-                2.0};
-    }
+    PlannerCase sstCase() { return plannerCase<og::SST>("SST", 2.0); }
 
     // SPARStwo (refused by configure(), see DirectionAudit.ShortcutPathLeavesPiecesOfEdgesUnchecked)
     // finds a path here only with a dense delta of 0.1 of the maximum extent (536 m) instead of
@@ -644,4 +623,59 @@ TEST(DirectionAudit, DISABLED_Survey)
                       << ", invalid " << total.invalidForward << (error.empty() ? "" : ", exception: " + error)
                       << std::endl;
         }
+}
+
+// configure() gives FMT*, BFMT* and SST the settings measured for the space where theirs are
+// still OMPL's defaults, and leaves every setting the user changed alone.
+TEST(Configure, GivesTheMeasuredSettingsOnlyWhereOMPLsDefaultsAre)
+{
+    using csc3d::ompl::MeasuredSettings;
+    auto space = variableSpace();
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    const ob::SpaceInformationPtr si = ss.getSpaceInformation();
+
+    auto fmt = std::make_shared<og::FMT>(si);
+    csc3d::ompl::configure(ss, fmt);
+    EXPECT_EQ(fmt->getNumSamples(), MeasuredSettings::marchingTreeSamples);
+    EXPECT_FALSE(fmt->getNearestK());
+    EXPECT_EQ(fmt->getRadiusMultiplier(), MeasuredSettings::marchingTreeRadiusMultiplier);
+    auto bfmt = std::make_shared<og::BFMT>(si);
+    bfmt->setNumSamples(250);
+    csc3d::ompl::configure(ss, bfmt);
+    EXPECT_EQ(bfmt->getNumSamples(), 250u) << "a setting the user changed stays";
+    EXPECT_FALSE(bfmt->getNearestK());
+    EXPECT_EQ(bfmt->getRadiusMultiplier(), MeasuredSettings::marchingTreeRadiusMultiplier);
+    auto sst = std::make_shared<og::SST>(si);
+    csc3d::ompl::configure(ss, sst);
+    EXPECT_DOUBLE_EQ(sst->getRange(), MeasuredSettings::sstRangeFraction * space->getMaximumExtent());
+    EXPECT_GT(sst->getRange(), 4.0 * space->radiusModel().maxRadius()) << "steps beyond the assured separation";
+    EXPECT_EQ(sst->getGoalBias(), MeasuredSettings::sstGoalBias);
+    auto mine = std::make_shared<og::SST>(si);
+    mine->setRange(123.0);
+    mine->setGoalBias(0.5);
+    EXPECT_EQ(csc3d::ompl::applyMeasuredSettings(mine), 0);
+    EXPECT_EQ(mine->getRange(), 123.0);
+    EXPECT_EQ(mine->getGoalBias(), 0.5);
+    // other planners are not touched
+    EXPECT_EQ(csc3d::ompl::applyMeasuredSettings(std::make_shared<og::RRT>(si)), 0);
+    EXPECT_EQ(csc3d::ompl::applyMeasuredSettings(nullptr), 0);
+}
+
+// With OMPL's defaults, FMT* took 16 s and BFMT* 6 s to a first path here, and SST found none in
+// 30 s. Through configure() alone each finds an exact path within a time limit of 5 s (about
+// 0.2 s each on a quiet machine), every edge checked in the direction flown.
+TEST(Configure, MarchingTreesAndSSTFindAnExactPathThroughConfigureAlone)
+{
+    for (const PlannerCase &pc : {plannerCase<og::FMT>("FMT"), plannerCase<og::BFMT>("BFMT"),
+                                  plannerCase<og::SST>("SST")})
+    {
+        Problem p(pc, true);
+        p.ss.setup();
+        p.ss.getProblemDefinition()->getOptimizationObjective()->setCostThreshold(
+            ob::Cost(std::numeric_limits<double>::infinity()));
+        EXPECT_TRUE(p.solve(5.0)) << pc.name << " found no exact path within 5 s";
+        if (p.ss.haveExactSolutionPath())
+            revalidate(p, true);
+    }
 }

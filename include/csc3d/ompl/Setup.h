@@ -58,9 +58,38 @@ namespace csc3d
             always uses NearestNeighborsCSC). */
         bool installNearestNeighbors(const ::ompl::base::PlannerPtr &planner);
 
+        /** \brief The settings applyMeasuredSettings() gives a planner in place of OMPL's
+            defaults, with which the planner finds no path here (docs/ompl.md, "What
+            configure() sets", has the measurements). */
+        struct MeasuredSettings
+        {
+            /** \brief FMT* and BFMT*: samples (OMPL's 1000 take 20 to 30 s for one expansion
+                schedule, and the time limit is looked at only between expansions). */
+            static constexpr unsigned int marchingTreeSamples = 100;
+            /** \brief FMT* and BFMT*: a connection radius (setNearestK(false)) with this
+                multiplier (OMPL's 1.1 and 1.0 join too few pairs for a CSC path). */
+            static constexpr double marchingTreeRadiusMultiplier = 12.0;
+            /** \brief SST: the range as a fraction of the space's maximum extent (which grows
+                with the bounds and the largest radius), in place of OMPL's 5 m. */
+            static constexpr double sstRangeFraction = 0.1;
+            /** \brief SST: the goal bias, in place of OMPL's 0.05. */
+            static constexpr double sstGoalBias = 0.2;
+        };
+
+        /** \brief Gives \e planner the settings the project measured for a CSCStateSpace
+            (MeasuredSettings) where they are still OMPL's defaults, compared with a planner of
+            the same type made anew, and leaves every setting the user changed alone: FMT* and
+            BFMT* get marchingTreeSamples samples and a connection radius with
+            marchingTreeRadiusMultiplier in place of the k nearest; SST a range of
+            sstRangeFraction times the space's maximum extent and a goal bias of sstGoalBias.
+            Returns how many settings it changed (0 for other planners and spaces). */
+        int applyMeasuredSettings(const ::ompl::base::PlannerPtr &planner);
+
         /** \brief Sets \e planner on \e ss, configures \e ss with the motion directions that
-            planner needs (requiredMotionDirections(planner->getName())) and installs the exact
-            nearest neighbours where the planner takes them (installNearestNeighbors()).
+            planner needs (requiredMotionDirections(planner->getName())), gives it the measured
+            settings where its own are still OMPL's defaults (applyMeasuredSettings()) and
+            installs the exact nearest neighbours where the planner takes them
+            (installNearestNeighbors()).
             \throws std::invalid_argument, before changing \e ss, for a planner that is not valid
             in this space (invalidPlannerReason()), naming the planner and the reason. */
         std::shared_ptr<CSCMotionValidator> configure(::ompl::geometric::SimpleSetup &ss,
