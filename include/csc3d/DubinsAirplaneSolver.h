@@ -47,6 +47,11 @@ namespace csc3d
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal,
                                            const DubinsAirplaneOptions &options = DubinsAirplaneOptions());
+
+    /** \brief solveDubinsAirplane() with the default options but for the pitch bound
+        \e maxPitch (radians): what every caller that only bounds the pitch asks. */
+    DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
+                                           const Configuration &goal, double maxPitch);
 }  // namespace csc3d
 
 #endif

@@ -107,6 +107,12 @@ namespace csc3d
         double maxPitch{defaultMaxPitch};
     };
 
+    /** \brief The path PathFamily::ShortestFlyable takes of the two families' answers to one
+        pair: \e airplane when it is ok and \e csc is not ok or is longer, else \e csc (so the
+        CSC path wins a tie, and when neither is ok the CSC path says why). The one home of that
+        choice: solveFlyable(), the mission planner and CSCStateSpace all make it here. */
+    const FlyablePath &shorterFlyable(const FlyablePath &csc, const FlyablePath &airplane);
+
     /** \brief The shortest path of \e family from \e start to \e goal within the pitch bound:
         the CSC path of \e model (the shortest ok variant whose every point keeps the bound),
         the Dubins-airplane path of \e vehicle (solveDubinsAirplane()), or, for

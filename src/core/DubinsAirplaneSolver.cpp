@@ -883,4 +883,12 @@ namespace csc3d
         best.goal = goal;
         return best;
     }
+
+    DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
+                                           const Configuration &goal, double maxPitch)
+    {
+        DubinsAirplaneOptions o;
+        o.maxPitch = maxPitch;
+        return solveDubinsAirplane(vehicle, start, goal, o);
+    }
 }  // namespace csc3d

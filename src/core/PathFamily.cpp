@@ -99,6 +99,11 @@ namespace csc3d
         return !(maxPitch < halfPi) || maxAbsPitch(path.dubinsAirplane) <= maxPitch + 1e-12;
     }
 
+    const FlyablePath &shorterFlyable(const FlyablePath &csc, const FlyablePath &airplane)
+    {
+        return airplane.ok() && (!csc.ok() || airplane.length() < csc.length()) ? airplane : csc;
+    }
+
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                              const Configuration &goal, PathFamily family, const FlyableOptions &options)
     {
@@ -111,14 +116,9 @@ namespace csc3d
             if (family == PathFamily::CSC)
                 return csc;
         }
-        airplane.family = PathFamily::DubinsAirplane;
-        DubinsAirplaneOptions o;
-        o.maxPitch = options.maxPitch;
-        airplane.dubinsAirplane = solveDubinsAirplane(vehicle, start, goal, o);
+        airplane = solveDubinsAirplane(vehicle, start, goal, options.maxPitch);
         if (family == PathFamily::DubinsAirplane)
             return airplane;
-        if (airplane.ok() && (!csc.ok() || airplane.length() < csc.length()))
-            return airplane;
-        return csc;
+        return shorterFlyable(csc, airplane);
     }
 }  // namespace csc3d

@@ -2,6 +2,7 @@
 
 #include "PlannerFallback.h"
 
+#include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -241,7 +242,7 @@ namespace csc3d
             mission's pitch bound. */
         static FlyablePath airplanePath(const MissionPlanner &mp, const SegmentReport &r, double k)
         {
-            return mission_detail::airplanePath(mp.vehicle_.withRadiiScaled(k), r.start, r.goal, mp.pitchBound());
+            return solveDubinsAirplane(mp.vehicle_.withRadiiScaled(k), r.start, r.goal, mp.pitchBound());
         }
 
         /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */
@@ -360,7 +361,7 @@ namespace csc3d
             const double bound = mp.pitchBound();
             const FlyablePath csc(
                 solver.solveShortest(r.start, r.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
-            if (airplane.ok() && (!csc.ok() || airplane.length() < csc.length()))
+            if (&shorterFlyable(csc, airplane) == &airplane)
                 return {airplane, csc};
             return {csc, airplane};
         }

@@ -22,21 +22,13 @@ namespace csc3d
                 if (family == PathFamily::CSC)
                     return csc;
             }
-            airplane = airplanePath(*vehicle, a, b, maxPitch);
+            airplane = solveDubinsAirplane(*vehicle, a, b, maxPitch);
             const bool airplaneClears = airplane.ok() && world->checkPath(airplane).valid;
+            if (!airplaneClears)
+                airplane = FlyablePath();
             if (family == PathFamily::DubinsAirplane)
-                return airplaneClears ? airplane : FlyablePath();
-            if (airplaneClears && (!csc.ok() || airplane.length() < csc.length()))
                 return airplane;
-            return csc;
-        }
-
-        FlyablePath airplanePath(const Vehicle &vehicle, const Configuration &a, const Configuration &b,
-                                 double maxPitch)
-        {
-            DubinsAirplaneOptions o;
-            o.maxPitch = maxPitch;
-            return solveDubinsAirplane(vehicle, a, b, o);
+            return shorterFlyable(csc, airplane);
         }
 
         std::vector<FlyablePath> shortestChain(const std::vector<Configuration> &states, const PieceFinder &finder,

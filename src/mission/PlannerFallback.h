@@ -47,11 +47,6 @@ namespace csc3d
             FlyablePath find(const Configuration &a, const Configuration &b) const;
         };
 
-        /** The Dubins-airplane path of \e vehicle from \e a to \e b within \e maxPitch
-            (solveDubinsAirplane()), as a FlyablePath. */
-        FlyablePath airplanePath(const Vehicle &vehicle, const Configuration &a, const Configuration &b,
-                                 double maxPitch);
-
         /** What the planner fallback is asked to do: one segment, planned with the mission's
             options (MissionPlannerOptions: the planner, its limits, the pitch bounds, the
             shortcut and refinement, progress and quiet). */

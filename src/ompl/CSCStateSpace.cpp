@@ -206,9 +206,7 @@ namespace csc3d
         DubinsAirplanePath CSCStateSpace::solveAirplane(const Configuration &a, const Configuration &b) const
         {
             const RadiusModel &model = radiusModel();
-            DubinsAirplaneOptions o;
-            o.maxPitch = maxPitch_;
-            return solveDubinsAirplane(model.vehicle().withRadiiScaled(model.scale()), a, b, o);
+            return solveDubinsAirplane(model.vehicle().withRadiiScaled(model.scale()), a, b, maxPitch_);
         }
 
         double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)
@@ -267,11 +265,13 @@ namespace csc3d
                                    !(airplaneLength < callerBound) && !p.ok() &&
                                    (!haveArc || !(arc.length() < bound)) &&
                                    (p.status == CSCStatus::BeyondBound || p.status == CSCStatus::Refused);
-                // the CSC path on a tie with the Dubins-airplane path (solveFlyable()'s rule)
-                if (p.ok() && std::isfinite(p.length()) && p.length() <= airplaneLength)
+                // the CSC path where shorterFlyable() takes it over the Dubins-airplane path
+                const FlyablePath none;
+                FlyablePath csc(p);
+                if (csc.ok() && &shorterFlyable(csc, c.kind == CSCConnection::Kind::Path ? c.path : none) == &csc)
                 {
                     c.kind = CSCConnection::Kind::Path;
-                    c.path = p;
+                    c.path = std::move(csc);
                 }
                 else if (haveArc && arc.length() <= airplaneLength)
                 {

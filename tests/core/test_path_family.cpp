@@ -123,3 +123,26 @@ TEST(PathFamily, NoPathAtAllIsReported)
         EXPECT_EQ(p.length(), INFINITY);
     }
 }
+
+// The one choice between the families: the Dubins-airplane path only when it is ok and strictly
+// shorter (or the CSC path is not ok); the CSC path on a tie and when neither is ok.
+TEST(PathFamily, ShorterFlyableTakesTheCSCPathOnATie)
+{
+    const Vehicle v;
+    const Configuration a({0, 0, 100}, {1, 0, 0}), b({600, 300, 150}, {0, 1, 0});
+    const FlyablePath csc = CSCSolver(RadiusModel::planeDependent(v)).solveShortest(a, b);
+    const FlyablePath airplane = solveDubinsAirplane(v, a, b, defaultMaxPitch);
+    ASSERT_TRUE(csc.ok());
+    ASSERT_TRUE(airplane.ok());
+    const FlyablePath none;
+    EXPECT_EQ(&shorterFlyable(csc, none), &csc);
+    EXPECT_EQ(&shorterFlyable(none, airplane), &airplane);
+    EXPECT_EQ(&shorterFlyable(none, none), &none);
+    EXPECT_EQ(&shorterFlyable(csc, airplane), csc.length() <= airplane.length() ? &csc : &airplane);
+    const FlyablePath twin = csc;  // as long as the CSC path
+    EXPECT_EQ(&shorterFlyable(csc, twin), &csc) << "a tie goes to the CSC path";
+    // solveFlyable() makes the same choice
+    const FlyablePath chosen = solveFlyable(v, RadiusModel::planeDependent(v), a, b, PathFamily::ShortestFlyable);
+    EXPECT_EQ(chosen.family, shorterFlyable(csc, airplane).family);
+    EXPECT_EQ(chosen.length(), shorterFlyable(csc, airplane).length());
+}
