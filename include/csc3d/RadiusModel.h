@@ -73,9 +73,6 @@ namespace csc3d
             return arc == 0 ? r1_ : r2_;
         }
 
-        /** \brief True when radii do not depend on the plane (fixed or given). */
-        bool isConstant() const { return kind_ != Kind::PlaneDependent; }
-
         /** \brief The largest radius either arc can have: a bound used for existence tests
             (4 times this separation assures a path, docs/method.md section 7). */
         double maxRadius() const;

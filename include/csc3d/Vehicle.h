@@ -48,14 +48,6 @@ namespace csc3d
             return k_ * (sigma + root);
         }
 
-        /** \brief d r / d sigma at sigma = sin(psi). */
-        double turnRadiusDerivative(double sigma) const
-        {
-            double d;
-            turnRadiusFromSinPsi(sigma, d);
-            return d;
-        }
-
         /** \brief Minimum turn radius in the plane with (not necessarily unit) normal \e n.
             A zero normal is treated as a horizontal plane. */
         double turnRadiusForNormal(const Eigen::Vector3d &n) const;

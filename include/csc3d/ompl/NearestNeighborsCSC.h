@@ -58,8 +58,8 @@ namespace csc3d
             bound does not exceed the k-th best distance found (or the radius).
 
             As every OMPL structure it asks distance(stored element, query), the argument order
-            OMPL planners rely on; by default through the space's bounded distance (see
-            setUseSpaceDistance()). The elements must stand for states allocated by a
+            OMPL planners rely on, through the space's bounded distance
+            (CSCStateSpace::distanceWithin()). The elements must stand for states allocated by a
             CSCStateSpace: either the states themselves (\e _T convertible to const State *), or
             pointers to a type with a \e state member (the Motion of RRT, RRT*, RRTConnect and
             the other tree planners). The lower bound holds for the space's own distance; a
@@ -144,16 +144,6 @@ namespace csc3d
             /** \brief Every element, in order of insertion. */
             void list(std::vector<_T> &data) const override { data = elements_; }
 
-            /** \brief When on (the default), distances between states of one CSCStateSpace are
-                computed with CSCStateSpace::distanceWithin() and the best distance found as the
-                bound, so that a candidate that cannot qualify is not solved in full. This is the
-                planner's distance function only when that is the space's distance, as it is for
-                every OMPL planner configure() installs the structure in; turn it off for any other
-                distance function. */
-            void setUseSpaceDistance(bool on) { useSpaceDistance_ = on; }
-            /** \brief Whether the space's bounded distance is used. */
-            bool getUseSpaceDistance() const { return useSpaceDistance_; }
-
             /** \brief Distances computed by all queries so far (for benchmarks). */
             std::size_t distanceCalls() const { return distanceCalls_.load(std::memory_order_relaxed); }
             /** \brief Queries answered so far. */
@@ -184,11 +174,11 @@ namespace csc3d
             }
 
             /** distance(element, query), exact when it is at most \e limit (else at least
-                that): the space's bounded distance where both carry the same space and the
-                structure uses it, the distance function otherwise. */
+                that): the space's bounded distance where both carry the same space, the
+                distance function otherwise. */
             double distance(const _T &element, const Entry &e, const _T &query, const Entry &q, double limit) const
             {
-                if (!useSpaceDistance_ || e.space == nullptr || e.space != q.space || !std::isfinite(limit))
+                if (e.space == nullptr || e.space != q.space || !std::isfinite(limit))
                     return this->distFun_(element, query);
                 // a little above the limit, so that a distance equal to it is exact (ties)
                 const double bound = limit * (1.0 + 1e-12) + 1e-9;
@@ -266,7 +256,6 @@ namespace csc3d
 
             std::vector<_T> elements_;
             std::vector<Entry> entries_;
-            bool useSpaceDistance_{true};
             mutable std::atomic<std::size_t> distanceCalls_{0};
             mutable std::atomic<std::size_t> queries_{0};
         };

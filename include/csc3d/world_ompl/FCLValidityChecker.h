@@ -50,8 +50,6 @@ namespace csc3d
 
             /** \brief The world checked against. */
             const World &world() const { return *world_; }
-            /** \brief The world checked against, shared. */
-            const std::shared_ptr<const World> &worldPtr() const { return world_; }
 
             /** \brief The position (x, y, z) of \e state (component 0 of the compound state). */
             static Eigen::Vector3d position(const ::ompl::base::State *state)
