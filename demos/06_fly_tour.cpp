@@ -136,7 +136,7 @@ int main(int argc, char **argv)
         for (const auto &[label, model] : models)
         {
             ReferencePath path;
-            if (!shortestChain(m.configurations(), model, path))
+            if (!shortestPathsBetween(m.configurations(), model, path))
             {
                 std::printf("%-16s %-18s no path\n", name, label);
                 continue;

@@ -204,7 +204,7 @@ namespace csc3d
         return path;
     }
 
-    bool shortestChain(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out)
+    bool shortestPathsBetween(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out)
     {
         out = ReferencePath();
         const CSCSolver solver(model);

@@ -1,6 +1,6 @@
 // The collision-free CSC piece between two configurations, and the shortest chain of such pieces
 // through a subsequence of states (the shortcut applied to a planner's solution).
-#include "PlannerFallback.h"
+#include "PieceFinder.h"
 
 #include "csc3d/DubinsAirplaneSolver.h"
 #include "csc3d/mission/MissionPlanner.h"

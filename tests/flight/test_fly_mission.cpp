@@ -90,8 +90,8 @@ TEST(FlyMission, APathJoinedTighterThanThePlanesAllowSaturatesAndDrifts)
     // rh is far tighter than r(psi).
     const Mission m = Mission::load(kMissions + "/a_free_space.yaml");
     ReferencePath tight, feasible;
-    ASSERT_TRUE(shortestChain(m.configurations(), RadiusModel::fixed(m.vehicle.rh()), tight));
-    ASSERT_TRUE(shortestChain(m.configurations(), RadiusModel::planeDependent(m.vehicle), feasible));
+    ASSERT_TRUE(shortestPathsBetween(m.configurations(), RadiusModel::fixed(m.vehicle.rh()), tight));
+    ASSERT_TRUE(shortestPathsBetween(m.configurations(), RadiusModel::planeDependent(m.vehicle), feasible));
     const FlightReport t = flyPath(tight, m.vehicle, FlightOptions());
     const FlightReport f = flyPath(feasible, m.vehicle, FlightOptions());
     expectWithinLimits(t);

@@ -191,7 +191,7 @@ namespace csc3d
         tagged with the pair's index, ignoring any world: a path to fly whatever radius it was
         made with (e.g. RadiusModel::fixed(rh), tighter than most planes allow). Returns false,
         leaving \e out unspecified, when some pair has no ok variant. */
-    bool shortestChain(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out);
+    bool shortestPathsBetween(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out);
 
     /** \brief Flies the planned mission \e report in \e world (flyPath of missionPath()).
         \throws std::invalid_argument unless report.ok(), as missionPath() for a piece that is

@@ -16,9 +16,11 @@ namespace csc3d
 {
     namespace ompl
     {
-        /** \brief The validity checker of a csc3d::World (buildings as FCL cylinders, ground,
+        /** \brief The validity checker of a csc3d::World (buildings as cylinders, ground,
             minimum altitude, bounds) for the CSC state space. Header-only: it needs the OMPL
-            headers and csc3d::world.
+            headers and csc3d::world. Its name is the one the project's users asked for; it
+            checks analytically, and FCL is only the world's broad phase (World keeps the
+            cylinders in an FCL tree that picks the candidates of each query).
 
             Assumption about the state: a ompl::base::CompoundState whose component 0 is a
             RealVectorStateSpace::StateType holding the position (x, y, z); the other components
