@@ -5,6 +5,7 @@
 #include "Json.h"
 #include "Limits.h"
 
+#include "csc3d/Format.h"
 #include "csc3d/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
@@ -43,20 +44,13 @@ namespace csc3d::cli
                                           jsonNumber(c.direction.y()), jsonNumber(c.direction.z())});
         }
 
-        std::string fixed(double v, int decimals)
-        {
-            std::ostringstream o;
-            o << std::fixed << std::setprecision(decimals) << v;
-            return o.str();
-        }
-
         void printHeader(std::ostream &out, const PlanArguments &arguments, const Mission &mission)
         {
             const Vehicle &v = mission.vehicle;
             const World &w = mission.world;
             out << "mission: " << arguments.mission << '\n';
             out << "vehicle: airspeed " << v.airspeed() << " m/s, load factor " << v.loadFactor() << ", g "
-                << v.gravity() << " m/s^2; rh " << fixed(v.rh(), 3) << " m, rv " << fixed(v.rv(), 3) << " m\n";
+                << v.gravity() << " m/s^2; rh " << fixedText(v.rh(), 3) << " m, rv " << fixedText(v.rv(), 3) << " m\n";
             out << "world: " << w.size() << (w.size() == 1 ? " obstacle" : " obstacles");
             if (w.hasBounds())
                 out << ", bounds [" << w.boundsMin().x() << ", " << w.boundsMin().y() << ", " << w.boundsMin().z()
@@ -117,14 +111,6 @@ namespace csc3d::cli
             value = parseNumber(it->second, it->first);
             if (!ok(value))
                 throw ArgumentError(name, rule);
-        }
-
-        /** \e value in the shortest form printf's %g gives. */
-        std::string shortNumber(double value)
-        {
-            char text[32];
-            std::snprintf(text, sizeof text, "%g", value);
-            return text;
         }
 
         /** \e value rounded up to two significant digits. */
@@ -191,11 +177,11 @@ namespace csc3d::cli
             numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v > 0.0; },
                          "must be positive (seconds)");
             numberOption(words, "--time-limit", result.timeLimit, [](double v) { return v <= maxTimeLimit; },
-                         "must be at most " + shortNumber(maxTimeLimit) + " (seconds per planner run)");
+                         "must be at most " + significantText(maxTimeLimit) + " (seconds per planner run)");
             numberOption(words, "--max-scale", result.maxScale, [](double v) { return v >= 1.0; },
                          "must be at least 1 (1: no wider turn)");
             numberOption(words, "--max-scale", result.maxScale, [](double v) { return v <= maxMaxScale; },
-                         "must be at most " + shortNumber(maxMaxScale));
+                         "must be at most " + significantText(maxMaxScale));
             if (auto it = words.values.find("--seed"); it != words.values.end())
                 result.seed = parseSeed(it->second);
             if (auto it = words.values.find("--planner"); it != words.values.end())
@@ -228,7 +214,7 @@ namespace csc3d::cli
         char text[256];
         std::snprintf(text, sizeof text, "%g samples over %.1f m, at most %zu; use a spacing of at least %g m",
                       samples, length, maxSamples, least);
-        throw ArgumentError("--spacing " + shortNumber(spacing), text);
+        throw ArgumentError("--spacing " + significantText(spacing), text);
     }
 
     PlanArguments parsePlanArguments(const std::vector<std::string> &args)

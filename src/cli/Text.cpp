@@ -1,5 +1,6 @@
 #include "Text.h"
 
+#include "csc3d/Format.h"
 #include "csc3d/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
@@ -11,32 +12,11 @@
 
 namespace csc3d::cli
 {
-    std::string exactNumber(double value)
-    {
-        if (std::isnan(value))
-            return "nan";
-        if (std::isinf(value))
-            return value > 0 ? "inf" : "-inf";
-        char buffer[64];
-        const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-        return std::string(buffer, result.ptr);
-    }
-
     namespace
     {
-        /** printf-style formatting of one finite number; "-" when not finite. */
-        std::string fixed(double value, int decimals)
-        {
-            if (!std::isfinite(value))
-                return "-";
-            char buffer[64];
-            std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-            return buffer;
-        }
-
         std::string vectorText(const Eigen::Vector3d &v)
         {
-            return "(" + exactNumber(v.x()) + ", " + exactNumber(v.y()) + ", " + exactNumber(v.z()) + ")";
+            return "(" + exactText(v.x()) + ", " + exactText(v.y()) + ", " + exactText(v.z()) + ")";
         }
 
         std::string padLeft(const std::string &s, std::size_t width)
@@ -54,24 +34,24 @@ namespace csc3d::cli
             switch (model.kind())
             {
                 case RadiusModel::Kind::Fixed:
-                    return model.name() + " (R = " + exactNumber(model.maxRadius()) + " m in every plane)";
+                    return model.name() + " (R = " + exactText(model.maxRadius()) + " m in every plane)";
                 case RadiusModel::Kind::Given:
-                    return model.name() + " (R1 = " + exactNumber(model.radius(0, 0.0, nullptr)) +
-                           " m, R2 = " + exactNumber(model.radius(1, 0.0, nullptr)) + " m)";
+                    return model.name() + " (R1 = " + exactText(model.radius(0, 0.0, nullptr)) +
+                           " m, R2 = " + exactText(model.radius(1, 0.0, nullptr)) + " m)";
                 case RadiusModel::Kind::PlaneDependent:
                     break;
             }
             std::string text = model.name() + " (r(psi) of the vehicle in each arc's plane";
             if (model.scale() != 1.0)
-                text += ", scaled by " + exactNumber(model.scale());
+                text += ", scaled by " + exactText(model.scale());
             return text + ")";
         }
 
         void printVehicle(std::ostream &out, const Vehicle &vehicle)
         {
-            out << "vehicle: airspeed " << exactNumber(vehicle.airspeed()) << " m/s, load factor "
-                << exactNumber(vehicle.loadFactor()) << ", gravity " << exactNumber(vehicle.gravity())
-                << " m/s^2; rh " << fixed(vehicle.rh(), 3) << " m, rv " << fixed(vehicle.rv(), 3) << " m\n";
+            out << "vehicle: airspeed " << exactText(vehicle.airspeed()) << " m/s, load factor "
+                << exactText(vehicle.loadFactor()) << ", gravity " << exactText(vehicle.gravity())
+                << " m/s^2; rh " << fixedText(vehicle.rh(), 3) << " m, rv " << fixedText(vehicle.rv(), 3) << " m\n";
         }
 
         void printEnds(std::ostream &out, const SolveArguments &arguments)
@@ -87,10 +67,10 @@ namespace csc3d::cli
                             const FlyablePath &path, const FlyabilityReport &flyability)
     {
         printVehicle(out, arguments.vehicle);
-        out << "family: " << pathFamilyName(arguments.family) << " (pitch bound " << fixed(radToDeg(maxPitch), 1)
+        out << "family: " << pathFamilyName(arguments.family) << " (pitch bound " << fixedText(radToDeg(maxPitch), 1)
             << " deg)\n";
         printEnds(out, arguments);
-        out << "separation: " << fixed((arguments.goal.position - arguments.start.position).norm(), 3) << " m\n\n";
+        out << "separation: " << fixedText((arguments.goal.position - arguments.start.position).norm(), 3) << " m\n\n";
         const bool airplane = path.family == PathFamily::DubinsAirplane;
         if (!path.ok())
         {
@@ -100,7 +80,7 @@ namespace csc3d::cli
         }
         out << "path: " << pathFamilyName(path.family) << " "
             << (airplane ? path.dubinsAirplane.wordName() : std::string(variantName(path.csc.variant))) << ", "
-            << fixed(path.length(), 4) << " m, largest |pitch| " << fixed(radToDeg(maxAbsPitch(path)), 3) << " deg\n";
+            << fixedText(path.length(), 4) << " m, largest |pitch| " << fixedText(radToDeg(maxAbsPitch(path)), 3) << " deg\n";
         const std::size_t widths[] = {10, 12, 12, 12, 12};
         const char *headers[] = {"piece", "length [m]", "radius [m]", "pitch0 [deg]", "pitch1 [deg]"};
         std::string header = "  " + padRight(headers[0], widths[0]);
@@ -109,8 +89,8 @@ namespace csc3d::cli
         out << header << "\n";
         auto row = [&](const std::string &kind, double length, double radius, double pitch0, double pitch1) {
             std::string line = "  " + padRight(kind, widths[0]);
-            const std::string cells[] = {fixed(length, 3), fixed(radius, 3), fixed(radToDeg(pitch0), 3),
-                                         fixed(radToDeg(pitch1), 3)};
+            const std::string cells[] = {fixedText(length, 3), fixedText(radius, 3), fixedText(radToDeg(pitch0), 3),
+                                         fixedText(radToDeg(pitch1), 3)};
             for (int c = 1; c < 5; ++c)
                 line += " " + padLeft(cells[c - 1], widths[c]);
             out << line << "\n";
@@ -140,7 +120,7 @@ namespace csc3d::cli
         printEnds(out, arguments);
         const double separation = (arguments.goal.position - arguments.start.position).norm();
         const double bound = 4.0 * model.maxRadius();
-        out << "separation: " << fixed(separation, 3) << " m; 4 x largest radius = " << fixed(bound, 3) << " m";
+        out << "separation: " << fixedText(separation, 3) << " m; 4 x largest radius = " << fixedText(bound, 3) << " m";
         if (!pathExistenceAssured(model, arguments.start, arguments.goal))
             out << " (closer than that: a path is not assured)\n";
         else if (solution.shortestIndex >= 0)
@@ -165,19 +145,19 @@ namespace csc3d::cli
             // A variant that is not ok has no path: its numbers mean nothing, print none.
             const double nothing = std::numeric_limits<double>::quiet_NaN();
             const bool ok = p.ok();
-            const std::string cells[] = {fixed(ok ? p.length() : nothing, 4),
-                                         fixed(ok ? p.r1() : nothing, 3),
-                                         fixed(ok ? p.r2() : nothing, 3),
-                                         fixed(ok ? radToDeg(p.theta1) : nothing, 3),
-                                         fixed(ok ? radToDeg(p.theta2) : nothing, 3),
-                                         fixed(ok ? p.straight : nothing, 3)};
+            const std::string cells[] = {fixedText(ok ? p.length() : nothing, 4),
+                                         fixedText(ok ? p.r1() : nothing, 3),
+                                         fixedText(ok ? p.r2() : nothing, 3),
+                                         fixedText(ok ? radToDeg(p.theta1) : nothing, 3),
+                                         fixedText(ok ? radToDeg(p.theta2) : nothing, 3),
+                                         fixedText(ok ? p.straight : nothing, 3)};
             for (int c = 1; c < 7; ++c)
                 line += " " + padLeft(cells[c - 1], widths[c]);
             out << line << "  " << statusName(p.status) << "\n";
         }
         if (solution.ok())
             out << "\n* shortest: " << variantName(solution.shortest().variant) << ", "
-                << fixed(solution.shortest().length(), 4) << " m\n";
+                << fixedText(solution.shortest().length(), 4) << " m\n";
         else
             out << "\nno variant has a valid path\n";
     }
@@ -186,8 +166,8 @@ namespace csc3d::cli
     {
         out << "x,y,z,tx,ty,tz\n";
         for (const PathPoint &p : samples)
-            out << exactNumber(p.position.x()) << ',' << exactNumber(p.position.y()) << ','
-                << exactNumber(p.position.z()) << ',' << exactNumber(p.tangent.x()) << ','
-                << exactNumber(p.tangent.y()) << ',' << exactNumber(p.tangent.z()) << '\n';
+            out << exactText(p.position.x()) << ',' << exactText(p.position.y()) << ','
+                << exactText(p.position.z()) << ',' << exactText(p.tangent.x()) << ','
+                << exactText(p.tangent.y()) << ',' << exactText(p.tangent.z()) << '\n';
     }
 }  // namespace csc3d::cli

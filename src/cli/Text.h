@@ -15,10 +15,6 @@
 
 namespace csc3d::cli
 {
-    /** \brief A number in the shortest form that reads back to the same double ("nan",
-        "inf" or "-inf" when not finite). */
-    std::string exactNumber(double value);
-
     /** \brief Prints the readable report of "csc3d solve": the vehicle (with rh and rv), the
         radius model, the two configurations, their separation against the 4 r_max bound of
         docs/method.md section 7, and a table of the four variants (length, r1, r2, theta1 and theta2 in

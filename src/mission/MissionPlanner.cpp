@@ -3,6 +3,7 @@
 #include "PlannerFallback.h"
 
 #include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/Format.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -19,14 +20,6 @@ namespace csc3d
 {
     namespace
     {
-        /** A plain number with up to \e digits significant digits. */
-        std::string number(double v, int digits = 4)
-        {
-            std::ostringstream o;
-            o << std::setprecision(digits) << v;
-            return o.str();
-        }
-
         /** A remark of kind \e kind with its details. */
         SegmentFlag flag(SegmentFlag::Kind kind, CSCVariant variant = CSCVariant::ShortShort,
                          const PathProblem &problem = {}, std::size_t pieces = 0)
@@ -491,15 +484,15 @@ namespace csc3d
         const MissionPlannerOptions &o = options_;
         if (!(o.maxScale >= 1.0) || !std::isfinite(o.maxScale))
             throw std::invalid_argument("MissionPlanner: maxScale must be finite and at least 1, got " +
-                                        number(o.maxScale));
+                                        significantText(o.maxScale, 4));
         if (!(o.scaleStep > 0.0) || !std::isfinite(o.scaleStep))
-            throw std::invalid_argument("MissionPlanner: scaleStep must be positive, got " + number(o.scaleStep));
+            throw std::invalid_argument("MissionPlanner: scaleStep must be positive, got " + significantText(o.scaleStep, 4));
         if (!(o.scaleTolerance > 0.0) || !std::isfinite(o.scaleTolerance))
             throw std::invalid_argument("MissionPlanner: scaleTolerance must be positive, got " +
-                                        number(o.scaleTolerance));
+                                        significantText(o.scaleTolerance, 4));
         if (!(o.plannerTimeLimit > 0.0) || !std::isfinite(o.plannerTimeLimit))
             throw std::invalid_argument("MissionPlanner: plannerTimeLimit must be positive, got " +
-                                        number(o.plannerTimeLimit));
+                                        significantText(o.plannerTimeLimit, 4));
         if (o.plannerSolutions < 1)
             throw std::invalid_argument("MissionPlanner: plannerSolutions must be at least 1");
         if (!(o.plannerMaxPitch > 0.0 && o.plannerMaxPitch <= halfPi))

@@ -2,6 +2,7 @@
 #include "csc3d/report/MissionOutput.h"
 
 #include "csc3d/Bounds.h"
+#include "csc3d/Format.h"
 #include "csc3d/Units.h"
 
 #include <algorithm>
@@ -15,26 +16,16 @@ namespace csc3d
 {
     namespace
     {
-        /** A number with a fixed number of decimals. */
-        std::string fixed(double v, int decimals)
-        {
-            if (!std::isfinite(v))
-                return "-";
-            std::ostringstream o;
-            o << std::fixed << std::setprecision(decimals) << v;
-            return o.str();
-        }
-
         /** A compute time in milliseconds: 3 significant digits at least, 2 decimals at most. */
         std::string milliseconds(double ms)
         {
             if (ms < 1.0)
-                return fixed(ms, 3);
+                return fixedText(ms, 3);
             if (ms < 10.0)
-                return fixed(ms, 2);
+                return fixedText(ms, 2);
             if (ms < 100.0)
-                return fixed(ms, 1);
-            return fixed(ms, 0);
+                return fixedText(ms, 1);
+            return fixedText(ms, 0);
         }
 
         /** A plain-text table: columns left- or right-aligned, widths from the contents. */
@@ -95,15 +86,7 @@ namespace csc3d
         };
 
         /** A length in metres with one decimal. */
-        std::string metres(double v) { return fixed(v, 1) + " m"; }
-
-        /** A plain number with up to \e digits significant digits. */
-        std::string number(double v, int digits = 4)
-        {
-            std::ostringstream o;
-            o << std::setprecision(digits) << v;
-            return o.str();
-        }
+        std::string metres(double v) { return fixedText(v, 1) + " m"; }
 
         /** A duration in seconds, 2 or 3 significant digits. */
         std::string seconds(double s)
@@ -203,8 +186,8 @@ namespace csc3d
             if (!s.ok())
                 return "-";
             if (s.pieces.size() == 1 && s.pieces[0].family == PathFamily::CSC)
-                return fixed(s.pieces[0].csc.r1(), 1) + " / " + fixed(s.pieces[0].csc.r2(), 1);
-            return fixed(s.minRadius(), 1) + " .. " + fixed(s.maxRadius(), 1);
+                return fixedText(s.pieces[0].csc.r1(), 1) + " / " + fixedText(s.pieces[0].csc.r2(), 1);
+            return fixedText(s.minRadius(), 1) + " .. " + fixedText(s.maxRadius(), 1);
         }
 
         std::string variantCell(const SegmentReport &s)
@@ -248,8 +231,8 @@ namespace csc3d
                 break;
             case FlyabilityViolation::PitchBound:
             case FlyabilityViolation::PitchJump:
-                t += " (" + number(radToDeg(report.measured), 3) + " deg, at most " +
-                     number(radToDeg(report.allowed), 3) + " deg)";
+                t += " (" + significantText(radToDeg(report.measured), 3) + " deg, at most " +
+                     significantText(radToDeg(report.allowed), 3) + " deg)";
                 break;
             case FlyabilityViolation::PositionGap:
                 t += " (" + metres(report.measured) + ")";
@@ -269,7 +252,7 @@ namespace csc3d
             case PathProblem::Kind::AirplaneUnsolved:
                 return std::string("no path (") + dubinsStatusName(problem.airplaneStatus) + ")";
             case PathProblem::Kind::TooSteep:
-                return "climbs or dives at " + number(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
+                return "climbs or dives at " + significantText(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
             case PathProblem::Kind::Hits:
                 // The world's limits are a kind of hit, not a name: an obstacle may be called
                 // "ground", so only obstacles are "hit".
@@ -334,8 +317,8 @@ namespace csc3d
                                              : attempt.family == PathFamily::DubinsAirplane
                                                    ? std::string("the Dubins-airplane path")
                                                    : std::string("the shortest CSC variant");
-                return "no wider turn with k up to " + number(attempt.scale) + " clears (at k = " +
-                       number(attempt.scale) + " " + what + " " + problemText(attempt.problem, world) + ")";
+                return "no wider turn with k up to " + significantText(attempt.scale, 4) + " clears (at k = " +
+                       significantText(attempt.scale, 4) + " " + what + " " + problemText(attempt.problem, world) + ")";
             }
             case FallbackStage::Planner:
                 break;
@@ -414,9 +397,9 @@ namespace csc3d
                                            s.to,
                                            methodName(s.method),
                                            variantCell(s),
-                                           s.ok() ? fixed(s.scale, s.method == SegmentMethod::WiderTurn ? 3 : 0) : "-",
+                                           s.ok() ? fixedText(s.scale, s.method == SegmentMethod::WiderTurn ? 3 : 0) : "-",
                                            radii(s),
-                                           s.ok() ? fixed(s.length, 1) : "-",
+                                           s.ok() ? fixedText(s.length, 1) : "-",
                                            milliseconds(s.timeMs),
                                            notes(s)};
             if (families)
@@ -432,7 +415,7 @@ namespace csc3d
                                        "",
                                        "",
                                        "",
-                                       fixed(report.totalLength, 1),
+                                       fixedText(report.totalLength, 1),
                                        milliseconds(report.totalTimeMs),
                                        std::to_string(planned) + " of " + std::to_string(report.segments.size()) +
                                            " segments planned"};
@@ -446,7 +429,7 @@ namespace csc3d
         // Said for the CSC family only when a path fails it (the paper's table is unchanged).
         if (families || report.unflyable() > 0)
             out << "family " << pathFamilyName(report.family) << ", pitch bound "
-                << (report.maxPitch < halfPi ? fixed(radToDeg(report.maxPitch), 1) + " deg" : std::string("none"))
+                << (report.maxPitch < halfPi ? fixedText(radToDeg(report.maxPitch), 1) + " deg" : std::string("none"))
                 << "; flyability check: " << planned - report.unflyable() << " of " << planned
                 << " planned segments flyable\n";
         for (const SegmentReport &s : report.segments)
@@ -473,17 +456,17 @@ namespace csc3d
             std::string saving = "-";
             if (v.ok() && f.ok())
             {
-                saving = fixed(savingPercent(v.length, f.length), 1) + " %";
+                saving = fixedText(savingPercent(v.length, f.length), 1) + " %";
                 sumV += v.length;
                 sumF += f.length;
                 ++both;
             }
-            t.row({std::to_string(i + 1), v.from, v.to, v.ok() ? fixed(v.length, 1) : "-", methodName(v.method),
-                   f.ok() ? fixed(f.length, 1) : "-", methodName(f.method), saving});
+            t.row({std::to_string(i + 1), v.from, v.to, v.ok() ? fixedText(v.length, 1) : "-", methodName(v.method),
+                   f.ok() ? fixedText(f.length, 1) : "-", methodName(f.method), saving});
         }
         t.rule();
-        t.row({"", "total", "", fixed(sumV, 1), "", fixed(sumF, 1), "",
-               both > 0 ? fixed(savingPercent(sumV, sumF), 1) + " %" : "-"});
+        t.row({"", "total", "", fixedText(sumV, 1), "", fixedText(sumF, 1), "",
+               both > 0 ? fixedText(savingPercent(sumV, sumF), 1) + " %" : "-"});
         t.print(out);
         if (both < n)
             out << "totals over the " << both << " of " << n << " segments planned with both radius models\n";
@@ -571,30 +554,30 @@ namespace csc3d
                  {"saturated (s)", true},
                  {"clearance (m)", true},
                  {"clear", false}});
-        auto clearance = [](double c) { return std::isfinite(c) ? fixed(c, 3) : std::string("-"); };
+        auto clearance = [](double c) { return std::isfinite(c) ? fixedText(c, 3) : std::string("-"); };
         auto clear = [&](const FlightFigures &f) {
             if (f.clear)
                 return std::string("yes");
-            return "no: " + world.hitName(f.hit) + " at t = " + fixed(f.hitTime, 1) + " s";
+            return "no: " + world.hitName(f.hit) + " at t = " + fixedText(f.hitTime, 1) + " s";
         };
         for (const FlightFigures &f : flight.segments)
         {
             const SegmentReport *s = f.index < plan.segments.size() ? &plan.segments[f.index] : nullptr;
-            t.row({std::to_string(f.index + 1), s ? s->from : "", s ? s->to : "", fixed(f.time, 1),
-                   fixed(f.maxCrossTrack, 3), fixed(f.rmsCrossTrack, 3), fixed(f.maxLoadFactor, 4),
-                   fixed(f.maxDemandedLoadFactor, 4), fixed(f.saturatedTime, 2), clearance(f.minClearance), clear(f)});
+            t.row({std::to_string(f.index + 1), s ? s->from : "", s ? s->to : "", fixedText(f.time, 1),
+                   fixedText(f.maxCrossTrack, 3), fixedText(f.rmsCrossTrack, 3), fixedText(f.maxLoadFactor, 4),
+                   fixedText(f.maxDemandedLoadFactor, 4), fixedText(f.saturatedTime, 2), clearance(f.minClearance), clear(f)});
         }
         t.rule();
         const FlightFigures &a = flight.total;
-        t.row({"", "total", "", fixed(a.time, 1), fixed(a.maxCrossTrack, 3), fixed(a.rmsCrossTrack, 3),
-               fixed(a.maxLoadFactor, 4), fixed(a.maxDemandedLoadFactor, 4), fixed(a.saturatedTime, 2),
+        t.row({"", "total", "", fixedText(a.time, 1), fixedText(a.maxCrossTrack, 3), fixedText(a.rmsCrossTrack, 3),
+               fixedText(a.maxLoadFactor, 4), fixedText(a.maxDemandedLoadFactor, 4), fixedText(a.saturatedTime, 2),
                clearance(a.minClearance), clear(a)});
         t.print(out);
-        out << "load factor limit eta " << fixed(flight.limits.maxLoadFactor, 4) << ", bank limit "
-            << fixed(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
-            << fixed(radToDeg(flight.limits.maxPitch), 1) << " deg\n";
-        out << "flight " << flightEndName(flight.end) << " after " << fixed(a.time, 1) << " s of "
-            << fixed(flight.pathLength, 1) << " m planned; flown chords checked exactly, within "
+        out << "load factor limit eta " << fixedText(flight.limits.maxLoadFactor, 4) << ", bank limit "
+            << fixedText(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
+            << fixedText(radToDeg(flight.limits.maxPitch), 1) << " deg\n";
+        out << "flight " << flightEndName(flight.end) << " after " << fixedText(a.time, 1) << " s of "
+            << fixedText(flight.pathLength, 1) << " m planned; flown chords checked exactly, within "
             << std::setprecision(2) << std::scientific << flight.chordDeviation << std::defaultfloat
             << " m of the flown curve\n";
     }

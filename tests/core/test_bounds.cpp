@@ -4,12 +4,14 @@
 #include "csc3d/Bounds.h"
 #include "csc3d/CSCSolver.h"
 #include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/Format.h"
 #include "csc3d/Flyability.h"
 #include "csc3d/PathFamily.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -138,4 +140,20 @@ TEST(Bounds, ExistenceIsAssuredBeyondFourLargestRadii)
     const double r = kModel.maxRadius();
     EXPECT_FALSE(pathExistenceAssured(kModel, a, Configuration({3.9 * r, 0, 100}, {0, 1, 0})));
     EXPECT_TRUE(pathExistenceAssured(kModel, a, Configuration({4.1 * r, 0, 100}, {0, 1, 0})));
+}
+
+// The number formats every text uses (csc3d/Format.h).
+TEST(Format, NumbersReadTheSameEverywhere)
+{
+    EXPECT_EQ(fixedText(700.17984, 1), "700.2");
+    EXPECT_EQ(fixedText(-0.5, 0), "-0");
+    EXPECT_EQ(fixedText(std::nan(""), 3), "-");
+    EXPECT_EQ(fixedText(-std::numeric_limits<double>::infinity(), 3), "-");
+    EXPECT_EQ(fixedText(-1.7976931348623157e308, 40).size(), 1u + 309u + 1u + 40u) << "the largest number fits";
+    EXPECT_EQ(significantText(0.00123456789, 4), "0.001235");
+    EXPECT_EQ(significantText(1e-9), "1e-09");
+    EXPECT_EQ(significantText(std::nan("")), "nan");
+    for (double v : {0.1, 1.0 / 3.0, 4215.918273645, 1e300, -5e-324})
+        EXPECT_EQ(std::strtod(exactText(v).c_str(), nullptr), v) << exactText(v);
+    EXPECT_EQ(exactText(-std::numeric_limits<double>::infinity()), "-inf");
 }
