@@ -12,10 +12,10 @@
 #ifndef CSC3D_BENCH_COMMON_H
 #define CSC3D_BENCH_COMMON_H
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <benchmark/benchmark.h>
 

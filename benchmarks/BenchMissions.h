@@ -2,7 +2,7 @@
 #ifndef CSC3D_BENCH_MISSIONS_H
 #define CSC3D_BENCH_MISSIONS_H
 
-#include "csc3d/RadiusModel.h"
+#include "csc3d/core/RadiusModel.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 namespace csc3d_bench

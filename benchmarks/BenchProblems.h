@@ -6,11 +6,11 @@
 
 #include "BenchCommon.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 
-#include "csc3d/Configuration.h"
+#include "csc3d/core/Configuration.h"
 #include "csc3d/world/Mission.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"

@@ -4,8 +4,8 @@
 
 #include "BenchCommon.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/World.h"
 
 #include <random>

@@ -35,8 +35,8 @@
 #include "BenchMissions.h"
 #include "BenchWorlds.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/Mission.h"
 

@@ -27,9 +27,9 @@
 #include "BenchProblems.h"
 
 #include "csc3d/world/Mission.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"

@@ -15,8 +15,8 @@
 #include "BenchCommon.h"
 #include "BenchDubins.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 
 #include <vector>
 

@@ -21,8 +21,8 @@
 #include "BenchDubins.h"
 #include "BenchProblems.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/State.h>

@@ -35,9 +35,9 @@
 #include "BenchMissions.h"
 #include "BenchProblems.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/Mission.h"
 

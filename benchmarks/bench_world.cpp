@@ -31,8 +31,8 @@
 #include "BenchDubins.h"
 #include "BenchWorlds.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/World.h"
 
 #include <map>

@@ -4,7 +4,7 @@
 //   demo_01_variable_vs_fixed_radius [X,Y,Z,VX,VY,VZ X,Y,Z,VX,VY,VZ]
 //
 // Without arguments it solves the two worked cases of docs/method.md appendix A.
-#include "csc3d/CSCSolver.h"
+#include "csc3d/core/CSCSolver.h"
 
 #include <cstdio>
 #include <cstdlib>

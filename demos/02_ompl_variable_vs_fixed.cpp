@@ -8,8 +8,8 @@
 //              BoundedRRTstar (csc3d's RRT* that solves only the pairs that can change its tree)
 //     seconds: planning time per run (default 2)
 //     runs:    runs per space; the shortest path of the runs is reported (default 3)
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/ompl/Plugin.h"
 
 #include <ompl/base/ScopedState.h>

@@ -13,8 +13,8 @@
 // median, 5th and 95th percentiles of the saving, the share of pairs where the variable-radius
 // path is shorter, and the share where a path was found at all (each model). With --plot, a
 // histogram of the savings of both sets is drawn with gnuplot.
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <algorithm>

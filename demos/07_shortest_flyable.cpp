@@ -17,7 +17,7 @@
 // which adds OMPL's OwenStateSpace and the time per pair (demos/FamilyComparison.h).
 #include "FamilyComparison.h"
 
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -11,10 +11,10 @@
 //     seconds: RRT* planning time per run (default 2)
 //     runs:    runs per space, the shortest solution kept (default 3)
 #include "ReadmeScene.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/ompl/Plugin.h"
 #include "csc3d/world/World.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"

@@ -12,7 +12,7 @@
 //     seconds: planning time per run (default 1)
 //     runs:    runs per planner and space, the median reported (default 3)
 #include "ReadmeScene.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/ompl/Plugin.h"
 #include "csc3d/world/World.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"

@@ -13,12 +13,12 @@
 #ifndef CSC3D_DEMOS_FAMILY_COMPARISON_H
 #define CSC3D_DEMOS_FAMILY_COMPARISON_H
 
-#include "csc3d/Configuration.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #ifndef CSC3D_DEMOS_README_SCENE_H
 #define CSC3D_DEMOS_README_SCENE_H
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/world/World.h"
 

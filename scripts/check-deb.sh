@@ -241,7 +241,7 @@ esac
 say "the files of the package"
 files=$(dpkg -L csc3d)
 multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH 2>/dev/null || gcc -print-multiarch)
-for f in /usr/include/csc3d/CSCSolver.h /usr/include/csc3d/ompl/Plugin.h \
+for f in /usr/include/csc3d/core/CSCSolver.h /usr/include/csc3d/ompl/Plugin.h \
          /usr/include/csc3d/world/World.h \
          /usr/lib/"$multiarch"/libcsc3d_core.a /usr/lib/"$multiarch"/libcsc3d_ompl.a \
          /usr/lib/"$multiarch"/libcsc3d_world.a /usr/lib/"$multiarch"/libcsc3d_mission.a \
@@ -293,8 +293,8 @@ add_executable(csc3d_all main.cpp)
 target_link_libraries(csc3d_all PRIVATE csc3d::report csc3d::world_ompl)
 EOF
 cat >all/main.cpp <<'EOF'
-#include <csc3d/CSCSolver.h>
-#include <csc3d/Vehicle.h>
+#include <csc3d/core/CSCSolver.h>
+#include <csc3d/core/Vehicle.h>
 #include <csc3d/world/World.h>
 #include <iostream>
 int main()

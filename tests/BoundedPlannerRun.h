@@ -3,7 +3,7 @@
 #ifndef CSC3D_TESTS_BOUNDED_PLANNER_RUN_H
 #define CSC3D_TESTS_BOUNDED_PLANNER_RUN_H
 
-#include "csc3d/Configuration.h"
+#include "csc3d/core/Configuration.h"
 #include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Setup.h"

@@ -4,9 +4,9 @@
 #ifndef CSC3D_TESTS_PATH_PROPERTIES_H
 #define CSC3D_TESTS_PATH_PROPERTIES_H
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
 
 #include <cmath>
 #include <sstream>

@@ -2,8 +2,8 @@
 #ifndef CSC3D_TESTS_RANDOM_PAIRS_H
 #define CSC3D_TESTS_RANDOM_PAIRS_H
 
-#include "csc3d/Configuration.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/Units.h"
 
 #include <random>
 #include <utility>

@@ -7,10 +7,10 @@
 #define CSC3D_TESTS_REFERENCE_SOLVER_H
 
 #include "PathProperties.h"
-#include "csc3d/CSCPath.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -3,7 +3,7 @@
 #ifndef CSC3D_PYTHON_BINDINGS_H
 #define CSC3D_PYTHON_BINDINGS_H
 
-#include "csc3d/CSCPath.h"
+#include "csc3d/core/CSCPath.h"
 
 #include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>

@@ -2,11 +2,11 @@
 // the solver.
 #include "Bindings.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>

@@ -2,10 +2,10 @@
 // path, a path of either family, solve_flyable() and the flyability check.
 #include "Bindings.h"
 
-#include "csc3d/Bounds.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>

@@ -4,7 +4,7 @@
 
 #include "Plan.h"
 
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"
 

@@ -1,6 +1,6 @@
 #include "Arguments.h"
 
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,10 +1,10 @@
-#ifndef CSC3D_CLI_ARGUMENTS_H
-#define CSC3D_CLI_ARGUMENTS_H
+#ifndef CSC3D_SRC_CLI_ARGUMENTS_H
+#define CSC3D_SRC_CLI_ARGUMENTS_H
 
-#include "csc3d/Configuration.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Vehicle.h"
 
 #include "Limits.h"
 

@@ -5,7 +5,7 @@
 #include "Arguments.h"
 #include "Json.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/report/FlightOutput.h"
 
 #include <cmath>

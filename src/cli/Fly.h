@@ -1,5 +1,5 @@
-#ifndef CSC3D_CLI_FLY_H
-#define CSC3D_CLI_FLY_H
+#ifndef CSC3D_SRC_CLI_FLY_H
+#define CSC3D_SRC_CLI_FLY_H
 
 #include "Plan.h"
 

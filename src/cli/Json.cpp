@@ -1,7 +1,7 @@
 #include "Json.h"
 
-#include "csc3d/PathFamily.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/Units.h"
 
 #include <cmath>
 

@@ -1,16 +1,16 @@
-#ifndef CSC3D_CLI_JSON_H
-#define CSC3D_CLI_JSON_H
+#ifndef CSC3D_SRC_CLI_JSON_H
+#define CSC3D_SRC_CLI_JSON_H
 
 #include "Arguments.h"
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/DubinsAirplanePath.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/DubinsAirplanePath.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>

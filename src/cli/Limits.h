@@ -1,7 +1,7 @@
-#ifndef CSC3D_CLI_LIMITS_H
-#define CSC3D_CLI_LIMITS_H
+#ifndef CSC3D_SRC_CLI_LIMITS_H
+#define CSC3D_SRC_CLI_LIMITS_H
 
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 
 #include <cstddef>
 

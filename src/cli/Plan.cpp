@@ -5,8 +5,8 @@
 #include "Json.h"
 #include "Limits.h"
 
-#include "csc3d/Format.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Format.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <cmath>

@@ -1,5 +1,5 @@
-#ifndef CSC3D_CLI_PLAN_H
-#define CSC3D_CLI_PLAN_H
+#ifndef CSC3D_SRC_CLI_PLAN_H
+#define CSC3D_SRC_CLI_PLAN_H
 
 #include "csc3d/world/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"

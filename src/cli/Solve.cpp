@@ -3,9 +3,9 @@
 #include "Json.h"
 #include "Text.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 
 namespace csc3d::cli
 {

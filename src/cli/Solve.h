@@ -1,5 +1,5 @@
-#ifndef CSC3D_CLI_SOLVE_H
-#define CSC3D_CLI_SOLVE_H
+#ifndef CSC3D_SRC_CLI_SOLVE_H
+#define CSC3D_SRC_CLI_SOLVE_H
 
 #include "Arguments.h"
 

@@ -1,7 +1,7 @@
 #include "Text.h"
 
-#include "csc3d/Format.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Format.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <algorithm>

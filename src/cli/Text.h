@@ -1,13 +1,13 @@
-#ifndef CSC3D_CLI_TEXT_H
-#define CSC3D_CLI_TEXT_H
+#ifndef CSC3D_SRC_CLI_TEXT_H
+#define CSC3D_SRC_CLI_TEXT_H
 
 #include "Arguments.h"
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
 
 #include <ostream>
 #include <string>

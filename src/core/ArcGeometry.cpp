@@ -1,6 +1,6 @@
-#include "csc3d/ArcGeometry.h"
+#include "csc3d/core/ArcGeometry.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 
 #include <cmath>
 #include <sstream>

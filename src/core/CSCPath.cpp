@@ -1,7 +1,7 @@
-#include "csc3d/CSCPath.h"
+#include "csc3d/core/CSCPath.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/Bounds.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/Bounds.h"
 
 #include <algorithm>
 #include <cmath>

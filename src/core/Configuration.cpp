@@ -1,4 +1,4 @@
-#include "csc3d/Configuration.h"
+#include "csc3d/core/Configuration.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,8 +1,8 @@
-#include "csc3d/DubinsAirplanePath.h"
+#include "csc3d/core/DubinsAirplanePath.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/Bounds.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

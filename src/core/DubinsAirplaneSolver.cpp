@@ -1,6 +1,6 @@
-#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
 
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 
 #include <algorithm>
 #include <array>

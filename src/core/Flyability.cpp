@@ -1,6 +1,6 @@
-#include "csc3d/Flyability.h"
+#include "csc3d/core/Flyability.h"
 
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "csc3d/Format.h"
+#include "csc3d/core/Format.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "csc3d/Helix.h"
+#include "csc3d/core/Helix.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

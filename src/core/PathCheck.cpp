@@ -1,4 +1,4 @@
-#include "csc3d/PathCheck.h"
+#include "csc3d/core/PathCheck.h"
 
 #include <cstddef>
 

@@ -1,8 +1,8 @@
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/PathFamily.h"
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
 
 #include <limits>
 #include <stdexcept>

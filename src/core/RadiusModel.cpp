@@ -1,4 +1,4 @@
-#include "csc3d/RadiusModel.h"
+#include "csc3d/core/RadiusModel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <cmath>
 #include <sstream>

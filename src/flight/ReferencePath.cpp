@@ -1,5 +1,5 @@
 // The path to follow: arcs and straight segments end to end, with an exact nearest point.
-#include "csc3d/ArcGeometry.h"
+#include "csc3d/core/ArcGeometry.h"
 #include "csc3d/flight/Guidance.h"
 
 #include <algorithm>

@@ -2,9 +2,9 @@
 
 #include "PlannerFallback.h"
 
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Format.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Format.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 // through a subsequence of states (the shortcut applied to a planner's solution).
 #include "PieceFinder.h"
 
-#include "csc3d/DubinsAirplaneSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>

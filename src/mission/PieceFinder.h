@@ -1,13 +1,13 @@
 // The collision-free piece of a family between two configurations, and the chains of such
 // pieces the planner fallback builds from a planner's states. Internal to csc3d::mission.
-#ifndef CSC3D_MISSION_PIECE_FINDER_H
-#define CSC3D_MISSION_PIECE_FINDER_H
+#ifndef CSC3D_SRC_MISSION_PIECE_FINDER_H
+#define CSC3D_SRC_MISSION_PIECE_FINDER_H
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 
 #include <vector>

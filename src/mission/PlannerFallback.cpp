@@ -3,7 +3,7 @@
 // rebuilt (and shortcut) as a chain of CSC pieces, each checked again exactly.
 #include "PlannerFallback.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/ompl/BoundedRRTstar.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"

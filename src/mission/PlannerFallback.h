@@ -1,15 +1,15 @@
 // The third fallback of a mission segment: a stock OMPL planner in the CSC state space.
 // Internal to csc3d::mission (PlannerFallback.cpp is built only with OMPL).
-#ifndef CSC3D_MISSION_PLANNER_FALLBACK_H
-#define CSC3D_MISSION_PLANNER_FALLBACK_H
+#ifndef CSC3D_SRC_MISSION_PLANNER_FALLBACK_H
+#define CSC3D_SRC_MISSION_PLANNER_FALLBACK_H
 
 #include "PieceFinder.h"
 
-#include "csc3d/Configuration.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/World.h"
 

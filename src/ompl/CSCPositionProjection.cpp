@@ -1,7 +1,7 @@
 #include "csc3d/ompl/CSCPositionProjection.h"
 
 #include "csc3d/ompl/CSCStateSpace.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

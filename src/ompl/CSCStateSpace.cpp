@@ -1,9 +1,9 @@
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include "csc3d/ompl/Compat.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Units.h"
 #include "PairCache.h"
 
 #include <ompl/util/Exception.h>
@@ -25,7 +25,7 @@ namespace csc3d
         {
             // Two states are the same configuration when their positions agree to within a
             // nanometre and their directions to 1e-12. (Bounds and pitch: kBoundsTolerance and
-            // kPitchTolerance of csc3d/ArcGeometry.h.)
+            // kPitchTolerance of csc3d/core/ArcGeometry.h.)
             constexpr double identicalPositionTolerance = 1e-9;
             constexpr double identicalDirectionTolerance = 1e-12;
 

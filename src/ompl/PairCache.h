@@ -1,5 +1,5 @@
-#ifndef CSC3D_OMPL_SRC_PAIR_CACHE_H
-#define CSC3D_OMPL_SRC_PAIR_CACHE_H
+#ifndef CSC3D_SRC_OMPL_PAIR_CACHE_H
+#define CSC3D_SRC_OMPL_PAIR_CACHE_H
 
 // The per-thread cache of the pairs CSCStateSpace::connect() has solved (internal to
 // csc3d::ompl, not installed).

@@ -1,7 +1,7 @@
 // The gnuplot picture of a mission: a 3D view, a top view and a side view.
 #include "csc3d/report/MissionOutput.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 // The per-segment table, the comparison table and the CSV samples of a mission report.
 #include "csc3d/report/MissionOutput.h"
 
-#include "csc3d/Bounds.h"
-#include "csc3d/Format.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/Format.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "csc3d/world/Mission.h"
 
-#include "csc3d/Bounds.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/Units.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,6 +1,6 @@
 #include "csc3d/world/PathCollisionChecker.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>

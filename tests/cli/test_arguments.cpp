@@ -243,7 +243,7 @@ TEST(CliParse, ErrorsNameTheArgument)
         {{"--start", "0,0,0,0,0,0", "--goal", kGoal}, "--start"},
         {{"--start", kStart, "--goal", "1,1,1,0,0,0"}, "--goal"},
         {{"--start", kStart, "--goal", "1,1,1,0,0,-0"}, "--goal"},
-        // beyond what the solvers serve (csc3d/Bounds.h)
+        // beyond what the solvers serve (csc3d/core/Bounds.h)
         {{"--start", "1e300,0,100,1,0,0", "--goal", kGoal}, "--start"},
         {{"--start", kStart, "--goal", "1e300,0,100,0,1,0"}, "--goal"},
         {{"--start", kStart, "--goal", "600000,0,100,0,1,0"}, "--goal"},

@@ -4,7 +4,7 @@
 
 #include "CliRun.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

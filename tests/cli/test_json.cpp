@@ -4,7 +4,7 @@
 #include "Arguments.h"
 #include "Json.h"
 
-#include "csc3d/CSCSolver.h"
+#include "csc3d/core/CSCSolver.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-// The closed-form arc geometry (csc3d/ArcGeometry.h) against dense sampling of random arcs and
+// The closed-form arc geometry (csc3d/core/ArcGeometry.h) against dense sampling of random arcs and
 // random CSC paths.
 #include "TestSeed.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-// The bounds of the core's inputs (csc3d/Bounds.h): samples along a path, and the range of
+// The bounds of the core's inputs (csc3d/core/Bounds.h): samples along a path, and the range of
 // pairs the solvers serve. Each bound is refused with std::invalid_argument before any work or
 // allocation, naming the argument and the bound; values within it are served.
-#include "csc3d/Bounds.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Format.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Format.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 
 #include <gtest/gtest.h>
 
@@ -142,7 +142,7 @@ TEST(Bounds, ExistenceIsAssuredBeyondFourLargestRadii)
     EXPECT_TRUE(pathExistenceAssured(kModel, a, Configuration({4.1 * r, 0, 100}, {0, 1, 0})));
 }
 
-// The number formats every text uses (csc3d/Format.h).
+// The number formats every text uses (csc3d/core/Format.h).
 TEST(Format, NumbersReadTheSameEverywhere)
 {
     EXPECT_EQ(fixedText(700.17984, 1), "700.2");

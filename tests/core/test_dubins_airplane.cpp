@@ -3,11 +3,11 @@
 // from the textbook formulas of the 2D Dubins path and a numerical integration of the
 // transitions.
 #include "TestSeed.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/Bounds.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Flyability.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Flyability.h"
 
 #include <gtest/gtest.h>
 

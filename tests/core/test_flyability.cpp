@@ -1,11 +1,11 @@
-// The flyability check (include/csc3d/Flyability.h): flyable paths pass (CSC paths at the
+// The flyability check (include/csc3d/core/Flyability.h): flyable paths pass (CSC paths at the
 // plane-dependent radius, circles and helices at the vehicle's radii), and deliberately bad ones
 // fail with the right violation, place and values.
 #include "RandomPairs.h"
 #include "TestSeed.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Flyability.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Flyability.h"
 
 #include <gtest/gtest.h>
 

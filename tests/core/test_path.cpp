@@ -1,5 +1,5 @@
 #include "PathProperties.h"
-#include "csc3d/CSCSolver.h"
+#include "csc3d/core/CSCSolver.h"
 
 #include <gtest/gtest.h>
 #include <type_traits>

@@ -1,11 +1,11 @@
 // The path families: each family's path against the solvers it comes from, the shorter of the
 // two, and every shortest-flyable path closing on the goal and passing the flyability check.
 #include "TestSeed.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "ReferenceSolver.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 
 #include <gtest/gtest.h>
 #include <functional>

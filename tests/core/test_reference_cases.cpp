@@ -1,7 +1,7 @@
 // The two worked cases of docs/method.md appendix A, computed by an independent implementation
 // of the method (damped fixed-point iteration). Every column is checked for all four variants.
 #include "PathProperties.h"
-#include "csc3d/CSCSolver.h"
+#include "csc3d/core/CSCSolver.h"
 
 #include <gtest/gtest.h>
 

@@ -4,9 +4,9 @@
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "ReferenceSolver.h"
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,9 @@
-#include "PathProperties.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Units.h"
+// First, alone: the forwarding header of the old path, kept for one release, must still give Vehicle.
 #include "csc3d/Vehicle.h"
+#include "PathProperties.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

@@ -1,6 +1,6 @@
 // README's "Using the core from C++", line for line (tests/docs/check_readme.py checks that every
 // line of README's block is here, in order), then checks of what its comments say.
-#include <csc3d/CSCSolver.h>
+#include <csc3d/core/CSCSolver.h>
 
 #include <cmath>
 #include <cstdio>

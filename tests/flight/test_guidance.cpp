@@ -2,7 +2,7 @@
 // radius r(psi) of its plane, never beyond the load limit.
 #include "csc3d/flight/Guidance.h"
 
-#include "csc3d/ArcGeometry.h"
+#include "csc3d/core/ArcGeometry.h"
 
 #include <gtest/gtest.h>
 

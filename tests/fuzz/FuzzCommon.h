@@ -4,7 +4,7 @@
 #ifndef CSC3D_TESTS_FUZZ_COMMON_H
 #define CSC3D_TESTS_FUZZ_COMMON_H
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <Eigen/Core>

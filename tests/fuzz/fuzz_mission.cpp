@@ -11,7 +11,7 @@
 #include "FuzzCommon.h"
 #include "PathProperties.h"
 
-#include "csc3d/CSCSolver.h"
+#include "csc3d/core/CSCSolver.h"
 #include "csc3d/world/Mission.h"
 
 #include <string>

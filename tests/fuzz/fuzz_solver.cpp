@@ -27,10 +27,10 @@
 #include "FuzzCommon.h"
 #include "PathProperties.h"
 
-#include "csc3d/Bounds.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/PathFamily.h"
 
 #include <algorithm>
 #include <optional>

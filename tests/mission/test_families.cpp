@@ -7,10 +7,10 @@
 // the flight layer refuses Dubins-airplane pieces.
 #include "MissionTestUtil.h"
 
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/flight/Flight.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"

@@ -1,10 +1,10 @@
 // "csc3d plan" end to end: run the built program (CSC3D_CLI_PATH) on mission files and check its
 // exit status, output and files; rebuild every --json piece from its printed numbers.
 #include "CliRun.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // waypoint, pairs closer than 4 rv, unsolvable segments, the fixed-radius mode and bad options.
 #include "MissionTestUtil.h"
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"
 #include "csc3d/world/Mission.h"

@@ -3,9 +3,9 @@
 #define CSC3D_TESTS_OMPL_TEST_UTIL_H
 
 #include "ReferenceSolver.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/ompl/CSCMotionValidator.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 

@@ -2,9 +2,9 @@
 // settings it refuses, OMPL's sanity checks, distance and interpolation against the core's
 // solvers, exact bounds exits against a dense walk, the lower bound, and the rest of a path.
 #include "OmplTestUtil.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"
 
 #include <ompl/util/Exception.h>

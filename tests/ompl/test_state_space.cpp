@@ -2,7 +2,7 @@
 // no path, bounds, sampler, projection, serialization, cache.
 #include "OmplTestUtil.h"
 
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/ompl/Compat.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The reports of a mission: the table, the comparison, the CSV samples and the gnuplot picture.
 #include "MissionTestUtil.h"
 
-#include "csc3d/Bounds.h"
+#include "csc3d/core/Bounds.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <gtest/gtest.h>

@@ -30,11 +30,11 @@
 #include "BoundedPlannerRun.h"
 #endif
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/PathFamily.h"
 
 #ifdef CSC3D_SOAK_WITH_OMPL
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/ompl/CSCMotionValidator.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/NearestNeighborsCSC.h"

@@ -2,8 +2,8 @@
 #ifndef CSC3D_TESTS_WORLD_TEST_UTIL_H
 #define CSC3D_TESTS_WORLD_TEST_UTIL_H
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/World.h"
 
 #include <Eigen/Geometry>

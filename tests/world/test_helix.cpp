@@ -5,9 +5,9 @@
 #include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
-#include "csc3d/DubinsAirplaneSolver.h"
-#include "csc3d/Helix.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Helix.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
 #include "csc3d/world/World.h"
 

@@ -115,7 +115,7 @@ TEST(Mission, BadFilesNameTheFileLineAndField)
         {"bad_below_min_altitude.yaml", 6, {"waypoint 'low'", "below the minimum altitude 20 m"}},
         {"bad_outside_bounds.yaml", 6, {"waypoint 'far'", "outside the world bounds"}},
         {"bad_vehicle.yaml", 2, {"vehicle"}},
-        // beyond what the solvers serve (csc3d/Bounds.h): a coordinate, and a waypoint farther
+        // beyond what the solvers serve (csc3d/core/Bounds.h): a coordinate, and a waypoint farther
         // from the one before than PathBounds::maxSeparation
         {"bad_far_apart.yaml", 5, {"waypoint 'moon'", "coordinate of 1e+300 m", "PathBounds::maxCoordinate"}},
         {"bad_out_of_range.yaml", 6,

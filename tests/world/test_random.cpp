@@ -21,7 +21,7 @@
 #include "TestSeed.h"
 #include "Agreement.h"
 #include "WorldTestUtil.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/World.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // path; asserts only a loose bound (the machine may be shared), in optimised builds.
 #include "TestSeed.h"
 #include "WorldTestUtil.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/World.h"
 
 #include <gtest/gtest.h>

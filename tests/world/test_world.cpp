@@ -1,7 +1,7 @@
 // The world model, point queries, the exact primitives and hand-built scenarios.
 #include "TestSeed.h"
 #include "WorldTestUtil.h"
-#include "csc3d/Units.h"
+#include "csc3d/core/Units.h"
 #include "csc3d/world/PathCollisionChecker.h"
 #include "csc3d/world/World.h"
 

@@ -7,10 +7,10 @@
     error, the load factor used, the time spent saturated and whether the aircraft stayed clear
     of the world. Part of csc3d::flight. */
 
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/PathCheck.h"
-#include "csc3d/RadiusModel.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/PathCheck.h"
+#include "csc3d/core/RadiusModel.h"
 #include "csc3d/flight/Guidance.h"
 #include "csc3d/flight/PointMass.h"
 #include "csc3d/mission/MissionPlanner.h"

@@ -6,7 +6,7 @@
     a planned mission) and the path-following guidance law that turns the aircraft's state into
     a load factor and a bank angle (docs/fly.md section 2). Part of csc3d::flight. */
 
-#include "csc3d/CSCPath.h"
+#include "csc3d/core/CSCPath.h"
 #include "csc3d/flight/PointMass.h"
 
 #include <Eigen/Core>

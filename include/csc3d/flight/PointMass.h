@@ -6,8 +6,8 @@
     section 1): its state, its controls (load factor and bank), their limits, the equations of
     motion and a fixed-step fourth-order Runge-Kutta step. Part of csc3d::flight. */
 
-#include "csc3d/Units.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Units.h"
+#include "csc3d/core/Vehicle.h"
 
 #include <Eigen/Core>
 

@@ -1,21 +1,21 @@
-#ifndef CSC3D_MISSION_PLANNER_H
-#define CSC3D_MISSION_PLANNER_H
+#ifndef CSC3D_MISSION_MISSION_PLANNER_H
+#define CSC3D_MISSION_MISSION_PLANNER_H
 
 /** \file
     \brief Waypoint missions (docs/method.md section 10): one collision-free path through a sequence of
     waypoints, segment by segment, with the paper's fallbacks and a sampling planner beyond
     them, and a report of what was done for every segment. Link csc3d::mission. */
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCPath.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/DubinsAirplanePath.h"
-#include "csc3d/Flyability.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/DubinsAirplanePath.h"
+#include "csc3d/core/Flyability.h"
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/world/Mission.h"
-#include "csc3d/RadiusModel.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 
 #include <cstddef>

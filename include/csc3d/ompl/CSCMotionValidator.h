@@ -1,8 +1,8 @@
 #ifndef CSC3D_OMPL_CSC_MOTION_VALIDATOR_H
 #define CSC3D_OMPL_CSC_MOTION_VALIDATOR_H
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/PathFamily.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/MotionValidator.h>

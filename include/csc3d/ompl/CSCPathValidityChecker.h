@@ -1,9 +1,9 @@
 #ifndef CSC3D_OMPL_CSC_PATH_VALIDITY_CHECKER_H
 #define CSC3D_OMPL_CSC_PATH_VALIDITY_CHECKER_H
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/DubinsAirplanePath.h"
-#include "csc3d/PathCheck.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/DubinsAirplanePath.h"
+#include "csc3d/core/PathCheck.h"
 
 #include <ompl/base/StateValidityChecker.h>
 

@@ -1,12 +1,12 @@
 #ifndef CSC3D_OMPL_CSC_STATE_SPACE_H
 #define CSC3D_OMPL_CSC_STATE_SPACE_H
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCPath.h"
-#include "csc3d/CSCSolver.h"
-#include "csc3d/Configuration.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/RadiusModel.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/RadiusModel.h"
 #include "csc3d/ompl/CSCPositionProjection.h"
 #include "csc3d/ompl/CSCStateSampler.h"
 
@@ -300,12 +300,12 @@ namespace csc3d
             double noPathDistance() const { return 2.0 * getMaximumExtent(); }
 
             /** \brief The largest |sin(flight-path angle)| over every point of \e path:
-                csc3d::maxAbsSinPitch (csc3d/ArcGeometry.h). */
+                csc3d::maxAbsSinPitch (csc3d/core/ArcGeometry.h). */
             static double maxAbsSinPitch(const CSCPath &path);
 
             /** \brief The arc length of the first point of \e path (of either family) that lies
                 outside the position bounds by more than kBoundsTolerance, or infinity when the
-                whole path is inside: csc3d::firstBoxExit (csc3d/PathFamily.h), exact. */
+                whole path is inside: csc3d::firstBoxExit (csc3d/core/PathFamily.h), exact. */
             double firstBoundsExit(const FlyablePath &path) const;
 
             /** \brief Writes the point of \e path at arc length \e s into \e state. */

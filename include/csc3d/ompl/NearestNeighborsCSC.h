@@ -1,7 +1,7 @@
 #ifndef CSC3D_OMPL_NEAREST_NEIGHBORS_CSC_H
 #define CSC3D_OMPL_NEAREST_NEIGHBORS_CSC_H
 
-#include "csc3d/Configuration.h"
+#include "csc3d/core/Configuration.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 
 #include <ompl/base/State.h>

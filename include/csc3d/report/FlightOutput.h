@@ -1,5 +1,5 @@
-#ifndef CSC3D_FLIGHT_OUTPUT_H
-#define CSC3D_FLIGHT_OUTPUT_H
+#ifndef CSC3D_REPORT_FLIGHT_OUTPUT_H
+#define CSC3D_REPORT_FLIGHT_OUTPUT_H
 
 /** \file
     \brief Reports of a flown mission for people (docs/fly.md section 4): the per-segment table

@@ -1,5 +1,5 @@
-#ifndef CSC3D_MISSION_OUTPUT_H
-#define CSC3D_MISSION_OUTPUT_H
+#ifndef CSC3D_REPORT_MISSION_OUTPUT_H
+#define CSC3D_REPORT_MISSION_OUTPUT_H
 
 /** \file
     \brief Reports of a planned mission for people: the per-segment table, the comparison of the
@@ -85,14 +85,14 @@ namespace csc3d
         the start of a segment that follows a failed one). Failed segments have no points.
         \throws std::invalid_argument before allocating or writing, unless spacing is finite
         and positive and the planned length over it is at most PathBounds::maxSamples
-        (csc3d/Bounds.h). */
+        (csc3d/core/Bounds.h). */
     std::vector<MissionSample> missionSamples(const MissionReport &report, double spacing);
 
     /** \brief Writes missionSamples() as CSV: a header "s,x,y,z,tx,ty,tz,segment,piece", then
         one line per point; segment and piece are 1-based (segment as in the table).
         \throws std::invalid_argument before allocating or writing, unless spacing is finite
         and positive and the planned length over it is at most PathBounds::maxSamples
-        (csc3d/Bounds.h). */
+        (csc3d/core/Bounds.h). */
     void writeSamplesCsv(std::ostream &out, const MissionReport &report, double spacing);
 
     /** \brief Failure to draw a picture: gnuplot missing or failing. what() says what to do

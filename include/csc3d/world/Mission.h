@@ -1,8 +1,8 @@
-#ifndef CSC3D_MISSION_H
-#define CSC3D_MISSION_H
+#ifndef CSC3D_WORLD_MISSION_H
+#define CSC3D_WORLD_MISSION_H
 
-#include "csc3d/Configuration.h"
-#include "csc3d/Vehicle.h"
+#include "csc3d/core/Configuration.h"
+#include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 
 #include <cstddef>

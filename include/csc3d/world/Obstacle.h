@@ -1,5 +1,5 @@
-#ifndef CSC3D_OBSTACLE_H
-#define CSC3D_OBSTACLE_H
+#ifndef CSC3D_WORLD_OBSTACLE_H
+#define CSC3D_WORLD_OBSTACLE_H
 
 #include <Eigen/Core>
 #include <string>

@@ -1,5 +1,5 @@
-#ifndef CSC3D_PATH_COLLISION_CHECKER_H
-#define CSC3D_PATH_COLLISION_CHECKER_H
+#ifndef CSC3D_WORLD_PATH_COLLISION_CHECKER_H
+#define CSC3D_WORLD_PATH_COLLISION_CHECKER_H
 
 /** \file
     \brief The exact tests behind World::checkPath(): where a straight segment or a circular arc
@@ -26,7 +26,7 @@
       horizontally, by the error of linear interpolation of a circle, at most r w^2 / 8 (r its
       horizontal radius); that bound takes the place of the sagitta.
     - Arc against a plane z = level (floor, bounds): closed form, firstArcBelow and
-      firstArcAbove of the core (csc3d/ArcGeometry.h). A helix's horizontal coordinates are
+      firstArcAbove of the core (csc3d/core/ArcGeometry.h). A helix's horizontal coordinates are
       those of its horizontal arc (Helix::horizontalArc) and its height is linear.
 
     The first hit reported on an arc is located on the chord of its leaf (a leaf spans an arc
@@ -34,9 +34,9 @@
     is outside the cylinder grown by g, to rounding, and the point reported is in the cylinder
     grown by g + 2 kArcLeafSagitta. */
 
-#include "csc3d/ArcGeometry.h"
-#include "csc3d/CSCPath.h"
-#include "csc3d/Helix.h"
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/Helix.h"
 #include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>

@@ -1,11 +1,11 @@
-#ifndef CSC3D_WORLD_H
-#define CSC3D_WORLD_H
+#ifndef CSC3D_WORLD_WORLD_H
+#define CSC3D_WORLD_WORLD_H
 
-#include "csc3d/CSCPath.h"
-#include "csc3d/DubinsAirplanePath.h"
-#include "csc3d/Helix.h"
-#include "csc3d/PathFamily.h"
-#include "csc3d/PathCheck.h"
+#include "csc3d/core/CSCPath.h"
+#include "csc3d/core/DubinsAirplanePath.h"
+#include "csc3d/core/Helix.h"
+#include "csc3d/core/PathFamily.h"
+#include "csc3d/core/PathCheck.h"
 #include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
-#ifndef CSC3D_OMPL_FCL_VALIDITY_CHECKER_H
-#define CSC3D_OMPL_FCL_VALIDITY_CHECKER_H
+#ifndef CSC3D_WORLD_OMPL_FCL_VALIDITY_CHECKER_H
+#define CSC3D_WORLD_OMPL_FCL_VALIDITY_CHECKER_H
 
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/CSCPathValidityChecker.h"

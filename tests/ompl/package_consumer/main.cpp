@@ -1,5 +1,5 @@
 // Plan a climbing turn round two buildings with RRT* in the variable-radius CSC state space.
-#include <csc3d/Vehicle.h>
+#include <csc3d/core/Vehicle.h>
 #include <csc3d/ompl/Plugin.h>
 #include <csc3d/world/World.h>
 #include <csc3d/world_ompl/FCLValidityChecker.h>

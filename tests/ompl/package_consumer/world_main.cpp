@@ -1,7 +1,7 @@
 // The exact world check in an OMPL setup, against the installed package: FCLValidityChecker
 // (csc3d::world_ompl) calls World::checkPath, so the program must link the world as well.
-#include <csc3d/CSCSolver.h>
-#include <csc3d/Vehicle.h>
+#include <csc3d/core/CSCSolver.h>
+#include <csc3d/core/Vehicle.h>
 #include <csc3d/ompl/CSCStateSpace.h>
 #include <csc3d/world/World.h>
 #include <csc3d/world_ompl/FCLValidityChecker.h>

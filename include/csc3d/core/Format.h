@@ -1,5 +1,5 @@
-#ifndef CSC3D_FORMAT_H
-#define CSC3D_FORMAT_H
+#ifndef CSC3D_CORE_FORMAT_H
+#define CSC3D_CORE_FORMAT_H
 
 /** \file
     \brief The number formats of every text the project writes (tables, messages, file

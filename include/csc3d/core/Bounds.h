@@ -1,5 +1,5 @@
-#ifndef CSC3D_BOUNDS_H
-#define CSC3D_BOUNDS_H
+#ifndef CSC3D_CORE_BOUNDS_H
+#define CSC3D_CORE_BOUNDS_H
 
 /** \file
     \brief The bounds of the core's inputs: the points one call may sample along a path, and
@@ -7,7 +7,7 @@
     before any allocation, and refused with a std::invalid_argument that names the argument and
     the bound (docs/guarantees.md, "Bounds"). Part of csc3d::core. */
 
-#include "csc3d/Configuration.h"
+#include "csc3d/core/Configuration.h"
 
 #include <cstddef>
 #include <string>
