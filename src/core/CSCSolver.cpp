@@ -246,251 +246,350 @@ namespace csc3d
         KnownRoots known;
     };
 
-    CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
-                                    PairScreen &screen, double cutoff, FilteredSearch *filtered) const
+    namespace
     {
-        const PathFilter *accept = filtered != nullptr && filtered->accept != nullptr && *filtered->accept
-                                       ? filtered->accept
-                                       : nullptr;
-        const double s1 = static_cast<double>(firstArcSense(variant));
-        const double s2 = static_cast<double>(secondArcSense(variant));
-        const Eigen::Vector3d &v1 = start.direction, &v2 = goal.direction;
-        const Eigen::Vector3d D = goal.position - start.position;
-        const double d = D.norm();
-        const double scale = lengthScale(model_, d);
-        const double tol = options_.relativeTolerance * scale;
-        const double minStraight = 1e-9 * scale;
+        /** Relative to the pair's length scale (max(1 m, |D|, rmax)): the least straight segment
+            of an ok path, and how much shorter a root must be to replace the best one. */
+        constexpr double kMinStraightRelative = 1e-9;
+        constexpr double kShorterRelative = 1e-9;
+        /** A root's path is ok when its closure residual is within this many times the solver's
+            tolerance (the path is rebuilt from the root's direction, which adds rounding). */
+        constexpr double kClosureFactor = 10.0;
+        /** Identical configurations: positions within this much of each other, relative to
+            max(1 m, |start|), and directions whose dot product is within kSameDirection of 1. */
+        constexpr double kSamePosition = 1e-12;
+        constexpr double kSameDirection = 1e-15;
+        /** The half-turn seeds (docs/method.md section 5): a root next to a half turn of arc i
+            has x within kHalfTurnAngle (radians) of -v_i, so arc i turns at least
+            pi - kHalfTurnAngle; for a well-separated pair, -v_i is seeded only within
+            kHalfTurnConeMargin of the cone of the roots. */
+        constexpr double kHalfTurnAngle = 0.6;
+        constexpr double kHalfTurnConeMargin = 0.15;
+    }  // namespace
 
-        auto fail = [&](CSCStatus status) {
-            CSCPath p;
-            p.variant = variant;
-            p.start = start;
-            p.goal = goal;
-            p.status = status;
-            p.straight = 0.0;
-            p.residual = std::numeric_limits<double>::infinity();
-            return p;
-        };
-        if (!D.allFinite() || !v1.allFinite() || !v2.allFinite() || !std::isfinite(d) ||
-            !std::isfinite(start.position.norm()))
-            return fail(CSCStatus::Degenerate);
-
-        // identical configurations: the empty path (all three pieces of zero length)
-        if (d <= 1e-12 * std::max(1.0, start.position.norm()) && v1.dot(v2) >= 1.0 - 1e-15)
+    /** The search for the roots of one variant of one pair (docs/method.md section 5): the first
+        start, the screened starts, the half-turn seeds and, when asked, the second search; each
+        root found is kept when it is the shortest so far (and accepted by the caller's filter). */
+    class CSCSolver::VariantSearch
+    {
+    public:
+        VariantSearch(const CSCSolver &solver, const Configuration &start, const Configuration &goal,
+                      CSCVariant variant, PairScreen &screen, double cutoff, FilteredSearch *filtered)
+          : solver_(solver),
+            model_(solver.model_),
+            start_(start),
+            goal_(goal),
+            variant_(variant),
+            screen_(screen),
+            cutoff_(cutoff),
+            filtered_(filtered),
+            accept_(filtered != nullptr && filtered->accept != nullptr && *filtered->accept ? filtered->accept
+                                                                                            : nullptr),
+            s1_(static_cast<double>(firstArcSense(variant))),
+            s2_(static_cast<double>(secondArcSense(variant))),
+            D_(goal.position - start.position),
+            d_(D_.norm()),
+            scale_(lengthScale(model_, d_)),
+            tol_(solver.options_.relativeTolerance * scale_),
+            minStraight_(kMinStraightRelative * scale_)
         {
-            if (variant != CSCVariant::ShortShort)
-                return fail(CSCStatus::Degenerate);
-            CSCPath p = pathForDirection(start, goal, variant, v1);
-            p.straight = 0.0;
-            p.residual = d;
-            p.arc1.angle = p.arc2.angle = 0.0;
-            p.theta1 = p.theta2 = 0.0;
-            // Arcs of angle 0 lie in whichever plane was picked through the tangent; their radii
-            // are taken from the planes as stored, so that radius and plane agree however steep
-            // the model's r(psi) (a load factor a hair above 1) amplifies the rounding of a plane
-            // picked through nearly equal directions. Both arcs start at the start.
-            for (int k = 0; k < 2; ++k)
-            {
-                CircularArc &a = k == 0 ? p.arc1 : p.arc2;
-                a.radius = model_.radius(k, a.normal());
-                a.centre = start.position - a.radius * a.radial;
-            }
-            p.status = CSCStatus::Ok;
-            if (accept != nullptr && !(*accept)(p))
-            {
-                filtered->refused = true;  // the empty path is the only root, and it is refused
-                return fail(CSCStatus::NotConverged);
-            }
-            return p;
         }
 
-        const Problem pb{&model_, D, v1, v2, s1, s2};
+        /** The shortest root's path, or a failure whose status says why. */
+        CSCPath run();
+
+    private:
+        CSCPath fail(CSCStatus status) const;
+        CSCPath emptyPath();
+        CSCPath pathOf(const Root &r) const;
+        void tryStart(const Eigen::Vector3d &x0, bool isPrimary, const Evaluation *atStart = nullptr);
+        void tryScreened(double minCosToD);
+        void seedHalfTurns();
+        CSCPath finish(CSCStatus none);
+
+        const CSCSolver &solver_;
+        const RadiusModel &model_;
+        const Configuration &start_, &goal_;
+        const CSCVariant variant_;
+        PairScreen &screen_;
+        const double cutoff_;
+        FilteredSearch *const filtered_;
+        /** The caller's filter, or null when every path is accepted. */
+        const PathFilter *const accept_;
+        const double s1_, s2_;
+        const Eigen::Vector3d D_;
+        const double d_, scale_, tol_, minStraight_;
+
+        // set by run() before any start
+        const PairBounds *pair_{nullptr};
+        Problem pb_{};
+        /** Whether a half turn of either arc lies in the cone of the roots; whether the pair is
+            close (screened over the whole sphere); the cosine of the screens' cone. */
+        bool halfTurnInRootCone_{false}, close_{false};
+        double cosScreenCone_{-2.0};
+        NewtonLimits primary_{}, extra_{};
+
+        Root best_;           // the shortest root (accepted by the caller's filter, when there is one)
+        CSCPath bestPath_;    // its path, built for the filter
+        Root shortestFound_;  // the shortest root found, accepted or not
+        bool anyReversed_{false}, anyRefused_{false};
+        int totalIterations_{0};
+        KnownRoots known_;
+        std::array<ScreenedStart, kMaxScreenedStarts> starts_;
+    };
+
+    CSCPath CSCSolver::VariantSearch::fail(CSCStatus status) const
+    {
+        CSCPath p;
+        p.variant = variant_;
+        p.start = start_;
+        p.goal = goal_;
+        p.status = status;
+        p.straight = 0.0;
+        p.residual = std::numeric_limits<double>::infinity();
+        return p;
+    }
+
+    /** Identical configurations: the empty path (all three pieces of zero length). */
+    CSCPath CSCSolver::VariantSearch::emptyPath()
+    {
+        if (variant_ != CSCVariant::ShortShort)
+            return fail(CSCStatus::Degenerate);
+        CSCPath p = solver_.pathForDirection(start_, goal_, variant_, start_.direction);
+        p.straight = 0.0;
+        p.residual = d_;
+        p.arc1.angle = p.arc2.angle = 0.0;
+        p.theta1 = p.theta2 = 0.0;
+        // Arcs of angle 0 lie in whichever plane was picked through the tangent; their radii
+        // are taken from the planes as stored, so that radius and plane agree however steep
+        // the model's r(psi) (a load factor a hair above 1) amplifies the rounding of a plane
+        // picked through nearly equal directions. Both arcs start at the start.
+        for (int k = 0; k < 2; ++k)
+        {
+            CircularArc &a = k == 0 ? p.arc1 : p.arc2;
+            a.radius = model_.radius(k, a.normal());
+            a.centre = start_.position - a.radius * a.radial;
+        }
+        p.status = CSCStatus::Ok;
+        if (accept_ != nullptr && !(*accept_)(p))
+        {
+            filtered_->refused = true;  // the empty path is the only root, and it is refused
+            return fail(CSCStatus::NotConverged);
+        }
+        return p;
+    }
+
+    /** The path of a root, its status from its closure and its straight segment. */
+    CSCPath CSCSolver::VariantSearch::pathOf(const Root &r) const
+    {
+        CSCPath p = solver_.pathForDirection(start_, goal_, variant_, r.x);
+        const bool allFinite = p.arc1.centre.allFinite() && p.arc2.centre.allFinite() && p.arc1.radial.allFinite() &&
+                               p.arc2.radial.allFinite() && std::isfinite(p.straight) &&
+                               std::isfinite(p.arc1.radius) && std::isfinite(p.arc2.radius);
+        p.status = allFinite && p.residual <= kClosureFactor * tol_ && p.straight > minStraight_ ? CSCStatus::Ok
+                                                                                                 : CSCStatus::NotConverged;
+        return p;
+    }
+
+    void CSCSolver::VariantSearch::tryStart(const Eigen::Vector3d &x0, bool isPrimary, const Evaluation *atStart)
+    {
+        const Root r = newton(pb_, x0, isPrimary, isPrimary ? primary_ : extra_, known_, atStart);
+        totalIterations_ += r.iterations;
+        anyReversed_ = anyReversed_ || (!r.converged && !(r.S > minStraight_) && !known_.near(r.x));
+        if (r.converged)
+            known_.add(r.x);
+        if (r.converged && r.length < shortestFound_.length)
+            shortestFound_ = r;
+        if (!r.converged || !(r.length < best_.length - kShorterRelative * scale_))
+            return;
+        if (accept_ != nullptr)
+        {
+            // the path's own length, not Newton's: where x is along the tangent (goal along
+            // the separation, or straight behind) the two can differ by a loop's rounding
+            CSCPath p = pathOf(r);
+            if (!p.ok() || !(p.length() < cutoff_))
+                return;  // it cannot beat the caller's best: not asked
+            // a refused root does not end the search: a longer root of the variant may be
+            // accepted (the rest of a pitch-limited path from a point on its first arc is
+            // one), so it is no bound on the starts still to try
+            if (!(*accept_)(p))
+            {
+                anyRefused_ = true;
+                return;
+            }
+            bestPath_ = std::move(p);
+        }
+        best_ = r;
+    }
+
+    /** Screened starts, in increasing order of the lower bound on a root in their lattice cell:
+        a start whose bound cannot beat the best root found (or the caller's cutoff) is not
+        tried, for every root it could lead to is no shorter. */
+    void CSCSolver::VariantSearch::tryScreened(double minCosToD)
+    {
+        screen_.prepare(model_, start_.direction, goal_.direction, D_, minCosToD);
+        const std::size_t n = screenedStarts(pb_, screen_, starts_.data(), minCosToD);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (starts_[i].bound >= std::min(best_.length, cutoff_))
+                break;
+            const Evaluation atStart = screen_.evaluationAt(starts_[i].lattice, pb_);
+            tryStart(starts_[i].x, false, &atStart);
+        }
+    }
+
+    /** Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair x
+        lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds (cos(asin
+        a + kHalfTurnConeMargin) in closed form). Such a root turns arc i through pi +-
+        kHalfTurnAngle, which bounds its length from below (boundFromTurns): a root already
+        shorter than that, or a caller's cutoff below it, needs no seeds. */
+    void CSCSolver::VariantSearch::seedHalfTurns()
+    {
+        const PairBounds &pair = *pair_;
+        const double rmax = model_.maxRadius();
+        const TurnBounds turns = turnBounds(pair, variant_);
+        const double a = pair.chordSine;
+        const double cosCone = close_ ? -1.0
+                                      : std::sqrt(1.0 - a * a) * std::cos(kHalfTurnConeMargin) -
+                                            a * std::sin(kHalfTurnConeMargin);
+        for (int i = 0; i < 2; ++i)
+        {
+            const Eigen::Vector3d &vi = i == 0 ? start_.direction : goal_.direction;
+            if (!(d_ > 0.0) || (-vi).dot(D_) / d_ < cosCone)
+                continue;
+            const double halfTurn = pi - kHalfTurnAngle;
+            // the same from the root's length, x within kHalfTurnAngle of -v_i: arc i turns
+            // pi - kHalfTurnAngle or more, the other arc within kHalfTurnAngle of the angle
+            // between its tangent and -v_i
+            const double alphaI = i == 0 ? pair.alpha1 : pair.alpha2;
+            const double thetaOther = pi - pair.between;
+            const double hI = leastRootTurnTerm(i == 0 ? s1_ : s2_, halfTurn, pi);
+            const double hOther = leastRootTurnTerm(i == 0 ? s2_ : s1_, thetaOther - kHalfTurnAngle,
+                                                    thetaOther + kHalfTurnAngle);
+            double bound =
+                std::max(boundFromTurns(d_, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
+                                        i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0),
+                         boundFromProjection(d_, pi - alphaI, kHalfTurnAngle, pair.r1, pair.r2, i == 0 ? hI : hOther,
+                                             i == 0 ? hOther : hI));
+            // and from what the arcs must reach across x there
+            if (variant_ == CSCVariant::ShortShort)
+                bound = std::max(bound, boundFromReach(d_, pi - alphaI, kHalfTurnAngle, rmax));
+            if ((best_.converged && best_.length <= bound) || cutoff_ <= bound)
+                continue;
+            std::array<Eigen::Vector3d, 3> seeds;
+            const int n = halfTurnSeeds(pb_, i, !close_, seeds.data());
+            for (int k = 0; k < n; ++k)
+                tryStart(seeds[k], false);
+        }
+    }
+
+    /** The answer: the best root's path (built already for the filter, where there is one), or
+        a failure with \e none when no root qualifies. */
+    CSCPath CSCSolver::VariantSearch::finish(CSCStatus none)
+    {
+        if (!best_.converged)
+            return fail(none);
+        CSCPath p = accept_ != nullptr ? std::move(bestPath_) : pathOf(best_);
+        if (!p.ok())
+            return fail(CSCStatus::NotConverged);
+        p.iterations = totalIterations_;
+        return p;
+    }
+
+    CSCPath CSCSolver::VariantSearch::run()
+    {
+        const Eigen::Vector3d &v1 = start_.direction, &v2 = goal_.direction;
+        if (!D_.allFinite() || !v1.allFinite() || !v2.allFinite() || !std::isfinite(d_) ||
+            !std::isfinite(start_.position.norm()))
+            return fail(CSCStatus::Degenerate);
+        if (d_ <= kSamePosition * std::max(1.0, start_.position.norm()) && v1.dot(v2) >= 1.0 - kSameDirection)
+            return emptyPath();
+
+        pb_ = Problem{&model_, D_, v1, v2, s1_, s2_};
         // The cone where a well-separated pair's roots lie, within asin(4 rmax / d) of unit(D)
         // (docs/method.md section 11), grown by a lattice cell: the cosine of its half-angle;
         // and whether a half turn of either arc (x = -v_i) lies in it, next to which alone such
         // a pair's variant can have a second root (docs/method.md section 5).
         const double rmax = model_.maxRadius();
-        const PairBounds &pair = screen.boundsFor(model_, D, v1, v2);
-        const double rootConeSine = pair.chordSine;  // of asin(4 rmax / d)
-        const double rootCone = std::asin(rootConeSine) + screeningCellRadius;
+        pair_ = &screen_.boundsFor(model_, D_, v1, v2);
+        const double rootCone = std::asin(pair_->chordSine) + screeningCellRadius;  // chordSine: of asin(4 rmax / d)
         const double cosRootCone = rootCone < pi ? std::cos(rootCone) : -2.0;
-        const bool halfTurnInRootCone = (-v1).dot(D) >= cosRootCone * d || (-v2).dot(D) >= cosRootCone * d;
+        halfTurnInRootCone_ = (-v1).dot(D_) >= cosRootCone * d_ || (-v2).dot(D_) >= cosRootCone * d_;
         // The cone the screens search: within the pair's beta of unit(D), which bounds each chord
         // by its arc's turn as well (pairBounds), grown by a lattice cell; the whole sphere up to
         // 4 rmax, where beta is pi. (Which pairs are close and which half turns lie in the cone
         // above are measured rules, docs/method.md section 5, and keep asin(4 rmax / d).)
-        const double screenCone = pair.beta + screeningCellRadius;
-        const double cosScreenCone = screenCone < pi ? std::cos(screenCone) : -2.0;
+        const double screenCone = pair_->beta + screeningCellRadius;
+        cosScreenCone_ = screenCone < pi ? std::cos(screenCone) : -2.0;
         // A close pair's roots can lie anywhere on the sphere: it is screened whole. Beyond
         // 4 rmax, where the cone is narrower than a hemisphere grown by a cell, a pair with
         // neither half turn in it has one root a variant and is solved as a well-separated one.
         // A close pair's screen follows its first start, which then backtracks no further than
         // the screened starts do: 12 halvings cost up to 12 evaluations an iteration where the
         // first start is lost (measured on 8 x 3000 close pairs: the same shortest roots).
-        const bool close = d < options_.multiStartSeparation * rmax && (d <= 4.0 * rmax || halfTurnInRootCone);
-        const bool secondSearch = filtered != nullptr && filtered->secondSearch;
-        const NewtonLimits primary{tol, minStraight, options_.maxIterations, close ? 3 : 12, false, kLeavingPrimary,
-                                   kLanding};
-        const NewtonLimits extra{tol, minStraight, std::min(options_.maxIterations, 12), 3, true, kLeavingExtra,
-                                 d > 4.0 * rmax ? kWellSeparatedLanding : kLanding};
-        // The path of a root, its status from its closure and its straight segment.
-        auto pathOf = [&](const Root &r) {
-            CSCPath p = pathForDirection(start, goal, variant, r.x);
-            const bool allFinite = p.arc1.centre.allFinite() && p.arc2.centre.allFinite() &&
-                                   p.arc1.radial.allFinite() && p.arc2.radial.allFinite() &&
-                                   std::isfinite(p.straight) && std::isfinite(p.arc1.radius) &&
-                                   std::isfinite(p.arc2.radius);
-            p.status = allFinite && p.residual <= 10.0 * tol && p.straight > minStraight ? CSCStatus::Ok
-                                                                                           : CSCStatus::NotConverged;
-            return p;
-        };
-        Root best;  // the shortest root (accepted by the caller's filter, when there is one)
-        CSCPath bestPath;
-        Root shortestFound;  // the shortest root found, accepted or not
-        bool anyReversed = false, anyRefused = false;
-        int totalIterations = 0;
-        KnownRoots known;
-        auto tryStart = [&](const Eigen::Vector3d &x0, bool isPrimary, const Evaluation *atStart = nullptr) {
-            const Root r = newton(pb, x0, isPrimary, isPrimary ? primary : extra, known, atStart);
-            totalIterations += r.iterations;
-            anyReversed = anyReversed || (!r.converged && !(r.S > minStraight) && !known.near(r.x));
-            if (r.converged)
-                known.add(r.x);
-            if (r.converged && r.length < shortestFound.length)
-                shortestFound = r;
-            if (!r.converged || !(r.length < best.length - 1e-9 * scale))
-                return;
-            if (accept != nullptr)
-            {
-                // the path's own length, not Newton's: where x is along the tangent (goal along
-                // the separation, or straight behind) the two can differ by a loop's rounding
-                CSCPath p = pathOf(r);
-                if (!p.ok() || !(p.length() < cutoff))
-                    return;  // it cannot beat the caller's best: not asked
-                // a refused root does not end the search: a longer root of the variant may be
-                // accepted (the rest of a pitch-limited path from a point on its first arc is
-                // one), so it is no bound on the starts still to try
-                if (!(*accept)(p))
-                {
-                    anyRefused = true;
-                    return;
-                }
-                bestPath = std::move(p);
-            }
-            best = r;
-        };
-        // The answer: the best root's path (built already for the filter, where there is one),
-        // or a failure with \e none when no root qualifies.
-        auto finish = [&](CSCStatus none) {
-            if (!best.converged)
-                return fail(none);
-            CSCPath p = accept != nullptr ? std::move(bestPath) : pathOf(best);
-            if (!p.ok())
-                return fail(CSCStatus::NotConverged);
-            p.iterations = totalIterations;
-            return p;
-        };
-        std::array<ScreenedStart, kMaxScreenedStarts> starts;
-        // Screened starts, in increasing order of the lower bound on a root in their lattice
-        // cell: a start whose bound cannot beat the best root found (or the caller's cutoff)
-        // is not tried, for every root it could lead to is no shorter.
-        auto tryScreened = [&](double minCosToD) {
-            screen.prepare(model_, v1, v2, D, minCosToD);
-            const std::size_t n = screenedStarts(pb, screen, starts.data(), minCosToD);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                if (starts[i].bound >= std::min(best.length, cutoff))
-                    break;
-                const Evaluation atStart = screen.evaluationAt(starts[i].lattice, pb);
-                tryStart(starts[i].x, false, &atStart);
-            }
-        };
+        const SolverOptions &o = solver_.options_;
+        close_ = d_ < o.multiStartSeparation * rmax && (d_ <= 4.0 * rmax || halfTurnInRootCone_);
+        primary_ = NewtonLimits{tol_, minStraight_, o.maxIterations, close_ ? 3 : 12, false, kLeavingPrimary, kLanding};
+        extra_ = NewtonLimits{tol_, minStraight_, std::min(o.maxIterations, 12), 3, true, kLeavingExtra,
+                              d_ > 4.0 * rmax ? kWellSeparatedLanding : kLanding};
 
-        if (secondSearch)
+        if (filtered_ != nullptr && filtered_->secondSearch)
         {
             // The second search of a variant whose shortest root was refused, or whose usual
             // starts found no root. The usual starts were tried; now the lattice's directions in
             // the cone where a well-separated pair's roots lie (within asin(4 rmax / d) of
             // unit(D), see below), grown by a cell. A close pair's first search screened the
             // whole sphere already.
-            known = filtered->known;
-            if (!close)
-                tryScreened(cosScreenCone);
+            known_ = filtered_->known;
+            if (!close_)
+                tryScreened(cosScreenCone_);
             return finish(CSCStatus::NotConverged);
         }
-        tryStart(d > 0.0 ? Eigen::Vector3d(D / d) : v1, true);
+        tryStart(d_ > 0.0 ? Eigen::Vector3d(D_ / d_) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
         // directions over the whole sphere (beyond 4 rmax, over the cone of the roots)
-        if (close)
-            tryScreened(cosScreenCone);
-        // Roots next to a half turn of either arc sit in narrow basins. For a well-separated pair
-        // x lies within asin(4 rmax / d) of unit(D), so only a -v_i in that cone needs seeds
-        // (cos(asin a + 0.15) in closed form). Such a root turns arc i through pi +- 0.6, which
-        // bounds its length from below (boundFromTurns): a root already shorter than that, or a
-        // caller's cutoff below it, needs no seeds.
-        const TurnBounds turns = turnBounds(pair, variant);
-        const double a = rootConeSine;
-        const double cosCone = close ? -1.0 : std::sqrt(1.0 - a * a) * std::cos(0.15) - a * std::sin(0.15);
-        for (int i = 0; i < 2; ++i)
-        {
-            const Eigen::Vector3d &vi = i == 0 ? v1 : v2;
-            if (!(d > 0.0) || (-vi).dot(D) / d < cosCone)
-                continue;
-            const double halfTurn = pi - 0.6;
-            // the same from the root's length, x within 0.6 of -v_i: arc i turns pi - 0.6 or
-            // more, the other arc within 0.6 of the angle between its tangent and -v_i
-            const double alphaI = i == 0 ? pair.alpha1 : pair.alpha2;
-            const double thetaOther = pi - pair.between;
-            const double hI = leastRootTurnTerm(i == 0 ? s1 : s2, halfTurn, pi);
-            const double hOther = leastRootTurnTerm(i == 0 ? s2 : s1, thetaOther - 0.6, thetaOther + 0.6);
-            double bound =
-                std::max(boundFromTurns(d, pair.r1, pair.r2, i == 0 ? std::max(turns.phi1, halfTurn) : turns.phi1,
-                                        i == 1 ? std::max(turns.phi2, halfTurn) : turns.phi2, 0.0),
-                         boundFromProjection(d, pi - alphaI, 0.6, pair.r1, pair.r2, i == 0 ? hI : hOther,
-                                             i == 0 ? hOther : hI));
-            // and from what the arcs must reach across x there
-            if (variant == CSCVariant::ShortShort)
-                bound = std::max(bound, boundFromReach(d, pi - alphaI, 0.6, rmax));
-            if ((best.converged && best.length <= bound) || cutoff <= bound)
-                continue;
-            std::array<Eigen::Vector3d, 3> seeds;
-            const int n = halfTurnSeeds(pb, i, !close, seeds.data());
-            for (int k = 0; k < n; ++k)
-                tryStart(seeds[k], false);
-        }
+        if (close_)
+            tryScreened(cosScreenCone_);
+        seedHalfTurns();
         // With a filter and no accepted root: is the shortest root found refused? (Below the
         // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
         // sought, whatever the cutoff, so that a bounded search finds what an unbounded one
         // finds below its bound.
         bool shortestRefused = false;
-        if (accept != nullptr && !best.converged && shortestFound.converged)
+        if (accept_ != nullptr && !best_.converged && shortestFound_.converged)
         {
-            const CSCPath p = pathOf(shortestFound);
-            shortestRefused = p.ok() && (p.length() < cutoff || !(*accept)(p));
+            const CSCPath p = pathOf(shortestFound_);
+            shortestRefused = p.ok() && (p.length() < cutoff_ || !(*accept_)(p));
         }
-        if (!close && !shortestFound.converged)
+        if (!close_ && !shortestFound_.converged)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
             // turn, or the variant has no root): screen the cone where the roots lie; in a
             // filtered search, only once the other variants have had their usual starts, and
             // only if this one can still beat them
-            if (filtered != nullptr)
-                filtered->unsolved = true;
+            if (filtered_ != nullptr)
+                filtered_->unsolved = true;
             else
-                tryScreened(cosScreenCone);
+                tryScreened(cosScreenCone_);
         }
-        if (filtered != nullptr)
+        if (filtered_ != nullptr)
         {
-            filtered->refused = anyRefused && !best.converged;
+            filtered_->refused = anyRefused_ && !best_.converged;
             // the filter refused the shortest root: the caller may screen the cone of the roots
             // for another (a second search, with the cutoff of every variant's first). Every
             // longer root of a well-separated pair that search found lay within 0.62 rad of a
             // half turn (x next to -v_i, where the chord of arc i swings), with that half turn in
             // the cone (docs/method.md section 5): where neither is, the search is not asked.
-            filtered->shortestRefused = shortestRefused && !best.converged && !close && halfTurnInRootCone;
-            filtered->known = known;
+            filtered_->shortestRefused = shortestRefused && !best_.converged && !close_ && halfTurnInRootCone_;
+            filtered_->known = known_;
         }
-        return finish(anyReversed ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
+        return finish(anyReversed_ ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
+    }
+
+    CSCPath CSCSolver::solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
+                                    PairScreen &screen, double cutoff, FilteredSearch *filtered) const
+    {
+        return VariantSearch(*this, start, goal, variant, screen, cutoff, filtered).run();
     }
 
     bool pathExistenceAssured(const RadiusModel &model, const Configuration &start, const Configuration &goal)

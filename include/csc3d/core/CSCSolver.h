@@ -130,6 +130,7 @@ namespace csc3d
         friend class ScaledPairSolver;
         struct PairScreen;
         struct FilteredSearch;
+        class VariantSearch;
         CSCPath solveShortestWith(const Configuration &start, const Configuration &goal, const PathFilter &accept,
                                   double bound, PairScreen &screen) const;
         CSCPath solveVariant(const Configuration &start, const Configuration &goal, CSCVariant variant,
