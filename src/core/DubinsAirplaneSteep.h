@@ -1,0 +1,299 @@
+// Internal to DubinsAirplaneSolver.cpp, which includes it once: the climb on the straight, and the steep cases: an enlarged radius, whole helix turns or an intermediate turn (docs/dubins-airplane.md sections 3 and 4).
+// Its functions keep internal linkage (an unnamed namespace), so that the compiler treats them as
+// it did when they were one file with the solver; nothing else may include it.
+#ifndef CSC3D_SRC_CORE_DUBINS_AIRPLANE_STEEP_H
+#define CSC3D_SRC_CORE_DUBINS_AIRPLANE_STEEP_H
+
+#include "DubinsAirplaneBuild.h"
+#include "DubinsPlanView.h"
+
+namespace csc3d
+{
+    namespace
+    {
+        /** The straight segment of a climb on the straight (docs/dubins-airplane.md sections 1
+            and 3), of horizontal length \e Ls: it pulls up or pushes over from the start pitch to
+            \e gamma, flies straight at \e gamma, and turns to the goal pitch. \e straight is the
+            horizontal length left between the two transitions (negative when they do not fit),
+            \e rise the height the transitions climb. */
+        struct StraightClimb
+        {
+            double straight, rise;
+        };
+
+        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
+        {
+            const double sg = std::sin(gamma), cg = std::cos(gamma);
+            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+            const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
+            const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z()};
+        }
+
+        /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
+            must climb; NaN when the two transitions do not fit in \e Ls. */
+        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        {
+            const StraightClimb c = straightClimb(pb, Ls, gamma);
+            if (c.straight < 0.0)
+                return std::numeric_limits<double>::quiet_NaN();
+            return c.rise + c.straight * std::tan(gamma) - H;
+        }
+
+        /** The path of word \e w (turns \e t of the horizontal Dubins path between the
+            configurations) with its turns flown at the end pitches and the straight segment at
+            \e gamma, joined to them by transitions on the straight. */
+        DubinsAirplanePath buildStraightClimb(const Problem &pb, DubinsWord w, const Turns &t, double gamma)
+        {
+            DubinsAirplanePath path;
+            path.word = path.restWord = w;
+            path.altitudeCase = DubinsAltitudeCase::Low;
+            path.gamma = gamma;
+            path.horizontalRadius = pb.rh;
+            path.climbOnStraight = true;
+            path.status = DubinsAirplaneStatus::NoPathWithinPitch;
+            PieceWriter out{path, pb.p0, pb.chi1};
+            out.helix(pb.rh, pb.g1, firstSense(w), t.a1);
+            out.transition(pb.vehicle, pb.g1, gamma);
+            out.straight(gamma, std::max(0.0, straightClimb(pb, t.mid, gamma).straight));
+            out.transition(pb.vehicle, gamma, pb.g2);
+            out.helix(pb.rh, pb.g2, lastSense(w), t.a2);
+            closeOnGoal(pb, path);
+            return path;
+        }
+
+        /** Keeps the shorter of \e best and \e p. */
+        void keep(DubinsAirplanePath &best, DubinsAirplanePath &&p)
+        {
+            if (!p.ok())
+                return;
+            if (!best.ok() || p.length() < best.length())
+                best = std::move(p);
+        }
+
+        /** The radius R >= rh at which word \e w plus \e turns whole turns at R has horizontal
+            length \e Ln between the ends \e e (NaN when there is none the search brackets). */
+        double enlargedRadius(const Problem &pb, const Ends &e, DubinsWord w, int turns, double Ln)
+        {
+            auto G = [&](double R) {
+                Turns t;
+                if (!dubins2D(e.P.head<2>(), pb.chi1, e.Q.head<2>(), pb.chi2, R, w, t))
+                    return std::numeric_limits<double>::quiet_NaN();
+                return horizontalLength(t, R, w) + twoPi * turns * R - Ln;
+            };
+            double lo = pb.rh, glo = G(lo);
+            if (!(glo < 0.0))
+                return std::numeric_limits<double>::quiet_NaN();
+            double hi = lo, ghi = glo;
+            for (int i = 0; i < 64 && ghi < 0.0; ++i)
+            {
+                lo = hi;
+                glo = ghi;
+                hi *= 1.5;
+                ghi = G(hi);
+                if (!std::isfinite(ghi))
+                    return std::numeric_limits<double>::quiet_NaN();
+            }
+            if (!(ghi >= 0.0))
+                return std::numeric_limits<double>::quiet_NaN();
+            for (int it = 0; it < 200 && hi - lo > 1e-14 * hi; ++it)
+            {
+                const double m = 0.5 * (lo + hi), gm = G(m);
+                if (!std::isfinite(gm))
+                    return std::numeric_limits<double>::quiet_NaN();
+                (gm < 0.0 ? lo : hi) = m;
+            }
+            const double gl = G(lo), gh = G(hi);
+            const double tol = 1e-7 * std::max(1.0, Ln);
+            if (std::abs(gh) <= tol)
+                return hi;
+            if (std::abs(gl) <= tol)
+                return lo;
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+
+        /** The angles psi of an intermediate turn (docs/dubins-airplane.md section 4) at which
+            word \e w with \e turns whole turns has horizontal length \e Ln: at the start, part
+            psi of the first turn and then the word from the opposite turn; at the end, the word
+            with its last turn reversed up to the point psi before the goal on the last circle. */
+        std::vector<double> intermediateAngles(const Problem &pb, const Ends &e, DubinsWord w, DubinsWord w2,
+                                               int turns, bool atEnd, double Ln, double tol)
+        {
+            const int s1 = firstSense(w), s2 = lastSense(w);
+            const double R = pb.rh;
+            const Eigen::Vector2d c1 = centreOf(e.P.head<2>(), pb.chi1, s1, R);
+            const Eigen::Vector2d c2 = centreOf(e.Q.head<2>(), pb.chi2, s2, R);
+            auto H = [&](double psi) {
+                Turns t;
+                bool ok;
+                if (!atEnd)
+                {
+                    const double chi = pb.chi1 + s1 * psi;
+                    const Eigen::Vector2d q = c1 + s1 * R * Eigen::Vector2d(std::sin(chi), -std::cos(chi));
+                    ok = dubins2D(q, chi, e.Q.head<2>(), pb.chi2, R, w2, t);
+                }
+                else
+                {
+                    const double chi = pb.chi2 - s2 * psi;
+                    const Eigen::Vector2d q = c2 + s2 * R * Eigen::Vector2d(std::sin(chi), -std::cos(chi));
+                    ok = dubins2D(e.P.head<2>(), pb.chi1, q, chi, R, w2, t);
+                }
+                if (!ok)
+                    return std::numeric_limits<double>::quiet_NaN();
+                return R * psi + horizontalLength(t, R, w2) + twoPi * turns * R - Ln;
+            };
+            return roots(H, 0.0, twoPi, pb.scan, tol);
+        }
+
+        /** The medium and high cases at gamma = side gamma_max: the climb (side +1) or descent
+            (side -1) that the Dubins path cannot make within the bound. Every path these give
+            has the same length (the Dubins part climbs the rest at gamma_max), so the first one
+            that closes is returned. Tried in turn, for each word shorter than needed (shortest
+            first): whole helix turns k and the radius enlarged (k >= 1, the paper's high case);
+            k turns at rh and an intermediate turn at the start or the end for the rest (the
+            paper's medium case when k = 0); the radius enlarged without turns. Last, when none
+            closes: k + 1 or k + 2 turns at rh and a shallower gamma (longer). */
+        DubinsAirplanePath steepCase(const Problem &pb, int side)
+        {
+            DubinsAirplanePath best;
+            const double g = side * pb.gmax;
+            const Ends e = endsFor(pb, g);
+            const double dz = e.Q.z() - e.P.z();
+            if (!(side * dz > 0.0))
+                return best;
+            const double Ln = std::abs(dz) / std::tan(pb.gmax);  // horizontal length needed
+            const double tol = 1e-9 * std::max(1.0, Ln);
+            if (!std::isfinite(Ln) || Ln / (twoPi * pb.rh) > kMaxHelixTurns)
+                return best;
+
+            // Words shorter than needed, in order of their horizontal length at rh.
+            std::vector<std::pair<double, DubinsWord>> order;
+            for (DubinsWord w : kWords)
+            {
+                Turns t;
+                if (dubins2D(e.P.head<2>(), pb.chi1, e.Q.head<2>(), pb.chi2, pb.rh, w, t))
+                {
+                    const double Lw = horizontalLength(t, pb.rh, w);
+                    if (Lw < Ln - tol)
+                        order.emplace_back(Lw, w);
+                }
+            }
+            std::sort(order.begin(), order.end(),
+                      [](const auto &a, const auto &b) { return a.first < b.first; });
+
+            for (const auto &[Lw, w] : order)
+            {
+                const int k = static_cast<int>(std::floor((Ln - Lw) / (twoPi * pb.rh)));
+                Plan plan;
+                plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
+                plan.gamma = g;
+                plan.word = w;
+                plan.turns = k;
+                plan.turnsAtStart = side > 0;
+                if (k >= 1)
+                {
+                    const double R = enlargedRadius(pb, e, w, k, Ln);
+                    if (std::isfinite(R))
+                    {
+                        plan.R = R;
+                        keep(best, build(pb, plan));
+                        if (best.ok())
+                            return best;
+                    }
+                }
+                if (!isCCC(w))
+                {
+                    plan.R = pb.rh;
+                    plan.intermediate = true;
+                    for (bool atEnd : {side < 0, side > 0})
+                    {
+                        plan.intermediateAtEnd = atEnd;
+                        plan.restWord = atEnd ? cscWord(firstSense(w), -lastSense(w))
+                                              : cscWord(-firstSense(w), lastSense(w));
+                        for (double psi : intermediateAngles(pb, e, w, plan.restWord, k, atEnd, Ln, 10.0 * tol))
+                        {
+                            plan.psi = psi;
+                            keep(best, build(pb, plan));
+                            if (best.ok())
+                                return best;
+                        }
+                    }
+                    plan.intermediate = false;
+                }
+                if (k == 0)
+                {
+                    const double R = enlargedRadius(pb, e, w, 0, Ln);
+                    if (std::isfinite(R))
+                    {
+                        plan.R = R;
+                        keep(best, build(pb, plan));
+                        if (best.ok())
+                            return best;
+                    }
+                }
+            }
+            // Beyond the paper: a partial turn psi on the start circle (either sense) followed by
+            // any word, or any word followed by a partial turn on the goal circle, still at
+            // gamma_max and so of the same length.
+            if (!order.empty())
+            {
+                const int K = static_cast<int>(std::floor((Ln - order.front().first) / (twoPi * pb.rh)));
+                for (int k = K; k >= std::max(0, K - 1); --k)
+                    for (bool atEnd : {side < 0, side > 0})
+                        for (DubinsWord circle : {DubinsWord::LSL, DubinsWord::RSR})
+                            for (DubinsWord w2 : kWords)
+                            {
+                                Plan plan;
+                                plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
+                                plan.gamma = g;
+                                plan.R = pb.rh;
+                                plan.word = circle;
+                                plan.turns = k;
+                                plan.turnsAtStart = side > 0;
+                                plan.intermediate = true;
+                                plan.intermediateAtEnd = atEnd;
+                                plan.restWord = w2;
+                                for (double psi : intermediateAngles(pb, e, circle, w2, k, atEnd, Ln, 10.0 * tol))
+                                {
+                                    plan.psi = psi;
+                                    keep(best, build(pb, plan));
+                                    if (best.ok())
+                                        return best;
+                                }
+                            }
+            }
+            // Last resort: one or two more whole turns at rh and a shallower gamma.
+            for (const auto &[Lw, w] : order)
+            {
+                const int k = static_cast<int>(std::floor((Ln - Lw) / (twoPi * pb.rh)));
+                for (int extra = k + 1; extra <= k + 2; ++extra)
+                {
+                    // (a structured binding cannot be captured in C++17, so w is copied)
+                    auto f = [&, word = w](double gamma) { return heightMismatch(pb, word, extra, gamma); };
+                    const double lo = side > 0 ? 0.0 : -pb.gmax, hi = side > 0 ? pb.gmax : 0.0;
+                    for (double gamma : roots(f, lo, hi, pb.scan, 1e-7 * std::max(1.0, Ln)))
+                    {
+                        Plan plan;
+                        plan.altitudeCase = DubinsAltitudeCase::High;
+                        plan.word = w;
+                        plan.R = pb.rh;
+                        plan.turns = extra;
+                        plan.turnsAtStart = side > 0;
+                        plan.gamma = gamma;
+                        keep(best, build(pb, plan));
+                    }
+                    if (best.ok())
+                        return best;
+                }
+            }
+            return best;
+        }
+
+        bool finiteAndBounded(const Eigen::Vector3d &v)
+        {
+            return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate;
+        }
+    }  // namespace
+}  // namespace csc3d
+
+#endif

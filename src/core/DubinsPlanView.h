@@ -1,0 +1,169 @@
+// Internal to DubinsAirplaneSolver.cpp, which includes it once: the plan view: the 2D Dubins words at rh, their turns and lengths (docs/dubins-airplane.md section 1), and the constants of the whole construction.
+// Its functions keep internal linkage (an unnamed namespace), so that the compiler treats them as
+// it did when they were one file with the solver; nothing else may include it.
+#ifndef CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
+#define CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
+
+#include "csc3d/core/DubinsAirplanePath.h"
+#include "csc3d/core/Units.h"
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+namespace csc3d
+{
+    namespace
+    {
+        constexpr double twoPi = 2.0 * pi;
+        /** Coordinates and separations beyond this are refused: the path's arithmetic would
+            lose every digit of the vehicle's radii. */
+        constexpr double kMaxCoordinate = 1e12;
+        /** More whole helix turns than this are not built (the climb would be absurd, and the
+            count must stay an int): such a pair has no path within the bound. */
+        constexpr double kMaxHelixTurns = 1e6;
+        /** A turn of the horizontal path within this of a whole turn is no turn (rounding). */
+        constexpr double kAngleSnap = 1e-10;
+
+        double mod2pi(double a)
+        {
+            a = std::fmod(a, twoPi);
+            if (a < 0.0)
+                a += twoPi;
+            if (a >= twoPi - kAngleSnap)
+                a = 0.0;
+            return a;
+        }
+
+        int firstSense(DubinsWord w)
+        {
+            switch (w)
+            {
+                case DubinsWord::LSL:
+                case DubinsWord::LSR:
+                case DubinsWord::LRL:
+                    return 1;
+                default:
+                    return -1;
+            }
+        }
+
+        int lastSense(DubinsWord w)
+        {
+            switch (w)
+            {
+                case DubinsWord::LSL:
+                case DubinsWord::RSL:
+                case DubinsWord::LRL:
+                    return 1;
+                default:
+                    return -1;
+            }
+        }
+
+        bool isCCC(DubinsWord w) { return w == DubinsWord::RLR || w == DubinsWord::LRL; }
+
+        DubinsWord cscWord(int s1, int s2)
+        {
+            if (s1 > 0)
+                return s2 > 0 ? DubinsWord::LSL : DubinsWord::LSR;
+            return s2 > 0 ? DubinsWord::RSL : DubinsWord::RSR;
+        }
+
+        constexpr std::array<DubinsWord, 6> kWords{DubinsWord::LSL, DubinsWord::RSR, DubinsWord::LSR,
+                                                   DubinsWord::RSL, DubinsWord::RLR, DubinsWord::LRL};
+
+        /** The horizontal Dubins path of one word: turning angles a1, a2 (radians) and the
+            middle piece, a straight length (CSC) or the middle turn's angle (CCC). */
+        struct Turns
+        {
+            double a1{0.0}, mid{0.0}, a2{0.0};
+        };
+
+        /** Centre of the circle of sense \e s (+1 left) through \e p with heading \e chi:
+            p + s R (-sin chi, cos chi). */
+        Eigen::Vector2d centreOf(const Eigen::Vector2d &p, double chi, int s, double R)
+        {
+            return p + s * R * Eigen::Vector2d(-std::sin(chi), std::cos(chi));
+        }
+
+        /** Heading at point \e p of the circle of sense \e s about \e c:
+            p = c + s R (sin chi, -cos chi). */
+        double headingOnCircle(const Eigen::Vector2d &c, const Eigen::Vector2d &p, int s)
+        {
+            const Eigen::Vector2d r = p - c;
+            return std::atan2(s * r.x(), -s * r.y());
+        }
+
+        /** The horizontal Dubins path of word \e w from (p0, chi0) to (p1, chi1) at radius R,
+            from the circles' centres (Owen, Beard and McLain 2014, section II); false when the
+            word has no path. */
+        bool dubins2D(const Eigen::Vector2d &p0, double chi0, const Eigen::Vector2d &p1, double chi1, double R,
+                      DubinsWord w, Turns &t)
+        {
+            const int s1 = firstSense(w), s2 = lastSense(w);
+            const Eigen::Vector2d c1 = centreOf(p0, chi0, s1, R), c2 = centreOf(p1, chi1, s2, R);
+            const Eigen::Vector2d D = c2 - c1;
+            const double d = D.norm();
+            if (!std::isfinite(d))
+                return false;
+            if (!isCCC(w))
+            {
+                double thetaU, straight;
+                if (s1 == s2)
+                {
+                    // Outer tangent: the straight segment is parallel to c2 - c1.
+                    straight = d;
+                    thetaU = d > 1e-12 * std::max(1.0, R) ? std::atan2(D.y(), D.x()) : chi0;
+                }
+                else
+                {
+                    // Inner tangent: c2 - c1 = S u + (s2 - s1) R n(u), n the left normal.
+                    if (d < 2.0 * R * (1.0 - 1e-14))
+                        return false;
+                    straight = std::sqrt(std::max(0.0, (d - 2.0 * R) * (d + 2.0 * R)));
+                    thetaU = std::atan2(D.y(), D.x()) - std::atan2((s2 - s1) * R, straight);
+                }
+                t.a1 = mod2pi(s1 * (thetaU - chi0));
+                t.mid = straight;
+                t.a2 = mod2pi(s2 * (chi1 - thetaU));
+                return true;
+            }
+            // CCC: a middle circle of the opposite sense touching both (centres 2R apart). Of
+            // its two places the one whose middle turn is the longer (at least half a turn) is
+            // taken: the only CCC path that can be a shortest Dubins path (Dubins 1957).
+            if (d > 4.0 * R)
+                return false;
+            const Eigen::Vector2d u = d > 1e-12 * std::max(1.0, R) ? Eigen::Vector2d(D / d)
+                                                                   : Eigen::Vector2d(std::cos(chi0), std::sin(chi0));
+            const Eigen::Vector2d n(-u.y(), u.x());
+            const double h = std::sqrt(std::max(0.0, 4.0 * R * R - 0.25 * d * d));
+            bool found = false;
+            double best = -1.0;
+            for (int side = -1; side <= 1; side += 2)
+            {
+                const Eigen::Vector2d c3 = 0.5 * (c1 + c2) + side * h * n;
+                const Eigen::Vector2d m1 = 0.5 * (c1 + c3), m2 = 0.5 * (c2 + c3);
+                const double chiA = headingOnCircle(c1, m1, s1), chiB = headingOnCircle(c2, m2, s2);
+                Turns c;
+                c.a1 = mod2pi(s1 * (chiA - chi0));
+                c.mid = mod2pi(-s1 * (chiB - chiA));
+                c.a2 = mod2pi(s2 * (chi1 - chiB));
+                if (c.mid > best)
+                {
+                    best = c.mid;
+                    t = c;
+                    found = true;
+                }
+            }
+            return found;
+        }
+
+        double horizontalLength(const Turns &t, double R, DubinsWord w)
+        {
+            return R * (t.a1 + t.a2) + (isCCC(w) ? R * t.mid : t.mid);
+        }
+    }  // namespace
+}  // namespace csc3d
+
+#endif
