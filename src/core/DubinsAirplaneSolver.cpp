@@ -43,8 +43,8 @@ namespace csc3d
         out.horizontalRadius = vehicle.rh();
         const double gmax = options.maxPitch;
         const double n1 = start.direction.norm(), n2 = goal.direction.norm();
-        if (!(std::isfinite(gmax) && gmax > 0.0 && gmax < halfPi) || !finiteAndBounded(start.position) ||
-            !finiteAndBounded(goal.position) || !start.direction.allFinite() || !goal.direction.allFinite() ||
+        if (!(std::isfinite(gmax) && gmax > 0.0 && gmax < halfPi) || !start.position.allFinite() ||
+            !goal.position.allFinite() || !start.direction.allFinite() || !goal.direction.allFinite() ||
             !(n1 > 0.0) || !(n2 > 0.0) || !std::isfinite(n1) || !std::isfinite(n2))
         {
             out.status = DubinsAirplaneStatus::InvalidInput;

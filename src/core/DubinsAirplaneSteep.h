@@ -288,11 +288,6 @@ namespace csc3d
             }
             return best;
         }
-
-        bool finiteAndBounded(const Eigen::Vector3d &v)
-        {
-            return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate;
-        }
     }  // namespace
 }  // namespace csc3d
 

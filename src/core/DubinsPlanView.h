@@ -16,9 +16,6 @@ namespace csc3d
     namespace
     {
         constexpr double twoPi = 2.0 * pi;
-        /** Coordinates and separations beyond this are refused: the path's arithmetic would
-            lose every digit of the vehicle's radii. */
-        constexpr double kMaxCoordinate = 1e12;
         /** More whole helix turns than this are not built (the climb would be absurd, and the
             count must stay an int): such a pair has no path within the bound. */
         constexpr double kMaxHelixTurns = 1e6;
