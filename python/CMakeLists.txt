@@ -5,7 +5,7 @@
 # imports it; tests/ run with pytest under CTest; installed into the prefix's site-packages.
 # The top-level CMakeLists.txt finds Python3 and pybind11 (CSC3D_WITH_PYTHON).
 if(NOT TARGET csc3d_cli OR NOT TARGET csc3d_report)
-  message(STATUS "csc3d Python module: not built (it needs the report and the command-line layers)")
+  message(STATUS "csc3d Python module: not built (it needs the report layer, and its tests the command line)")
   return()
 endif()
 
@@ -16,7 +16,7 @@ pybind11_add_module(csc3d_python MODULE
   src/World.cpp
   src/Mission.cpp
   src/Flight.cpp)
-target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::flight csc3d::report csc3d_cli)
+target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::flight csc3d::report)
 set(CSC3D_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/csc3d)
 set_target_properties(csc3d_python PROPERTIES
   OUTPUT_NAME _csc3d

@@ -2,10 +2,9 @@
 // guidance law (what `csc3d fly` does, from src/cli/Fly.cpp), the figures and the flown states.
 #include "Bindings.h"
 
-#include "Fly.h"
-
 #include "csc3d/flight/Flight.h"
 #include "csc3d/report/FlightOutput.h"
+#include "csc3d/report/Json.h"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -118,7 +117,7 @@ namespace csc3d::python
                 },
                 "The per-segment table `csc3d fly` prints.")
             .def(
-                "to_dict", [](const FlownMission &f) { return jsonObject(cli::flightJson(f.flight, f.plan, *f.world)); },
+                "to_dict", [](const FlownMission &f) { return jsonObject(flightJson(f.flight, f.plan, *f.world)); },
                 "The flight as `csc3d fly --json` writes it.")
             .def("__repr__", [](const FlownMission &f) {
                 std::ostringstream o;

@@ -2,10 +2,9 @@
 // (what `csc3d plan` does, from src/cli/Plan.cpp).
 #include "Bindings.h"
 
-#include "Plan.h"
-
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/mission/MissionPlanner.h"
+#include "csc3d/report/Json.h"
 #include "csc3d/report/MissionOutput.h"
 
 #include <pybind11/eigen.h>
@@ -56,18 +55,16 @@ namespace csc3d::python
         MissionReport planWith(const Mission &mission, bool fixedRadius, const std::string &planner, double timeLimit,
                                double maxScale, bool noPlanner, unsigned long seed, const std::string &family)
         {
-            cli::PlanArguments arguments;
-            arguments.mission = mission.file;
-            arguments.fixedRadius = fixedRadius;
-            arguments.planner = planner;
-            arguments.timeLimit = timeLimit;
-            arguments.maxScale = maxScale;
-            arguments.noPlanner = noPlanner;
-            arguments.seed = seed;
-            arguments.family = pathFamilyFromName(family);
-            setPlannerSeed(arguments.seed);
+            MissionPlannerOptions o;  // as "csc3d plan" makes them from its options
+            o.radii = fixedRadius ? RadiusModel::Kind::Fixed : RadiusModel::Kind::PlaneDependent;
+            o.planner = planner;
+            o.plannerTimeLimit = timeLimit;
+            o.maxScale = maxScale;
+            o.tryPlanner = !noPlanner;
+            o.family = pathFamilyFromName(family);
+            setPlannerSeed(seed);
             py::gil_scoped_release release;
-            return MissionPlanner(mission, arguments.plannerOptions()).plan(mission);
+            return MissionPlanner(mission, o).plan(mission);
         }
     }  // namespace
 
@@ -140,7 +137,7 @@ namespace csc3d::python
                     return pointRow(s.sample(at));
                 },
                 py::arg("s"), "Position and tangent at arc length s from the segment's start (clamped).")
-            .def("to_dict", [](const SegmentReport &s) { return jsonObject(cli::segmentJson(s)); },
+            .def("to_dict", [](const SegmentReport &s) { return jsonObject(segmentJson(s)); },
                  "The segment as `csc3d plan --json` writes it.")
             .def("__repr__", [](const SegmentReport &s) {
                 std::ostringstream o;
@@ -188,7 +185,7 @@ namespace csc3d::python
                     return o.str();
                 },
                 "The per-segment table `csc3d plan` prints.")
-            .def("to_dict", [](const MissionReport &r) { return jsonObject(cli::reportJson(r)); },
+            .def("to_dict", [](const MissionReport &r) { return jsonObject(reportJson(r)); },
                  "The report as `csc3d plan --json` writes it (without mission and vehicle).")
             .def("__repr__", [](const MissionReport &r) {
                 std::ostringstream o;
@@ -259,9 +256,9 @@ namespace csc3d::python
                 return planWith(mission, fixedRadius, planner, timeLimit, maxScale, noPlanner, seed, family);
             },
             py::arg("mission"), py::kw_only(), py::arg("fixed_radius") = false,
-            py::arg("planner") = cli::PlanArguments().planner, py::arg("time_limit") = cli::PlanArguments().timeLimit,
-            py::arg("max_scale") = cli::PlanArguments().maxScale, py::arg("no_planner") = false,
-            py::arg("seed") = cli::PlanArguments().seed, py::arg("family") = "csc",
+            py::arg("planner") = MissionPlannerOptions().planner, py::arg("time_limit") = MissionPlannerOptions().plannerTimeLimit,
+            py::arg("max_scale") = MissionPlannerOptions().maxScale, py::arg("no_planner") = false,
+            py::arg("seed") = defaultPlannerSeed, py::arg("family") = "csc",
             "Plans a Mission as `csc3d plan` does, with the same options and fallbacks: a MissionReport.");
         m.def(
             "plan_mission",
@@ -270,9 +267,9 @@ namespace csc3d::python
                 return planWith(Mission::load(path), fixedRadius, planner, timeLimit, maxScale, noPlanner, seed, family);
             },
             py::arg("mission"), py::kw_only(), py::arg("fixed_radius") = false,
-            py::arg("planner") = cli::PlanArguments().planner, py::arg("time_limit") = cli::PlanArguments().timeLimit,
-            py::arg("max_scale") = cli::PlanArguments().maxScale, py::arg("no_planner") = false,
-            py::arg("seed") = cli::PlanArguments().seed, py::arg("family") = "csc", "Loads the mission file at that path, then plans it.");
+            py::arg("planner") = MissionPlannerOptions().planner, py::arg("time_limit") = MissionPlannerOptions().plannerTimeLimit,
+            py::arg("max_scale") = MissionPlannerOptions().maxScale, py::arg("no_planner") = false,
+            py::arg("seed") = defaultPlannerSeed, py::arg("family") = "csc", "Loads the mission file at that path, then plans it.");
         m.def(
             "comparison_table",
             [](const MissionReport &variable, const MissionReport &fixed) {

@@ -109,22 +109,6 @@ namespace csc3d::cli
 
     namespace
     {
-        nlohmann::json figuresJson(const FlightFigures &f, const World &world)
-        {
-            nlohmann::json j;
-            j["time"] = jsonNumber(f.time);
-            j["max_cross_track"] = jsonNumber(f.maxCrossTrack);
-            j["rms_cross_track"] = jsonNumber(f.rmsCrossTrack);
-            j["max_load_factor"] = jsonNumber(f.maxLoadFactor);
-            j["max_demanded_load_factor"] = jsonNumber(f.maxDemandedLoadFactor);
-            j["saturated_time"] = jsonNumber(f.saturatedTime);
-            j["min_clearance"] = jsonNumber(f.minClearance);
-            j["clear"] = f.clear;
-            j["hit"] = f.clear ? nlohmann::json(nullptr) : nlohmann::json(world.hitName(f.hit));
-            j["hit_time"] = f.clear ? nlohmann::json(nullptr) : jsonNumber(f.hitTime);
-            return j;
-        }
-
         /** Flies \e plan; the arguments were checked against the mission's vehicle. */
         FlightReport fly(const FlyArguments &arguments, const MissionReport &plan, const Mission &mission)
         {
@@ -140,31 +124,6 @@ namespace csc3d::cli
             printFlightTable(out, flight, plan, world);
         }
     }  // namespace
-
-    nlohmann::json flightJson(const FlightReport &flight, const MissionReport &plan, const World &world)
-    {
-        nlohmann::json j;
-        j["radius_model"] = plan.radiusModelName();
-        j["end"] = flightEndName(flight.end);
-        j["ok"] = flight.ok();
-        j["path_length"] = jsonNumber(flight.pathLength);
-        j["chord_deviation"] = jsonNumber(flight.chordDeviation);
-        j["limits"] = {{"load_factor", jsonNumber(flight.limits.maxLoadFactor)},
-                       {"bank_deg", jsonNumber(radToDeg(flight.limits.maxBank))},
-                       {"pitch_deg", jsonNumber(radToDeg(flight.limits.maxPitch))}};
-        nlohmann::json segments = nlohmann::json::array();
-        for (const FlightFigures &f : flight.segments)
-        {
-            nlohmann::json s = figuresJson(f, world);
-            s["segment"] = f.index + 1;
-            s["from"] = f.index < plan.segments.size() ? plan.segments[f.index].from : std::string();
-            s["to"] = f.index < plan.segments.size() ? plan.segments[f.index].to : std::string();
-            segments.push_back(std::move(s));
-        }
-        j["segments"] = std::move(segments);
-        j["total"] = figuresJson(flight.total, world);
-        return j;
-    }
 
     int runFly(const FlyArguments &arguments, const Mission &mission, std::ostream &out)
     {

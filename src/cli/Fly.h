@@ -5,6 +5,8 @@
 
 #include "csc3d/flight/Flight.h"
 
+#include "csc3d/report/Json.h"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -47,15 +49,7 @@ namespace csc3d::cli
     /** \brief The usage text of "csc3d fly". */
     std::string flyUsage();
 
-    /** \brief One flight as JSON: {"radius_model", "end", "ok", "path_length",
-        "chord_deviation", "limits": {load_factor, bank_deg, pitch_deg}, "segments": [{"segment"
-        (1-based), "from", "to", "time", "max_cross_track", "rms_cross_track",
-        "max_load_factor", "max_demanded_load_factor", "saturated_time", "min_clearance"
-        (null when infinite), "clear", "hit" (name or null), "hit_time" (or null)}], "total" (the
-        same keys but segment, from and to)}. */
-    nlohmann::json flightJson(const FlightReport &flight, const MissionReport &plan, const World &world);
-
-    /** \brief Runs "csc3d fly" with validated \e arguments on the loaded \e mission.
+        /** \brief Runs "csc3d fly" with validated \e arguments on the loaded \e mission.
         \returns 0 when every flight completed clear of the world, 3 when a segment could not
         be planned (nothing is flown) or a flight did not complete or was not clear (the
         report is written all the same), 1 when the picture could not be drawn.

@@ -37,13 +37,6 @@ namespace csc3d::cli
             return names;
         }
 
-        nlohmann::json configurationArray(const Configuration &c)
-        {
-            return nlohmann::json::array({jsonNumber(c.position.x()), jsonNumber(c.position.y()),
-                                          jsonNumber(c.position.z()), jsonNumber(c.direction.x()),
-                                          jsonNumber(c.direction.y()), jsonNumber(c.direction.z())});
-        }
-
         void printHeader(std::ostream &out, const PlanArguments &arguments, const Mission &mission)
         {
             const Vehicle &v = mission.vehicle;
@@ -313,67 +306,6 @@ namespace csc3d::cli
              "(the report names it and says why), 2 on a bad command line or mission file,\n"
              "1 when the picture cannot be drawn or on an internal error.\n";
         return o.str();
-    }
-
-    nlohmann::json pieceJson(const FlyablePath &path)
-    {
-        const bool airplane = path.family == PathFamily::DubinsAirplane;
-        nlohmann::json j = airplane ? dubinsAirplaneJson(path.dubinsAirplane) : pathJson(path.csc);
-        j["family"] = pathFamilyName(path.family);
-        j["start"] = configurationArray(path.start());
-        j["goal"] = configurationArray(path.goal());
-        return j;
-    }
-
-    nlohmann::json segmentJson(const SegmentReport &s)
-    {
-        nlohmann::json j;
-        j["segment"] = s.index + 1;
-        j["from"] = s.from;
-        j["to"] = s.to;
-        j["method"] = methodName(s.method);
-        if ((s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn) &&
-            s.pieces.front().family == PathFamily::DubinsAirplane)
-            j["variant"] = s.pieces.front().dubinsAirplane.wordName();
-        else if (s.method == SegmentMethod::Variant || s.method == SegmentMethod::WiderTurn)
-            j["variant"] = variantName(s.variant);
-        else
-            j["variant"] = nullptr;
-        j["family"] = pathFamilyName(s.family);
-        j["k"] = jsonNumber(s.scale);
-        j["length"] = s.ok() ? jsonNumber(s.length) : nlohmann::json(nullptr);
-        j["time_ms"] = jsonNumber(s.timeMs);
-        j["separation"] = jsonNumber(s.separation);
-        j["closer_than_4rv"] = s.closerThan4rv;
-        j["max_pitch_deg"] = s.ok() ? jsonNumber(radToDeg(s.maxPitch)) : nlohmann::json(nullptr);
-        j["planner"] = s.planner.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.planner);
-        j["flags"] = flagTexts(s);
-        j["attempts"] = attemptTexts(s);
-        j["failure"] = s.ok() ? nlohmann::json(nullptr) : nlohmann::json(failureText(s));
-        j["flyability"] = s.ok() ? flyabilityJson(s.flyability) : nlohmann::json(nullptr);
-        nlohmann::json pieces = nlohmann::json::array();
-        for (const FlyablePath &p : s.pieces)
-            pieces.push_back(pieceJson(p));
-        j["pieces"] = std::move(pieces);
-        return j;
-    }
-
-    nlohmann::json reportJson(const MissionReport &report)
-    {
-        nlohmann::json j;
-        j["radius_model"] = report.radiusModelName();
-        j["family"] = pathFamilyName(report.family);
-        j["max_pitch_deg"] = report.maxPitch < halfPi ? jsonNumber(radToDeg(report.maxPitch)) : nlohmann::json(nullptr);
-        nlohmann::json segments = nlohmann::json::array();
-        for (const SegmentReport &s : report.segments)
-            segments.push_back(segmentJson(s));
-        j["segments"] = std::move(segments);
-        j["total_length"] = jsonNumber(report.totalLength);
-        j["total_time_ms"] = jsonNumber(report.totalTimeMs);
-        j["ok"] = report.ok();
-        j["failures"] = report.failures();
-        j["unflyable"] = report.unflyable();
-        return j;
     }
 
     void checkOutputFile(const std::string &file, const char *option)

@@ -4,6 +4,8 @@
 #include "csc3d/world/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 
+#include "csc3d/report/Json.h"
+
 #include <nlohmann/json.hpp>
 
 #include <optional>
@@ -46,7 +48,7 @@ namespace csc3d::cli
         PathFamily family{PathFamily::CSC};
         /** \brief --seed N: seed of the planner's random numbers (default 1, so that runs
             repeat). */
-        unsigned long seed{1};
+        unsigned long seed{defaultPlannerSeed};
 
         /** \brief The planner options these arguments ask for (the radius mode of the main
             report: fixed with --fixed-radius, plane-dependent otherwise). */
@@ -71,25 +73,7 @@ namespace csc3d::cli
     /** \brief The usage text of "csc3d plan". */
     std::string planUsage();
 
-    /** \brief One piece of a planned segment: the core's path object (pathJson() of a CSC
-        path, dubinsAirplaneJson() of a Dubins-airplane path) with "family" (pathFamilyName())
-        and "start" and "goal" as [x, y, z, vx, vy, vz]. */
-    nlohmann::json pieceJson(const FlyablePath &path);
-
-    /** \brief One segment: {"segment" (1-based), "from", "to", "method", "variant" (null for
-        planner and failed segments), "k", "length", "time_ms", "separation",
-        "closer_than_4rv", "max_pitch_deg", "planner", "flags", "attempts", "failure",
-        "pieces"}, and "family" (the family planned with) and "flyability" (flyabilityJson(),
-        null when failed). "variant" is the word of a Dubins-airplane piece. */
-    nlohmann::json segmentJson(const SegmentReport &segment);
-
-    /** \brief A whole report: {"radius_model", "segments", "total_length", "total_time_ms",
-        "ok", "failures"}, and "family", "max_pitch_deg" (the bound of the paths and the
-        flyability check; null for none) and "unflyable" (planned segments that fail the
-        check). */
-    nlohmann::json reportJson(const MissionReport &report);
-
-    /** \brief A mission planned as "csc3d plan" plans it. */
+                /** \brief A mission planned as "csc3d plan" plans it. */
     struct PlannedMission
     {
         /** \brief The report of the radius model asked for. */

@@ -27,11 +27,11 @@ namespace
 
 TEST(CliJson, NonFiniteNumbersAreNull)
 {
-    EXPECT_TRUE(csc3d::cli::jsonNumber(std::numeric_limits<double>::infinity()).is_null());
-    EXPECT_TRUE(csc3d::cli::jsonNumber(-std::numeric_limits<double>::infinity()).is_null());
-    EXPECT_TRUE(csc3d::cli::jsonNumber(std::numeric_limits<double>::quiet_NaN()).is_null());
-    EXPECT_EQ(csc3d::cli::jsonNumber(1.5).get<double>(), 1.5);
-    const json v = csc3d::cli::jsonVector(Eigen::Vector3d(1.0, std::nan(""), -2.0));
+    EXPECT_TRUE(csc3d::jsonNumber(std::numeric_limits<double>::infinity()).is_null());
+    EXPECT_TRUE(csc3d::jsonNumber(-std::numeric_limits<double>::infinity()).is_null());
+    EXPECT_TRUE(csc3d::jsonNumber(std::numeric_limits<double>::quiet_NaN()).is_null());
+    EXPECT_EQ(csc3d::jsonNumber(1.5).get<double>(), 1.5);
+    const json v = csc3d::jsonVector(Eigen::Vector3d(1.0, std::nan(""), -2.0));
     ASSERT_TRUE(v.is_array());
     ASSERT_EQ(v.size(), 3u);
     EXPECT_EQ(v[0].get<double>(), 1.0);
@@ -46,19 +46,19 @@ TEST(CliJson, NumbersRoundTripExactly)
     for (int i = 0; i < 1000; ++i)
     {
         const double x = u(rng) / 3.0;
-        const json back = json::parse(csc3d::cli::jsonNumber(x).dump());
+        const json back = json::parse(csc3d::jsonNumber(x).dump());
         EXPECT_TRUE(sameBits(back.get<double>(), x)) << x;
     }
     const double tricky[] = {0.1 + 0.2, 1e-300, 5e-324, 1.7976931348623157e308, 114.56426396106856, -0.0};
     for (double x : tricky)
-        EXPECT_EQ(json::parse(csc3d::cli::jsonNumber(x).dump()).get<double>(), x) << x;
+        EXPECT_EQ(json::parse(csc3d::jsonNumber(x).dump()).get<double>(), x) << x;
 }
 
 TEST(CliJson, UnsolvedPathHasAllKeysAndNoNonFinite)
 {
     csc3d::CSCPath path;
     path.variant = csc3d::CSCVariant::LongShort;
-    const json j = csc3d::cli::pathJson(path);
+    const json j = csc3d::pathJson(path);
     for (const char *key : kPathKeys)
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["status"], csc3d::statusName(csc3d::CSCStatus::Unsolved));

@@ -481,6 +481,10 @@ namespace csc3d
         only before the first planner run of the process (OMPL's rule); later calls, and a seed
         of 0, are ignored. Returns true when the seed was set. */
     bool setPlannerSeed(unsigned long seed);
+
+    /** \brief The seed "csc3d plan" and the Python module give setPlannerSeed() unless told
+        otherwise, so that runs repeat. */
+    constexpr unsigned long defaultPlannerSeed = 1;
 }  // namespace csc3d
 
 #endif
