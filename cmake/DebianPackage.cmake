@@ -55,6 +55,10 @@ endif()
 if(CSC3D_PACKAGE_HAS_WORLD)
   list(APPEND _csc3d_depends libfcl-dev libyaml-cpp-dev)
 endif()
+if(TARGET csc3d_report)
+  # include/csc3d/report/Json.h gives its results as nlohmann::json
+  list(APPEND _csc3d_depends nlohmann-json3-dev)
+endif()
 if(TARGET csc3d_python)
   # The extension is built for one Python version (its ABI tag): that version only.
   math(EXPR _csc3d_python_next "${Python3_VERSION_MINOR} + 1")
