@@ -94,50 +94,13 @@ namespace csc3d::cli
         zero (the message of the core's std::invalid_argument is passed on). */
     Configuration parseConfiguration(const std::string &text, const std::string &argument);
 
+    /** \brief The message of a library exception \e e as one line (line breaks as spaces;
+        "invalid value" when empty): what an ArgumentError says when the core refuses a value. */
+    std::string coreMessage(const std::exception &e);
+
     /** \brief Parses a sample count: a plain decimal integer N >= 2 (at most maxSamples).
         \throws ArgumentError naming \e argument otherwise. */
     std::size_t parseSampleCount(const std::string &text, const std::string &argument);
-
-    /** \brief The parsed and validated arguments of "csc3d solve". */
-    struct SolveArguments
-    {
-        /** \brief True when --help was given: print the usage of solve and nothing else. When
-            set, the other fields are defaults and meaningless. */
-        bool help{false};
-        /** \brief --start, with the direction normalised. */
-        Configuration start;
-        /** \brief --goal, with the direction normalised. */
-        Configuration goal;
-        /** \brief The vehicle of --airspeed, --load-factor, --gravity. */
-        Vehicle vehicle;
-        /** \brief Which radius model was asked for: plane-dependent (the default),
-            --fixed-radius (Fixed) or --radii (Given). */
-        RadiusModel::Kind radiusChoice{RadiusModel::Kind::PlaneDependent};
-        /** \brief The radius of --fixed-radius (meaningful for RadiusModel::Kind::Fixed). */
-        double fixedRadius{0.0};
-        /** \brief The radii of --radii (meaningful for RadiusModel::Kind::Given). */
-        std::array<double, 2> radii{{0.0, 0.0}};
-        /** \brief --samples N, if given. */
-        std::optional<std::size_t> samples;
-        /** \brief --json: print one JSON object instead of a table. */
-        bool json{false};
-        /** \brief --family NAME: csc (the default: the four variants), dubins-airplane or
-            shortest-flyable (the path solveFlyable() finds). */
-        PathFamily family{PathFamily::CSC};
-
-        /** \brief The radius model these arguments ask for. Does not throw for arguments that
-            parseSolveArguments() returned. */
-        RadiusModel radiusModel() const;
-    };
-
-    /** \brief Parses the arguments of "csc3d solve" (those after the word "solve"). Options take
-        their value either as the next word ("--start 0,0,0,1,0,0") or after '='
-        ("--start=0,0,0,1,0,0"). "--help" or "-h" anywhere makes the result a help request.
-        \throws ArgumentError naming the argument at fault: unknown option, missing value,
-        repeated option, missing --start or --goal, malformed or wrong-length number list, zero
-        direction, airspeed <= 0, load factor <= 1, gravity <= 0, both --fixed-radius and
-        --radii, non-positive radius, bad --samples. */
-    SolveArguments parseSolveArguments(const std::vector<std::string> &args);
 
     /** \brief One subcommand as the program's usage lists it. */
     struct CommandSummary
@@ -151,8 +114,6 @@ namespace csc3d::cli
     /** \brief The usage text of the program (for "csc3d --help"), listing \e commands in
         their order. */
     std::string programUsage(const std::vector<CommandSummary> &commands);
-    /** \brief The usage text of "csc3d solve" (for "csc3d solve --help"). */
-    std::string solveUsage();
 }  // namespace csc3d::cli
 
 #endif

@@ -1,7 +1,7 @@
 #ifndef CSC3D_SRC_CLI_TEXT_H
 #define CSC3D_SRC_CLI_TEXT_H
 
-#include "Arguments.h"
+#include "Solve.h"
 
 #include "csc3d/core/CSCPath.h"
 #include "csc3d/core/CSCSolver.h"

@@ -2,6 +2,7 @@
 
 #include "Arguments.h"
 #include "Plan.h"
+#include "Solve.h"
 
 #include <gtest/gtest.h>
 

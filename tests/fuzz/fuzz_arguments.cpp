@@ -17,6 +17,7 @@
 #include "FuzzCommon.h"
 
 #include "Arguments.h"
+#include "Solve.h"
 #include "Plan.h"
 #include "Solve.h"
 
