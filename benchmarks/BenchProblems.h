@@ -9,7 +9,7 @@
 #include "csc3d/core/Units.h"
 
 #include "csc3d/core/Configuration.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"
 #include "csc3d/ompl/BoundedRRTstar.h"

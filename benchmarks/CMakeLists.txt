@@ -9,9 +9,9 @@
 #   bench_mission         whole missions of demos/missions; scaling in buildings and waypoints
 #                                                                                (csc3d::mission)
 #   bench_planning        distance on the pairs planners ask, exact nearest neighbours, RRT* for 1 s
-#                                                                    (csc3d::ompl, csc3d::world)
+#                                                  (csc3d::ompl, csc3d::mission, csc3d::world)
 #   bench_ompl_planners   stock planners in the variable- and fixed-radius spaces, OMPL .log files
-#                                                                    (csc3d::ompl, csc3d::world)
+#                                                  (csc3d::ompl, csc3d::mission, csc3d::world)
 #   bench_families        the path families on demo 07's level pairs against OMPL's OwenStateSpace
 #                         (OMPL 1.7 and later): lengths, flyability, time per pair  (csc3d::core)
 #   bench_workloads       fixed workloads of the rows above, for counting instructions under
@@ -54,9 +54,10 @@ endif()
 # --- the state space, and the planner benchmark ----------------------------------------------
 if(TARGET csc3d_ompl)
   csc3d_benchmark(bench_space csc3d::ompl csc3d::core)
-  if(TARGET csc3d_world)
-    csc3d_benchmark(bench_ompl_planners csc3d::ompl csc3d::world csc3d::core)
-    csc3d_benchmark(bench_planning csc3d::ompl csc3d::world csc3d::core)
+  if(TARGET csc3d_mission)
+    # the city scene is a mission file (csc3d::mission)
+    csc3d_benchmark(bench_ompl_planners csc3d::ompl csc3d::mission csc3d::world csc3d::core)
+    csc3d_benchmark(bench_planning csc3d::ompl csc3d::mission csc3d::world csc3d::core)
   endif()
 endif()
 

@@ -38,7 +38,7 @@
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <algorithm>
 #include <cstdio>

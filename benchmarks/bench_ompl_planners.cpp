@@ -26,7 +26,7 @@
 // FCLValidityChecker); roadmap planners get motions checked in both directions.
 #include "BenchProblems.h"
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/core/RadiusModel.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/core/Vehicle.h"

@@ -8,7 +8,7 @@
 // (e) a city of 210 buildings, and the tour that shows every fallback. For each: the table of
 // the variable-radius plan, then the lengths of both plans per segment with the saving. With
 // --plot DIR, a picture of each mission (both paths) is written to DIR/<mission>.png.
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/report/MissionOutput.h"
 #include "csc3d/mission/MissionPlanner.h"
 

@@ -10,7 +10,7 @@
 // Every result is rebuilt as CSC pieces and checked exactly. Printed per candidate: the share of
 // runs that found a path, the mean length relative to the shortest path any candidate found for
 // that segment, and the mean and largest compute time of the segment.
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <algorithm>

@@ -13,7 +13,7 @@
 #include "csc3d/flight/Flight.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/FlightOutput.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // The csc3d Python module: bindings of the C++ library (python/csc3d/__init__.py re-exports them).
 #include "Bindings.h"
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <sstream>
 

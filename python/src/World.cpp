@@ -1,7 +1,7 @@
 // Bindings of the world: obstacles, the exact path check, waypoints and mission files.
 #include "Bindings.h"
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/world/World.h"
 
 #include <pybind11/eigen.h>

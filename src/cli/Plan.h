@@ -1,7 +1,7 @@
 #ifndef CSC3D_SRC_CLI_PLAN_H
 #define CSC3D_SRC_CLI_PLAN_H
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include "csc3d/report/Json.h"

@@ -12,7 +12,7 @@
 #include "PathProperties.h"
 
 #include "csc3d/core/CSCSolver.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <string>
 

@@ -7,11 +7,12 @@ if(NOT TARGET csc3d_mission)
 endif()
 
 csc3d_add_test(test_mission
-  SOURCES test_planner.cpp test_families.cpp
+  SOURCES test_planner.cpp test_families.cpp test_mission_file.cpp
   LIBS csc3d::report csc3d::flight csc3d::mission csc3d::world csc3d::core)
 target_include_directories(test_mission PRIVATE ${PROJECT_SOURCE_DIR}/tests/world)
 target_compile_definitions(test_mission PRIVATE
   CSC3D_MISSION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CSC3D_MISSION_FILES_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/files"
   CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
 
 find_package(nlohmann_json 3 REQUIRED)
@@ -22,5 +23,5 @@ target_compile_definitions(test_mission_cli PRIVATE
   CSC3D_CLI_PATH="$<TARGET_FILE:csc3d>"
   CSC3D_MISSION_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions"
-  CSC3D_WORLD_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/world/data")
+  CSC3D_MISSION_FILES_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data/files")
 add_dependencies(test_mission_cli csc3d)

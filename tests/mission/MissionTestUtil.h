@@ -5,7 +5,7 @@
 
 #include "WorldTestUtil.h"  // tests/world: pathAt(), bruteCheck(), insideCylinder()
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 
 #include <gtest/gtest.h>

@@ -14,7 +14,7 @@
 #include "csc3d/flight/Flight.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <gtest/gtest.h>
 

@@ -59,7 +59,7 @@ namespace
 
     std::string data(const std::string &name) { return std::string(CSC3D_MISSION_TEST_DATA) + "/" + name; }
     std::string shipped(const std::string &name) { return std::string(CSC3D_MISSIONS_DIR) + "/" + name; }
-    std::string worldData(const std::string &name) { return std::string(CSC3D_WORLD_TEST_DATA) + "/" + name; }
+    std::string worldData(const std::string &name) { return std::string(CSC3D_MISSION_FILES_DATA) + "/" + name; }
     bool contains(const std::string &s, const std::string &part) { return s.find(part) != std::string::npos; }
 
     csc3d::Configuration configuration(const json &six)

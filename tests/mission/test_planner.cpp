@@ -7,7 +7,7 @@
 #include "csc3d/core/Units.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/report/MissionOutput.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <gtest/gtest.h>
 

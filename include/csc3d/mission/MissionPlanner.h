@@ -15,7 +15,7 @@
 #include "csc3d/core/DubinsAirplanePath.h"
 #include "csc3d/core/Flyability.h"
 #include "csc3d/core/PathFamily.h"
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/core/RadiusModel.h"
 #include "csc3d/core/Vehicle.h"
 #include "csc3d/world/World.h"

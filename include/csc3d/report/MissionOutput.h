@@ -6,7 +6,7 @@
     variable- and fixed-radius paths, points along the path as CSV, and a gnuplot picture.
     Part of csc3d::report, which the command line and the demos use; the planner does not. */
 
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/World.h"
 

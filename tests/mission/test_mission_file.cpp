@@ -1,6 +1,6 @@
 // Mission files: the good ones load, each kind of bad one gives one message with the file, the
 // line and the field or the name at fault.
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -11,7 +11,7 @@ using namespace csc3d;
 
 namespace
 {
-    const std::string kData = CSC3D_WORLD_TEST_DATA;
+    const std::string kData = CSC3D_MISSION_FILES_DATA;
     const std::string kMissions = CSC3D_MISSIONS_DIR;
 
     /** The error loading \e file (fails the test when it loads). */

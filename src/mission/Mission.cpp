@@ -1,4 +1,4 @@
-#include "csc3d/world/Mission.h"
+#include "csc3d/mission/Mission.h"
 
 #include "csc3d/core/Bounds.h"
 #include "csc3d/core/Units.h"
