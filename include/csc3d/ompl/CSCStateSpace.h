@@ -57,89 +57,21 @@ namespace csc3d
             double length() const;
         };
 
-        /** \brief The configuration space of a fixed-wing MAV (docs/method.md section 2) as an OMPL state
-            space, with distance and interpolation given by variable-radius 3D CSC paths.
+        /** \brief The configuration space of a fixed-wing MAV (docs/method.md section 2) as an OMPL
+            state space, with distance and interpolation given by variable-radius 3D CSC paths
+            ("Waypoint Following For Fixed-Wing MAVs in 3D Space", AIAA 2018-1592).
 
-            A state is a position (x, y, z) in metres (a bounded RealVectorStateSpace(3), subspace
-            0), a heading chi in radians (an SO2StateSpace, subspace 1) and a flight-path angle
-            gamma in radians (a RealVectorStateSpace(1) bounded to [-maxPitch, maxPitch], subspace
-            2); the direction of flight is v = (cos gamma cos chi, cos gamma sin chi, sin gamma).
-            The default bound on |gamma| is defaultMaxPitch (60 degrees); setMaxPitch() changes it.
-
-            The space is built from a csc3d::RadiusModel: RadiusModel::planeDependent(vehicle)
-            gives the paper's variable-radius space, RadiusModel::fixed(vehicle.rv()) the
-            conventional fixed-radius one, with the same class and the same planner code.
-
-            <b>The path between two states</b> (connect()) is the shortest CSC variant that the
-            core solver reports ok (or single arc, below) and, when pitch-limited paths are on (the
-            default), whose flight-path angle stays within [-maxPitch, maxPitch] at every point
-            (checked exactly on the arcs and the straight segment). Two states that are the same
-            configuration are joined by a motion of length 0.
-
-            - distance(a, b) is the length of that path from \e a to \e b. It is <b>not
-              symmetric</b> and not a metric (no triangle inequality): isMetricSpace(),
-              hasSymmetricDistance() and hasSymmetricInterpolate() are false, as for OMPL's
-              DubinsStateSpace, and sanityChecks() leaves out the same checks DubinsStateSpace
-              leaves out.
-            - interpolate(a, b, t, out) is the state at arc length t L along that path (position
-              and tangent); t <= 0 gives exactly \e a and t >= 1 exactly \e b.
-            - Besides the four CSC variants of the core solver, a single circular arc at the
-              model's radius for its plane (the limit S -> 0 of a CSC path, which the solver does
-              not report because it requires S > 0) is considered, so that the path from a point
-              on the last arc of a path to its end is the rest of that path. Without it the rest
-              is a long loop, and RRTConnect's connect loop, which steps along such paths without
-              checking its time limit, may never end.
-
-            <b>Pairs with no path</b> (every ok variant too steep, or, rarely, no ok variant):
-            - distance() returns noPathDistance(), a finite penalty (twice getMaximumExtent(), so
-              larger than the length of any path between states within the bounds; never NaN or
-              infinity): nearest-neighbour queries rank such pairs last, and a planner's cost for
-              such a motion could never beat a real path;
-            - interpolate(a, b, t) returns \e b for every t > 0 (and \e a for t <= 0): a planner
-              extending from \e a toward \e b then forms exactly the motion a -> b, which the
-              validator rejects, so it makes no partial progress and adds no copy of \e a.
-              (Moving part of the way component-wise instead would let a planner creep toward a
-              state it cannot reach in ever smaller steps, which keeps RRTConnect's connect loop
-              running; returning \e a makes RRT and RRT* add copies of it);
-            - validSegmentCount() returns the valid segment count factor (one segment);
-            - CSCMotionValidator rejects the motion.
-            Planners therefore never accept a motion that is not a flyable CSC path.
-
-            <b>Sub-paths</b>: with the single arcs, the path from a point of a path to its end is
-            the rest of that path, and the path from its start to a point is the part before it
-            (up to rare roots the core solver misses: about 0.2 % of the points on an arc). This
-            is what makes RRTConnect and KPIECE1-style partial motions progress; planners stay
-            correct either way, since every motion they keep is checked as its own path.
-
-            <b>Caching</b>: recently solved pairs (8192, in a hash table) are kept per thread (thread_local, keyed by
-            the two states' values and by this space's settings), so that distance() followed by
-            interpolate() on the same pair, a motion validator sampling a motion, or RRT*'s cost
-            loop after its nearest-neighbour search over thousands of states, solve the pair
-            once. Changing the radius model, the solver options or the pitch settings
-            invalidates the cache. Settings must not be changed while a planner is running.
-
-            <b>Bounds</b>: setBounds() sets the position bounds (finite, required before setup()).
-            satisfiesBounds() checks position, heading and pitch of a state; enforceBounds() clamps
-            position and pitch and wraps the heading. Points of a path between two states may leave
-            the position box (the arcs bulge); CSCMotionValidator rejects such motions.
-
-            A default projection onto (x, y, z) is registered, so projection-based planners
-            (KPIECE1, ProjEST, SBL, ...) run.
-
-            <b>Path families</b> (setPathFamily(), docs/dubins-airplane.md): the paths above are
-            those of PathFamily::CSC, the default. With PathFamily::DubinsAirplane the path
-            between two states is the Dubins-airplane path of the radius model's vehicle
-            (solveDubinsAirplane(): helices at rh, a continuous flight-path angle, within
-            [-maxPitch, maxPitch] at every point whatever setPitchLimitedPaths() says); with
-            PathFamily::ShortestFlyable it is the shorter of the CSC path and that path. Both
-            need a plane-dependent radius model (the vehicle; its scale k widens every radius
-            of the Dubins-airplane path too, Vehicle::withRadiiScaled()) and a pitch bound below
-            pi/2. Everything else above holds for every family: distance, interpolation,
-            no-path pairs, caching, bounds, CSCMotionValidator (exact for Dubins-airplane paths
-            when the validity checker overrides CSCPathValidityChecker's overload for them, as
-            FCLValidityChecker does) and NearestNeighborsCSC (with the weaker lower bound of
-            distanceLowerBound()). The sub-path property holds for the Dubins-airplane paths as
-            well, as far as the construction finds the rest of a path (tests/ompl). */
+            A state is a position in metres (a bounded RealVectorStateSpace(3)), a heading chi
+            (SO2StateSpace) and a flight-path angle gamma within [-maxPitch, maxPitch]
+            (RealVectorStateSpace(1), 60 degrees by default). Built from a csc3d::RadiusModel:
+            planeDependent(vehicle) is the paper's space, fixed(vehicle.rv()) the conventional one.
+            The path between two states is the shortest ok CSC variant (or single arc) whose
+            flight-path angle stays within the bound at every point, or that of another family
+            (setPathFamily()). distance() is its length and is <b>not symmetric</b>: as for OMPL's
+            DubinsStateSpace, isMetricSpace() and hasSymmetricDistance() are false. A pair with no
+            path has distance() == noPathDistance() (finite) and interpolate() gives its end; the
+            motion validator rejects it. Solved pairs are cached per thread. docs/ompl.md, "The
+            state space", says each of these in full, and why. */
         class CSCStateSpace : public ::ompl::base::CompoundStateSpace
         {
         public:
