@@ -13,5 +13,8 @@ csc3d_add_library(NAME report
   SOURCES
     MissionText.cpp
     MissionPlot.cpp
+    FlightText.cpp
+    FlightPlot.cpp
+    Gnuplot.cpp
     Json.cpp
   PUBLIC_LINKS csc3d_flight csc3d_mission csc3d_world csc3d_core nlohmann_json::nlohmann_json)

@@ -1,21 +1,22 @@
 // The gnuplot picture of a mission: a 3D view, a top view and a side view.
 #include "csc3d/report/MissionOutput.h"
 
+#include "Gnuplot.h"
 #include "csc3d/core/Units.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace csc3d
 {
+    using report_detail::datablock;
+    using report_detail::quoted;
+    using report_detail::writeTerminal;
+
     namespace
     {
         /** Colours and key labels of the methods (a failed segment is drawn as a straight
@@ -33,47 +34,6 @@ namespace csc3d
             {SegmentMethod::Planner, "$PATH_PLANNER", "#2ca02c", "planner"},
             {SegmentMethod::Failed, "$PATH_FAILED", "#d62728", "failed (no path)"},
         };
-
-        /** Escapes \e text for a gnuplot string in double quotes. */
-        std::string quoted(const std::string &text)
-        {
-            std::string q = "\"";
-            for (char c : text)
-            {
-                if (c == '"' || c == '\\')
-                    q += '\\';
-                if (static_cast<unsigned char>(c) >= 0x20)
-                    q += c;
-            }
-            return q + "\"";
-        }
-
-        /** The PNG terminal of \e options (pngcairo where gnuplot has it) and the output \e png:
-            the opening of every picture script. */
-        void writeTerminal(std::ostream &o, const PlotOptions &options, const std::string &png)
-        {
-            o << "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-              << "  set terminal pngcairo size " << options.width << "," << options.height
-              << " font \"Sans,10\" noenhanced\n"
-              << "} else {\n"
-              << "  set terminal png size " << options.width << "," << options.height << " noenhanced\n"
-              << "}\n";
-            o << "set output " << quoted(png) << "\n";
-        }
-
-        /** Escapes \e text for a single-quoted shell word. */
-        std::string shellQuoted(const std::string &text)
-        {
-            std::string q = "'";
-            for (char c : text)
-            {
-                if (c == '\'')
-                    q += "'\\''";
-                else
-                    q += c;
-            }
-            return q + "'";
-        }
 
         /** Points along the segments of \e report joined by \e method, one block per segment
             (separated by blank lines): x y z. */
@@ -123,10 +83,6 @@ namespace csc3d
             return 10.0 * p;
         }
 
-        void datablock(std::ostream &o, const std::string &name, const std::string &data)
-        {
-            o << name << " << EOD\n" << data << "EOD\n";
-        }
     }  // namespace
 
     std::string missionPlotScript(const World &world, const std::vector<Waypoint> &waypoints,
@@ -303,188 +259,9 @@ namespace csc3d
         return o.str();
     }
 
-    std::string findGnuplot()
-    {
-        if (const char *env = std::getenv("CSC3D_GNUPLOT"); env && *env)
-            return access(env, X_OK) == 0 ? std::string(env) : std::string();
-        const char *path = std::getenv("PATH");
-        if (!path)
-            return std::string();
-        std::string dirs = path;
-        std::size_t from = 0;
-        while (from <= dirs.size())
-        {
-            const std::size_t colon = dirs.find(':', from);
-            std::string dir = dirs.substr(from, colon == std::string::npos ? std::string::npos : colon - from);
-            if (dir.empty())
-                dir = ".";
-            const std::string candidate = dir + "/gnuplot";
-            if (access(candidate.c_str(), X_OK) == 0)
-                return candidate;
-            if (colon == std::string::npos)
-                break;
-            from = colon + 1;
-        }
-        return std::string();
-    }
-
-    std::string gnuplotInstallHint()
-    {
-        return "gnuplot is not installed; install it with 'sudo apt-get install gnuplot-nox' (Debian/Ubuntu) "
-               "or run scripts/install-deps.sh";
-    }
-
-    void runGnuplot(const std::string &script)
-    {
-        const std::string gnuplot = findGnuplot();
-        if (gnuplot.empty())
-            throw PlotError(gnuplotInstallHint());
-        char scriptName[] = "/tmp/csc3d-plot-XXXXXX";
-        const int fd = mkstemp(scriptName);
-        if (fd < 0)
-            throw PlotError("cannot create a temporary file for the gnuplot script");
-        close(fd);
-        const std::string errorName = std::string(scriptName) + ".err";
-        {
-            std::ofstream f(scriptName);
-            f << script;
-            if (!f)
-            {
-                std::remove(scriptName);
-                throw PlotError(std::string("cannot write the gnuplot script to ") + scriptName);
-            }
-        }
-        const std::string command =
-            shellQuoted(gnuplot) + " " + shellQuoted(scriptName) + " </dev/null >/dev/null 2>" + shellQuoted(errorName);
-        const int status = std::system(command.c_str());
-        std::string errors;
-        {
-            std::ifstream e(errorName);
-            std::ostringstream all;
-            all << e.rdbuf();
-            errors = all.str();
-        }
-        std::remove(scriptName);
-        std::remove(errorName.c_str());
-        if (status != 0)
-        {
-            while (!errors.empty() && (errors.back() == '\n' || errors.back() == ' '))
-                errors.pop_back();
-            throw PlotError("gnuplot failed" + (errors.empty() ? std::string() : ": " + errors));
-        }
-    }
-
     void plotMission(const World &world, const std::vector<Waypoint> &waypoints, const MissionReport &report,
                      const std::string &png, const PlotOptions &options)
     {
         runGnuplot(missionPlotScript(world, waypoints, report, png, options));
-    }
-}  // namespace csc3d
-
-// The flight of a mission (FlightOutput.h): its states as CSV and its picture, with the gnuplot
-// helpers above.
-#include "csc3d/report/FlightOutput.h"
-
-namespace csc3d
-{
-    void writeFlightCsv(std::ostream &out, const FlightReport &flight)
-    {
-        out << "t,x,y,z,heading_deg,pitch_deg,load_factor,bank_deg,demanded_load_factor,saturated,s,cross_track,"
-               "segment\n";
-        out << std::setprecision(10);
-        for (const FlightSample &s : flight.samples)
-            out << s.time << ',' << s.state.position.x() << ',' << s.state.position.y() << ','
-                << s.state.position.z() << ',' << radToDeg(s.state.heading) << ',' << radToDeg(s.state.pitch) << ','
-                << s.control.loadFactor << ',' << radToDeg(s.control.bank) << ',' << s.demandedLoadFactor << ','
-                << (s.saturated ? 1 : 0) << ',' << s.s << ',' << s.crossTrack << ',' << s.segment + 1 << '\n';
-    }
-
-    std::string flightPlotScript(const World &world, const MissionReport &plan, const FlightReport &flight,
-                                 const std::string &png, const PlotOptions &options)
-    {
-        // Planned path (sampled) and flown path (thinned to at most about 4000 points).
-        std::ostringstream planned, flown, load;
-        planned << std::setprecision(8);
-        flown << std::setprecision(8);
-        load << std::setprecision(8);
-        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-        for (const SegmentReport &s : plan.segments)
-        {
-            if (!s.ok())
-                continue;
-            const int n = std::max(2, static_cast<int>(std::ceil(s.length / 2.0)) + 1);
-            for (int i = 0; i < n; ++i)
-            {
-                const Eigen::Vector3d p = s.sample(s.length * i / (n - 1)).position;
-                planned << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-                lo = lo.cwiseMin(p);
-                hi = hi.cwiseMax(p);
-            }
-        }
-        const std::size_t every = std::max<std::size_t>(1, flight.samples.size() / 4000);
-        for (std::size_t i = 0; i < flight.samples.size(); i += every)
-        {
-            const FlightSample &s = flight.samples[i];
-            const Eigen::Vector3d &p = s.state.position;
-            flown << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-            load << s.s << ' ' << s.control.loadFactor << ' ' << s.demandedLoadFactor << ' ' << s.crossTrack << '\n';
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
-        }
-        if (!(lo.x() <= hi.x()))
-        {
-            lo.setZero();
-            hi.setConstant(1.0);
-        }
-        const double pad = 0.05 * std::max(1.0, (hi - lo).head<2>().norm());
-        lo.head<2>() -= Eigen::Vector2d::Constant(pad);
-        hi.head<2>() += Eigen::Vector2d::Constant(pad);
-        std::ostringstream discs;
-        discs << std::setprecision(7);
-        for (const Obstacle &ob : world.obstacles())
-            if (ob.centre.x() + ob.radius > lo.x() && ob.centre.x() - ob.radius < hi.x() &&
-                ob.centre.y() + ob.radius > lo.y() && ob.centre.y() - ob.radius < hi.y())
-                discs << ob.centre.x() << ' ' << ob.centre.y() << ' ' << ob.radius << '\n';
-        const double eta = flight.limits.maxLoadFactor;
-
-        std::ostringstream o;
-        o << std::setprecision(8);
-        o << "# csc3d: picture of a flown mission (gnuplot 5)\n";
-        writeTerminal(o, options, png);
-        datablock(o, "$PLANNED", planned.str());
-        datablock(o, "$FLOWN", flown.str());
-        datablock(o, "$LOAD", load.str());
-        datablock(o, "$DISCS", discs.str().empty() ? std::string("NaN NaN NaN\n") : discs.str());
-        o << "set multiplot layout 2,2 title " << quoted(options.title) << "\n";
-        o << "set grid\nset style fill transparent solid 0.35 noborder\n";
-        // 3D view.
-        o << "set title \"planned and flown path\"\nset view 58, 32\nset xlabel \"x (m)\"\nset ylabel \"y (m)\"\n"
-          << "set zlabel \"z (m)\" rotate parallel\nset ticslevel 0\nset key top left\n";
-        o << "splot $PLANNED using 1:2:3 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
-          << "$FLOWN using 1:2:3 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title \"flown\"\n";
-        o << "unset zlabel\n";
-        // Top view.
-        o << "set title \"top view\"\nset size ratio -1\nset xrange [" << lo.x() << ":" << hi.x() << "]\n"
-          << "set yrange [" << lo.y() << ":" << hi.y() << "]\n";
-        o << "plot $DISCS using 1:2:3 with circles lc rgb \"#8c8c8c\" title \"obstacles\", "
-          << "$PLANNED using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
-          << "$FLOWN using 1:2 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title \"flown\"\n";
-        o << "set size noratio\nset autoscale x\nset autoscale y\n";
-        // Load factor along the path.
-        o << "set title \"load factor along the path\"\nset xlabel \"s (m)\"\nset ylabel \"n\"\n";
-        o << "plot $LOAD using 1:3 with lines lw 1 lc rgb \"#aaaaaa\" title \"asked\", "
-          << "$LOAD using 1:2 with lines lw 1.5 lc rgb \"#2ca02c\" title \"flown\", "
-          << eta << " with lines dt 2 lw 1.5 lc rgb \"black\" title \"eta\"\n";
-        // Cross-track error along the path.
-        o << "set title \"cross-track error along the path\"\nset ylabel \"error (m)\"\n";
-        o << "plot $LOAD using 1:4 with lines lw 1.5 lc rgb \"#d62728\" title \"cross-track error\"\n";
-        o << "unset multiplot\nset output\n";
-        return o.str();
-    }
-
-    void plotFlight(const World &world, const MissionReport &plan, const FlightReport &flight, const std::string &png,
-                    const PlotOptions &options)
-    {
-        runGnuplot(flightPlotScript(world, plan, flight, png, options));
     }
 }  // namespace csc3d

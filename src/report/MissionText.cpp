@@ -1,6 +1,7 @@
 // The per-segment table, the comparison table and the CSV samples of a mission report.
 #include "csc3d/report/MissionOutput.h"
 
+#include "TextTable.h"
 #include "csc3d/core/Bounds.h"
 #include "csc3d/core/Format.h"
 #include "csc3d/core/Units.h"
@@ -14,6 +15,8 @@
 
 namespace csc3d
 {
+    using report_detail::Table;
+
     namespace
     {
         /** A compute time in milliseconds: 3 significant digits at least, 2 decimals at most. */
@@ -27,63 +30,6 @@ namespace csc3d
                 return fixedText(ms, 1);
             return fixedText(ms, 0);
         }
-
-        /** A plain-text table: columns left- or right-aligned, widths from the contents. */
-        class Table
-        {
-        public:
-            explicit Table(std::vector<std::pair<std::string, bool>> columns) : columns_(std::move(columns)) {}
-            void row(std::vector<std::string> cells)
-            {
-                cells.resize(columns_.size());
-                rows_.push_back(std::move(cells));
-            }
-            void rule() { rows_.emplace_back(); }
-            void print(std::ostream &out) const
-            {
-                std::vector<std::size_t> width(columns_.size());
-                for (std::size_t c = 0; c < columns_.size(); ++c)
-                {
-                    width[c] = columns_[c].first.size();
-                    for (const auto &r : rows_)
-                        if (!r.empty())
-                            width[c] = std::max(width[c], r[c].size());
-                }
-                auto line = [&](const std::vector<std::string> &cells) {
-                    std::string s;
-                    for (std::size_t c = 0; c < columns_.size(); ++c)
-                    {
-                        const std::string &t = cells[c];
-                        const std::string pad(width[c] - std::min(width[c], t.size()), ' ');
-                        if (c > 0)
-                            s += "  ";
-                        s += columns_[c].second ? pad + t : t + pad;
-                    }
-                    while (!s.empty() && s.back() == ' ')
-                        s.pop_back();
-                    out << s << '\n';
-                };
-                std::vector<std::string> head;
-                for (const auto &c : columns_)
-                    head.push_back(c.first);
-                line(head);
-                std::size_t total = 0;
-                for (std::size_t w : width)
-                    total += w;
-                total += 2 * (columns_.size() - 1);
-                for (const auto &r : rows_)
-                {
-                    if (r.empty())
-                        out << std::string(total, '-') << '\n';
-                    else
-                        line(r);
-                }
-            }
-
-        private:
-            std::vector<std::pair<std::string, bool>> columns_;
-            std::vector<std::vector<std::string>> rows_;
-        };
 
         /** A length in metres with one decimal. */
         std::string metres(double v) { return fixedText(v, 1) + " m"; }
@@ -532,53 +478,5 @@ namespace csc3d
                  << m.piece + 1 << '\n';
             out << line.str();
         }
-    }
-}  // namespace csc3d
-
-// The table of a flown mission (FlightOutput.h), with the table writer above.
-#include "csc3d/report/FlightOutput.h"
-
-namespace csc3d
-{
-    void printFlightTable(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
-                          const World &world)
-    {
-        Table t({{"#", true},
-                 {"from", false},
-                 {"to", false},
-                 {"time (s)", true},
-                 {"max xtrack (m)", true},
-                 {"rms xtrack (m)", true},
-                 {"max n", true},
-                 {"asked n", true},
-                 {"saturated (s)", true},
-                 {"clearance (m)", true},
-                 {"clear", false}});
-        auto clearance = [](double c) { return std::isfinite(c) ? fixedText(c, 3) : std::string("-"); };
-        auto clear = [&](const FlightFigures &f) {
-            if (f.clear)
-                return std::string("yes");
-            return "no: " + world.hitName(f.hit) + " at t = " + fixedText(f.hitTime, 1) + " s";
-        };
-        for (const FlightFigures &f : flight.segments)
-        {
-            const SegmentReport *s = f.index < plan.segments.size() ? &plan.segments[f.index] : nullptr;
-            t.row({std::to_string(f.index + 1), s ? s->from : "", s ? s->to : "", fixedText(f.time, 1),
-                   fixedText(f.maxCrossTrack, 3), fixedText(f.rmsCrossTrack, 3), fixedText(f.maxLoadFactor, 4),
-                   fixedText(f.maxDemandedLoadFactor, 4), fixedText(f.saturatedTime, 2), clearance(f.minClearance), clear(f)});
-        }
-        t.rule();
-        const FlightFigures &a = flight.total;
-        t.row({"", "total", "", fixedText(a.time, 1), fixedText(a.maxCrossTrack, 3), fixedText(a.rmsCrossTrack, 3),
-               fixedText(a.maxLoadFactor, 4), fixedText(a.maxDemandedLoadFactor, 4), fixedText(a.saturatedTime, 2),
-               clearance(a.minClearance), clear(a)});
-        t.print(out);
-        out << "load factor limit eta " << fixedText(flight.limits.maxLoadFactor, 4) << ", bank limit "
-            << fixedText(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
-            << fixedText(radToDeg(flight.limits.maxPitch), 1) << " deg\n";
-        out << "flight " << flightEndName(flight.end) << " after " << fixedText(a.time, 1) << " s of "
-            << fixedText(flight.pathLength, 1) << " m planned; flown chords checked exactly, within "
-            << std::setprecision(2) << std::scientific << flight.chordDeviation << std::defaultfloat
-            << " m of the flown curve\n";
     }
 }  // namespace csc3d
