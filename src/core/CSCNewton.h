@@ -299,162 +299,245 @@ namespace csc3d
             static constexpr double kConvergingResidual = 1e-2;
         };
 
-        /** Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, from the direction x0, with
-            a trust region and a backtracking line search on |H|; a damped fixed-point step
-            where no step descends. A run that converges to a root in \e known, stagnates or
-            leaves the roots behind is given up (docs/method.md section 5). */
+        /** One run of Newton's method on H(q) = q - X(q / |q|) = 0, q = S x, with a trust region
+            and a backtracking line search on |H|; a damped fixed-point step where no step
+            descends. A run that converges to a root in \e known, stagnates or leaves the roots
+            behind is given up (docs/method.md section 5). Each step of the method is a member. */
+        class NewtonRun
+        {
+        public:
+            NewtonRun(const Problem &pb, const NewtonLimits &lim, const KnownRoots &known)
+              : pb_(pb), lim_(lim), known_(known)
+            {
+            }
+
+            /** The run from the direction \e x0 (the primary start takes one fixed-point step
+                first), with \e atStart the evaluation at x0 when it is known already. */
+            Root run(const Eigen::Vector3d &x0, bool fixedPointStart, const Evaluation *atStart)
+            {
+                start(x0, fixedPointStart, atStart);
+                for (; it_ < lim_.maxIterations && hn_ > lim_.tol && std::isfinite(hn_); ++it_)
+                {
+                    // a start whose Newton steps keep failing sits in a local minimum of |H| (next
+                    // to a half turn, typically): give it up rather than creep with fixed-point steps
+                    if (stalled_ >= kStalledSteps)
+                        break;
+                    if (!step())
+                        break;
+                }
+                return result();
+            }
+
+        private:
+            /** Newton steps that fail to descend in a row before the start is given up. */
+            static constexpr int kStalledSteps = 4;
+            /** The trust region: a step of more than this fraction of |q| would leap between the
+                basins of different roots. */
+            static constexpr double kTrustRegion = 0.3;
+            /** The line search's sufficient decrease: |H| must fall by this times the step. */
+            static constexpr double kSufficientDecrease = 1e-4;
+
+            /** The first iterate: the primary start takes one fixed-point step, q = X(x0); the
+                other starts keep their direction, so that each explores its own basin, with
+                S = X(x0) . x0. */
+            void start(const Eigen::Vector3d &x0, bool fixedPointStart, const Evaluation *atStart)
+            {
+                if (atStart != nullptr)
+                    ev_ = *atStart;
+                else
+                    evaluate(pb_, x0, ev_);
+                q_ = x0 * std::max(pb_.D.norm(), 1.0);
+                if (fixedPointStart && ev_.X.norm() > lim_.minStraight && finite(ev_.X))
+                    q_ = ev_.X;
+                else if (!fixedPointStart && std::isfinite(ev_.X.dot(x0)))
+                    q_ = x0 * std::max(ev_.X.dot(x0), 0.05 * std::max(pb_.D.norm(), 1.0));
+                qn_ = q_.norm();
+                // another start keeps its direction as it is when that is a unit vector; a start
+                // left where it was (off the half turns already) is evaluated already
+                const bool keep =
+                    !fixedPointStart && std::abs(x0.squaredNorm() - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
+                x_ = offSingular(keep ? x0 : Eigen::Vector3d(q_ / qn_), pb_.v1, pb_.v2);
+                q_ = x_ * qn_;
+                if (x_ != x0)
+                    evaluate(pb_, x_, ev_);
+                H_ = q_ - ev_.X;
+                hn_ = H_.norm();
+                earlier_ = {hn_, hn_};
+                closure_ = hn_ / qn_;
+            }
+
+            /** One iteration; false when the run ends (given up, or no step can be taken). */
+            bool step()
+            {
+                Eigen::Vector3d delta = -H_;  // a fixed-point step, where J is singular
+                Eigen::Vector3d nd;
+                const bool newtonStep = newtonStepOf(pb_, x_, ev_, qn_, H_, nd) && finite(nd);
+                if (newtonStep)
+                    delta = nd;
+                const double maxStep = kTrustRegion * qn_;
+                const double dn = delta.norm();
+                if (newtonStep && landsNextToKnownRoot(delta))
+                    return givenUp();
+                if (dn > maxStep)
+                    delta *= maxStep / dn;
+                const bool accepted = lineSearch(delta);
+                stalled_ = accepted ? 0 : stalled_ + 1;
+                if (!accepted)
+                {
+                    if (stalled_ == 1 && cycles())
+                        return givenUp();
+                    if (!fixedPointStep())
+                        return false;
+                }
+                q_ = qt_;
+                qn_ = qtn_;
+                x_ = q_ / qn_;
+                ev_ = trial_;
+                H_ = Ht_;
+                hn_ = htn_;
+                return !headingForKnownRoot() && !stagnates() && !leavesTheRoots();
+            }
+
+            /** A whole Newton step that lands next to a root found already, inside the trust
+                region or beyond it: the run is heading for that root (docs/method.md section 5). */
+            bool landsNextToKnownRoot(const Eigen::Vector3d &delta) const
+            {
+                if (known_.n == 0 || nextToHalfTurn(ev_))
+                    return false;
+                const Eigen::Vector3d landing = q_ + delta;
+                const double ln = landing.norm();
+                return ln > lim_.minStraight && known_.near(landing / ln, lim_.landing);
+            }
+
+            /** Backtracks along \e delta from q until |H| descends enough; the trial iterate is
+                left in qt_, Ht_, trial_. */
+            bool lineSearch(const Eigen::Vector3d &delta)
+            {
+                double alpha = 1.0;
+                for (int ls = 0; ls < lim_.lineSearchSteps; ++ls, alpha *= 0.5)
+                {
+                    qt_ = q_ + alpha * delta;
+                    qtn_ = qt_.norm();
+                    if (!(qtn_ > lim_.minStraight) || !std::isfinite(qtn_))
+                        continue;
+                    // an exact half turn (x = -v) evaluates to infinity and is refused here
+                    const Eigen::Vector3d xt = qt_ / qtn_;
+                    evaluate(pb_, xt, trial_);
+                    Ht_ = qt_ - trial_.X;
+                    htn_ = Ht_.norm();
+                    if (std::isfinite(htn_) && htn_ < (1.0 - kSufficientDecrease * alpha) * hn_)
+                        return true;
+                }
+                return false;
+            }
+
+            /** No descent: the run sits in a local minimum of |H|. One it has left by a
+                fixed-point step before (the same direction, to kSameMinimumAngle) is a cycle:
+                the run comes back to it again and again. */
+            bool cycles()
+            {
+                if (minima_.near(x_, kSameMinimumAngle))
+                    return true;
+                minima_.add(x_);
+                return false;
+            }
+
+            /** A damped fixed-point step x <- unit(x + unit(X)) keeps the iteration moving
+                (docs/method.md section 4); Newton resumes from there. False where it cannot. */
+            bool fixedPointStep()
+            {
+                const double Xn = ev_.X.norm();
+                if (!(Xn > lim_.minStraight) || !finite(ev_.X))
+                    return false;
+                Eigen::Vector3d xt = (x_ + ev_.X / Xn).normalized();
+                if (!finite(xt))
+                    return false;
+                xt = offSingular(xt, pb_.v1, pb_.v2);
+                evaluate(pb_, xt, trial_);
+                qtn_ = trial_.X.norm();
+                if (!(qtn_ > lim_.minStraight) || !std::isfinite(qtn_))
+                    return false;
+                qt_ = qtn_ * xt;
+                Ht_ = qt_ - trial_.X;
+                htn_ = Ht_.norm();
+                return true;
+            }
+
+            /** The iterate is at a root found already, or in its basin of quadratic convergence. */
+            bool headingForKnownRoot()
+            {
+                if (known_.near(x_) || (hn_ < KnownRoots::kConvergingResidual * qn_ && known_.near(x_, KnownRoots::kBasin)))
+                    return !givenUp();
+                return false;
+            }
+
+            /** |H| has not fallen enough over two iterations (docs/method.md section 5). */
+            bool stagnates()
+            {
+                if (lim_.giveUpStagnant && it_ + 1 >= kStagnantFrom && hn_ > kStagnantResidual * qn_ &&
+                    hn_ > kStagnantRatio * earlier_[0])
+                    return !givenUp();
+                earlier_ = {earlier_[1], hn_};
+                return false;
+            }
+
+            /** The closure |H| / |q| has grown for kLeavingRises iterations running, far from any
+                root: the run is leaving the roots behind (docs/method.md section 5). */
+            bool leavesTheRoots()
+            {
+                const double nextClosure = hn_ / qn_;
+                rises_ = nextClosure > closure_ ? rises_ + 1 : 0;
+                closure_ = nextClosure;
+                if (it_ + 1 >= lim_.leaving.from && closure_ > lim_.leaving.closure && rises_ >= kLeavingRises &&
+                    !nextToHalfTurn(ev_))
+                    return !givenUp();
+                return false;
+            }
+
+            /** Ends the run in this iteration, which counts. */
+            bool givenUp()
+            {
+                ++it_;
+                return false;
+            }
+
+            /** The root the run ends at, with its closure residual |X(x) - S x|, S = X . x
+                (docs/method.md section 4). */
+            Root result() const
+            {
+                Root root;
+                root.x = x_;
+                root.iterations = it_;
+                root.S = ev_.X.dot(x_);
+                const double residual = (ev_.X - root.S * x_).norm();
+                root.converged = hn_ <= lim_.tol && residual <= lim_.tol && root.S > lim_.minStraight && finite(x_) &&
+                                 !known_.near(x_);
+                if (root.converged)
+                    root.length = lengthOf(pb_, ev_, x_);
+                return root;
+            }
+
+            const Problem &pb_;
+            const NewtonLimits &lim_;
+            const KnownRoots &known_;
+            Evaluation ev_, trial_;      // at the iterate, and at the trial iterate
+            Eigen::Vector3d q_, x_, H_;  // q = S x, its direction, and H(q)
+            double qn_ = 0.0, hn_ = 0.0;
+            Eigen::Vector3d qt_, Ht_;  // the trial iterate and its H
+            double qtn_ = 0.0, htn_ = 0.0;
+            int it_ = 0;
+            int stalled_ = 0;                 // consecutive iterations in which no Newton step descended
+            std::array<double, 2> earlier_{};  // |H| two iterations and one iteration back
+            double closure_ = 0.0;            // |H| / |q|, and for how many iterations running it grew
+            int rises_ = 0;
+            DirectionSet<8> minima_;  // the local minima of |H| the run has left by a fixed-point step
+        };
+
+        /** Newton's method from the direction \e x0: NewtonRun(pb, lim, known).run(...). */
         Root newton(const Problem &pb, const Eigen::Vector3d &x0, bool fixedPointStart, const NewtonLimits &lim,
                     const KnownRoots &known, const Evaluation *atStart = nullptr)
         {
-            Root root;
-            Evaluation ev;
-            // the primary start takes one fixed-point step, q = X(x0); the other starts keep
-            // their direction, so that each explores its own basin, with S = X(x0) . x0
-            if (atStart != nullptr)
-                ev = *atStart;
-            else
-                evaluate(pb, x0, ev);
-            Eigen::Vector3d q = x0 * std::max(pb.D.norm(), 1.0);
-            if (fixedPointStart && ev.X.norm() > lim.minStraight && finite(ev.X))
-                q = ev.X;
-            else if (!fixedPointStart && std::isfinite(ev.X.dot(x0)))
-                q = x0 * std::max(ev.X.dot(x0), 0.05 * std::max(pb.D.norm(), 1.0));
-            double qn = q.norm();
-            // another start keeps its direction as it is when that is a unit vector; a start left
-            // where it was (off the half turns already) is evaluated already
-            const bool keep = !fixedPointStart && std::abs(x0.squaredNorm() - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon();
-            Eigen::Vector3d x = offSingular(keep ? x0 : Eigen::Vector3d(q / qn), pb.v1, pb.v2);
-            q = x * qn;
-            if (x != x0)
-                evaluate(pb, x, ev);
-            Eigen::Vector3d H = q - ev.X;
-            double hn = H.norm();
-            int it = 0;
-            Evaluation trial;
-            int stalled = 0;  // consecutive iterations in which no Newton step descended
-            std::array<double, 2> earlier{hn, hn};  // |H| two iterations and one iteration back
-            double closure = hn / qn;  // |H| / |q|, and for how many iterations running it grew
-            int rises = 0;
-            DirectionSet<8> minima;  // the local minima of |H| the run has left by a fixed-point step
-            for (; it < lim.maxIterations && hn > lim.tol && std::isfinite(hn); ++it)
-            {
-                // a start whose Newton steps keep failing sits in a local minimum of |H| (next to
-                // a half turn, typically): give it up rather than creep with fixed-point steps
-                if (stalled >= 4)
-                    break;
-                Eigen::Vector3d delta = -H;  // a fixed-point step, where J is singular
-                Eigen::Vector3d nd;
-                const bool newtonStep = newtonStepOf(pb, x, ev, qn, H, nd) && finite(nd);
-                if (newtonStep)
-                    delta = nd;
-                // a trust region: steps of more than a fraction of |q| leap between the basins
-                // of different roots
-                const double maxStep = 0.3 * qn;
-                const double dn = delta.norm();
-                // a whole Newton step that lands next to a root found already, inside the trust
-                // region or beyond it: the run is heading for that root (docs/method.md section 5)
-                if (newtonStep && known.n > 0 && !nextToHalfTurn(ev))
-                {
-                    const Eigen::Vector3d landing = q + delta;
-                    const double ln = landing.norm();
-                    if (ln > lim.minStraight && known.near(landing / ln, lim.landing))
-                    {
-                        ++it;
-                        break;
-                    }
-                }
-                if (dn > maxStep)
-                    delta *= maxStep / dn;
-                double alpha = 1.0;
-                bool accepted = false;
-                Eigen::Vector3d qt, Ht;
-                double qtn = 0.0, htn = 0.0;
-                for (int ls = 0; ls < lim.lineSearchSteps; ++ls, alpha *= 0.5)
-                {
-                    qt = q + alpha * delta;
-                    qtn = qt.norm();
-                    if (!(qtn > lim.minStraight) || !std::isfinite(qtn))
-                        continue;
-                    // an exact half turn (x = -v) evaluates to infinity and is refused here
-                    const Eigen::Vector3d xt = qt / qtn;
-                    evaluate(pb, xt, trial);
-                    Ht = qt - trial.X;
-                    htn = Ht.norm();
-                    if (std::isfinite(htn) && htn < (1.0 - 1e-4 * alpha) * hn)
-                    {
-                        accepted = true;
-                        break;
-                    }
-                }
-                stalled = accepted ? 0 : stalled + 1;
-                if (!accepted)
-                {
-                    // no descent: the run sits in a local minimum of |H|. One it has left by a
-                    // fixed-point step before (the same direction, to kSameMinimumAngle) is a
-                    // cycle: the run comes back to it again and again, and is given up.
-                    if (stalled == 1)
-                    {
-                        if (minima.near(x, kSameMinimumAngle))
-                        {
-                            ++it;
-                            break;
-                        }
-                        minima.add(x);
-                    }
-                    // a damped fixed-point step x <- unit(x + unit(X)) keeps the iteration moving
-                    // (docs/method.md section 4), Newton resumes from there
-                    const double Xn = ev.X.norm();
-                    if (!(Xn > lim.minStraight) || !finite(ev.X))
-                        break;
-                    Eigen::Vector3d xt = (x + ev.X / Xn).normalized();
-                    if (!finite(xt))
-                        break;
-                    xt = offSingular(xt, pb.v1, pb.v2);
-                    evaluate(pb, xt, trial);
-                    qtn = trial.X.norm();
-                    if (!(qtn > lim.minStraight) || !std::isfinite(qtn))
-                        break;
-                    qt = qtn * xt;
-                    Ht = qt - trial.X;
-                    htn = Ht.norm();
-                }
-                q = qt;
-                qn = qtn;
-                x = q / qn;
-                ev = trial;
-                H = Ht;
-                hn = htn;
-                if (known.near(x) || (hn < KnownRoots::kConvergingResidual * qn && known.near(x, KnownRoots::kBasin)))
-                {
-                    ++it;
-                    break;
-                }
-                if (lim.giveUpStagnant && it + 1 >= kStagnantFrom && hn > kStagnantResidual * qn && hn > kStagnantRatio * earlier[0])
-                {
-                    ++it;
-                    break;
-                }
-                earlier = {earlier[1], hn};
-                const double nextClosure = hn / qn;
-                rises = nextClosure > closure ? rises + 1 : 0;
-                closure = nextClosure;
-                if (it + 1 >= lim.leaving.from && closure > lim.leaving.closure && rises >= kLeavingRises &&
-                    !nextToHalfTurn(ev))
-                {
-                    ++it;
-                    break;
-                }
-            }
-            root.x = x;
-            root.iterations = it;
-            // closure residual (docs/method.md section 4): |X(x) - S x| with S = X . x
-            root.S = ev.X.dot(x);
-            const double residual = (ev.X - root.S * x).norm();
-            root.converged = hn <= lim.tol && residual <= lim.tol && root.S > lim.minStraight && finite(x) &&
-                             !known.near(x);
-            if (root.converged)
-                root.length = lengthOf(pb, ev, x);
-            return root;
+            return NewtonRun(pb, lim, known).run(x0, fixedPointStart, atStart);
         }
     }  // namespace
 }  // namespace csc3d
