@@ -11,6 +11,13 @@ namespace csc3d
 {
     namespace
     {
+        /** A steep case's horizontal length is matched to this times max(1, Ln). */
+        constexpr double kSteepTolerance = 1e-9;
+        /** The angles of an intermediate turn are found to this many steep tolerances. */
+        constexpr double kIntermediateTolerance = 10.0;
+        /** A shallower climb's gamma and an enlarged radius close to this times max(1, Ln). */
+        constexpr double kShallowerTolerance = 1e-7;
+
         /** The straight segment of a climb on the straight (docs/dubins-airplane.md sections 1
             and 3), of horizontal length \e Ls: it pulls up or pushes over from the start pitch to
             \e gamma, flies straight at \e gamma, and turns to the goal pitch. \e straight is the
@@ -104,7 +111,7 @@ namespace csc3d
                 (gm < 0.0 ? lo : hi) = m;
             }
             const double gl = G(lo), gh = G(hi);
-            const double tol = 1e-7 * std::max(1.0, Ln);
+            const double tol = kShallowerTolerance * std::max(1.0, Ln);
             if (std::abs(gh) <= tol)
                 return hi;
             if (std::abs(gl) <= tol)
@@ -145,54 +152,79 @@ namespace csc3d
             return roots(H, 0.0, twoPi, pb.scan, tol);
         }
 
-        /** The medium and high cases at gamma = side gamma_max: the climb (side +1) or descent
-            (side -1) that the Dubins path cannot make within the bound. Every path these give
-            has the same length (the Dubins part climbs the rest at gamma_max), so the first one
-            that closes is returned. Tried in turn, for each word shorter than needed (shortest
-            first): whole helix turns k and the radius enlarged (k >= 1, the paper's high case);
-            k turns at rh and an intermediate turn at the start or the end for the rest (the
-            paper's medium case when k = 0); the radius enlarged without turns. Last, when none
-            closes: k + 1 or k + 2 turns at rh and a shallower gamma (longer). */
-        DubinsAirplanePath steepCase(const Problem &pb, int side)
+        /** What a steep case must climb: at gamma = side gamma_max between the ends \e e, the
+            horizontal length \e Ln, solved to \e tol. */
+        struct SteepNeed
         {
-            DubinsAirplanePath best;
-            const double g = side * pb.gmax;
-            const Ends e = endsFor(pb, g);
-            const double dz = e.Q.z() - e.P.z();
-            if (!(side * dz > 0.0))
-                return best;
-            const double Ln = std::abs(dz) / std::tan(pb.gmax);  // horizontal length needed
-            const double tol = 1e-9 * std::max(1.0, Ln);
-            if (!std::isfinite(Ln) || Ln / (twoPi * pb.rh) > kMaxHelixTurns)
-                return best;
+            int side;
+            double gamma;
+            Ends e;
+            double Ln, tol;
+        };
 
-            // Words shorter than needed, in order of their horizontal length at rh.
-            std::vector<std::pair<double, DubinsWord>> order;
+        /** A word and its horizontal length at rh. */
+        using WordLength = std::pair<double, DubinsWord>;
+
+        /** The words shorter than the need, shortest first. */
+        std::vector<WordLength> wordsShorterThanNeed(const Problem &pb, const SteepNeed &need)
+        {
+            std::vector<WordLength> order;
             for (DubinsWord w : kWords)
             {
                 Turns t;
-                if (dubins2D(e.P.head<2>(), pb.chi1, e.Q.head<2>(), pb.chi2, pb.rh, w, t))
+                if (dubins2D(need.e.P.head<2>(), pb.chi1, need.e.Q.head<2>(), pb.chi2, pb.rh, w, t))
                 {
                     const double Lw = horizontalLength(t, pb.rh, w);
-                    if (Lw < Ln - tol)
+                    if (Lw < need.Ln - need.tol)
                         order.emplace_back(Lw, w);
                 }
             }
-            std::sort(order.begin(), order.end(),
-                      [](const auto &a, const auto &b) { return a.first < b.first; });
+            std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+            return order;
+        }
 
+        /** A plan of \e k whole helix turns at gamma_max: the high case when k >= 1, else medium. */
+        Plan steepPlan(const SteepNeed &need, DubinsWord w, int k)
+        {
+            Plan plan;
+            plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
+            plan.gamma = need.gamma;
+            plan.word = w;
+            plan.turns = k;
+            plan.turnsAtStart = need.side > 0;
+            return plan;
+        }
+
+        /** The first path of \e plan with an intermediate turn (docs/dubins-airplane.md section
+            4) on word \e w then \e plan.restWord that closes, or none. */
+        DubinsAirplanePath firstIntermediate(const Problem &pb, const SteepNeed &need, Plan plan, DubinsWord w)
+        {
+            DubinsAirplanePath best;
+            for (double psi : intermediateAngles(pb, need.e, w, plan.restWord, plan.turns, plan.intermediateAtEnd,
+                                                 need.Ln, kIntermediateTolerance * need.tol))
+            {
+                plan.psi = psi;
+                keep(best, build(pb, plan));
+                if (best.ok())
+                    break;
+            }
+            return best;
+        }
+
+        /** The paper's cases, for each word shorter than needed: whole helix turns k and the
+            radius enlarged (k >= 1, the high case); k turns at rh and an intermediate turn at
+            the start or the end for the rest (the medium case when k = 0); the radius enlarged
+            without turns. The first that closes. */
+        DubinsAirplanePath paperSteepCase(const Problem &pb, const SteepNeed &need, const std::vector<WordLength> &order)
+        {
+            DubinsAirplanePath best;
             for (const auto &[Lw, w] : order)
             {
-                const int k = static_cast<int>(std::floor((Ln - Lw) / (twoPi * pb.rh)));
-                Plan plan;
-                plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
-                plan.gamma = g;
-                plan.word = w;
-                plan.turns = k;
-                plan.turnsAtStart = side > 0;
+                const int k = static_cast<int>(std::floor((need.Ln - Lw) / (twoPi * pb.rh)));
+                Plan plan = steepPlan(need, w, k);
                 if (k >= 1)
                 {
-                    const double R = enlargedRadius(pb, e, w, k, Ln);
+                    const double R = enlargedRadius(pb, need.e, w, k, need.Ln);
                     if (std::isfinite(R))
                     {
                         plan.R = R;
@@ -205,24 +237,19 @@ namespace csc3d
                 {
                     plan.R = pb.rh;
                     plan.intermediate = true;
-                    for (bool atEnd : {side < 0, side > 0})
+                    for (bool atEnd : {need.side < 0, need.side > 0})
                     {
                         plan.intermediateAtEnd = atEnd;
-                        plan.restWord = atEnd ? cscWord(firstSense(w), -lastSense(w))
-                                              : cscWord(-firstSense(w), lastSense(w));
-                        for (double psi : intermediateAngles(pb, e, w, plan.restWord, k, atEnd, Ln, 10.0 * tol))
-                        {
-                            plan.psi = psi;
-                            keep(best, build(pb, plan));
-                            if (best.ok())
-                                return best;
-                        }
+                        plan.restWord = atEnd ? cscWord(firstSense(w), -lastSense(w)) : cscWord(-firstSense(w), lastSense(w));
+                        best = firstIntermediate(pb, need, plan, w);
+                        if (best.ok())
+                            return best;
                     }
                     plan.intermediate = false;
                 }
                 if (k == 0)
                 {
-                    const double R = enlargedRadius(pb, e, w, 0, Ln);
+                    const double R = enlargedRadius(pb, need.e, w, 0, need.Ln);
                     if (std::isfinite(R))
                     {
                         plan.R = R;
@@ -232,53 +259,53 @@ namespace csc3d
                     }
                 }
             }
-            // Beyond the paper: a partial turn psi on the start circle (either sense) followed by
-            // any word, or any word followed by a partial turn on the goal circle, still at
-            // gamma_max and so of the same length.
-            if (!order.empty())
-            {
-                const int K = static_cast<int>(std::floor((Ln - order.front().first) / (twoPi * pb.rh)));
-                for (int k = K; k >= std::max(0, K - 1); --k)
-                    for (bool atEnd : {side < 0, side > 0})
-                        for (DubinsWord circle : {DubinsWord::LSL, DubinsWord::RSR})
-                            for (DubinsWord w2 : kWords)
-                            {
-                                Plan plan;
-                                plan.altitudeCase = k >= 1 ? DubinsAltitudeCase::High : DubinsAltitudeCase::Medium;
-                                plan.gamma = g;
-                                plan.R = pb.rh;
-                                plan.word = circle;
-                                plan.turns = k;
-                                plan.turnsAtStart = side > 0;
-                                plan.intermediate = true;
-                                plan.intermediateAtEnd = atEnd;
-                                plan.restWord = w2;
-                                for (double psi : intermediateAngles(pb, e, circle, w2, k, atEnd, Ln, 10.0 * tol))
-                                {
-                                    plan.psi = psi;
-                                    keep(best, build(pb, plan));
-                                    if (best.ok())
-                                        return best;
-                                }
-                            }
-            }
-            // Last resort: one or two more whole turns at rh and a shallower gamma.
+            return best;
+        }
+
+        /** Beyond the paper: a partial turn psi on the start circle (either sense) followed by any
+            word, or any word followed by a partial turn on the goal circle, still at gamma_max
+            and so of the same length. The first that closes. */
+        DubinsAirplanePath partialTurnSteepCase(const Problem &pb, const SteepNeed &need, const std::vector<WordLength> &order)
+        {
+            DubinsAirplanePath best;
+            if (order.empty())
+                return best;
+            const int K = static_cast<int>(std::floor((need.Ln - order.front().first) / (twoPi * pb.rh)));
+            for (int k = K; k >= std::max(0, K - 1); --k)
+                for (bool atEnd : {need.side < 0, need.side > 0})
+                    for (DubinsWord circle : {DubinsWord::LSL, DubinsWord::RSR})
+                        for (DubinsWord w2 : kWords)
+                        {
+                            Plan plan = steepPlan(need, circle, k);
+                            plan.R = pb.rh;
+                            plan.intermediate = true;
+                            plan.intermediateAtEnd = atEnd;
+                            plan.restWord = w2;
+                            best = firstIntermediate(pb, need, plan, circle);
+                            if (best.ok())
+                                return best;
+                        }
+            return best;
+        }
+
+        /** The last resort: one or two more whole turns at rh and a shallower gamma (longer);
+            the shortest of the first count of turns that closes. */
+        DubinsAirplanePath shallowerSteepCase(const Problem &pb, const SteepNeed &need, const std::vector<WordLength> &order)
+        {
+            DubinsAirplanePath best;
             for (const auto &[Lw, w] : order)
             {
-                const int k = static_cast<int>(std::floor((Ln - Lw) / (twoPi * pb.rh)));
+                const int k = static_cast<int>(std::floor((need.Ln - Lw) / (twoPi * pb.rh)));
                 for (int extra = k + 1; extra <= k + 2; ++extra)
                 {
                     // (a structured binding cannot be captured in C++17, so w is copied)
                     auto f = [&, word = w](double gamma) { return heightMismatch(pb, word, extra, gamma); };
-                    const double lo = side > 0 ? 0.0 : -pb.gmax, hi = side > 0 ? pb.gmax : 0.0;
-                    for (double gamma : roots(f, lo, hi, pb.scan, 1e-7 * std::max(1.0, Ln)))
+                    const double lo = need.side > 0 ? 0.0 : -pb.gmax, hi = need.side > 0 ? pb.gmax : 0.0;
+                    for (double gamma : roots(f, lo, hi, pb.scan, kShallowerTolerance * std::max(1.0, need.Ln)))
                     {
-                        Plan plan;
+                        Plan plan = steepPlan(need, w, extra);
                         plan.altitudeCase = DubinsAltitudeCase::High;
-                        plan.word = w;
                         plan.R = pb.rh;
-                        plan.turns = extra;
-                        plan.turnsAtStart = side > 0;
                         plan.gamma = gamma;
                         keep(best, build(pb, plan));
                     }
@@ -286,6 +313,30 @@ namespace csc3d
                         return best;
                 }
             }
+            return best;
+        }
+
+        /** The medium and high cases at gamma = side gamma_max: the climb (side +1) or descent
+            (side -1) that the Dubins path cannot make within the bound. Every path the paper's
+            cases and the partial turns give has the same length (the Dubins part climbs the
+            rest at gamma_max), so the first one that closes is returned; last, when none
+            closes, k + 1 or k + 2 turns at rh and a shallower gamma (longer). */
+        DubinsAirplanePath steepCase(const Problem &pb, int side)
+        {
+            SteepNeed need{side, side * pb.gmax, endsFor(pb, side * pb.gmax), 0.0, 0.0};
+            const double dz = need.e.Q.z() - need.e.P.z();
+            if (!(side * dz > 0.0))
+                return {};
+            need.Ln = std::abs(dz) / std::tan(pb.gmax);  // horizontal length needed
+            need.tol = kSteepTolerance * std::max(1.0, need.Ln);
+            if (!std::isfinite(need.Ln) || need.Ln / (twoPi * pb.rh) > kMaxHelixTurns)
+                return {};
+            const std::vector<WordLength> order = wordsShorterThanNeed(pb, need);
+            DubinsAirplanePath best = paperSteepCase(pb, need, order);
+            if (!best.ok())
+                best = partialTurnSteepCase(pb, need, order);
+            if (!best.ok())
+                best = shallowerSteepCase(pb, need, order);
             return best;
         }
     }  // namespace
