@@ -77,6 +77,13 @@ namespace csc3d
         return given(k * r1_, k * r2_);
     }
 
+    Vehicle RadiusModel::turningVehicle() const
+    {
+        if (kind_ != Kind::PlaneDependent)
+            throw std::logic_error("RadiusModel::turningVehicle: a " + name() + " model has no vehicle");
+        return Vehicle(vehicle_.airspeed() * std::sqrt(scale_), vehicle_.loadFactor(), vehicle_.gravity());
+    }
+
     std::string RadiusModel::name() const { return kindName(kind_); }
 
     const char *RadiusModel::kindName(Kind kind)

@@ -53,10 +53,4 @@ namespace csc3d
     {
         return k_ * (1.0 + eta_);
     }
-
-    Vehicle Vehicle::withRadiiScaled(double k) const
-    {
-        require(std::isfinite(k) && k > 0.0, "radius scale", k, "it must be finite and > 0");
-        return Vehicle(va_ * std::sqrt(k), eta_, g_);
-    }
 }  // namespace csc3d

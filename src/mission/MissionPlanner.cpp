@@ -133,13 +133,99 @@ namespace csc3d
 #endif
     }
 
-    /** The private steps of MissionPlanner::planSegment(): the fallback stages, each adding
-        what it tried to the report and returning true when it joined the segment. Every stage
-        works on FlyablePath candidates of the mission's family. */
-    struct MissionPlanner::Impl
+    namespace
     {
+        /** The problem a path check reports: none when valid, else what is hit and where. */
+        PathProblem hitProblem(const PathCheckResult &r)
+        {
+            PathProblem p;
+            if (!r.valid)
+            {
+                p.kind = PathProblem::Kind::Hits;
+                p.hit = r.hit;
+                p.obstacle = r.obstacle;
+                p.at = r.firstInvalidLength;
+            }
+            return p;
+        }
+
+        /** The segment joined by \e pieces with \e method: its length, pitch and variant. */
+        void finish(SegmentReport &r, SegmentMethod method,
+                           std::vector<FlyablePath> pieces)
+        {
+            r.method = method;
+            r.pieces = std::move(pieces);
+            r.length = 0.0;
+            r.maxPitch = 0.0;
+            for (const FlyablePath &p : r.pieces)
+            {
+                r.length += p.length();
+                r.maxPitch = std::max(r.maxPitch, maxAbsPitch(p));
+            }
+            if (!r.pieces.empty() && r.pieces.front().family == PathFamily::CSC)
+                r.variant = r.pieces.front().csc.variant;
+        }
+
+        /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */
+        SegmentFlag pathFlag(SegmentFlag::Kind kind, const FlyablePath &p, const PathProblem &why)
+        {
+            SegmentFlag f = flag(kind, p.csc.variant, why);
+            f.family = p.family;
+            if (p.family == PathFamily::DubinsAirplane)
+            {
+                f.variant = CSCVariant::ShortShort;
+                f.airplaneWord = p.dubinsAirplane.flownWord();
+            }
+            return f;
+        }
+
+        /** An attempt of \e stage at the path \e p that was not taken for \e why. */
+        Attempt pathAttempt(FallbackStage stage, const FlyablePath &p, const PathProblem &why)
+        {
+            Attempt a;
+            a.stage = stage;
+            a.family = p.family;
+            a.problem = why;
+            if (p.family == PathFamily::DubinsAirplane)
+                a.airplaneWord = p.dubinsAirplane.flownWord();
+            if (stage == FallbackStage::Variant)
+            {
+                if (p.family == PathFamily::CSC)
+                    a.variant = p.csc.variant;
+                a.length = p.ok() ? p.length() : 0.0;
+            }
+            return a;
+        }
+    }  // namespace
+
+    /** The planning of one segment by MissionPlanner::planSegment(): the fallback stages, each
+        adding what it tried to the report and returning true when it joined the segment. Every
+        stage works on FlyablePath candidates of the mission's family. */
+    class MissionPlanner::SegmentPlanning
+    {
+    public:
+        /** The segment from \e from to \e to with nothing tried yet. */
+        SegmentPlanning(const MissionPlanner &mp, const Waypoint &from, const Waypoint &to, std::size_t index)
+          : mp_(mp)
+        {
+            r_.index = index;
+            r_.from = from.name;
+            r_.to = to.name;
+            r_.start = from.configuration;
+            r_.goal = to.configuration;
+            r_.family = mp_.options_.family;
+            r_.world = mp_.world_;
+            r_.separation = (r_.goal.position - r_.start.position).norm();
+            r_.closerThan4rv = !(r_.separation > 4.0 * mp_.vehicle_.rv());
+            if (r_.closerThan4rv)
+                r_.flags.push_back(flag(SegmentFlag::Kind::CloserThan4rv));
+        }
+
+        /** The report: what each stage tried, and the path of the one that joined. */
+        SegmentReport &report() { return r_; }
+
         /** Why \e path is not acceptable (none when it is): not ok, too steep, or what it hits. */
-        static PathProblem problem(const MissionPlanner &mp, const FlyablePath &path)
+        PathProblem problem(const FlyablePath &path) const
         {
             PathProblem p;
             if (!path.ok())
@@ -156,75 +242,25 @@ namespace csc3d
                 }
                 return p;
             }
-            if (!withinPitch(path, mp.pitchBound()))
+            if (!withinPitch(path, mp_.pitchBound()))
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);
                 return p;
             }
-            return hitProblem(mp.world_->checkPath(path));
-        }
-
-        /** The problem a path check reports: none when valid, else what is hit and where. */
-        static PathProblem hitProblem(const PathCheckResult &r)
-        {
-            PathProblem p;
-            if (!r.valid)
-            {
-                p.kind = PathProblem::Kind::Hits;
-                p.hit = r.hit;
-                p.obstacle = r.obstacle;
-                p.at = r.firstInvalidLength;
-            }
-            return p;
-        }
-
-        /** The segment joined by \e pieces with \e method: its length, pitch and variant. */
-        static void finish(SegmentReport &r, SegmentMethod method,
-                           std::vector<FlyablePath> pieces)
-        {
-            r.method = method;
-            r.pieces = std::move(pieces);
-            r.length = 0.0;
-            r.maxPitch = 0.0;
-            for (const FlyablePath &p : r.pieces)
-            {
-                r.length += p.length();
-                r.maxPitch = std::max(r.maxPitch, maxAbsPitch(p));
-            }
-            if (!r.pieces.empty() && r.pieces.front().family == PathFamily::CSC)
-                r.variant = r.pieces.front().csc.variant;
-        }
-
-        /** A report of the segment from \e from to \e to with nothing tried yet. */
-        static SegmentReport start(const MissionPlanner &mp, const Waypoint &from, const Waypoint &to,
-                                   std::size_t index)
-        {
-            SegmentReport r;
-            r.index = index;
-            r.from = from.name;
-            r.to = to.name;
-            r.start = from.configuration;
-            r.goal = to.configuration;
-            r.family = mp.options_.family;
-            r.world = mp.world_;
-            r.separation = (r.goal.position - r.start.position).norm();
-            r.closerThan4rv = !(r.separation > 4.0 * mp.vehicle_.rv());
-            if (r.closerThan4rv)
-                r.flags.push_back(flag(SegmentFlag::Kind::CloserThan4rv));
-            return r;
+            return hitProblem(mp_.world_->checkPath(path));
         }
 
         /** Waypoints that are themselves invalid cannot be joined at all: true (and the
             failure) when one is. */
-        static bool invalidWaypoint(const MissionPlanner &mp, SegmentReport &r)
+        bool invalidWaypoint()
         {
             for (const bool goal : {false, true})
             {
-                const Hit hit = mp.world_->collidingWith((goal ? r.goal : r.start).position);
+                const Hit hit = mp_.world_->collidingWith((goal ? r_.goal : r_.start).position);
                 if (hit)
                 {
-                    r.failure = {SegmentFailure::Kind::InvalidWaypoint, goal, hit};
+                    r_.failure = {SegmentFailure::Kind::InvalidWaypoint, goal, hit};
                     return true;
                 }
             }
@@ -233,56 +269,25 @@ namespace csc3d
 
         /** The Dubins-airplane path of the vehicle with its radii scaled by \e k, within the
             mission's pitch bound. */
-        static FlyablePath airplanePath(const MissionPlanner &mp, const SegmentReport &r, double k)
+        FlyablePath airplanePath(double k) const
         {
-            return solveDubinsAirplane(mp.vehicle_.withRadiiScaled(k), r.start, r.goal, mp.pitchBound());
-        }
-
-        /** What a remark names about the path \e p: its family, variant or Dubins-airplane path. */
-        static SegmentFlag pathFlag(SegmentFlag::Kind kind, const FlyablePath &p, const PathProblem &why)
-        {
-            SegmentFlag f = flag(kind, p.csc.variant, why);
-            f.family = p.family;
-            if (p.family == PathFamily::DubinsAirplane)
-            {
-                f.variant = CSCVariant::ShortShort;
-                f.airplaneWord = p.dubinsAirplane.flownWord();
-            }
-            return f;
-        }
-
-        /** An attempt of \e stage at the path \e p that was not taken for \e why. */
-        static Attempt pathAttempt(FallbackStage stage, const FlyablePath &p, const PathProblem &why)
-        {
-            Attempt a;
-            a.stage = stage;
-            a.family = p.family;
-            a.problem = why;
-            if (p.family == PathFamily::DubinsAirplane)
-                a.airplaneWord = p.dubinsAirplane.flownWord();
-            if (stage == FallbackStage::Variant)
-            {
-                if (p.family == PathFamily::CSC)
-                    a.variant = p.csc.variant;
-                a.length = p.ok() ? p.length() : 0.0;
-            }
-            return a;
+            return solveDubinsAirplane(RadiusModel::planeDependent(mp_.vehicle_, k).turningVehicle(), r_.start, r_.goal, mp_.pitchBound());
         }
 
         /** 1. The paths at the vehicle's radii, in order of length: the four CSC variants, the
             Dubins-airplane path, or both (PathFamily::ShortestFlyable). */
-        static bool variants(const MissionPlanner &mp, SegmentReport &r)
+        bool variants()
         {
-            const PathFamily family = mp.options_.family;
+            const PathFamily family = mp_.options_.family;
             std::vector<FlyablePath> candidates;
             if (family != PathFamily::DubinsAirplane)
             {
-                const CSCSolver solver(mp.radiusModel(1.0), mp.options_.solver);
-                for (const CSCPath &p : solver.solve(r.start, r.goal).variants)
+                const CSCSolver solver(mp_.radiusModel(1.0), mp_.options_.solver);
+                for (const CSCPath &p : solver.solve(r_.start, r_.goal).variants)
                     candidates.emplace_back(p);
             }
             if (family != PathFamily::CSC)
-                candidates.push_back(airplanePath(mp, r, 1.0));
+                candidates.push_back(airplanePath(1.0));
             std::vector<std::size_t> order(candidates.size());
             for (std::size_t i = 0; i < order.size(); ++i)
                 order[i] = i;
@@ -302,58 +307,57 @@ namespace csc3d
                 const bool isShortest = anyOk && n == 0;
                 if (!p.ok())
                 {
-                    const PathProblem why = problem(mp, p);
+                    const PathProblem why = problem(p);
                     if (p.family == PathFamily::DubinsAirplane)
                         unsolvedAirplane = why;
-                    r.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
+                    r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
                     continue;
                 }
-                if (!isShortest && !mp.options_.tryOtherVariants)
+                if (!isShortest && !mp_.options_.tryOtherVariants)
                     continue;
-                const PathProblem why = problem(mp, p);
+                const PathProblem why = problem(p);
                 if (!why)
                 {
-                    finish(r, SegmentMethod::Variant, {p});
-                    r.shortestVariant = isShortest;
+                    finish(r_, SegmentMethod::Variant, {p});
+                    r_.shortestVariant = isShortest;
                     if (!isShortest)
-                        r.flags.push_back(
+                        r_.flags.push_back(
                             pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
                     return true;
                 }
                 if (isShortest)
                     shortestProblem = why;
-                r.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
+                r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
             }
             if (anyOk)
-                r.flags.push_back(
+                r_.flags.push_back(
                     pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
             else
             {
                 SegmentFlag f = flag(SegmentFlag::Kind::NoVariantAtUnitScale, CSCVariant::ShortShort, unsolvedAirplane);
                 f.family = family;
-                r.flags.push_back(f);
+                r_.flags.push_back(f);
             }
             return false;
         }
 
         /** The candidates of the family at turn-radius scale \e k, shortest first: the
             shortest CSC variant (whatever its pitch, as in the paper), the Dubins-airplane path
-            of Vehicle::withRadiiScaled(k), or (PathFamily::ShortestFlyable) the shortest CSC
+            of RadiusModel::planeDependent(vehicle, k).turningVehicle(), or (PathFamily::ShortestFlyable) the shortest CSC
             variant within the pitch bound and the Dubins-airplane path in order of length. The
             CSC family's path comes from \e scaled, the segment's pair at every k. */
-        static std::vector<FlyablePath> candidatesAt(const MissionPlanner &mp, const SegmentReport &r, double k,
-                                                     ScaledPairSolver &scaled)
+        std::vector<FlyablePath> candidatesAt(double k, ScaledPairSolver &scaled) const
         {
-            const MissionPlannerOptions &o = mp.options_;
+            const MissionPlannerOptions &o = mp_.options_;
             if (o.family == PathFamily::CSC)
                 return {FlyablePath(scaled.solveShortest(k))};
-            const CSCSolver solver(mp.radiusModel(k), o.solver);
-            const FlyablePath airplane = airplanePath(mp, r, k);
+            const CSCSolver solver(mp_.radiusModel(k), o.solver);
+            const FlyablePath airplane = airplanePath(k);
             if (o.family == PathFamily::DubinsAirplane)
                 return {airplane};
-            const double bound = mp.pitchBound();
+            const double bound = mp_.pitchBound();
             const FlyablePath csc(
-                solver.solveShortest(r.start, r.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
+                solver.solveShortest(r_.start, r_.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
             if (&shorterFlyable(csc, airplane) == &airplane)
                 return {airplane, csc};
             return {csc, airplane};
@@ -363,27 +367,27 @@ namespace csc3d
             the broad phase): a path that hits it does not clear, whatever it hits first. For the
             wider turn's scan and bisection, whose neighbouring paths mostly hit the same
             building; the hit reported is then that one, not necessarily the first. */
-        static PathProblem problemHinted(const MissionPlanner &mp, const FlyablePath &path, int hint)
+        PathProblem problemHinted(const FlyablePath &path, int hint) const
         {
-            if (hint >= 0 && path.ok() && withinPitch(path, mp.pitchBound()))
+            if (hint >= 0 && path.ok() && withinPitch(path, mp_.pitchBound()))
             {
-                const PathProblem p = hitProblem(mp.world_->checkPathAgainst(path, hint));
+                const PathProblem p = hitProblem(mp_.world_->checkPathAgainst(path, hint));
                 if (p)
                     return p;
             }
-            return problem(mp, path);
+            return problem(path);
         }
 
         /** The first of \e candidates that clears (true), or false and \e why of the first.
             With \e hint (an obstacle index, -1 for none) each candidate is first checked
             against that obstacle alone (problemHinted()): the answer is the same, and \e why
             may name that obstacle rather than the first hit. */
-        static bool firstClear(const MissionPlanner &mp, const std::vector<FlyablePath> &candidates, FlyablePath &path,
-                               PathProblem &why, int hint = -1)
+        bool firstClear(const std::vector<FlyablePath> &candidates, FlyablePath &path, PathProblem &why,
+                        int hint = -1) const
         {
             for (std::size_t i = 0; i < candidates.size(); ++i)
             {
-                const PathProblem p = problemHinted(mp, candidates[i], hint);
+                const PathProblem p = problemHinted(candidates[i], hint);
                 if (!p)
                 {
                     path = candidates[i];
@@ -396,9 +400,9 @@ namespace csc3d
         }
 
         /** 2. A wider turn: the smallest k whose shortest path (of the family) clears. */
-        static bool widerTurn(const MissionPlanner &mp, SegmentReport &r)
+        bool widerTurn()
         {
-            const MissionPlannerOptions &o = mp.options_;
+            const MissionPlannerOptions &o = mp_.options_;
             double lo = 1.0, hi = 1.0;
             PathProblem lastProblem;
             FlyablePath best;
@@ -409,21 +413,21 @@ namespace csc3d
                 if (p.kind == PathProblem::Kind::Hits && p.hit == HitKind::Obstacle)
                     hint = p.obstacle;
             };
-            if (!r.attempts.empty())
-                hintFrom(r.attempts.front().problem);  // the shortest path at k = 1
-            ScaledPairSolver scaled(CSCSolver(mp.radiusModel(1.0), o.solver), r.start, r.goal);
+            if (!r_.attempts.empty())
+                hintFrom(r_.attempts.front().problem);  // the shortest path at k = 1
+            ScaledPairSolver scaled(CSCSolver(mp_.radiusModel(1.0), o.solver), r_.start, r_.goal);
             for (int i = 1;; ++i)
             {
                 hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
-                const std::vector<FlyablePath> candidates = candidatesAt(mp, r, hi, scaled);
-                if (firstClear(mp, candidates, best, lastProblem, hi >= o.maxScale ? -1 : hint))
+                const std::vector<FlyablePath> candidates = candidatesAt(hi, scaled);
+                if (firstClear(candidates, best, lastProblem, hi >= o.maxScale ? -1 : hint))
                     break;
                 hintFrom(lastProblem);
                 if (hi >= o.maxScale)
                 {
                     Attempt a = pathAttempt(FallbackStage::WiderTurn, candidates.front(), lastProblem);
                     a.scale = hi;
-                    r.attempts.push_back(a);
+                    r_.attempts.push_back(a);
                     return false;
                 }
                 lo = hi;
@@ -432,7 +436,7 @@ namespace csc3d
             {
                 const double mid = 0.5 * (lo + hi);
                 PathProblem why;
-                if (firstClear(mp, candidatesAt(mp, r, mid, scaled), best, why, hint))
+                if (firstClear(candidatesAt(mid, scaled), best, why, hint))
                     hi = mid;
                 else
                 {
@@ -440,30 +444,30 @@ namespace csc3d
                     hintFrom(why);
                 }
             }
-            finish(r, SegmentMethod::WiderTurn, {best});
-            r.scale = hi;
-            r.shortestVariant = true;
+            finish(r_, SegmentMethod::WiderTurn, {best});
+            r_.scale = hi;
+            r_.shortestVariant = true;
             return true;
         }
 
         /** 3. A sampling planner in the CSC state space, with the paths of the family. */
-        static bool planner(const MissionPlanner &mp, SegmentReport &r)
+        bool planner()
         {
             Attempt a;
             a.stage = FallbackStage::Planner;
-            a.family = mp.options_.family;
+            a.family = mp_.options_.family;
 #ifdef CSC3D_MISSION_HAS_OMPL
-            const MissionPlannerOptions &o = mp.options_;
+            const MissionPlannerOptions &o = mp_.options_;
             const mission_detail::FallbackRequest q{
-                mp.world_, mp.radiusModel(1.0), mp.vehicle_, o, mp.pitchBound(), mp.vehicle_.rv(),
-                r.start,   r.goal,              r.from + " -> " + r.to};
-            r.planner = o.planner;
+                mp_.world_, mp_.radiusModel(1.0), mp_.vehicle_, o, mp_.pitchBound(), mp_.vehicle_.rv(),
+                r_.start,   r_.goal,              r_.from + " -> " + r_.to};
+            r_.planner = o.planner;
             mission_detail::FallbackResult f = mission_detail::runPlanner(q);
-            r.plannerStates = f.states;
+            r_.plannerStates = f.states;
             if (f.ok)
             {
-                finish(r, SegmentMethod::Planner, std::move(f.pieces));
-                r.flags.push_back(flag(SegmentFlag::Kind::Pieces, CSCVariant::ShortShort, {}, r.pieces.size()));
+                finish(r_, SegmentMethod::Planner, std::move(f.pieces));
+                r_.flags.push_back(flag(SegmentFlag::Kind::Pieces, CSCVariant::ShortShort, {}, r_.pieces.size()));
                 return true;
             }
             a.plannerFailure = f.failure;
@@ -473,9 +477,13 @@ namespace csc3d
             (void)mp;
             a.plannerFailure = PlannerFailure::NotBuilt;
 #endif
-            r.attempts.push_back(a);
+            r_.attempts.push_back(a);
             return false;
         }
+
+    private:
+        const MissionPlanner &mp_;
+        SegmentReport r_;
     };
 
     MissionPlanner::MissionPlanner(const Vehicle &vehicle, World world, MissionPlannerOptions options)
@@ -559,11 +567,12 @@ namespace csc3d
     {
         using Clock = std::chrono::steady_clock;
         const auto t0 = Clock::now();
-        SegmentReport r = Impl::start(*this, from, to, index);
-        const bool invalid = Impl::invalidWaypoint(*this, r);
-        const bool joined = !invalid && (Impl::variants(*this, r) ||
-                                         (options_.tryWiderTurn && options_.maxScale > 1.0 && Impl::widerTurn(*this, r)) ||
-                                         (options_.tryPlanner && Impl::planner(*this, r)));
+        SegmentPlanning planning(*this, from, to, index);
+        const bool invalid = planning.invalidWaypoint();
+        const bool joined = !invalid && (planning.variants() ||
+                                         (options_.tryWiderTurn && options_.maxScale > 1.0 && planning.widerTurn()) ||
+                                         (options_.tryPlanner && planning.planner()));
+        SegmentReport &r = planning.report();
         if (!joined)
         {
             r.method = SegmentMethod::Failed;
@@ -578,7 +587,7 @@ namespace csc3d
             fo.maxPitch = pitchBound();
             r.flyability = checkChainFlyability(vehicle_, r.pieces, fo);
         }
-        return r;
+        return std::move(r);
     }
 
     MissionReport MissionPlanner::plan(const std::vector<Waypoint> &waypoints) const

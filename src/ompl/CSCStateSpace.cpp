@@ -205,8 +205,7 @@ namespace csc3d
 
         DubinsAirplanePath CSCStateSpace::solveAirplane(const Configuration &a, const Configuration &b) const
         {
-            const RadiusModel &model = radiusModel();
-            return solveDubinsAirplane(model.vehicle().withRadiiScaled(model.scale()), a, b, maxPitch_);
+            return solveDubinsAirplane(radiusModel().turningVehicle(), a, b, maxPitch_);
         }
 
         double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)

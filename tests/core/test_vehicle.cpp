@@ -122,25 +122,22 @@ TEST(Configuration, NormalisesAndRefusesBadDirections)
     }
 }
 
-// withRadiiScaled(k) is the vehicle of RadiusModel::planeDependent(vehicle, k): every r(psi) k
-// times, the load factor kept.
-TEST(Vehicle, WithRadiiScaledScalesEveryRadius)
+// turningVehicle() of planeDependent(vehicle, k) turns k times wider in every plane, at the load
+// factor kept; a fixed or given model has no vehicle to give.
+TEST(RadiusModel, TurningVehicleScalesEveryRadius)
 {
     const csc3d::Vehicle v(17.0, 1.4);
-    for (double k : {0.5, 1.0, 1.7, 3.0})
+    for (double k : {1.0, 1.7, 3.0})
     {
-        const csc3d::Vehicle w = v.withRadiiScaled(k);
-        const csc3d::RadiusModel m = csc3d::RadiusModel::planeDependent(v, k >= 1.0 ? k : 1.0);
+        const csc3d::RadiusModel m = csc3d::RadiusModel::planeDependent(v, k);
+        const csc3d::Vehicle w = m.turningVehicle();
         EXPECT_DOUBLE_EQ(w.loadFactor(), v.loadFactor());
         for (double sigma : {0.0, 0.3, 0.7, 1.0})
         {
             EXPECT_NEAR(w.turnRadiusFromSinPsi(sigma), k * v.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
-            if (k >= 1.0)
-            {
-                EXPECT_NEAR(m.radius(0, sigma, nullptr), w.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
-            }
+            EXPECT_NEAR(m.radius(0, sigma, nullptr), w.turnRadiusFromSinPsi(sigma), 1e-12 * v.rv() * k);
         }
     }
-    EXPECT_THROW(v.withRadiiScaled(0.0), std::invalid_argument);
-    EXPECT_THROW(v.withRadiiScaled(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(csc3d::RadiusModel::fixed(40.0).turningVehicle(), std::logic_error);
+    EXPECT_THROW(csc3d::RadiusModel::given(40.0, 50.0).turningVehicle(), std::logic_error);
 }

@@ -52,6 +52,12 @@ namespace csc3d
         const Vehicle &vehicle() const { return vehicle_; }
         /** \brief The scale factor k of a plane-dependent model (1 otherwise). */
         double scale() const { return scale_; }
+        /** \brief The vehicle whose every r(psi) is this plane-dependent model's radius k r(psi):
+            the same load factor and gravity, airspeed sqrt(k) times (r grows with va^2). The
+            one place a widened turn becomes a vehicle, for the families that take one (the
+            Dubins-airplane solver).
+            \throws std::logic_error unless kind() is Kind::PlaneDependent. */
+        Vehicle turningVehicle() const;
 
         /** \brief Radius of arc \e arc (0: first, 1: second) lying in a plane with unit normal
             \e unitNormal. */

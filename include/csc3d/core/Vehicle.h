@@ -57,12 +57,6 @@ namespace csc3d
         /** \brief Vertical-plane radius rv = r(pi/2), the largest. */
         double rv() const;
 
-        /** \brief The vehicle whose every turn radius r(psi) is \e k times this one's: the same
-            load factor and gravity, airspeed sqrt(k) times (r grows with va^2). What a
-            RadiusModel::planeDependent(vehicle, k) widens the turns to, as a vehicle.
-            \throws std::invalid_argument unless k is finite and > 0, or when the radii overflow. */
-        Vehicle withRadiiScaled(double k) const;
-
     private:
         double va_, eta_, g_;
         double k_;     // va^2 / (g (eta^2 - 1))

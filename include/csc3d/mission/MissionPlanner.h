@@ -174,7 +174,7 @@ namespace csc3d
         SegmentReport planSegment(const Waypoint &from, const Waypoint &to, std::size_t index = 0) const;
 
     private:
-        struct Impl;  // the steps of planSegment()
+        class SegmentPlanning;  // the fallback stages of planSegment()
         Vehicle vehicle_;
         std::shared_ptr<const World> world_;
         MissionPlannerOptions options_;

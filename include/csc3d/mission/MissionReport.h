@@ -34,7 +34,7 @@ namespace csc3d
             candidates in order of length that clears (PathFamily::ShortestFlyable). */
         Variant,
         /** \brief The shortest path of the family with every radius widened k times, k > 1
-            (both arcs k r(psi); the Dubins-airplane path of Vehicle::withRadiiScaled(k)). */
+            (both arcs k r(psi); the Dubins-airplane path of RadiusModel::turningVehicle()). */
         WiderTurn,
         /** \brief A chain of pieces of the family found by a sampling planner in the CSC state
             space (CSCStateSpace::setPathFamily()). */
