@@ -54,11 +54,7 @@ build=build-fuzz
 
 # -O1 -g and no NDEBUG: assertions stay on.
 mkdir -p "$build"
-cmake -S . -B "$build" \
-  -DCMAKE_CXX_COMPILER="$cxx" \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCSC3D_BUILD_FUZZERS=ON -DCSC3D_BUILD_TESTS=OFF -DCSC3D_BUILD_BENCHMARKS=OFF \
-  -DCSC3D_BUILD_DEMOS=OFF -DCSC3D_WITH_OMPL=OFF -DCSC3D_WITH_PYTHON=OFF >"$build/configure.log" 2>&1 ||
+cmake --preset fuzz -DCMAKE_CXX_COMPILER="$cxx" >"$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 1; }
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done

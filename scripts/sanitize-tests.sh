@@ -39,7 +39,7 @@ start=$(date +%s)
 
 scripts/install-deps.sh
 source scripts/sanitized-build.sh
-sanitized_configure "$build" CSC3D_SANITIZE -O2
+sanitized_configure "$build" asan
 # the test binaries this build defines, less the planner tests (see above), and the soak
 # program that soak.short runs
 sanitized_build "$build" "$jobs" test_core test_cli test_world test_world_ompl test_ompl test_mission test_report \

@@ -1,19 +1,18 @@
-# Sourced by scripts/sanitize-tests.sh and scripts/tsan-tests.sh: the one way a sanitized test
-# build is configured. RelWithDebInfo with -g1 (line tables: enough for the sanitizers' stack
-# traces, and much faster to compile than full debug information) and without NDEBUG, so that
-# the assertions of Eigen, OMPL and the library stay on; no benchmarks, demos or Python module.
+# Sourced by scripts/sanitize-tests.sh and scripts/tsan-tests.sh: a sanitized test build is
+# configured by its preset in CMakePresets.json ("asan", "tsan"): RelWithDebInfo with -g1 (line
+# tables: enough for the sanitizers' stack traces, and much faster to compile than full debug
+# information) and without NDEBUG, so that the assertions of Eigen, OMPL and the library stay on;
+# no benchmarks, demos or Python module.
 #
-#   sanitized_configure BUILD_DIR SANITIZER_OPTION OPTIMISATION
-#       e.g. sanitized_configure build-asan CSC3D_SANITIZE -O2
+#   sanitized_configure BUILD_DIR PRESET
+#       e.g. sanitized_configure build-asan asan (BUILD_DIR is the preset's binaryDir)
 #   sanitized_build BUILD_DIR JOBS TARGET...
 #       builds those of the targets that BUILD_DIR defines (at least one, or it fails)
 
 sanitized_configure() {
-  local build=$1 option=$2 opt=$3
+  local build=$1 preset=$2
   mkdir -p "$build"
-  cmake -S . -B "$build" -D"$option"=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$opt -g1" \
-    -DCSC3D_BUILD_BENCHMARKS=OFF -DCSC3D_BUILD_DEMOS=OFF -DCSC3D_WITH_PYTHON=OFF >"$build/configure.log" 2>&1 ||
+  cmake --preset "$preset" >"$build/configure.log" 2>&1 ||
     { cat "$build/configure.log" >&2; return 1; }
 }
 

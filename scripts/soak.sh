@@ -23,8 +23,7 @@ build=build-soak
 
 scripts/install-deps.sh
 mkdir -p "$build"
-cmake -S tests/soak -B "$build" -DCMAKE_BUILD_TYPE=Release -DCSC3D_WITH_OMPL="${CSC3D_WITH_OMPL:-ON}" \
-  >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
+(cd tests/soak && cmake --preset soak -DCSC3D_WITH_OMPL="${CSC3D_WITH_OMPL:-ON}") >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j"$jobs" --target csc3d_soak >"$build/build.log" 2>&1 ||
   { cat "$build/build.log" >&2; exit 1; }
 exec "$build/bin/csc3d_soak" --pairs "$pairs" "$@"

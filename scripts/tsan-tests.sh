@@ -18,7 +18,7 @@ start=$(date +%s)
 
 scripts/install-deps.sh
 source scripts/sanitized-build.sh
-sanitized_configure "$build" CSC3D_SANITIZE_THREAD -O1
+sanitized_configure "$build" tsan
 sanitized_build "$build" "$jobs" test_world test_ompl test_world_ompl
 built=$(date +%s)
 
