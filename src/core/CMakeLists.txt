@@ -16,6 +16,7 @@ csc3d_add_library(NAME core
     Bounds.cpp
     PathCheck.cpp
     Format.cpp
+    Wind.cpp
   PUBLIC_LINKS Eigen3::Eigen)
 # The solver never reads errno: this lets sqrt compile to one instruction on its hot path.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

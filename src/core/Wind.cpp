@@ -1,0 +1,376 @@
+// A path of a family in a steady wind: the air heading of a course, the ground image of an air
+// path, and the flight time that meets the moving goal (docs/wind.md).
+#include "csc3d/core/Wind.h"
+
+#include "csc3d/core/ArcGeometry.h"
+#include "csc3d/core/Bounds.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+#include "csc3d/core/Format.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+
+namespace csc3d
+{
+    namespace
+    {
+        /** The flight time is solved until the ground image closes on the ground goal to this
+            times the pair's length scale max(1 m, |D|, rmax): |W| |L(T) / va - T| below it. */
+        constexpr double kTimeClosureRelative = 1e-9;
+        /** Evaluations of the family's path the flight time may take (docs/wind.md measures
+            how many it takes: a few fixed-point steps, then a handful of bracketed ones). */
+        constexpr int kMaxTimeIterations = 100;
+        /** No root is looked for beyond kMaxTimeFactor (|D| + kMaxTimeRadii rmax) / (va - |W|):
+            a path of a family is at most |D| plus a few turns long when it exists, and the goal
+            recedes at most at |W|. */
+        constexpr double kMaxTimeFactor = 10.0;
+        constexpr double kMaxTimeRadii = 10.0;
+        /** Flight times closer than this relative to max(1 s, T) are the same. */
+        constexpr double kTimeResolution = 1e-13;
+        /** The ground length's Simpson step on each piece: at most this many metres, and at
+            least kMinGroundIntervals intervals a piece, at most kMaxGroundIntervals in all. */
+        constexpr double kGroundStep = 1.0;
+        constexpr int kMinGroundIntervals = 32;
+        constexpr int kMaxGroundIntervals = 1 << 16;
+
+        std::string prefixed(const std::string &what, const std::string &message)
+        {
+            return what.empty() ? message : what + ": " + message;
+        }
+
+        /** The configuration with position \e p and the unit direction \e u as it is. */
+        Configuration exactly(const Eigen::Vector3d &p, const Eigen::Vector3d &u)
+        {
+            Configuration c;
+            c.position = p;
+            c.direction = u;
+            return c;
+        }
+
+        /** The least root T of f(T) = L(T) / va - T, L the length of the family's path to the
+            goal moved to g - W T: from T = 0 a fixed-point step T <- L(T) / va, then secant
+            steps until the root is bracketed, then the Illinois method (docs/wind.md). */
+        class TimeRoot
+        {
+        public:
+            /** \e pathTo solves the family's air path from the air start to an air goal. */
+            TimeRoot(const std::function<FlyablePath(const Configuration &)> &pathTo, const Configuration &airStart,
+                     const Configuration &goal, const Eigen::Vector3d &goalHeading, const Eigen::Vector3d &wind,
+                     double airspeed, double maxRadius)
+              : pathTo_(pathTo),
+                goal_(goal),
+                goalHeading_(goalHeading),
+                wind_(wind),
+                va_(airspeed),
+                tol_(kTimeClosureRelative * std::max({1.0, (goal.position - airStart.position).norm(), maxRadius})),
+                maxT_(kMaxTimeFactor * ((goal.position - airStart.position).norm() + kMaxTimeRadii * maxRadius) /
+                      (airspeed - wind.norm()))
+            {
+            }
+
+            WindPath solve()
+            {
+                WindPath out;
+                out.wind = wind_;
+                out.airspeed = va_;
+                Point a{0.0, 0.0}, b{0.0, 0.0}, before{0.0, 0.0};
+                out.air = pathAt(a.T);
+                a.f = residual(out.air, a.T);
+                if (!std::isfinite(a.f))
+                {
+                    out.status = WindStatus::AirPathUnsolved;
+                    return out;
+                }
+                bool bracketed = false, twoAbove = false;
+                int side = 0;
+                double T = a.T + a.f;
+                FlyablePath best = out.air;
+                double bestF = a.f;
+                for (int it = 1; it <= kMaxTimeIterations && !closes(bestF); ++it)
+                {
+                    out.iterations = it;
+                    FlyablePath p = pathAt(T);
+                    const double f = residual(p, T);
+                    if (!std::isfinite(f))
+                    {
+                        // the family has no path at T: come back toward the last T that had one
+                        const double back = bracketed ? 0.5 * (a.T + b.T) : 0.5 * (a.T + T);
+                        if (!(std::abs(back - a.T) > kTimeResolution * std::max(1.0, back)))
+                            break;
+                        T = back;
+                        continue;
+                    }
+                    if (std::abs(f) < std::abs(bestF))
+                    {
+                        best = std::move(p);
+                        bestF = f;
+                    }
+                    if (f > 0.0)
+                    {
+                        before = a;
+                        twoAbove = true;
+                        a = {T, f};
+                        if (side == 1 && bracketed)
+                            b.f *= 0.5;
+                        side = 1;
+                    }
+                    else
+                    {
+                        b = {T, f};
+                        if (side == -1)
+                            a.f *= 0.5;
+                        side = -1;
+                        bracketed = true;
+                    }
+                    T = bracketed ? inBracket(a, b) : std::min(aheadOf(a, before, twoAbove), maxT_);
+                    if (!bracketed && !(T > a.T))
+                        break;  // above the root at the largest time tried: none
+                    if (bracketed && !(b.T - a.T > kTimeResolution * std::max(1.0, b.T)))
+                        break;
+                }
+                out.air = std::move(best);
+                out.status = closes(bestF) ? WindStatus::Solved : WindStatus::NoTimeRoot;
+                return out;
+            }
+
+        private:
+            /** A flight time and its residual f(T). */
+            struct Point
+            {
+                double T, f;
+            };
+
+            /** Before the root is bracketed: the secant through the last two points above it
+                (f falls with T), or a fixed-point step T + f(T) = L(T) / va from the first. */
+            static double aheadOf(const Point &a, const Point &before, bool twoAbove)
+            {
+                if (twoAbove && before.f > a.f)
+                {
+                    const double s = a.T + a.f * (a.T - before.T) / (before.f - a.f);
+                    if (std::isfinite(s) && s > a.T)
+                        return s;
+                }
+                return a.T + a.f;
+            }
+
+            /** Within the bracket: the Illinois method's false position, or the midpoint. */
+            static double inBracket(const Point &a, const Point &b)
+            {
+                const double s = b.T - b.f * (b.T - a.T) / (b.f - a.f);
+                return s > a.T && s < b.T ? s : 0.5 * (a.T + b.T);
+            }
+
+        private:
+            /** The family's air path to the goal at time \e T; none (not ok) where the goal has
+                moved out of the range the solvers serve. */
+            FlyablePath pathAt(double T) const
+            {
+                try
+                {
+                    return pathTo_(exactly(goal_.position - wind_ * T, goalHeading_));
+                }
+                catch (const std::invalid_argument &)
+                {
+                    return FlyablePath();
+                }
+            }
+
+            double residual(const FlyablePath &p, double T) const
+            {
+                return p.ok() ? p.length() / va_ - T : std::numeric_limits<double>::quiet_NaN();
+            }
+
+            /** The ground goal is missed by |W| |f|. */
+            bool closes(double f) const { return wind_.norm() * std::abs(f) <= tol_; }
+
+            const std::function<FlyablePath(const Configuration &)> &pathTo_;
+            const Configuration &goal_;
+            const Eigen::Vector3d goalHeading_, wind_;
+            const double va_, tol_, maxT_;
+        };
+    }  // namespace
+
+    const char *directionKindName(DirectionKind kind)
+    {
+        return kind == DirectionKind::AirHeading ? "heading" : "course";
+    }
+
+    const char *windStatusName(WindStatus status)
+    {
+        switch (status)
+        {
+            case WindStatus::Solved:
+                return "solved";
+            case WindStatus::AirPathUnsolved:
+                return "no air path";
+            case WindStatus::NoTimeRoot:
+                return "no flight time meets the goal";
+            case WindStatus::Unsolved:
+                break;
+        }
+        return "unsolved";
+    }
+
+    void checkWind(const Eigen::Vector3d &wind, double airspeed, const std::string &what)
+    {
+        if (!wind.allFinite())
+            throw std::invalid_argument(prefixed(what, "a component of the wind is not finite"));
+        if (!(wind.norm() < airspeed))
+            throw std::invalid_argument(prefixed(what, "the wind of " + significantText(wind.norm()) +
+                                                           " m/s is not below the airspeed of " +
+                                                           significantText(airspeed) + " m/s"));
+    }
+
+    Eigen::Vector3d airHeadingForCourse(const Eigen::Vector3d &course, const Eigen::Vector3d &wind, double airspeed)
+    {
+        checkWind(wind, airspeed);
+        const Eigen::Vector3d d = normalizedDirection(course, "course");
+        // va u = lambda d - W with |u| = 1: lambda^2 - 2 lambda (d . W) + |W|^2 - va^2 = 0, whose
+        // larger root is positive when |W| < va
+        const double dw = d.dot(wind);
+        const double lambda = dw + std::sqrt(std::max(0.0, dw * dw - wind.squaredNorm() + airspeed * airspeed));
+        return (lambda * d - wind).normalized();
+    }
+
+    Eigen::Vector3d courseForAirHeading(const Eigen::Vector3d &heading, const Eigen::Vector3d &wind, double airspeed)
+    {
+        checkWind(wind, airspeed);
+        const Eigen::Vector3d u = normalizedDirection(heading, "heading");
+        return (airspeed * u + wind).normalized();
+    }
+
+    double crabAngle(const Eigen::Vector3d &heading, const Eigen::Vector3d &course)
+    {
+        const Eigen::Vector2d h = heading.head<2>(), c = course.head<2>();
+        if (!(h.norm() > 0.0) || !(c.norm() > 0.0))
+            return 0.0;
+        return std::atan2(c.x() * h.y() - c.y() * h.x(), c.dot(h));
+    }
+
+    double WindPath::time() const
+    {
+        return ok() ? air.length() / airspeed : std::numeric_limits<double>::infinity();
+    }
+
+    PathPoint WindPath::sample(double s) const
+    {
+        const double L = air.length();
+        s = std::isfinite(L) ? std::max(0.0, std::min(s, L)) : 0.0;
+        const PathPoint q = air.sample(s);
+        return {q.position + wind * (s / airspeed), (airspeed * q.tangent + wind).normalized()};
+    }
+
+    Eigen::Vector3d WindPath::groundVelocity(double s) const { return airspeed * air.sample(s).tangent + wind; }
+
+    double WindPath::groundLength() const
+    {
+        const double L = air.length();
+        if (!std::isfinite(L))
+            return std::numeric_limits<double>::infinity();
+        if (wind.isZero(0.0))
+            return L;
+        // the ground speed is smooth within each piece; its derivative jumps where they meet
+        std::vector<double> ends{0.0};
+        if (air.family == PathFamily::CSC)
+            for (double b : air.csc.pieceBoundaries())
+                ends.push_back(b);
+        else
+            for (const DubinsAirplanePiece &piece : air.dubinsAirplane.pieces)
+                ends.push_back(ends.back() + piece.length);
+        ends.back() = L;
+        const int budget = kMaxGroundIntervals / static_cast<int>(ends.size());
+        double total = 0.0;
+        for (std::size_t i = 0; i + 1 < ends.size(); ++i)
+        {
+            const double a = ends[i], l = ends[i + 1] - a;
+            if (!(l > 0.0))
+                continue;
+            const int half = static_cast<int>(std::min<double>(
+                budget / 2, std::max<double>(kMinGroundIntervals / 2, std::ceil(l / (2.0 * kGroundStep)))));
+            const int n = 2 * half;
+            const double h = l / n;
+            double sum = 0.0;
+            for (int k = 0; k <= n; ++k)
+            {
+                const double w = (k == 0 || k == n) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+                sum += w * groundVelocity(a + h * k).norm();
+            }
+            total += sum * h / 3.0;
+        }
+        return total / airspeed;
+    }
+
+    Configuration WindPath::groundStart() const
+    {
+        const PathPoint p = sample(0.0);
+        return exactly(p.position, p.tangent);
+    }
+
+    Configuration WindPath::groundGoal() const
+    {
+        const PathPoint p = sample(air.length());
+        return exactly(p.position, p.tangent);
+    }
+
+    WindPath solveFlyableInWind(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
+                                const Configuration &goal, PathFamily family, const Eigen::Vector3d &wind,
+                                const WindOptions &options)
+    {
+        const double va = vehicle.airspeed();
+        checkWind(wind, va);
+        checkPairInRange(start, goal, "solveFlyableInWind");
+        if (wind.isZero(0.0))
+        {
+            WindPath calm;
+            calm.airspeed = va;
+            calm.air = solveFlyable(vehicle, model, start, goal, family, options.flyable);
+            calm.status = calm.air.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
+            return calm;
+        }
+        const bool course = options.directions == DirectionKind::GroundCourse;
+        const Eigen::Vector3d u0 = course ? airHeadingForCourse(start.direction, wind, va)
+                                          : normalizedDirection(start.direction, "start heading");
+        const Eigen::Vector3d u1 = course ? airHeadingForCourse(goal.direction, wind, va)
+                                          : normalizedDirection(goal.direction, "goal heading");
+        const Configuration airStart = exactly(start.position, u0);
+        auto leastTime = [&](const std::function<FlyablePath(const Configuration &)> &pathTo) {
+            return TimeRoot(pathTo, airStart, goal, u1, wind, va, model.maxRadius()).solve();
+        };
+        // the CSC family: each variant's least time on its own, since the shortest variant
+        // changes (or leaves the pitch bound) as the goal moves; the fastest of them
+        WindPath csc;
+        if (family != PathFamily::DubinsAirplane)
+        {
+            const CSCSolver solver(model);
+            const double maxPitch = options.flyable.maxPitch;
+            for (CSCVariant variant : allVariants)
+            {
+                WindPath p = leastTime([&](const Configuration &g) -> FlyablePath {
+                    CSCPath path = solver.solve(airStart, g, variant);
+                    if (path.ok() && !withinPitch(path, maxPitch))
+                        path.status = CSCStatus::Refused;
+                    return path;
+                });
+                if (csc.status == WindStatus::Unsolved || (p.ok() && (!csc.ok() || p.air.length() < csc.air.length())) ||
+                    (!csc.ok() && p.status == WindStatus::NoTimeRoot))
+                    csc = std::move(p);
+            }
+            if (family == PathFamily::CSC)
+                return csc;
+        }
+        WindPath airplane = leastTime([&](const Configuration &g) -> FlyablePath {
+            return solveDubinsAirplane(vehicle, airStart, g, options.flyable.maxPitch);
+        });
+        if (family == PathFamily::DubinsAirplane)
+            return airplane;
+        // the shorter air path is the faster, since both are flown at va (and the CSC path wins
+        // a tie, as shorterFlyable() makes it)
+        if (airplane.ok() && (!csc.ok() || airplane.air.length() < csc.air.length()))
+            return airplane;
+        return csc;
+    }
+}  // namespace csc3d
