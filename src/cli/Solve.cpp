@@ -23,7 +23,7 @@ namespace csc3d::cli
         {
             static const std::set<std::string> names{"--start",        "--goal",  "--airspeed", "--load-factor",
                                                      "--gravity",      "--fixed-radius", "--radii", "--samples",
-                                                     "--family"};
+                                                     "--family",       "--wind"};
             return names;
         }
         /** After the table: the CSV of --samples, or why there are none. */
@@ -66,6 +66,38 @@ namespace csc3d::cli
             printSamplesAfterTable(out, arguments, path.ok(), samples, "no path");
             return 0;
         }
+
+        /** "csc3d solve --wind W": the minimum-time path of the family in the wind, its air
+            path's report and flyability check, then the wind's figures. */
+        int runInWind(const SolveArguments &arguments, std::ostream &out)
+        {
+            WindOptions options;
+            options.directions = arguments.directions;
+            if (arguments.family == PathFamily::CSC)
+                options.flyable.maxPitch = halfPi;
+            const WindPath path = solveFlyableInWind(arguments.vehicle, arguments.radiusModel(), arguments.start,
+                                                     arguments.goal, arguments.family, *arguments.wind, options);
+            FlyabilityOptions check;
+            check.maxPitch = options.flyable.maxPitch;
+            const FlyabilityReport flyability = path.ok() ? checkFlyability(arguments.vehicle, path.air, check)
+                                                          : FlyabilityReport{FlyabilityViolation::BadInput};
+            std::vector<PathPoint> samples;
+            if (arguments.samples && path.ok())
+                samples = evenlySpacedSamples([&path](double s) { return path.sample(s); }, path.airLength(),
+                                              *arguments.samples);
+            if (arguments.json)
+            {
+                nlohmann::json j = flyableSolveJson(arguments, options.flyable.maxPitch, path.air, flyability,
+                                                    arguments.samples ? &samples : nullptr);
+                j["wind"] = windPathJson(path, arguments.directions);
+                out << j.dump(2) << '\n';
+                return 0;
+            }
+            printFlyableReport(out, arguments, options.flyable.maxPitch, path.air, flyability);
+            printWindReport(out, arguments, path);
+            printSamplesAfterTable(out, arguments, path.ok(), samples, windStatusName(path.status));
+            return 0;
+        }
     }  // namespace
 
     RadiusModel SolveArguments::radiusModel() const
@@ -92,7 +124,7 @@ namespace csc3d::cli
         }
 
         // Pass 1: split into options and values.
-        OptionWords words = splitOptions(args, {"--json"}, valuedOptions(), false);
+        OptionWords words = splitOptions(args, {"--json", "--heading"}, valuedOptions(), false);
         std::map<std::string, std::string> &values = words.values;
         result.json = words.flags.count("--json") != 0;
 
@@ -194,6 +226,25 @@ namespace csc3d::cli
                                                                                                      : "--radii") +
                                                     " (the Dubins-airplane path flies the vehicle's own radii)");
         }
+        if (auto it = values.find("--wind"); it != values.end())
+        {
+            const std::vector<double> w = parseNumberList(it->second, 3, it->first, "WX,WY,WZ");
+            result.wind = Eigen::Vector3d(w[0], w[1], w[2]);
+            try
+            {
+                checkWind(*result.wind, result.vehicle.airspeed());
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError("--wind", coreMessage(e));
+            }
+        }
+        if (words.flags.count("--heading") != 0)
+        {
+            if (!result.wind)
+                throw ArgumentError("--heading", "only with --wind (in still air a heading is the course)");
+            result.directions = DirectionKind::AirHeading;
+        }
         return result;
     }
 
@@ -226,6 +277,15 @@ namespace csc3d::cli
                "                           of 60 deg; prints the path, its pieces and its\n"
                "                           flyability check (\"path\", \"flyability\" in JSON)\n"
                "\n"
+               "Wind (docs/wind.md):\n"
+               "  --wind WX,WY,WZ          a steady wind in m/s, slower than the airspeed: the\n"
+               "                           minimum-time path of the family (the csc family\n"
+               "                           without a pitch bound), flown relative to the air\n"
+               "                           and carried by the wind; prints the air path, the\n"
+               "                           flight time, the air and ground lengths and the crab\n"
+               "                           angles (\"wind\" in JSON); --samples are on the ground\n"
+               "  --heading                the directions are air headings, not ground courses\n"
+               "\n"
                "Output:\n"
                "  --samples N              also give N evenly spaced points x,y,z,tx,ty,tz along\n"
                "                           the shortest valid path, 2 <= N <= " +
@@ -250,6 +310,8 @@ namespace csc3d::cli
     }
     int runSolve(const SolveArguments &arguments, std::ostream &out)
     {
+        if (arguments.wind)
+            return runInWind(arguments, out);
         if (arguments.family != PathFamily::CSC)
             return runFlyable(arguments, out);
         const RadiusModel model = arguments.radiusModel();

@@ -7,6 +7,7 @@
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/RadiusModel.h"
 #include "csc3d/core/Vehicle.h"
+#include "csc3d/core/Wind.h"
 
 #include <array>
 #include <cstddef>
@@ -44,6 +45,11 @@ namespace csc3d::cli
         /** \brief --family NAME: csc (the default: the four variants), dubins-airplane or
             shortest-flyable (the path solveFlyable() finds). */
         PathFamily family{PathFamily::CSC};
+        /** \brief --wind WX,WY,WZ, if given: the minimum-time path of the family in that
+            steady wind (docs/wind.md). */
+        std::optional<Eigen::Vector3d> wind;
+        /** \brief --heading: the directions are air headings, not ground courses (with --wind). */
+        DirectionKind directions{DirectionKind::GroundCourse};
 
         /** \brief The radius model these arguments ask for. Does not throw for arguments that
             parseSolveArguments() returned. */

@@ -112,6 +112,30 @@ namespace csc3d::cli
         out << "\nflyability check: " << flyabilityText(flyability) << "\n";
     }
 
+    void printWindReport(std::ostream &out, const SolveArguments &arguments, const WindPath &path)
+    {
+        const double va = arguments.vehicle.airspeed();
+        out << "\nin wind " << vectorText(path.wind) << " m/s (" << fixedText(100.0 * path.wind.norm() / va, 1)
+            << " % of the airspeed), directions taken as "
+            << (arguments.directions == DirectionKind::AirHeading ? "air headings" : "ground courses")
+            << "; the path above is flown relative to the air\n";
+        if (!path.ok())
+        {
+            out << "no path in this wind: " << windStatusName(path.status) << "\n";
+            return;
+        }
+        out << "flight time: " << fixedText(path.time(), 3) << " s (" << path.iterations << " evaluations)\n";
+        out << "air length: " << fixedText(path.airLength(), 3) << " m; ground length: " << fixedText(path.groundLength(), 3)
+            << " m\n";
+        const Configuration ends[] = {path.groundStart(), path.groundGoal()};
+        const Eigen::Vector3d headings[] = {path.air.start().direction, path.air.goal().direction};
+        const char *names[] = {"start", "goal "};
+        for (int i = 0; i < 2; ++i)
+            out << names[i] << ": course " << fixedText(radToDeg(std::atan2(ends[i].direction.y(), ends[i].direction.x())), 3)
+                << " deg, air heading " << fixedText(radToDeg(std::atan2(headings[i].y(), headings[i].x())), 3)
+                << " deg, crab angle " << fixedText(radToDeg(crabAngle(headings[i], ends[i].direction)), 3) << " deg\n";
+    }
+
     void printSolveTable(std::ostream &out, const SolveArguments &arguments, const RadiusModel &model,
                          const CSCSolution &solution)
     {

@@ -33,6 +33,11 @@ namespace csc3d::cli
 
     /** \brief Prints points as CSV: a header line "x,y,z,tx,ty,tz", then one line per point,
         numbers at full round-trip precision. */
+    /** \brief After printFlyableReport() of a path in wind's air path: the wind, the flight
+        time, the air and ground lengths, and at each end the course, the air heading and the
+        crab angle. */
+    void printWindReport(std::ostream &out, const SolveArguments &arguments, const WindPath &path);
+
     void printSamplesCsv(std::ostream &out, const std::vector<PathPoint> &samples);
 }  // namespace csc3d::cli
 

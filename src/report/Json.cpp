@@ -8,6 +8,7 @@
 #include "csc3d/report/MissionOutput.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace csc3d
@@ -127,6 +128,31 @@ namespace csc3d
         j["family"] = pathFamilyName(path.family);
         j["start"] = configurationArray(path.start());
         j["goal"] = configurationArray(path.goal());
+        return j;
+    }
+
+    nlohmann::json windPathJson(const WindPath &path, DirectionKind directions)
+    {
+        nlohmann::json j;
+        j["wind"] = jsonVector(path.wind);
+        j["airspeed"] = jsonNumber(path.airspeed);
+        j["directions"] = directionKindName(directions);
+        j["status"] = windStatusName(path.status);
+        j["iterations"] = path.iterations;
+        j["time"] = jsonNumber(path.time());
+        j["air_length"] = jsonNumber(path.ok() ? path.airLength() : std::numeric_limits<double>::infinity());
+        j["ground_length"] = jsonNumber(path.groundLength());
+        if (path.ok())
+        {
+            const Configuration g0 = path.groundStart(), g1 = path.groundGoal();
+            j["crab_angle_deg"] = {jsonNumber(radToDeg(crabAngle(path.air.start().direction, g0.direction))),
+                                   jsonNumber(radToDeg(crabAngle(path.air.goal().direction, g1.direction)))};
+            j["ground_start"] = configurationArray(g0);
+            j["ground_goal"] = configurationArray(g1);
+        }
+        else
+            j["crab_angle_deg"] = j["ground_start"] = j["ground_goal"] = nullptr;
+        j["air_path"] = pieceJson(path.air);
         return j;
     }
 

@@ -4,7 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 csc3d_add_test(test_cli
-  SOURCES test_arguments.cpp test_json.cpp test_end_to_end.cpp
+  SOURCES test_arguments.cpp test_json.cpp test_end_to_end.cpp test_solve_wind.cpp
   LIBS csc3d_cli csc3d::core nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE
   CSC3D_CLI_PATH="$<TARGET_FILE:csc3d>"

@@ -13,6 +13,7 @@
 #include "csc3d/core/Flyability.h"
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/Vehicle.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/flight/Flight.h"
 #include "csc3d/mission/MissionPlanner.h"
 #include "csc3d/world/World.h"
@@ -67,6 +68,13 @@ namespace csc3d
         path, dubinsAirplaneJson() of a Dubins-airplane path) with "family" (pathFamilyName())
         and "start" and "goal" as [x, y, z, vx, vy, vz]. */
     nlohmann::json pieceJson(const FlyablePath &path);
+
+/** \brief A path in wind: {"wind" [wx, wy, wz], "airspeed", "directions" ("course" or
+        "heading"), "status" (windStatusName()), "iterations", "time" (s), "air_length",
+        "ground_length", "crab_angle_deg" [at the start, at the goal], "ground_start",
+        "ground_goal" ([x, y, z, vx, vy, vz], the courses), "air_path" (pieceJson() of the
+        air-relative path)}. */
+    nlohmann::json windPathJson(const WindPath &path, DirectionKind directions);
 
 /** \brief One segment: {"segment" (1-based), "from", "to", "method", "variant" (null for
         planner and failed segments), "k", "length", "time_ms", "separation",
