@@ -316,6 +316,52 @@ namespace csc3d
         return exactly(p.position, p.tangent);
     }
 
+    std::vector<WindPath> windCandidates(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
+                                         const Configuration &goal, PathFamily family, const Eigen::Vector3d &wind,
+                                         const WindOptions &options)
+    {
+        const double va = vehicle.airspeed();
+        checkWind(wind, va);
+        checkPairInRange(start, goal, "windCandidates");
+        const bool calm = wind.isZero(0.0), course = options.directions == DirectionKind::GroundCourse;
+        const Eigen::Vector3d u0 = course && !calm ? airHeadingForCourse(start.direction, wind, va)
+                                                   : normalizedDirection(start.direction, "start direction");
+        const Eigen::Vector3d u1 = course && !calm ? airHeadingForCourse(goal.direction, wind, va)
+                                                   : normalizedDirection(goal.direction, "goal direction");
+        const Configuration airStart = exactly(start.position, u0);
+        auto leastTime = [&](const std::function<FlyablePath(const Configuration &)> &pathTo) {
+            if (calm)
+            {
+                WindPath p;
+                p.airspeed = va;
+                p.air = pathTo(exactly(goal.position, u1));
+                p.status = p.air.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
+                return p;
+            }
+            return TimeRoot(pathTo, airStart, goal, u1, wind, va, model.maxRadius()).solve();
+        };
+        std::vector<WindPath> out;
+        if (family != PathFamily::DubinsAirplane)
+        {
+            // each variant on its own: the shortest variant changes (or leaves the pitch bound)
+            // as the goal moves
+            const CSCSolver solver(model);
+            const double maxPitch = options.flyable.maxPitch;
+            for (CSCVariant variant : allVariants)
+                out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {
+                    CSCPath path = solver.solve(airStart, g, variant);
+                    if (path.ok() && !withinPitch(path, maxPitch))
+                        path.status = CSCStatus::Refused;
+                    return path;
+                }));
+        }
+        if (family != PathFamily::CSC)
+            out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {
+                return solveDubinsAirplane(vehicle, airStart, g, options.flyable.maxPitch);
+            }));
+        return out;
+    }
+
     WindPath solveFlyableInWind(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                                 const Configuration &goal, PathFamily family, const Eigen::Vector3d &wind,
                                 const WindOptions &options)
@@ -331,44 +377,24 @@ namespace csc3d
             calm.status = calm.air.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
             return calm;
         }
-        const bool course = options.directions == DirectionKind::GroundCourse;
-        const Eigen::Vector3d u0 = course ? airHeadingForCourse(start.direction, wind, va)
-                                          : normalizedDirection(start.direction, "start heading");
-        const Eigen::Vector3d u1 = course ? airHeadingForCourse(goal.direction, wind, va)
-                                          : normalizedDirection(goal.direction, "goal heading");
-        const Configuration airStart = exactly(start.position, u0);
-        auto leastTime = [&](const std::function<FlyablePath(const Configuration &)> &pathTo) {
-            return TimeRoot(pathTo, airStart, goal, u1, wind, va, model.maxRadius()).solve();
-        };
-        // the CSC family: each variant's least time on its own, since the shortest variant
-        // changes (or leaves the pitch bound) as the goal moves; the fastest of them
+        std::vector<WindPath> candidates = windCandidates(vehicle, model, start, goal, family, wind, options);
+        // the fastest CSC variant (a variant with no time root says so when none is solved),
+        // then the shorter air path of the two families, which is the faster since both are
+        // flown at va (the CSC path wins a tie, as shorterFlyable() makes it)
         WindPath csc;
-        if (family != PathFamily::DubinsAirplane)
+        const std::size_t variants = family == PathFamily::DubinsAirplane ? 0 : allVariants.size();
+        for (std::size_t i = 0; i < variants; ++i)
         {
-            const CSCSolver solver(model);
-            const double maxPitch = options.flyable.maxPitch;
-            for (CSCVariant variant : allVariants)
-            {
-                WindPath p = leastTime([&](const Configuration &g) -> FlyablePath {
-                    CSCPath path = solver.solve(airStart, g, variant);
-                    if (path.ok() && !withinPitch(path, maxPitch))
-                        path.status = CSCStatus::Refused;
-                    return path;
-                });
-                if (csc.status == WindStatus::Unsolved || (p.ok() && (!csc.ok() || p.air.length() < csc.air.length())) ||
-                    (!csc.ok() && p.status == WindStatus::NoTimeRoot))
-                    csc = std::move(p);
-            }
-            if (family == PathFamily::CSC)
-                return csc;
+            WindPath &p = candidates[i];
+            if (csc.status == WindStatus::Unsolved || (p.ok() && (!csc.ok() || p.air.length() < csc.air.length())) ||
+                (!csc.ok() && p.status == WindStatus::NoTimeRoot))
+                csc = std::move(p);
         }
-        WindPath airplane = leastTime([&](const Configuration &g) -> FlyablePath {
-            return solveDubinsAirplane(vehicle, airStart, g, options.flyable.maxPitch);
-        });
+        if (family == PathFamily::CSC)
+            return csc;
+        WindPath &airplane = candidates.back();
         if (family == PathFamily::DubinsAirplane)
             return airplane;
-        // the shorter air path is the faster, since both are flown at va (and the CSC path wins
-        // a tie, as shorterFlyable() makes it)
         if (airplane.ok() && (!csc.ok() || airplane.air.length() < csc.air.length()))
             return airplane;
         return csc;

@@ -124,6 +124,17 @@ namespace csc3d
         FlyableOptions flyable;
     };
 
+    /** \brief Every path of \e family's candidates in wind, each at its own least flight time
+        (docs/wind.md section 2): for the CSC family the four variants, in CSCVariant order,
+        each within the pitch bound (a CSC path beyond it has the status CSCStatus::Refused);
+        for the Dubins-airplane family its one path; for PathFamily::ShortestFlyable the four
+        then the one. In calm air, each is its still-air path. What the mission planner tries in
+        turn; solveFlyableInWind() keeps the fastest.
+        \throws as solveFlyableInWind(). */
+    std::vector<WindPath> windCandidates(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
+                                         const Configuration &goal, PathFamily family, const Eigen::Vector3d &wind,
+                                         const WindOptions &options = WindOptions());
+
     /** \brief The minimum-time path of \e family from \e start to \e goal (ground
         configurations) in the steady wind \e wind at \e vehicle's airspeed: the air path is
         solveFlyable() of the family to the moving goal g - W T, with T the least root of
