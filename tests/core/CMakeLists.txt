@@ -3,5 +3,6 @@ csc3d_add_test(test_core
     test_arc_geometry.cpp test_bounds.cpp
   LIBS csc3d::core)
 csc3d_add_test(test_dubins_airplane
-  SOURCES test_dubins_airplane.cpp test_flyability.cpp test_path_family.cpp
+  SOURCES test_dubins_airplane.cpp test_dubins_airplane_degenerate.cpp test_dubins_airplane_sampling.cpp
+    test_flyability.cpp test_path_family.cpp
   LIBS csc3d::core)
