@@ -280,88 +280,110 @@ namespace
                         what, name, i + 1, arcs[i]->angle, theta, r, expected);
         }
     }
-}  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
-{
-    Decoder in(data, size);
-    const bool rawFields = in.rarely(24);  // bypass the Configuration constructor
-
-    const Eigen::Vector3d p0 = startPosition(in);
-    const Eigen::Vector3d v1 = direction(in, nullptr, Eigen::Vector3d::UnitX());
-    const Eigen::Vector3d pf = goalPosition(in, p0, v1);
-    const Eigen::Vector3d D = pf - p0;
-    const Eigen::Vector3d v2 = direction(in, &v1, D);
-
-    csc3d::Configuration start, goal;
-    if (rawFields)
+    /** The two configurations of an input, and what the solver's contract promises of them. */
+    struct Ends
     {
-        start.position = p0;
-        start.direction = v1;
-        goal.position = pf;
-        goal.direction = v2;
-    }
-    else
-    {
-        try
-        {
-            start = csc3d::Configuration(p0, v1);
-            goal = csc3d::Configuration(pf, v2);
-        }
-        catch (const std::invalid_argument &)
-        {
-            return 0;
-        }
-        FUZZ_CHECK(std::abs(start.direction.norm() - 1.0) < 1e-14 && std::abs(goal.direction.norm() - 1.0) < 1e-14,
-                   "Configuration: direction not unit after normalisation (%.17g, %.17g)", start.direction.norm(),
-                   goal.direction.norm());
-    }
-    // with fields set directly, the promises of an ok path hold only for directions that are
-    // unit vectors to rounding (the solver takes the direction as given)
-    const bool unitDirections = start.position.allFinite() && goal.position.allFinite() &&
-                                start.direction.allFinite() && goal.direction.allFinite() &&
-                                std::abs(start.direction.norm() - 1.0) < 1e-15 &&
-                                std::abs(goal.direction.norm() - 1.0) < 1e-15;
-
-    const std::optional<csc3d::Vehicle> vh = vehicle(in);
-    if (!vh)
-        return 0;
-    FUZZ_CHECK(std::isfinite(vh->rh()) && std::isfinite(vh->rv()) && vh->rh() > 0.0 && vh->rh() <= vh->rv(),
-               "Vehicle(%.17g, %.17g, %.17g) accepted with rh %.17g, rv %.17g", vh->airspeed(), vh->loadFactor(),
-               vh->gravity(), vh->rh(), vh->rv());
-    const std::optional<csc3d::RadiusModel> m = model(in, *vh);
-    if (!m)
-        return 0;
-    // known bug "radius-overflow" (tests/fuzz/regressions/solver/): a finite scale k whose
-    // k r(psi) overflows is accepted, and the empty path then has infinite radii and NaN
-    if (!std::isfinite(m->maxRadius()) && csc3d_fuzz::tolerated("radius-overflow"))
-        return 0;
-    // known bug "subnormal-radius" (same place): radii so small that r * angle is a subnormal
-    // number are accepted, and sampling by arc length then misses the end of an arc
-    if (m->minRadius() < 1e-290 && csc3d_fuzz::tolerated("subnormal-radius"))
-        return 0;
-    const csc3d::SolverOptions opts = options(in);
-    // Configuration's fields set directly may break its invariant (a unit direction), which the
-    // solver takes as given: a finite direction that is not a unit vector is outside the
-    // contract, and only crashes, hangs and sanitizer reports count there. Non-finite values
-    // are inside it (the solver reports them as degenerate).
-    auto withinContract = [](const Eigen::Vector3d &v) {
-        return !v.allFinite() || std::abs(v.norm() - 1.0) < 1e-15;
+        csc3d::Configuration start, goal;
+        /** The fields set directly, bypassing the Configuration constructor. */
+        bool rawFields{false};
+        /** Finite, with directions that are unit vectors to rounding: the promises of an ok
+            path hold. */
+        bool unitDirections{false};
+        /** The directions meet the solver's precondition (non-finite, or unit vectors). */
+        bool contract{false};
     };
-    const bool contract = withinContract(start.direction) && withinContract(goal.direction);
 
-    // a pair out of the solvers' range (a finite coordinate beyond PathBounds::maxCoordinate,
-    // a finite separation beyond PathBounds::maxSeparation) is refused by every solver with
-    // std::invalid_argument, and by nothing else
-    bool outOfRange = false;
-    for (const csc3d::Configuration *c : {&start, &goal})
-        for (int i = 0; i < 3; ++i)
-            outOfRange |= std::isfinite(c->position[i]) && std::abs(c->position[i]) > csc3d::PathBounds::maxCoordinate;
-    const double separation = (goal.position - start.position).norm();
-    outOfRange |= std::isfinite(separation) && separation > csc3d::PathBounds::maxSeparation;
-    if (outOfRange)
+    /** The start and goal configurations, or none when the Configuration constructor refuses
+        them; a constructed configuration has a unit direction. */
+    std::optional<Ends> decodeEnds(Decoder &in)
     {
-        const csc3d::CSCSolver refusing(*m, opts);
+        Ends e;
+        e.rawFields = in.rarely(24);  // bypass the Configuration constructor
+
+        const Eigen::Vector3d p0 = startPosition(in);
+        const Eigen::Vector3d v1 = direction(in, nullptr, Eigen::Vector3d::UnitX());
+        const Eigen::Vector3d pf = goalPosition(in, p0, v1);
+        const Eigen::Vector3d D = pf - p0;
+        const Eigen::Vector3d v2 = direction(in, &v1, D);
+
+        csc3d::Configuration &start = e.start, &goal = e.goal;
+        if (e.rawFields)
+        {
+            start.position = p0;
+            start.direction = v1;
+            goal.position = pf;
+            goal.direction = v2;
+        }
+        else
+        {
+            try
+            {
+                start = csc3d::Configuration(p0, v1);
+                goal = csc3d::Configuration(pf, v2);
+            }
+            catch (const std::invalid_argument &)
+            {
+                return std::nullopt;
+            }
+            FUZZ_CHECK(std::abs(start.direction.norm() - 1.0) < 1e-14 && std::abs(goal.direction.norm() - 1.0) < 1e-14,
+                       "Configuration: direction not unit after normalisation (%.17g, %.17g)", start.direction.norm(),
+                       goal.direction.norm());
+        }
+        // with fields set directly, the promises of an ok path hold only for directions that are
+        // unit vectors to rounding (the solver takes the direction as given)
+        e.unitDirections = start.position.allFinite() && goal.position.allFinite() && start.direction.allFinite() &&
+                           goal.direction.allFinite() && std::abs(start.direction.norm() - 1.0) < 1e-15 &&
+                           std::abs(goal.direction.norm() - 1.0) < 1e-15;
+        // Configuration's fields set directly may break its invariant (a unit direction), which the
+        // solver takes as given: a finite direction that is not a unit vector is outside the
+        // contract, and only crashes, hangs and sanitizer reports count there. Non-finite values
+        // are inside it (the solver reports them as degenerate).
+        auto withinContract = [](const Eigen::Vector3d &v) {
+            return !v.allFinite() || std::abs(v.norm() - 1.0) < 1e-15;
+        };
+        e.contract = withinContract(start.direction) && withinContract(goal.direction);
+        return e;
+    }
+
+    /** An accepted vehicle has finite radii, 0 < rh <= rv. */
+    void checkVehicle(const csc3d::Vehicle &vh)
+    {
+        FUZZ_CHECK(std::isfinite(vh.rh()) && std::isfinite(vh.rv()) && vh.rh() > 0.0 && vh.rh() <= vh.rv(),
+                   "Vehicle(%.17g, %.17g, %.17g) accepted with rh %.17g, rv %.17g", vh.airspeed(), vh.loadFactor(),
+                   vh.gravity(), vh.rh(), vh.rv());
+    }
+
+    /** Whether \e m shows a known bug that the run steps over. */
+    bool knownModelBug(const csc3d::RadiusModel &m)
+    {
+        // known bug "radius-overflow" (tests/fuzz/regressions/solver/): a finite scale k whose
+        // k r(psi) overflows is accepted, and the empty path then has infinite radii and NaN
+        if (!std::isfinite(m.maxRadius()) && csc3d_fuzz::tolerated("radius-overflow"))
+            return true;
+        // known bug "subnormal-radius" (same place): radii so small that r * angle is a subnormal
+        // number are accepted, and sampling by arc length then misses the end of an arc
+        return m.minRadius() < 1e-290 && csc3d_fuzz::tolerated("subnormal-radius");
+    }
+
+    /** Whether the pair is out of the solvers' range: a finite coordinate beyond
+        PathBounds::maxCoordinate, or a finite separation beyond PathBounds::maxSeparation. */
+    bool outOfRange(const csc3d::Configuration &start, const csc3d::Configuration &goal)
+    {
+        bool out = false;
+        for (const csc3d::Configuration *c : {&start, &goal})
+            for (int i = 0; i < 3; ++i)
+                out |= std::isfinite(c->position[i]) && std::abs(c->position[i]) > csc3d::PathBounds::maxCoordinate;
+        const double separation = (goal.position - start.position).norm();
+        out |= std::isfinite(separation) && separation > csc3d::PathBounds::maxSeparation;
+        return out;
+    }
+
+    /** A pair out of range is refused by every solver with std::invalid_argument. */
+    void checkRefusedOutOfRange(const csc3d::Vehicle &vh, const csc3d::RadiusModel &m, const csc3d::SolverOptions &opts,
+                                const csc3d::Configuration &start, const csc3d::Configuration &goal)
+    {
+        const csc3d::CSCSolver refusing(m, opts);
         auto refuses = [](const auto &call) {
             try
             {
@@ -375,40 +397,42 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         };
         FUZZ_CHECK(refuses([&] { refusing.solve(start, goal); }), "solve took a pair out of range");
         FUZZ_CHECK(refuses([&] { refusing.solveShortest(start, goal); }), "solveShortest took a pair out of range");
-        FUZZ_CHECK(refuses([&] { csc3d::solveDubinsAirplane(*vh, start, goal); }),
+        FUZZ_CHECK(refuses([&] { csc3d::solveDubinsAirplane(vh, start, goal); }),
                    "solveDubinsAirplane took a pair out of range");
-        return 0;
     }
-    // known bug "norm-overflow" (same place): beyond about 1e154 m the solver's norms overflow,
-    // and a pair so far apart is taken for identical configurations
-    const double coordinates = std::max(maxAbs(start.position), maxAbs(goal.position));
-    if (!(coordinates < 1e150) && csc3d_fuzz::tolerated("norm-overflow"))
-        return 0;
-    csc3d_fuzz::context() = describe(start, goal, *m, opts, rawFields);
-    const csc3d::CSCSolver solver(*m, opts);
-    const csc3d::CSCSolution sol = solver.solve(start, goal);
-    double best = std::numeric_limits<double>::infinity();
-    for (const csc3d::CSCPath &p : sol.variants)
+
+    /** Every variant of \e sol a valid path or none, and shortestIndex the shortest ok one;
+        returns that one's length (infinity when there is none). */
+    double checkSolution(const csc3d::CSCSolution &sol, const csc3d::RadiusModel &m, const Ends &e)
     {
-        checkPath(p, *m, contract, unitDirections, "solve");
-        if (p.ok())
-            best = std::min(best, p.length());
+        double best = std::numeric_limits<double>::infinity();
+        for (const csc3d::CSCPath &p : sol.variants)
+        {
+            checkPath(p, m, e.contract, e.unitDirections, "solve");
+            if (p.ok())
+                best = std::min(best, p.length());
+        }
+        if (sol.shortestIndex >= 0 && e.contract)
+        {
+            FUZZ_CHECK(sol.variants[sol.shortestIndex].ok() && sol.variants[sol.shortestIndex].length() == best,
+                       "shortestIndex %d is not the shortest ok variant", sol.shortestIndex);
+            for (const csc3d::PathPoint &q : sol.shortest().samples(7))
+                FUZZ_CHECK(!q.position.hasNaN() && !q.tangent.hasNaN(), "a sample of the shortest path is NaN");
+        }
+        else if (sol.shortestIndex < 0)
+        {
+            FUZZ_CHECK(!std::isfinite(best), "an ok variant exists but shortestIndex is -1");
+        }
+        return best;
     }
-    if (sol.shortestIndex >= 0 && contract)
+
+    /** The filtered, bounded search: an ok answer is accepted, below the bound, a valid path,
+        and never longer than the shortest variant of \e sol the filter accepts; no NaN in any
+        answer. And lengthLowerBound is a number in [0, \e best], \e best the shortest ok variant. */
+    void checkFilteredSearch(Decoder &in, const csc3d::CSCSolver &solver, const csc3d::CSCSolution &sol, double best,
+                             const csc3d::RadiusModel &m, const Ends &e)
     {
-        FUZZ_CHECK(sol.variants[sol.shortestIndex].ok() && sol.variants[sol.shortestIndex].length() == best,
-                   "shortestIndex %d is not the shortest ok variant", sol.shortestIndex);
-        for (const csc3d::PathPoint &q : sol.shortest().samples(7))
-            FUZZ_CHECK(!q.position.hasNaN() && !q.tangent.hasNaN(), "a sample of the shortest path is NaN");
-    }
-    else if (sol.shortestIndex < 0)
-    {
-        FUZZ_CHECK(!std::isfinite(best), "an ok variant exists but shortestIndex is -1");
-    }
-    // the filtered, bounded search: an ok answer is accepted, below the bound, a valid path,
-    // and never longer than the shortest variant the filter accepts; no NaN in any answer
-    if (contract)
-    {
+        const csc3d::Configuration &start = e.start, &goal = e.goal;
         double bound = std::numeric_limits<double>::infinity();
         switch (in.choice(4))
         {
@@ -426,7 +450,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         const bool climbing = in.rarely(2);
         const auto accept = [climbing](const csc3d::CSCPath &q) { return (q.direction.z() > 0.0) == climbing; };
         const csc3d::CSCPath got = solver.solveShortest(start, goal, accept, bound);
-        checkPath(got, *m, contract, unitDirections, "solveShortest");
+        checkPath(got, m, e.contract, e.unitDirections, "solveShortest");
         double wanted = std::numeric_limits<double>::infinity();
         for (const csc3d::CSCPath &p : sol.variants)
             if (p.ok() && accept(p) && p.length() < bound)
@@ -444,52 +468,98 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         // relative to the size of the problem, as the closure above; and not for the empty path
         // of configurations the solver takes for identical (positions within 1e-12 of the
         // coordinates, directions within about 4e-8 rad), whose bound may be a few ulps above 0
-        const double size = std::max({1.0, (goal.position - start.position).stableNorm(),
-                                      maxAbs(start.position), maxAbs(goal.position)});
-        if (unitDirections && std::isfinite(best) && best > 0.0)
+        const double size = std::max({1.0, (goal.position - start.position).stableNorm(), maxAbs(start.position),
+                                      maxAbs(goal.position)});
+        if (e.unitDirections && std::isfinite(best) && best > 0.0)
             FUZZ_CHECK(lb <= best * (1.0 + 1e-9) + 1e-9 * size,
                        "lengthLowerBound %.17g above the shortest variant %.17g", lb, best);
     }
-    // the other path families: a Dubins-airplane path has no NaN whatever its status; a
-    // solved one starts at the start, closes on the goal and keeps its pitch bound; the
-    // shortest-flyable path is the shorter of the two families'
-    if (contract && unitDirections && m->kind() == csc3d::RadiusModel::Kind::PlaneDependent && m->scale() == 1.0)
+
+    /** A Dubins-airplane path \e da of the pair, solved with \e dao, has no NaN whatever its
+        status; a solved one starts at the start, closes on the goal and keeps its pitch bound. */
+    void checkDubinsAirplane(const csc3d::DubinsAirplanePath &da, const csc3d::DubinsAirplaneOptions &dao,
+                             const csc3d::Vehicle &vh, const csc3d::Configuration &start,
+                             const csc3d::Configuration &goal)
     {
-        csc3d::FlyableOptions fo;
-        fo.maxPitch = in.rarely(3) ? in.number() : csc3d::defaultMaxPitch;
-        csc3d::DubinsAirplaneOptions dao;
-        dao.maxPitch = fo.maxPitch;
-        const csc3d::DubinsAirplanePath da = csc3d::solveDubinsAirplane(*vh, start, goal, dao);
         for (const csc3d::DubinsAirplanePiece &q : da.pieces)
             FUZZ_CHECK(!q.start.hasNaN() && !std::isnan(q.heading) && !std::isnan(q.startPitch) &&
                            !std::isnan(q.endPitch) && !std::isnan(q.radius) && !std::isnan(q.turn) &&
                            !std::isnan(q.length),
                        "a Dubins-airplane piece has a NaN field (status %s)", csc3d::dubinsStatusName(da.status));
-        if (da.ok())
-        {
-            const double L = da.length();
-            // the construction's own closure is 1e-6 of the length (docs/dubins-airplane.md)
-            const double size = std::max({1.0, L, (goal.position - start.position).stableNorm(),
-                                          maxAbs(start.position), maxAbs(goal.position), vh->rv()});
-            FUZZ_CHECK(std::isfinite(L) && L >= 0.0, "a solved Dubins-airplane path has length %.17g", L);
-            const csc3d::PathPoint a = da.sample(0.0), b = da.sample(L);
-            FUZZ_CHECK((a.position - start.position).norm() <= 1e-6 * size, "a Dubins-airplane path starts %.3g away",
-                       (a.position - start.position).norm());
-            FUZZ_CHECK((b.position - goal.position).norm() <= 1e-6 * size && (b.tangent - goal.direction).norm() <= 1e-6,
-                       "a Dubins-airplane path ends %.3g from the goal, its tangent %.3g off",
-                       (b.position - goal.position).norm(), (b.tangent - goal.direction).norm());
-            for (const csc3d::DubinsAirplanePiece &q : da.pieces)
-                FUZZ_CHECK(std::abs(q.startPitch) <= dao.maxPitch + 1e-9 && std::abs(q.endPitch) <= dao.maxPitch + 1e-9,
-                           "a Dubins-airplane piece flies at %.17g rad, beyond the bound %.17g",
-                           std::max(std::abs(q.startPitch), std::abs(q.endPitch)), dao.maxPitch);
-        }
+        if (!da.ok())
+            return;
+        const double L = da.length();
+        // the construction's own closure is 1e-6 of the length (docs/dubins-airplane.md)
+        const double size = std::max({1.0, L, (goal.position - start.position).stableNorm(), maxAbs(start.position),
+                                      maxAbs(goal.position), vh.rv()});
+        FUZZ_CHECK(std::isfinite(L) && L >= 0.0, "a solved Dubins-airplane path has length %.17g", L);
+        const csc3d::PathPoint a = da.sample(0.0), b = da.sample(L);
+        FUZZ_CHECK((a.position - start.position).norm() <= 1e-6 * size, "a Dubins-airplane path starts %.3g away",
+                   (a.position - start.position).norm());
+        FUZZ_CHECK((b.position - goal.position).norm() <= 1e-6 * size && (b.tangent - goal.direction).norm() <= 1e-6,
+                   "a Dubins-airplane path ends %.3g from the goal, its tangent %.3g off",
+                   (b.position - goal.position).norm(), (b.tangent - goal.direction).norm());
+        for (const csc3d::DubinsAirplanePiece &q : da.pieces)
+            FUZZ_CHECK(std::abs(q.startPitch) <= dao.maxPitch + 1e-9 && std::abs(q.endPitch) <= dao.maxPitch + 1e-9,
+                       "a Dubins-airplane piece flies at %.17g rad, beyond the bound %.17g",
+                       std::max(std::abs(q.startPitch), std::abs(q.endPitch)), dao.maxPitch);
+    }
+
+    /** The other path families, for the plane-dependent model at scale 1: the Dubins-airplane
+        path (checkDubinsAirplane()), and the shortest-flyable path, the shorter of the two
+        families'. */
+    void checkOtherFamilies(Decoder &in, const csc3d::Vehicle &vh, const csc3d::RadiusModel &m, const Ends &e)
+    {
+        csc3d::FlyableOptions fo;
+        fo.maxPitch = in.rarely(3) ? in.number() : csc3d::defaultMaxPitch;
+        csc3d::DubinsAirplaneOptions dao;
+        dao.maxPitch = fo.maxPitch;
+        const csc3d::DubinsAirplanePath da = csc3d::solveDubinsAirplane(vh, e.start, e.goal, dao);
+        checkDubinsAirplane(da, dao, vh, e.start, e.goal);
         const csc3d::FlyablePath sf =
-            csc3d::solveFlyable(*vh, *m, start, goal, csc3d::PathFamily::ShortestFlyable, fo);
+            csc3d::solveFlyable(vh, m, e.start, e.goal, csc3d::PathFamily::ShortestFlyable, fo);
         FUZZ_CHECK(!std::isnan(sf.length()), "the shortest-flyable length is NaN");
         if (da.ok())
             FUZZ_CHECK(sf.ok() && sf.length() <= da.length() * (1.0 + 1e-12),
                        "shortest-flyable %.17g is longer than the Dubins-airplane path %.17g", sf.length(), da.length());
     }
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    Decoder in(data, size);
+    const std::optional<Ends> e = decodeEnds(in);
+    if (!e)
+        return 0;
+    const csc3d::Configuration &start = e->start, &goal = e->goal;
+
+    const std::optional<csc3d::Vehicle> vh = vehicle(in);
+    if (!vh)
+        return 0;
+    checkVehicle(*vh);
+    const std::optional<csc3d::RadiusModel> m = model(in, *vh);
+    if (!m || knownModelBug(*m))
+        return 0;
+    const csc3d::SolverOptions opts = options(in);
+
+    if (outOfRange(start, goal))
+    {
+        checkRefusedOutOfRange(*vh, *m, opts, start, goal);
+        return 0;
+    }
+    // known bug "norm-overflow" (same place): beyond about 1e154 m the solver's norms overflow,
+    // and a pair so far apart is taken for identical configurations
+    const double coordinates = std::max(maxAbs(start.position), maxAbs(goal.position));
+    if (!(coordinates < 1e150) && csc3d_fuzz::tolerated("norm-overflow"))
+        return 0;
+    csc3d_fuzz::context() = describe(start, goal, *m, opts, e->rawFields);
+    const csc3d::CSCSolver solver(*m, opts);
+    const csc3d::CSCSolution sol = solver.solve(start, goal);
+    const double best = checkSolution(sol, *m, *e);
+    if (e->contract)
+        checkFilteredSearch(in, solver, sol, best, *m, *e);
+    if (e->contract && e->unitDirections && m->kind() == csc3d::RadiusModel::Kind::PlaneDependent && m->scale() == 1.0)
+        checkOtherFamilies(in, *vh, *m, *e);
     csc3d_fuzz::finishInput();
     return 0;
 }

@@ -1,4 +1,6 @@
-# The soak program csc3d_soak (see soak.cpp; scripts/soak.sh builds it in build-soak and runs it).
+# The soak program csc3d_soak (see soak.cpp; scripts/soak.sh builds it in build-soak and runs it):
+# soak.cpp its options and its loop over the pairs, SoakPairs the pairs, SoakChecks the checks of
+# the solver, SoakReport the counts and the summary, SoakOmpl the OMPL part (with the plugin only).
 #
 # Either a project of its own, built by scripts/soak.sh (cmake -S tests/soak -B build-soak), which
 # then builds the library from the repository root without tests, benchmarks or demos; or a
@@ -17,13 +19,14 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. csc3d)
 endif()
 
-add_executable(csc3d_soak soak.cpp)
+add_executable(csc3d_soak soak.cpp SoakPairs.cpp SoakReport.cpp SoakChecks.cpp)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(csc3d_soak PRIVATE -Wall -Wextra)
 endif()
 target_include_directories(csc3d_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(csc3d_soak PRIVATE csc3d::core)
 if(TARGET csc3d_ompl)
+  target_sources(csc3d_soak PRIVATE SoakOmpl.cpp)
   target_link_libraries(csc3d_soak PRIVATE csc3d::ompl)
   target_compile_definitions(csc3d_soak PRIVATE CSC3D_SOAK_WITH_OMPL)
 else()
