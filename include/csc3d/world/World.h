@@ -6,6 +6,7 @@
 #include "csc3d/core/Helix.h"
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/PathCheck.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>
@@ -36,6 +37,11 @@ namespace csc3d
     public:
         /** \brief Contact tolerance in metres (see the class description). */
         static constexpr double kTolerance = 1e-9;
+        /** \brief The most, in metres, by which the ground path of a WindPath strays from the
+            chords checkPath(const WindPath &) tests it by: each chord is checked against the
+            world grown by its own bound, at most this (docs/wind.md, "The ground path against
+            the world", measures its cost). */
+        static constexpr double kWindChordTolerance = 1e-3;
 
         /** \brief An empty world: ground at z = 0, no minimum altitude, unbounded. */
         World();
@@ -147,6 +153,36 @@ namespace csc3d
         PathCheckResult checkPath(const DubinsAirplanePath &path) const;
         /** \brief checkPath() of the path of either family that \e path holds. */
         PathCheckResult checkPath(const FlyablePath &path) const;
+        /** \brief Exact, conservative check of every point of the ground path of \e path, the
+            air path carried by the wind (docs/wind.md, "The ground path against the world"). The ground
+            point at air arc length s is g(s) = q(s) + W s / va, q the air path, so g'' = q'':
+            on a piece of curvature kappa, g strays from the chord between g(s) and g(s + h) by
+            at most delta = kappa h^2 / 8 at the same fraction of the chord. Each piece of the
+            air path is cut into chords short enough that delta <= kWindChordTolerance (a
+            straight piece, whose ground image is straight, is one chord with delta = 0), and
+            each chord is tested exactly (as checkSegment()) against the world grown by its
+            delta: every obstacle by delta in radius and height, the floor raised by delta, the
+            bounds shrunk by delta, on top of kTolerance; candidates come from the broad phase,
+            one query for every few chords. A chord clear of the grown world proves the ground
+            path clear of the world, so:
+            - a path with any ground point inside or touching an obstacle, below the floor by
+              more than kTolerance or outside the bounds by more than kTolerance is invalid;
+            - a path reported invalid at s has every ground point before s valid, and its ground
+              point at s is in an obstacle grown by kTolerance + 2 kWindChordTolerance (or
+              within 2 kWindChordTolerance of being beyond the floor or the bounds by
+              kTolerance): the check is conservative by at most 2 kWindChordTolerance.
+            firstInvalidLength is an \e air arc length (the s of g(s), not a length along the
+            ground track), and the piece is that of the air path (as checkPath(const
+            FlyablePath &)). With a calm wind (exactly zero), an ok() path gives
+            checkPath(path.air) exactly. A path that is not ok() (or whose air path is not) is
+            reported invalid at length 0, piece 0, with HitKind::UnsolvedPath; one with a
+            non-finite wind, an airspeed that is not positive and finite or a non-finite field or
+            curvature of its air path with HitKind::NonFinitePath.
+            \throws std::invalid_argument, before any work, when the path needs more chords
+            than PathBounds::maxCheckedSamples (an arc of radius r and angle theta takes
+            theta sqrt(r / (8 kWindChordTolerance)) of them: about 1.9 a metre of arc at
+            r = 34.6 m). */
+        PathCheckResult checkPath(const WindPath &path) const;
         /** \brief checkPath() against obstacle \e obstacle alone (an index in obstacles()),
             without the broad phase, the floor, the bounds or any other obstacle: the first point
             of \e path in that obstacle grown by kTolerance, by the same exact test checkPath()
