@@ -356,9 +356,14 @@ namespace csc3d
                 }));
         }
         if (family != PathFamily::CSC)
+        {
+            const Vehicle turning = options.radiusScale == 1.0
+                                        ? vehicle
+                                        : RadiusModel::planeDependent(vehicle, options.radiusScale).turningVehicle();
             out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {
-                return solveDubinsAirplane(vehicle, airStart, g, options.flyable.maxPitch);
+                return solveDubinsAirplane(turning, airStart, g, options.flyable.maxPitch);
             }));
+        }
         return out;
     }
 

@@ -122,6 +122,10 @@ namespace csc3d
         DirectionKind directions{DirectionKind::GroundCourse};
         /** \brief The family's options (the pitch bound applies to the air-relative path). */
         FlyableOptions flyable;
+        /** \brief The Dubins-airplane path turns this many times wider than the vehicle
+            (RadiusModel::turningVehicle() of the scale), still flown at the vehicle's airspeed;
+            a wider turn's CSC paths come from the model given. At least 1. */
+        double radiusScale{1.0};
     };
 
     /** \brief Every path of \e family's candidates in wind, each at its own least flight time
