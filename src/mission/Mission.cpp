@@ -335,6 +335,33 @@ namespace csc3d
                 }
             }
 
+            /** The optional steady wind and what the waypoints' directions mean in it. */
+            void wind(const YAML::Node &root, Mission &m) const
+            {
+                const YAML::Node w = root["wind"];
+                if (w.IsDefined() && !w.IsNull())
+                {
+                    m.wind = vector<3>(w, "wind", "mission", "[wx, wy, wz] in m/s");
+                    try
+                    {
+                        checkWind(m.wind, m.vehicle.airspeed());
+                    }
+                    catch (const std::invalid_argument &e)
+                    {
+                        fail(w, std::string("wind: ") + e.what());
+                    }
+                }
+                const YAML::Node d = root["directions"];
+                if (d.IsDefined() && !d.IsNull())
+                {
+                    const std::string v = d.IsScalar() ? d.Scalar() : std::string();
+                    if (v != "course" && v != "heading")
+                        fail(d, "directions: must be 'course' (the ground course, the default) or 'heading' (the air "
+                                "heading), got '" + v + "'");
+                    m.directions = v == "heading" ? DirectionKind::AirHeading : DirectionKind::GroundCourse;
+                }
+            }
+
             void world(const YAML::Node &n, Mission &m) const
             {
                 const std::string ctx = "world";
@@ -482,8 +509,9 @@ namespace csc3d
                 m.file = file_;
                 if (!root.IsDefined() || root.IsNull())
                     throw MissionError(file_, 0, 0, "the mission is empty");
-                checkMap(root, "mission", {"vehicle", "world", "waypoints"}, true);
+                checkMap(root, "mission", {"vehicle", "world", "waypoints", "wind", "directions"}, true);
                 vehicle(require(root, "vehicle", "mission"), m);
+                wind(root, m);
                 const YAML::Node w = root["world"];
                 if (w.IsDefined() && !w.IsNull())
                     world(w, m);

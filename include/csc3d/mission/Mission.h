@@ -3,6 +3,7 @@
 
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/Vehicle.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/world/World.h"
 
 #include <cstddef>
@@ -78,6 +79,9 @@ namespace csc3d
                 - {name: tower-a, center: [400, 300], side: 60, height: 500}
               cylinders:
                 - {name: mast, center: [900, 200], radius: 10, height: 300}
+            wind: [3, 0, 0]                          # optional: a steady wind, m/s, below the airspeed
+            directions: course                       # optional: what a waypoint's direction means
+                                                     # in wind: course (default) or heading
             waypoints:                               # at least two
               - {name: W1, position: [0, 0, 100], heading: 90, pitch: 0}   # pitch optional
               - {name: W2, position: [600, 400, 300], direction: [1, 0, 0.2]}
@@ -106,6 +110,11 @@ namespace csc3d
         World world;
         /** \brief The safety margin that was added to each building. */
         double safetyMargin{0.0};
+        /** \brief The steady wind the mission is flown in, m/s (zero: calm; docs/wind.md). */
+        Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+        /** \brief What the waypoints' directions mean in wind: ground courses (the default) or
+            air headings. */
+        DirectionKind directions{DirectionKind::GroundCourse};
         /** \brief The waypoints, in flight order. */
         std::vector<Waypoint> waypoints;
 
