@@ -81,7 +81,14 @@ namespace csc3d
             {
                 if (piece)
                     *piece = i;
-                return pieces[i].sample(s - offset);
+                if (wind.isZero(0.0))
+                    return pieces[i].sample(s - offset);
+                WindPath ground;
+                ground.air = pieces[i];
+                ground.wind = wind;
+                ground.airspeed = airspeed;
+                const PathPoint p = ground.sample(std::max(0.0, s - offset));
+                return {p.position + wind * (offset / airspeed), p.tangent};
             }
             offset += l;
         }
@@ -215,6 +222,8 @@ namespace csc3d
             r_.goal = to.configuration;
             r_.family = mp_.options_.family;
             r_.world = mp_.world_;
+            r_.wind = mp_.wind_;
+            r_.airspeed = mp_.vehicle_.airspeed();
             r_.separation = (r_.goal.position - r_.start.position).norm();
             r_.closerThan4rv = !(r_.separation > 4.0 * mp_.vehicle_.rv());
             if (r_.closerThan4rv)
@@ -251,6 +260,46 @@ namespace csc3d
             return hitProblem(mp_.world_->checkPath(path));
         }
 
+        /** True when the segment is planned in wind. */
+        bool windy() const { return !mp_.wind_.isZero(0.0); }
+
+        /** problem() of a candidate in wind: no flight time meets the goal, or the air path's
+            problem with the ground path checked against the world. In calm air, problem(). */
+        PathProblem problem(const WindPath &path) const
+        {
+            if (!windy())
+                return problem(path.air);
+            PathProblem p;
+            if (path.status == WindStatus::NoTimeRoot)
+            {
+                p.kind = PathProblem::Kind::NoTimeInWind;
+                return p;
+            }
+            if (!path.air.ok() || !withinPitch(path.air, mp_.pitchBound()))
+                return problem(path.air);
+            return hitProblem(mp_.world_->checkPath(path));
+        }
+
+        /** A candidate as a path in the segment's wind (calm or not): solved when \e path is ok. */
+        WindPath inWind(const FlyablePath &path) const
+        {
+            WindPath w;
+            w.air = path;
+            w.wind = mp_.wind_;
+            w.airspeed = mp_.vehicle_.airspeed();
+            w.status = path.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
+            return w;
+        }
+
+        /** The options of the wind solver: the mission's directions and pitch bound. */
+        WindOptions windOptions() const
+        {
+            WindOptions o;
+            o.directions = mp_.directions_;
+            o.flyable.maxPitch = mp_.pitchBound();
+            return o;
+        }
+
         /** Waypoints that are themselves invalid cannot be joined at all: true (and the
             failure) when one is. */
         bool invalidWaypoint()
@@ -279,15 +328,21 @@ namespace csc3d
         bool variants()
         {
             const PathFamily family = mp_.options_.family;
-            std::vector<FlyablePath> candidates;
-            if (family != PathFamily::DubinsAirplane)
+            std::vector<WindPath> candidates;
+            if (windy())
+                candidates = windCandidates(mp_.vehicle_, mp_.radiusModel(1.0), r_.start, r_.goal, family, mp_.wind_,
+                                            windOptions());
+            else
             {
-                const CSCSolver solver(mp_.radiusModel(1.0), mp_.options_.solver);
-                for (const CSCPath &p : solver.solve(r_.start, r_.goal).variants)
-                    candidates.emplace_back(p);
+                if (family != PathFamily::DubinsAirplane)
+                {
+                    const CSCSolver solver(mp_.radiusModel(1.0), mp_.options_.solver);
+                    for (const CSCPath &p : solver.solve(r_.start, r_.goal).variants)
+                        candidates.push_back(inWind(p));
+                }
+                if (family != PathFamily::CSC)
+                    candidates.push_back(inWind(airplanePath(1.0)));
             }
-            if (family != PathFamily::CSC)
-                candidates.push_back(airplanePath(1.0));
             std::vector<std::size_t> order(candidates.size());
             for (std::size_t i = 0; i < order.size(); ++i)
                 order[i] = i;
@@ -295,7 +350,7 @@ namespace csc3d
                 const bool oi = candidates[i].ok(), oj = candidates[j].ok();
                 if (oi != oj)
                     return oi;
-                return oi && candidates[i].length() < candidates[j].length();
+                return oi && candidates[i].air.length() < candidates[j].air.length();
             });
             // The shortest is the first in order when it is ok (the strict argmin of the lengths).
             const bool anyOk = !order.empty() && candidates[order.front()].ok();
@@ -303,14 +358,14 @@ namespace csc3d
             PathProblem unsolvedAirplane;
             for (std::size_t n = 0; n < order.size(); ++n)
             {
-                const FlyablePath &p = candidates[order[n]];
+                const WindPath &p = candidates[order[n]];
                 const bool isShortest = anyOk && n == 0;
                 if (!p.ok())
                 {
                     const PathProblem why = problem(p);
-                    if (p.family == PathFamily::DubinsAirplane)
+                    if (p.air.family == PathFamily::DubinsAirplane)
                         unsolvedAirplane = why;
-                    r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
+                    r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p.air, why));
                     continue;
                 }
                 if (!isShortest && !mp_.options_.tryOtherVariants)
@@ -318,20 +373,20 @@ namespace csc3d
                 const PathProblem why = problem(p);
                 if (!why)
                 {
-                    finish(r_, SegmentMethod::Variant, {p});
+                    finish(r_, SegmentMethod::Variant, {p.air});
                     r_.shortestVariant = isShortest;
                     if (!isShortest)
                         r_.flags.push_back(
-                            pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
+                            pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()].air, shortestProblem));
                     return true;
                 }
                 if (isShortest)
                     shortestProblem = why;
-                r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p, why));
+                r_.attempts.push_back(pathAttempt(FallbackStage::Variant, p.air, why));
             }
             if (anyOk)
                 r_.flags.push_back(
-                    pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()], shortestProblem));
+                    pathFlag(SegmentFlag::Kind::ShortestRejected, candidates[order.front()].air, shortestProblem));
             else
             {
                 SegmentFlag f = flag(SegmentFlag::Kind::NoVariantAtUnitScale, CSCVariant::ShortShort, unsolvedAirplane);
@@ -346,19 +401,41 @@ namespace csc3d
             of RadiusModel::planeDependent(vehicle, k).turningVehicle(), or (PathFamily::ShortestFlyable) the shortest CSC
             variant within the pitch bound and the Dubins-airplane path in order of length. The
             CSC family's path comes from \e scaled, the segment's pair at every k. */
-        std::vector<FlyablePath> candidatesAt(double k, ScaledPairSolver &scaled) const
+        std::vector<WindPath> candidatesAt(double k, ScaledPairSolver &scaled) const
         {
             const MissionPlannerOptions &o = mp_.options_;
+            if (windy())
+                return candidatesInWindAt(k);
             if (o.family == PathFamily::CSC)
-                return {FlyablePath(scaled.solveShortest(k))};
+                return {inWind(scaled.solveShortest(k))};
             const CSCSolver solver(mp_.radiusModel(k), o.solver);
             const FlyablePath airplane = airplanePath(k);
             if (o.family == PathFamily::DubinsAirplane)
-                return {airplane};
+                return {inWind(airplane)};
             const double bound = mp_.pitchBound();
             const FlyablePath csc(
                 solver.solveShortest(r_.start, r_.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
             if (&shorterFlyable(csc, airplane) == &airplane)
+                return {inWind(airplane), inWind(csc)};
+            return {inWind(csc), inWind(airplane)};
+        }
+
+        /** candidatesAt() in wind: the least-time paths at scale \e k, the fastest first (the
+            CSC family's whatever its pitch, as in still air). */
+        std::vector<WindPath> candidatesInWindAt(double k) const
+        {
+            const PathFamily family = mp_.options_.family;
+            WindOptions wo = windOptions();
+            wo.radiusScale = k;
+            auto fastest = [&](PathFamily f, double maxPitch) {
+                WindOptions o = wo;
+                o.flyable.maxPitch = maxPitch;
+                return solveFlyableInWind(mp_.vehicle_, mp_.radiusModel(k), r_.start, r_.goal, f, mp_.wind_, o);
+            };
+            if (family != PathFamily::ShortestFlyable)
+                return {fastest(family, family == PathFamily::CSC ? halfPi : mp_.pitchBound())};
+            WindPath csc = fastest(PathFamily::CSC, mp_.pitchBound()), airplane = fastest(PathFamily::DubinsAirplane, mp_.pitchBound());
+            if (airplane.ok() && (!csc.ok() || airplane.air.length() < csc.air.length()))
                 return {airplane, csc};
             return {csc, airplane};
         }
@@ -367,8 +444,11 @@ namespace csc3d
             the broad phase): a path that hits it does not clear, whatever it hits first. For the
             wider turn's scan and bisection, whose neighbouring paths mostly hit the same
             building; the hit reported is then that one, not necessarily the first. */
-        PathProblem problemHinted(const FlyablePath &path, int hint) const
+        PathProblem problemHinted(const WindPath &candidate, int hint) const
         {
+            if (windy())
+                return problem(candidate);
+            const FlyablePath &path = candidate.air;
             if (hint >= 0 && path.ok() && withinPitch(path, mp_.pitchBound()))
             {
                 const PathProblem p = hitProblem(mp_.world_->checkPathAgainst(path, hint));
@@ -382,7 +462,7 @@ namespace csc3d
             With \e hint (an obstacle index, -1 for none) each candidate is first checked
             against that obstacle alone (problemHinted()): the answer is the same, and \e why
             may name that obstacle rather than the first hit. */
-        bool firstClear(const std::vector<FlyablePath> &candidates, FlyablePath &path, PathProblem &why,
+        bool firstClear(const std::vector<WindPath> &candidates, FlyablePath &path, PathProblem &why,
                         int hint = -1) const
         {
             for (std::size_t i = 0; i < candidates.size(); ++i)
@@ -390,7 +470,7 @@ namespace csc3d
                 const PathProblem p = problemHinted(candidates[i], hint);
                 if (!p)
                 {
-                    path = candidates[i];
+                    path = candidates[i].air;
                     return true;
                 }
                 if (i == 0)
@@ -419,13 +499,13 @@ namespace csc3d
             for (int i = 1;; ++i)
             {
                 hi = std::min(o.maxScale, 1.0 + i * o.scaleStep);
-                const std::vector<FlyablePath> candidates = candidatesAt(hi, scaled);
+                const std::vector<WindPath> candidates = candidatesAt(hi, scaled);
                 if (firstClear(candidates, best, lastProblem, hi >= o.maxScale ? -1 : hint))
                     break;
                 hintFrom(lastProblem);
                 if (hi >= o.maxScale)
                 {
-                    Attempt a = pathAttempt(FallbackStage::WiderTurn, candidates.front(), lastProblem);
+                    Attempt a = pathAttempt(FallbackStage::WiderTurn, candidates.front().air, lastProblem);
                     a.scale = hi;
                     r_.attempts.push_back(a);
                     return false;
@@ -450,6 +530,27 @@ namespace csc3d
             return true;
         }
 
+        /** The still-air planner's chain \e pieces joined again in the wind: the least-time path
+            of the family between each pair of consecutive junctions (their directions meaning
+            what the waypoints' do, so that the pieces meet at one air heading), each checked on
+            the ground. False, leaving \e pieces as they were, when one does not clear. */
+        bool rejoinInWind(std::vector<FlyablePath> &pieces) const
+        {
+            std::vector<FlyablePath> joined;
+            for (std::size_t i = 0; i < pieces.size(); ++i)
+            {
+                const Configuration from = i == 0 ? r_.start : pieces[i].start();
+                const Configuration to = i + 1 == pieces.size() ? r_.goal : pieces[i].goal();
+                const WindPath w = solveFlyableInWind(mp_.vehicle_, mp_.radiusModel(1.0), from, to,
+                                                      mp_.options_.family, mp_.wind_, windOptions());
+                if (problem(w))
+                    return false;
+                joined.push_back(w.air);
+            }
+            pieces = std::move(joined);
+            return true;
+        }
+
         /** 3. A sampling planner in the CSC state space, with the paths of the family. */
         bool planner()
         {
@@ -464,6 +565,12 @@ namespace csc3d
             r_.planner = o.planner;
             mission_detail::FallbackResult f = mission_detail::runPlanner(q);
             r_.plannerStates = f.states;
+            if (f.ok && windy() && !rejoinInWind(f.pieces))
+            {
+                f.ok = false;
+                f.failure = PlannerFailure::PiecesDoNotClear;
+                f.rejected = 1;
+            }
             if (f.ok)
             {
                 finish(r_, SegmentMethod::Planner, std::move(f.pieces));
@@ -474,7 +581,6 @@ namespace csc3d
             a.rejected = f.rejected;
             a.seconds = f.seconds;
 #else
-            (void)mp;
             a.plannerFailure = PlannerFailure::NotBuilt;
 #endif
             r_.attempts.push_back(a);
@@ -507,6 +613,9 @@ namespace csc3d
             throw std::invalid_argument("MissionPlanner: plannerMaxPitch must lie in (0, pi/2]");
         if (!(o.maxPitch > 0.0 && o.maxPitch <= halfPi))
             throw std::invalid_argument("MissionPlanner: maxPitch must lie in (0, pi/2]");
+        wind_ = o.wind.value_or(Eigen::Vector3d::Zero());
+        directions_ = o.directions.value_or(DirectionKind::GroundCourse);
+        checkWind(wind_, vehicle_.airspeed(), "MissionPlanner");
         if (!(o.refineStepRv >= 0.0) || !std::isfinite(o.refineStepRv))
             throw std::invalid_argument("MissionPlanner: refineStepRv must be finite and >= 0");
         if (!(o.plannerMarginRv > 0.0) || !std::isfinite(o.plannerMarginRv))
@@ -540,8 +649,21 @@ namespace csc3d
         }
     }
 
+    namespace
+    {
+        /** \e options with the mission's wind and directions where they are unset. */
+        MissionPlannerOptions withMissionWind(const Mission &mission, MissionPlannerOptions options)
+        {
+            if (!options.wind)
+                options.wind = mission.wind;
+            if (!options.directions)
+                options.directions = mission.directions;
+            return options;
+        }
+    }  // namespace
+
     MissionPlanner::MissionPlanner(const Mission &mission, MissionPlannerOptions options)
-      : MissionPlanner(mission.vehicle, mission.world, std::move(options))
+      : MissionPlanner(mission.vehicle, mission.world, withMissionWind(mission, std::move(options)))
     {
     }
 
@@ -599,6 +721,8 @@ namespace csc3d
         const auto t0 = Clock::now();
         MissionReport report;
         report.vehicle = vehicle_;
+        report.wind = wind_;
+        report.directions = directions_;
         report.radii = options_.radii;
         report.family = options_.family;
         report.maxPitch = pitchBound();

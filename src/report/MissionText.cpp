@@ -104,6 +104,8 @@ namespace csc3d
                     return planner + " gave up without a path after " + seconds(a.seconds);
                 case PlannerFailure::NotBuilt:
                     return "the planner fallback is not available (built without OMPL)";
+                case PlannerFailure::NotInWind:
+                    return "the planner fallback plans in still air and is not run in wind";
                 case PlannerFailure::None:
                     break;
             }
@@ -197,6 +199,8 @@ namespace csc3d
                 return std::string("no path (") + statusName(problem.status) + ")";
             case PathProblem::Kind::AirplaneUnsolved:
                 return std::string("no path (") + dubinsStatusName(problem.airplaneStatus) + ")";
+            case PathProblem::Kind::NoTimeInWind:
+                return "no flight time meets the goal in the wind";
             case PathProblem::Kind::TooSteep:
                 return "climbs or dives at " + significantText(radToDeg(problem.pitch), 3) + " degrees, beyond the bound";
             case PathProblem::Kind::Hits:
@@ -270,7 +274,9 @@ namespace csc3d
                 break;
         }
         const std::string why = plannerFailureText(attempt, segment.planner);
-        return attempt.plannerFailure == PlannerFailure::NotBuilt ? why : "planner " + why;
+        return attempt.plannerFailure == PlannerFailure::NotBuilt || attempt.plannerFailure == PlannerFailure::NotInWind
+                   ? why
+                   : "planner " + why;
     }
 
     std::vector<std::string> flagTexts(const SegmentReport &segment)

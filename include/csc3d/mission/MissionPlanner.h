@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,17 @@ namespace csc3d
             colliding. */
         double maxPitch{halfPi};
 
+        /** \brief The steady wind to plan for, m/s (docs/wind.md); unset: the mission's own
+            (Mission::wind) when the planner is made from a mission, calm otherwise. In wind the
+            variants and the wider turn are the minimum-time paths of the family
+            (windCandidates()), checked on the ground (World::checkPath(const WindPath &)); the
+            planner fallback plans in still air, and its chain is joined again in the wind,
+            junction to junction, each piece checked on the ground. */
+        std::optional<Eigen::Vector3d> wind;
+        /** \brief What the waypoints' directions mean in wind; unset: the mission's own
+            (Mission::directions), ground courses otherwise. */
+        std::optional<DirectionKind> directions;
+
         /** \brief Silence OMPL's console messages other than errors while the planner runs
             (its log level is raised for the run, then restored). */
         bool quietPlanner{true};
@@ -149,6 +161,10 @@ namespace csc3d
         const World &world() const { return *world_; }
         /** \brief The options. */
         const MissionPlannerOptions &options() const { return options_; }
+        /** \brief The wind planned for (options().wind, or the mission's, or calm). */
+        const Eigen::Vector3d &wind() const { return wind_; }
+        /** \brief What the waypoints' directions mean in it. */
+        DirectionKind directions() const { return directions_; }
 
         /** \brief The radius model of turn-radius scale \e k: k r(psi) of the vehicle, or k rv
             in every plane with RadiusModel::Kind::Fixed. */
@@ -178,6 +194,8 @@ namespace csc3d
         Vehicle vehicle_;
         std::shared_ptr<const World> world_;
         MissionPlannerOptions options_;
+        Eigen::Vector3d wind_{Eigen::Vector3d::Zero()};
+        DirectionKind directions_{DirectionKind::GroundCourse};
     };
 
 

@@ -15,6 +15,7 @@
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/RadiusModel.h"
 #include "csc3d/core/Units.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/world/World.h"
 
 #include <cstddef>
@@ -62,7 +63,10 @@ namespace csc3d
                 pitch). */
             TooSteep,
             /** \brief It hits the world (see hit, obstacle and at). */
-            Hits
+            Hits,
+            /** \brief Paths of the family exist in the wind, but none whose flight time meets the
+                moving goal (WindStatus::NoTimeRoot, docs/wind.md section 2). */
+            NoTimeInWind
         };
 
         /** \brief The kind of problem. */
@@ -78,7 +82,8 @@ namespace csc3d
         /** \brief Index in World::obstacles() of the obstacle hit (-1 unless hit is
             HitKind::Obstacle). */
         int obstacle{-1};
-        /** \brief Arc length of the first invalid point, metres, for Kind::Hits. */
+        /** \brief Arc length of the first invalid point, metres, for Kind::Hits (in wind, the
+            air arc length: the point is reached at time at / airspeed). */
         double at{0.0};
 
         /** \brief True when there is a problem. */
@@ -103,7 +108,9 @@ namespace csc3d
             Attempt::seconds. */
         GaveUp,
         /** \brief The library was built without the planner fallback (without OMPL). */
-        NotBuilt
+        NotBuilt,
+        /** \brief The planner plans in still air and is not run in wind. */
+        NotInWind
     };
 
     /** \brief The fallback stages of a segment, in the order they are tried. */
@@ -265,6 +272,13 @@ namespace csc3d
         std::vector<Attempt> attempts;
         /** \brief Why the segment has no path (SegmentFailure::Kind::None unless failed). */
         SegmentFailure failure;
+        /** \brief The steady wind the segment was planned for, m/s (zero: calm). In wind the
+            pieces are air-relative paths, each starting where it starts on the ground: the
+            ground position at air arc length s into a piece is the air path's plus
+            wind s / airspeed. */
+        Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+        /** \brief The airspeed the segment is flown at, m/s. */
+        double airspeed{0.0};
         /** \brief The world the segment was planned in: the obstacle indices of flags,
             attempts and failure index its obstacles(). */
         std::shared_ptr<const World> world;
@@ -278,8 +292,12 @@ namespace csc3d
         double minRadius() const;
         /** \brief Largest radius over the pieces, as minRadius() (0 when failed). */
         double maxRadius() const;
-        /** \brief Position and tangent at arc length \e s from the segment's start, clamped to
-            [0, length]; \e piece, when given, receives the index of the piece. Requires ok(). */
+        /** \brief The flight time of the segment, seconds: length over the airspeed. */
+        double time() const { return airspeed > 0.0 ? length / airspeed : 0.0; }
+        /** \brief Position and tangent on the ground at (air) arc length \e s from the segment's
+            start, clamped to [0, length]; in wind the ground point of the air path and the unit
+            ground velocity (WindPath::sample()). \e piece, when given, receives the index of the
+            piece. Requires ok(). */
         PathPoint sample(double s, std::size_t *piece = nullptr) const;
     };
 
@@ -295,6 +313,10 @@ namespace csc3d
         /** \brief The pitch bound of the paths and of the flyability check, radians
             (MissionPlanner::pitchBound()). */
         double maxPitch{halfPi};
+        /** \brief The steady wind the mission was planned for, m/s (zero: calm). */
+        Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+        /** \brief What the waypoints' directions meant in it. */
+        DirectionKind directions{DirectionKind::GroundCourse};
         /** \brief One per consecutive pair of waypoints, in order. */
         std::vector<SegmentReport> segments;
         /** \brief Sum of the lengths of the segments that were planned. */
