@@ -38,6 +38,7 @@ namespace csc3d
         }
         if (!wind.allFinite())
             throw std::invalid_argument("wind: a component is not finite");
+        checkWind(planWind, vehicle.airspeed(), "the wind planned for");
         const double most = FlightBounds::maxWindFraction * vehicle.airspeed();
         if (!(wind.norm() <= most))
         {
@@ -81,6 +82,18 @@ namespace csc3d
                 f.saturatedTime += dt;
         }
 
+        /** The distance from the ground position \e p to the ground image of the air path's
+            point \e ref at arc length \e s (reached at s / va in wind \e wp), normal to the
+            ground velocity there. */
+        double groundCrossTrack(const Eigen::Vector3d &p, const PathSample &ref, double s, const Eigen::Vector3d &wp,
+                                double va)
+        {
+            const Eigen::Vector3d g = ref.position + wp * (s / va);
+            const Eigen::Vector3d course = (va * ref.tangent + wp).normalized();
+            const Eigen::Vector3d offset = p - g;
+            return (offset - offset.dot(course) * course).norm();
+        }
+
         void finish(FlightFigures &f)
         {
             f.rmsCrossTrack = f.time > 0.0 ? std::sqrt(f.squaredErrorTime / f.time) : 0.0;
@@ -100,15 +113,19 @@ namespace csc3d
         report.pathLength = path.length();
         const PointMassModel model(vehicle, report.limits);
         const PathFollower follower(model, options.guidance);
-        const Eigen::Vector3d &w = options.wind;
+        const Eigen::Vector3d &w = options.wind, &wp = options.planWind;
+        // the path is followed in the air frame that moves with the wind planned for, where the
+        // aircraft meets only the wind the plan did not know; in still air that is the ground
+        const bool airFrame = !wp.isZero(0.0);
+        const Eigen::Vector3d unknown = airFrame ? Eigen::Vector3d(w - wp) : w;
         const double va = vehicle.airspeed(), dt = 1.0 / options.rate, L = path.length();
         const double tMax = options.timeLimit(L, vehicle);
 
         // Start on the path, the ground track along its tangent: d = (beta T - w) / va, |d| = 1.
         const PathSample first = path.at(0.0);
-        const double tw = first.tangent.dot(w);
-        const double beta = tw + std::sqrt(std::max(tw * tw - w.squaredNorm() + va * va, 0.0));
-        const Eigen::Vector3d d = (beta * first.tangent - w).normalized();
+        const double tw = first.tangent.dot(unknown);
+        const double beta = tw + std::sqrt(std::max(tw * tw - unknown.squaredNorm() + va * va, 0.0));
+        const Eigen::Vector3d d = (beta * first.tangent - unknown).normalized();
         FlightState state;
         state.position = first.position;
         state.heading = std::atan2(d.y(), d.x());
@@ -123,18 +140,22 @@ namespace csc3d
         double s = 0.0, t = 0.0;
         while (true)
         {
-            const double speed = (va * state.direction() + w).norm();
-            s = path.nearest(state.position, s - speed * dt - 1.0, s + 2.0 * speed * dt + 1.0);
+            const double speed = (va * state.direction() + unknown).norm();
+            FlightState followed = state;  // in the frame the path is followed in
+            if (airFrame)
+                followed.position = state.position - wp * t;
+            s = path.nearest(followed.position, s - speed * dt - 1.0, s + 2.0 * speed * dt + 1.0);
             const PathSample ref = path.at(s);
             FlightSample sample;
             sample.time = t;
             sample.state = state;
             sample.s = s;
-            const Eigen::Vector3d offset = state.position - ref.position;
-            sample.crossTrack = (offset - offset.dot(ref.tangent) * ref.tangent).norm();  // normal to the path
+            const Eigen::Vector3d offset = followed.position - ref.position;
+            sample.crossTrack = airFrame ? groundCrossTrack(state.position, ref, s, wp, va)
+                                         : (offset - offset.dot(ref.tangent) * ref.tangent).norm();  // normal to the path
             sample.segment = path.segmentAt(s);
             const bool done = s >= L - 1e-9 && offset.dot(ref.tangent) >= 0.0;
-            const GuidanceCommand command = follower.command(state, w, ref);
+            const GuidanceCommand command = follower.command(followed, unknown, ref);
             sample.control = command.control;
             sample.demandedLoadFactor = command.demandedLoadFactor;
             sample.saturated = command.saturated;
@@ -189,6 +210,7 @@ namespace csc3d
         if (!report.ok())
             throw std::invalid_argument("missionPath: the mission has segments that were not planned");
         ReferencePath path;
+        double before = 0.0;  // the flight time before the piece
         for (std::size_t i = 0; i < report.segments.size(); ++i)
         {
             const SegmentReport &segment = report.segments[i];
@@ -199,7 +221,12 @@ namespace csc3d
                                                 " piece; the flight layer follows CSC pieces only (arcs and lines): "
                                                 "plan the mission with the csc family to fly it");
                 else
-                    path.append(piece.csc, i);
+                {
+                    // each piece's air path starts where the piece starts on the ground
+                    path.append(piece.csc, i, -segment.wind * before);
+                    if (segment.airspeed > 0.0)
+                        before += piece.length() / segment.airspeed;
+                }
         }
         return path;
     }
@@ -220,6 +247,8 @@ namespace csc3d
 
     FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options)
     {
-        return flyPath(missionPath(report), report.vehicle, options, &world);
+        FlightOptions o = options;
+        o.planWind = report.wind;
+        return flyPath(missionPath(report), report.vehicle, o, &world);
     }
 }  // namespace csc3d

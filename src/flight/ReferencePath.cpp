@@ -9,13 +9,23 @@
 
 namespace csc3d
 {
-    void ReferencePath::append(const CSCPath &path, std::size_t segment)
+    void ReferencePath::append(const CSCPath &path, std::size_t segment, const Eigen::Vector3d &offset)
     {
         if (!path.ok())
             throw std::invalid_argument("ReferencePath::append: the path is not ok");
-        appendArc(path.arc1, segment);
-        appendLine(path.tangentPoint1(), path.direction, path.straight, segment);
-        appendArc(path.arc2, segment);
+        if (offset.isZero(0.0))
+        {
+            appendArc(path.arc1, segment);
+            appendLine(path.tangentPoint1(), path.direction, path.straight, segment);
+            appendArc(path.arc2, segment);
+            return;
+        }
+        CircularArc a1 = path.arc1, a2 = path.arc2;
+        a1.centre += offset;
+        a2.centre += offset;
+        appendArc(a1, segment);
+        appendLine(path.tangentPoint1() + offset, path.direction, path.straight, segment);
+        appendArc(a2, segment);
     }
 
     void ReferencePath::appendArc(const CircularArc &arc, std::size_t segment)

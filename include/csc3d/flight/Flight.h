@@ -49,6 +49,13 @@ namespace csc3d
         /** \brief Constant wind, m/s (its norm below FlightBounds::maxWindFraction times the
             airspeed). */
         Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+        /** \brief The wind the path was planned for, m/s (docs/wind.md; below the airspeed).
+            When not zero, the path is an air-relative path in the air frame that coincides with
+            the ground at the start and moves with this wind: the guidance follows it in that
+            frame, where the aircraft meets only the wind it was not planned for (wind minus
+            planWind), and the cross-track error is measured on the ground against the path's
+            ground image at the same arc length (the point the plan is at then). */
+        Eigen::Vector3d planWind{Eigen::Vector3d::Zero()};
         /** \brief The limits (the load factor limit is the vehicle's eta unless set otherwise
             with explicitLimits). */
         FlightLimits limits{};
@@ -181,7 +188,10 @@ namespace csc3d
     FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
                          const World *world = nullptr);
 
-    /** \brief The pieces of every segment of \e report, tagged with their segment index.
+    /** \brief The pieces of every segment of \e report, tagged with their segment index; for a
+        mission planned in wind, the air paths moved into the air frame of the flight's start
+        (each segment's by minus the wind times the flight time before it), to fly with
+        FlightOptions::planWind = report.wind.
         \throws std::invalid_argument unless report.ok(), or when a piece is not a CSC path
         (a Dubins-airplane piece: the guidance follows arcs and lines only; the message names
         the segment). */
@@ -193,7 +203,8 @@ namespace csc3d
         leaving \e out unspecified, when some pair has no ok variant. */
     bool shortestPathsBetween(const std::vector<Configuration> &waypoints, const RadiusModel &model, ReferencePath &out);
 
-    /** \brief Flies the planned mission \e report in \e world (flyPath of missionPath()).
+    /** \brief Flies the planned mission \e report in \e world (flyPath of missionPath(), with
+        FlightOptions::planWind the wind the mission was planned for, MissionReport::wind).
         \throws std::invalid_argument unless report.ok(), as missionPath() for a piece that is
         not a CSC path, or as flyPath. */
     FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options);

@@ -35,9 +35,11 @@ namespace csc3d
         /** \brief An empty path. */
         ReferencePath() = default;
         /** \brief The pieces of \e path (first arc, straight segment, second arc; pieces of
-            length 0 are left out), tagged \e segment.
+            length 0 are left out), tagged \e segment, moved by \e offset (an air path moved
+            into the air frame of the flight's start).
             \throws std::invalid_argument unless path.ok(). */
-        void append(const CSCPath &path, std::size_t segment = 0);
+        void append(const CSCPath &path, std::size_t segment = 0,
+                    const Eigen::Vector3d &offset = Eigen::Vector3d::Zero());
         /** \brief A circular arc, tagged \e segment (an arc of length 0 is left out). */
         void appendArc(const CircularArc &arc, std::size_t segment = 0);
         /** \brief The straight segment from \e from along the unit \e direction for \e length
