@@ -17,11 +17,22 @@
 
 namespace csc3d::cli
 {
-    FlightOptions FlyArguments::flightOptions() const
+    Eigen::Vector3d FlyArguments::plannedWind(const Mission &mission) const
+    {
+        return stillAirPlan ? Eigen::Vector3d::Zero() : wind.value_or(mission.wind);
+    }
+
+    Eigen::Vector3d FlyArguments::flownWind(const Mission &mission) const
+    {
+        return wind.value_or(mission.wind) + windError;
+    }
+
+    FlightOptions FlyArguments::flightOptions(const Mission &mission) const
     {
         FlightOptions o;
         o.rate = rate;
-        o.wind = wind;
+        o.wind = flownWind(mission);
+        o.planWind = plannedWind(mission);
         return o;
     }
 
@@ -33,8 +44,8 @@ namespace csc3d::cli
             result.help = true;
             return result;
         }
-        const OptionWords words = splitOptions(args, {"--fixed-radius", "--compare", "--json"},
-                                               {"--wind", "--rate", "--csv", "--plot"}, true);
+        const OptionWords words = splitOptions(args, {"--fixed-radius", "--compare", "--json", "--still-air-plan"},
+                                               {"--wind", "--wind-error", "--rate", "--csv", "--plot"}, true);
         if (words.positional.empty())
             throw ArgumentError("fly", "missing the mission file (csc3d fly MISSION.yaml)");
         if (words.positional.size() > 1)
@@ -50,6 +61,13 @@ namespace csc3d::cli
             const std::vector<double> w = parseNumberList(it->second, 3, "--wind", "WX,WY,WZ");
             result.wind = Eigen::Vector3d(w[0], w[1], w[2]);
         }
+        if (auto it = words.values.find("--wind-error"); it != words.values.end())
+        {
+            const std::vector<double> w = parseNumberList(it->second, 3, "--wind-error", "WX,WY,WZ");
+            result.windError = Eigen::Vector3d(w[0], w[1], w[2]);
+        }
+        result.stillAirPlan = words.flags.count("--still-air-plan") != 0;
+        result.plan.wind = result.wind;
         if (auto it = words.values.find("--rate"); it != words.values.end())
         {
             result.rate = parseNumber(it->second, "--rate");
@@ -84,10 +102,15 @@ namespace csc3d::cli
              "obstacle (docs/fly.md).\n"
              "\n"
              "Options:\n"
-             "  --wind WX,WY,WZ   constant wind in m/s (default 0,0,0); its speed at most "
+             "  --wind WX,WY,WZ   the steady wind in m/s the mission is planned for and flown\n"
+             "                    in (default: the mission's wind:, else calm); slower than\n"
+             "                    the airspeed (docs/wind.md)\n"
+             "  --wind-error WX,WY,WZ  wind the plan does not know, added to the wind flown in\n"
+             "                    (an estimate's error or a gust); the wind flown in at most "
           << FlightBounds::maxWindFraction
           << "\n"
              "                    times the airspeed\n"
+             "  --still-air-plan  plan for still air and fly that plan in the wind, to compare\n"
              "  --rate HZ         integration and guidance rate, "
           << FlightBounds::minRate << " to " << FlightBounds::maxRate << " Hz (default " << FlightOptions().rate
           << ");\n"
@@ -112,7 +135,7 @@ namespace csc3d::cli
         /** Flies \e plan; the arguments were checked against the mission's vehicle. */
         FlightReport fly(const FlyArguments &arguments, const MissionReport &plan, const Mission &mission)
         {
-            return flyMission(plan, mission.world, arguments.flightOptions());
+            return flyMission(plan, mission.world, arguments.flightOptions(mission));
         }
 
         void printFlight(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
@@ -132,16 +155,36 @@ namespace csc3d::cli
             throw ArgumentError("--plot", gnuplotInstallHint());
         if (arguments.csv)
             checkOutputFile(*arguments.csv, "--csv");
+        const FlightOptions options = arguments.flightOptions(mission);
+        // the flight's steps are bounded before planning by the shortest path it can be: the
+        // waypoints' separations, flown at most at va + |W| over the ground
+        double shortest = 0.0;
+        for (std::size_t i = 0; i + 1 < mission.waypoints.size(); ++i)
+            shortest += (mission.waypoints[i + 1].configuration.position - mission.waypoints[i].configuration.position).norm();
+        const double va = mission.vehicle.airspeed();
+        shortest *= va / (va + options.planWind.norm());
         try
         {
-            arguments.flightOptions().validate(0.0, mission.vehicle);
+            checkWind(options.planWind, va);
+            options.validate(0.0, mission.vehicle);
         }
         catch (const std::invalid_argument &e)
         {
-            throw ArgumentError(arguments.wind.norm() > 0.0 ? "--wind" : "--rate", e.what());
+            const char *name = !arguments.windError.isZero(0.0) ? "--wind-error" : "--wind";
+            throw ArgumentError(options.wind.norm() > 0.0 || options.planWind.norm() > 0.0 ? name : "--rate", e.what());
+        }
+        try
+        {
+            options.validate(shortest, mission.vehicle);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ArgumentError("--rate", e.what());
         }
 
-        const PlannedMission planned = planMission(arguments.plan, mission);
+        PlanArguments plan = arguments.plan;
+        plan.wind = arguments.plannedWind(mission);
+        const PlannedMission planned = planMission(plan, mission);
         std::vector<const MissionReport *> plans{&planned.report};
         if (arguments.plan.compare)
             plans.push_back(&planned.fixedReport);
@@ -159,7 +202,7 @@ namespace csc3d::cli
         {
             try
             {
-                arguments.flightOptions().validate(p->totalLength, mission.vehicle);
+                options.validate(p->totalLength, mission.vehicle);
             }
             catch (const std::invalid_argument &e)
             {
@@ -182,7 +225,8 @@ namespace csc3d::cli
             nlohmann::json j;
             j["mission"] = arguments.plan.mission;
             j["vehicle"] = vehicleJson(mission.vehicle);
-            j["wind"] = jsonVector(arguments.wind);
+            j["wind"] = jsonVector(options.wind);
+            j["planned_wind"] = jsonVector(options.planWind);
             j["rate"] = jsonNumber(arguments.rate);
             j["flight"] = flightJson(flights[0], *plans[0], mission.world);
             if (arguments.plan.compare)
@@ -193,8 +237,9 @@ namespace csc3d::cli
         {
             out << "mission: " << arguments.plan.mission << '\n';
             out << "vehicle: airspeed " << mission.vehicle.airspeed() << " m/s, load factor "
-                << mission.vehicle.loadFactor() << "; wind (" << arguments.wind.x() << ", " << arguments.wind.y()
-                << ", " << arguments.wind.z() << ") m/s; rate " << arguments.rate << " Hz\n";
+                << mission.vehicle.loadFactor() << "; wind (" << options.wind.x() << ", " << options.wind.y() << ", "
+                << options.wind.z() << ") m/s, planned for (" << options.planWind.x() << ", " << options.planWind.y()
+                << ", " << options.planWind.z() << ") m/s; rate " << arguments.rate << " Hz\n";
             for (std::size_t i = 0; i < flights.size(); ++i)
                 printFlight(out, flights[i], *plans[i], mission.world);
         }

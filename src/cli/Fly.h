@@ -24,8 +24,14 @@ namespace csc3d::cli
         /** \brief How the mission is planned: the mission file, --fixed-radius and --compare
             (the other planner settings are those of "csc3d plan" by default). */
         PlanArguments plan;
-        /** \brief --wind WX,WY,WZ in m/s (zero by default). */
-        Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+        /** \brief --wind WX,WY,WZ in m/s: the wind planned for and flown in (default: the
+            mission's own, wind:, or calm). */
+        std::optional<Eigen::Vector3d> wind;
+        /** \brief --wind-error WX,WY,WZ in m/s: wind the plan does not know, added to the wind
+            flown in (an estimate's error or a gust; zero by default). */
+        Eigen::Vector3d windError{Eigen::Vector3d::Zero()};
+        /** \brief --still-air-plan: plan for still air, and fly that plan in the wind. */
+        bool stillAirPlan{false};
         /** \brief --rate HZ: the integration and guidance rate (default FlightOptions().rate). */
         double rate{FlightOptions().rate};
         /** \brief --json: print one JSON object instead of the tables. */
@@ -35,8 +41,13 @@ namespace csc3d::cli
         /** \brief --plot FILE.png: draw planned against flown path and the load factor. */
         std::optional<std::string> plot;
 
-        /** \brief The flight options these arguments ask for. */
-        FlightOptions flightOptions() const;
+        /** \brief The wind planned for: none with --still-air-plan, else --wind or the
+            mission's. */
+        Eigen::Vector3d plannedWind(const Mission &mission) const;
+        /** \brief The wind flown in: --wind (or the mission's) plus --wind-error. */
+        Eigen::Vector3d flownWind(const Mission &mission) const;
+        /** \brief The flight options these arguments ask for, for \e mission. */
+        FlightOptions flightOptions(const Mission &mission) const;
     };
 
     /** \brief Parses the words after "fly". Options take their value as the next word or after

@@ -33,7 +33,8 @@ namespace csc3d::cli
         const std::set<std::string> &valuedOptions()
         {
             static const std::set<std::string> names{"--csv",       "--spacing",   "--plot", "--planner",
-                                                     "--time-limit", "--max-scale", "--seed", "--family"};
+                                                     "--time-limit", "--max-scale", "--seed", "--family",
+                                                     "--wind"};
             return names;
         }
 
@@ -77,6 +78,7 @@ namespace csc3d::cli
         o.maxScale = maxScale;
         o.tryPlanner = !noPlanner;
         o.family = family;
+        o.wind = wind;
         return o;
     }
 
@@ -193,6 +195,11 @@ namespace csc3d::cli
                                                         " (the fixed radius rv is a CSC baseline; the "
                                                         "Dubins-airplane path flies the vehicle's own radii)");
             }
+            if (auto it = words.values.find("--wind"); it != words.values.end())
+            {
+                const std::vector<double> w = parseNumberList(it->second, 3, "--wind", "WX,WY,WZ");
+                result.wind = Eigen::Vector3d(w[0], w[1], w[2]);
+            }
         }
     }  // namespace
 
@@ -276,6 +283,10 @@ namespace csc3d::cli
           << radToDeg(d.plannerMaxPitch)
           << " deg (docs/mission.md)\n"
              "  --seed N             seed of the planner's random numbers (default 1)\n"
+             "  --wind WX,WY,WZ      plan for a steady wind in m/s, slower than the airspeed,\n"
+             "                       in place of the mission's own (wind:): the minimum-time\n"
+             "                       paths flown relative to the air (docs/wind.md); the\n"
+             "                       planner fallback plans in still air and is not run\n"
              "\n"
              "Output:\n"
              "  --json               print one JSON object instead of the tables\n"
@@ -319,6 +330,17 @@ namespace csc3d::cli
     PlannedMission planMission(const PlanArguments &arguments, const Mission &mission)
     {
         setPlannerSeed(arguments.seed);
+        if (arguments.wind)
+        {
+            try
+            {
+                checkWind(*arguments.wind, mission.vehicle.airspeed());
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError("--wind", e.what());
+            }
+        }
         MissionPlannerOptions options = arguments.plannerOptions();
         options.progress = [](const std::string &message) { std::cerr << "csc3d: " << message << std::endl; };
         PlannedMission planned;

@@ -49,6 +49,9 @@ namespace csc3d::cli
         /** \brief --seed N: seed of the planner's random numbers (default 1, so that runs
             repeat). */
         unsigned long seed{defaultPlannerSeed};
+        /** \brief --wind WX,WY,WZ: the steady wind to plan for, m/s, in place of the mission's
+            own (docs/wind.md). */
+        std::optional<Eigen::Vector3d> wind;
 
         /** \brief The planner options these arguments ask for (the radius mode of the main
             report: fixed with --fixed-radius, plane-dependent otherwise). */
