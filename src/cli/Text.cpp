@@ -14,11 +14,6 @@ namespace csc3d::cli
 {
     namespace
     {
-        std::string vectorText(const Eigen::Vector3d &v)
-        {
-            return "(" + exactText(v.x()) + ", " + exactText(v.y()) + ", " + exactText(v.z()) + ")";
-        }
-
         std::string padLeft(const std::string &s, std::size_t width)
         {
             return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;

@@ -291,7 +291,9 @@ namespace csc3d
                 break;
             // The join: the construction closes to 1e-6 max(1, L) m and 1e-8 in direction.
             const PathPoint end = p.sample(L), next = pieces[k + 1].sample(0.0);
-            const double gap = (next.position - end.position).norm(), gapAllowed = 1e-6 * std::max(1.0, L);
+            const Eigen::Vector3d joint =
+                options.wind.isZero(0.0) ? end.position : Eigen::Vector3d(end.position + options.wind * (L / vehicle.airspeed()));
+            const double gap = (next.position - joint).norm(), gapAllowed = 1e-6 * std::max(1.0, L);
             const double turn = (next.tangent - end.tangent).norm();
             const double pitchJump = std::abs(std::asin(std::clamp(next.tangent.z(), -1.0, 1.0)) -
                                               std::asin(std::clamp(end.tangent.z(), -1.0, 1.0)));

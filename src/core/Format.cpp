@@ -43,4 +43,9 @@ namespace csc3d
         const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
         return std::string(buffer, result.ptr);
     }
+
+    std::string vectorText(const Eigen::Vector3d &v)
+    {
+        return "(" + exactText(v.x()) + ", " + exactText(v.y()) + ", " + exactText(v.z()) + ")";
+    }
 }  // namespace csc3d

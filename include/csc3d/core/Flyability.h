@@ -68,6 +68,10 @@ namespace csc3d
         /** \brief A turn of the tangent below this (radians) over an interval counts as
             straight: no radius is measured there. */
         double straightAngle{1e-9};
+        /** \brief The wind a chain's pieces are flown in (checkChainFlyability()): each piece is
+            an air path starting where it starts on the ground, so a join is where the piece's
+            ground image ends, its air path's end moved by wind L / airspeed (docs/wind.md). */
+        Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
     };
 
     /** \brief What checkFlyability() found: the first violation along the path, where it is

@@ -5,6 +5,7 @@
     \brief The number formats of every text the project writes (tables, messages, file
     headers): one home, so that a number reads the same in each. Part of csc3d::core. */
 
+#include <Eigen/Core>
 #include <string>
 
 namespace csc3d
@@ -20,6 +21,9 @@ namespace csc3d
     /** \brief The shortest text that reads back as exactly \e value (std::to_chars); "nan",
         "inf" or "-inf" when it is not finite. */
     std::string exactText(double value);
+
+    /** \brief "(x, y, z)", each by exactText(). */
+    std::string vectorText(const Eigen::Vector3d &v);
 }  // namespace csc3d
 
 #endif
