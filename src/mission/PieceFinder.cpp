@@ -12,8 +12,23 @@ namespace csc3d
 {
     namespace mission_detail
     {
+        FlyablePath PieceFinder::findInWind(const Configuration &a, const Configuration &b) const
+        {
+            WindOptions o;
+            o.directions = directions;
+            o.flyable.maxPitch = maxPitch;
+            FlyablePath best;
+            for (const WindPath &w : windCandidates(*vehicle, solver->radiusModel(), a, b, family, wind, o))
+                if (w.ok() && withinPitch(w.air, maxPitch) && (!best.ok() || w.air.length() < best.length()) &&
+                    world->checkPath(w).valid)
+                    best = w.air;
+            return best;
+        }
+
         FlyablePath PieceFinder::find(const Configuration &a, const Configuration &b) const
         {
+            if (!wind.isZero(0.0))
+                return findInWind(a, b);
             FlyablePath csc, airplane;
             if (family != PathFamily::DubinsAirplane)
             {

@@ -8,6 +8,7 @@
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/core/Vehicle.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/world/World.h"
 
 #include <vector>
@@ -32,12 +33,20 @@ namespace csc3d
             /** The bound on the flight-path angle, radians (pi/2 or more: no bound; below pi/2
                 for the families other than PathFamily::CSC). */
             double maxPitch{halfPi};
+            /** The wind the pieces are flown in (zero: calm): then each piece is the air path of
+                the fastest candidate in it (windCandidates()) whose ground path clears. */
+            Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+            /** What the configurations' directions mean in wind. */
+            DirectionKind directions{DirectionKind::GroundCourse};
 
             /** The shortest path of the family from \e a to \e b within the pitch bound that
                 clears the world: the shortest such CSC variant (CSCSolver::solveShortest), the
                 Dubins-airplane path when it clears, or the shorter of the two that clear; a path
-                that is not ok when there is none. */
+                that is not ok when there is none. In wind, the fastest such air path. */
             FlyablePath find(const Configuration &a, const Configuration &b) const;
+
+        private:
+            FlyablePath findInWind(const Configuration &a, const Configuration &b) const;
         };
 
         /** The shortest chain through a subsequence of \e states (first and last always kept)

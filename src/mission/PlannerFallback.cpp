@@ -251,7 +251,8 @@ namespace csc3d
                                            FallbackResult &result)
             {
                 const MissionPlannerOptions &o = request.options;
-                const double refineStep = o.refineStepRv * request.rv;
+                // the refinement samples nodes along air paths: in still air only
+                const double refineStep = request.wind.isZero(0.0) ? o.refineStepRv * request.rv : 0.0;
                 std::vector<FlyablePath> best;
                 for (int run = 0; run < o.plannerSolutions && !ptc(); ++run)
                 {
@@ -322,7 +323,7 @@ namespace csc3d
 
             // Every point of a piece within the same pitch bound, and clear of the world.
             const CSCSolver solver(request.model, o.solver);
-            const PieceFinder finder{&world, &solver, &request.vehicle, o.family, maxPitch};
+            const PieceFinder finder{&world, &solver, &request.vehicle, o.family, maxPitch, request.wind, request.directions};
             Deadline deadline(request);
             const ob::PlannerTerminationCondition ptc = deadline.condition();
             std::vector<FlyablePath> best = bestChain(ss, request, finder, ptc, result);

@@ -43,6 +43,11 @@ namespace csc3d
             Configuration start, goal;
             /** "W3 -> W4", for progress messages. */
             std::string label;
+            /** The wind the pieces are flown in (MissionPlanner::wind()), and what the
+                directions mean in it: the planner searches in still air, its states are joined
+                by pieces in the wind (PieceFinder), without the refinement along the pieces. */
+            Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+            DirectionKind directions{DirectionKind::GroundCourse};
         };
 
         /** What the planner fallback found. */
