@@ -223,9 +223,9 @@ namespace csc3d
             r_.family = mp_.options_.family;
             r_.world = mp_.world_;
             r_.wind = mp_.wind_;
-            r_.airspeed = mp_.vehicle_.airspeed();
+            r_.airspeed = mp_.planningVehicle_.airspeed();
             r_.separation = (r_.goal.position - r_.start.position).norm();
-            r_.closerThan4rv = !(r_.separation > 4.0 * mp_.vehicle_.rv());
+            r_.closerThan4rv = !(r_.separation > 4.0 * mp_.planningVehicle_.rv());
             if (r_.closerThan4rv)
                 r_.flags.push_back(flag(SegmentFlag::Kind::CloserThan4rv));
         }
@@ -257,7 +257,7 @@ namespace csc3d
                 p.pitch = maxAbsPitch(path);
                 return p;
             }
-            return hitProblem(mp_.world_->checkPath(path));
+            return hitProblem(mp_.planningWorld_->checkPath(path));
         }
 
         /** True when the segment is planned in wind. */
@@ -277,7 +277,7 @@ namespace csc3d
             }
             if (!path.air.ok() || !withinPitch(path.air, mp_.pitchBound()))
                 return problem(path.air);
-            return hitProblem(mp_.world_->checkPath(path));
+            return hitProblem(mp_.planningWorld_->checkPath(path));
         }
 
         /** A candidate as a path in the segment's wind (calm or not): solved when \e path is ok. */
@@ -286,7 +286,7 @@ namespace csc3d
             WindPath w;
             w.air = path;
             w.wind = mp_.wind_;
-            w.airspeed = mp_.vehicle_.airspeed();
+            w.airspeed = mp_.planningVehicle_.airspeed();
             w.status = path.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
             return w;
         }
@@ -320,7 +320,7 @@ namespace csc3d
             mission's pitch bound. */
         FlyablePath airplanePath(double k) const
         {
-            return solveDubinsAirplane(RadiusModel::planeDependent(mp_.vehicle_, k).turningVehicle(), r_.start, r_.goal, mp_.pitchBound());
+            return solveDubinsAirplane(RadiusModel::planeDependent(mp_.planningVehicle_, k).turningVehicle(), r_.start, r_.goal, mp_.pitchBound());
         }
 
         /** 1. The paths at the vehicle's radii, in order of length: the four CSC variants, the
@@ -330,7 +330,7 @@ namespace csc3d
             const PathFamily family = mp_.options_.family;
             std::vector<WindPath> candidates;
             if (windy())
-                candidates = windCandidates(mp_.vehicle_, mp_.radiusModel(1.0), r_.start, r_.goal, family, mp_.wind_,
+                candidates = windCandidates(mp_.planningVehicle_, mp_.radiusModel(1.0), r_.start, r_.goal, family, mp_.wind_,
                                             windOptions());
             else
             {
@@ -430,7 +430,7 @@ namespace csc3d
             auto fastest = [&](PathFamily f, double maxPitch) {
                 WindOptions o = wo;
                 o.flyable.maxPitch = maxPitch;
-                return solveFlyableInWind(mp_.vehicle_, mp_.radiusModel(k), r_.start, r_.goal, f, mp_.wind_, o);
+                return solveFlyableInWind(mp_.planningVehicle_, mp_.radiusModel(k), r_.start, r_.goal, f, mp_.wind_, o);
             };
             if (family != PathFamily::ShortestFlyable)
                 return {fastest(family, family == PathFamily::CSC ? halfPi : mp_.pitchBound())};
@@ -451,7 +451,7 @@ namespace csc3d
             const FlyablePath &path = candidate.air;
             if (hint >= 0 && path.ok() && withinPitch(path, mp_.pitchBound()))
             {
-                const PathProblem p = hitProblem(mp_.world_->checkPathAgainst(path, hint));
+                const PathProblem p = hitProblem(mp_.planningWorld_->checkPathAgainst(path, hint));
                 if (p)
                     return p;
             }
@@ -530,27 +530,6 @@ namespace csc3d
             return true;
         }
 
-        /** The still-air planner's chain \e pieces joined again in the wind: the least-time path
-            of the family between each pair of consecutive junctions (their directions meaning
-            what the waypoints' do, so that the pieces meet at one air heading), each checked on
-            the ground. False, leaving \e pieces as they were, when one does not clear. */
-        bool rejoinInWind(std::vector<FlyablePath> &pieces) const
-        {
-            std::vector<FlyablePath> joined;
-            for (std::size_t i = 0; i < pieces.size(); ++i)
-            {
-                const Configuration from = i == 0 ? r_.start : pieces[i].start();
-                const Configuration to = i + 1 == pieces.size() ? r_.goal : pieces[i].goal();
-                const WindPath w = solveFlyableInWind(mp_.vehicle_, mp_.radiusModel(1.0), from, to,
-                                                      mp_.options_.family, mp_.wind_, windOptions());
-                if (problem(w))
-                    return false;
-                joined.push_back(w.air);
-            }
-            pieces = std::move(joined);
-            return true;
-        }
-
         /** 3. A sampling planner in the CSC state space, with the paths of the family. */
         bool planner()
         {
@@ -560,17 +539,11 @@ namespace csc3d
 #ifdef CSC3D_MISSION_HAS_OMPL
             const MissionPlannerOptions &o = mp_.options_;
             const mission_detail::FallbackRequest q{
-                mp_.world_, mp_.radiusModel(1.0), mp_.vehicle_, o, mp_.pitchBound(), mp_.vehicle_.rv(),
-                r_.start,   r_.goal,              r_.from + " -> " + r_.to};
+                mp_.planningWorld_, mp_.radiusModel(1.0), mp_.planningVehicle_, o, mp_.pitchBound(), mp_.planningVehicle_.rv(),
+                r_.start,   r_.goal,              r_.from + " -> " + r_.to, mp_.wind_, mp_.directions_};
             r_.planner = o.planner;
             mission_detail::FallbackResult f = mission_detail::runPlanner(q);
             r_.plannerStates = f.states;
-            if (f.ok && windy() && !rejoinInWind(f.pieces))
-            {
-                f.ok = false;
-                f.failure = PlannerFailure::PiecesDoNotClear;
-                f.rejected = 1;
-            }
             if (f.ok)
             {
                 finish(r_, SegmentMethod::Planner, std::move(f.pieces));
@@ -591,6 +564,40 @@ namespace csc3d
         const MissionPlanner &mp_;
         SegmentReport r_;
     };
+
+    namespace
+    {
+        /** \e world with every obstacle \e c wider and taller, the floor \e c higher and the
+            bounds \e c closer: what a path that keeps a clearance of \e c must clear. The
+            obstacles keep their order (and so their indices). */
+        World grownBy(const World &world, double c)
+        {
+            World g;
+            if (world.hasBounds())
+            {
+                const Eigen::Vector3d lo = world.boundsMin() + Eigen::Vector3d::Constant(c);
+                const Eigen::Vector3d hi = world.boundsMax() - Eigen::Vector3d::Constant(c);
+                if (!(lo.array() < hi.array()).all())
+                    throw std::invalid_argument("MissionPlanner: trackingClearance " + significantText(c, 4) +
+                                                " m leaves no room inside the world bounds");
+                g.setBounds(lo, hi);
+            }
+            g.setMinAltitude(world.floor() + c);
+            for (const Obstacle &o : world.obstacles())
+                g.addCylinder(o.name, o.centre, o.radius + c, o.height + c);
+            return g;
+        }
+
+        /** \e options with the mission's wind and directions where they are unset. */
+        MissionPlannerOptions withMissionWind(const Mission &mission, MissionPlannerOptions options)
+        {
+            if (!options.wind)
+                options.wind = mission.wind;
+            if (!options.directions)
+                options.directions = mission.directions;
+            return options;
+        }
+    }  // namespace
 
     MissionPlanner::MissionPlanner(const Vehicle &vehicle, World world, MissionPlannerOptions options)
       : vehicle_(vehicle), world_(std::make_shared<const World>(std::move(world))), options_(std::move(options))
@@ -616,6 +623,18 @@ namespace csc3d
         wind_ = o.wind.value_or(Eigen::Vector3d::Zero());
         directions_ = o.directions.value_or(DirectionKind::GroundCourse);
         checkWind(wind_, vehicle_.airspeed(), "MissionPlanner");
+        if (!(o.trackingClearance >= 0.0) || !std::isfinite(o.trackingClearance))
+            throw std::invalid_argument("MissionPlanner: trackingClearance must be finite and >= 0, got " +
+                                        significantText(o.trackingClearance, 4));
+        if (!(o.loadMargin >= 0.0) || !(vehicle_.loadFactor() - o.loadMargin > 1.0))
+            throw std::invalid_argument("MissionPlanner: loadMargin must be >= 0 and leave a load factor above 1, got " +
+                                        significantText(o.loadMargin, 4) + " of eta " +
+                                        significantText(vehicle_.loadFactor(), 5));
+        planningVehicle_ = o.loadMargin > 0.0
+                               ? Vehicle(vehicle_.airspeed(), vehicle_.loadFactor() - o.loadMargin, vehicle_.gravity())
+                               : vehicle_;
+        planningWorld_ = o.trackingClearance > 0.0 ? std::make_shared<const World>(grownBy(*world_, o.trackingClearance))
+                                                   : world_;
         if (!(o.refineStepRv >= 0.0) || !std::isfinite(o.refineStepRv))
             throw std::invalid_argument("MissionPlanner: refineStepRv must be finite and >= 0");
         if (!(o.plannerMarginRv > 0.0) || !std::isfinite(o.plannerMarginRv))
@@ -649,19 +668,6 @@ namespace csc3d
         }
     }
 
-    namespace
-    {
-        /** \e options with the mission's wind and directions where they are unset. */
-        MissionPlannerOptions withMissionWind(const Mission &mission, MissionPlannerOptions options)
-        {
-            if (!options.wind)
-                options.wind = mission.wind;
-            if (!options.directions)
-                options.directions = mission.directions;
-            return options;
-        }
-    }  // namespace
-
     MissionPlanner::MissionPlanner(const Mission &mission, MissionPlannerOptions options)
       : MissionPlanner(mission.vehicle, mission.world, withMissionWind(mission, std::move(options)))
     {
@@ -673,8 +679,8 @@ namespace csc3d
 
     RadiusModel MissionPlanner::radiusModel(double k) const
     {
-        const RadiusModel base = options_.radii == RadiusModel::Kind::Fixed ? RadiusModel::fixed(vehicle_.rv())
-                                                                            : RadiusModel::planeDependent(vehicle_);
+        const RadiusModel base = options_.radii == RadiusModel::Kind::Fixed ? RadiusModel::fixed(planningVehicle_.rv())
+                                                                            : RadiusModel::planeDependent(planningVehicle_);
         return base.scaled(k);
     }
 
@@ -707,6 +713,7 @@ namespace csc3d
         {
             FlyabilityOptions fo;
             fo.maxPitch = pitchBound();
+            fo.wind = wind_;
             r.flyability = checkChainFlyability(vehicle_, r.pieces, fo);
         }
         return std::move(r);
@@ -723,6 +730,8 @@ namespace csc3d
         report.vehicle = vehicle_;
         report.wind = wind_;
         report.directions = directions_;
+        report.trackingClearance = options_.trackingClearance;
+        report.planningLoadFactor = planningVehicle_.loadFactor();
         report.radii = options_.radii;
         report.family = options_.family;
         report.maxPitch = pitchBound();

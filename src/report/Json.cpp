@@ -204,6 +204,14 @@ namespace csc3d
         j["ok"] = report.ok();
         j["failures"] = report.failures();
         j["unflyable"] = report.unflyable();
+        j["wind"] = jsonVector(report.wind);
+        j["directions"] = directionKindName(report.directions);
+        j["tracking_clearance"] = jsonNumber(report.trackingClearance);
+        j["planning_load_factor"] = jsonNumber(report.planningLoadFactor);
+        double time = 0.0;
+        for (const SegmentReport &s : report.segments)
+            time += s.ok() ? s.time() : 0.0;
+        j["flight_time"] = jsonNumber(time);
         return j;
     }
 

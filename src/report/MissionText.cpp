@@ -384,6 +384,20 @@ namespace csc3d
                 << (report.maxPitch < halfPi ? fixedText(radToDeg(report.maxPitch), 1) + " deg" : std::string("none"))
                 << "; flyability check: " << planned - report.unflyable() << " of " << planned
                 << " planned segments flyable\n";
+        // Said only when the plan is not the still-air one at the vehicle's limits.
+        const bool windy = !report.wind.isZero(0.0);
+        if (windy || report.trackingClearance > 0.0 || report.planningLoadFactor != report.vehicle.loadFactor())
+        {
+            double time = 0.0;
+            for (const SegmentReport &s : report.segments)
+                time += s.ok() ? s.time() : 0.0;
+            out << "planned for wind " << vectorText(report.wind) << " m/s ("
+                << (report.directions == DirectionKind::AirHeading ? "directions are air headings"
+                                                                   : "directions are ground courses")
+                << "), tracking clearance " << fixedText(report.trackingClearance, 2) << " m, load factor "
+                << significantText(report.planningLoadFactor, 5) << " of " << significantText(report.vehicle.loadFactor(), 5)
+                << "; flight time " << fixedText(time, 1) << " s" << (windy ? " (lengths are air-relative)" : "") << '\n';
+        }
         for (const SegmentReport &s : report.segments)
             if (!s.ok())
                 out << "failed: " << failureText(s) << '\n';

@@ -96,12 +96,21 @@ namespace csc3d
             (Mission::wind) when the planner is made from a mission, calm otherwise. In wind the
             variants and the wider turn are the minimum-time paths of the family
             (windCandidates()), checked on the ground (World::checkPath(const WindPath &)); the
-            planner fallback plans in still air, and its chain is joined again in the wind,
-            junction to junction, each piece checked on the ground. */
+            planner fallback searches in still air, and its states are joined by pieces in the
+            wind, each checked on the ground. */
         std::optional<Eigen::Vector3d> wind;
         /** \brief What the waypoints' directions mean in wind; unset: the mission's own
             (Mission::directions), ground courses otherwise. */
         std::optional<DirectionKind> directions;
+
+        /** \brief A clearance the planned paths keep, metres, beyond every obstacle's safety
+            margin, above the floor and inside the bounds: room for the guidance's tracking
+            error (docs/wind.md measures it). 0 (the default) plans against the world as it is. */
+        double trackingClearance{0.0};
+        /** \brief Plan with the load factor eta - loadMargin (> 1), so that every turn is wider
+            than the vehicle's tightest and the guidance keeps authority for wind; the
+            flyability check and the flight keep eta. 0 by default. */
+        double loadMargin{0.0};
 
         /** \brief Silence OMPL's console messages other than errors while the planner runs
             (its log level is raised for the run, then restored). */
@@ -157,6 +166,9 @@ namespace csc3d
 
         /** \brief The vehicle. */
         const Vehicle &vehicle() const { return vehicle_; }
+        /** \brief The vehicle the paths are planned for: vehicle() with the load factor lowered
+            by MissionPlannerOptions::loadMargin. */
+        const Vehicle &planningVehicle() const { return planningVehicle_; }
         /** \brief The world. */
         const World &world() const { return *world_; }
         /** \brief The options. */
@@ -166,8 +178,8 @@ namespace csc3d
         /** \brief What the waypoints' directions mean in it. */
         DirectionKind directions() const { return directions_; }
 
-        /** \brief The radius model of turn-radius scale \e k: k r(psi) of the vehicle, or k rv
-            in every plane with RadiusModel::Kind::Fixed. */
+        /** \brief The radius model of turn-radius scale \e k: k r(psi) of the planning vehicle,
+            or k rv in every plane with RadiusModel::Kind::Fixed. */
         RadiusModel radiusModel(double k = 1.0) const;
 
         /** \brief The bound on |flight-path angle| every path of the mission keeps and the
@@ -196,6 +208,8 @@ namespace csc3d
         MissionPlannerOptions options_;
         Eigen::Vector3d wind_{Eigen::Vector3d::Zero()};
         DirectionKind directions_{DirectionKind::GroundCourse};
+        Vehicle planningVehicle_;
+        std::shared_ptr<const World> planningWorld_;  // the world grown by the tracking clearance
     };
 
 

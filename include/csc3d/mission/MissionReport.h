@@ -317,6 +317,12 @@ namespace csc3d
         Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
         /** \brief What the waypoints' directions meant in it. */
         DirectionKind directions{DirectionKind::GroundCourse};
+        /** \brief The clearance the paths keep beyond the safety margins, metres
+            (MissionPlannerOptions::trackingClearance). */
+        double trackingClearance{0.0};
+        /** \brief The load factor the paths were planned with (eta less
+            MissionPlannerOptions::loadMargin). */
+        double planningLoadFactor{0.0};
         /** \brief One per consecutive pair of waypoints, in order. */
         std::vector<SegmentReport> segments;
         /** \brief Sum of the lengths of the segments that were planned. */
