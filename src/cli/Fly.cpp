@@ -4,6 +4,8 @@
 
 #include "Arguments.h"
 #include "Json.h"
+#include "Limits.h"
+#include "Plan.h"
 
 #include "csc3d/core/Units.h"
 #include "csc3d/report/FlightOutput.h"
@@ -45,7 +47,9 @@ namespace csc3d::cli
             return result;
         }
         const OptionWords words = splitOptions(args, {"--fixed-radius", "--compare", "--json", "--still-air-plan"},
-                                               {"--wind", "--wind-error", "--rate", "--csv", "--plot"}, true);
+                                               {"--wind", "--wind-error", "--rate", "--csv", "--plot", "--clearance",
+                                                "--load-margin"},
+                                               true);
         if (words.positional.empty())
             throw ArgumentError("fly", "missing the mission file (csc3d fly MISSION.yaml)");
         if (words.positional.size() > 1)
@@ -67,6 +71,7 @@ namespace csc3d::cli
             result.windError = Eigen::Vector3d(w[0], w[1], w[2]);
         }
         result.stillAirPlan = words.flags.count("--still-air-plan") != 0;
+        readMarginOptions(words, result.plan);
         result.plan.wind = result.wind;
         if (auto it = words.values.find("--rate"); it != words.values.end())
         {
@@ -111,6 +116,11 @@ namespace csc3d::cli
           << "\n"
              "                    times the airspeed\n"
              "  --still-air-plan  plan for still air and fly that plan in the wind, to compare\n"
+             "  --clearance M     plan keeping M metres beyond every safety margin for the\n"
+             "                    tracking error (default "
+          << flyDefaultClearance
+          << "; 'csc3d plan' keeps 0)\n"
+             "  --load-margin D   plan with the load factor eta - D (default 0)\n"
              "  --rate HZ         integration and guidance rate, "
           << FlightBounds::minRate << " to " << FlightBounds::maxRate << " Hz (default " << FlightOptions().rate
           << ");\n"
@@ -184,6 +194,8 @@ namespace csc3d::cli
 
         PlanArguments plan = arguments.plan;
         plan.wind = arguments.plannedWind(mission);
+        if (!plan.clearance)
+            plan.clearance = flyDefaultClearance;
         const PlannedMission planned = planMission(plan, mission);
         std::vector<const MissionReport *> plans{&planned.report};
         if (arguments.plan.compare)

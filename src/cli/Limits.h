@@ -24,6 +24,15 @@ namespace csc3d::cli
     /** \brief The largest --max-scale of "csc3d plan": the wider-turn scan over k from 1 in
         steps of 0.05 then takes at most 180 steps per segment. */
     constexpr double maxMaxScale = 10.0;
+
+    /** \brief The largest --clearance of "csc3d plan" and "csc3d fly", metres: a tracking
+        clearance is metres, not a second safety margin. */
+    constexpr double maxClearance = 100.0;
+
+    /** \brief The tracking clearance "csc3d fly" plans with unless --clearance says otherwise,
+        metres: above the largest tracking error of the shipped missions flown in their wind
+        planned for, up to 0.6 of the airspeed (docs/wind.md section 7). */
+    constexpr double flyDefaultClearance = 1.0;
 }  // namespace csc3d::cli
 
 #endif

@@ -34,7 +34,7 @@ namespace csc3d::cli
         {
             static const std::set<std::string> names{"--csv",       "--spacing",   "--plot", "--planner",
                                                      "--time-limit", "--max-scale", "--seed", "--family",
-                                                     "--wind"};
+                                                     "--wind",      "--clearance", "--load-margin"};
             return names;
         }
 
@@ -79,6 +79,8 @@ namespace csc3d::cli
         o.tryPlanner = !noPlanner;
         o.family = family;
         o.wind = wind;
+        o.trackingClearance = clearance.value_or(0.0);
+        o.loadMargin = loadMargin;
         return o;
     }
 
@@ -200,8 +202,22 @@ namespace csc3d::cli
                 const std::vector<double> w = parseNumberList(it->second, 3, "--wind", "WX,WY,WZ");
                 result.wind = Eigen::Vector3d(w[0], w[1], w[2]);
             }
+            readMarginOptions(words, result);
         }
     }  // namespace
+
+    void readMarginOptions(const OptionWords &words, PlanArguments &result)
+    {
+        if (words.values.count("--clearance"))
+        {
+            double c = 0.0;
+            numberOption(words, "--clearance", c, [](double v) { return v >= 0.0 && v <= maxClearance; },
+                         "must be from 0 to " + significantText(maxClearance) + " m");
+            result.clearance = c;
+        }
+        numberOption(words, "--load-margin", result.loadMargin, [](double v) { return v >= 0.0 && v < 1.0; },
+                     "must be at least 0 and below 1 (the load factor planned with is eta minus it)");
+    }
 
     void checkSpacing(double spacing, double length)
     {
@@ -283,6 +299,13 @@ namespace csc3d::cli
           << radToDeg(d.plannerMaxPitch)
           << " deg (docs/mission.md)\n"
              "  --seed N             seed of the planner's random numbers (default 1)\n"
+             "  --clearance M        keep M metres beyond every safety margin, above the floor\n"
+             "                       and inside the bounds, for the tracking error (default 0;\n"
+             "                       at most "
+          << maxClearance
+          << ")\n"
+             "  --load-margin D      plan with the load factor eta - D, wider turns that leave\n"
+             "                       the guidance authority (default 0)\n"
              "  --wind WX,WY,WZ      plan for a steady wind in m/s, slower than the airspeed,\n"
              "                       in place of the mission's own (wind:): the minimum-time\n"
              "                       paths flown relative to the air (docs/wind.md); the\n"
@@ -342,6 +365,10 @@ namespace csc3d::cli
             }
         }
         MissionPlannerOptions options = arguments.plannerOptions();
+        if (!(mission.vehicle.loadFactor() - options.loadMargin > 1.0))
+            throw ArgumentError("--load-margin", "leaves a load factor of " +
+                                                     significantText(mission.vehicle.loadFactor() - options.loadMargin, 5) +
+                                                     ", not above 1");
         options.progress = [](const std::string &message) { std::cerr << "csc3d: " << message << std::endl; };
         PlannedMission planned;
         planned.report = MissionPlanner(mission, options).plan(mission);

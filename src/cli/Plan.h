@@ -1,6 +1,8 @@
 #ifndef CSC3D_SRC_CLI_PLAN_H
 #define CSC3D_SRC_CLI_PLAN_H
 
+#include "Arguments.h"
+
 #include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
 
@@ -52,11 +54,21 @@ namespace csc3d::cli
         /** \brief --wind WX,WY,WZ: the steady wind to plan for, m/s, in place of the mission's
             own (docs/wind.md). */
         std::optional<Eigen::Vector3d> wind;
+        /** \brief --clearance M: the tracking clearance kept beyond the safety margins, metres
+            (MissionPlannerOptions::trackingClearance; "csc3d plan" 0, "csc3d fly"
+            flyDefaultClearance by default). */
+        std::optional<double> clearance;
+        /** \brief --load-margin D: plan with the load factor eta - D (0 by default). */
+        double loadMargin{0.0};
 
         /** \brief The planner options these arguments ask for (the radius mode of the main
             report: fixed with --fixed-radius, plane-dependent otherwise). */
         MissionPlannerOptions plannerOptions() const;
     };
+
+    /** \brief --clearance and --load-margin of "csc3d plan" and "csc3d fly" into \e result.
+        \throws ArgumentError for a value out of its bounds. */
+    void readMarginOptions(const OptionWords &words, PlanArguments &result);
 
     /** \brief Parses the words after "plan". Options take their value as the next word or
         after '='.
