@@ -56,4 +56,12 @@ if(TARGET csc3d_flight AND TARGET csc3d_report)
   target_compile_definitions(demo_06_fly_tour PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
   set_target_properties(demo_06_fly_tour PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+# demo_10_fly_in_wind: every shipped mission planned for a steady wind of 0.2 to 0.6 of the airspeed
+# and flown in it, beside the still-air plan; then an unknown wind against the tracking clearance.
+if(TARGET csc3d_flight)
+  add_executable(demo_10_fly_in_wind 10_fly_in_wind.cpp)
+  target_link_libraries(demo_10_fly_in_wind PRIVATE csc3d::flight)
+  target_compile_definitions(demo_10_fly_in_wind PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+  set_target_properties(demo_10_fly_in_wind PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
 # --- end of the csc3d::flight demo --------------------------------------------------------------
