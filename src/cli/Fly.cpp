@@ -10,6 +10,7 @@
 #include "csc3d/core/Units.h"
 #include "csc3d/report/FlightOutput.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -196,6 +197,9 @@ namespace csc3d::cli
         plan.wind = arguments.plannedWind(mission);
         if (!plan.clearance)
             plan.clearance = flyDefaultClearance;
+        // within the flight-path angle the aircraft can hold: in a headwind an air path climbs
+        // more steeply than its ground track
+        plan.maxPitch = std::min(options.limitsFor(mission.vehicle).maxPitch, MissionPlannerOptions().maxPitch);
         const PlannedMission planned = planMission(plan, mission);
         std::vector<const MissionReport *> plans{&planned.report};
         if (arguments.plan.compare)

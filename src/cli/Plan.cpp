@@ -81,6 +81,8 @@ namespace csc3d::cli
         o.wind = wind;
         o.trackingClearance = clearance.value_or(0.0);
         o.loadMargin = loadMargin;
+        if (maxPitch)
+            o.maxPitch = *maxPitch;
         return o;
     }
 

@@ -60,6 +60,9 @@ namespace csc3d::cli
         std::optional<double> clearance;
         /** \brief --load-margin D: plan with the load factor eta - D (0 by default). */
         double loadMargin{0.0};
+        /** \brief The pitch bound to plan within, radians, when not the planner's default
+            ("csc3d fly": the flight-path angle the point-mass model can hold). */
+        std::optional<double> maxPitch;
 
         /** \brief The planner options these arguments ask for (the radius mode of the main
             report: fixed with --fixed-radius, plane-dependent otherwise). */
