@@ -13,6 +13,7 @@ pybind11_add_module(csc3d_python MODULE
   src/Module.cpp
   src/Core.cpp
   src/Families.cpp
+  src/Wind.cpp
   src/World.cpp
   src/Mission.cpp
   src/Flight.cpp)

@@ -2,7 +2,7 @@
 
 Variable-radius 3D CSC paths (arc, straight, arc), each arc in its own inclined plane with that
 plane's minimum turn radius; the world of buildings with the exact path check; waypoint missions
-planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d fly`` flies them. Bindings of the C++ library (docs/python.md).
+planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d fly`` flies them; paths in a steady wind. Bindings of the C++ library (docs/python.md).
 """
 
 from ._csc3d import (
@@ -29,10 +29,13 @@ from ._csc3d import (
     Solver,
     Vehicle,
     Waypoint,
+    WindPath,
     World,
+    air_heading_for_course,
     available_planners,
     check_flyability,
     comparison_table,
+    crab_angle,
     fly_mission,
     has_planner_fallback,
     plan_mission,
@@ -40,6 +43,7 @@ from ._csc3d import (
     set_planner_seed,
     solve,
     solve_flyable,
+    solve_in_wind,
     solve_shortest,
 )
 
@@ -67,10 +71,13 @@ __all__ = [
     "Solver",
     "Vehicle",
     "Waypoint",
+    "WindPath",
     "World",
+    "air_heading_for_course",
     "available_planners",
     "check_flyability",
     "comparison_table",
+    "crab_angle",
     "fly_mission",
     "has_planner_fallback",
     "plan_mission",
@@ -78,5 +85,6 @@ __all__ = [
     "set_planner_seed",
     "solve",
     "solve_flyable",
+    "solve_in_wind",
     "solve_shortest",
 ]

@@ -24,6 +24,8 @@ namespace csc3d::python
     void bindMission(py::module_ &m);
     /** The path families: DubinsAirplanePath, FlyablePath, solve_flyable(), check_flyability(). */
     void bindFamilies(py::module_ &m);
+    /** Paths in wind: WindPath, solve_in_wind(), air_heading_for_course(), crab_angle(). */
+    void bindWind(py::module_ &m);
     /** The flight layer: FlightFigures, Flight, fly_mission(). */
     void bindFlight(py::module_ &m);
 

@@ -76,6 +76,8 @@ namespace csc3d::python
             .def_readonly("to", &SegmentReport::to, "Name of the goal waypoint.")
             .def_readonly("start", &SegmentReport::start, "The start configuration.")
             .def_readonly("goal", &SegmentReport::goal, "The goal configuration.")
+            .def_readonly("wind", &SegmentReport::wind, "The wind it was planned for, m/s (its pieces are air paths).")
+            .def_property_readonly("time", &SegmentReport::time, "Its flight time, s.")
             .def_property_readonly(
                 "method", [](const SegmentReport &s) { return std::string(methodName(s.method)); },
                 "'variant', 'wider-turn', 'planner' or 'failed'.")
@@ -155,6 +157,11 @@ namespace csc3d::python
             .def_readonly("segments", &MissionReport::segments, "The segments, in order.")
             .def_readonly("total_length", &MissionReport::totalLength, "Sum of the planned segments' lengths, m.")
             .def_readonly("total_time_ms", &MissionReport::totalTimeMs, "Time of the whole mission, ms.")
+            .def_readonly("wind", &MissionReport::wind, "The wind it was planned for, m/s.")
+            .def_readonly("tracking_clearance", &MissionReport::trackingClearance,
+                          "The clearance its paths keep beyond the safety margins, m.")
+            .def_readonly("planning_load_factor", &MissionReport::planningLoadFactor,
+                          "The load factor its paths were planned with.")
             .def_property_readonly("ok", &MissionReport::ok, "True when every segment was planned.")
             .def_property_readonly("failures", &MissionReport::failures, "Number of failed segments.")
             .def_property_readonly(
@@ -201,8 +208,15 @@ namespace csc3d::python
             .def(py::init([](const Vehicle &vehicle, const World &world, const std::string &radii, bool tryOtherVariants,
                              bool tryWiderTurn, double maxScale, bool tryPlanner, const std::string &planner,
                              double plannerTimeLimit, int plannerSolutions, double maxPitch, const std::string &family,
-                             double plannerMaxPitch) {
+                             double plannerMaxPitch, const std::optional<Eigen::Vector3d> &wind,
+                             const std::string &directions, double trackingClearance, double loadMargin) {
                      MissionPlannerOptions o;
+                     o.wind = wind;
+                     if (directions != "course" && directions != "heading")
+                         throw std::invalid_argument("directions: '" + directions + "' is not 'course' or 'heading'");
+                     o.directions = directions == "heading" ? DirectionKind::AirHeading : DirectionKind::GroundCourse;
+                     o.trackingClearance = trackingClearance;
+                     o.loadMargin = loadMargin;
                      o.family = pathFamilyFromName(family);
                      o.plannerMaxPitch = plannerMaxPitch;
                      o.radii = radiiFromName(radii);
@@ -225,9 +239,15 @@ namespace csc3d::python
                  py::arg("planner_time_limit") = MissionPlannerOptions().plannerTimeLimit,
                  py::arg("planner_solutions") = MissionPlannerOptions().plannerSolutions,
                  py::arg("max_pitch") = MissionPlannerOptions().maxPitch, py::arg("family") = "csc",
-                 py::arg("planner_max_pitch") = MissionPlannerOptions().plannerMaxPitch,
+                 py::arg("planner_max_pitch") = MissionPlannerOptions().plannerMaxPitch, py::arg("wind") = py::none(),
+                 py::arg("directions") = "course",
+                 py::arg("tracking_clearance") = MissionPlannerOptions().trackingClearance,
+                 py::arg("load_margin") = MissionPlannerOptions().loadMargin,
                  "A planner for the vehicle in the world; radii 'plane-dependent' (r(psi)) or 'fixed' (rv); family "
-                 "'csc', 'dubins-airplane' or 'shortest-flyable'. Raises ValueError for an option out of range.")
+                 "'csc', 'dubins-airplane' or 'shortest-flyable'; wind (m/s) to plan the minimum-time paths for, "
+                 "the waypoints' directions 'course' or 'heading' in it; a tracking clearance (m) kept beyond the "
+                 "safety margins and a load margin below eta (docs/wind.md). Raises ValueError for an option out of "
+                 "range.")
             .def_property_readonly("pitch_bound", &MissionPlanner::pitchBound,
                                    "The pitch bound every path keeps and the flyability check applies, rad.")
             .def_property_readonly(

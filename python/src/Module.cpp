@@ -82,6 +82,7 @@ PYBIND11_MODULE(_csc3d, m)
 
     bindCore(m);
     bindFamilies(m);
+    bindWind(m);
     bindWorld(m);
     bindMission(m);
     bindFlight(m);
