@@ -87,8 +87,7 @@ namespace csc3d
                 ground.air = pieces[i];
                 ground.wind = wind;
                 ground.airspeed = airspeed;
-                const PathPoint p = ground.sample(std::max(0.0, s - offset));
-                return {p.position + wind * (offset / airspeed), p.tangent};
+                return ground.sample(std::max(0.0, s - offset));  // the piece's air frame starts with it
             }
             offset += l;
         }

@@ -6,7 +6,7 @@ if(NOT TARGET csc3d_flight)
 endif()
 
 csc3d_add_test(test_flight
-  SOURCES test_point_mass.cpp test_guidance.cpp test_fly_mission.cpp
+  SOURCES test_point_mass.cpp test_guidance.cpp test_fly_mission.cpp test_fly_in_wind.cpp
   LIBS csc3d::flight csc3d::mission csc3d::world csc3d::core)
 target_compile_definitions(test_flight PRIVATE
   CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
