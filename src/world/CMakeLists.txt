@@ -8,6 +8,7 @@ find_package(fcl REQUIRED)
 csc3d_add_library(NAME world
   SOURCES
     World.cpp
+    WindPathCheck.cpp
     PathCollisionChecker.cpp
   PUBLIC_LINKS csc3d_core
   PRIVATE_LINKS fcl)
