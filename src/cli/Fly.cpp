@@ -157,50 +157,64 @@ namespace csc3d::cli
                 << '\n';
             printFlightTable(out, flight, plan, world);
         }
+
+        /** Everything that can be checked before planning: the outputs, the winds, the rate
+            (the flight's steps bounded by the shortest path it can be: the waypoints'
+            separations, flown at most at va + |W| over the ground). The flight options. */
+        FlightOptions checkedBeforePlanning(const FlyArguments &arguments, const Mission &mission)
+        {
+            if (arguments.plot && findGnuplot().empty())
+                throw ArgumentError("--plot", gnuplotInstallHint());
+            if (arguments.csv)
+                checkOutputFile(*arguments.csv, "--csv");
+            const FlightOptions options = arguments.flightOptions(mission);
+            // the flight's steps are bounded before planning by the shortest path it can be: the
+            // waypoints' separations, flown at most at va + |W| over the ground
+            double shortest = 0.0;
+            for (std::size_t i = 0; i + 1 < mission.waypoints.size(); ++i)
+                shortest += (mission.waypoints[i + 1].configuration.position - mission.waypoints[i].configuration.position).norm();
+            const double va = mission.vehicle.airspeed();
+            shortest *= va / (va + options.planWind.norm());
+            try
+            {
+                checkWind(options.planWind, va);
+                options.validate(0.0, mission.vehicle);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                const char *name = !arguments.windError.isZero(0.0) ? "--wind-error" : "--wind";
+                throw ArgumentError(options.wind.norm() > 0.0 || options.planWind.norm() > 0.0 ? name : "--rate", e.what());
+            }
+            try
+            {
+                options.validate(shortest, mission.vehicle);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError("--rate", e.what());
+            }
+            return options;
+        }
+
+        /** The plan the flight flies: for the wind planned for, with fly's clearance by default,
+            within the flight-path angle the aircraft can hold (in a headwind an air path climbs
+            more steeply than its ground track). */
+        PlannedMission planForFlight(const FlyArguments &arguments, const Mission &mission, const FlightOptions &options)
+        {
+            PlanArguments plan = arguments.plan;
+            plan.wind = arguments.plannedWind(mission);
+            if (!plan.clearance)
+                plan.clearance = flyDefaultClearance;
+            plan.maxPitch = std::min(options.limitsFor(mission.vehicle).maxPitch, MissionPlannerOptions().maxPitch);
+            return planMission(plan, mission);
+        }
     }  // namespace
 
     int runFly(const FlyArguments &arguments, const Mission &mission, std::ostream &out)
     {
-        // Everything that can be checked before planning: the outputs, the wind.
-        if (arguments.plot && findGnuplot().empty())
-            throw ArgumentError("--plot", gnuplotInstallHint());
-        if (arguments.csv)
-            checkOutputFile(*arguments.csv, "--csv");
-        const FlightOptions options = arguments.flightOptions(mission);
-        // the flight's steps are bounded before planning by the shortest path it can be: the
-        // waypoints' separations, flown at most at va + |W| over the ground
-        double shortest = 0.0;
-        for (std::size_t i = 0; i + 1 < mission.waypoints.size(); ++i)
-            shortest += (mission.waypoints[i + 1].configuration.position - mission.waypoints[i].configuration.position).norm();
-        const double va = mission.vehicle.airspeed();
-        shortest *= va / (va + options.planWind.norm());
-        try
-        {
-            checkWind(options.planWind, va);
-            options.validate(0.0, mission.vehicle);
-        }
-        catch (const std::invalid_argument &e)
-        {
-            const char *name = !arguments.windError.isZero(0.0) ? "--wind-error" : "--wind";
-            throw ArgumentError(options.wind.norm() > 0.0 || options.planWind.norm() > 0.0 ? name : "--rate", e.what());
-        }
-        try
-        {
-            options.validate(shortest, mission.vehicle);
-        }
-        catch (const std::invalid_argument &e)
-        {
-            throw ArgumentError("--rate", e.what());
-        }
+        const FlightOptions options = checkedBeforePlanning(arguments, mission);
 
-        PlanArguments plan = arguments.plan;
-        plan.wind = arguments.plannedWind(mission);
-        if (!plan.clearance)
-            plan.clearance = flyDefaultClearance;
-        // within the flight-path angle the aircraft can hold: in a headwind an air path climbs
-        // more steeply than its ground track
-        plan.maxPitch = std::min(options.limitsFor(mission.vehicle).maxPitch, MissionPlannerOptions().maxPitch);
-        const PlannedMission planned = planMission(plan, mission);
+        const PlannedMission planned = planForFlight(arguments, mission, options);
         std::vector<const MissionReport *> plans{&planned.report};
         if (arguments.plan.compare)
             plans.push_back(&planned.fixedReport);

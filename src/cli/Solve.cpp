@@ -98,6 +98,74 @@ namespace csc3d::cli
             printSamplesAfterTable(out, arguments, path.ok(), samples, windStatusName(path.status));
             return 0;
         }
+
+        /** The vehicle of --airspeed, --load-factor and --gravity (the defaults of the others). */
+        Vehicle parseVehicle(std::map<std::string, std::string> &values)
+        {
+            const Vehicle defaults;
+            double airspeed = defaults.airspeed();
+            double loadFactor = defaults.loadFactor();
+            double gravity = defaults.gravity();
+            if (auto it = values.find("--airspeed"); it != values.end())
+                airspeed = parseNumber(it->second, it->first);
+            if (auto it = values.find("--load-factor"); it != values.end())
+                loadFactor = parseNumber(it->second, it->first);
+            if (auto it = values.find("--gravity"); it != values.end())
+                gravity = parseNumber(it->second, it->first);
+            // The vehicle checks its values; try each one beside the defaults of the others so
+            // that the error names the option at fault.
+            const std::pair<const char *, Vehicle (*)(double, const Vehicle &)> checks[] = {
+                {"--airspeed", [](double v, const Vehicle &d) { return Vehicle(v, d.loadFactor(), d.gravity()); }},
+                {"--load-factor", [](double v, const Vehicle &d) { return Vehicle(d.airspeed(), v, d.gravity()); }},
+                {"--gravity", [](double v, const Vehicle &d) { return Vehicle(d.airspeed(), d.loadFactor(), v); }}};
+            const double given[] = {airspeed, loadFactor, gravity};
+            for (int k = 0; k < 3; ++k)
+            {
+                try
+                {
+                    (void)checks[k].second(given[k], defaults);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw ArgumentError(checks[k].first, coreMessage(e));
+                }
+            }
+            try
+            {
+                return Vehicle(airspeed, loadFactor, gravity);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ArgumentError("--airspeed/--load-factor/--gravity", coreMessage(e));
+            }
+        }
+
+        /** --fixed-radius or --radii into \e result, checked. */
+        void parseRadiusModel(std::map<std::string, std::string> &values, SolveArguments &result)
+        {
+            if (auto it = values.find("--fixed-radius"); it != values.end())
+            {
+                result.radiusChoice = RadiusModel::Kind::Fixed;
+                result.fixedRadius = parseNumber(it->second, it->first);
+            }
+            if (auto it = values.find("--radii"); it != values.end())
+            {
+                const std::vector<double> r = parseNumberList(it->second, 2, it->first, "R1,R2");
+                result.radiusChoice = RadiusModel::Kind::Given;
+                result.radii = {{r[0], r[1]}};
+            }
+            try
+            {
+                (void)result.radiusModel();
+            }
+            catch (const std::invalid_argument &e)
+            {
+                const char *name = result.radiusChoice == RadiusModel::Kind::Fixed   ? "--fixed-radius"
+                                   : result.radiusChoice == RadiusModel::Kind::Given ? "--radii"
+                                                                                : "--airspeed/--load-factor/--gravity";
+                throw ArgumentError(name, coreMessage(e));
+            }
+        }
     }  // namespace
 
     RadiusModel SolveArguments::radiusModel() const
@@ -155,65 +223,8 @@ namespace csc3d::cli
             }
         }
 
-        const Vehicle defaults;
-        double airspeed = defaults.airspeed();
-        double loadFactor = defaults.loadFactor();
-        double gravity = defaults.gravity();
-        if (auto it = values.find("--airspeed"); it != values.end())
-            airspeed = parseNumber(it->second, it->first);
-        if (auto it = values.find("--load-factor"); it != values.end())
-            loadFactor = parseNumber(it->second, it->first);
-        if (auto it = values.find("--gravity"); it != values.end())
-            gravity = parseNumber(it->second, it->first);
-        // The vehicle checks its values; try each one beside the defaults of the others so
-        // that the error names the option at fault.
-        const std::pair<const char *, Vehicle (*)(double, const Vehicle &)> checks[] = {
-            {"--airspeed", [](double v, const Vehicle &d) { return Vehicle(v, d.loadFactor(), d.gravity()); }},
-            {"--load-factor", [](double v, const Vehicle &d) { return Vehicle(d.airspeed(), v, d.gravity()); }},
-            {"--gravity", [](double v, const Vehicle &d) { return Vehicle(d.airspeed(), d.loadFactor(), v); }}};
-        const double given[] = {airspeed, loadFactor, gravity};
-        for (int k = 0; k < 3; ++k)
-        {
-            try
-            {
-                (void)checks[k].second(given[k], defaults);
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw ArgumentError(checks[k].first, coreMessage(e));
-            }
-        }
-        try
-        {
-            result.vehicle = Vehicle(airspeed, loadFactor, gravity);
-        }
-        catch (const std::invalid_argument &e)
-        {
-            throw ArgumentError("--airspeed/--load-factor/--gravity", coreMessage(e));
-        }
-
-        if (auto it = values.find("--fixed-radius"); it != values.end())
-        {
-            result.radiusChoice = RadiusModel::Kind::Fixed;
-            result.fixedRadius = parseNumber(it->second, it->first);
-        }
-        if (auto it = values.find("--radii"); it != values.end())
-        {
-            const std::vector<double> r = parseNumberList(it->second, 2, it->first, "R1,R2");
-            result.radiusChoice = RadiusModel::Kind::Given;
-            result.radii = {{r[0], r[1]}};
-        }
-        try
-        {
-            (void)result.radiusModel();
-        }
-        catch (const std::invalid_argument &e)
-        {
-            const char *name = result.radiusChoice == RadiusModel::Kind::Fixed   ? "--fixed-radius"
-                               : result.radiusChoice == RadiusModel::Kind::Given ? "--radii"
-                                                                            : "--airspeed/--load-factor/--gravity";
-            throw ArgumentError(name, coreMessage(e));
-        }
+        result.vehicle = parseVehicle(values);
+        parseRadiusModel(values, result);
 
         if (auto it = values.find("--samples"); it != values.end())
             result.samples = parseSampleCount(it->second, it->first);
