@@ -145,6 +145,74 @@ TEST(WindCheck, CalmWindIsTheAirPathCheck)
     EXPECT_GT(invalid, 20);
 }
 
+namespace
+{
+    /** A random world round the ground path of \e p: a floor and bounds at times, obstacles
+        near random points of the path, and one case in three a cylinder whose side grazes the
+        path at grazeAt, within three tolerances inside or out (-1 when none). */
+    struct GrazeWorld
+    {
+        World world;
+        double grazeAt{-1.0};
+        bool grazeInside{false};
+    };
+
+    GrazeWorld worldAlong(std::mt19937_64 &rng, const WindPath &p, const Eigen::Vector3d &start)
+    {
+        std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+        const double L = p.airLength();
+        auto ground = [&](double s) { return p.sample(s).position; };
+            World w;
+            if (unit(rng) < 0.3)
+                w.setMinAltitude(40 + 40 * unit(rng));
+            if (unit(rng) < 0.3)
+            {
+                const Eigen::Vector3d c = start;
+                w.setBounds(c - Eigen::Vector3d(300 + 500 * unit(rng), 300 + 500 * unit(rng), 120),
+                            c + Eigen::Vector3d(300 + 500 * unit(rng), 300 + 500 * unit(rng), 60 + 100 * unit(rng)));
+            }
+            const int n = 1 + static_cast<int>(6 * unit(rng));
+            for (int i = 0; i < n; ++i)
+            {
+                // most near a random point of the ground path, so that many paths collide
+                const Eigen::Vector3d q = ground(L * unit(rng));
+                const double radius = 3 + 50 * unit(rng);
+                const double off = unit(rng) < 0.4 ? radius + 20 * u(rng) : radius + 300 * unit(rng);
+                const double a = pi * u(rng);
+                const Eigen::Vector2d c = q.head<2>() + off * Eigen::Vector2d(std::cos(a), std::sin(a));
+                const double height = std::max(1.0, q.z() + 40 * u(rng));
+                if (unit(rng) < 0.5)
+                    w.addBuilding("b" + std::to_string(i), c, radius * std::sqrt(2.0), height, 5 * unit(rng));
+                else
+                    w.addCylinder("c" + std::to_string(i), c, radius, height);
+            }
+            // one case in three: a cylinder whose side grazes the ground path at s, within three
+            // tolerances inside or out, on the outer side of its turn
+            double grazeAt = -1.0;
+            bool grazeInside = false;
+            if (unit(rng) < 0.35)
+            {
+                grazeAt = L * unit(rng);
+                const Eigen::Vector3d g = ground(grazeAt), v = p.groundVelocity(grazeAt);
+                const double e = 1e-2;
+                const Eigen::Vector3d bend = ground(std::min(L, grazeAt + e)) - 2 * g + ground(std::max(0.0, grazeAt - e));
+                Eigen::Vector2d normal(-v.y(), v.x());
+                if (normal.norm() > 0.2 * v.norm())
+                {
+                    normal.normalize();
+                    if (normal.dot(bend.head<2>()) > 0)
+                        normal = -normal;
+                    const double d = kTol * (6 * unit(rng) - 3), radius = 3 + 40 * unit(rng);
+                    w.addCylinder("graze", g.head<2>() + (radius + d) * normal, radius, g.z() + 30);
+                    grazeInside = d < 0;
+                }
+                else
+                    grazeAt = -1.0;
+            }
+        return {std::move(w), grazeAt, grazeInside};
+    }
+}  // namespace
+
 TEST(WindCheck, AgreesWithDenseSampling)
 {
     std::mt19937_64 rng(csc3d_test::seedFor(72));
@@ -168,54 +236,14 @@ TEST(WindCheck, AgreesWithDenseSampling)
         ++cases;
         const double L = p.airLength();
         auto ground = [&](double s) { return p.sample(s).position; };
-        World w;
-        if (unit(rng) < 0.3)
-            w.setMinAltitude(40 + 40 * unit(rng));
-        if (unit(rng) < 0.3)
+        const GrazeWorld gw = worldAlong(rng, p, pair.first.position);
+        const World &w = gw.world;
+        const double grazeAt = gw.grazeAt;
+        const bool grazeInside = gw.grazeInside;
+        if (gw.grazeAt >= 0.0)
         {
-            const Eigen::Vector3d c = pair.first.position;
-            w.setBounds(c - Eigen::Vector3d(300 + 500 * unit(rng), 300 + 500 * unit(rng), 120),
-                        c + Eigen::Vector3d(300 + 500 * unit(rng), 300 + 500 * unit(rng), 60 + 100 * unit(rng)));
-        }
-        const int n = 1 + static_cast<int>(6 * unit(rng));
-        for (int i = 0; i < n; ++i)
-        {
-            // most near a random point of the ground path, so that many paths collide
-            const Eigen::Vector3d q = ground(L * unit(rng));
-            const double radius = 3 + 50 * unit(rng);
-            const double off = unit(rng) < 0.4 ? radius + 20 * u(rng) : radius + 300 * unit(rng);
-            const double a = pi * u(rng);
-            const Eigen::Vector2d c = q.head<2>() + off * Eigen::Vector2d(std::cos(a), std::sin(a));
-            const double height = std::max(1.0, q.z() + 40 * u(rng));
-            if (unit(rng) < 0.5)
-                w.addBuilding("b" + std::to_string(i), c, radius * std::sqrt(2.0), height, 5 * unit(rng));
-            else
-                w.addCylinder("c" + std::to_string(i), c, radius, height);
-        }
-        // one case in three: a cylinder whose side grazes the ground path at s, within three
-        // tolerances inside or out, on the outer side of its turn
-        double grazeAt = -1.0;
-        bool grazeInside = false;
-        if (unit(rng) < 0.35)
-        {
-            grazeAt = L * unit(rng);
-            const Eigen::Vector3d g = ground(grazeAt), v = p.groundVelocity(grazeAt);
-            const double e = 1e-2;
-            const Eigen::Vector3d bend = ground(std::min(L, grazeAt + e)) - 2 * g + ground(std::max(0.0, grazeAt - e));
-            Eigen::Vector2d normal(-v.y(), v.x());
-            if (normal.norm() > 0.2 * v.norm())
-            {
-                normal.normalize();
-                if (normal.dot(bend.head<2>()) > 0)
-                    normal = -normal;
-                const double d = kTol * (6 * unit(rng) - 3), radius = 3 + 40 * unit(rng);
-                w.addCylinder("graze", g.head<2>() + (radius + d) * normal, radius, g.z() + 30);
-                grazeInside = d < 0;
-                ++grazes;
-                grazesInside += grazeInside ? 1 : 0;
-            }
-            else
-                grazeAt = -1.0;
+            ++grazes;
+            grazesInside += grazeInside ? 1 : 0;
         }
         const PathCheckResult r = w.checkPath(p);
         (r.valid ? valid : invalid) += 1;
