@@ -212,9 +212,7 @@ namespace csc3d::python
                              const std::string &directions, double trackingClearance, double loadMargin) {
                      MissionPlannerOptions o;
                      o.wind = wind;
-                     if (directions != "course" && directions != "heading")
-                         throw std::invalid_argument("directions: '" + directions + "' is not 'course' or 'heading'");
-                     o.directions = directions == "heading" ? DirectionKind::AirHeading : DirectionKind::GroundCourse;
+                     o.directions = directionKindFromName(directions);
                      o.trackingClearance = trackingClearance;
                      o.loadMargin = loadMargin;
                      o.family = pathFamilyFromName(family);

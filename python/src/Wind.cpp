@@ -13,18 +13,6 @@
 
 namespace csc3d::python
 {
-    namespace
-    {
-        DirectionKind directionsFromName(const std::string &name)
-        {
-            if (name == "course")
-                return DirectionKind::GroundCourse;
-            if (name == "heading")
-                return DirectionKind::AirHeading;
-            throw std::invalid_argument("directions: '" + name + "' is not 'course' or 'heading'");
-        }
-    }  // namespace
-
     void bindWind(py::module_ &m)
     {
         py::class_<WindPath>(m, "WindPath",
@@ -60,7 +48,7 @@ namespace csc3d::python
             .def(
                 "to_dict",
                 [](const WindPath &p, const std::string &directions) {
-                    return jsonObject(windPathJson(p, directionsFromName(directions)));
+                    return jsonObject(windPathJson(p, directionKindFromName(directions)));
                 },
                 py::arg("directions") = "course", "The \"wind\" object of `csc3d solve --wind --json`.")
             .def("__repr__", [](const WindPath &p) {
@@ -77,7 +65,7 @@ namespace csc3d::python
                const Vehicle &vehicle, const std::optional<RadiusModel> &model, double maxPitch,
                const std::string &directions) {
                 WindOptions o;
-                o.directions = directionsFromName(directions);
+                o.directions = directionKindFromName(directions);
                 o.flyable.maxPitch = maxPitch;
                 return solveFlyableInWind(vehicle, model ? *model : RadiusModel::planeDependent(vehicle), a, b,
                                           pathFamilyFromName(family), wind, o);

@@ -199,6 +199,15 @@ namespace csc3d
         return kind == DirectionKind::AirHeading ? "heading" : "course";
     }
 
+    DirectionKind directionKindFromName(const std::string &name)
+    {
+        if (name == "course")
+            return DirectionKind::GroundCourse;
+        if (name == "heading")
+            return DirectionKind::AirHeading;
+        throw std::invalid_argument("directions: '" + name + "' is not 'course' or 'heading'");
+    }
+
     const char *windStatusName(WindStatus status)
     {
         switch (status)

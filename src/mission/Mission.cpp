@@ -355,10 +355,15 @@ namespace csc3d
                 if (d.IsDefined() && !d.IsNull())
                 {
                     const std::string v = d.IsScalar() ? d.Scalar() : std::string();
-                    if (v != "course" && v != "heading")
+                    try
+                    {
+                        m.directions = directionKindFromName(v);
+                    }
+                    catch (const std::invalid_argument &)
+                    {
                         fail(d, "directions: must be 'course' (the ground course, the default) or 'heading' (the air "
                                 "heading), got '" + v + "'");
-                    m.directions = v == "heading" ? DirectionKind::AirHeading : DirectionKind::GroundCourse;
+                    }
                 }
             }
 

@@ -115,4 +115,20 @@ TEST(FlyInWind, AWindAtTheAirspeedIsRefused)
                                 "  - {name: A, position: [0, 0, 100], heading: 0}\n"
                                 "  - {name: B, position: [900, 0, 100], heading: 0}\n"),
                  MissionError);
+    const std::string waypoints = "waypoints:\n  - {name: A, position: [0, 0, 100], heading: 0}\n"
+                                  "  - {name: B, position: [900, 0, 100], heading: 0}\n";
+    const Mission windy = Mission::parse("vehicle: {airspeed: 15, load_factor: 1.2}\nwind: [3, -1, 0]\n"
+                                         "directions: heading\n" + waypoints);
+    EXPECT_EQ(windy.wind, Eigen::Vector3d(3.0, -1.0, 0.0));
+    EXPECT_EQ(windy.directions, DirectionKind::AirHeading);
+    try
+    {
+        Mission::parse("vehicle: {airspeed: 15, load_factor: 1.2}\ndirections: sideways\n" + waypoints, "m.yaml");
+        FAIL() << "directions: sideways was accepted";
+    }
+    catch (const MissionError &e)
+    {
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_NE(std::string(e.what()).find("'course'"), std::string::npos) << e.what();
+    }
 }

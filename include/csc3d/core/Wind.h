@@ -34,6 +34,10 @@ namespace csc3d
     /** \brief "course" or "heading": the names the command line and mission files take. */
     const char *directionKindName(DirectionKind kind);
 
+    /** \brief The kind whose directionKindName() is \e name.
+        \throws std::invalid_argument "directions: 'x' is not 'course' or 'heading'". */
+    DirectionKind directionKindFromName(const std::string &name);
+
     /** \brief Refuses a wind the aircraft cannot fly in: \e wind must be finite and slower than
         \e airspeed (at or above it, some course cannot be held at all).
         \throws std::invalid_argument "<what>: the wind of 15 m/s is not below the airspeed of
