@@ -251,7 +251,9 @@ TEST(Wind, RandomPairsCloseOnTheGroundGoal)
             EXPECT_LT((s.direction - a.direction).norm(), 1e-9);
             EXPECT_LT((integrateGround(w, T, 4000) - b.position).norm(), 1e-3);
             if (w.air.family == PathFamily::CSC)
+            {
                 EXPECT_EQ(csc3d_test::checkPath(w.air.csc, m, 1e-6 * scale), "");
+            }
             // the ground length against a dense polyline of the ground track
             double polyline = 0.0;
             const int n = 20000;
