@@ -325,6 +325,13 @@ namespace csc3d
         return exactly(p.position, p.tangent);
     }
 
+    const WindPath &fasterInWind(const WindPath &csc, const WindPath &airplane)
+    {
+        const FlyablePath none;
+        const FlyablePath &c = csc.ok() ? csc.air : none, &a = airplane.ok() ? airplane.air : none;
+        return airplane.ok() && &shorterFlyable(c, a) == &a ? airplane : csc;
+    }
+
     std::vector<WindPath> windCandidates(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                                          const Configuration &goal, PathFamily family, const Eigen::Vector3d &wind,
                                          const WindOptions &options)
@@ -393,8 +400,7 @@ namespace csc3d
         }
         std::vector<WindPath> candidates = windCandidates(vehicle, model, start, goal, family, wind, options);
         // the fastest CSC variant (a variant with no time root says so when none is solved),
-        // then the shorter air path of the two families, which is the faster since both are
-        // flown at va (the CSC path wins a tie, as shorterFlyable() makes it)
+        // then the faster of the two families (fasterInWind())
         WindPath csc;
         const std::size_t variants = family == PathFamily::DubinsAirplane ? 0 : allVariants.size();
         for (std::size_t i = 0; i < variants; ++i)
@@ -409,8 +415,6 @@ namespace csc3d
         WindPath &airplane = candidates.back();
         if (family == PathFamily::DubinsAirplane)
             return airplane;
-        if (airplane.ok() && (!csc.ok() || airplane.air.length() < csc.air.length()))
-            return airplane;
-        return csc;
+        return fasterInWind(csc, airplane);
     }
 }  // namespace csc3d

@@ -325,7 +325,7 @@ namespace csc3d
             if (family != PathFamily::ShortestFlyable)
                 return {fastest(family, family == PathFamily::CSC ? halfPi : mp_.pitchBound())};
             WindPath csc = fastest(PathFamily::CSC, mp_.pitchBound()), airplane = fastest(PathFamily::DubinsAirplane, mp_.pitchBound());
-            if (airplane.ok() && (!csc.ok() || airplane.air.length() < csc.air.length()))
+            if (&fasterInWind(csc, airplane) == &airplane)
                 return {airplane, csc};
             return {csc, airplane};
         }

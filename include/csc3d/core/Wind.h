@@ -132,6 +132,12 @@ namespace csc3d
         double radiusScale{1.0};
     };
 
+    /** \brief PathFamily::ShortestFlyable's choice in wind: \e airplane when it is solved and
+        \e csc is not or is slower, else \e csc. The shorter air path is the faster, since both
+        are flown at va, so this is shorterFlyable() of the solved air paths (the CSC path wins a
+        tie). */
+    const WindPath &fasterInWind(const WindPath &csc, const WindPath &airplane);
+
     /** \brief Every path of \e family's candidates in wind, each at its own least flight time
         (docs/wind.md section 2): for the CSC family the four variants, in CSCVariant order,
         each within the pitch bound (a CSC path beyond it has the status CSCStatus::Refused);
