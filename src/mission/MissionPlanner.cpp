@@ -90,6 +90,14 @@ namespace csc3d
                                                       [&](const SegmentReport &s) { return s.method == method; }));
     }
 
+    double MissionReport::flightTime() const
+    {
+        double time = 0.0;
+        for (const SegmentReport &s : segments)
+            time += s.ok() ? s.time() : 0.0;
+        return time;
+    }
+
     std::size_t MissionReport::unflyable() const
     {
         return static_cast<std::size_t>(std::count_if(segments.begin(), segments.end(), [](const SegmentReport &s) {

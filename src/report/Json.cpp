@@ -208,10 +208,7 @@ namespace csc3d
         j["directions"] = directionKindName(report.directions);
         j["tracking_clearance"] = jsonNumber(report.trackingClearance);
         j["planning_load_factor"] = jsonNumber(report.planningLoadFactor);
-        double time = 0.0;
-        for (const SegmentReport &s : report.segments)
-            time += s.ok() ? s.time() : 0.0;
-        j["flight_time"] = jsonNumber(time);
+        j["flight_time"] = jsonNumber(report.flightTime());
         return j;
     }
 

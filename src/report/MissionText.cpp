@@ -388,15 +388,12 @@ namespace csc3d
         const bool windy = !report.wind.isZero(0.0);
         if (windy || report.trackingClearance > 0.0 || report.planningLoadFactor != report.vehicle.loadFactor())
         {
-            double time = 0.0;
-            for (const SegmentReport &s : report.segments)
-                time += s.ok() ? s.time() : 0.0;
             out << "planned for wind " << vectorText(report.wind) << " m/s ("
                 << (report.directions == DirectionKind::AirHeading ? "directions are air headings"
                                                                    : "directions are ground courses")
                 << "), tracking clearance " << fixedText(report.trackingClearance, 2) << " m, load factor "
                 << significantText(report.planningLoadFactor, 5) << " of " << significantText(report.vehicle.loadFactor(), 5)
-                << "; flight time " << fixedText(time, 1) << " s" << (windy ? " (lengths are air-relative)" : "") << '\n';
+                << "; flight time " << fixedText(report.flightTime(), 1) << " s" << (windy ? " (lengths are air-relative)" : "") << '\n';
         }
         for (const SegmentReport &s : report.segments)
             if (!s.ok())

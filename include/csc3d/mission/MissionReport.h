@@ -336,6 +336,8 @@ namespace csc3d
         std::size_t failures() const;
         /** \brief Number of segments joined with \e method. */
         std::size_t count(SegmentMethod method) const;
+        /** \brief The flight time of the planned segments, seconds (SegmentReport::time()). */
+        double flightTime() const;
         /** \brief Number of planned segments whose path fails the flyability check
             (SegmentReport::flyability). */
         std::size_t unflyable() const;
