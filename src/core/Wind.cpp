@@ -269,8 +269,12 @@ namespace csc3d
     {
         const double L = air.length();
         s = std::isfinite(L) ? std::max(0.0, std::min(s, L)) : 0.0;
-        const PathPoint q = air.sample(s);
-        return {q.position + wind * (s / airspeed), (airspeed * q.tangent + wind).normalized()};
+        return groundPoint(air.sample(s), s, wind, airspeed);
+    }
+
+    PathPoint groundPoint(const PathPoint &air, double s, const Eigen::Vector3d &wind, double airspeed)
+    {
+        return {air.position + wind * (s / airspeed), (airspeed * air.tangent + wind).normalized()};
     }
 
     Eigen::Vector3d WindPath::groundVelocity(double s) const { return airspeed * air.sample(s).tangent + wind; }

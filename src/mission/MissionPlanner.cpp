@@ -69,11 +69,9 @@ namespace csc3d
                     *piece = i;
                 if (wind.isZero(0.0))
                     return pieces[i].sample(s - offset);
-                WindPath ground;
-                ground.air = pieces[i];
-                ground.wind = wind;
-                ground.airspeed = airspeed;
-                return ground.sample(std::max(0.0, s - offset));  // the piece's air frame starts with it
+                // the piece's air frame starts with it (WindPath::sample() of the piece)
+                const double local = std::max(0.0, std::min(s - offset, l));
+                return groundPoint(pieces[i].sample(local), local, wind, airspeed);
             }
             offset += l;
         }

@@ -118,6 +118,11 @@ namespace csc3d
         Configuration groundGoal() const;
     };
 
+    /** \brief The ground point of an air path's point \e air at air arc length \e s from where
+        the air frame and the ground were together: position air + W s / va, and the unit
+        ground velocity va t + W. What WindPath::sample() and a mission segment's samples give. */
+    PathPoint groundPoint(const PathPoint &air, double s, const Eigen::Vector3d &wind, double airspeed);
+
     /** \brief Options of solveFlyableInWind(). */
     struct WindOptions
     {
