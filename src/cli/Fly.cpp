@@ -177,8 +177,7 @@ namespace csc3d::cli
             shortest *= va / (va + options.planWind.norm());
             try
             {
-                checkWind(options.planWind, va);
-                options.validate(0.0, mission.vehicle);
+                options.validate(0.0, mission.vehicle);  // the two winds among the rest
             }
             catch (const std::invalid_argument &e)
             {

@@ -13,13 +13,6 @@ namespace csc3d
     {
         if (!path.ok())
             throw std::invalid_argument("ReferencePath::append: the path is not ok");
-        if (offset.isZero(0.0))
-        {
-            appendArc(path.arc1, segment);
-            appendLine(path.tangentPoint1(), path.direction, path.straight, segment);
-            appendArc(path.arc2, segment);
-            return;
-        }
         CircularArc a1 = path.arc1, a2 = path.arc2;
         a1.centre += offset;
         a2.centre += offset;

@@ -19,8 +19,8 @@ namespace csc3d
             o.flyable.maxPitch = maxPitch;
             FlyablePath best;
             for (const WindPath &w : windCandidates(*vehicle, solver->radiusModel(), a, b, family, wind, o))
-                if (w.ok() && withinPitch(w.air, maxPitch) && (!best.ok() || w.air.length() < best.length()) &&
-                    world->checkPath(w).valid)
+                // a solved candidate keeps the pitch bound already (windCandidates())
+                if (w.ok() && (!best.ok() || w.air.length() < best.length()) && world->checkPath(w).valid)
                     best = w.air;
             return best;
         }
