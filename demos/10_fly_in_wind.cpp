@@ -51,7 +51,6 @@ namespace
 
     MissionReport plan(const Mission &m, const Eigen::Vector3d &wind, double clearance, double loadMargin = 0.0)
     {
-        setPlannerSeed(1);
         MissionPlannerOptions o;
         o.wind = wind;
         o.trackingClearance = clearance;
@@ -127,6 +126,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "demo_10_fly_in_wind: --directions must be from 1 to 64\n");
         return 2;
     }
+    setPlannerSeed(1);  // OMPL takes a seed before its first run only
     std::vector<std::string> files;
     for (const auto &e : std::filesystem::directory_iterator(CSC3D_MISSIONS_DIR))
         if (e.path().extension() == ".yaml")
