@@ -7,6 +7,7 @@
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/DubinsAirplaneSolver.h"
 #include "csc3d/core/Format.h"
+#include "csc3d/core/WindPieces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,7 @@ namespace csc3d
         constexpr double kGroundStep = 1.0;
         constexpr int kMinGroundIntervals = 32;
         constexpr int kMaxGroundIntervals = 1 << 16;
+        constexpr double kInf = std::numeric_limits<double>::infinity();
 
         std::string prefixed(const std::string &what, const std::string &message)
         {
@@ -67,8 +69,7 @@ namespace csc3d
                 wind_(wind),
                 va_(airspeed),
                 tol_(kTimeClosureRelative * std::max({1.0, (goal.position - airStart.position).norm(), maxRadius})),
-                maxT_(kMaxTimeFactor * ((goal.position - airStart.position).norm() + kMaxTimeRadii * maxRadius) /
-                      (airspeed - wind.norm()))
+                maxT_(windTimeBound((goal.position - airStart.position).norm(), maxRadius, airspeed, wind.norm()))
             {
             }
 
@@ -329,6 +330,71 @@ namespace csc3d
         return exactly(p.position, p.tangent);
     }
 
+    double leastFlightTime(const Eigen::Vector3d &displacement, const Eigen::Vector3d &wind, double airspeed)
+    {
+        // (va^2 - |W|^2) T^2 + 2 (D . W) T - |D|^2 = 0, whose positive root is the least T
+        const double a = airspeed * airspeed - wind.squaredNorm(), b = displacement.dot(wind);
+        const double d2 = displacement.squaredNorm();
+        if (!(d2 > 0.0))
+            return 0.0;
+        // the root in the form that does not cancel when b > 0
+        const double q = b + std::sqrt(std::max(0.0, b * b + a * d2));
+        return q > 0.0 ? d2 / q : 0.0;
+    }
+
+    double windTimeBound(double separation, double maxRadius, double airspeed, double windSpeed)
+    {
+        return kMaxTimeFactor * (separation + kMaxTimeRadii * maxRadius) / (airspeed - windSpeed);
+    }
+
+    double windPathChords(const WindPath &path)
+    {
+        double chords = 0.0;
+        forEachWindPiece(path, [&](const WindPiece &p) {
+            chords += p.length > 0.0 && !std::isfinite(p.curvature) ? kInf : windChords(p.length, p.curvature);
+            return true;
+        });
+        return chords;
+    }
+
+    double firstBoxExit(const WindPath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
+    {
+        if (!path.ok() || !path.air.ok())
+            return 0.0;
+        if (path.wind.isZero(0.0))
+            return firstBoxExit(path.air, lo, hi);
+        const double chords = windPathChords(path);
+        if (!(chords <= static_cast<double>(PathBounds::maxCheckedSamples)))
+            return 0.0;
+        if (chords == 0.0)  // a path of length 0 is its start point
+            return firstSegmentExit(path.air.sample(0.0).position, Eigen::Vector3d::UnitX(), 0.0, lo, hi);
+        double exit = kInf;
+        forEachWindPiece(path, [&](const WindPiece &piece) {
+            const long n = static_cast<long>(windChords(piece.length, piece.curvature));
+            const double h = n > 0 ? piece.length / static_cast<double>(n) : 0.0;
+            const double delta = piece.curvature > 0.0 ? piece.curvature * h * h / 8.0 : 0.0;
+            const Eigen::Vector3d l = (lo.array() + delta).matrix(), u = (hi.array() - delta).matrix();
+            Eigen::Vector3d a = piece.ground(0.0);
+            for (long k = 0; k < n; ++k)
+            {
+                const double s0 = h * static_cast<double>(k), s1 = k + 1 == n ? piece.length : s0 + h;
+                const Eigen::Vector3d b = piece.ground(s1), ab = b - a;
+                const double len = ab.norm();
+                const Eigen::Vector3d d = len > 0.0 ? Eigen::Vector3d(ab / len) : Eigen::Vector3d::UnitX();
+                const double t = firstSegmentExit(a, d, len, l, u);
+                if (t < kInf)
+                {
+                    const double fraction = len > 0.0 ? std::min(1.0, t / len) : 0.0;
+                    exit = piece.offset + s0 + fraction * (s1 - s0);
+                    return false;
+                }
+                a = b;
+            }
+            return true;
+        });
+        return exit;
+    }
+
     const WindPath &fasterInWind(const WindPath &csc, const WindPath &airplane)
     {
         const FlyablePath none;
@@ -365,7 +431,7 @@ namespace csc3d
         {
             // each variant on its own: the shortest variant changes (or leaves the pitch bound)
             // as the goal moves
-            const CSCSolver solver(model);
+            const CSCSolver solver(model, options.solver);
             const double maxPitch = options.flyable.maxPitch;
             for (CSCVariant variant : allVariants)
                 out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {

@@ -62,6 +62,31 @@ namespace csc3d
                 n = std::min(std::max(n, 1.0), 1e6);
                 return space->getValidSegmentCountFactor() * static_cast<unsigned int>(n);
             }
+
+            // The checker's exact check of the path of \e c: of the ground path in wind, else of
+            // the path of its family; empty where the checker has none (or a check in wind
+            // refuses the work it would take, which then counts as invalid from the start).
+            std::optional<PathCheckResult> exactCheck(const CSCPathValidityChecker &checker, const CSCConnection &c)
+            {
+                if (c.inWind())
+                {
+                    try
+                    {
+                        return checker.checkPath(c.windPath());
+                    }
+                    catch (const std::invalid_argument &)
+                    {
+                        PathCheckResult r;
+                        r.valid = false;
+                        r.firstInvalidLength = 0.0;
+                        r.piece = 0;
+                        return r;
+                    }
+                }
+                if (c.path.family == PathFamily::DubinsAirplane)
+                    return checker.checkPath(c.path.dubinsAirplane);
+                return checker.checkPath(c.path.csc);
+            }
         }  // namespace
 
         bool CSCMotionValidator::checkDirected(const ob::State *s1, const ob::State *s2, bool wantFirstBad,
@@ -90,15 +115,14 @@ namespace csc3d
 
             const FlyablePath &path = c.path;
             const double L = path.length();
-            double bad = space_->firstBoundsExit(path);
+            double bad = space_->firstBoundsExit(c);
             if (!wantFirstBad && std::isfinite(bad))
                 return false;
 
             // the checker's exact check of the whole path, where it has one for its family
             std::optional<PathCheckResult> exact;
             if (const auto *checker = dynamic_cast<const CSCPathValidityChecker *>(svc.get()))
-                exact = path.family == PathFamily::DubinsAirplane ? checker->checkPath(path.dubinsAirplane)
-                                                                   : std::optional<PathCheckResult>(checker->checkPath(path.csc));
+                exact = exactCheck(*checker, c);
             if (exact)
             {
                 if (!exact->valid)
@@ -127,7 +151,7 @@ namespace csc3d
                         const auto [lo, hi] = q.front();
                         q.pop_front();
                         const unsigned int mid = lo + (hi - lo) / 2;
-                        space_->setStateFromPath(test.get(), path, h * mid);
+                        space_->setStateFromConnection(test.get(), c, h * mid);
                         if (!valid(test.get()))
                             return false;
                         if (lo < mid)
@@ -146,7 +170,7 @@ namespace csc3d
                         const ob::State *st = s2;
                         if (j < n)
                         {
-                            space_->setStateFromPath(test.get(), path, s);
+                            space_->setStateFromConnection(test.get(), c, s);
                             st = test.get();
                         }
                         if (!valid(st))
@@ -167,10 +191,10 @@ namespace csc3d
             return true;
         }
 
-        void CSCMotionValidator::findLastValid(const ob::State *s1, const FlyablePath &path, double firstBad,
+        void CSCMotionValidator::findLastValid(const ob::State *s1, const CSCConnection &connection, double firstBad,
                                                std::pair<ob::State *, double> &lastValid) const
         {
-            const double L = path.length();
+            const double L = connection.path.length();
             const unsigned int n = sampleIntervals(space_, L);
             const double h = L / static_cast<double>(n);
             // The last sample point strictly before the first invalid point.
@@ -182,7 +206,7 @@ namespace csc3d
             for (int attempt = 0; attempt < 2 && k > 0.0; ++attempt, k -= 1.0)
             {
                 const double s = k * h;
-                space_->setStateFromPath(candidate.get(), path, s);
+                space_->setStateFromConnection(candidate.get(), connection, s);
                 // Planners take s1 -> candidate as valid: make sure its own path is this prefix.
                 const CSCConnection c = space_->connect(s1, candidate.get());
                 if (c.kind != CSCConnection::Kind::Path)
@@ -191,7 +215,7 @@ namespace csc3d
                 const double tol = 1e-6 * std::max(1.0, s);
                 if (std::fabs(Lc - s) > tol)
                     continue;
-                const double mid = (c.path.sample(0.5 * Lc).position - path.sample(0.5 * s).position).norm();
+                const double mid = (c.sample(0.5 * Lc).position - connection.sample(0.5 * s).position).norm();
                 if (mid > tol)
                     continue;
                 // Checking both directions: the partial motion must be valid backwards too.
@@ -238,7 +262,7 @@ namespace csc3d
             if (!ok)
             {
                 if (c.kind == CSCConnection::Kind::Path)
-                    findLastValid(s1, c.path, bad, lastValid);
+                    findLastValid(s1, c, bad, lastValid);
                 else
                 {
                     if (lastValid.first != nullptr)

@@ -66,6 +66,25 @@ namespace csc3d
             return std::numeric_limits<double>::infinity();
         }
 
+        PathPoint CSCConnection::sample(double s) const
+        {
+            if (!inWind())
+                return path.sample(s);
+            const double L = path.length();
+            s = std::isfinite(L) ? std::max(0.0, std::min(s, L)) : 0.0;
+            return groundPoint(path.sample(s), s, wind, airspeed);
+        }
+
+        WindPath CSCConnection::windPath() const
+        {
+            WindPath w;
+            w.air = path;
+            w.wind = wind;
+            w.airspeed = airspeed;
+            w.status = kind == Kind::Path && path.ok() ? WindStatus::Solved : WindStatus::AirPathUnsolved;
+            return w;
+        }
+
         // ---------------------------------------------------------------- StateType
 
         void CSCStateSpace::StateType::setConfiguration(const Configuration &c)
@@ -176,7 +195,37 @@ namespace csc3d
             if (family_ != PathFamily::CSC && model.kind() != RadiusModel::Kind::PlaneDependent)
                 throw ::ompl::Exception(std::string("CSCStateSpace::setRadiusModel: the ") + pathFamilyName(family_) +
                                         " family needs a plane-dependent radius model (its vehicle)");
+            if (inWind())
+                checkWindAirspeed(model, airspeed_, "CSCStateSpace::setRadiusModel");
             solver_ = std::make_unique<CSCSolver>(model, solver_->options());
+            invalidateCache();
+        }
+
+        void CSCStateSpace::checkWindAirspeed(const RadiusModel &model, double airspeed, const char *where)
+        {
+            if (!(std::isfinite(airspeed) && airspeed > 0.0))
+                throw ::ompl::Exception(std::string(where) + ": the airspeed must be positive and finite");
+            if (model.kind() == RadiusModel::Kind::PlaneDependent &&
+                !(std::abs(airspeed - model.vehicle().airspeed()) <= 1e-12 * model.vehicle().airspeed()))
+                throw ::ompl::Exception(std::string(where) + ": the airspeed of " + std::to_string(airspeed) +
+                                        " m/s is not that of the radius model's vehicle, " +
+                                        std::to_string(model.vehicle().airspeed()) + " m/s, whose radii it sets");
+        }
+
+        void CSCStateSpace::setWind(const Eigen::Vector3d &wind, double airspeed, DirectionKind directions)
+        {
+            checkWindAirspeed(radiusModel(), airspeed, "CSCStateSpace::setWind");
+            try
+            {
+                checkWind(wind, airspeed, "CSCStateSpace::setWind");
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw ::ompl::Exception(e.what());
+            }
+            wind_ = wind;
+            airspeed_ = airspeed;
+            windDirections_ = directions;
             invalidateCache();
         }
 
@@ -232,6 +281,17 @@ namespace csc3d
                 c.kind = CSCConnection::Kind::Identical;
                 return c;
             }
+            if (inWind())
+            {
+                try
+                {
+                    return solveInWind(Configuration(pa, va), Configuration(pb, vb));
+                }
+                catch (const std::exception &)
+                {
+                    return c;
+                }
+            }
             try
             {
                 const Configuration ca(pa, va), cb(pb, vb);
@@ -285,6 +345,27 @@ namespace csc3d
             return c;
         }
 
+        CSCConnection CSCStateSpace::solveInWind(const Configuration &a, const Configuration &b) const
+        {
+            const RadiusModel &model = radiusModel();
+            WindOptions options;
+            options.directions = windDirections_;
+            options.flyable.maxPitch = pitchLimited_ ? maxPitch_ : halfPi;
+            options.solver = solver_->options();
+            options.radiusScale = model.scale();
+            // a fixed-radius model's paths are CSC paths, which take the airspeed alone of the vehicle
+            const Vehicle vehicle = model.kind() == RadiusModel::Kind::PlaneDependent ? model.vehicle() : Vehicle(airspeed_);
+            WindPath w = solveFlyableInWind(vehicle, model, a, b, family_, wind_, options);
+            CSCConnection c;
+            if (!w.ok())
+                return c;
+            c.kind = CSCConnection::Kind::Path;
+            c.path = std::move(w.air);
+            c.wind = wind_;
+            c.airspeed = airspeed_;
+            return c;
+        }
+
         double CSCStateSpace::distanceLowerBound(const ob::State *from, const ob::State *to) const
         {
             const StateValues a = valuesOf(from), b = valuesOf(to);
@@ -295,6 +376,9 @@ namespace csc3d
 
         double CSCStateSpace::distanceLowerBound(const Configuration &from, const Configuration &to) const
         {
+            if (inWind())
+                return std::min(airspeed_ * leastFlightTime(to.position - from.position, wind_, airspeed_),
+                                noPathDistance());
             // identical states (distance 0) have d = 0 and parallel directions: the bound is 0
             const double bound = family_ == PathFamily::CSC ? solver_->lengthLowerBound(from, to)
                                                              : (to.position - from.position).norm();
@@ -328,6 +412,30 @@ namespace csc3d
             const ob::RealVectorBounds &b = getBounds();
             const Eigen::Vector3d lo(b.low[0], b.low[1], b.low[2]), hi(b.high[0], b.high[1], b.high[2]);
             return firstBoxExit(path, (lo.array() - kBoundsTolerance).matrix(), (hi.array() + kBoundsTolerance).matrix());
+        }
+
+        double CSCStateSpace::firstBoundsExit(const CSCConnection &connection) const
+        {
+            if (!connection.inWind())
+                return firstBoundsExit(connection.path);
+            const ob::RealVectorBounds &b = getBounds();
+            const Eigen::Vector3d lo(b.low[0], b.low[1], b.low[2]), hi(b.high[0], b.high[1], b.high[2]);
+            return firstBoxExit(connection.windPath(), (lo.array() - kBoundsTolerance).matrix(),
+                                (hi.array() + kBoundsTolerance).matrix());
+        }
+
+        void CSCStateSpace::setStateFromConnection(ob::State *state, const CSCConnection &connection, double s) const
+        {
+            if (!connection.inWind())
+            {
+                setStateFromPath(state, connection.path, s);
+                return;
+            }
+            const PathPoint ground = connection.sample(s);
+            const Eigen::Vector3d direction = windDirections_ == DirectionKind::AirHeading
+                                                  ? connection.path.sample(s).tangent
+                                                  : ground.tangent;
+            setState(state, ground.position, direction);
         }
 
         void CSCStateSpace::setState(ob::State *state, const Eigen::Vector3d &position,
@@ -392,7 +500,7 @@ namespace csc3d
                         copyState(state, from);
                     return;
                 case CSCConnection::Kind::Path:
-                    setStateFromPath(state, c.path, t * c.path.length());
+                    setStateFromConnection(state, c, t * c.path.length());
                     return;
                 case CSCConnection::Kind::NoPath:
                     break;
@@ -418,7 +526,8 @@ namespace csc3d
                 case CSCConnection::Kind::Path:
                 {
                     const double seg = getLongestValidSegmentLength();
-                    const double n = seg > 0.0 ? std::ceil(c.path.length() / seg) : 1.0;
+                    const double L = c.inWind() ? c.path.length() * (1.0 + c.wind.norm() / c.airspeed) : c.path.length();
+                    const double n = seg > 0.0 ? std::ceil(L / seg) : 1.0;
                     const double capped = std::min(std::max(n, 1.0), 1e7);
                     return factor * static_cast<unsigned int>(capped);
                 }
@@ -439,6 +548,11 @@ namespace csc3d
             }
             const double D = std::sqrt(d2), R = radiusModel().maxRadius();
             const double csc = D + (4.0 + 4.0 * pi) * R;
+            if (inWind())
+            {
+                const double w = wind_.norm(), timeBound = airspeed_ * windTimeBound(D, R, airspeed_, w);
+                return family_ == PathFamily::CSC ? std::min(csc * airspeed_ / (airspeed_ - w), timeBound) : timeBound;
+            }
             if (family_ == PathFamily::CSC)
                 return csc;
             // the Dubins-airplane paths (see the header)
@@ -483,6 +597,11 @@ namespace csc3d
                 << "  path family: " << pathFamilyName(family_) << std::endl
                 << "  |pitch| <= " << radToDeg(maxPitch_) << " deg"
                 << (pitchLimited_ ? ", also along every path" : ", at states only") << std::endl
+                << "  wind: " << wind_.x() << ", " << wind_.y() << ", " << wind_.z() << " m/s"
+                << (inWind() ? std::string(" at an airspeed of ") + std::to_string(airspeed_) + " m/s, directions " +
+                                   directionKindName(windDirections_)
+                             : std::string(" (still air)"))
+                << std::endl
                 << "  maximum extent " << getMaximumExtent() << " m, no-path distance " << noPathDistance() << " m"
                 << std::endl;
         }

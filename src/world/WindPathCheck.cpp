@@ -3,6 +3,7 @@
 #include "csc3d/world/World.h"
 
 #include "csc3d/core/Bounds.h"
+#include "csc3d/core/WindPieces.h"
 #include "csc3d/world/PathCollisionChecker.h"
 
 #include "WorldChecks.h"
@@ -20,90 +21,6 @@ namespace csc3d
         /** The wind check queries the broad phase once for this many chords (their end points'
             box): few enough that the box stays a few metres wide at the radii flown. */
         constexpr int kWindBlockChords = 16;
-
-        /** The chords of a piece of air arc length \e length and curvature \e curvature: the
-            fewest equal ones whose bound curvature h^2 / 8 is at most
-            World::kWindChordTolerance, one for a straight piece, none for an empty one (a
-            double, so that an overflowing count is caught). */
-        double windChords(double length, double curvature)
-        {
-            if (!(length > 0.0))
-                return 0.0;
-            if (!(curvature > 0.0))
-                return 1.0;
-            return std::max(1.0, std::ceil(length * std::sqrt(curvature / (8.0 * World::kWindChordTolerance))));
-        }
-
-        /** One piece of the air path of a WindPath: a circular arc or a straight segment of a
-            CSC path, or a piece of a Dubins-airplane path; its index in the path, the air arc
-            length where it starts, its length and its curvature (|q''|), and the ground point
-            at a length along it, its air point carried by the wind's drift W s / va. */
-        struct WindPiece
-        {
-            const CircularArc *arc{nullptr};
-            const DubinsAirplanePiece *dubins{nullptr};
-            /** Start and unit direction of a straight piece of a CSC path. */
-            Eigen::Vector3d start{Eigen::Vector3d::Zero()}, direction{Eigen::Vector3d::UnitX()};
-            int index{0};
-            double offset{0.0}, length{0.0}, curvature{0.0};
-            Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
-            double airspeed{1.0};
-
-            Eigen::Vector3d ground(double l) const
-            {
-                const Eigen::Vector3d q = arc != nullptr      ? arc->positionAt(l)
-                                          : dubins != nullptr ? dubins->at(l).position
-                                                              : Eigen::Vector3d(start + l * direction);
-                return q + wind * ((offset + l) / airspeed);
-            }
-        };
-
-        /** Calls \e f on each piece of the air path of \e path in flight order, until it
-            returns false. The pieces point into \e path. */
-        template <typename F>
-        void forEachWindPiece(const WindPath &path, F &&f)
-        {
-            WindPiece p;
-            p.wind = path.wind;
-            p.airspeed = path.airspeed;
-            if (path.air.family == PathFamily::DubinsAirplane)
-            {
-                const std::vector<DubinsAirplanePiece> &pieces = path.air.dubinsAirplane.pieces;
-                for (std::size_t i = 0; i < pieces.size(); ++i)
-                {
-                    p.dubins = &pieces[i];
-                    p.index = static_cast<int>(i);
-                    p.length = pieces[i].length;
-                    p.curvature = pieces[i].curvature();
-                    if (!f(static_cast<const WindPiece &>(p)))
-                        return;
-                    p.offset += p.length;
-                }
-                return;
-            }
-            const CSCPath &c = path.air.csc;
-            const double l1 = c.arc1.length();
-            p.arc = &c.arc1;
-            p.length = l1;
-            p.curvature = c.arc1.radius > 0.0 ? 1.0 / c.arc1.radius : 0.0;
-            if (!f(static_cast<const WindPiece &>(p)))
-                return;
-            p.arc = nullptr;
-            p.index = 1;
-            p.offset = l1;
-            p.length = std::max(0.0, c.straight);
-            p.curvature = 0.0;
-            p.start = c.arc1.positionAt(l1);
-            p.direction = c.direction;
-            if (!f(static_cast<const WindPiece &>(p)))
-                return;
-            p.arc = &c.arc2;
-            p.index = 2;
-            p.offset = l1 + std::max(0.0, c.straight);
-            p.length = c.arc2.length();
-            p.curvature = c.arc2.radius > 0.0 ? 1.0 / c.arc2.radius : 0.0;
-            f(static_cast<const WindPiece &>(p));
-        }
 
         /** The ground image of \e piece, cut into chords and each tested against \e world
             grown by the chord's bound (World::checkPath(const WindPath &)); the first hit is
@@ -197,15 +114,8 @@ namespace csc3d
             return r;
         }
         // the work first: the chords every piece takes, before anything is allocated
-        double chords = 0.0;
-        bool finiteCurvature = true;
-        forEachWindPiece(path, [&](const WindPiece &p) {
-            if (p.length > 0.0 && !finite(p.curvature))
-                finiteCurvature = false;
-            chords += windChords(p.length, p.curvature);
-            return true;
-        });
-        if (!finiteCurvature)
+        const double chords = windPathChords(path);
+        if (std::isinf(chords))
         {
             keepFirst(r, 0.0, 0, {HitKind::NonFinitePath});
             return r;

@@ -2,10 +2,12 @@
 // the eight minimum-time level pairs of docs/wind.md, and for random pairs of every family the
 // closure of the air path on the moving goal and of the ground image on the ground goal, each
 // arc's radius, and the flight time against an independent integration of the ground motion.
+#include "WindReferenceCases.h"
 #include "PathProperties.h"
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/core/Wind.h"
+#include "csc3d/core/WindPieces.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
@@ -167,29 +169,13 @@ TEST(Wind, StraightAheadHasTheClosedFormTime)
 // find each flight time to 0.1 %, with the word given.
 TEST(Wind, ReferenceLevelPairs)
 {
-    struct Case
-    {
-        double h0, gx, gy, h1, wx, wy, airLength, time;
-        const char *word;
-        double p1, p2, p3;
-    };
-    const Case cases[] = {
-        {155.7207, 279.3691, -1.6842, -95.0080, 2.9995, -0.0531, 320.4007, 21.3600, "RSR", 99.8838, 169.1735, 51.3434},
-        {-40.3521, 953.6934, -408.8704, 124.6719, -4.7772, 3.6302, 1839.0026, 122.6002, "LSL", 5.5472, 1739.4681, 93.9872},
-        {8.8373, 92.2439, 714.9075, 12.3890, -3.4845, 8.2981, 496.8519, 33.1235, "LSR", 36.0225, 426.9491, 33.8803},
-        {-15.4063, 652.1844, -262.3615, 100.2201, 2.5722, -1.5439, 624.9789, 41.6653, "RSL", 6.0484, 543.1420, 75.7885},
-        {108.9927, -228.4273, -26.1670, 131.4073, -1.2731, -5.8634, 225.1680, 15.0112, "LSR", 36.9628, 164.7618, 23.4434},
-        {118.6572, 449.2424, 175.4012, 61.3901, 4.2934, -7.9099, 558.5159, 37.2344, "RSL", 37.5226, 518.0115, 2.9818},
-        {61.7955, 218.9264, 640.0997, -75.7333, -2.5016, -1.6560, 888.1568, 59.2105, "LSR", 3.6912, 797.8237, 86.6418},
-        {101.9932, 661.9973, 144.3590, 44.6508, 3.7626, 4.6736, 559.2590, 37.2839, "RSL", 67.6172, 458.6108, 33.0310},
-    };
     const csc3d::Vehicle v;
     ASSERT_NEAR(v.rh(), 34.558, 5e-4);
     const csc3d::RadiusModel m = csc3d::RadiusModel::planeDependent(v);
     csc3d::WindOptions o;
     o.directions = csc3d::DirectionKind::AirHeading;
     const double deg = csc3d::pi / 180.0;
-    for (const Case &c : cases)
+    for (const csc3d_test::WindReferenceCase &c : csc3d_test::windReferenceCases())
     {
         const Configuration a = Configuration::fromHeadingPitch(Vector3d::Zero(), c.h0 * deg, 0.0);
         const Configuration b = Configuration::fromHeadingPitch(Vector3d(c.gx, c.gy, 0.0), c.h1 * deg, 0.0);
@@ -263,4 +249,54 @@ TEST(Wind, RandomPairsCloseOnTheGroundGoal)
         }
     }
     EXPECT_GE(solved, tried * 9 / 10);
+}
+
+// firstBoxExit() of a path in wind against a walk of its ground path every 5 cm of air arc
+// length, for random pairs of both families and boxes that cut them: never later than the walk's
+// first exit (a path reported inside is inside), and where earlier by more than a step, at a
+// ground point within 2 kWindChordTolerance of a face; in calm air, the air path's exact exit.
+TEST(Wind, GroundBoxExitIsConservativeByTheChordTolerance)
+{
+    const csc3d::Vehicle v;
+    const csc3d::RadiusModel m = csc3d::RadiusModel::planeDependent(v);
+    std::mt19937 rng(3537);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int exits = 0, inside = 0;
+    for (int i = 0; i < 60; ++i)
+    {
+        const auto [a, b] = randomPair(rng, 300.0, 15.0);
+        const PathFamily f = i % 2 == 0 ? PathFamily::CSC : PathFamily::DubinsAirplane;
+        const WindPath w = csc3d::solveFlyableInWind(v, m, a, b, f, randomWind(rng, v.airspeed(), 0.5), {});
+        if (!w.ok())
+            continue;
+        const Vector3d lo(-290.0 + 60.0 * u(rng), -290.0 + 60.0 * u(rng), -80.0),
+            hi(290.0 + 60.0 * u(rng), 290.0 + 60.0 * u(rng), 80.0);
+        const double exit = csc3d::firstBoxExit(w, lo, hi);
+        const double L = w.airLength(), step = 0.05;
+        double walk = std::numeric_limits<double>::infinity();
+        for (double s = 0.0; s <= L && !std::isfinite(walk); s += step)
+        {
+            const Vector3d p = w.sample(s).position;
+            if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any())
+                walk = s;
+        }
+        SCOPED_TRACE("pair " + std::to_string(i));
+        EXPECT_LE(exit, walk + 1e-9);
+        if (std::isfinite(exit))
+        {
+            ++exits;
+            if (exit < walk - step)
+            {
+                const Vector3d p = w.sample(exit).position;
+                EXPECT_LT(std::min((p - lo).minCoeff(), (hi - p).minCoeff()), 2.0 * csc3d::kWindChordTolerance + 1e-9);
+            }
+        }
+        else
+            ++inside;
+        WindPath calm = w;
+        calm.wind.setZero();
+        EXPECT_EQ(csc3d::firstBoxExit(calm, lo, hi), csc3d::firstBoxExit(w.air, lo, hi));
+    }
+    EXPECT_GT(exits, 10);
+    EXPECT_GT(inside, 5);
 }

@@ -5,6 +5,7 @@ endif()
 
 csc3d_add_test(test_ompl OMPL
   SOURCES test_state_space.cpp test_motion_validator.cpp test_nearest_neighbors.cpp test_path_families.cpp
+    test_wind_space.cpp
     test_bounded_rrtstar.cpp
   LIBS csc3d::ompl)
 # The OMPL release CMake found (find_package's ompl_VERSION), against which the test

@@ -9,6 +9,7 @@
     flight time T solves L(T) = va T, L the length of the family's path to g - W T. Part of
     csc3d::core. */
 
+#include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/RadiusModel.h"
@@ -131,11 +132,34 @@ namespace csc3d
         DirectionKind directions{DirectionKind::GroundCourse};
         /** \brief The family's options (the pitch bound applies to the air-relative path). */
         FlyableOptions flyable;
+        /** \brief The CSC solver's options. */
+        SolverOptions solver;
         /** \brief The Dubins-airplane path turns this many times wider than the vehicle
             (RadiusModel::turningVehicle() of the scale), still flown at the vehicle's airspeed;
             a wider turn's CSC paths come from the model given. At least 1. */
         double radiusScale{1.0};
     };
+
+    /** \brief The least flight time, s, of any path from a point to the point \e displacement
+        away over the ground, flown at \e airspeed in \e wind (which checkWind() accepts): the
+        straight line, the least T with va T = |D - W T|. A lower bound on WindPath::time() of
+        every family; 0 for a zero displacement. */
+    double leastFlightTime(const Eigen::Vector3d &displacement, const Eigen::Vector3d &wind, double airspeed);
+
+    /** \brief The longest flight time, s, solveFlyableInWind() looks for a path at, between
+        points \e separation metres apart, for a path family whose radii are at most
+        \e maxRadius: kMaxTimeFactor (separation + kMaxTimeRadii maxRadius) / (va - |W|)
+        (docs/wind.md, section 2). Every WindPath it finds is at most this long in time. */
+    double windTimeBound(double separation, double maxRadius, double airspeed, double windSpeed);
+
+    /** \brief The air arc length of the first ground point of \e path outside the box [lo, hi],
+        or +infinity when its whole ground path is inside. Conservative by at most 2
+        kWindChordTolerance (csc3d/core/WindPieces.h): each chord of the ground path is tested
+        exactly against the box shrunk by its own bound, so a path reported inside is inside, and
+        the point reported is within 2 kWindChordTolerance of leaving. With a calm wind (exactly
+        zero) it is firstBoxExit(path.air, lo, hi), exact. 0 for a path that is not ok() or whose
+        check would take more than PathBounds::maxCheckedSamples chords. */
+    double firstBoxExit(const WindPath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
 
     /** \brief PathFamily::ShortestFlyable's choice in wind: \e airplane when it is solved and
         \e csc is not or is slower, else \e csc. The shorter air path is the faster, since both

@@ -42,6 +42,9 @@ namespace csc3d
             - otherwise by checking states sampled along the path at arc-length spacing at most
               getLongestValidSegmentLength() of the space (the longest valid segment fraction
               times the maximum extent), divided by the valid segment count factor, and s2.
+            In wind (CSCStateSpace::setWind()) each of these is of the ground path: the bounds
+            and a checker's checkPath(const WindPath &) by chords (conservative by
+            2 kWindChordTolerance), the samples at the ground points of equal times.
             As with OMPL's own validators, s1 is assumed valid.
 
             checkMotion(s1, s2, lastValid) also reports, for an invalid motion, a state reached
@@ -91,7 +94,7 @@ namespace csc3d
             /** \brief Checks one direction; fills *firstBad (arc length) when invalid and asked. */
             bool checkDirected(const ::ompl::base::State *s1, const ::ompl::base::State *s2, bool wantFirstBad,
                                double *firstBad, CSCConnection *connection) const;
-            void findLastValid(const ::ompl::base::State *s1, const FlyablePath &path, double firstBad,
+            void findLastValid(const ::ompl::base::State *s1, const CSCConnection &connection, double firstBad,
                                std::pair<::ompl::base::State *, double> &lastValid) const;
             /** \brief Counts one motion in OMPL's valid_ / invalid_, which are plain integers:
                 under a lock, since planners in threads may share one validator. */

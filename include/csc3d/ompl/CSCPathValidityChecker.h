@@ -4,6 +4,7 @@
 #include "csc3d/core/CSCPath.h"
 #include "csc3d/core/DubinsAirplanePath.h"
 #include "csc3d/core/PathCheck.h"
+#include "csc3d/core/Wind.h"
 
 #include <ompl/base/StateValidityChecker.h>
 
@@ -37,6 +38,15 @@ namespace csc3d
                 checks states sampled along the path instead. PathCheckResult::piece is the
                 index of the path's piece. */
             virtual std::optional<PathCheckResult> checkPath(const DubinsAirplanePath &path) const
+            {
+                (void)path;
+                return std::nullopt;
+            }
+            /** \brief Checks every point of the ground path of \e path, a path flown in wind
+                (CSCStateSpace::setWind()), when this checker can: empty by default, and
+                CSCMotionValidator then checks states sampled along the ground path instead.
+                PathCheckResult::firstInvalidLength is an air arc length. */
+            virtual std::optional<PathCheckResult> checkPath(const WindPath &path) const
             {
                 (void)path;
                 return std::nullopt;

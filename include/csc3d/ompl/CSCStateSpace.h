@@ -7,6 +7,7 @@
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/RadiusModel.h"
+#include "csc3d/core/Wind.h"
 #include "csc3d/ompl/CSCPositionProjection.h"
 #include "csc3d/ompl/CSCStateSampler.h"
 
@@ -48,13 +49,27 @@ namespace csc3d
             /** \brief Which case this is. */
             Kind kind{Kind::NoPath};
             /** \brief The path (a CSC or a Dubins-airplane path, FlyablePath::family says
-                which); meaningful only when kind == Kind::Path. */
+                which); meaningful only when kind == Kind::Path. In wind it is the air-relative
+                path, which starts where the ground path starts (see CSCStateSpace::setWind()). */
             FlyablePath path;
+            /** \brief The wind the path is flown in, m/s (zero in still air). */
+            Eigen::Vector3d wind{Eigen::Vector3d::Zero()};
+            /** \brief The airspeed the path is flown at, m/s (meaningful in wind only). */
+            double airspeed{1.0};
 
             /** \brief True unless kind == Kind::NoPath. */
             bool connected() const { return kind != Kind::NoPath; }
-            /** \brief 0 when identical, the path's length when there is a path, infinity otherwise. */
+            /** \brief True when the path is flown in a wind (not exactly zero). */
+            bool inWind() const { return !wind.isZero(0.0); }
+            /** \brief 0 when identical, the path's length when there is a path (in wind, the
+                air-relative length: airspeed times the flight time), infinity otherwise. */
             double length() const;
+            /** \brief The ground point at arc length \e s of the path (in wind, air arc length):
+                path.sample(s) in still air, csc3d::groundPoint() of it in wind. */
+            PathPoint sample(double s) const;
+            /** \brief The path as a WindPath (solved, its air path \e path), for the ground
+                checks of csc3d/core/Wind.h and World::checkPath(const WindPath &). */
+            WindPath windPath() const;
         };
 
         /** \brief The configuration space of a fixed-wing MAV (docs/method.md section 2) as an OMPL
@@ -205,6 +220,33 @@ namespace csc3d
             /** \brief The family of the paths between states. */
             PathFamily getPathFamily() const { return family_; }
 
+            /** \brief Plans for a steady uniform wind \e wind (m/s) at \e airspeed (m/s), as
+                OMPL's TrochoidStateSpace does in 2D (docs/wind.md, section 8). The path between
+                two states is then the minimum-time path of the family: an air-relative path
+                flown at the airspeed (each arc at its plane's radius, the pitch bound on the
+                air path) that the wind carries onto the second state's position
+                (csc3d::solveFlyableInWind()). \e directions says what a state's heading and
+                pitch are: the air heading (the default, TrochoidStateSpace's yaw), or the ground
+                course. distance() is the flight time in metres of air, airspeed times the
+                time (TrochoidStateSpace's length), so that it stays a length and with no wind
+                is the path length; interpolate() follows the ground path, its states at equal
+                times; the motion validator checks the ground path (exactly, with a
+                CSCPathValidityChecker that checks a WindPath, such as FCLValidityChecker). A
+                zero wind gives today's space to the bit.
+                \throws ompl::Exception for a wind that is not finite or not below the airspeed,
+                an airspeed that is not positive and finite, or, with a plane-dependent radius
+                model, one that is not its vehicle's (whose radii it sets). */
+            void setWind(const Eigen::Vector3d &wind, double airspeed,
+                         DirectionKind directions = DirectionKind::AirHeading);
+            /** \brief The wind, m/s (zero unless setWind() set one). */
+            const Eigen::Vector3d &getWind() const { return wind_; }
+            /** \brief The airspeed setWind() was given, m/s (0 until it is called). */
+            double getAirspeed() const { return airspeed_; }
+            /** \brief What a state's direction means in wind (setWind()). */
+            DirectionKind getWindDirections() const { return windDirections_; }
+            /** \brief True when the space plans in a wind (not exactly zero). */
+            bool inWind() const { return !wind_.isZero(0.0); }
+
             /** @} */
 
             /** @name CSC paths between states
@@ -223,8 +265,9 @@ namespace csc3d
                 times cheaper than distance() on a pair it has not solved: the core's
                 CSCSolver::lengthLowerBound() for PathFamily::CSC, the distance between the
                 positions for the other families (the CSC bound rests on the CSC's shape),
-                capped at noPathDistance(); 0 for a state with a non-finite value. What
-                NearestNeighborsCSC orders and prunes its candidates by. */
+                capped at noPathDistance(); 0 for a state with a non-finite value. In wind, the
+                airspeed times csc3d::leastFlightTime() between the positions (the straight line
+                flown in the wind). What NearestNeighborsCSC orders and prunes its candidates by. */
             double distanceLowerBound(const ::ompl::base::State *from, const ::ompl::base::State *to) const;
             /** \brief The same bound between two configurations. */
             double distanceLowerBound(const Configuration &from, const Configuration &to) const;
@@ -242,6 +285,17 @@ namespace csc3d
 
             /** \brief Writes the point of \e path at arc length \e s into \e state. */
             void setStateFromPath(::ompl::base::State *state, const FlyablePath &path, double s) const;
+
+            /** \brief Writes the point at arc length \e s (in wind, air arc length) of the path of
+                \e connection into \e state: its ground position and, in wind, the air heading or
+                the ground course as getWindDirections() says. setStateFromPath() in still air. */
+            void setStateFromConnection(::ompl::base::State *state, const CSCConnection &connection, double s) const;
+
+            /** \brief The air arc length of the first ground point of the path of \e connection
+                outside the position bounds by more than kBoundsTolerance, or infinity:
+                firstBoundsExit(connection.path) in still air, csc3d::firstBoxExit(const WindPath
+                &) (conservative by 2 kWindChordTolerance) in wind. */
+            double firstBoundsExit(const CSCConnection &connection) const;
 
             /** \brief Writes position and direction into \e state (heading wrapped into [-pi, pi)). */
             void setState(::ompl::base::State *state, const Eigen::Vector3d &position,
@@ -275,7 +329,9 @@ namespace csc3d
                              ::ompl::base::State *state) const override;
 
             /** \brief Number of segments of getLongestValidSegmentLength() on the path (times the
-                valid segment count factor); 0 for identical states, 1 for a pair with no path. */
+                valid segment count factor); 0 for identical states, 1 for a pair with no path.
+                In wind the path's ground length is bounded by its air length times
+                1 + |W| / va, and the count is of that. */
             unsigned int validSegmentCount(const ::ompl::base::State *state1,
                                            const ::ompl::base::State *state2) const override;
 
@@ -286,7 +342,10 @@ namespace csc3d
                 D / sin(maxPitch) + 2 pi R: a Dubins-airplane path climbs at most at maxPitch
                 along a horizontal Dubins path of at most D + (4 + 6 pi) R (an intermediate
                 turn included) or, with helix turns, over a height of at most D at maxPitch,
-                and its two transitions are at most pi R each. */
+                and its two transitions are at most pi R each. In wind, an air-relative length:
+                for CSC paths the still-air bound times va / (va - |W|) (the air goal moves at most
+                |W| T from the box), and at most va csc3d::windTimeBound() of D and R, beyond which
+                no flight time is looked for; with the other families the larger of the two. */
             double getMaximumExtent() const override;
 
             /** \brief Sampler: positions uniform in the bounds, directions uniform over the part of
@@ -332,12 +391,19 @@ namespace csc3d
             /** The Dubins-airplane path from \e a to \e b (the radius model's vehicle, widened by
                 its scale; the pitch bound). */
             DubinsAirplanePath solveAirplane(const Configuration &a, const Configuration &b) const;
+            /** The minimum-time path of the family from \e a to \e b in the wind. */
+            CSCConnection solveInWind(const Configuration &a, const Configuration &b) const;
+            /** Throws unless \e airspeed may go with the radius model \e model. */
+            static void checkWindAirspeed(const RadiusModel &model, double airspeed, const char *where);
 
             std::unique_ptr<CSCSolver> solver_;
             PathFamily family_{PathFamily::CSC};
             double maxPitch_{defaultMaxPitch};
             bool pitchLimited_{true};
             std::uint64_t cacheKey_{0};
+            Eigen::Vector3d wind_{Eigen::Vector3d::Zero()};
+            double airspeed_{0.0};
+            DirectionKind windDirections_{DirectionKind::AirHeading};
         };
 
         /** \brief Shared pointer to a CSCStateSpace. */

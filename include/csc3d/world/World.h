@@ -7,6 +7,7 @@
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/PathCheck.h"
 #include "csc3d/core/Wind.h"
+#include "csc3d/core/WindPieces.h"
 #include "csc3d/world/Obstacle.h"
 
 #include <Eigen/Core>
@@ -40,8 +41,8 @@ namespace csc3d
         /** \brief The most, in metres, by which the ground path of a WindPath strays from the
             chords checkPath(const WindPath &) tests it by: each chord is checked against the
             world grown by its own bound, at most this (docs/wind.md, "The ground path against
-            the world", measures its cost). */
-        static constexpr double kWindChordTolerance = 1e-3;
+            the world", measures its cost): csc3d::kWindChordTolerance of csc3d/core/WindPieces.h. */
+        static constexpr double kWindChordTolerance = csc3d::kWindChordTolerance;
 
         /** \brief An empty world: ground at z = 0, no minimum altitude, unbounded. */
         World();

@@ -31,7 +31,7 @@ namespace csc3d
             A state is valid when it satisfies the state space's bounds and World::isStateValid()
             holds for its position; clearance() is World::clearance() (exact, signed, analytic
             distance to the nearest obstacle, the floor or a face of the bounds); checkPath() is
-            the exact World::checkPath(), for CSC and Dubins-airplane paths. Thread-safe, as the world's queries are. */
+            the exact World::checkPath(), for CSC and Dubins-airplane paths and for paths in wind. Thread-safe, as the world's queries are. */
         class FCLValidityChecker : public CSCPathValidityChecker
         {
         public:
@@ -89,6 +89,12 @@ namespace csc3d
             /** \brief Exact check of every point of the Dubins-airplane path \e path
                 (World::checkPath()). */
             std::optional<PathCheckResult> checkPath(const DubinsAirplanePath &path) const override
+            {
+                return world_->checkPath(path);
+            }
+            /** \brief Exact, conservative check of every point of the ground path of \e path
+                (World::checkPath(const WindPath &)). */
+            std::optional<PathCheckResult> checkPath(const WindPath &path) const override
             {
                 return world_->checkPath(path);
             }
