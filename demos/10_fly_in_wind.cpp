@@ -4,14 +4,16 @@
 //   demo_10_fly_in_wind [--directions N] [--markdown]
 //
 // (a) Every shipped mission planned for a steady horizontal wind of 0.2, 0.4 and 0.6 of the
-//     airspeed from N directions (8 by default) and flown in it, with the planner's tracking
-//     clearance of 1 m, beside the still-air plan flown in the same wind: how many flights
-//     complete clear of every building, never above eta and within 1 m of their plan, and the
-//     largest cross-track error.
+//     airspeed from N directions (8 by default) and flown in it, with the margins a plan to be
+//     flown keeps (FlightPlanMargins: a tracking clearance of 1 m and a load margin of 0.03) and
+//     the model's roll-rate limit, beside the still-air plan flown in the same wind: how many
+//     flights complete clear of every building, never above eta and within 1 m of their plan,
+//     and the largest cross-track error.
 // (b) Each mission planned for still air at the vehicle's limits, and with the clearance and a
 //     load margin of 0.06 (planned at eta - 0.06), flown in an unknown wind of 2 m/s from N
 //     directions: flights within 1 m, the largest error, whether every flight stays clear, and
 //     what the margins cost in path length.
+// (c) What the margins of (a) cost in flight time, each mission in each wind of (a).
 #include "csc3d/core/Units.h"
 #include "csc3d/flight/Flight.h"
 #include "csc3d/mission/Mission.h"
@@ -33,7 +35,7 @@ using namespace csc3d;
 namespace
 {
     /** The clearance the plans keep for tracking, metres ("csc3d fly"'s default). */
-    constexpr double kClearance = 1.0;
+    constexpr double kClearance = FlightPlanMargins::clearance;
     /** A flight within this of its plan, metres, is on it. */
     constexpr double kOnPlan = 1.0;
     /** The load margin of (b): planned at eta - 0.06, every flight in an unknown 2 m/s stays
@@ -104,6 +106,38 @@ namespace
     }
 }  // namespace
 
+/** (c) What the margins of (a) cost: each mission planned for each wind of (a) with and without
+    them, the flight time with them over the time without, median and extremes over the winds.
+    (After (a) and (b), whose planner runs it would otherwise change: OMPL's random numbers run
+    on from one planner run to the next.) */
+static void marginCosts(const std::vector<std::string> &files, int directions, bool markdown)
+{
+    const char *sep = markdown ? " | " : "  ";
+    std::printf("\n(c) what the margins of (a) cost in flight time, over the %d winds of (a): median, least, most\n",
+                3 * directions);
+    if (markdown)
+        std::printf("| mission | median | least | most |\n|---|---:|---:|---:|\n");
+    for (const std::string &file : files)
+    {
+        const Mission m = Mission::load(file);
+        std::vector<double> costs;
+        for (double ratio : {0.2, 0.4, 0.6})
+            for (int k = 0; k < directions; ++k)
+            {
+                const Eigen::Vector3d w = windFrom(ratio * m.vehicle.airspeed(), k, directions);
+                const MissionReport kept = plan(m, w, kClearance, FlightPlanMargins::loadMargin), bare = plan(m, w, 0.0);
+                if (kept.ok() && bare.ok())
+                    costs.push_back(100.0 * (kept.flightTime() / bare.flightTime() - 1.0));
+            }
+        std::sort(costs.begin(), costs.end());
+        if (costs.empty())
+            continue;
+        std::printf("%s%s%s%+.2f %%%s%+.2f %%%s%+.2f %%%s\n", markdown ? "| " : "  ",
+                    std::filesystem::path(file).stem().string().c_str(), sep, costs[costs.size() / 2], sep, costs.front(),
+                    sep, costs.back(), markdown ? " |" : "");
+    }
+}
+
 int main(int argc, char **argv)
 {
     int directions = 8;
@@ -151,7 +185,7 @@ int main(int argc, char **argv)
             for (int k = 0; k < directions; ++k)
             {
                 const Eigen::Vector3d w = windFrom(ratio * m.vehicle.airspeed(), k, directions);
-                fly(m, plan(m, w, kClearance), w, planned);
+                fly(m, plan(m, w, kClearance, FlightPlanMargins::loadMargin), w, planned);
                 fly(m, still, w, stillTally);
             }
             for (Tally *t : {&all, &allStill})
@@ -192,5 +226,6 @@ int main(int argc, char **argv)
         std::printf("%s%s%s%s%s%s%s%+.2f %%%s\n", markdown ? "| " : "  ", name.c_str(), sep, cell(tb).c_str(), sep,
                     cell(tk).c_str(), sep, cost, markdown ? " |" : "");
     }
+    marginCosts(files, directions, markdown);
     return 0;
 }

@@ -58,7 +58,7 @@ def test_the_dict_and_table_are_those_of_the_command_line(flown):
     assert "max" in flight.table().lower()
     cli = os.environ.get("CSC3D_CLI")
     if cli:
-        out = subprocess.run([cli, "fly", MISSION, "--json", "--clearance", "0"], capture_output=True, text=True, check=True).stdout
+        out = subprocess.run([cli, "fly", MISSION, "--json", "--clearance", "0", "--load-margin", "0"], capture_output=True, text=True, check=True).stdout
         assert json.loads(out)["flight"] == d
 
 

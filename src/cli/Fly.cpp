@@ -119,9 +119,12 @@ namespace csc3d::cli
              "  --still-air-plan  plan for still air and fly that plan in the wind, to compare\n"
              "  --clearance M     plan keeping M metres beyond every safety margin for the\n"
              "                    tracking error (default "
-          << flyDefaultClearance
+          << FlightPlanMargins::clearance
           << "; 'csc3d plan' keeps 0)\n"
-             "  --load-margin D   plan with the load factor eta - D (default 0)\n"
+             "  --load-margin D   plan with the load factor eta - D (default "
+          << FlightPlanMargins::loadMargin
+          << ", authority for the\n"
+             "                    guidance; 'csc3d plan' keeps 0)\n"
              "  --rate HZ         integration and guidance rate, "
           << FlightBounds::minRate << " to " << FlightBounds::maxRate << " Hz (default " << FlightOptions().rate
           << ");\n"
@@ -195,7 +198,7 @@ namespace csc3d::cli
             return options;
         }
 
-        /** The plan the flight flies: for the wind planned for, with fly's clearance by default,
+        /** The plan the flight flies: for the wind planned for, with fly's margins by default,
             within the flight-path angle the aircraft can hold (in a headwind an air path climbs
             more steeply than its ground track). */
         PlannedMission planForFlight(const FlyArguments &arguments, const Mission &mission, const FlightOptions &options)
@@ -203,7 +206,9 @@ namespace csc3d::cli
             PlanArguments plan = arguments.plan;
             plan.wind = arguments.plannedWind(mission);
             if (!plan.clearance)
-                plan.clearance = flyDefaultClearance;
+                plan.clearance = FlightPlanMargins::clearance;
+            if (!plan.loadMargin)
+                plan.loadMargin = FlightPlanMargins::loadMargin;
             plan.maxPitch = std::min(options.limitsFor(mission.vehicle).maxPitch, MissionPlannerOptions().maxPitch);
             return planMission(plan, mission);
         }

@@ -29,10 +29,6 @@ namespace csc3d::cli
         clearance is metres, not a second safety margin. */
     constexpr double maxClearance = 100.0;
 
-    /** \brief The tracking clearance "csc3d fly" plans with unless --clearance says otherwise,
-        metres: above the largest tracking error of the shipped missions flown in their wind
-        planned for, up to 0.6 of the airspeed (docs/wind.md section 7). */
-    constexpr double flyDefaultClearance = 1.0;
 }  // namespace csc3d::cli
 
 #endif

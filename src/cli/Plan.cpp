@@ -80,7 +80,7 @@ namespace csc3d::cli
         o.family = family;
         o.wind = wind;
         o.trackingClearance = clearance.value_or(0.0);
-        o.loadMargin = loadMargin;
+        o.loadMargin = loadMargin.value_or(0.0);
         if (maxPitch)
             o.maxPitch = *maxPitch;
         return o;
@@ -217,8 +217,13 @@ namespace csc3d::cli
                          "must be from 0 to " + significantText(maxClearance) + " m");
             result.clearance = c;
         }
-        numberOption(words, "--load-margin", result.loadMargin, [](double v) { return v >= 0.0 && v < 1.0; },
-                     "must be at least 0 and below 1 (the load factor planned with is eta minus it)");
+        if (words.values.count("--load-margin"))
+        {
+            double d = 0.0;
+            numberOption(words, "--load-margin", d, [](double v) { return v >= 0.0 && v < 1.0; },
+                         "must be at least 0 and below 1 (the load factor planned with is eta minus it)");
+            result.loadMargin = d;
+        }
     }
 
     void checkSpacing(double spacing, double length)

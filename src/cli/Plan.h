@@ -56,10 +56,11 @@ namespace csc3d::cli
         std::optional<Eigen::Vector3d> wind;
         /** \brief --clearance M: the tracking clearance kept beyond the safety margins, metres
             (MissionPlannerOptions::trackingClearance; "csc3d plan" 0, "csc3d fly"
-            flyDefaultClearance by default). */
+            FlightPlanMargins::clearance by default). */
         std::optional<double> clearance;
-        /** \brief --load-margin D: plan with the load factor eta - D (0 by default). */
-        double loadMargin{0.0};
+        /** \brief --load-margin D: plan with the load factor eta - D ("csc3d plan" 0, "csc3d
+            fly" FlightPlanMargins::loadMargin by default). */
+        std::optional<double> loadMargin;
         /** \brief The pitch bound to plan within, radians, when not the planner's default
             ("csc3d fly": the flight-path angle the point-mass model can hold). */
         std::optional<double> maxPitch;

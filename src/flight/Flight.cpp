@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -137,7 +138,10 @@ namespace csc3d
             report.segments[i].index = i;
         report.samples.reserve(static_cast<std::size_t>(std::min(options.steps(L, vehicle), 1e6)) + 1);
 
+        // the arc length flown while the bank rolls into a turn (PathFollower::anticipationTime())
+        const double lead = va * follower.anticipationTime();
         double s = 0.0, t = 0.0;
+        double bank = std::numeric_limits<double>::quiet_NaN();  // the first step banks as asked
         while (true)
         {
             const double speed = (va * state.direction() + unknown).norm();
@@ -145,7 +149,9 @@ namespace csc3d
             if (airFrame)
                 followed.position = state.position - wp * t;
             s = path.nearest(followed.position, s - speed * dt - 1.0, s + 2.0 * speed * dt + 1.0);
-            const PathSample ref = path.at(s);
+            PathSample ref = path.at(s);
+            if (lead > 0.0)
+                ref.curvature = path.meanCurvature(s - 0.5 * lead, s + 0.5 * lead);
             FlightSample sample;
             sample.time = t;
             sample.state = state;
@@ -155,7 +161,8 @@ namespace csc3d
                                          : (offset - offset.dot(ref.tangent) * ref.tangent).norm();  // normal to the path
             sample.segment = path.segmentAt(s);
             const bool done = s >= L - 1e-9 && offset.dot(ref.tangent) >= 0.0;
-            const GuidanceCommand command = follower.command(followed, unknown, ref);
+            const GuidanceCommand command = follower.command(followed, unknown, ref, bank, dt);
+            bank = command.control.bank;
             sample.control = command.control;
             sample.demandedLoadFactor = command.demandedLoadFactor;
             sample.saturated = command.saturated;

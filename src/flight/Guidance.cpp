@@ -8,6 +8,13 @@
 
 namespace csc3d
 {
+    namespace
+    {
+        /** The bank's cosine the load factor is divided by is at least this (the bank limit is at
+            most 90 degrees; the load factor is clamped after). */
+        constexpr double kMinBankCosine = 0.1;
+    }  // namespace
+
     void GuidanceOptions::validate() const
     {
         auto fail = [](const char *what, double v) {
@@ -25,6 +32,14 @@ namespace csc3d
       : model_(model), options_(options)
     {
         options_.validate();
+    }
+
+    double PathFollower::anticipationTime() const
+    {
+        const FlightLimits &L = model_.limits();
+        if (!options_.anticipateRoll || !std::isfinite(L.maxRollRate))
+            return 0.0;
+        return 2.0 * std::acos(1.0 / L.maxLoadFactor) / L.maxRollRate;
     }
 
     GuidanceCommand PathFollower::command(const FlightState &state, const Eigen::Vector3d &wind,
@@ -82,6 +97,25 @@ namespace csc3d
         out.control = model_.saturate(FlightControl{n, phi});
         const FlightLimits &L = model_.limits();
         out.saturated = std::abs(n) > L.maxLoadFactor || std::abs(phi) > L.maxBank || !std::isfinite(n);
+        return out;
+    }
+
+    GuidanceCommand PathFollower::command(const FlightState &state, const Eigen::Vector3d &wind,
+                                          const PathSample &nearest, double bank, double dt) const
+    {
+        GuidanceCommand out = command(state, wind, nearest);
+        const double step = model_.limits().maxRollRate * std::abs(dt);
+        const double wanted = out.control.bank;
+        if (!std::isfinite(bank) || !(std::abs(wanted - bank) > step))
+            return out;
+        const double phi = wanted > bank ? bank + step : bank - step;
+        // the lift asked for, n g (cos phi e_gamma + sin phi e_chi) in (e_gamma, e_chi): at the
+        // bank flown, its part along e_gamma is kept (the climb as asked; the turn lags)
+        const double lGamma = out.demandedLoadFactor * std::cos(out.demandedBank);
+        const double n = lGamma / std::max(std::cos(phi), kMinBankCosine);
+        out.control = model_.saturate(FlightControl{n, phi});
+        out.saturated = true;
+        out.rollLimited = true;
         return out;
     }
 }  // namespace csc3d

@@ -32,6 +32,8 @@ namespace csc3d
             fail("bank limit", maxBank, "in (0, pi/2] radians");
         if (!std::isfinite(maxPitch) || !(maxPitch > 0.0) || !(maxPitch < halfPi))
             fail("flight-path-angle limit", maxPitch, "in (0, pi/2) radians");
+        if (std::isnan(maxRollRate) || !(maxRollRate > 0.0))
+            fail("roll-rate limit", maxRollRate, "> 0 radians a second (infinity for none)");
     }
 
     PointMassModel::PointMassModel(const Vehicle &vehicle, const FlightLimits &limits)

@@ -87,6 +87,15 @@ namespace csc3d
         return pieceAt(p, s - p.s0);
     }
 
+    Eigen::Vector3d ReferencePath::meanCurvature(double a, double b) const
+    {
+        a = std::clamp(a, 0.0, length_);
+        b = std::clamp(b, 0.0, length_);
+        if (!(b - a > 1e-9 * std::max(1.0, length_)))
+            return at(a).curvature;
+        return (at(b).tangent - at(a).tangent) / (b - a);
+    }
+
     std::size_t ReferencePath::segmentAt(double s) const
     {
         if (!(s > 0.0))

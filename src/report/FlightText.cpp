@@ -48,7 +48,10 @@ namespace csc3d
         t.print(out);
         out << "load factor limit eta " << fixedText(flight.limits.maxLoadFactor, 4) << ", bank limit "
             << fixedText(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
-            << fixedText(radToDeg(flight.limits.maxPitch), 1) << " deg\n";
+            << fixedText(radToDeg(flight.limits.maxPitch), 1) << " deg, roll-rate limit "
+            << (std::isfinite(flight.limits.maxRollRate) ? fixedText(radToDeg(flight.limits.maxRollRate), 1) + " deg/s"
+                                                         : std::string("none"))
+            << "\n";
         out << "flight " << flightEndName(flight.end) << " after " << fixedText(a.time, 1) << " s of "
             << fixedText(flight.pathLength, 1) << " m planned; flown chords checked exactly, within "
             << std::setprecision(2) << std::scientific << flight.chordDeviation << std::defaultfloat

@@ -238,7 +238,8 @@ namespace csc3d
         j["chord_deviation"] = jsonNumber(flight.chordDeviation);
         j["limits"] = {{"load_factor", jsonNumber(flight.limits.maxLoadFactor)},
                        {"bank_deg", jsonNumber(radToDeg(flight.limits.maxBank))},
-                       {"pitch_deg", jsonNumber(radToDeg(flight.limits.maxPitch))}};
+                       {"pitch_deg", jsonNumber(radToDeg(flight.limits.maxPitch))},
+                       {"roll_rate_deg_s", jsonNumber(radToDeg(flight.limits.maxRollRate))}};
         nlohmann::json segments = nlohmann::json::array();
         for (const FlightFigures &f : flight.segments)
         {

@@ -63,7 +63,8 @@ TEST(FlyInWind, TourPlannedForItsWindIsFlownOnItsPlan)
         setPlannerSeed(1);
         MissionPlannerOptions o;
         o.wind = wind;
-        o.trackingClearance = 1.0;
+        o.trackingClearance = FlightPlanMargins::clearance;
+        o.loadMargin = FlightPlanMargins::loadMargin;
         o.maxPitch = FlightLimits().maxPitch;
         const MissionReport plan = MissionPlanner(m, o).plan(m);
         ASSERT_TRUE(plan.ok());

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,10 @@ namespace
 
     void expectWithinLimits(const FlightReport &f)
     {
+        const double roll = f.limits.maxRollRate / f.options.rate;
+        for (std::size_t i = 1; i < f.samples.size(); ++i)
+            ASSERT_LE(std::abs(f.samples[i].control.bank - f.samples[i - 1].control.bank), roll * (1.0 + 1e-12))
+                << "t = " << f.samples[i].time;
         for (const FlightSample &s : f.samples)
         {
             ASSERT_LE(std::abs(s.control.loadFactor), f.vehicle.loadFactor()) << "t = " << s.time;
@@ -69,6 +74,36 @@ TEST(FlyMission, TheTourInStillAirStaysOnItsPathAndClearOfWhatThePlanClears)
     EXPECT_LT((f.samples.back().state.position - m.waypoints.back().configuration.position).norm(), 1.0);
     // The path is planned at the load limit: the guidance uses (nearly) all of it.
     EXPECT_GT(f.total.maxLoadFactor, 0.99 * m.vehicle.loadFactor());
+}
+
+// The default roll-rate limit (75 degrees a second) holds on the tour. Without the roll
+// anticipation of the guidance the bank is held to the limit at arc ends and the tour strays
+// further from its plan; with anticipation it rolls below the limit; with no roll-rate limit at
+// all the bank jumps.
+TEST(FlyMission, TheBankRollsWithinItsLimitAndTheGuidanceAnticipatesIt)
+{
+    const Mission m = Mission::load(kMissions + "/tour.yaml");
+    const MissionReport r = planned(m, RadiusModel::Kind::PlaneDependent);
+    ASSERT_TRUE(r.ok());
+    auto largestRoll = [](const FlightReport &f) {
+        double most = 0.0;
+        for (std::size_t i = 1; i < f.samples.size(); ++i)
+            most = std::max(most, std::abs(f.samples[i].control.bank - f.samples[i - 1].control.bank));
+        return most * f.options.rate;
+    };
+    const FlightReport limited = flyMission(r, m.world, FlightOptions());
+    expectWithinLimits(limited);
+    FlightOptions unanticipated;
+    unanticipated.guidance.anticipateRoll = false;
+    const FlightReport late = flyMission(r, m.world, unanticipated);
+    expectWithinLimits(late);
+    EXPECT_NEAR(largestRoll(late), defaultMaxRollRate, 1e-9);
+    EXPECT_GT(late.total.maxCrossTrack, 2.0 * limited.total.maxCrossTrack);
+    FlightOptions free;
+    free.limits = FlightLimits::of(m.vehicle);
+    free.limits.maxRollRate = std::numeric_limits<double>::infinity();
+    free.explicitLimits = true;
+    EXPECT_GT(largestRoll(flyMission(r, m.world, free)), 5.0 * defaultMaxRollRate);
 }
 
 TEST(FlyMission, EveryShippedMissionFliesClearInStillAir)
@@ -115,6 +150,12 @@ TEST(FlyMission, BadOptionsAreRefusedBeforeFlying)
     o = FlightOptions();
     o.wind = {0.9 * v.airspeed(), 0, 0};
     EXPECT_THROW(flyPath(line, v, o), std::invalid_argument);
+    for (double rollRate : {0.0, -1.0, std::nan("")})
+    {
+        o = FlightOptions();
+        o.limits.maxRollRate = rollRate;
+        EXPECT_THROW(flyPath(line, v, o), std::invalid_argument) << "roll-rate limit " << rollRate;
+    }
     o = FlightOptions();
     o.rate = 1000.0;
     ReferencePath longLine;

@@ -40,6 +40,21 @@ namespace csc3d
         static constexpr double maxWindFraction = 0.8;
     };
 
+    /** \brief The margins a plan that is to be flown keeps by default ("csc3d fly", demo 10;
+        docs/wind.md section 7 measures them): room for the tracking error and authority for
+        the guidance, which a path planned at the load limit leaves none of. */
+    struct FlightPlanMargins
+    {
+        /** \brief The tracking clearance kept beyond every safety margin, metres
+            (MissionPlannerOptions::trackingClearance): above the largest tracking error of the
+            shipped missions flown in the wind planned for, up to 0.6 of the airspeed. */
+        static constexpr double clearance = 1.0;
+        /** \brief The planning load factor is eta less this (MissionPlannerOptions::loadMargin):
+            with the default roll-rate limit, the least margin with which every shipped mission
+            flown in its wind stays within 1 m of its plan. */
+        static constexpr double loadMargin = 0.03;
+    };
+
     /** \brief Settings of a flight. */
     struct FlightOptions
     {

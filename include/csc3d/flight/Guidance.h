@@ -53,6 +53,10 @@ namespace csc3d
         bool empty() const { return pieces_.empty(); }
         /** \brief The point at arc length \e s, clamped to [0, length()]. Requires !empty(). */
         PathSample at(double s) const;
+        /** \brief The mean of the curvature vector over arc lengths [a, b] (clamped to the
+            path), exactly: the change of the unit tangent over b - a; the curvature at \e a
+            when the interval is empty. */
+        Eigen::Vector3d meanCurvature(double a, double b) const;
         /** \brief The segment tag of the piece holding arc length \e s (clamped). Requires
             !empty(). */
         std::size_t segmentAt(double s) const;
@@ -90,6 +94,11 @@ namespace csc3d
         double lookahead{25.0};
         /** \brief Time constant of the approach to the flight-path-angle limit, seconds. */
         double pitchTimeConstant{1.0};
+        /** \brief When true (the default), the feed-forward is the path's mean curvature over
+            the arc length flown in anticipationTime(), centred on the nearest point: a smoothed
+            path that a roll-rate-limited bank can follow, which leaves the path before a jump of
+            curvature and is back on it, with its heading, after (docs/fly.md section 2). */
+        bool anticipateRoll{true};
 
         /** \brief Checks the options.
             \throws std::invalid_argument naming the value unless both are finite and > 0. */
@@ -105,8 +114,11 @@ namespace csc3d
         double demandedLoadFactor{1.0};
         /** \brief The bank angle the law asked for before saturation, radians. */
         double demandedBank{0.0};
-        /** \brief True when the load factor or the bank was clamped to its limit. */
+        /** \brief True when the load factor or the bank was clamped to its limit, or the bank
+            to the roll-rate limit. */
         bool saturated{false};
+        /** \brief True when the bank was held to the roll-rate limit. */
+        bool rollLimited{false};
         /** \brief The commanded acceleration normal to the air velocity, m/s^2. */
         Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
     };
@@ -131,11 +143,23 @@ namespace csc3d
         const PointMassModel &model() const { return model_; }
         /** \brief The options. */
         const GuidanceOptions &options() const { return options_; }
+        /** \brief The time the bank takes at the roll-rate limit to reverse a level turn at the
+            load-factor limit (from a turn one way to a turn the other, the largest change of
+            bank between two arcs), 2 acos(1 / maxLoadFactor) / maxRollRate, seconds: 0 with no
+            roll-rate limit or without GuidanceOptions::anticipateRoll. */
+        double anticipationTime() const;
 
         /** \brief The command at \e state in the wind \e wind, \e nearest being the point of
             the path nearest to the aircraft. */
         GuidanceCommand command(const FlightState &state, const Eigen::Vector3d &wind,
                                 const PathSample &nearest) const;
+
+        /** \brief The command within the roll-rate limit too: the bank moves from \e bank (the
+            bank flown over the last step) by at most maxRollRate \e dt towards the bank asked
+            for, and the load factor is the part of the lift asked for along the lift direction
+            of that bank (the acceleration nearest to the one asked for), then clamped. */
+        GuidanceCommand command(const FlightState &state, const Eigen::Vector3d &wind, const PathSample &nearest,
+                                double bank, double dt) const;
 
     private:
         PointMassModel model_;

@@ -20,6 +20,13 @@ namespace csc3d
         (the heading equation is singular at 90 degrees). */
     constexpr double defaultFlightMaxPitch = degToRad(80.0);
 
+    /** \brief The default roll-rate limit of FlightLimits: 75 degrees a second, in radians a
+        second. The bank of a small fixed-wing aircraft cannot jump: ArduPilot flies its tuned
+        small-aircraft models with a roll-rate limit of 70 to 75 degrees a second (RLL2SRV_RMAX
+        in Tools/autotest/models/plane-3d.parm and default_params/plane-jet.parm; docs/fly.md
+        section 1). */
+    constexpr double defaultMaxRollRate = degToRad(75.0);
+
     /** \brief The state of the aircraft: position, heading chi (about the vertical, from the x
         axis) and flight-path angle gamma (positive climbing) of its velocity through the air. */
     struct FlightState
@@ -47,7 +54,7 @@ namespace csc3d
     };
 
     /** \brief The limits the aircraft flies within: |n| <= maxLoadFactor, |phi| <= maxBank,
-        |gamma| <= maxPitch. */
+        |gamma| <= maxPitch, |d phi / dt| <= maxRollRate. */
     struct FlightLimits
     {
         /** \brief Largest |load factor|: the vehicle's eta by default. */
@@ -56,6 +63,9 @@ namespace csc3d
         double maxBank{defaultMaxBank};
         /** \brief Largest |flight-path angle|, radians (below pi/2). */
         double maxPitch{defaultFlightMaxPitch};
+        /** \brief Largest |roll rate|, radians a second: how fast the bank may change from one
+            step to the next (infinity: at once). */
+        double maxRollRate{defaultMaxRollRate};
 
         /** \brief The limits of \e vehicle: its load factor eta, and the default bank and
             flight-path-angle limits. */
@@ -63,7 +73,8 @@ namespace csc3d
 
         /** \brief Checks the limits.
             \throws std::invalid_argument naming the value unless maxLoadFactor is finite and
-            > 1, maxBank in (0, pi/2] and maxPitch in (0, pi/2). */
+            > 1, maxBank in (0, pi/2], maxPitch in (0, pi/2) and maxRollRate > 0 (infinity
+            allowed). */
         void validate() const;
     };
 

@@ -42,6 +42,10 @@
     VanaStateSpace and VanaOwenStateSpace (`ompl/base/spaces/`, OMPL 1.7 and later), else 0. */
 #define CSC3D_OMPL_HAS_AIRPLANE_SPACES (CSC3D_OMPL_AT_LEAST(1, 7, 0) ? 1 : 0)
 
+/** \brief 1 when OMPL has ompl::base::TrochoidStateSpace, the 2D Dubins path in a steady
+    wind (`ompl/base/spaces/TrochoidStateSpace.h`, OMPL 2.0 and later), else 0. */
+#define CSC3D_OMPL_HAS_TROCHOID_SPACE (CSC3D_OMPL_AT_LEAST(2, 0, 0) ? 1 : 0)
+
 /** \brief 1 when OMPL has ompl::geometric::EITstar and EIRMstar
     (`ompl/geometric/planners/informedtrees/`, OMPL 1.7 and later), else 0. */
 #define CSC3D_OMPL_HAS_EITSTAR (CSC3D_OMPL_AT_LEAST(1, 7, 0) ? 1 : 0)
