@@ -14,13 +14,15 @@
 #                                                  (csc3d::ompl, csc3d::mission, csc3d::world)
 #   bench_families        the path families on demo 07's level pairs against OMPL's OwenStateSpace
 #                         (OMPL 1.7 and later): lengths, flyability, time per pair  (csc3d::core)
+#   bench_wind            paths in wind on level pairs against OMPL's TrochoidStateSpace (OMPL 2.0
+#                         and later): flight times, time per pair                   (csc3d::core)
 #   bench_workloads       fixed workloads of the rows above, for counting instructions under
 #                         callgrind (scripts/instructions.sh) and for comparing two builds'
 #                         answers (scripts/compare-lengths.sh)
 #                                                         (csc3d::ompl, csc3d::mission, csc3d::world)
 #
-# The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver, bench_families and
-# bench_world build whenever OMPL is installed, even while the plugin does not.
+# The baseline needs OMPL itself only (not csc3d::ompl), so bench_solver, bench_families,
+# bench_wind and bench_world build whenever OMPL is installed, even while the plugin does not.
 find_package(benchmark REQUIRED)
 find_package(ompl QUIET)
 if(NOT ompl_FOUND)
@@ -45,6 +47,9 @@ csc3d_benchmark(bench_solver csc3d::core)
 # The pair set and the table are demos/FamilyComparison.h, which demo_07_shortest_flyable prints too.
 csc3d_benchmark(bench_families csc3d::core)
 target_include_directories(bench_families PRIVATE ${PROJECT_SOURCE_DIR}/demos)
+
+# --- paths in wind beside OMPL's TrochoidStateSpace, on level pairs ---------------------------
+csc3d_benchmark(bench_wind csc3d::core)
 
 # --- the exact path check and its scaling ----------------------------------------------------
 if(TARGET csc3d_world)
