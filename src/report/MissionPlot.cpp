@@ -62,6 +62,30 @@ namespace csc3d
             return o.str();
         }
 
+        /** In wind, the air-relative path of each planned segment of \e report, one block per
+            segment: the ground point at (air) arc length s less the wind's drift W s / va since
+            the segment's start, the path the aircraft flies through the air from its start
+            waypoint. Empty in calm air. */
+        std::string airPathBlock(const MissionReport &report, double step)
+        {
+            std::ostringstream o;
+            o << std::setprecision(8);
+            for (const SegmentReport &s : report.segments)
+            {
+                if (!s.ok() || s.wind.isZero(0.0) || !(s.airspeed > 0.0))
+                    continue;
+                const int n = std::max(2, static_cast<int>(std::ceil(s.length / step)) + 1);
+                for (int i = 0; i < n; ++i)
+                {
+                    const double at = s.length * i / (n - 1);
+                    const Eigen::Vector3d p = s.sample(at).position - s.wind * (at / s.airspeed);
+                    o << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+                }
+                o << '\n';
+            }
+            return o.str();
+        }
+
         std::string allPathsBlock(const MissionReport &report, double step)
         {
             std::string all;
@@ -216,12 +240,18 @@ namespace csc3d
             std::vector<const MethodStyle *> drawn;
             bool compare = false;
             std::string compareLabel;
+            /** In wind: the air-relative paths are drawn too ($AIR_PATH). */
+            bool air = false;
 
             /** The plot clauses of the layers with \e columns ("1:2:3" 3D, "1:2" top, "1:3"
                 side), titled when \e key. */
             std::string clauses(const std::string &columns, bool key) const
             {
                 std::ostringstream l;
+                if (air)
+                    l << ", $AIR_PATH using " << columns << " with lines dt 3 lw 1.2 lc rgb \"#5b8fd6\" "
+                      << (key ? std::string("title \"air-relative path (from each segment's start)\"")
+                              : std::string("notitle"));
                 if (compare)
                     l << ", $PATH_COMPARE using " << columns << " with lines dt 2 lw 1.5 lc rgb \"#7f7f7f\" "
                       << (key ? "title " + quoted(compareLabel) : std::string("notitle"));
@@ -244,6 +274,10 @@ namespace csc3d
                 datablock(o, m.block, data);
                 layers.drawn.push_back(&m);
             }
+            const std::string air = airPathBlock(report, step);
+            layers.air = !air.empty();
+            if (layers.air)
+                datablock(o, "$AIR_PATH", air);
             layers.compare = options.compare && !allPathsBlock(*options.compare, step).empty();
             layers.compareLabel = options.compareLabel;
             if (layers.compare)
