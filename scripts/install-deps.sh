@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libompl-dev libfcl-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libyaml-cpp-dev
+  libgeographiclib-dev geographiclib-tools
   gnuplot-nox
   ompl-demos
   python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib

@@ -10,7 +10,7 @@ csc3d_add_library(NAME mission
     Mission.cpp
     MissionPlanner.cpp
     PieceFinder.cpp
-  PUBLIC_LINKS csc3d_world csc3d_core
+  PUBLIC_LINKS csc3d_world csc3d_geo csc3d_core
   PRIVATE_LINKS yaml-cpp)
 if(TARGET csc3d_world_ompl)
   target_sources(csc3d_mission PRIVATE PlannerFallback.cpp)

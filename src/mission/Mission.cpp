@@ -367,6 +367,73 @@ namespace csc3d
                 }
             }
 
+            /** The optional geographic origin: the local frame is east-north-up at it. */
+            void origin(const YAML::Node &root, Mission &m) const
+            {
+                const YAML::Node o = root["origin"];
+                if (!o.IsDefined() || o.IsNull())
+                    return;
+                const std::string ctx = "origin";
+                checkMap(o, ctx, {"lat", "lon", "alt", "altitude"});
+                const YAML::Node datum = o["altitude"];
+                if (datum.IsDefined() && !datum.IsNull() && !(datum.IsScalar() && datum.Scalar() == "ellipsoid"))
+                    fail(datum, "origin: field 'altitude' must be 'ellipsoid' (heights above the WGS84 ellipsoid; "
+                                "heights above the mean sea level need a geoid model, which csc3d does not take)");
+                GeoPoint g;
+                g.latitude = number(require(o, "lat", ctx), "lat", ctx);
+                g.longitude = number(require(o, "lon", ctx), "lon", ctx);
+                g.altitude = number(require(o, "alt", ctx), "alt", ctx);
+                try
+                {
+                    m.frame = GeoFrame(g);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    fail(o, e.what());
+                }
+            }
+
+            /** The local position of the geographic point \e n ([lat, lon, alt], or [lat, lon]
+                at the origin's height when \e dims is 2) of entry \e c. */
+            Eigen::Vector3d geoPosition(const YAML::Node &n, const Mission &m, const std::string &c, int dims) const
+            {
+                if (!m.frame)
+                    fail(n, c + ": field 'geo' needs the mission's 'origin' (the local frame is east-north-up at it)");
+                GeoPoint g;
+                if (dims == 3)
+                {
+                    const Eigen::Vector3d v = vector<3>(n, "geo", c, "[lat, lon, alt]");
+                    g = {v.x(), v.y(), v.z()};
+                }
+                else
+                {
+                    const Eigen::Vector2d v = vector<2>(n, "geo", c, "[lat, lon]");
+                    g = {v.x(), v.y(), m.frame->origin().altitude};
+                }
+                try
+                {
+                    return m.frame->toLocal(g);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    fail(n, c + ": " + e.what());
+                }
+                return Eigen::Vector3d::Zero();
+            }
+
+            /** The centre of a building or cylinder: 'center' in metres, or 'geo' with an origin. */
+            Eigen::Vector2d centreOf(const YAML::Node &e, const Mission &m, const std::string &c) const
+            {
+                const YAML::Node g = e["geo"];
+                if (g.IsDefined() && !g.IsNull())
+                {
+                    if (e["center"].IsDefined())
+                        fail(g, c + ": give either 'center' or 'geo', not both");
+                    return geoPosition(g, m, c, 2).head<2>();
+                }
+                return vector<2>(require(e, "center", c), "center", c, "[x, y]");
+            }
+
             void world(const YAML::Node &n, Mission &m) const
             {
                 const std::string ctx = "world";
@@ -401,10 +468,10 @@ namespace csc3d
                 {
                     const YAML::Node &e = buildings[i];
                     const std::string c = entryName(e, "building", i);
-                    checkMap(e, c, {"name", "center", "side", "height"});
+                    checkMap(e, c, {"name", "center", "geo", "side", "height"});
                     const std::string nm = name(e, c);
                     once(names, nm, e["name"], c, "obstacle");
-                    const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
+                    const Eigen::Vector2d centre = centreOf(e, m, c);
                     const double side = positive(require(e, "side", c), "side", c);
                     const double height = positive(require(e, "height", c), "height", c);
                     try
@@ -420,10 +487,10 @@ namespace csc3d
                 {
                     const YAML::Node &e = cylinders[i];
                     const std::string c = entryName(e, "cylinder", i);
-                    checkMap(e, c, {"name", "center", "radius", "height"});
+                    checkMap(e, c, {"name", "center", "geo", "radius", "height"});
                     const std::string nm = name(e, c);
                     once(names, nm, e["name"], c, "obstacle");
-                    const Eigen::Vector2d centre = vector<2>(require(e, "center", c), "center", c, "[x, y]");
+                    const Eigen::Vector2d centre = centreOf(e, m, c);
                     const double radius = positive(require(e, "radius", c), "radius", c);
                     const double height = positive(require(e, "height", c), "height", c);
                     m.world.addCylinder(nm, centre, radius, height);
@@ -443,13 +510,17 @@ namespace csc3d
                 {
                     const YAML::Node &e = items[i];
                     const std::string c = entryName(e, "waypoint", i);
-                    checkMap(e, c, {"name", "position", "heading", "pitch", "direction"});
+                    checkMap(e, c, {"name", "position", "geo", "heading", "pitch", "direction"});
                     Waypoint w;
                     w.name = name(e, c);
                     w.line = e.Mark().is_null() ? 0 : e.Mark().line + 1;
                     once(names, w.name, e["name"], c, "waypoint");
-                    const YAML::Node pn = require(e, "position", c);
-                    const Eigen::Vector3d p = vector<3>(pn, "position", c, "[x, y, z]");
+                    const YAML::Node gn = e["geo"];
+                    const bool geo = gn.IsDefined() && !gn.IsNull();
+                    if (geo && e["position"].IsDefined())
+                        fail(gn, c + ": give either 'position' or 'geo', not both");
+                    const YAML::Node pn = geo ? gn : require(e, "position", c);
+                    const Eigen::Vector3d p = geo ? geoPosition(gn, m, c, 3) : vector<3>(pn, "position", c, "[x, y, z]");
                     const YAML::Node hn = e["heading"], pin = e["pitch"], dn = e["direction"];
                     const bool hasHeading = hn.IsDefined() && !hn.IsNull();
                     const bool hasPitch = pin.IsDefined() && !pin.IsNull();
@@ -514,9 +585,10 @@ namespace csc3d
                 m.file = file_;
                 if (!root.IsDefined() || root.IsNull())
                     throw MissionError(file_, 0, 0, "the mission is empty");
-                checkMap(root, "mission", {"vehicle", "world", "waypoints", "wind", "directions"}, true);
+                checkMap(root, "mission", {"vehicle", "world", "waypoints", "wind", "directions", "origin"}, true);
                 vehicle(require(root, "vehicle", "mission"), m);
                 wind(root, m);
+                origin(root, m);
                 const YAML::Node w = root["world"];
                 if (w.IsDefined() && !w.IsNull())
                     world(w, m);

@@ -162,7 +162,7 @@ TEST(Mission, InlineMistakes)
          {"building 'a'", "unknown key 'centre'", "did you mean 'center'?"}},
         {kHead + "world:\n  buildings:\n    - {name: a, center: [0, 0], side: 5, height: 5, color: red}\n" +
              kTwoWaypoints,
-         4, {"building 'a'", "unknown key 'color'", "known keys: name, center, side, height"}},
+         4, {"building 'a'", "unknown key 'color'", "known keys: name, center, geo, side, height"}},
         {kHead + "world:\n  buildings:\n    - {name: a, center: [0, 0], side: 5, height: 5}\n"
                  "  cylinders:\n    - {name: a, center: [50, 0], radius: 5, height: 5}\n" +
              kTwoWaypoints,

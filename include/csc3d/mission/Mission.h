@@ -4,9 +4,11 @@
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/Vehicle.h"
 #include "csc3d/core/Wind.h"
+#include "csc3d/geo/GeoFrame.h"
 #include "csc3d/world/World.h"
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,6 +87,14 @@ namespace csc3d
             waypoints:                               # at least two
               - {name: W1, position: [0, 0, 100], heading: 90, pitch: 0}   # pitch optional
               - {name: W2, position: [600, 400, 300], direction: [1, 0, 0.2]}
+        With a geographic origin (docs/autopilot.md section 1), the local frame is east-north-up
+        at it (x east, y north, z up, metres; headings from east, counter-clockwise), and any
+        building, cylinder or waypoint may be placed by its WGS84 coordinates in place of
+        'center' or 'position':
+            origin: {lat: 47.3769, lon: 8.5417, alt: 408}   # alt above the WGS84 ellipsoid
+            world: {buildings: [{name: hall, geo: [47.3771, 8.5420], side: 40, height: 60}]}
+            waypoints:
+              - {name: W1, geo: [47.3760, 8.5400, 508], heading: 90}     # [lat, lon, alt]
 
         A building of side a is enclosed by a cylinder of radius a / sqrt(2) + safety_margin
         (docs/method.md section 9); plain cylinders are taken as given, without the margin. Unknown
@@ -115,6 +125,9 @@ namespace csc3d
         /** \brief What the waypoints' directions mean in wind: ground courses (the default) or
             air headings. */
         DirectionKind directions{DirectionKind::GroundCourse};
+        /** \brief The local east-north-up frame at the mission's geographic origin, when it has
+            one ('origin:'); the mission's positions are local to it. */
+        std::optional<GeoFrame> frame;
         /** \brief The waypoints, in flight order. */
         std::vector<Waypoint> waypoints;
 
