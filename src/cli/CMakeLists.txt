@@ -11,6 +11,7 @@ add_library(csc3d_cli STATIC
   Text.cpp
   Solve.cpp
   Plan.cpp
+  Export.cpp
   Fly.cpp
 )
 target_include_directories(csc3d_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

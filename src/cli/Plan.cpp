@@ -32,9 +32,12 @@ namespace csc3d::cli
 
         const std::set<std::string> &valuedOptions()
         {
-            static const std::set<std::string> names{"--csv",       "--spacing",   "--plot", "--planner",
-                                                     "--time-limit", "--max-scale", "--seed", "--family",
-                                                     "--wind",      "--clearance", "--load-margin"};
+            static const std::set<std::string> names = [] {
+                std::set<std::string> n{"--csv",    "--spacing", "--plot",      "--planner",    "--time-limit",
+                                        "--max-scale", "--seed", "--family", "--wind", "--clearance", "--load-margin"};
+                n.insert(exportOptionNames().begin(), exportOptionNames().end());
+                return n;
+            }();
             return names;
         }
 
@@ -169,6 +172,7 @@ namespace csc3d::cli
         void readValues(const OptionWords &words, PlanArguments &result)
         {
             result.csv = fileOption(words, "--csv", "a file name");
+            result.exports = readExportArguments(words);
             result.plot = fileOption(words, "--plot", "a file name FILE.png");
             if (words.values.count("--spacing") && !result.csv)
                 throw ArgumentError("--spacing", "needs --csv");
@@ -328,7 +332,8 @@ namespace csc3d::cli
           << "\n"
              "  --plot FILE.png      draw the mission with gnuplot: a 3D view, a top and a\n"
              "                       side view; with --compare the fixed-radius path beside\n"
-             "  -h, --help           show this help and exit\n"
+          << exportUsage()
+          << "  -h, --help           show this help and exit\n"
              "\n"
              "The JSON object: {\"mission\", \"vehicle\", \"radius_model\", \"segments\": [{\"segment\",\n"
              "\"from\", \"to\", \"method\", \"variant\", \"k\", \"length\", \"time_ms\", \"separation\",\n"
@@ -395,6 +400,7 @@ namespace csc3d::cli
             throw ArgumentError("--plot", gnuplotInstallHint());
         if (arguments.csv)  // the file itself is opened after planning, once its size is known to be bounded
             checkOutputFile(*arguments.csv, "--csv");
+        checkExportFiles(arguments.exports);
 
         const PlannedMission planned = planMission(arguments, mission);
         const MissionReport &report = planned.report;
@@ -450,6 +456,14 @@ namespace csc3d::cli
             csv.close();
             if (!csv)
                 throw ArgumentError("--csv", "error writing '" + *arguments.csv + "'");
+        }
+
+        if (arguments.exports.any())
+        {
+            if (report.ok())
+                writeExports(arguments.exports, report, mission);
+            else
+                std::cerr << "csc3d: the mission has segments that were not planned: nothing is exported" << std::endl;
         }
 
         int status = report.ok() && (!arguments.compare || fixedReport.ok()) ? 0 : 3;

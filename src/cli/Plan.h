@@ -2,6 +2,7 @@
 #define CSC3D_SRC_CLI_PLAN_H
 
 #include "Arguments.h"
+#include "Export.h"
 
 #include "csc3d/mission/Mission.h"
 #include "csc3d/mission/MissionPlanner.h"
@@ -61,6 +62,8 @@ namespace csc3d::cli
         /** \brief --load-margin D: plan with the load factor eta - D ("csc3d plan" 0, "csc3d
             fly" FlightPlanMargins::loadMargin by default). */
         std::optional<double> loadMargin;
+        /** \brief --qgc, --wpl, --setpoints and how finely they cut the path. */
+        ExportArguments exports;
         /** \brief The pitch bound to plan within, radians, when not the planner's default
             ("csc3d fly": the flight-path angle the point-mass model can hold). */
         std::optional<double> maxPitch;

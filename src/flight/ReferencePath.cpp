@@ -96,6 +96,15 @@ namespace csc3d
         return (at(b).tangent - at(a).tangent) / (b - a);
     }
 
+    std::vector<PathSpan> ReferencePath::spans() const
+    {
+        std::vector<PathSpan> out;
+        out.reserve(pieces_.size());
+        for (const Piece &p : pieces_)
+            out.push_back({p.s0, p.length, p.arc ? 1.0 / p.circle.radius : 0.0, p.segment});
+        return out;
+    }
+
     std::size_t ReferencePath::segmentAt(double s) const
     {
         if (!(s > 0.0))

@@ -2,7 +2,8 @@
 # fixed-radius paths, CSV samples along the path, and the gnuplot picture
 # (include/csc3d/report/MissionOutput.h), those of a flown mission: its table, its states as CSV
 # and its picture (include/csc3d/report/FlightOutput.h), and the JSON of every result
-# (include/csc3d/report/Json.h). Used by the command line
+# (include/csc3d/report/Json.h), and the exports a ground station and an autopilot take
+# (include/csc3d/report/AutopilotOutput.h). Used by the command line
 # and the demos; the planner itself (csc3d::mission) writes no text.
 if(NOT TARGET csc3d_mission)
   return()
@@ -17,4 +18,5 @@ csc3d_add_library(NAME report
     FlightPlot.cpp
     Gnuplot.cpp
     Json.cpp
-  PUBLIC_LINKS csc3d_flight csc3d_mission csc3d_world csc3d_core nlohmann_json::nlohmann_json)
+    AutopilotExport.cpp
+  PUBLIC_LINKS csc3d_flight csc3d_mission csc3d_world csc3d_geo csc3d_core nlohmann_json::nlohmann_json)

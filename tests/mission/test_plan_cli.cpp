@@ -205,7 +205,11 @@ TEST(PlanCli, BadCommandLines)
                           Case{{m, "--spacing", "2"}, "needs --csv"},
                           Case{{m, "--csv"}, "missing value"},
                           Case{{m, "--json=1"}, "takes no value"},
-                          Case{{m, "--seed", "x"}, "expected an integer"}})
+                          Case{{m, "--seed", "x"}, "expected an integer"},
+                          Case{{m, "--export-spacing", "5"}, "needs --qgc, --wpl or --setpoints"},
+                          Case{{m, "--qgc", "x.plan", "--export-spacing", "-1"}, "must be a positive number"},
+                          Case{{m, "--qgc", "x.plan", "--export-spacing", "5", "--export-tolerance", "1"},
+                               "cannot be combined"}})
     {
         const CliRun r = plan(c.args);
         EXPECT_EQ(r.status, 2) << c.says;
@@ -215,6 +219,32 @@ TEST(PlanCli, BadCommandLines)
     const CliRun help = plan({"--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_TRUE(contains(help.out, "Usage: csc3d plan MISSION.yaml")) << help.out;
+}
+
+// --qgc, --wpl and --setpoints write their files (read back in tests/report); an export spacing
+// that would write without bound is refused with exit 2 before any file is written.
+TEST(PlanCli, ExportsAreWrittenOrRefusedBeforeAnyFile)
+{
+    const std::string qgc = tempName(".plan"), wpl = tempName(".txt"), table = tempName(".csv");
+    const std::string m = shipped("a_free_space.yaml");
+    const CliRun ok = plan({m, "--qgc", qgc, "--wpl", wpl, "--setpoints", table});
+    ASSERT_EQ(ok.status, 0) << ok.err;
+    std::ifstream in(qgc);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("fileType"), "Plan");
+    EXPECT_GT(j.at("mission").at("items").size(), 10u);
+    std::ifstream w(wpl);
+    std::string first;
+    std::getline(w, first);
+    EXPECT_EQ(first, "QGC WPL 110");
+    for (const std::string &f : {qgc, wpl, table})
+        std::remove(f.c_str());
+    const CliRun bad = plan({m, "--qgc", qgc, "--setpoints", table, "--export-spacing", "0.001"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(contains(bad.err, "--export-spacing")) << bad.err;
+    EXPECT_TRUE(contains(bad.err, "more than 100000")) << bad.err;
+    EXPECT_FALSE(std::ifstream(qgc).good());
+    EXPECT_FALSE(std::ifstream(table).good());
 }
 
 TEST(PlanCli, PlotWithoutGnuplotSaysHowToInstallIt)

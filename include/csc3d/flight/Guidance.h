@@ -27,6 +27,20 @@ namespace csc3d
         Eigen::Vector3d curvature{Eigen::Vector3d::Zero()};
     };
 
+    /** \brief One piece of a ReferencePath as a span of arc length: where it starts, how long
+        it is, its curvature (1 / radius, 0 for a straight segment) and its segment tag. */
+    struct PathSpan
+    {
+        /** \brief Arc length where the piece starts. */
+        double start{0.0};
+        /** \brief Arc length of the piece. */
+        double length{0.0};
+        /** \brief Curvature, 1/m. */
+        double curvature{0.0};
+        /** \brief The segment tag. */
+        std::size_t segment{0};
+    };
+
     /** \brief A path to follow: circular arcs and straight segments end to end, each tagged with
         the index of the mission segment it belongs to. Arc length s runs from 0 to length(). */
     class ReferencePath
@@ -57,6 +71,8 @@ namespace csc3d
             path), exactly: the change of the unit tangent over b - a; the curvature at \e a
             when the interval is empty. */
         Eigen::Vector3d meanCurvature(double a, double b) const;
+        /** \brief The pieces, in order, as spans of arc length. */
+        std::vector<PathSpan> spans() const;
         /** \brief The segment tag of the piece holding arc length \e s (clamped). Requires
             !empty(). */
         std::size_t segmentAt(double s) const;
