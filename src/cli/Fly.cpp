@@ -319,15 +319,6 @@ namespace csc3d::cli
             out << flyUsage();
             return 0;
         }
-        Mission mission;
-        try
-        {
-            mission = Mission::load(arguments.plan.mission);
-        }
-        catch (const MissionError &e)
-        {
-            throw ArgumentError(e.location(), e.message());
-        }
-        return runFly(arguments, mission, out);
+        return runFly(arguments, loadMission(arguments.plan.mission), out);
     }
 }  // namespace csc3d::cli

@@ -499,15 +499,22 @@ namespace csc3d::cli
             out << planUsage();
             return 0;
         }
+        return runPlan(arguments, loadMission(arguments.mission), out);
+    }
+
+    Mission loadMission(const std::string &file)
+    {
         Mission mission;
         try
         {
-            mission = Mission::load(arguments.mission);
+            mission = Mission::load(file);
         }
         catch (const MissionError &e)
         {
             throw ArgumentError(e.location(), e.message());
         }
-        return runPlan(arguments, mission, out);
+        for (const SkippedFootprint &f : mission.skippedFootprints)
+            std::cerr << "csc3d: " << f.file << ": " << f.reason << ": skipped (invalid: skip)" << std::endl;
+        return mission;
     }
 }  // namespace csc3d::cli

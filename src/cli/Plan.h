@@ -92,6 +92,10 @@ namespace csc3d::cli
         bound and the least spacing that keeps within it. */
     void checkSpacing(double spacing, double length);
 
+    /** \brief Loads the mission file \e file, and says on standard error which footprints it
+        left out ('invalid: skip'). \throws ArgumentError for a MissionError, at its place. */
+    Mission loadMission(const std::string &file);
+
     /** \brief The usage text of "csc3d plan". */
     std::string planUsage();
 

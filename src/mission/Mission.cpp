@@ -1,5 +1,7 @@
 #include "csc3d/mission/Mission.h"
 
+#include "Footprints.h"
+
 #include "csc3d/core/Bounds.h"
 #include "csc3d/core/Units.h"
 
@@ -7,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -437,7 +440,7 @@ namespace csc3d
             void world(const YAML::Node &n, Mission &m) const
             {
                 const std::string ctx = "world";
-                checkMap(n, ctx, {"bounds", "min_altitude", "safety_margin", "buildings", "cylinders"});
+                checkMap(n, ctx, {"bounds", "min_altitude", "safety_margin", "buildings", "cylinders", "footprints"});
                 const YAML::Node b = n["bounds"];
                 if (b.IsDefined() && !b.IsNull())
                 {
@@ -495,6 +498,35 @@ namespace csc3d
                     const double height = positive(require(e, "height", c), "height", c);
                     m.world.addCylinder(nm, centre, radius, height);
                 }
+                const std::vector<YAML::Node> footprints = list(n["footprints"], "world footprints");
+                for (std::size_t i = 0; i < footprints.size(); ++i)
+                    mission_detail::addFootprints(footprintSource(footprints[i], i), m.safetyMargin, m, names);
+            }
+
+            /** A 'footprints' entry (docs/autopilot.md section 3). */
+            mission_detail::FootprintSource footprintSource(const YAML::Node &e, std::size_t i) const
+            {
+                const std::string c = "footprints #" + std::to_string(i + 1);
+                checkMap(e, c, {"file", "coordinates", "height_property", "tolerance", "invalid"});
+                mission_detail::FootprintSource s;
+                const YAML::Node f = require(e, "file", c), h = e["height_property"], t = e["tolerance"];
+                if (!f.IsScalar() || f.Scalar().empty())
+                    fail(f, c + ": field 'file' must name a GeoJSON file");
+                s.file = f.Scalar();
+                const std::filesystem::path dir = std::filesystem::path(file_).parent_path();
+                s.path = std::filesystem::path(s.file).is_absolute() ? s.file : (dir / s.file).string();
+                auto word = [&](const char *key, std::initializer_list<const char *> allowed) -> std::string {
+                    const YAML::Node w = e[key];
+                    for (const char *a : allowed)
+                        if (!w.IsDefined() || w.IsNull() || (w.IsScalar() && w.Scalar() == a))
+                            return w.IsDefined() && !w.IsNull() ? a : *allowed.begin();
+                    fail(w, c + ": field '" + key + "' must be " + joined({allowed.begin(), allowed.end()}));
+                };
+                s.wgs84 = word("coordinates", {"wgs84", "local"}) == "wgs84";
+                s.skipInvalid = word("invalid", {"refuse", "skip"}) == "skip";
+                s.heightProperty = h.IsDefined() && h.IsScalar() ? h.Scalar() : s.heightProperty;
+                s.tolerance = t.IsDefined() && !t.IsNull() ? positive(t, "tolerance", c) : s.tolerance;
+                return s;
             }
 
             void waypoints(const YAML::Node &root, Mission &m) const

@@ -10,5 +10,6 @@ csc3d_add_library(NAME world
     World.cpp
     WindPathCheck.cpp
     PathCollisionChecker.cpp
+    Footprint.cpp
   PUBLIC_LINKS csc3d_core
   PRIVATE_LINKS fcl)

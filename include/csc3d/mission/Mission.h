@@ -56,6 +56,8 @@ namespace csc3d
         static constexpr std::size_t maxObstacles = 100000;
         /** \brief The longest name of a waypoint or an obstacle, in bytes (of UTF-8). */
         static constexpr std::size_t maxNameBytes = 4096;
+        /** \brief The largest GeoJSON footprint file, in bytes. */
+        static constexpr std::size_t maxFootprintFileBytes = std::size_t{512} << 20;
     };
 
     /** \brief One named waypoint of a mission. */
@@ -67,6 +69,17 @@ namespace csc3d
         Configuration configuration;
         /** \brief 1-based line of the waypoint in its file. */
         int line{0};
+    };
+
+    /** \brief A footprint of a GeoJSON file that was left out ('invalid: skip'), and why. */
+    struct SkippedFootprint
+    {
+        /** \brief The GeoJSON file, as the mission names it. */
+        std::string file;
+        /** \brief The feature's index in its file's 'features', 0-based. */
+        std::size_t feature{0};
+        /** \brief What is wrong with it: "feature 3 ('b-7'): ring: self-intersecting". */
+        std::string reason;
     };
 
     /** \brief A mission: a vehicle, a world and a sequence of named waypoints, loaded from
@@ -81,6 +94,9 @@ namespace csc3d
                 - {name: tower-a, center: [400, 300], side: 60, height: 500}
               cylinders:
                 - {name: mast, center: [900, 200], radius: 10, height: 300}
+              footprints:                            # building footprints from GeoJSON files
+                - {file: city.geojson, coordinates: wgs84, height_property: height,
+                   tolerance: 3, invalid: refuse}    # all but file optional (these are the defaults)
             wind: [3, 0, 0]                          # optional: a steady wind, m/s, below the airspeed
             directions: course                       # optional: what a waypoint's direction means
                                                      # in wind: course (default) or heading
@@ -128,6 +144,9 @@ namespace csc3d
         /** \brief The local east-north-up frame at the mission's geographic origin, when it has
             one ('origin:'); the mission's positions are local to it. */
         std::optional<GeoFrame> frame;
+        /** \brief The footprints left out of the world ('invalid: skip'), each with its reason:
+            reported, never dropped silently. */
+        std::vector<SkippedFootprint> skippedFootprints;
         /** \brief The waypoints, in flight order. */
         std::vector<Waypoint> waypoints;
 
