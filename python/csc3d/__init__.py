@@ -2,7 +2,8 @@
 
 Variable-radius 3D CSC paths (arc, straight, arc), each arc in its own inclined plane with that
 plane's minimum turn radius; the world of buildings with the exact path check; waypoint missions
-planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d fly`` flies them; paths in a steady wind. Bindings of the C++ library (docs/python.md).
+planned with the fallbacks of ``csc3d plan``; planned missions flown as ``csc3d fly`` flies them; paths in a steady wind; geographic missions and
+the exports an autopilot reads. Bindings of the C++ library (docs/python.md).
 """
 
 from ._csc3d import (
@@ -36,6 +37,7 @@ from ._csc3d import (
     check_flyability,
     comparison_table,
     crab_angle,
+    export_points,
     fly_mission,
     has_planner_fallback,
     plan_mission,
@@ -45,6 +47,9 @@ from ._csc3d import (
     solve_flyable,
     solve_in_wind,
     solve_shortest,
+    write_qgc_plan,
+    write_setpoints,
+    write_waypoint_list,
 )
 
 __all__ = [
@@ -78,6 +83,7 @@ __all__ = [
     "check_flyability",
     "comparison_table",
     "crab_angle",
+    "export_points",
     "fly_mission",
     "has_planner_fallback",
     "plan_mission",
@@ -87,4 +93,7 @@ __all__ = [
     "solve_flyable",
     "solve_in_wind",
     "solve_shortest",
+    "write_qgc_plan",
+    "write_setpoints",
+    "write_waypoint_list",
 ]

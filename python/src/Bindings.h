@@ -26,6 +26,9 @@ namespace csc3d::python
     void bindFamilies(py::module_ &m);
     /** Paths in wind: WindPath, solve_in_wind(), air_heading_for_course(), crab_angle(). */
     void bindWind(py::module_ &m);
+    /** The exports for autopilots: export_points(), write_qgc_plan(), write_waypoint_list(),
+        write_setpoints(). */
+    void bindAutopilot(py::module_ &m);
     /** The flight layer: FlightFigures, Flight, fly_mission(). */
     void bindFlight(py::module_ &m);
 

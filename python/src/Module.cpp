@@ -86,4 +86,5 @@ PYBIND11_MODULE(_csc3d, m)
     bindWorld(m);
     bindMission(m);
     bindFlight(m);
+    bindAutopilot(m);
 }

@@ -176,6 +176,42 @@ namespace csc3d::python
             .def_readonly("world", &Mission::world, "The world.")
             .def_readonly("safety_margin", &Mission::safetyMargin, "The margin added to each building, m.")
             .def_readonly("waypoints", &Mission::waypoints, "The waypoints, in flight order.")
+            .def_property_readonly(
+                "origin",
+                [](const Mission &mi) -> py::object {
+                    if (!mi.frame)
+                        return py::none();
+                    const GeoPoint &o = mi.frame->origin();
+                    return py::make_tuple(o.latitude, o.longitude, o.altitude);
+                },
+                "The geographic origin (lat, lon, alt above the ellipsoid), or None (docs/autopilot.md).")
+            .def(
+                "to_geographic",
+                [](const Mission &mi, const Eigen::Vector3d &local) {
+                    if (!mi.frame)
+                        throw std::invalid_argument("to_geographic: the mission has no origin");
+                    const GeoPoint g = mi.frame->toGeographic(local);
+                    return py::make_tuple(g.latitude, g.longitude, g.altitude);
+                },
+                py::arg("local"), "The (lat, lon, alt) of a local east-north-up position; ValueError without an origin.")
+            .def(
+                "to_local",
+                [](const Mission &mi, double lat, double lon, double alt) -> Eigen::Vector3d {
+                    if (!mi.frame)
+                        throw std::invalid_argument("to_local: the mission has no origin");
+                    return mi.frame->toLocal({lat, lon, alt});
+                },
+                py::arg("lat"), py::arg("lon"), py::arg("alt"),
+                "The local east-north-up position of a WGS84 point; ValueError without an origin or out of range.")
+            .def_property_readonly(
+                "skipped_footprints",
+                [](const Mission &mi) {
+                    py::list out;
+                    for (const SkippedFootprint &f : mi.skippedFootprints)
+                        out.append(py::make_tuple(f.file, f.feature, f.reason));
+                    return out;
+                },
+                "The footprints left out ('invalid: skip'): (file, feature index, reason) each.")
             .def("__repr__", [](const Mission &mi) {
                 return "Mission('" + mi.file + "', " + std::to_string(mi.waypoints.size()) + " waypoints, " +
                        std::to_string(mi.world.size()) + " obstacles)";

@@ -27,6 +27,9 @@ namespace csc3d
         /** MAVLink's MAV_TYPE_FIXED_WING and MAV_AUTOPILOT_GENERIC, for the plan file. */
         constexpr int kFixedWing = 1;
         constexpr int kGenericAutopilot = 0;
+        /** Points closer than this along the path, metres, are one (a piece of no length, which a
+            planner's pieces may have, would export a waypoint twice). */
+        constexpr double kSameArcLength = 1e-6;
         /** Simpson intervals a step of ground distance is integrated over in wind. */
         constexpr int kDistanceIntervals = 8;
 
@@ -128,6 +131,8 @@ namespace csc3d
         out.reserve(static_cast<std::size_t>(count));
         double distance = 0.0, last = 0.0;
         auto add = [&](double s, std::size_t segment) {
+            if (!out.empty() && !(s - last > kSameArcLength))
+                out.pop_back();  // a piece of no length: one point, the later one
             distance += groundDistance(path, last, s, w);
             last = s;
             ExportPoint p = groundPoint(path, s, w);

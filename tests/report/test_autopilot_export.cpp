@@ -205,6 +205,7 @@ TEST(AutopilotExport, EveryChordKeepsWithinTheToleranceOfThePath)
                 if (i + 1 == points.size())
                     break;
                 const double s1 = points[i + 1].time * va;
+                EXPECT_GT(s1, s + 1e-6) << "point " << i;  // no waypoint twice
                 for (double u = s; u <= s1; u += 0.05)
                     worst = std::max(worst, distanceToChord(groundAt(r, u), points[i].position, points[i + 1].position));
             }
