@@ -4,6 +4,7 @@
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/DubinsAirplaneSolver.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -107,18 +108,24 @@ namespace csc3d
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                              const Configuration &goal, PathFamily family, const FlyableOptions &options)
     {
-        FlyablePath csc, airplane;
-        if (family != PathFamily::DubinsAirplane)
-        {
-            const double maxPitch = options.maxPitch;
-            csc.csc = CSCSolver(model).solveShortest(start, goal,
-                                                     [maxPitch](const CSCPath &p) { return withinPitch(p, maxPitch); });
-            if (family == PathFamily::CSC)
-                return csc;
-        }
-        airplane = solveDubinsAirplane(vehicle, start, goal, options.maxPitch);
+        const double maxPitch = options.maxPitch;
+        auto cscWithin = [&](double bound) {
+            FlyablePath csc;
+            csc.csc = CSCSolver(model).solveShortest(
+                start, goal, [maxPitch](const CSCPath &p) { return withinPitch(p, maxPitch); }, bound);
+            return csc;
+        };
+        if (family == PathFamily::CSC)
+            return cscWithin(std::numeric_limits<double>::infinity());
+        FlyablePath airplane = solveDubinsAirplane(vehicle, start, goal, maxPitch);
         if (family == PathFamily::DubinsAirplane)
             return airplane;
+        // The CSC path is solved only as far as it can beat the Dubins-airplane path (or tie it,
+        // which it wins): variants whose lower bound is beyond that length are not solved.
+        const double bound = airplane.ok() && std::isfinite(airplane.length())
+                                 ? std::nextafter(airplane.length(), std::numeric_limits<double>::infinity())
+                                 : std::numeric_limits<double>::infinity();
+        const FlyablePath csc = cscWithin(bound);
         return shorterFlyable(csc, airplane);
     }
 }  // namespace csc3d

@@ -108,6 +108,23 @@ TEST(PathFamily, EachFamilyIsItsSolversAndTheShortestIsTheShorter)
     EXPECT_GT(cscNone, 0);
 }
 
+// shortest-flyable solves the CSC path only as far as it can beat or tie the Dubins-airplane
+// path: a straight-ahead pair, where both are the same straight line, still takes the CSC path.
+TEST(PathFamily, AStraightAheadTieStillTakesTheCSCPath)
+{
+    const Vehicle v;
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    const Configuration a(Eigen::Vector3d(0, 0, 100), Eigen::Vector3d(1, 0, 0));
+    const Configuration b(Eigen::Vector3d(500, 0, 100), Eigen::Vector3d(1, 0, 0));
+    const FlyablePath d = solveFlyable(v, model, a, b, PathFamily::DubinsAirplane);
+    const FlyablePath s = solveFlyable(v, model, a, b, PathFamily::ShortestFlyable);
+    ASSERT_TRUE(d.ok());
+    ASSERT_TRUE(s.ok());
+    EXPECT_NEAR(s.length(), 500.0, 1e-9);
+    if (d.length() >= s.length())
+        EXPECT_EQ(s.family, PathFamily::CSC);
+}
+
 TEST(PathFamily, NoPathAtAllIsReported)
 {
     const Vehicle v;
