@@ -60,6 +60,25 @@ namespace csc3d
             }
             return m;
         }
+
+        /** The least and the largest a cos(phi) + b sin(phi) over phi in [0, theta]. */
+        std::pair<double, double> sinusoidRange(double a, double b, double theta)
+        {
+            const double end = a * std::cos(theta) + b * std::sin(theta);
+            double lo = std::min(a, end), hi = std::max(a, end);
+            const double rho = std::hypot(a, b);
+            if (!(rho > 0.0))
+                return {lo, hi};
+            // +rho at alpha + 2 k pi, -rho at alpha + (2 k + 1) pi
+            const double alpha = std::atan2(b, a);
+            for (int k = -2; k <= 4; ++k)
+            {
+                const double phi = alpha + k * pi;
+                if (phi >= 0.0 && phi <= theta)
+                    (k % 2 == 0 ? hi : lo) = k % 2 == 0 ? rho : -rho;
+            }
+            return {lo, hi};
+        }
     }  // namespace
 
     namespace
@@ -191,6 +210,34 @@ namespace csc3d
     bool withinPitch(const CSCPath &path, double maxPitch)
     {
         return maxPitch >= halfPi || maxAbsSinPitch(path) <= std::sin(maxPitch) + kPitchTolerance;
+    }
+
+    std::pair<double, double> sinPitchRange(const CSCPath &path)
+    {
+        double lo = std::min(path.start.direction.z(), path.goal.direction.z());
+        double hi = std::max(path.start.direction.z(), path.goal.direction.z());
+        if (path.straight > 0.0)
+        {
+            lo = std::min(lo, path.direction.z());
+            hi = std::max(hi, path.direction.z());
+        }
+        for (const CircularArc *arc : {&path.arc1, &path.arc2})
+            if (arc->radius > 0.0)
+            {
+                // tangent(phi).z = startTangent.z cos(phi) - radial.z sin(phi)
+                const auto [a, b] = sinusoidRange(arc->startTangent.z(), -arc->radial.z(), std::max(0.0, arc->angle));
+                lo = std::min(lo, a);
+                hi = std::max(hi, b);
+            }
+        return {std::max(-1.0, lo), std::min(1.0, hi)};
+    }
+
+    bool withinPitch(const CSCPath &path, const PitchLimits &limits)
+    {
+        if (limits.symmetric())
+            return withinPitch(path, limits.climb);
+        const auto [lo, hi] = sinPitchRange(path);
+        return limits.keeps(lo, kPitchTolerance) && limits.keeps(hi, kPitchTolerance);
     }
 
     double firstBoxExit(const CSCPath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)

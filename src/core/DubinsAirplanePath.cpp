@@ -260,6 +260,21 @@ namespace csc3d
         return inf;
     }
 
+    std::pair<double, double> pitchRange(const DubinsAirplanePath &path)
+    {
+        double lo = 0.0, hi = 0.0;
+        bool first = true;
+        if (path.ok())
+            for (const DubinsAirplanePiece &p : path.pieces)
+                for (double g : {p.startPitch, p.endPitch})
+                {
+                    lo = first ? g : std::min(lo, g);
+                    hi = first ? g : std::max(hi, g);
+                    first = false;
+                }
+        return {lo, hi};
+    }
+
     double maxAbsPitch(const DubinsAirplanePath &path)
     {
         double m = 0.0;

@@ -9,6 +9,7 @@
 #include "DubinsAirplaneBuild.h"
 #include "DubinsAirplaneSteep.h"
 #include "DubinsPlanView.h"
+#include "csc3d/core/ArcGeometry.h"
 #include "csc3d/core/Bounds.h"
 
 #include <algorithm>
@@ -136,5 +137,21 @@ namespace csc3d
         DubinsAirplaneOptions o;
         o.maxPitch = maxPitch;
         return solveDubinsAirplane(vehicle, start, goal, o);
+    }
+
+    DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
+                                           const Configuration &goal, const PitchLimits &limits)
+    {
+        if (limits.symmetric())
+            return solveDubinsAirplane(vehicle, start, goal, limits.climb);
+        const bool climbing = goal.position.z() >= start.position.z();
+        DubinsAirplanePath p = solveDubinsAirplane(vehicle, start, goal, climbing ? limits.climb : limits.descent);
+        if (p.ok())
+        {
+            const auto [lo, hi] = pitchRange(p);
+            if (hi > limits.climb + kPitchTolerance || -lo > limits.descent + kPitchTolerance)
+                p.status = DubinsAirplaneStatus::NoPathWithinPitch;
+        }
+        return p;
     }
 }  // namespace csc3d

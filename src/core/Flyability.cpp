@@ -64,15 +64,19 @@ namespace csc3d
         if (s.size() != points.size() || points.empty())
             return violation(r, FlyabilityViolation::BadInput, 0.0, 0, 0.0, 0.0);
         const double rh = vehicle.rh();
-        const bool bounded = options.maxPitch < halfPi;
+        // the options' bound and the vehicle's own climb and descent limits
+        const PitchLimits limits = vehicle.pitchLimits(options.maxPitch);
         // Each sample's pitch and unit tangent are computed once, for the sample's own check and
         // for both intervals it ends.
         auto pitchWithinBound = [&](std::size_t i, double pitch, FlyabilityReport &out) {
             const double g = std::abs(pitch);
             out.maxAbsPitch = std::max(out.maxAbsPitch, g);
-            if (bounded && g > options.maxPitch + options.pitchTolerance)
+            out.maxClimb = std::max(out.maxClimb, pitch);
+            out.maxDescent = std::max(out.maxDescent, -pitch);
+            const double bound = pitch >= 0.0 ? limits.climb : limits.descent;
+            if (bound < halfPi && g > bound + options.pitchTolerance)
             {
-                out = violation(out, FlyabilityViolation::PitchBound, s[i], i, g, options.maxPitch);
+                out = violation(out, FlyabilityViolation::PitchBound, s[i], i, g, bound);
                 return false;
             }
             return true;
@@ -276,6 +280,8 @@ namespace csc3d
             const FlyabilityReport r = checkFlyability(vehicle, p, options);
             total.minRadiusRatio = std::min(total.minRadiusRatio, r.minRadiusRatio);
             total.maxAbsPitch = std::max(total.maxAbsPitch, r.maxAbsPitch);
+            total.maxClimb = std::max(total.maxClimb, r.maxClimb);
+            total.maxDescent = std::max(total.maxDescent, r.maxDescent);
             if (!r.flyable())
             {
                 total.violation = r.violation;

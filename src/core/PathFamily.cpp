@@ -100,6 +100,16 @@ namespace csc3d
         return !(maxPitch < halfPi) || maxAbsPitch(path.dubinsAirplane) <= maxPitch + 1e-12;
     }
 
+    bool withinPitch(const FlyablePath &path, const PitchLimits &limits)
+    {
+        if (limits.symmetric())
+            return withinPitch(path, limits.climb);
+        if (path.family != PathFamily::DubinsAirplane)
+            return withinPitch(path.csc, limits);
+        const auto [lo, hi] = pitchRange(path.dubinsAirplane);
+        return !(hi > limits.climb + 1e-12) && !(-lo > limits.descent + 1e-12);
+    }
+
     const FlyablePath &shorterFlyable(const FlyablePath &csc, const FlyablePath &airplane)
     {
         return airplane.ok() && (!csc.ok() || airplane.length() < csc.length()) ? airplane : csc;
@@ -108,16 +118,17 @@ namespace csc3d
     FlyablePath solveFlyable(const Vehicle &vehicle, const RadiusModel &model, const Configuration &start,
                              const Configuration &goal, PathFamily family, const FlyableOptions &options)
     {
-        const double maxPitch = options.maxPitch;
+        // the options' bound and the vehicle's own climb and descent limits
+        const PitchLimits limits = vehicle.pitchLimits(options.maxPitch);
         auto cscWithin = [&](double bound) {
             FlyablePath csc;
             csc.csc = CSCSolver(model).solveShortest(
-                start, goal, [maxPitch](const CSCPath &p) { return withinPitch(p, maxPitch); }, bound);
+                start, goal, [&limits](const CSCPath &p) { return withinPitch(p, limits); }, bound);
             return csc;
         };
         if (family == PathFamily::CSC)
             return cscWithin(std::numeric_limits<double>::infinity());
-        FlyablePath airplane = solveDubinsAirplane(vehicle, start, goal, maxPitch);
+        FlyablePath airplane = solveDubinsAirplane(vehicle, start, goal, limits);
         if (family == PathFamily::DubinsAirplane)
             return airplane;
         // The CSC path is solved only as far as it can beat the Dubins-airplane path (or tie it,

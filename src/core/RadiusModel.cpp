@@ -81,7 +81,8 @@ namespace csc3d
     {
         if (kind_ != Kind::PlaneDependent)
             throw std::logic_error("RadiusModel::turningVehicle: a " + name() + " model has no vehicle");
-        return Vehicle(vehicle_.airspeed() * std::sqrt(scale_), vehicle_.loadFactor(), vehicle_.gravity());
+        return Vehicle(vehicle_.airspeed() * std::sqrt(scale_), vehicle_.loadFactor(), vehicle_.gravity())
+            .withPitchLimits(vehicle_.pitchLimits());
     }
 
     std::string RadiusModel::name() const { return kindName(kind_); }

@@ -34,6 +34,17 @@ namespace csc3d
                 "the turn radius it implies is not a finite positive number");
     }
 
+    Vehicle Vehicle::withPitchLimits(const PitchLimits &limits) const
+    {
+        require(std::isfinite(limits.climb) && limits.climb > 0.0 && limits.climb <= halfPi, "climb limit",
+                limits.climb, "it must be in (0, pi/2] radians");
+        require(std::isfinite(limits.descent) && limits.descent > 0.0 && limits.descent <= halfPi, "descent limit",
+                limits.descent, "it must be in (0, pi/2] radians");
+        Vehicle v = *this;
+        v.pitch_ = limits;
+        return v;
+    }
+
     double Vehicle::turnRadius(double psi) const
     {
         if (!std::isfinite(psi))

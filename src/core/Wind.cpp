@@ -432,11 +432,11 @@ namespace csc3d
             // each variant on its own: the shortest variant changes (or leaves the pitch bound)
             // as the goal moves
             const CSCSolver solver(model, options.solver);
-            const double maxPitch = options.flyable.maxPitch;
+            const PitchLimits limits = vehicle.pitchLimits(options.flyable.maxPitch);
             for (CSCVariant variant : allVariants)
                 out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {
                     CSCPath path = solver.solve(airStart, g, variant);
-                    if (path.ok() && !withinPitch(path, maxPitch))
+                    if (path.ok() && !withinPitch(path, limits))
                         path.status = CSCStatus::Refused;
                     return path;
                 }));
@@ -447,7 +447,7 @@ namespace csc3d
                                         ? vehicle
                                         : RadiusModel::planeDependent(vehicle, options.radiusScale).turningVehicle();
             out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {
-                return solveDubinsAirplane(turning, airStart, g, options.flyable.maxPitch);
+                return solveDubinsAirplane(turning, airStart, g, turning.pitchLimits(options.flyable.maxPitch));
             }));
         }
         return out;

@@ -130,8 +130,8 @@ namespace csc3d
         FlightState state;
         state.position = first.position;
         state.heading = std::atan2(d.y(), d.x());
-        state.pitch = std::clamp(std::asin(std::clamp(d.z(), -1.0, 1.0)), -report.limits.maxPitch,
-                                 report.limits.maxPitch);
+        const PitchLimits pitch = vehicle.pitchLimits(report.limits.maxPitch);
+        state.pitch = std::clamp(std::asin(std::clamp(d.z(), -1.0, 1.0)), -pitch.descent, pitch.climb);
 
         report.segments.resize(path.segmentAt(L) + 1);
         for (std::size_t i = 0; i < report.segments.size(); ++i)

@@ -72,14 +72,16 @@ namespace csc3d
         a = normalTo(a, d);
 
         // The flight-path-angle limit: the climb rate va gamma_dot = a . e_gamma is limited so
-        // that gamma approaches +-maxPitch with the time constant.
+        // that gamma approaches its limits (the airframe's maxPitch and the vehicle's own climb
+        // and descent limits) with the time constant.
         const double ch = std::cos(state.heading), sh = std::sin(state.heading);
         const double cg = std::cos(state.pitch), sg = std::sin(state.pitch);
         const Eigen::Vector3d eGamma(-sg * ch, -sg * sh, cg), eChi(-sh, ch, 0.0);
-        const double limit = model_.limits().maxPitch, tau = options_.pitchTimeConstant;
+        const PitchLimits limit = model_.vehicle().pitchLimits(model_.limits().maxPitch);
+        const double tau = options_.pitchTimeConstant;
         double aGamma = a.dot(eGamma);
         const double aChi = a.dot(eChi);
-        aGamma = std::clamp(aGamma, va * (-limit - state.pitch) / tau, va * (limit - state.pitch) / tau);
+        aGamma = std::clamp(aGamma, va * (-limit.descent - state.pitch) / tau, va * (limit.climb - state.pitch) / tau);
 
         // The lift that gives it: a minus gravity's part normal to d.
         const double lGamma = aGamma + g * cg, lChi = aChi;

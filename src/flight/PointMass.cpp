@@ -87,8 +87,9 @@ namespace csc3d
         next.heading += dt / 6.0 * (k1.headingRate + 2.0 * k2.headingRate + 2.0 * k3.headingRate + k4.headingRate);
         next.pitch += dt / 6.0 * (k1.pitchRate + 2.0 * k2.pitchRate + 2.0 * k3.pitchRate + k4.pitchRate);
         next.heading = wrapAngle(next.heading);
-        const double p = limits_.maxPitch;
-        next.pitch = next.pitch > p ? p : (next.pitch < -p ? -p : next.pitch);
+        // the airframe's limit and the vehicle's own climb and descent limits
+        const PitchLimits p = vehicle_.pitchLimits(limits_.maxPitch);
+        next.pitch = next.pitch > p.climb ? p.climb : (next.pitch < -p.descent ? -p.descent : next.pitch);
         return next;
     }
 

@@ -323,14 +323,22 @@ namespace csc3d
             void vehicle(const YAML::Node &n, Mission &m) const
             {
                 const std::string ctx = "vehicle";
-                checkMap(n, ctx, {"airspeed", "load_factor", "gravity"});
+                checkMap(n, ctx, {"airspeed", "load_factor", "gravity", "max_climb", "max_descent"});
                 const double va = number(require(n, "airspeed", ctx), "airspeed", ctx);
                 const double eta = number(require(n, "load_factor", ctx), "load_factor", ctx);
-                const YAML::Node gn = n["gravity"];
-                const double g = gn.IsDefined() && !gn.IsNull() ? number(gn, "gravity", ctx) : 9.81;
+                // optional: gravity, and the steepest climb and descent in degrees (default: none)
+                auto optional = [&](const char *key, double otherwise) {
+                    const YAML::Node v = n[key];
+                    return v.IsDefined() && !v.IsNull() ? number(v, key, ctx) : otherwise;
+                };
+                const double g = optional("gravity", 9.81), up = optional("max_climb", 90.0), down = optional("max_descent", 90.0);
+                for (const auto &[key, value] : {std::pair<const char *, double>{"max_climb", up}, {"max_descent", down}})
+                    if (!(value > 0.0 && value <= 90.0))
+                        fail(n[key], ctx + ": field '" + key + "' must be in (0, 90] degrees, got " + n[key].Scalar());
+                const PitchLimits pitch{degToRad(up), degToRad(down)};
                 try
                 {
-                    m.vehicle = Vehicle(va, eta, g);
+                    m.vehicle = Vehicle(va, eta, g).withPitchLimits(pitch);
                 }
                 catch (const std::exception &e)
                 {
@@ -382,10 +390,8 @@ namespace csc3d
                 if (datum.IsDefined() && !datum.IsNull() && !(datum.IsScalar() && datum.Scalar() == "ellipsoid"))
                     fail(datum, "origin: field 'altitude' must be 'ellipsoid' (heights above the WGS84 ellipsoid; "
                                 "heights above the mean sea level need a geoid model, which csc3d does not take)");
-                GeoPoint g;
-                g.latitude = number(require(o, "lat", ctx), "lat", ctx);
-                g.longitude = number(require(o, "lon", ctx), "lon", ctx);
-                g.altitude = number(require(o, "alt", ctx), "alt", ctx);
+                const GeoPoint g{number(require(o, "lat", ctx), "lat", ctx), number(require(o, "lon", ctx), "lon", ctx),
+                                 number(require(o, "alt", ctx), "alt", ctx)};
                 try
                 {
                     m.frame = GeoFrame(g);
@@ -402,17 +408,11 @@ namespace csc3d
             {
                 if (!m.frame)
                     fail(n, c + ": field 'geo' needs the mission's 'origin' (the local frame is east-north-up at it)");
-                GeoPoint g;
-                if (dims == 3)
-                {
-                    const Eigen::Vector3d v = vector<3>(n, "geo", c, "[lat, lon, alt]");
-                    g = {v.x(), v.y(), v.z()};
-                }
-                else
-                {
-                    const Eigen::Vector2d v = vector<2>(n, "geo", c, "[lat, lon]");
-                    g = {v.x(), v.y(), m.frame->origin().altitude};
-                }
+                const Eigen::Vector3d v = dims == 3 ? vector<3>(n, "geo", c, "[lat, lon, alt]")
+                                                    : Eigen::Vector3d(vector<2>(n, "geo", c, "[lat, lon]").x(),
+                                                                      vector<2>(n, "geo", c, "[lat, lon]").y(),
+                                                                      m.frame->origin().altitude);
+                const GeoPoint g{v.x(), v.y(), v.z()};
                 try
                 {
                     return m.frame->toLocal(g);
@@ -421,7 +421,6 @@ namespace csc3d
                 {
                     fail(n, c + ": " + e.what());
                 }
-                return Eigen::Vector3d::Zero();
             }
 
             /** The centre of a building or cylinder: 'center' in metres, or 'geo' with an origin. */

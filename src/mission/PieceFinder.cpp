@@ -33,11 +33,13 @@ namespace csc3d
             if (family != PathFamily::DubinsAirplane)
             {
                 csc = solver->solveShortest(
-                    a, b, [this](const CSCPath &p) { return withinPitch(p, maxPitch) && world->checkPath(p).valid; });
+                    a, b, [this](const CSCPath &p) {
+                        return withinPitch(p, vehicle->pitchLimits(maxPitch)) && world->checkPath(p).valid;
+                    });
                 if (family == PathFamily::CSC)
                     return csc;
             }
-            airplane = solveDubinsAirplane(*vehicle, a, b, maxPitch);
+            airplane = solveDubinsAirplane(*vehicle, a, b, vehicle->pitchLimits(maxPitch));
             const bool airplaneClears = airplane.ok() && world->checkPath(airplane).valid;
             if (!airplaneClears)
                 airplane = FlyablePath();

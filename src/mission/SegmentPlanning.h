@@ -141,7 +141,7 @@ namespace csc3d
                 }
                 return p;
             }
-            if (!withinPitch(path, mp_.pitchBound()))
+            if (!withinPitch(path, mp_.pitchLimits()))
             {
                 p.kind = PathProblem::Kind::TooSteep;
                 p.pitch = maxAbsPitch(path);
@@ -165,7 +165,7 @@ namespace csc3d
                 p.kind = PathProblem::Kind::NoTimeInWind;
                 return p;
             }
-            if (!path.air.ok() || !withinPitch(path.air, mp_.pitchBound()))
+            if (!path.air.ok() || !withinPitch(path.air, mp_.pitchLimits()))
                 return problem(path.air);
             return hitProblem(mp_.planningWorld_->checkPath(path));
         }
@@ -210,7 +210,8 @@ namespace csc3d
             mission's pitch bound. */
         FlyablePath airplanePath(double k) const
         {
-            return solveDubinsAirplane(RadiusModel::planeDependent(mp_.planningVehicle_, k).turningVehicle(), r_.start, r_.goal, mp_.pitchBound());
+            return solveDubinsAirplane(RadiusModel::planeDependent(mp_.planningVehicle_, k).turningVehicle(), r_.start,
+                                       r_.goal, mp_.pitchLimits());
         }
 
         /** 1. The paths at the vehicle's radii, in order of length: the four CSC variants, the
@@ -302,9 +303,9 @@ namespace csc3d
             const FlyablePath airplane = airplanePath(k);
             if (o.family == PathFamily::DubinsAirplane)
                 return {inWind(airplane)};
-            const double bound = mp_.pitchBound();
+            const PitchLimits limits = mp_.pitchLimits();
             const FlyablePath csc(
-                solver.solveShortest(r_.start, r_.goal, [bound](const CSCPath &p) { return withinPitch(p, bound); }));
+                solver.solveShortest(r_.start, r_.goal, [limits](const CSCPath &p) { return withinPitch(p, limits); }));
             if (&shorterFlyable(csc, airplane) == &airplane)
                 return {inWind(airplane), inWind(csc)};
             return {inWind(csc), inWind(airplane)};
@@ -339,7 +340,7 @@ namespace csc3d
             if (windy())
                 return problem(candidate);
             const FlyablePath &path = candidate.air;
-            if (hint >= 0 && path.ok() && withinPitch(path, mp_.pitchBound()))
+            if (hint >= 0 && path.ok() && withinPitch(path, mp_.pitchLimits()))
             {
                 const PathProblem p = hitProblem(mp_.planningWorld_->checkPathAgainst(path, hint));
                 if (p)

@@ -23,9 +23,9 @@ namespace csc3d
             s->setXYZ(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]),
                       rng_.uniformReal(b.low[2], b.high[2]));
             s->setHeading(rng_.uniformReal(-pi, pi));
-            const double sm = std::sin(cscSpace_->getMaxPitch());
-            const double g = std::asin(std::max(-1.0, std::min(1.0, rng_.uniformReal(-sm, sm))));
-            s->setPitch(std::max(-cscSpace_->getMaxPitch(), std::min(cscSpace_->getMaxPitch(), g)));
+            const double up = cscSpace_->getMaxClimb(), down = cscSpace_->getMaxDescent();
+            const double g = std::asin(std::max(-1.0, std::min(1.0, rng_.uniformReal(-std::sin(down), std::sin(up)))));
+            s->setPitch(std::max(-down, std::min(up, g)));
             cscSpace_->enforceBounds(state);
         }
 

@@ -177,11 +177,24 @@ namespace csc3d
                 throw ::ompl::Exception(std::string("CSCStateSpace::setMaxPitch: the ") + pathFamilyName(family_) +
                                         " family needs a bound below pi/2 radians");
             maxPitch_ = maxPitch;
-            ob::RealVectorBounds b(1);
-            b.setLow(-maxPitch);
-            b.setHigh(maxPitch);
-            as<ob::RealVectorStateSpace>(2)->setBounds(b);
+            setPitchBounds();
             invalidateCache();
+        }
+
+        PitchLimits CSCStateSpace::pitchLimits() const
+        {
+            const RadiusModel &model = radiusModel();
+            return model.kind() == RadiusModel::Kind::PlaneDependent ? model.vehicle().pitchLimits(maxPitch_)
+                                                                     : PitchLimits{maxPitch_, maxPitch_};
+        }
+
+        void CSCStateSpace::setPitchBounds()
+        {
+            const PitchLimits limits = pitchLimits();
+            ob::RealVectorBounds b(1);
+            b.setLow(-limits.descent);
+            b.setHigh(limits.climb);
+            as<ob::RealVectorStateSpace>(2)->setBounds(b);
         }
 
         void CSCStateSpace::setPitchLimitedPaths(bool on)
@@ -198,6 +211,7 @@ namespace csc3d
             if (inWind())
                 checkWindAirspeed(model, airspeed_, "CSCStateSpace::setRadiusModel");
             solver_ = std::make_unique<CSCSolver>(model, solver_->options());
+            setPitchBounds();  // the vehicle's climb and descent limits may differ
             invalidateCache();
         }
 
@@ -254,7 +268,7 @@ namespace csc3d
 
         DubinsAirplanePath CSCStateSpace::solveAirplane(const Configuration &a, const Configuration &b) const
         {
-            return solveDubinsAirplane(radiusModel().turningVehicle(), a, b, maxPitch_);
+            return solveDubinsAirplane(radiusModel().turningVehicle(), a, b, pitchLimits());
         }
 
         double CSCStateSpace::maxAbsSinPitch(const CSCPath &path)
@@ -264,7 +278,7 @@ namespace csc3d
 
         bool CSCStateSpace::accepts(const CSCPath &path) const
         {
-            return path.ok() && (!pitchLimited_ || withinPitch(path, maxPitch_));
+            return path.ok() && (!pitchLimited_ || withinPitch(path, pitchLimits()));
         }
 
         CSCConnection CSCStateSpace::solvePair(const ob::State *from, const ob::State *to, double bound,
@@ -556,8 +570,10 @@ namespace csc3d
             if (family_ == PathFamily::CSC)
                 return csc;
             // the Dubins-airplane paths (see the header)
-            const double airplane =
-                (D + (4.0 + 6.0 * pi) * R) / std::cos(maxPitch_) + D / std::sin(maxPitch_) + 2.0 * pi * R;
+            // the steeper bound for the cosine, the shallower for the sine (equal when symmetric)
+            const PitchLimits limits = pitchLimits();
+            const double steep = std::max(limits.climb, limits.descent), shallow = std::min(limits.climb, limits.descent);
+            const double airplane = (D + (4.0 + 6.0 * pi) * R) / std::cos(steep) + D / std::sin(shallow) + 2.0 * pi * R;
             return std::max(csc, airplane);
         }
 
@@ -595,7 +611,8 @@ namespace csc3d
                 << "  position bounds: [" << b.low[0] << ", " << b.high[0] << "] x [" << b.low[1] << ", "
                 << b.high[1] << "] x [" << b.low[2] << ", " << b.high[2] << "] m" << std::endl
                 << "  path family: " << pathFamilyName(family_) << std::endl
-                << "  |pitch| <= " << radToDeg(maxPitch_) << " deg"
+                << "  |pitch| <= " << radToDeg(maxPitch_) << " deg (climb <= " << radToDeg(getMaxClimb())
+                << " deg, descent <= " << radToDeg(getMaxDescent()) << " deg)"
                 << (pitchLimited_ ? ", also along every path" : ", at states only") << std::endl
                 << "  wind: " << wind_.x() << ", " << wind_.y() << ", " << wind_.z() << " m/s"
                 << (inWind() ? std::string(" at an airspeed of ") + std::to_string(airspeed_) + " m/s, directions " +

@@ -46,9 +46,13 @@ namespace csc3d
                fixedText(a.maxLoadFactor, 4), fixedText(a.maxDemandedLoadFactor, 4), fixedText(a.saturatedTime, 2),
                clearance(a.minClearance), clear(a)});
         t.print(out);
+        const PitchLimits pitch = flight.vehicle.pitchLimits(flight.limits.maxPitch);
         out << "load factor limit eta " << fixedText(flight.limits.maxLoadFactor, 4) << ", bank limit "
             << fixedText(radToDeg(flight.limits.maxBank), 1) << " deg, flight-path-angle limit "
-            << fixedText(radToDeg(flight.limits.maxPitch), 1) << " deg, roll-rate limit "
+            << (pitch.symmetric() ? fixedText(radToDeg(pitch.climb), 1) + " deg"
+                                  : fixedText(radToDeg(pitch.climb), 1) + " deg climbing, " +
+                                        fixedText(radToDeg(pitch.descent), 1) + " deg descending")
+            << ", roll-rate limit "
             << (std::isfinite(flight.limits.maxRollRate) ? fixedText(radToDeg(flight.limits.maxRollRate), 1) + " deg/s"
                                                          : std::string("none"))
             << "\n";

@@ -163,3 +163,66 @@ TEST(PathFamily, ShorterFlyableTakesTheCSCPathOnATie)
     EXPECT_EQ(chosen.family, shorterFlyable(csc, airplane).family);
     EXPECT_EQ(chosen.length(), shorterFlyable(csc, airplane).length());
 }
+
+// A vehicle that climbs at most 12 degrees and descends at most 35: no path of any family climbs
+// or descends steeper, by the flyability check's samples (every 0.5 m) of the path itself; some
+// paths descend steeper than 12 degrees (the descent limit is used), and a descending pair is
+// never longer than with 12 degrees both ways. The vehicle without limits gives the default's
+// paths to the bit.
+TEST(PathFamily, ClimbAndDescentLimitsApartAreKept)
+{
+    const Vehicle plain;
+    const PitchLimits limits{12.0 * pi / 180.0, 35.0 * pi / 180.0};
+    const Vehicle v = plain.withPitchLimits(limits);
+    const Vehicle both12 = plain.withPitchLimits({limits.climb, limits.climb});
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    std::mt19937_64 rng(csc3d_test::seedFor(1616));
+    std::uniform_real_distribution<double> g(-limits.climb, limits.climb);
+    int steepDescents = 0, solved = 0;
+    for (int k = 0; k < 120; ++k)
+    {
+        auto [a, b] = levelPair(rng);
+        if (k % 2 == 1)  // end pitches within both limits
+        {
+            a = Configuration(a.position, dir(std::atan2(a.direction.y(), a.direction.x()), g(rng)));
+            b = Configuration(b.position, dir(std::atan2(b.direction.y(), b.direction.x()), g(rng)));
+        }
+        for (PathFamily f : allPathFamilies)
+        {
+            SCOPED_TRACE("pair " + std::to_string(k) + " " + pathFamilyName(f));
+            FlyableOptions o;
+            o.maxPitch = f == PathFamily::CSC ? halfPi : defaultMaxPitch;
+            const FlyablePath p = solveFlyable(v, model, a, b, f, o);
+            if (!p.ok())
+                continue;
+            ++solved;
+            FlyabilityOptions check;
+            check.maxPitch = halfPi;  // the vehicle's limits alone
+            const FlyabilityReport r = checkFlyability(plain, p, check);
+            EXPECT_LE(r.maxClimb, limits.climb + 1e-9);
+            EXPECT_LE(r.maxDescent, limits.descent + 1e-9);
+            EXPECT_TRUE(checkFlyability(v, p, check).flyable()) << flyabilityViolationName(checkFlyability(v, p, check).violation);
+            steepDescents += r.maxDescent > limits.climb + 1e-3;
+            if (b.position.z() < a.position.z() && f != PathFamily::CSC)
+            {
+                const FlyablePath q = solveFlyable(both12, RadiusModel::planeDependent(both12), a, b, f, o);
+                if (q.ok())
+                    EXPECT_LE(p.length(), q.length() * (1.0 + 1e-9));
+            }
+        }
+        // no limits: the default's paths, bit for bit
+        const Vehicle none = plain.withPitchLimits({halfPi, halfPi});
+        for (PathFamily f : allPathFamilies)
+        {
+            const FlyablePath x = solveFlyable(plain, RadiusModel::planeDependent(plain), a, b, f);
+            const FlyablePath y = solveFlyable(none, RadiusModel::planeDependent(none), a, b, f);
+            ASSERT_EQ(x.ok(), y.ok());
+            if (x.ok())
+                ASSERT_EQ(x.length(), y.length());
+        }
+    }
+    EXPECT_GT(solved, 150);
+    EXPECT_GT(steepDescents, 10);
+    EXPECT_THROW(plain.withPitchLimits({0.0, 0.5}), std::invalid_argument);
+    EXPECT_THROW(plain.withPitchLimits({0.5, 2.0}), std::invalid_argument);
+}

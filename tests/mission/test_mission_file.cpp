@@ -147,6 +147,32 @@ TEST(Mission, MalformedYamlAndMissingFile)
     EXPECT_THROW(Mission::load(kData + "/no_such_file.yaml"), std::runtime_error);
 }
 
+// max_climb and max_descent (degrees) bound the vehicle's flight-path angle; out of (0, 90] they
+// are refused with the field.
+TEST(Mission, ClimbAndDescentLimits)
+{
+    const std::string w = "waypoints:\n  - {name: A, position: [0, 0, 100], heading: 0}\n"
+                          "  - {name: B, position: [900, 0, 100], heading: 0}\n";
+    const Mission m = Mission::parse(
+        "vehicle: {airspeed: 15, load_factor: 1.2002, max_climb: 12, max_descent: 35}\n" + w, "limits.yaml");
+    EXPECT_NEAR(m.vehicle.pitchLimits().climb, csc3d::degToRad(12.0), 1e-15);
+    EXPECT_NEAR(m.vehicle.pitchLimits().descent, csc3d::degToRad(35.0), 1e-15);
+    const Mission plain = Mission::parse("vehicle: {airspeed: 15, load_factor: 1.2002}\n" + w, "plain.yaml");
+    EXPECT_EQ(plain.vehicle.pitchLimits().climb, csc3d::halfPi);
+    for (const std::string &bad : {"max_climb: 0", "max_descent: 95", "max_climb: x"})
+    {
+        try
+        {
+            Mission::parse("vehicle: {airspeed: 15, load_factor: 1.2002, " + bad + "}\n" + w, "bad.yaml");
+            ADD_FAILURE() << "no error for " << bad;
+        }
+        catch (const MissionError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(bad.substr(0, bad.find(':'))), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST(Mission, InlineMistakes)
 {
     struct Case

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 using namespace csc3d_ompl_test;
 using csc3d::PathFamily;
 using csc3d::ompl::CSCConnection;
@@ -294,5 +296,50 @@ TEST(PathFamilies, BadStatesHaveNoPathAndNoNaN)
         {
             EXPECT_TRUE(space->equalStates(out.get(), b.get()));
         }
+    }
+}
+
+// A vehicle that climbs at most 15 degrees and descends at most 40: the space's states are
+// sampled within [-40, 15] degrees of pitch, and every path of every family between them keeps
+// both bounds at every point (the CSC arcs' exact range, the Dubins-airplane pieces' pitches).
+TEST(PathFamilies, TheVehiclesClimbAndDescentLimitsBoundStatesAndPaths)
+{
+    const csc3d::PitchLimits limits{csc3d::degToRad(15.0), csc3d::degToRad(40.0)};
+    const csc3d::Vehicle v = csc3d::Vehicle().withPitchLimits(limits);
+    for (PathFamily f : csc3d::allPathFamilies)
+    {
+        SCOPED_TRACE(csc3d::pathFamilyName(f));
+        auto space = makeSpace(csc3d::RadiusModel::planeDependent(v));
+        space->setPathFamily(f);
+        space->setup();
+        EXPECT_DOUBLE_EQ(space->getMaxClimb(), limits.climb);
+        EXPECT_DOUBLE_EQ(space->getMaxDescent(), limits.descent);
+        SampledStates s(space, 80);
+        int paths = 0;
+        for (std::size_t i = 0; i < s.states.size(); ++i)
+        {
+            const double g = s.states[i]->as<CSCStateSpace::StateType>()->getPitch();
+            ASSERT_GE(g, -limits.descent);
+            ASSERT_LE(g, limits.climb);
+            ASSERT_TRUE(space->satisfiesBounds(s.states[i]));
+            if (i + 1 == s.states.size())
+                break;
+            const CSCConnection c = space->connect(s.states[i], s.states[i + 1]);
+            if (c.kind != CSCConnection::Kind::Path)
+                continue;
+            ++paths;
+            double lo = 0.0, hi = 0.0;
+            if (c.path.family == PathFamily::DubinsAirplane)
+                std::tie(lo, hi) = csc3d::pitchRange(c.path.dubinsAirplane);
+            else
+            {
+                const auto [a, b] = csc3d::sinPitchRange(c.path.csc);
+                lo = std::asin(a);
+                hi = std::asin(b);
+            }
+            EXPECT_LE(hi, limits.climb + 1e-9) << "pair " << i;
+            EXPECT_GE(lo, -limits.descent - 1e-9) << "pair " << i;
+        }
+        EXPECT_GT(paths, 10);
     }
 }

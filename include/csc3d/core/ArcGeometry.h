@@ -19,7 +19,10 @@
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/RadiusModel.h"
 
+#include "csc3d/core/Vehicle.h"
+
 #include <Eigen/Core>
+#include <utility>
 
 namespace csc3d
 {
@@ -104,6 +107,15 @@ namespace csc3d
     /** \brief True when no point of \e path is steeper than \e maxPitch radians, to within
         kPitchTolerance on the sine; always true for a bound of pi/2 or more. */
     bool withinPitch(const CSCPath &path, double maxPitch);
+
+    /** \brief The least and the largest sin(flight-path angle) over every point of \e path (its
+        end directions, each arc of positive radius, the straight when it has length), exact. */
+    std::pair<double, double> sinPitchRange(const CSCPath &path);
+
+    /** \brief True when no point of \e path climbs steeper than limits.climb or descends steeper
+        than limits.descent, to within kPitchTolerance on the sine: withinPitch(path,
+        limits.climb) when the two are one. */
+    bool withinPitch(const CSCPath &path, const PitchLimits &limits);
 
     /** \brief The arc length of the first point of \e path outside the box [lo, hi]
         (strictly), or +infinity when the whole path is inside. Exact: each arc coordinate is

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace csc3d
@@ -244,6 +245,10 @@ namespace csc3d
         transitions are circular arcs (firstArcExit()), the helices firstBoxExit(Helix), the
         straight pieces linear. */
     double firstBoxExit(const DubinsAirplanePath &path, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
+
+    /** \brief The least and the largest flight-path angle over every point of \e path, radians
+        (each piece's pitch is monotone between its end pitches): (0, 0) unless ok(). */
+    std::pair<double, double> pitchRange(const DubinsAirplanePath &path);
 
     /** \brief The largest |flight-path angle| over every point of \e path, radians (each piece
         changes its pitch monotonically, so the largest of its end pitches); 0 unless ok(). */

@@ -52,6 +52,15 @@ namespace csc3d
         \e maxPitch (radians): what every caller that only bounds the pitch asks. */
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal, double maxPitch);
+
+    /** \brief The Dubins-airplane path within the bounds \e limits: climbing pairs (the goal
+        not below the start) at limits.climb, descending ones at limits.descent (a
+        Dubins-airplane path's height is monotone along it), and refused
+        (DubinsAirplaneStatus::NoPathWithinPitch) when a point of it then leaves the other
+        bound (an end pitch against the climb); solveDubinsAirplane(vehicle, start, goal,
+        limits.climb) when the two are one. Each bound must be below pi/2. */
+    DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
+                                           const Configuration &goal, const PitchLimits &limits);
 }  // namespace csc3d
 
 #endif

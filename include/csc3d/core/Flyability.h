@@ -57,7 +57,8 @@ namespace csc3d
             is not positive and finite, or that gives more than PathBounds::maxCheckedSamples
             points (csc3d/core/Bounds.h), is reported as FlyabilityViolation::BadInput. */
         double spacing{0.5};
-        /** \brief The bound on |flight-path angle|, radians (pi/2 or more: no bound). */
+        /** \brief The bound on |flight-path angle|, radians (pi/2 or more: no bound); the
+            vehicle's own climb and descent limits (Vehicle::pitchLimits()) are checked too. */
         double maxPitch{defaultMaxPitch};
         /** \brief Relative allowance on radii: a measured radius passes when at least
             (1 - radiusTolerance) times the allowed one. Covers the second-order error of the
@@ -95,6 +96,10 @@ namespace csc3d
         double minRadiusRatio{std::numeric_limits<double>::infinity()};
         /** \brief The largest |flight-path angle| seen, radians. */
         double maxAbsPitch{0.0};
+        /** \brief The steepest climb seen, radians (0 when the path never climbs). */
+        double maxClimb{0.0};
+        /** \brief The steepest descent seen, radians, positive (0 when it never descends). */
+        double maxDescent{0.0};
 
         /** \brief True when no violation was found. */
         bool flyable() const { return violation == FlyabilityViolation::None; }

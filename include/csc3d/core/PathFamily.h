@@ -97,6 +97,9 @@ namespace csc3d
         1e-12 rad of the bound, the tolerance its solver takes the end pitches with. Always true
         for a bound of pi/2 or more. */
     bool withinPitch(const FlyablePath &path, double maxPitch);
+    /** \brief Whether every point of \e path keeps the climb and descent bounds \e limits:
+        withinPitch(path, limits.climb) when the two are one. */
+    bool withinPitch(const FlyablePath &path, const PitchLimits &limits);
 
     /** \brief Options of solveFlyable(). */
     struct FlyableOptions

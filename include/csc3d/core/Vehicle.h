@@ -8,6 +8,28 @@
 
 namespace csc3d
 {
+    /** \brief Bounds on the flight-path angle gamma of every point of a path: it climbs at most
+        at \e climb and descends at most at \e descent, radians, each in (0, pi/2] (pi/2: no
+        bound). An aircraft climbs less steeply than it can dive: the climb rests on excess
+        power, the descent on drag. */
+    struct PitchLimits
+    {
+        /** \brief The steepest climb, radians. */
+        double climb{halfPi};
+        /** \brief The steepest descent, radians (positive). */
+        double descent{halfPi};
+
+        /** \brief True when the two bounds are one. */
+        bool symmetric() const { return climb == descent; }
+        /** \brief Whether a point of sine of pitch \e sinPitch keeps the bounds, to within
+            \e tolerance on the sine (a bound of pi/2 or more is none). */
+        bool keeps(double sinPitch, double tolerance) const
+        {
+            return (climb >= halfPi || sinPitch <= std::sin(climb) + tolerance) &&
+                   (descent >= halfPi || -sinPitch <= std::sin(descent) + tolerance);
+        }
+    };
+
     /** \brief A fixed-wing vehicle as docs/method.md section 1 describes it: airspeed, maximum load factor
         and gravity. The tightest turn it can hold depends on the inclination of the plane of
         the turn. */
@@ -57,7 +79,23 @@ namespace csc3d
         /** \brief Vertical-plane radius rv = r(pi/2), the largest. */
         double rv() const;
 
+        /** \brief The same vehicle, its flight-path angle bounded by \e limits (docs/autopilot.md
+            section 5): every family's paths, the flyability check, the OMPL state space and the
+            flight model keep them beside their own bound.
+            \throws std::invalid_argument unless both are in (0, pi/2]. */
+        Vehicle withPitchLimits(const PitchLimits &limits) const;
+        /** \brief The vehicle's own bounds on the flight-path angle (pi/2 each by default: none). */
+        const PitchLimits &pitchLimits() const { return pitch_; }
+        /** \brief The bounds a path keeps under a symmetric bound \e bound of its own: the
+            smaller of \e bound and each of the vehicle's. With the default vehicle,
+            {bound, bound}. */
+        PitchLimits pitchLimits(double bound) const
+        {
+            return {pitch_.climb < bound ? pitch_.climb : bound, pitch_.descent < bound ? pitch_.descent : bound};
+        }
+
     private:
+        PitchLimits pitch_{};
         double va_, eta_, g_;
         double k_;     // va^2 / (g (eta^2 - 1))
         double e2m1_;  // eta^2 - 1

@@ -86,6 +86,8 @@ namespace csc3d
         YAML. The schema (lengths in metres, angles in degrees):
 
             vehicle: {airspeed: 15, load_factor: 1.2002, gravity: 9.81}   # gravity optional
+            # optional in vehicle: max_climb: 20, max_descent: 35 (degrees; the steepest climb and
+            # descent of every path, docs/autopilot.md section 5; none by default)
             world:                                   # optional, and so is each key in it
               bounds: {min: [-500, -500, 0], max: [1500, 1500, 1200]}
               min_altitude: 20                       # >= 0, default 0

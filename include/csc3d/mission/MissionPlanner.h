@@ -190,6 +190,9 @@ namespace csc3d
             too. (The planner fallback keeps the smaller of this and plannerMaxPitch, raised to
             a steeper waypoint.) */
         double pitchBound() const;
+        /** \brief The climb and descent bounds every path keeps: pitchBound() and the vehicle's
+            own limits (Vehicle::pitchLimits(); a mission file's max_climb and max_descent). */
+        PitchLimits pitchLimits() const { return planningVehicle_.pitchLimits(pitchBound()); }
 
         /** \brief Plans every segment of \e waypoints (at least two).
             \throws std::invalid_argument with fewer than two waypoints. */

@@ -193,6 +193,15 @@ namespace csc3d
             void setMaxPitch(double maxPitch);
             /** \brief The bound on |flight-path angle| in radians. */
             double getMaxPitch() const { return maxPitch_; }
+            /** \brief The steepest climb of states and paths, radians: the smaller of getMaxPitch()
+                and, with a plane-dependent radius model, its vehicle's climb limit
+                (Vehicle::pitchLimits()). */
+            double getMaxClimb() const { return pitchLimits().climb; }
+            /** \brief The steepest descent, likewise, radians (positive). */
+            double getMaxDescent() const { return pitchLimits().descent; }
+            /** \brief Both: the states' pitch lies in [-getMaxDescent(), getMaxClimb()], and so
+                does every point of a path when pitch-limited paths are on. */
+            PitchLimits pitchLimits() const;
 
             /** \brief When on (the default), the path between two states is the shortest ok
                 variant whose flight-path angle stays within the bound at every point; when off,
@@ -378,6 +387,8 @@ namespace csc3d
 
         private:
             void invalidateCache();
+            /** The pitch component's bounds [-descent, climb] of pitchLimits(). */
+            void setPitchBounds();
             /** connect() where only a connection shorter than \e bound matters: \e beyond is set
                 (and nothing cached) when the pair was found to have none. */
             CSCConnection connectWithin(const ::ompl::base::State *from, const ::ompl::base::State *to, double bound,
