@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <random>
 #include <string>
@@ -325,6 +326,28 @@ namespace csc3d_bench
             return den > 0 ? (m * sxy - sx * sy) / den : 0.0;
         }
     };
+
+    /** Takes "--pairs N" and "--seed S" out of \e argv into \e pairs and \e seed, leaving the
+        other words (Google Benchmark's flags) in \e rest, program name first. Returns false, after
+        saying so on stderr, when N is not within 1 to 100000. */
+    inline bool pairsAndSeed(int argc, char **argv, const char *program, int &pairs, unsigned long &seed,
+                             std::vector<char *> &rest)
+    {
+        rest.assign(1, argv[0]);
+        for (int i = 1; i < argc; ++i)
+        {
+            if (std::strcmp(argv[i], "--pairs") == 0 && i + 1 < argc)
+                pairs = std::atoi(argv[++i]);
+            else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
+                seed = std::strtoul(argv[++i], nullptr, 10);
+            else
+                rest.push_back(argv[i]);
+        }
+        if (pairs >= 1 && pairs <= 100000)
+            return true;
+        std::fprintf(stderr, "%s: --pairs must be within 1 to 100000\n", program);
+        return false;
+    }
 
     /** Initialises Google Benchmark, runs the benchmarks selected on the command line with a
         RatioReporter, then calls \e after with it (for the tables). Returns main's exit code. */

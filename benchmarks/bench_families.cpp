@@ -266,21 +266,9 @@ BENCHMARK(BM_OMPL_Owen_Distance_Level);
 
 int main(int argc, char **argv)
 {
-    std::vector<char *> rest{argv[0]};
-    for (int i = 1; i < argc; ++i)
-    {
-        if (std::strcmp(argv[i], "--pairs") == 0 && i + 1 < argc)
-            gPairs = std::atoi(argv[++i]);
-        else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
-            gSeed = std::strtoul(argv[++i], nullptr, 10);
-        else
-            rest.push_back(argv[i]);
-    }
-    if (gPairs < 1 || gPairs > 100000)
-    {
-        std::fprintf(stderr, "bench_families: --pairs must be within 1 to 100000\n");
+    std::vector<char *> rest;
+    if (!pairsAndSeed(argc, argv, "bench_families", gPairs, gSeed, rest))
         return 2;
-    }
     int restc = static_cast<int>(rest.size());
     return runMain(restc, rest.data(), [](const RatioReporter &r) {
         r.printRatiosTo(kBaseline, "OMPL DubinsStateSpace::distance");

@@ -4,6 +4,7 @@
 
 #include "ReferenceSolver.h"
 #include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/core/Vehicle.h"
 #include "csc3d/ompl/CSCMotionValidator.h"
@@ -76,6 +77,15 @@ namespace csc3d_ompl_test
     inline std::shared_ptr<CSCStateSpace> variableSpace()
     {
         return makeSpace(csc3d::RadiusModel::planeDependent(csc3d::Vehicle()));
+    }
+
+    /** The variable-radius space of the 2 km box with path family \e family, set up. */
+    inline std::shared_ptr<CSCStateSpace> familySpace(csc3d::PathFamily family)
+    {
+        auto space = variableSpace();
+        space->setPathFamily(family);
+        space->setup();
+        return space;
     }
 
     inline std::shared_ptr<CSCStateSpace> fixedSpace()

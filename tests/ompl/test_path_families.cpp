@@ -19,15 +19,6 @@ using csc3d::ompl::CSCConnection;
 
 namespace
 {
-    /** The variable-radius space of the 2 km box with family \e family. */
-    std::shared_ptr<CSCStateSpace> familySpace(PathFamily family)
-    {
-        auto space = variableSpace();
-        space->setPathFamily(family);
-        space->setup();
-        return space;
-    }
-
     const std::array<PathFamily, 2> kOtherFamilies{PathFamily::DubinsAirplane, PathFamily::ShortestFlyable};
 }  // namespace
 

@@ -19,14 +19,6 @@ using csc3d::ompl::CSCConnection;
 
 namespace
 {
-    std::shared_ptr<CSCStateSpace> familySpace(PathFamily family)
-    {
-        auto space = variableSpace();
-        space->setPathFamily(family);
-        space->setup();
-        return space;
-    }
-
     /** A wind of \e fraction of the airspeed, in a random horizontal direction with a small
         vertical part. */
     Eigen::Vector3d randomWind(std::mt19937_64 &rng, double airspeed, double fraction)
