@@ -82,6 +82,18 @@ namespace csc3d::python
                  "Minimum turn radius r(psi) in a plane whose normal makes angle psi (rad) with the vertical.")
             .def("turn_radius_for_normal", &Vehicle::turnRadiusForNormal, py::arg("normal"),
                  "Minimum turn radius in the plane with this normal (need not be unit).")
+            .def(
+                "with_pitch_limits",
+                [](const Vehicle &v, double climb, double descent) { return v.withPitchLimits({climb, descent}); },
+                py::arg("max_climb"), py::arg("max_descent"),
+                "The same vehicle climbing at most max_climb and descending at most max_descent (radians, each "
+                "in (0, pi/2]): every family, the flyability check and the flight keep them (docs/autopilot.md).")
+            .def_property_readonly(
+                "max_climb", [](const Vehicle &v) { return v.pitchLimits().climb; },
+                "The steepest climb, radians (pi/2: no limit).")
+            .def_property_readonly(
+                "max_descent", [](const Vehicle &v) { return v.pitchLimits().descent; },
+                "The steepest descent, radians, positive (pi/2: no limit).")
             .def("__repr__", [](const Vehicle &v) {
                 std::ostringstream o;
                 o.precision(6);

@@ -76,3 +76,22 @@ def test_an_export_without_bound_is_refused_before_the_file(planned, tmp_path):
     with pytest.raises(ValueError, match="more than 100000"):
         csc3d.write_qgc_plan(str(path), report, mission, spacing=1e-3)
     assert not path.exists()
+
+
+def test_climb_and_descent_limits_bound_the_paths():
+    """A vehicle climbing at most 10 degrees and descending at most 30: the shortest-flyable path
+    of a steep descent keeps both, by the flyability check's samples."""
+    import math
+
+    plain = csc3d.Vehicle()
+    v = plain.with_pitch_limits(math.radians(10), math.radians(30))
+    assert v.max_climb == pytest.approx(math.radians(10)) and plain.max_descent == pytest.approx(math.pi / 2)
+    a = csc3d.Configuration([0, 0, 400], [1, 0, 0])
+    b = csc3d.Configuration([900, 200, 150], [1, 0, 0])
+    p = csc3d.solve_flyable(a, b, family="shortest-flyable", vehicle=v)
+    assert p.ok
+    pitch = np.arcsin(np.clip(p.samples(0.5)[:, 5], -1, 1))
+    assert pitch.max() <= math.radians(10) + 1e-9 and pitch.min() >= -math.radians(30) - 1e-9
+    assert pitch.min() < -math.radians(10)  # the descent limit is used
+    with pytest.raises(ValueError):
+        plain.with_pitch_limits(0.0, 0.5)
