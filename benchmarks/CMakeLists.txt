@@ -50,6 +50,7 @@ target_include_directories(bench_families PRIVATE ${PROJECT_SOURCE_DIR}/demos)
 
 # --- paths in wind beside OMPL's TrochoidStateSpace, on level pairs ---------------------------
 csc3d_benchmark(bench_wind csc3d::core)
+target_include_directories(bench_wind PRIVATE ${PROJECT_SOURCE_DIR}/demos)
 
 # --- the exact path check and its scaling ----------------------------------------------------
 if(TARGET csc3d_world)

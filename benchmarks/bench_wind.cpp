@@ -20,6 +20,7 @@
 #include "BenchCommon.h"
 #include "BenchDubins.h"
 #include "BenchProblems.h"
+#include "FamilyComparison.h"
 
 #include "csc3d/core/Units.h"
 #include "csc3d/core/Wind.h"
@@ -41,6 +42,7 @@
 namespace
 {
     using namespace csc3d_bench;
+    using csc3d_families::percentile;
 
     int gPairs = 1000;
     unsigned long gSeed = 2009;
@@ -151,16 +153,6 @@ namespace
     }
 #endif
 
-    double percentile(std::vector<double> v, double q)
-    {
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        const double at = q * static_cast<double>(v.size() - 1);
-        const std::size_t lo = static_cast<std::size_t>(std::floor(at)), hi = std::min(lo + 1, v.size() - 1);
-        return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-    }
-
     /** One csc3d row of the table: the flight time of each pair (NaN without a path). */
     struct WindRow
     {
@@ -233,10 +225,11 @@ namespace
         for (const WindRow &r : rows)
             printRow(r, reference, reporter);
 #if CSC3D_OMPL_HAS_TROCHOID_SPACE
-        int found = 0;
+        std::vector<double> found;  // the pairs it joins (a NaN has no place in an order)
         for (double t : reference)
-            found += std::isfinite(t);
-        std::printf("  %-24s %5d %9.3f", "TrochoidStateSpace (OMPL)", found, percentile(reference, 0.5));
+            if (std::isfinite(t))
+                found.push_back(t);
+        std::printf("  %-24s %5zu %9.3f", "TrochoidStateSpace (OMPL)", found.size(), percentile(found, 0.5));
         if (reporter.has(kTrochoidRow) && reporter.has(kBaseline))
             std::printf("  %57s %8.1fx", "", reporter.at(kTrochoidRow) / reporter.at(kBaseline));
         std::printf("\n");
