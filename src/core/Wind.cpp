@@ -266,7 +266,9 @@ namespace csc3d
         return ok() ? air.length() / airspeed : std::numeric_limits<double>::infinity();
     }
 
-    PathPoint WindPath::sample(double s) const
+    PathPoint WindPath::sample(double s) const { return groundSample(air, s, wind, airspeed); }
+
+    PathPoint groundSample(const FlyablePath &air, double s, const Eigen::Vector3d &wind, double airspeed)
     {
         const double L = air.length();
         s = std::isfinite(L) ? std::max(0.0, std::min(s, L)) : 0.0;

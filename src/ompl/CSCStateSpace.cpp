@@ -68,11 +68,7 @@ namespace csc3d
 
         PathPoint CSCConnection::sample(double s) const
         {
-            if (!inWind())
-                return path.sample(s);
-            const double L = path.length();
-            s = std::isfinite(L) ? std::max(0.0, std::min(s, L)) : 0.0;
-            return groundPoint(path.sample(s), s, wind, airspeed);
+            return inWind() ? groundSample(path, s, wind, airspeed) : path.sample(s);
         }
 
         WindPath CSCConnection::windPath() const

@@ -66,24 +66,25 @@ namespace csc3d
                                         std::to_string(ExportLimits::maxPoints) + "; " + fits + " fits");
         }
 
-        /** The ground point of the air path \e path at air arc length \e s in the drift \e w = W / va. */
-        ExportPoint groundPoint(const ReferencePath &path, double s, const Eigen::Vector3d &w)
+        /** The export point of the air path \e path at air arc length \e s in \e wind at
+            \e airspeed: its ground point (csc3d::groundPoint()) and the ground path's curvature. */
+        ExportPoint exportPointAt(const ReferencePath &path, double s, const Eigen::Vector3d &wind, double airspeed)
         {
             const PathSample a = path.at(s);
             ExportPoint p;
-            if (w.isZero(0.0))
+            if (wind.isZero(0.0))
             {
                 p.position = a.position;
                 p.tangent = a.tangent;
                 p.curvature = a.curvature;
                 return p;
             }
-            // g(s) = q(s) + w s: g' = t + w, g'' = the air curvature vector; per ground arc length
-            // the tangent is g' / |g'| and its derivative the part of g'' normal to it over |g'|^2
-            const Eigen::Vector3d d = a.tangent + w;
-            const double speed = d.norm();
-            p.position = a.position + w * s;
-            p.tangent = d / speed;
+            const PathPoint g = groundPoint({a.position, a.tangent}, s, wind, airspeed);
+            // g(s) = q(s) + W s / va: g' = t + W / va, g'' = the air curvature vector; per ground arc
+            // length the tangent's derivative is the part of g'' normal to it over |g'|^2
+            const double speed = (a.tangent + wind / airspeed).norm();
+            p.position = g.position;
+            p.tangent = g.tangent;
             p.curvature = (a.curvature - a.curvature.dot(p.tangent) * p.tangent) / (speed * speed);
             return p;
         }
@@ -135,7 +136,7 @@ namespace csc3d
                 out.pop_back();  // a piece of no length: one point, the later one
             distance += groundDistance(path, last, s, w);
             last = s;
-            ExportPoint p = groundPoint(path, s, w);
+            ExportPoint p = exportPointAt(path, s, report.wind, va);
             p.distance = distance;
             p.time = s / va;
             p.segment = segment;

@@ -124,6 +124,11 @@ namespace csc3d
         ground velocity va t + W. What WindPath::sample() and a mission segment's samples give. */
     PathPoint groundPoint(const PathPoint &air, double s, const Eigen::Vector3d &wind, double airspeed);
 
+    /** \brief The ground point of the air path \e air at air arc length \e s, clamped to
+        [0, air.length()] (0 for a path of no finite length): groundPoint() of air.sample(s). What
+        WindPath::sample() and CSCStateSpace's connections in wind give. */
+    PathPoint groundSample(const FlyablePath &air, double s, const Eigen::Vector3d &wind, double airspeed);
+
     /** \brief Options of solveFlyableInWind(). */
     struct WindOptions
     {
