@@ -408,11 +408,10 @@ namespace csc3d
             {
                 if (!m.frame)
                     fail(n, c + ": field 'geo' needs the mission's 'origin' (the local frame is east-north-up at it)");
+                // [lat, lon] stands at the origin's height
                 const Eigen::Vector3d v = dims == 3 ? vector<3>(n, "geo", c, "[lat, lon, alt]")
-                                                    : Eigen::Vector3d(vector<2>(n, "geo", c, "[lat, lon]").x(),
-                                                                      vector<2>(n, "geo", c, "[lat, lon]").y(),
-                                                                      m.frame->origin().altitude);
-                const GeoPoint g{v.x(), v.y(), v.z()};
+                                                    : vector<2>(n, "geo", c, "[lat, lon]").homogeneous();
+                const GeoPoint g{v.x(), v.y(), dims == 3 ? v.z() : m.frame->origin().altitude};
                 try
                 {
                     return m.frame->toLocal(g);
