@@ -25,22 +25,32 @@ namespace csc3d
                 std::string message;
             };
 
+            /** The member \e key of the object \e j, or null (no copy of it). */
+            const json *member(const json &j, const char *key)
+            {
+                if (!j.is_object())
+                    return nullptr;
+                const auto it = j.find(key);
+                return it == j.end() ? nullptr : &*it;
+            }
+
             std::string featureName(const json &f, std::size_t index)
             {
-                if (f.contains("id") && (f["id"].is_string() || f["id"].is_number()))
-                    return f["id"].is_string() ? f["id"].get<std::string>() : f["id"].dump();
-                const json &p = f.value("properties", json::object());
-                if (p.is_object() && p.contains("name") && p["name"].is_string())
-                    return p["name"].get<std::string>();
+                if (const json *id = member(f, "id"); id && (id->is_string() || id->is_number()))
+                    return id->is_string() ? id->get<std::string>() : id->dump();
+                const json *p = member(f, "properties");
+                if (const json *name = p ? member(*p, "name") : nullptr; name && name->is_string())
+                    return name->get<std::string>();
                 return "footprint-" + std::to_string(index + 1);
             }
 
             double heightOf(const json &f, const std::string &property)
             {
-                const json p = f.value("properties", json::object());
-                if (!p.is_object() || !p.contains(property))
+                const json *p = member(f, "properties");
+                const json *found = p ? member(*p, property.c_str()) : nullptr;
+                if (!found)
                     throw BadFeature{"no '" + property + "' property"};
-                const json &h = p[property];
+                const json &h = *found;
                 double v = 0.0;
                 if (h.is_number())
                     v = h.get<double>();
@@ -92,18 +102,24 @@ namespace csc3d
                 return ring;
             }
 
-            /** The polygons of a feature's geometry. */
-            std::vector<json> polygonsOf(const json &f)
+            /** The polygons of a feature's geometry (pointers into it). */
+            std::vector<const json *> polygonsOf(const json &f)
             {
-                const json g = f.value("geometry", json());
-                if (!g.is_object() || !g.contains("type") || !g.contains("coordinates"))
+                const json *g = member(f, "geometry");
+                const json *type = g ? member(*g, "type") : nullptr, *coordinates = g ? member(*g, "coordinates") : nullptr;
+                if (!type || !coordinates)
                     throw BadFeature{"no geometry with a type and coordinates"};
-                const std::string type = g["type"].is_string() ? g["type"].get<std::string>() : std::string();
-                if (type == "Polygon")
-                    return {g["coordinates"]};
-                if (type == "MultiPolygon" && g["coordinates"].is_array())
-                    return std::vector<json>(g["coordinates"].begin(), g["coordinates"].end());
-                throw BadFeature{"geometry '" + type + "' is not a Polygon or a MultiPolygon"};
+                const std::string name = type->is_string() ? type->get<std::string>() : std::string();
+                if (name == "Polygon")
+                    return {coordinates};
+                std::vector<const json *> out;
+                if (name == "MultiPolygon" && coordinates->is_array())
+                {
+                    for (const json &polygon : *coordinates)
+                        out.push_back(&polygon);
+                    return out;
+                }
+                throw BadFeature{"geometry '" + name + "' is not a Polygon or a MultiPolygon"};
             }
 
             json readFile(const FootprintSource &s)
@@ -147,8 +163,8 @@ namespace csc3d
                         throw BadFeature{"not an object"};
                     const double height = heightOf(f, s.heightProperty);
                     std::vector<CoverCircle> circles;
-                    for (const json &polygon : polygonsOf(f))
-                        for (const CoverCircle &c : coverFootprint(outerRing(polygon, s, m), s.tolerance))
+                    for (const json *polygon : polygonsOf(f))
+                        for (const CoverCircle &c : coverFootprint(outerRing(*polygon, s, m), s.tolerance))
                             circles.push_back(c);
                     if (m.world.size() + circles.size() > MissionLimits::maxObstacles)
                         throw MissionError(s.file, 0, 0, "feature " + std::to_string(i) + " ('" + name + "'): more than " +
