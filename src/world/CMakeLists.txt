@@ -8,6 +8,7 @@ find_package(fcl REQUIRED)
 csc3d_add_library(NAME world
   SOURCES
     World.cpp
+    BroadPhase.cpp
     WindPathCheck.cpp
     PathCollisionChecker.cpp
     Footprint.cpp

@@ -3,79 +3,20 @@
 #include "csc3d/core/Bounds.h"
 #include "csc3d/world/PathCollisionChecker.h"
 
+#include "BroadPhase.h"
 #include "WorldChecks.h"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <cstdint>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace csc3d
 {
-    namespace
-    {
-        std::intptr_t indexOf(const fcl::CollisionObjectd *o)
-        {
-            return reinterpret_cast<std::intptr_t>(o->getUserData()) - 1;  // -1: the query
-        }
-
-        bool collectCallback(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
-        {
-            auto *out = static_cast<std::vector<int> *>(data);
-            std::intptr_t i = indexOf(o1);
-            if (i < 0)
-                i = indexOf(o2);
-            if (i >= 0)
-                out->push_back(static_cast<int>(i));
-            return false;  // keep going: collect them all
-        }
-
-        struct DistanceData
-        {
-            const std::vector<Obstacle> *obstacles;
-            Eigen::Vector3d p;
-            double best{kInf};
-            int nearest{-1};
-        };
-
-        bool distanceCallback(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data, double &dist)
-        {
-            auto *d = static_cast<DistanceData *>(data);
-            std::intptr_t i = indexOf(o1);
-            if (i < 0)
-                i = indexOf(o2);
-            if (i < 0)
-                return false;
-            const double s = (*d->obstacles)[static_cast<std::size_t>(i)].signedDistance(d->p);
-            if (s < d->best)
-            {
-                d->best = s;
-                d->nearest = static_cast<int>(i);
-            }
-            dist = std::max(d->best, 0.0);
-            return d->best < 0.0;  // inside an obstacle: that answers the query
-        }
-
-        /** A query object for the broad phase: a box covering [lo, hi]. */
-        fcl::CollisionObjectd makeQuery(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
-        {
-            auto box = std::make_shared<fcl::Boxd>(hi - lo);
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.translation() = 0.5 * (lo + hi);
-            return fcl::CollisionObjectd(box, tf);
-        }
-    }  // namespace
-
     // ---------------------------------------------------------------------------------------
     // Obstacle
 
@@ -100,46 +41,21 @@ namespace csc3d
     }
 
     // ---------------------------------------------------------------------------------------
-    // The broad phase
+    // The store
 
-    struct World::BroadPhase
+    struct World::Store
     {
-        fcl::DynamicAABBTreeCollisionManagerd manager;
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-        /** Objects made but not yet in the manager; the tree is built in bulk on the next query. */
-        std::atomic<bool> dirty{false};
-        std::mutex mutex;
+        std::vector<Obstacle> obstacles;
+        world_detail::BroadPhase broad;
 
-        void add(const Obstacle &o, std::size_t index)
-        {
-            auto cyl = std::make_shared<fcl::Cylinderd>(o.radius, o.height);
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.translation() = Eigen::Vector3d(o.centre.x(), o.centre.y(), 0.5 * o.height);
-            auto obj = std::make_unique<fcl::CollisionObjectd>(cyl, tf);
-            obj->setUserData(reinterpret_cast<void *>(static_cast<std::intptr_t>(index) + 1));
-            objects.push_back(std::move(obj));
-            dirty.store(true, std::memory_order_release);
-        }
+        Store() = default;
+        explicit Store(const std::vector<Obstacle> &o) : obstacles(o) {}
 
-        /** Builds the tree if objects were added since the last query. */
-        const fcl::DynamicAABBTreeCollisionManagerd &ready()
+        /** The store of a world with no obstacles, shared by every such world. */
+        static const std::shared_ptr<Store> &empty()
         {
-            if (dirty.load(std::memory_order_acquire))
-            {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (dirty.load(std::memory_order_relaxed))
-                {
-                    manager.clear();
-                    std::vector<fcl::CollisionObjectd *> all;
-                    all.reserve(objects.size());
-                    for (auto &o : objects)
-                        all.push_back(o.get());
-                    manager.registerObjects(all);  // bulk build of a balanced tree
-                    manager.setup();
-                    dirty.store(false, std::memory_order_release);
-                }
-            }
-            return manager;
+            static const std::shared_ptr<Store> none = std::make_shared<Store>();
+            return none;
         }
     };
 
@@ -147,51 +63,51 @@ namespace csc3d
     // World
 
     World::World()
-      : broad_(std::make_unique<BroadPhase>())
+      : store_(Store::empty())
       , lo_(Eigen::Vector3d::Constant(-kInf))
       , hi_(Eigen::Vector3d::Constant(kInf))
     {
     }
 
-    World::World(const World &other)
-      : obstacles_(other.obstacles_)
-      , broad_(std::make_unique<BroadPhase>())
+    World::World(const World &other) = default;
+
+    World::World(World &&other) noexcept
+      : store_(std::exchange(other.store_, Store::empty()))
       , hasBounds_(other.hasBounds_)
       , lo_(other.lo_)
       , hi_(other.hi_)
       , minAltitude_(other.minAltitude_)
     {
-        rebuild();
     }
 
-    World::World(World &&other) noexcept = default;
+    World &World::operator=(const World &other) = default;
 
-    World &World::operator=(const World &other)
+    World &World::operator=(World &&other) noexcept
     {
         if (this != &other)
         {
-            World copy(other);
-            *this = std::move(copy);
+            store_ = std::exchange(other.store_, Store::empty());
+            hasBounds_ = other.hasBounds_;
+            lo_ = other.lo_;
+            hi_ = other.hi_;
+            minAltitude_ = other.minAltitude_;
         }
         return *this;
     }
 
-    World &World::operator=(World &&other) noexcept = default;
-
     World::~World() = default;
 
-    void World::rebuild()
-    {
-        broad_ = std::make_unique<BroadPhase>();
-        for (std::size_t i = 0; i < obstacles_.size(); ++i)
-            broad_->add(obstacles_[i], i);
-    }
+    const std::vector<Obstacle> &World::obstacles() const { return store_->obstacles; }
 
-    void World::registerLast()
+    std::size_t World::size() const { return store_->obstacles.size(); }
+
+    std::size_t World::add(Obstacle o)
     {
-        if (!broad_)
-            broad_ = std::make_unique<BroadPhase>();
-        broad_->add(obstacles_.back(), obstacles_.size() - 1);
+        if (store_.use_count() > 1)  // shared with a copy (or the empty store): this world's own from now on
+            store_ = std::make_shared<Store>(store_->obstacles);
+        store_->obstacles.push_back(std::move(o));
+        store_->broad.invalidate();
+        return store_->obstacles.size() - 1;
     }
 
     void World::setBounds(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
@@ -255,9 +171,7 @@ namespace csc3d
         if (!finite(o.radius))
             throw std::invalid_argument(what + "side / sqrt(2) + safety margin overflows");
         o.height = height;
-        obstacles_.push_back(std::move(o));
-        registerLast();
-        return obstacles_.size() - 1;
+        return add(std::move(o));
     }
 
     std::size_t World::addCylinder(const std::string &name, const Eigen::Vector2d &centre, double radius, double height)
@@ -273,14 +187,12 @@ namespace csc3d
         o.centre = centre;
         o.radius = radius;
         o.height = height;
-        obstacles_.push_back(std::move(o));
-        registerLast();
-        return obstacles_.size() - 1;
+        return add(std::move(o));
     }
 
     const Obstacle *World::findObstacle(const std::string &name) const
     {
-        for (const Obstacle &o : obstacles_)
+        for (const Obstacle &o : obstacles())
             if (o.name == name)
                 return &o;
         return nullptr;
@@ -289,11 +201,7 @@ namespace csc3d
     std::vector<int> World::candidates(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi) const
     {
         std::vector<int> out;
-        if (obstacles_.empty())
-            return out;
-        const auto &manager = broad_->ready();
-        fcl::CollisionObjectd query = makeQuery(lo, hi);
-        manager.collide(&query, &out, collectCallback);
+        store_->broad.collide(store_->obstacles, lo, hi, out);
         return out;
     }
 
@@ -308,15 +216,15 @@ namespace csc3d
                 return {HitKind::Bounds};
         const double g = kTolerance + kBroadPhaseSlack;
         for (int i : candidates(p.array() - g, p.array() + g))
-            if (obstacles_[static_cast<std::size_t>(i)].contains(p, kTolerance))
+            if (obstacles()[static_cast<std::size_t>(i)].contains(p, kTolerance))
                 return {HitKind::Obstacle, i};
         return {};
     }
 
     std::string World::hitName(HitKind kind, int obstacle) const
     {
-        if (kind == HitKind::Obstacle && obstacle >= 0 && static_cast<std::size_t>(obstacle) < obstacles_.size())
-            return obstacles_[static_cast<std::size_t>(obstacle)].name;
+        if (kind == HitKind::Obstacle && obstacle >= 0 && static_cast<std::size_t>(obstacle) < obstacles().size())
+            return obstacles()[static_cast<std::size_t>(obstacle)].name;
         return hitKindName(kind);
     }
 
@@ -327,17 +235,11 @@ namespace csc3d
 
     double World::obstacleDistance(const Eigen::Vector3d &p, int *nearest) const
     {
+        int found = -1;
+        const double d = store_->broad.distance(store_->obstacles, p, found);
         if (nearest)
-            *nearest = -1;
-        if (obstacles_.empty())
-            return kInf;
-        const auto &manager = broad_->ready();
-        fcl::CollisionObjectd query = makeQuery(p, p);
-        DistanceData data{&obstacles_, p};
-        manager.distance(&query, &data, distanceCallback);
-        if (nearest)
-            *nearest = data.nearest;
-        return data.best;
+            *nearest = found;
+        return d;
     }
 
     double World::clearance(const Eigen::Vector3d &p) const
@@ -355,7 +257,7 @@ namespace csc3d
     {
         FirstHit first;
         if (only >= 0)
-            first.keep(firstArcHit(arc, obstacles_[static_cast<std::size_t>(only)], kTolerance, first.best),
+            first.keep(firstArcHit(arc, obstacles()[static_cast<std::size_t>(only)], kTolerance, first.best),
                        {HitKind::Obstacle, only});
         else
         {
@@ -364,14 +266,14 @@ namespace csc3d
                 first.keep(firstArcExit(arc, (lo_.array() - kTolerance).matrix(), (hi_.array() + kTolerance).matrix()),
                            {HitKind::Bounds});
         }
-        if (only < 0 && !obstacles_.empty())
+        if (only < 0 && !obstacles().empty())
         {
             Eigen::Vector3d lo, hi;
             arcBoundingBox(arc, lo, hi);
             const double g = kTolerance + kBroadPhaseSlack;
             for (int i : candidates(lo.array() - g, hi.array() + g))
             {
-                const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
+                const Obstacle &o = obstacles()[static_cast<std::size_t>(i)];
                 first.keep(firstArcHit(arc, o, kTolerance, first.best), {HitKind::Obstacle, i});
             }
         }
@@ -384,7 +286,7 @@ namespace csc3d
     {
         FirstHit first;
         if (only >= 0)
-            first.keep(firstSegmentHit(a, d, len, obstacles_[static_cast<std::size_t>(only)], kTolerance, first.best),
+            first.keep(firstSegmentHit(a, d, len, obstacles()[static_cast<std::size_t>(only)], kTolerance, first.best),
                        {HitKind::Obstacle, only});
         else
         {
@@ -396,13 +298,13 @@ namespace csc3d
                                             (hi_.array() + kTolerance).matrix()),
                            {HitKind::Bounds});
         }
-        if (only < 0 && !obstacles_.empty())
+        if (only < 0 && !obstacles().empty())
         {
             const Eigen::Vector3d b = a + len * d;
             const double g = kTolerance + kBroadPhaseSlack;
             for (int i : candidates(a.cwiseMin(b).array() - g, a.cwiseMax(b).array() + g))
             {
-                const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
+                const Obstacle &o = obstacles()[static_cast<std::size_t>(i)];
                 first.keep(firstSegmentHit(a, d, len, o, kTolerance, first.best), {HitKind::Obstacle, i});
             }
         }
@@ -414,7 +316,7 @@ namespace csc3d
     {
         if (only >= 0)
         {
-            const double s = firstHelixHit(helix, obstacles_[static_cast<std::size_t>(only)], kTolerance, kInf);
+            const double s = firstHelixHit(helix, obstacles()[static_cast<std::size_t>(only)], kTolerance, kInf);
             if (s < kInf)
                 keepFirst(r, offset + s, piece, {HitKind::Obstacle, only});
             return;
@@ -439,7 +341,7 @@ namespace csc3d
             for (int k = 0; k < 2; ++k)
                 first.keep(perHorizontal * base.radius * firstAngleOutside(base, k, lo[k], hi[k]), {HitKind::Bounds});
         }
-        if (!obstacles_.empty())
+        if (!obstacles().empty())
         {
             Eigen::Vector3d lo, hi;
             arcBoundingBox(base, lo, hi);
@@ -448,7 +350,7 @@ namespace csc3d
             const double g = kTolerance + kBroadPhaseSlack;
             for (int i : candidates(lo.array() - g, hi.array() + g))
             {
-                const Obstacle &o = obstacles_[static_cast<std::size_t>(i)];
+                const Obstacle &o = obstacles()[static_cast<std::size_t>(i)];
                 first.keep(firstHelixHit(helix, o, kTolerance, first.best), {HitKind::Obstacle, i});
             }
         }
@@ -513,7 +415,7 @@ namespace csc3d
 
     PathCheckResult World::checkPathAgainst(const FlyablePath &path, int obstacle) const
     {
-        if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles_.size())
+        if (obstacle < 0 || static_cast<std::size_t>(obstacle) >= obstacles().size())
             return PathCheckResult();
         return path.family == PathFamily::DubinsAirplane ? checkPathIn(path.dubinsAirplane, obstacle)
                                                          : checkPathIn(path.csc, obstacle);

@@ -204,6 +204,33 @@ TEST(World, CopiesAreIndependent)
     EXPECT_FALSE(c.isStateValid({0, 0, 10}));
     World d = std::move(c);
     EXPECT_FALSE(d.isStateValid({100, 0, 10}));
+    // a moved-from world is empty and usable
+    EXPECT_EQ(c.size(), 0u);
+    EXPECT_TRUE(c.isStateValid({100, 0, 10}));
+    c.addCylinder("e", {100, 0}, 10, 50);
+    EXPECT_FALSE(c.isStateValid({100, 0, 10}));
+    EXPECT_EQ(d.size(), 2u);
+}
+
+// A copy shares the obstacles (it costs nothing) until one of the two adds an obstacle; each
+// then answers for its own obstacles, with a broad phase rebuilt for the one that changed.
+TEST(World, CopiesShareTheirObstaclesUntilOneChanges)
+{
+    World a;
+    for (int i = 0; i < 100; ++i)
+        a.addCylinder("c" + std::to_string(i), {40.0 * i, 0}, 10, 50);
+    EXPECT_FALSE(a.isStateValid({400, 0, 10}));  // builds the broad phase
+    const World b = a;
+    EXPECT_EQ(&a.obstacles(), &b.obstacles());
+    a.addCylinder("late", {0, 500}, 10, 50);
+    EXPECT_NE(&a.obstacles(), &b.obstacles());
+    EXPECT_EQ(b.size(), 100u);
+    EXPECT_EQ(a.size(), 101u);
+    EXPECT_FALSE(a.isStateValid({0, 500, 10}));
+    EXPECT_TRUE(b.isStateValid({0, 500, 10}));
+    EXPECT_EQ(a.candidates({-1, 499, 0}, {1, 501, 1}), std::vector<int>{100});
+    EXPECT_TRUE(b.candidates({-1, 499, 0}, {1, 501, 1}).empty());
+    EXPECT_FALSE(b.isStateValid({3960, 0, 10}));
 }
 
 // ----- the exact primitives ------------------------------------------------------------------

@@ -20,7 +20,7 @@ namespace csc3d
 {
     /** \brief The world a vehicle flies in: the ground at z = 0 with an optional minimum
         altitude, optional axis-aligned workspace bounds, and vertical cylinders (buildings and
-        plain cylinders) kept as fcl::Cylinder objects in an FCL dynamic AABB tree broad phase.
+        plain cylinders) found through an FCL dynamic AABB tree broad phase (docs/world.md).
 
         Validity, precisely. With tol = kTolerance (1e-9 m):
         - obstacles are closed and grown by tol: a point collides with an obstacle when
@@ -32,7 +32,9 @@ namespace csc3d
 
         isStateValid() and checkPath() apply the same rule; checkPath() tests every point of a
         CSC path, not samples (see PathCollisionChecker.h for how). Queries are const and
-        thread-safe; adding obstacles is not safe concurrently with queries. */
+        thread-safe; adding obstacles is not safe concurrently with queries. A copy shares the
+        obstacles and their broad phase with the original until either adds an obstacle, so
+        copying a world of a million obstacles costs nothing. */
     class World
     {
     public:
@@ -46,11 +48,11 @@ namespace csc3d
 
         /** \brief An empty world: ground at z = 0, no minimum altitude, unbounded. */
         World();
-        /** \brief Copy (rebuilds the broad phase). */
+        /** \brief Copy (shares the obstacles until either world adds one). */
         World(const World &other);
         /** \brief Move. */
         World(World &&other) noexcept;
-        /** \brief Copy assignment (rebuilds the broad phase). */
+        /** \brief Copy assignment (shares the obstacles until either world adds one). */
         World &operator=(const World &other);
         /** \brief Move assignment. */
         World &operator=(World &&other) noexcept;
@@ -95,9 +97,9 @@ namespace csc3d
                                 double height);
 
         /** \brief All obstacles, in the order added. */
-        const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+        const std::vector<Obstacle> &obstacles() const;
         /** \brief Number of obstacles. */
-        std::size_t size() const { return obstacles_.size(); }
+        std::size_t size() const;
         /** \brief The obstacle called \e name, or nullptr. */
         const Obstacle *findObstacle(const std::string &name) const;
 
@@ -198,9 +200,9 @@ namespace csc3d
         std::vector<int> candidates(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi) const;
 
     private:
-        struct BroadPhase;
-        void rebuild();
-        void registerLast();
+        struct Store;
+        /** Appends \e o to the obstacles, copying them first if another world shares them. */
+        std::size_t add(Obstacle o);
         // The checks of a path and of its pieces: against the whole world when \e only is
         // negative, else against obstacle \e only alone (checkPathAgainst()).
         PathCheckResult checkPathIn(const CSCPath &path, int only) const;
@@ -210,8 +212,8 @@ namespace csc3d
                                double offset, PathCheckResult &r, int only = -1) const;
         void checkHelixPiece(const Helix &helix, int piece, double offset, PathCheckResult &r, int only = -1) const;
 
-        std::vector<Obstacle> obstacles_;
-        std::unique_ptr<BroadPhase> broad_;
+        /** The obstacles and their broad phase, shared by copies; never null. */
+        std::shared_ptr<Store> store_;
         bool hasBounds_{false};
         Eigen::Vector3d lo_, hi_;
         double minAltitude_{0.0};
