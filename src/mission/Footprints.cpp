@@ -122,7 +122,8 @@ namespace csc3d
                 throw BadFeature{"geometry '" + name + "' is not a Polygon or a MultiPolygon"};
             }
 
-            json readFile(const FootprintSource &s)
+            /** Opens \e s's file, refusing one larger than MissionLimits::maxFootprintFileBytes. */
+            std::ifstream openFile(const FootprintSource &s)
             {
                 std::ifstream in(s.path, std::ios::binary);
                 if (!in)
@@ -133,29 +134,13 @@ namespace csc3d
                     throw MissionError(s.file, 0, 0, "the footprint file is " + std::to_string(size) + " bytes, more than " +
                                                          std::to_string(MissionLimits::maxFootprintFileBytes));
                 in.seekg(0);
-                try
-                {
-                    return json::parse(in);
-                }
-                catch (const json::exception &e)
-                {
-                    throw MissionError(s.file, 0, 0, std::string("not GeoJSON: ") + e.what());
-                }
+                return in;
             }
-        }  // namespace
 
-        void addFootprints(const FootprintSource &s, double margin, Mission &m, std::map<std::string, int> &names)
-        {
-            if (s.wgs84 && !m.frame)
-                throw MissionError(s.file, 0, 0, "footprints in WGS84 need the mission's 'origin'");
-            const json root = readFile(s);
-            if (!root.is_object() || root.value("type", std::string()) != "FeatureCollection" ||
-                !root.contains("features") || !root["features"].is_array())
-                throw MissionError(s.file, 0, 0, "not a GeoJSON FeatureCollection with a 'features' array");
-            const json &features = root["features"];
-            for (std::size_t i = 0; i < features.size(); ++i)
+            /** Adds the cylinders of feature \e i, \e f, or reports it bad (refused or skipped). */
+            void addFeature(const json &f, std::size_t i, const FootprintSource &s, double margin, Mission &m,
+                            std::map<std::string, int> &names)
             {
-                const json &f = features[i];
                 const std::string name = f.is_object() ? featureName(f, i) : "footprint-" + std::to_string(i + 1);
                 try
                 {
@@ -191,6 +176,45 @@ namespace csc3d
                     m.skippedFootprints.push_back({s.file, i, what});
                 }
             }
+        }  // namespace
+
+        void addFootprints(const FootprintSource &s, double margin, Mission &m, std::map<std::string, int> &names)
+        {
+            if (s.wgs84 && !m.frame)
+                throw MissionError(s.file, 0, 0, "footprints in WGS84 need the mission's 'origin'");
+            std::ifstream in = openFile(s);
+            // Streamed: each element of the top-level 'features' array is handled when its
+            // parse ends and then dropped, so that memory holds one feature at a time.
+            std::string key;             // the top-level key being read
+            bool inFeatures = false;     // inside the top-level 'features' array
+            bool sawFeatures = false;
+            std::size_t index = 0;
+            const json::parser_callback_t take = [&](int depth, json::parse_event_t event, json &parsed) {
+                using E = json::parse_event_t;
+                if (depth == 1 && event == E::key)
+                    key = parsed.get<std::string>();
+                else if (depth == 1 && event == E::array_start && key == "features")
+                    inFeatures = sawFeatures = true;
+                else if (depth == 1 && event == E::array_end)
+                    inFeatures = false;
+                else if (depth == 2 && inFeatures && (event == E::object_end || event == E::array_end || event == E::value))
+                {
+                    addFeature(parsed, index++, s, margin, m, names);
+                    return false;
+                }
+                return true;
+            };
+            json root;
+            try
+            {
+                root = json::parse(in, take);
+            }
+            catch (const json::exception &e)
+            {
+                throw MissionError(s.file, 0, 0, std::string("not GeoJSON: ") + e.what());
+            }
+            if (!root.is_object() || root.value("type", std::string()) != "FeatureCollection" || !sawFeatures)
+                throw MissionError(s.file, 0, 0, "not a GeoJSON FeatureCollection with a 'features' array");
         }
     }  // namespace mission_detail
 }  // namespace csc3d

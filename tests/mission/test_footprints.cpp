@@ -150,3 +150,63 @@ TEST(Footprints, WgsCoordinatesNeedAnOriginAndARange)
     }
     std::remove(geojson.c_str());
 }
+
+// The file is read as a stream, one feature at a time: the collection's members may come in any
+// order and foreign members (RFC 7946 section 6.1, here a "crs" whose array holds objects at the
+// depth of features) are ignored; an element of 'features' that is not an object is reported by
+// its index; a file that is not a FeatureCollection, or whose 'features' is not an array, is
+// refused, and so is one that is cut short.
+TEST(Footprints, TheCollectionIsReadAsAStream)
+{
+    const std::string feature = R"({"type": "Feature", "id": "NAME", "properties": {"height": 30}, )"
+                                R"("geometry": {"type": "Polygon", "coordinates": [[[X, 0], [X1, 0], [X1, 20], [X, 20], [X, 0]]]}})";
+    auto at = [&](const std::string &name, int x) {
+        std::string f = feature;
+        auto put = [&f](const std::string &key, const std::string &value) {
+            for (std::size_t p; (p = f.find(key)) != std::string::npos;)
+                f.replace(p, key.size(), value);
+        };
+        put("NAME", name);
+        put("X1", std::to_string(x + 40));
+        put("X", std::to_string(x));
+        return f;
+    };
+    auto mission = [](const std::string &file) {
+        return "vehicle: {airspeed: 15, load_factor: 1.2002}\nworld:\n  footprints:\n    - {file: " + file +
+               ", coordinates: local, invalid: skip}\nwaypoints:\n  - {name: A, position: [0, -200, 100], heading: 0}\n"
+               "  - {name: B, position: [900, -200, 100], heading: 0}\n";
+    };
+    const std::string good = writeTemp(".geojson", R"({"crs": {"type": "name", "list": [{"a": [1, 2]}, {"b": {}}]},
+ "features": [)" + at("first", 0) + ", 17, " + at("second", 200) + R"(],
+ "bbox": [0, 0, 240, 20], "type": "FeatureCollection"})");
+    const Mission m = Mission::parse(mission(good), "m.yaml");
+    EXPECT_EQ(coverOf(m.world, "first").size() + coverOf(m.world, "second").size(), m.world.size());
+    EXPECT_FALSE(coverOf(m.world, "first").empty());
+    EXPECT_FALSE(coverOf(m.world, "second").empty());
+    ASSERT_EQ(m.skippedFootprints.size(), 1u);
+    EXPECT_EQ(m.skippedFootprints[0].feature, 1u);
+    EXPECT_NE(m.skippedFootprints[0].reason.find("feature 1 ('footprint-2'): not an object"), std::string::npos)
+        << m.skippedFootprints[0].reason;
+    std::remove(good.c_str());
+
+    for (const auto &[text, says] : {std::pair<std::string, std::string>{
+                                         R"({"type": "Feature", "features": [)" + at("a", 0) + "]}",
+                                         "not a GeoJSON FeatureCollection with a 'features' array"},
+                                     {R"({"type": "FeatureCollection", "features": {"x": )" + at("a", 0) + "}}",
+                                      "not a GeoJSON FeatureCollection with a 'features' array"},
+                                     {R"([)" + at("a", 0) + "]", "not a GeoJSON FeatureCollection"},
+                                     {R"({"type": "FeatureCollection", "features": [)" + at("a", 0) + ",", "not GeoJSON"}})
+    {
+        const std::string bad = writeTemp(".geojson", text);
+        try
+        {
+            Mission::parse(mission(bad), "m.yaml");
+            ADD_FAILURE() << "no error: " << says;
+        }
+        catch (const MissionError &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+        std::remove(bad.c_str());
+    }
+}
