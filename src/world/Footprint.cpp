@@ -129,7 +129,7 @@ namespace csc3d
 
     CoverCircle enclosingCircle(std::vector<Eigen::Vector2d> points)
     {
-        std::mt19937 shuffle(1);
+        std::minstd_rand shuffle(1);  // a fixed order, at the cost of one word of state
         std::shuffle(points.begin(), points.end(), shuffle);
         CoverCircle c{points.front(), 0.0};
         for (std::size_t i = 1; i < points.size(); ++i)
