@@ -363,14 +363,18 @@ TEST(Mission, CountsAndSizeAreBounded)
     const MissionError atBound = errorOfText(kHead + "waypoints: " + items(MissionLimits::maxWaypoints) + "\n");
     EXPECT_TRUE(contains(atBound.message(), "waypoint #1: must be a map")) << atBound.message();
 
+    const std::size_t most = MissionLimits::maxObstacles;
     const MissionError buildings =
-        errorOfText(kHead + "world:\n  buildings: " + items(MissionLimits::maxObstacles + 1) + "\n" + kTwoWaypoints);
+        errorOfText(kHead + "world:\n  buildings: " + items(most + 1) + "\n" + kTwoWaypoints);
     EXPECT_EQ(buildings.line(), 3) << buildings.message();
-    EXPECT_EQ(buildings.message(), "world buildings: 100001 obstacles, at most 100000");
-    const MissionError together = errorOfText(kHead + "world:\n  buildings: " + items(60000) +
-                                              "\n  cylinders: " + items(40001) + "\n" + kTwoWaypoints);
+    EXPECT_EQ(buildings.message(), "world buildings: " + std::to_string(most + 1) + " obstacles, at most " +
+                                       std::to_string(most));
+    const MissionError together = errorOfText(kHead + "world:\n  buildings: " + items(most / 2) +
+                                              "\n  cylinders: " + items(most - most / 2 + 1) + "\n" + kTwoWaypoints);
     EXPECT_EQ(together.line(), 4) << together.message();
-    EXPECT_TRUE(contains(together.message(), "world cylinders: 100001 obstacles (buildings and cylinders together), at most 100000"))
+    EXPECT_TRUE(contains(together.message(), "world cylinders: " + std::to_string(most + 1) +
+                                                 " obstacles (buildings and cylinders together), at most " +
+                                                 std::to_string(most)))
         << together.message();
 
     const MissionError big = errorOfText(std::string(MissionLimits::maxFileBytes + 1, '#'));

@@ -53,7 +53,7 @@ namespace csc3d
         /** \brief The most waypoints of a mission. */
         static constexpr std::size_t maxWaypoints = 100000;
         /** \brief The most obstacles (buildings and cylinders together) of a mission. */
-        static constexpr std::size_t maxObstacles = 100000;
+        static constexpr std::size_t maxObstacles = 2000000;
         /** \brief The longest name of a waypoint or an obstacle, in bytes (of UTF-8). */
         static constexpr std::size_t maxNameBytes = 4096;
         /** \brief The largest GeoJSON footprint file, in bytes. */
