@@ -19,23 +19,24 @@ namespace csc3d
     namespace world_detail
     {
         /** \brief Which obstacles a box may touch, and the nearest obstacle to a point, through
-            an FCL dynamic AABB tree (docs/world.md, "The broad phase").
+            an FCL dynamic AABB tree (docs/method.md section 9, "The broad phase").
 
             The tree's leaves are FCL boxes, each around kLeafObstacles obstacles that are
             neighbours in the Morton order of their centres; a leaf that a query reaches is
             opened and each of its obstacles tested against the query by its own axis-aligned
             box, the one FCL gives an fcl::Cylinder standing on the ground: [cx - r, cx + r] x
             [cy - r, cy + r] x [0, h]. So collide() finds exactly the obstacles whose box
-            overlaps the query's, as a tree of one fcl::Cylinder a leaf does, for about a sixth
-            of its memory (docs/world.md measures both).
+            overlaps the query's, as a tree of one fcl::Cylinder a leaf does, for about a third
+            of its memory (docs/method.md measures both).
 
             The tree is built in bulk on the first query after obstacles are added (invalidate());
             queries are const and thread-safe. */
         class BroadPhase
         {
         public:
-            /** \brief Obstacles a leaf holds (docs/world.md, "The broad phase", measures the choice). */
-            static constexpr std::size_t kLeafObstacles = 8;
+            /** \brief Obstacles a leaf holds (docs/method.md section 9, "The broad phase", measures
+                the choice). */
+            static constexpr std::size_t kLeafObstacles = 4;
 
             BroadPhase();
             ~BroadPhase();

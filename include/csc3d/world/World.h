@@ -20,7 +20,7 @@ namespace csc3d
 {
     /** \brief The world a vehicle flies in: the ground at z = 0 with an optional minimum
         altitude, optional axis-aligned workspace bounds, and vertical cylinders (buildings and
-        plain cylinders) found through an FCL dynamic AABB tree broad phase (docs/world.md).
+        plain cylinders) found through an FCL dynamic AABB tree broad phase (docs/method.md section 9).
 
         Validity, precisely. With tol = kTolerance (1e-9 m):
         - obstacles are closed and grown by tol: a point collides with an obstacle when
