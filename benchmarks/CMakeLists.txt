@@ -8,6 +8,8 @@
 #   bench_world           World::checkPath in 20 and 500 buildings; scaling to 5,000
 #   bench_mission         whole missions of demos/missions; scaling in buildings and waypoints
 #                                                                                (csc3d::mission)
+#   bench_city            a GeoJSON city of up to 500,000 footprints: load and plan, time and
+#                         memory per building                                   (csc3d::mission)
 #   bench_planning        distance on the pairs planners ask, exact nearest neighbours, RRT* for 1 s
 #                                                  (csc3d::ompl, csc3d::mission, csc3d::world)
 #   bench_ompl_planners   stock planners in the variable- and fixed-radius spaces, OMPL .log files
@@ -70,6 +72,7 @@ endif()
 # --- whole missions and their scaling --------------------------------------------------------
 if(TARGET csc3d_mission)
   csc3d_benchmark(bench_mission csc3d::mission csc3d::world csc3d::core)
+  csc3d_benchmark(bench_city csc3d::mission csc3d::world csc3d::core)
 endif()
 
 # --- fixed workloads, for counting instructions (scripts/instructions.sh) and comparing two

@@ -8,7 +8,7 @@
 #                        [BINARY ...] [-- EXTRA GOOGLE BENCHMARK FLAGS]
 #
 #   BINARY          bench_solver bench_space bench_world bench_mission bench_planning
-#                   bench_families bench_wind (default: all seven)
+#                   bench_families bench_wind bench_city (default: all eight)
 #   --repetitions   repetitions of every row, interleaved, medians reported (default 5)
 #   --filter        --benchmark_filter, e.g. 'Dubins|PathCheck_500'
 #   --quick         a smoke run: one repetition, 0.05 s per row
@@ -34,11 +34,11 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-    bench_solver|bench_space|bench_world|bench_mission|bench_planning|bench_families|bench_wind) binaries+=("$1"); shift ;;
+    bench_solver|bench_space|bench_world|bench_mission|bench_planning|bench_families|bench_wind|bench_city) binaries+=("$1"); shift ;;
     *) echo "benchmark.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[ ${#binaries[@]} -eq 0 ] && binaries=(bench_solver bench_space bench_world bench_mission bench_planning bench_families bench_wind)
+[ ${#binaries[@]} -eq 0 ] && binaries=(bench_solver bench_space bench_world bench_mission bench_planning bench_families bench_wind bench_city)
 
 scripts/install-deps.sh
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
