@@ -44,15 +44,17 @@ namespace csc3d
 
     /** \brief The bounds of a mission file, each refused above it with the file and line
         (docs/guarantees.md lists them). Memory and planning time grow with the counts: a
-        mission of maxWaypoints waypoints in free space, or of maxObstacles buildings, plans in
-        tens of seconds and about 0.6 GB. */
+        mission of maxWaypoints waypoints in free space plans in about 17 s and 0.5 GB; the world
+        keeps an obstacle in about 270 B, so that a city of 500,000 GeoJSON footprints (about
+        1,000,000 cylinders) loads and plans in about 3.5 s and 0.3 GB. */
     struct MissionLimits
     {
         /** \brief The largest mission file, in bytes. */
         static constexpr std::size_t maxFileBytes = std::size_t{64} << 20;
         /** \brief The most waypoints of a mission. */
         static constexpr std::size_t maxWaypoints = 100000;
-        /** \brief The most obstacles (buildings and cylinders together) of a mission. */
+        /** \brief The most obstacles of a mission: buildings, cylinders and the cylinders of its
+            footprints together. */
         static constexpr std::size_t maxObstacles = 2000000;
         /** \brief The longest name of a waypoint or an obstacle, in bytes (of UTF-8). */
         static constexpr std::size_t maxNameBytes = 4096;
