@@ -9,6 +9,7 @@ endif()
 csc3d_add_library(NAME flight
   SOURCES
     PointMass.cpp
+    Aircraft.cpp
     ReferencePath.cpp
     Guidance.cpp
     Flight.cpp

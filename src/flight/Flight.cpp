@@ -81,6 +81,10 @@ namespace csc3d
             f.maxDemandedLoadFactor = std::max(f.maxDemandedLoadFactor, std::abs(s.demandedLoadFactor));
             if (s.saturated)
                 f.saturatedTime += dt;
+            f.maxRollRate = std::max(f.maxRollRate, std::abs(s.airframe.rollRate));
+            f.maxAngleOfAttack = std::max(f.maxAngleOfAttack, s.airframe.angleOfAttack);
+            f.minAirspeed = std::min(f.minAirspeed, s.airframe.airspeed);
+            f.maxAirspeed = std::max(f.maxAirspeed, s.airframe.airspeed);
         }
 
         /** The distance from the ground position \e p to the ground image of the air path's
@@ -98,11 +102,23 @@ namespace csc3d
         void finish(FlightFigures &f)
         {
             f.rmsCrossTrack = f.time > 0.0 ? std::sqrt(f.squaredErrorTime / f.time) : 0.0;
+            if (f.samples == 0)
+                f.minAirspeed = 0.0;
         }
     }  // namespace
 
     FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
                          const World *world)
+    {
+        if (path.empty())
+            throw std::invalid_argument("flyPath: the path is empty");
+        options.validate(path.length(), vehicle);
+        PointMassAircraft aircraft(PointMassModel(vehicle, options.limitsFor(vehicle)));
+        return flyPath(path, vehicle, options, world, aircraft);
+    }
+
+    FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
+                         const World *world, AircraftModel &aircraft)
     {
         if (path.empty())
             throw std::invalid_argument("flyPath: the path is empty");
@@ -132,6 +148,7 @@ namespace csc3d
         state.heading = std::atan2(d.y(), d.x());
         const PitchLimits pitch = vehicle.pitchLimits(report.limits.maxPitch);
         state.pitch = std::clamp(std::asin(std::clamp(d.z(), -1.0, 1.0)), -pitch.descent, pitch.climb);
+        aircraft.start(state, w);
 
         report.segments.resize(path.segmentAt(L) + 1);
         for (std::size_t i = 0; i < report.segments.size(); ++i)
@@ -144,6 +161,7 @@ namespace csc3d
         double bank = std::numeric_limits<double>::quiet_NaN();  // the first step banks as asked
         while (true)
         {
+            state = aircraft.state();
             const double speed = (va * state.direction() + unknown).norm();
             FlightState followed = state;  // in the frame the path is followed in
             if (airFrame)
@@ -166,6 +184,7 @@ namespace csc3d
             sample.control = command.control;
             sample.demandedLoadFactor = command.demandedLoadFactor;
             sample.saturated = command.saturated;
+            sample.airframe = aircraft.airframe();
             report.samples.push_back(sample);
             if (done)
             {
@@ -177,14 +196,12 @@ namespace csc3d
                 report.end = FlightEnd::TimeLimit;
                 break;
             }
-            const FlightState next = model.step(state, command.control, w, dt);
+            aircraft.step(command.control, dt);
+            const FlightState next = aircraft.state();
             FlightFigures &figures = report.segments[sample.segment];
             addStep(figures, sample, dt);
             addStep(report.total, sample, dt);
-
-            const FlightStateRate r = model.rate(state, command.control, w);
-            const double accel = va * std::hypot(r.pitchRate, std::cos(state.pitch) * r.headingRate);
-            report.chordDeviation = std::max(report.chordDeviation, accel * dt * dt / 8.0);
+            report.chordDeviation = std::max(report.chordDeviation, aircraft.lastAcceleration() * dt * dt / 8.0);
             if (world)
             {
                 const double c0 = world->clearance(state.position);
@@ -203,7 +220,6 @@ namespace csc3d
                         }
                 }
             }
-            state = next;
             t += dt;
         }
         for (FlightFigures &f : report.segments)
@@ -257,5 +273,13 @@ namespace csc3d
         FlightOptions o = options;
         o.planWind = report.wind;
         return flyPath(missionPath(report), report.vehicle, o, &world);
+    }
+
+    FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options,
+                            AircraftModel &aircraft)
+    {
+        FlightOptions o = options;
+        o.planWind = report.wind;
+        return flyPath(missionPath(report), report.vehicle, o, &world, aircraft);
     }
 }  // namespace csc3d

@@ -11,6 +11,7 @@
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/PathCheck.h"
 #include "csc3d/core/RadiusModel.h"
+#include "csc3d/flight/Aircraft.h"
 #include "csc3d/flight/Guidance.h"
 #include "csc3d/flight/PointMass.h"
 #include "csc3d/mission/MissionPlanner.h"
@@ -119,6 +120,8 @@ namespace csc3d
         double crossTrack{0.0};
         /** \brief Index of the mission segment of that point. */
         std::size_t segment{0};
+        /** \brief What the airframe flies at this instant (AircraftModel::airframe()). */
+        AirframeState airframe;
     };
 
     /** \brief The figures of one segment of a flight, or of all of it. */
@@ -138,6 +141,14 @@ namespace csc3d
         double maxDemandedLoadFactor{0.0};
         /** \brief Time with the command saturated, seconds. */
         double saturatedTime{0.0};
+        /** \brief Largest |roll rate| flown, radians a second (AirframeState::rollRate). */
+        double maxRollRate{0.0};
+        /** \brief Largest angle of attack flown, radians (0 for the point mass). */
+        double maxAngleOfAttack{0.0};
+        /** \brief Lowest and highest airspeed flown, m/s (the vehicle's for the point mass). */
+        double minAirspeed{std::numeric_limits<double>::infinity()};
+        /** \brief See minAirspeed. */
+        double maxAirspeed{0.0};
         /** \brief True when every chord between consecutive states is clear of the world
             (World::checkSegment, exact on the chords). */
         bool clear{true};
@@ -203,6 +214,14 @@ namespace csc3d
     FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
                          const World *world = nullptr);
 
+    /** \brief flyPath() with \e aircraft in place of the point-mass model: it is placed at the
+        start as the point mass would be and stepped at the options' rate under the guidance's
+        commands (within the limits). The figures are the same; the chord bound is from
+        AircraftModel::lastAcceleration().
+        \throws std::invalid_argument as flyPath(); what \e aircraft throws. */
+    FlightReport flyPath(const ReferencePath &path, const Vehicle &vehicle, const FlightOptions &options,
+                         const World *world, AircraftModel &aircraft);
+
     /** \brief The pieces of every segment of \e report, tagged with their segment index; for a
         mission planned in wind, the air paths moved into the air frame of the flight's start
         (each segment's by minus the wind times the flight time before it), to fly with
@@ -223,6 +242,11 @@ namespace csc3d
         \throws std::invalid_argument unless report.ok(), as missionPath() for a piece that is
         not a CSC path, or as flyPath. */
     FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options);
+
+    /** \brief flyMission() with \e aircraft in place of the point-mass model (flyPath() with an
+        AircraftModel). */
+    FlightReport flyMission(const MissionReport &report, const World &world, const FlightOptions &options,
+                            AircraftModel &aircraft);
 }  // namespace csc3d
 
 #endif
