@@ -40,7 +40,7 @@ include(cmake/csc3dAddLibrary.cmake)
 
 # The layers, each after those it needs: src/<layer> builds it (a library csc3d::<layer>; cli
 # the program) and tests/<layer> tests it.
-set(CSC3D_LAYERS core geo world ompl world_ompl mission flight report cli)
+set(CSC3D_LAYERS core geo world ompl world_ompl mission flight flight_jsbsim report cli)
 add_subdirectory(src)
 
 # The Python module (python/): ON by default when pybind11 and the Python 3 development files

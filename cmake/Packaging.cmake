@@ -12,7 +12,7 @@ set(CSC3D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/csc3d CACHE STRING
 
 # Which optional components this build installs (the config re-finds their dependencies:
 # the libraries are static, so even private dependencies are needed at link time).
-foreach(_csc3d_comp ompl geo world world_ompl mission flight report)
+foreach(_csc3d_comp ompl geo world world_ompl mission flight flight_jsbsim report)
   string(TOUPPER ${_csc3d_comp} _csc3d_COMP)
   if(TARGET csc3d_${_csc3d_comp})
     set(CSC3D_PACKAGE_HAS_${_csc3d_COMP} TRUE)

@@ -81,6 +81,7 @@ namespace csc3d
             f.maxDemandedLoadFactor = std::max(f.maxDemandedLoadFactor, std::abs(s.demandedLoadFactor));
             if (s.saturated)
                 f.saturatedTime += dt;
+            f.maxAirframeLoadFactor = std::max(f.maxAirframeLoadFactor, std::abs(s.airframe.loadFactor));
             f.maxRollRate = std::max(f.maxRollRate, std::abs(s.airframe.rollRate));
             f.maxAngleOfAttack = std::max(f.maxAngleOfAttack, s.airframe.angleOfAttack);
             f.minAirspeed = std::min(f.minAirspeed, s.airframe.airspeed);

@@ -141,6 +141,10 @@ namespace csc3d
         double maxDemandedLoadFactor{0.0};
         /** \brief Time with the command saturated, seconds. */
         double saturatedTime{0.0};
+        /** \brief Largest |load factor| the airframe flew (AirframeState::loadFactor): the
+            command's for the point mass, the lift's over the weight for a six-degree-of-freedom
+            aircraft. */
+        double maxAirframeLoadFactor{0.0};
         /** \brief Largest |roll rate| flown, radians a second (AirframeState::rollRate). */
         double maxRollRate{0.0};
         /** \brief Largest angle of attack flown, radians (0 for the point mass). */
