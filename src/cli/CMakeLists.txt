@@ -15,7 +15,8 @@ add_library(csc3d_cli STATIC
   Fly.cpp
 )
 target_include_directories(csc3d_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(csc3d_cli PUBLIC csc3d::core csc3d::mission csc3d::flight csc3d::report nlohmann_json::nlohmann_json)
+target_link_libraries(csc3d_cli PUBLIC csc3d::core csc3d::mission csc3d::flight csc3d::flight_jsbsim csc3d::report
+  nlohmann_json::nlohmann_json)
 
 add_executable(csc3d main.cpp)
 target_link_libraries(csc3d PRIVATE csc3d_cli)

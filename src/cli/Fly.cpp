@@ -8,6 +8,7 @@
 #include "Plan.h"
 
 #include "csc3d/core/Units.h"
+#include "csc3d/flight_jsbsim/JSBSimAircraft.h"
 #include "csc3d/report/FlightOutput.h"
 
 #include <algorithm>
@@ -36,6 +37,8 @@ namespace csc3d::cli
         o.rate = rate;
         o.wind = flownWind(mission);
         o.planWind = plannedWind(mission);
+        if (sixDof)
+            o.guidance.lookahead = JSBSimAircraftOptions().lookahead;
         return o;
     }
 
@@ -49,7 +52,7 @@ namespace csc3d::cli
         }
         const OptionWords words = splitOptions(args, {"--fixed-radius", "--compare", "--json", "--still-air-plan"},
                                                {"--wind", "--wind-error", "--rate", "--csv", "--plot", "--clearance",
-                                                "--load-margin"},
+                                                "--load-margin", "--model"},
                                                true);
         if (words.positional.empty())
             throw ArgumentError("fly", "missing the mission file (csc3d fly MISSION.yaml)");
@@ -61,6 +64,12 @@ namespace csc3d::cli
         if (result.plan.fixedRadius && result.plan.compare)
             throw ArgumentError("--fixed-radius", "cannot be combined with --compare (which flies both)");
         result.json = words.flags.count("--json") != 0;
+        if (auto it = words.values.find("--model"); it != words.values.end())
+        {
+            if (it->second != "point-mass" && it->second != "jsbsim")
+                throw ArgumentError("--model", "'" + it->second + "': the models are point-mass and jsbsim");
+            result.sixDof = it->second == "jsbsim";
+        }
         if (auto it = words.values.find("--wind"); it != words.values.end())
         {
             const std::vector<double> w = parseNumberList(it->second, 3, "--wind", "WX,WY,WZ");
@@ -131,6 +140,10 @@ namespace csc3d::cli
              "                    a flight may take at most "
           << FlightBounds::maxSteps
           << " steps\n"
+             "  --model M         point-mass (default), or jsbsim: the Aerosonde flown in six\n"
+             "                    degrees of freedom by JSBSim under csc3d's inner loops, with\n"
+             "                    its own vehicle (25 m/s, load factor 1.5) in place of the\n"
+             "                    mission's (docs/fly6dof.md)\n"
              "  --fixed-radius    plan with the fixed radius rv in every plane\n"
              "  --compare         plan and fly with both radius models\n"
              "  --json            print one JSON object instead of the tables\n"
@@ -140,7 +153,8 @@ namespace csc3d::cli
              "\n"
              "Exit status: 0 when every flight completed clear of the world, 3 when a segment\n"
              "could not be planned or a flight did not complete or touched the world, 2 on a bad\n"
-             "command line or mission file, 1 when the picture could not be drawn.\n";
+             "command line or mission file, 1 when the picture could not be drawn or JSBSim\n"
+             "could not be run.\n";
         return o.str();
     }
 
@@ -149,7 +163,21 @@ namespace csc3d::cli
         /** Flies \e plan; the arguments were checked against the mission's vehicle. */
         FlightReport fly(const FlyArguments &arguments, const MissionReport &plan, const Mission &mission)
         {
-            return flyMission(plan, mission.world, arguments.flightOptions(mission));
+            if (!arguments.sixDof)
+                return flyMission(plan, mission.world, arguments.flightOptions(mission));
+            JSBSimAircraft aircraft(mission.vehicle);
+            return flyMission(plan, mission.world, arguments.flightOptions(mission), aircraft);
+        }
+
+        /** What the six-degree-of-freedom airframe flew, beyond the point mass's figures. */
+        void printAirframe(std::ostream &out, const FlightReport &flight)
+        {
+            const FlightFigures &f = flight.total;
+            out << std::fixed << std::setprecision(3) << "airframe (JSBSim, 6-DOF): load factor flown " << f.maxAirframeLoadFactor
+                << " (asked " << f.maxDemandedLoadFactor << "), roll rate " << std::setprecision(1)
+                << radToDeg(f.maxRollRate) << " deg/s, angle of attack up to " << radToDeg(f.maxAngleOfAttack)
+                << " deg, airspeed " << std::setprecision(2) << f.minAirspeed << " to " << f.maxAirspeed << " m/s\n";
+            out.unsetf(std::ios::floatfield);
         }
 
         void printFlight(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
@@ -262,6 +290,7 @@ namespace csc3d::cli
             j["wind"] = jsonVector(options.wind);
             j["planned_wind"] = jsonVector(options.planWind);
             j["rate"] = jsonNumber(arguments.rate);
+            j["model"] = arguments.sixDof ? "jsbsim" : "point-mass";
             j["flight"] = flightJson(flights[0], *plans[0], mission.world);
             if (arguments.plan.compare)
                 j["compare"] = flightJson(flights[1], *plans[1], mission.world);
@@ -275,7 +304,11 @@ namespace csc3d::cli
                 << options.wind.z() << ") m/s, planned for (" << options.planWind.x() << ", " << options.planWind.y()
                 << ", " << options.planWind.z() << ") m/s; rate " << arguments.rate << " Hz\n";
             for (std::size_t i = 0; i < flights.size(); ++i)
+            {
                 printFlight(out, flights[i], *plans[i], mission.world);
+                if (arguments.sixDof)
+                    printAirframe(out, flights[i]);
+            }
         }
         if (arguments.csv)
         {
@@ -319,6 +352,23 @@ namespace csc3d::cli
             out << flyUsage();
             return 0;
         }
-        return runFly(arguments, loadMission(arguments.plan.mission), out);
+        Mission mission = loadMission(arguments.plan.mission);
+        if (arguments.sixDof)
+        {
+            const Vehicle own = JSBSimAircraftOptions().vehicle;
+            out << "model: JSBSim's Aerosonde (6-DOF), with its own vehicle: airspeed " << own.airspeed()
+                << " m/s, load factor " << own.loadFactor() << ", in place of the mission's (" << mission.vehicle.airspeed()
+                << " m/s, " << mission.vehicle.loadFactor() << ")\n";
+            mission.vehicle = own;
+        }
+        try
+        {
+            return runFly(arguments, mission, out);
+        }
+        catch (const JSBSimError &e)
+        {
+            std::cerr << "csc3d: " << e.what() << std::endl;
+            return 1;
+        }
     }
 }  // namespace csc3d::cli

@@ -40,13 +40,17 @@ namespace csc3d::cli
         std::optional<std::string> csv;
         /** \brief --plot FILE.png: draw planned against flown path and the load factor. */
         std::optional<std::string> plot;
+        /** \brief --model jsbsim: fly the six-degree-of-freedom aircraft of csc3d::flight_jsbsim
+            (the Aerosonde, with its own vehicle) instead of the point mass. */
+        bool sixDof{false};
 
         /** \brief The wind planned for: none with --still-air-plan, else --wind or the
             mission's. */
         Eigen::Vector3d plannedWind(const Mission &mission) const;
         /** \brief The wind flown in: --wind (or the mission's) plus --wind-error. */
         Eigen::Vector3d flownWind(const Mission &mission) const;
-        /** \brief The flight options these arguments ask for, for \e mission. */
+        /** \brief The flight options these arguments ask for, for \e mission (with --model
+            jsbsim, the guidance's lookahead that airframe takes). */
         FlightOptions flightOptions(const Mission &mission) const;
     };
 

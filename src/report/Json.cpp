@@ -221,6 +221,11 @@ namespace csc3d
         j["max_load_factor"] = jsonNumber(f.maxLoadFactor);
         j["max_demanded_load_factor"] = jsonNumber(f.maxDemandedLoadFactor);
         j["saturated_time"] = jsonNumber(f.saturatedTime);
+        j["max_airframe_load_factor"] = jsonNumber(f.maxAirframeLoadFactor);
+        j["max_roll_rate"] = jsonNumber(f.maxRollRate);
+        j["max_angle_of_attack"] = jsonNumber(f.maxAngleOfAttack);
+        j["min_airspeed"] = jsonNumber(f.minAirspeed);
+        j["max_airspeed"] = jsonNumber(f.maxAirspeed);
         j["min_clearance"] = jsonNumber(f.minClearance);
         j["clear"] = f.clear;
         j["hit"] = f.clear ? nlohmann::json(nullptr) : nlohmann::json(world.hitName(f.hit));

@@ -19,6 +19,7 @@ if(TARGET csc3d)
     LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(test_fly_cli PRIVATE
     CSC3D_CLI_PATH="$<TARGET_FILE:csc3d>"
-    CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+    CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions"
+    CSC3D_JSBSIM_FOUND=$<BOOL:${CSC3D_JSBSIM_EXECUTABLE}>)
   add_dependencies(test_fly_cli csc3d)
 endif()

@@ -91,6 +91,7 @@ TEST(FlyCli, BadArgumentsExitWithTwoAndWriteNothing)
         {"fly", m, "--rate", "1000", "--wind", "11,0,0", "--csv", csv},
         {"fly", m, "--fixed-radius", "--compare"},
         {"fly", m, "--unknown"},
+        {"fly", m, "--model", "six-dof"},
         {"fly", m, m},
         {"fly", kMissions + "/no_such_file.yaml"},
     };
@@ -105,4 +106,25 @@ TEST(FlyCli, BadArgumentsExitWithTwoAndWriteNothing)
     const auto help = runProgram(kCli, {"fly", "--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("Usage: csc3d fly"), std::string::npos);
+}
+
+// --model jsbsim flies the six-degree-of-freedom aircraft with its own vehicle, and says so; a
+// missing JSBSim is a clear error with exit status 1, not a crash.
+TEST(FlyCli, TheSixDegreeOfFreedomModel)
+{
+    const std::string m = kMissions + "/downtown.yaml";
+    const auto missing = runProgram(kCli, {"fly", m, "--model", "jsbsim"}, "CSC3D_JSBSIM=/nonexistent/JSBSim");
+    EXPECT_EQ(missing.status, 1) << missing.err;
+    EXPECT_NE(missing.err.find("JSBSim: no executable '/nonexistent/JSBSim'"), std::string::npos) << missing.err;
+    if (!CSC3D_JSBSIM_FOUND)
+        GTEST_SKIP() << "no JSBSim executable in this build (scripts/install-deps.sh installs it)";
+    const auto r = runProgram(kCli, {"fly", m, "--model", "jsbsim", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::size_t brace = r.out.find('{');
+    ASSERT_NE(brace, std::string::npos) << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out.substr(brace));
+    EXPECT_EQ(j["model"], "jsbsim");
+    EXPECT_DOUBLE_EQ(j["vehicle"]["airspeed"].get<double>(), 25.0);
+    EXPECT_TRUE(j["flight"]["total"]["clear"].get<bool>()) << j["flight"]["total"].dump();
+    EXPECT_NE(r.out.find("model: JSBSim's Aerosonde"), std::string::npos);
 }
