@@ -66,7 +66,16 @@ namespace csc3d
 
     const char *flightEndName(FlightEnd end)
     {
-        return end == FlightEnd::Completed ? "completed" : "time limit";
+        switch (end)
+        {
+            case FlightEnd::Completed:
+                return "completed";
+            case FlightEnd::TimeLimit:
+                return "time limit";
+            case FlightEnd::Stopped:
+                return "stopped";
+        }
+        return "completed";
     }
 
     namespace
@@ -222,6 +231,11 @@ namespace csc3d
                 }
             }
             t += dt;
+            if (aircraft.stopped())
+            {
+                report.end = FlightEnd::Stopped;
+                break;
+            }
         }
         for (FlightFigures &f : report.segments)
             finish(f);

@@ -165,6 +165,7 @@ namespace csc3d
         state_ = state;
         begin(ic, trim_.surfaces);
         state_.position = state.position;
+        stopped_ = false;
     }
 
     void JSBSimAircraft::step(const FlightControl &control, double dt)
@@ -173,8 +174,20 @@ namespace csc3d
             throw JSBSimError("step() before start()");
         const int frames = std::max(1, static_cast<int>(std::lround(dt / session_->dt())));
         acceleration_ = 0.0;
-        for (int i = 0; i < frames; ++i)
-            frame({-control.bank, control.loadFactor, vehicle_.airspeed()});
+        try
+        {
+            for (int i = 0; i < frames && !stopped_; ++i)
+            {
+                frame({-control.bank, control.loadFactor, vehicle_.airspeed()});
+                stopped_ = state_.position.z() < kGroundHeight;
+            }
+        }
+        catch (const JSBSimError &)
+        {
+            if (!(state_.position.z() < 2.0 * kGroundHeight + velocity_.norm() * session_->dt()))
+                throw;
+            stopped_ = true;  // JSBSim ended the run on the ground
+        }
     }
 
     void JSBSimAircraft::hold(const AutopilotCommand &command, double seconds)

@@ -52,6 +52,9 @@ namespace csc3d
         /** \brief The largest acceleration normal to the velocity over the last step, m/s^2:
             it bounds how far the flown curve strays from the chord of the step. */
         virtual double lastAcceleration() const = 0;
+        /** \brief True when the aircraft can fly no further (the flight ends there): never for
+            the point mass; a six-degree-of-freedom aircraft that reached the ground. */
+        virtual bool stopped() const { return false; }
     };
 
     /** \brief The point-mass model (PointMassModel) as an AircraftModel: its RK4 step at

@@ -176,10 +176,13 @@ namespace csc3d
         /** \brief The aircraft passed the end of the path. */
         Completed,
         /** \brief The time limit (FlightOptions::timeFactor) was reached first. */
-        TimeLimit
+        TimeLimit,
+        /** \brief The aircraft could fly no further (AircraftModel::stopped(): a six-degree-of-
+            freedom aircraft on the ground). */
+        Stopped
     };
 
-    /** \brief "completed" or "time limit". */
+    /** \brief "completed", "time limit" or "stopped". */
     const char *flightEndName(FlightEnd end);
 
     /** \brief A flight: what was flown and its figures. */

@@ -97,6 +97,12 @@ namespace csc3d
         FlightState state() const override { return state_; }
         AirframeState airframe() const override { return airframe_; }
         double lastAcceleration() const override { return acceleration_; }
+        /** \brief True once the aircraft reached the ground (its height below
+            kGroundHeight, or JSBSim ending the run there): it flies no further. */
+        bool stopped() const override { return stopped_; }
+        /** \brief The height at which the aircraft is on the ground, metres: its contact points
+            are 0.15 m below its centre of gravity. */
+        static constexpr double kGroundHeight = 0.2;
 
         /** \brief Flies \e seconds under the inner loops' \e command alone (bank positive
             right wing down), for tests of the loops and of steady turns. */
@@ -129,6 +135,7 @@ namespace csc3d
         AutopilotMeasurement measured_;
         ControlSurfaces surfaces_;
         double weight_{0.0}, time_{0.0}, acceleration_{0.0};
+        bool stopped_{false};
     };
 }  // namespace csc3d
 
