@@ -21,6 +21,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -175,6 +176,7 @@ namespace csc3d
             throw JSBSimError(std::string("cannot start it: ") + std::strerror(errno));
         if (pid_ == 0)
         {
+            ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // the run ends with this process, however it ends
             const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
             if (fd >= 0)
             {

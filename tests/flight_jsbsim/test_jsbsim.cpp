@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,17 @@ namespace
         }
         const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
         return std::sqrt(s(2) + s(0) * s(0) + s(1) * s(1));
+    }
+
+    /** The Aerosonde with its own vehicle, started level and heading east at height \e h in still
+        air. */
+    std::unique_ptr<JSBSimAircraft> startedAt(double h)
+    {
+        auto a = std::make_unique<JSBSimAircraft>(JSBSimAircraftOptions().vehicle);
+        FlightState s;
+        s.position = {0, 0, h};
+        a->start(s, Eigen::Vector3d::Zero());
+        return a;
     }
 
     /** Holds height \e h by the load factor while banked \e bank (JSBSim's sense), \e seconds. */
@@ -169,11 +181,9 @@ TEST(JSBSim, TheTrimIsSteadyLevelFlightAtTheAirspeed)
 TEST(JSBSim, ASteadyTurnHasThePointMassRadius)
 {
     REQUIRE_JSBSIM();
-    const Vehicle v(25.0, 1.5);
-    JSBSimAircraft a(v);
-    FlightState s;
-    s.position = {0, 0, 100};
-    a.start(s, Eigen::Vector3d::Zero());
+    const Vehicle v = JSBSimAircraftOptions().vehicle;
+    const auto owned = startedAt(100.0);
+    JSBSimAircraft &a = *owned;
     const double phi = std::acos(1.0 / v.loadFactor());
     holdHeight(a, phi, v.loadFactor(), 100.0, 30.0);
     std::vector<Eigen::Vector2d> track;
@@ -194,11 +204,9 @@ TEST(JSBSim, ASteadyTurnHasThePointMassRadius)
 TEST(JSBSim, TheInnerLoopsStepsAreWithinTheirBounds)
 {
     REQUIRE_JSBSIM();
-    const Vehicle v(25.0, 1.5);
-    JSBSimAircraft a(v);
-    FlightState s;
-    s.position = {0, 0, 200};
-    a.start(s, Eigen::Vector3d::Zero());
+    const Vehicle v = JSBSimAircraftOptions().vehicle;
+    const auto owned = startedAt(200.0);
+    JSBSimAircraft &a = *owned;
     const double dt = 0.01, target = 30.0 * M_PI / 180.0;
     double rise = -1.0, peak = 0.0;
     for (double t = 0; t < 3.0; t += dt)
@@ -214,8 +222,8 @@ TEST(JSBSim, TheInnerLoopsStepsAreWithinTheirBounds)
     EXPECT_LT(peak, 1.15 * target) << "overshoot";
     EXPECT_NEAR(-a.airframe().bank, target, 0.035) << "after 3 s";
 
-    JSBSimAircraft b(v);
-    b.start(s, Eigen::Vector3d::Zero());
+    const auto second = startedAt(200.0);
+    JSBSimAircraft &b = *second;
     double reached = -1.0, most = 0.0;
     for (double t = 0; t < 1.5; t += dt)
     {
@@ -228,8 +236,8 @@ TEST(JSBSim, TheInnerLoopsStepsAreWithinTheirBounds)
     EXPECT_LT(reached, 1.0) << "load factor within 0.03 of 1.2";
     EXPECT_LT(most, 1.3) << "overshoot";
 
-    JSBSimAircraft c(v);
-    c.start(s, Eigen::Vector3d::Zero());
+    const auto third = startedAt(200.0);
+    JSBSimAircraft &c = *third;
     holdHeight(c, 0.0, 1.0, 200.0, 0.01);
     for (double t = 0; t < 10.0; t += dt)
         c.hold({0.0, 1.0 + 0.02 * (200.0 - c.state().position.z()) - 0.1 * c.groundVelocity().z(), 26.0}, dt);
