@@ -18,7 +18,8 @@ pybind11_add_module(csc3d_python MODULE
   src/Mission.cpp
   src/Flight.cpp
   src/Autopilot.cpp)
-target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::flight csc3d::report)
+target_link_libraries(csc3d_python PRIVATE csc3d::core csc3d::world csc3d::mission csc3d::flight csc3d::flight_jsbsim
+  csc3d::report)
 set(CSC3D_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/csc3d)
 set_target_properties(csc3d_python PROPERTIES
   OUTPUT_NAME _csc3d

@@ -3,6 +3,7 @@
 #include "Bindings.h"
 
 #include "csc3d/flight/Flight.h"
+#include "csc3d/flight_jsbsim/JSBSimAircraft.h"
 #include "csc3d/report/FlightOutput.h"
 #include "csc3d/report/Json.h"
 
@@ -45,14 +46,28 @@ namespace csc3d::python
             return a;
         }
 
-        FlownMission fly(const MissionReport &plan, const Mission &mission, double rate, const Eigen::Vector3d &wind)
+        FlownMission fly(const MissionReport &plan, const Mission &mission, double rate, const Eigen::Vector3d &wind,
+                         const std::string &model)
         {
+            if (model != "point-mass" && model != "jsbsim")
+                throw std::invalid_argument("model '" + model + "': the models are 'point-mass' and 'jsbsim'");
+            const Vehicle own = JSBSimAircraftOptions().vehicle;
+            if (model == "jsbsim" && plan.vehicle.airspeed() != own.airspeed())
+                throw std::invalid_argument("model 'jsbsim' flies the Aerosonde, with its own vehicle: plan the mission with "
+                                            "jsbsim_vehicle() (25 m/s, load factor 1.5)");
             FlightOptions options;
             options.rate = rate;
             options.wind = wind;
             FlownMission f{FlightReport(), plan, std::make_shared<World>(mission.world)};
             py::gil_scoped_release release;
-            f.flight = flyMission(plan, *f.world, options);
+            if (model == "point-mass")
+                f.flight = flyMission(plan, *f.world, options);
+            else
+            {
+                options.guidance.lookahead = JSBSimAircraftOptions().lookahead;
+                JSBSimAircraft aircraft(plan.vehicle);
+                f.flight = flyMission(plan, *f.world, options, aircraft);
+            }
             return f;
         }
 
@@ -148,8 +163,13 @@ namespace csc3d::python
 
         m.def("fly_mission", &fly, py::arg("report"), py::arg("mission"), py::kw_only(),
               py::arg("rate") = FlightOptions().rate, py::arg("wind") = Eigen::Vector3d::Zero().eval(),
+              py::arg("model") = std::string("point-mass"),
               "Flies a planned mission (a MissionReport with every segment planned) in the mission's world, as "
-              "`csc3d fly` does: rate in Hz, a constant wind in m/s. Raises ValueError naming the value at fault "
-              "(a plan with a failed segment, a rate or wind out of bounds).");
+              "`csc3d fly` does: rate in Hz, a constant wind in m/s; model 'point-mass' or 'jsbsim' (the Aerosonde "
+              "flown by JSBSim in six degrees of freedom, docs/fly6dof.md; plan with jsbsim_vehicle()). Raises "
+              "ValueError naming the value at fault (a plan with a failed segment, a rate or wind out of bounds, an "
+              "unknown model), RuntimeError when JSBSim cannot be run.");
+        m.def("jsbsim_vehicle", [] { return JSBSimAircraftOptions().vehicle; },
+              "The vehicle the 'jsbsim' model flies: the Aerosonde at 25 m/s and a load factor of 1.5.");
     }
 }  // namespace csc3d::python

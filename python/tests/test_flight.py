@@ -84,3 +84,24 @@ def test_a_dubins_airplane_mission_is_refused_naming_the_segment():
     assert report.ok
     with pytest.raises(ValueError, match=r"segment 1 \(W1 -> W2\).*CSC pieces only"):
         csc3d.fly_mission(report, mission)
+
+
+def test_the_six_degree_of_freedom_model():
+    mission = csc3d.Mission.load(os.path.join(ROOT, "demos", "missions", "downtown.yaml"))
+    report = csc3d.plan_mission(mission)
+    with pytest.raises(ValueError, match="the models are 'point-mass' and 'jsbsim'"):
+        csc3d.fly_mission(report, mission, model="six-dof")
+    with pytest.raises(ValueError, match="jsbsim_vehicle"):
+        csc3d.fly_mission(report, mission, model="jsbsim")  # planned for 15 m/s
+    own = csc3d.jsbsim_vehicle()
+    assert own.airspeed == 25.0 and own.load_factor == 1.5
+    planner = csc3d.MissionPlanner(own, mission.world, tracking_clearance=1.0, load_margin=0.03)
+    plan = planner.plan(mission.waypoints)
+    try:
+        flight = csc3d.fly_mission(plan, mission, model="jsbsim")
+    except RuntimeError as e:
+        if "no executable" in str(e):
+            pytest.skip("no JSBSim executable (scripts/install-deps.sh installs it)")
+        raise
+    assert flight.ok and flight.end == "completed"
+    assert flight.total.max_cross_track < 5.0
