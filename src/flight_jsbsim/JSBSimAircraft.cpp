@@ -27,13 +27,11 @@ namespace csc3d
             m/s of vertical speed. */
         constexpr double kTrimHeight = 0.02, kTrimClimb = 0.1;
 
-        /** The wind in JSBSim's terms: north, east and down, ft/s. */
-        std::vector<std::pair<std::string, double>> windProperties(const Eigen::Vector3d &w)
-        {
-            return {{"atmosphere/wind-north-fps", w.y() / kFoot},
-                    {"atmosphere/wind-east-fps", w.x() / kFoot},
-                    {"atmosphere/wind-down-fps", -w.z() / kFoot}};
-        }
+        /** The wind's properties, and the wind \e w in their terms: north, east and down, ft/s.
+            They are set once the run has started: JSBSim's initialisation clears the wind. */
+        const std::vector<std::string> kWindProperties = {"atmosphere/wind-north-fps", "atmosphere/wind-east-fps",
+                                                          "atmosphere/wind-down-fps"};
+        std::vector<double> windValues(const Eigen::Vector3d &w) { return {w.y() / kFoot, w.x() / kFoot, -w.z() / kFoot}; }
     }  // namespace
 
     JSBSimAircraft::JSBSimAircraft(const Vehicle &vehicle, JSBSimAircraftOptions options)
@@ -160,10 +158,11 @@ namespace csc3d
         ic.vNorth = ground.y();
         ic.vEast = ground.x();
         ic.vDown = -ground.z();
-        ic.properties = windProperties(wind);
         wind_ = wind;
         state_ = state;
         begin(ic, trim_.surfaces);
+        session_->set(kWindProperties, windValues(wind));
+        read();
         state_.position = state.position;
         stopped_ = false;
     }

@@ -200,6 +200,28 @@ TEST(JSBSim, ASteadyTurnHasThePointMassRadius)
     EXPECT_LT(std::abs(a.airframe().sideslip), 0.005);
 }
 
+// In a steady wind the aircraft starts at its airspeed, along the start's heading through the
+// air, carried by the wind over the ground (the wind is set once JSBSim's run has started: its
+// initialisation clears it).
+TEST(JSBSim, TheWindCarriesTheAircraftFromTheStart)
+{
+    REQUIRE_JSBSIM();
+    JSBSimAircraft a(JSBSimAircraftOptions().vehicle);
+    FlightState s;
+    s.position = {0, 0, 100};
+    s.heading = 1.0;
+    const Eigen::Vector3d wind(10.0, -4.0, 0.0);
+    a.start(s, wind);
+    a.hold({0.0, 1.0, 25.0}, 0.05);
+    EXPECT_NEAR(a.airframe().airspeed, 25.0, 0.1);
+    EXPECT_NEAR(a.state().heading, 1.0, 0.01);
+    const Eigen::Vector3d ground = 25.0 * s.direction() + wind;
+    EXPECT_LT((a.groundVelocity() - ground).norm(), 0.2) << a.groundVelocity().transpose();
+    holdHeight(a, 0.0, 1.0, 100.0, 10.0);
+    EXPECT_NEAR(a.airframe().airspeed, 25.0, 0.2);
+    EXPECT_LT((a.groundVelocity() - ground).head<2>().norm(), 0.5) << a.groundVelocity().transpose();
+}
+
 // The inner loops' steps: bank 0 to 30 degrees, load factor 1 to 1.2, airspeed 25 to 26 m/s.
 TEST(JSBSim, TheInnerLoopsStepsAreWithinTheirBounds)
 {
