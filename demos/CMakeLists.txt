@@ -64,4 +64,12 @@ if(TARGET csc3d_flight)
   target_compile_definitions(demo_10_fly_in_wind PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
   set_target_properties(demo_10_fly_in_wind PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endif()
+# demo_11_fly_6dof: every shipped mission flown in six degrees of freedom by JSBSim's Aerosonde
+# beside the point mass, in still air and in wind; then the load margin against its error.
+if(TARGET csc3d_flight_jsbsim)
+  add_executable(demo_11_fly_6dof 11_fly_6dof.cpp)
+  target_link_libraries(demo_11_fly_6dof PRIVATE csc3d::flight_jsbsim)
+  target_compile_definitions(demo_11_fly_6dof PRIVATE CSC3D_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/demos/missions")
+  set_target_properties(demo_11_fly_6dof PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
 # --- end of the csc3d::flight demo --------------------------------------------------------------

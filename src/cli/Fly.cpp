@@ -328,12 +328,22 @@ namespace csc3d::cli
             std::ostringstream title;
             title << mission.file << " flown (" << plans[0]->radiusModelName() << "): max cross-track "
                   << std::fixed << std::setprecision(2) << flights[0].total.maxCrossTrack << " m, max n "
-                  << std::setprecision(4) << flights[0].total.maxLoadFactor << " of eta "
+                  << std::setprecision(4)
+                  << (arguments.sixDof ? flights[0].total.maxAirframeLoadFactor : flights[0].total.maxLoadFactor)
+                  << (arguments.sixDof ? " flown in 6-DOF" : "") << " of eta "
                   << mission.vehicle.loadFactor();
             p.title = title.str();
             try
             {
-                plotFlight(mission.world, *plans[0], flights[0], *arguments.plot, p);
+                if (arguments.sixDof)
+                {
+                    FlightOptions pointMass = arguments.flightOptions(mission);
+                    pointMass.guidance = GuidanceOptions();
+                    const FlightReport beside = flyMission(*plans[0], mission.world, pointMass);
+                    plotFlight(mission.world, *plans[0], flights[0], *arguments.plot, p, &beside);
+                }
+                else
+                    plotFlight(mission.world, *plans[0], flights[0], *arguments.plot, p);
             }
             catch (const PlotError &e)
             {

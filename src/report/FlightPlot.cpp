@@ -18,13 +18,32 @@ namespace csc3d
     using report_detail::quoted;
     using report_detail::writeTerminal;
 
+    namespace
+    {
+        /** The positions of \e flight, thinned to at most about 4000, one a line; \e lo and \e hi
+            grown to hold them. */
+        std::string flownPoints(const FlightReport &flight, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
+        {
+            std::ostringstream out;
+            out << std::setprecision(8);
+            const std::size_t every = std::max<std::size_t>(1, flight.samples.size() / 4000);
+            for (std::size_t i = 0; i < flight.samples.size(); i += every)
+            {
+                const Eigen::Vector3d &p = flight.samples[i].state.position;
+                out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+            return out.str();
+        }
+    }  // namespace
+
     std::string flightPlotScript(const World &world, const MissionReport &plan, const FlightReport &flight,
-                                 const std::string &png, const PlotOptions &options)
+                                 const std::string &png, const PlotOptions &options, const FlightReport *pointMass)
     {
         // Planned path (sampled) and flown path (thinned to at most about 4000 points).
-        std::ostringstream planned, flown, load;
+        std::ostringstream planned, load;
         planned << std::setprecision(8);
-        flown << std::setprecision(8);
         load << std::setprecision(8);
         Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
         for (const SegmentReport &s : plan.segments)
@@ -40,15 +59,14 @@ namespace csc3d
                 hi = hi.cwiseMax(p);
             }
         }
+        const std::string flown = flownPoints(flight, lo, hi);
+        const std::string other = pointMass ? flownPoints(*pointMass, lo, hi) : std::string();
         const std::size_t every = std::max<std::size_t>(1, flight.samples.size() / 4000);
         for (std::size_t i = 0; i < flight.samples.size(); i += every)
         {
             const FlightSample &s = flight.samples[i];
-            const Eigen::Vector3d &p = s.state.position;
-            flown << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-            load << s.s << ' ' << s.control.loadFactor << ' ' << s.demandedLoadFactor << ' ' << s.crossTrack << '\n';
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
+            const double n = pointMass ? s.airframe.loadFactor : s.control.loadFactor;
+            load << s.s << ' ' << n << ' ' << s.demandedLoadFactor << ' ' << s.crossTrack << '\n';
         }
         if (!(lo.x() <= hi.x()))
         {
@@ -71,7 +89,12 @@ namespace csc3d
         o << "# csc3d: picture of a flown mission (gnuplot 5)\n";
         writeTerminal(o, options, png);
         datablock(o, "$PLANNED", planned.str());
-        datablock(o, "$FLOWN", flown.str());
+        datablock(o, "$FLOWN", flown);
+        if (pointMass)
+            datablock(o, "$POINTMASS", other);
+        const std::string flownTitle = pointMass ? "flown (6-DOF)" : "flown";
+        const std::string pointMassLine =
+            pointMass ? ", $POINTMASS using 1:2:3 with lines dt 3 lw 1 lc rgb \"#9467bd\" title \"point mass\"" : "";
         datablock(o, "$LOAD", load.str());
         datablock(o, "$DISCS", discs.str().empty() ? std::string("NaN NaN NaN\n") : discs.str());
         o << "set multiplot layout 2,2 title " << quoted(options.title) << "\n";
@@ -80,14 +103,17 @@ namespace csc3d
         o << "set title \"planned and flown path\"\nset view 58, 32\nset xlabel \"x (m)\"\nset ylabel \"y (m)\"\n"
           << "set zlabel \"z (m)\" rotate parallel\nset ticslevel 0\nset key top left\n";
         o << "splot $PLANNED using 1:2:3 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
-          << "$FLOWN using 1:2:3 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title \"flown\"\n";
+          << "$FLOWN using 1:2:3 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title " << quoted(flownTitle) << pointMassLine
+          << "\n";
         o << "unset zlabel\n";
         // Top view.
         o << "set title \"top view\"\nset size ratio -1\nset xrange [" << lo.x() << ":" << hi.x() << "]\n"
           << "set yrange [" << lo.y() << ":" << hi.y() << "]\n";
         o << "plot $DISCS using 1:2:3 with circles lc rgb \"#8c8c8c\" title \"obstacles\", "
           << "$PLANNED using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
-          << "$FLOWN using 1:2 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title \"flown\"\n";
+          << "$FLOWN using 1:2 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title " << quoted(flownTitle)
+          << (pointMass ? ", $POINTMASS using 1:2 with lines dt 3 lw 1 lc rgb \"#9467bd\" title \"point mass\"" : "")
+          << "\n";
         o << "set size noratio\nset autoscale x\nset autoscale y\n";
         // Load factor along the path.
         o << "set title \"load factor along the path\"\nset xlabel \"s (m)\"\nset ylabel \"n\"\n";
@@ -102,8 +128,8 @@ namespace csc3d
     }
 
     void plotFlight(const World &world, const MissionReport &plan, const FlightReport &flight, const std::string &png,
-                    const PlotOptions &options)
+                    const PlotOptions &options, const FlightReport *pointMass)
     {
-        runGnuplot(flightPlotScript(world, plan, flight, png, options));
+        runGnuplot(flightPlotScript(world, plan, flight, png, options, pointMass));
     }
 }  // namespace csc3d

@@ -49,7 +49,7 @@ namespace csc3d
         double trimTime{40.0};
         /** \brief The guidance's lookahead L1 for this airframe, metres (GuidanceOptions::
             lookahead): two seconds of flight at 25 m/s. The point mass's 25 m leaves the
-            airframe's lag no room (docs/fly6dof.md section 5 measures 25 to 120 m). */
+            airframe's lag no room (docs/fly6dof.md section 3 measures 25 to 120 m). */
         double lookahead{50.0};
     };
 

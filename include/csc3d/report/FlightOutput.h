@@ -33,14 +33,17 @@ namespace csc3d
     /** \brief The gnuplot script of the picture of \e flight of \e plan in \e world into the
         PNG \e png: the planned path and the flown one in 3D and from above (obstacles as
         cylinders and discs), the load factor flown and asked for along the path against
-        +-eta, and the cross-track error along the path. */
+        +-eta, and the cross-track error along the path. With \e pointMass, \e flight is a
+        six-degree-of-freedom one: the point mass's flight of the same plan is drawn beside it,
+        and the load factor flown is the airframe's (AirframeState::loadFactor). */
     std::string flightPlotScript(const World &world, const MissionReport &plan, const FlightReport &flight,
-                                 const std::string &png, const PlotOptions &options = PlotOptions());
+                                 const std::string &png, const PlotOptions &options = PlotOptions(),
+                                 const FlightReport *pointMass = nullptr);
 
     /** \brief Draws the picture of flightPlotScript() into \e png.
         \throws PlotError as runGnuplot(). */
     void plotFlight(const World &world, const MissionReport &plan, const FlightReport &flight, const std::string &png,
-                    const PlotOptions &options = PlotOptions());
+                    const PlotOptions &options = PlotOptions(), const FlightReport *pointMass = nullptr);
 }  // namespace csc3d
 
 #endif
