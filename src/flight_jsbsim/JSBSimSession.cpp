@@ -220,6 +220,7 @@ namespace csc3d
         const int one = 1;
         ::setsockopt(socket_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
         replies(1, "its greeting");
+        time_ = get({"simulation/sim-time-sec"}).front();
     }
 
     JSBSimSession::~JSBSimSession()
@@ -330,6 +331,12 @@ namespace csc3d
         const std::string r = replies(1, "'iterate 1'").front();
         if (r.find("Iterations performed") == std::string::npos)
             throw JSBSimError("iterate: " + r.substr(0, r.find_first_of("\r\n")));
+        // JSBSim answers the iterate before it runs the frame: wait for the frame's clock, so that
+        // what is asked next is read once the frame is done, whatever the timing
+        const double next = time_ + 1.0 / rate_;
+        do
+            time_ = get({"simulation/sim-time-sec"}).front();
+        while (time_ < next - 0.5 / rate_);
     }
 
     std::vector<double> JSBSimSession::get(const std::vector<std::string> &names)

@@ -200,6 +200,27 @@ TEST(JSBSim, ASteadyTurnHasThePointMassRadius)
     EXPECT_LT(std::abs(a.airframe().sideslip), 0.005);
 }
 
+// Two runs under the same commands fly the same, to the digit: each frame's commands are read
+// before it and its state after it, whatever the timing of the exchange.
+TEST(JSBSim, TwoRunsUnderTheSameCommandsAreTheSame)
+{
+    REQUIRE_JSBSIM();
+    std::vector<std::vector<double>> runs(2);
+    for (auto &run : runs)
+    {
+        const auto a = startedAt(150.0);
+        for (int k = 0; k < 40; ++k)
+        {
+            a->hold({k % 20 < 10 ? 0.5 : -0.3, 1.1, 25.0}, 0.1);
+            const FlightState st = a->state();
+            run.insert(run.end(), {st.position.x(), st.position.y(), st.position.z(), st.heading, a->airframe().loadFactor});
+        }
+    }
+    ASSERT_EQ(runs[0].size(), runs[1].size());
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+        ASSERT_EQ(runs[0][i], runs[1][i]) << "value " << i;
+}
+
 // In a steady wind the aircraft starts at its airspeed, along the start's heading through the
 // air, carried by the wind over the ground (the wind is set once JSBSim's run has started: its
 // initialisation clears it).

@@ -85,7 +85,8 @@ namespace csc3d
         /** \brief Sets each of \e names to the value of \e values at the same index, now.
             \throws JSBSimError on an unknown property or a run that stopped. */
         void set(const std::vector<std::string> &names, const std::vector<double> &values);
-        /** \brief Runs one frame. */
+        /** \brief Runs one frame, and returns once JSBSim's clock shows it (JSBSim answers the
+            command before the frame is run). */
         void iterate();
         /** \brief The values of \e names now, in order (JSBSim gives six significant digits).
             \throws JSBSimError on an unknown property or a run that stopped. */
@@ -101,6 +102,7 @@ namespace csc3d
 
         double rate_{100.0};
         double timeout_{20.0};
+        double time_{0.0};  // JSBSim's clock after the last frame
         std::string dir_;    // the temporary root of the run
         int pid_{-1};
         int socket_{-1};
