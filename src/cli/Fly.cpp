@@ -7,6 +7,7 @@
 #include "Limits.h"
 #include "Plan.h"
 
+#include "csc3d/core/Format.h"
 #include "csc3d/core/Units.h"
 #include "csc3d/flight_jsbsim/JSBSimAircraft.h"
 #include "csc3d/report/FlightOutput.h"
@@ -173,11 +174,10 @@ namespace csc3d::cli
         void printAirframe(std::ostream &out, const FlightReport &flight)
         {
             const FlightFigures &f = flight.total;
-            out << std::fixed << std::setprecision(3) << "airframe (JSBSim, 6-DOF): load factor flown " << f.maxAirframeLoadFactor
-                << " (asked " << f.maxDemandedLoadFactor << "), roll rate " << std::setprecision(1)
-                << radToDeg(f.maxRollRate) << " deg/s, angle of attack up to " << radToDeg(f.maxAngleOfAttack)
-                << " deg, airspeed " << std::setprecision(2) << f.minAirspeed << " to " << f.maxAirspeed << " m/s\n";
-            out.unsetf(std::ios::floatfield);
+            out << "airframe (JSBSim, 6-DOF): load factor flown " << fixedText(f.maxAirframeLoadFactor, 3) << " (asked "
+                << fixedText(f.maxDemandedLoadFactor, 3) << "), roll rate " << fixedText(radToDeg(f.maxRollRate), 1)
+                << " deg/s, angle of attack up to " << fixedText(radToDeg(f.maxAngleOfAttack), 1) << " deg, airspeed "
+                << fixedText(f.minAirspeed, 2) << " to " << fixedText(f.maxAirspeed, 2) << " m/s\n";
         }
 
         void printFlight(std::ostream &out, const FlightReport &flight, const MissionReport &plan,
