@@ -42,6 +42,8 @@ namespace csc3d
                 two end pitches: what endsFor() needs for every gamma, computed once. */
             Eigen::Vector3d h1{Eigen::Vector3d::UnitX()}, h2{Eigen::Vector3d::UnitX()};
             double sinG1{0.0}, cosG1{1.0}, sinG2{0.0}, cosG2{1.0};
+            /** The two headings with their normals, for the plan view. */
+            Heading head1{0.0, Eigen::Vector2d::UnitY()}, head2{0.0, Eigen::Vector2d::UnitY()};
         };
 
         /** The end of the start transition (P) and the start of the goal transition (Q) for
@@ -49,6 +51,8 @@ namespace csc3d
         struct Ends
         {
             Eigen::Vector3d P, Q;
+            /** sin gamma and cos gamma. */
+            double sin, cos;
         };
 
         /** What a transition from pitch \e from to \e to along the heading \e h moves the
@@ -67,6 +71,8 @@ namespace csc3d
         {
             const double sg = std::sin(gamma), cg = std::cos(gamma);
             Ends e;
+            e.sin = sg;
+            e.cos = cg;
             e.P = pb.p0 + transitionOffset(pb.vehicle, pb.h1, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
             e.Q = pb.pf - transitionOffset(pb.vehicle, pb.h2, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
             return e;
@@ -89,16 +95,31 @@ namespace csc3d
             double psi{0.0};
         };
 
-        /** Height still to climb between P and Q minus what the word climbs at gamma with
-            \e turns extra helix turns: the function whose root is gamma (NaN: no path). */
+        /** The height balance of a word at a flight-path angle: \e f the height still to climb
+            between P and Q minus what the word climbs at gamma with its extra helix turns (NaN:
+            no path), the word's plan view \e t and the ends \e e. */
+        struct Balance
+        {
+            double f;
+            Turns t;
+            Ends e;
+        };
+
+        Balance balanceOf(const Problem &pb, DubinsWord w, int turns, double gamma)
+        {
+            Balance b{std::numeric_limits<double>::quiet_NaN(), Turns(), endsFor(pb, gamma)};
+            if (dubins2D(b.e.P.head<2>(), pb.head1, b.e.Q.head<2>(), pb.head2, pb.rh, w, b.t))
+            {
+                const double Lh = horizontalLength(b.t, pb.rh, w) + twoPi * turns * pb.rh;
+                b.f = (b.e.Q.z() - b.e.P.z()) - Lh * (b.e.sin / b.e.cos);
+            }
+            return b;
+        }
+
+        /** balanceOf(pb, w, turns, gamma).f: the function whose root is gamma. */
         double heightMismatch(const Problem &pb, DubinsWord w, int turns, double gamma)
         {
-            const Ends e = endsFor(pb, gamma);
-            Turns t;
-            if (!dubins2D(e.P.head<2>(), pb.chi1, e.Q.head<2>(), pb.chi2, pb.rh, w, t))
-                return std::numeric_limits<double>::quiet_NaN();
-            const double Lh = horizontalLength(t, pb.rh, w) + twoPi * turns * pb.rh;
-            return (e.Q.z() - e.P.z()) - Lh * std::tan(gamma);
+            return balanceOf(pb, w, turns, gamma).f;
         }
 
         /** Bisection of f on [a, b], f(a) = fa and f(b) of opposite signs; appends the root to

@@ -7,6 +7,7 @@
 #include "csc3d/core/DubinsAirplaneSolver.h"
 
 #include "DubinsAirplaneBuild.h"
+#include "DubinsAirplaneLevel.h"
 #include "DubinsAirplaneSteep.h"
 #include "DubinsPlanView.h"
 #include "csc3d/core/ArcGeometry.h"
@@ -73,6 +74,8 @@ namespace csc3d
                    std::clamp(options.scanPoints, 8, 100000)};
         pb.h1 = Eigen::Vector3d(std::cos(pb.chi1), std::sin(pb.chi1), 0.0);
         pb.h2 = Eigen::Vector3d(std::cos(pb.chi2), std::sin(pb.chi2), 0.0);
+        pb.head1 = headingOf(pb.chi1);
+        pb.head2 = headingOf(pb.chi2);
         pb.sinG1 = std::sin(pb.g1);
         pb.cosG1 = std::cos(pb.g1);
         pb.sinG2 = std::sin(pb.g2);
@@ -80,43 +83,10 @@ namespace csc3d
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;
-        // Low: gamma within the bound, found per word.
-        for (DubinsWord w : kWords)
-        {
-            auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
-            std::vector<double> gammas = roots(f, -gmax, gmax, pb.scan, 1e-7 * scale);
-            // The pitches of the ends, where a transition vanishes, are tried as roots
-            // themselves: there f may have an isolated root that no scan brackets. The rest of a
-            // path from a point of its turns is such a pair: at its own gamma the horizontal
-            // path is the rest of the turn, and at any other gamma the ends move and the turn
-            // wraps round a whole turn.
-            for (double gamma : {pb.g1, pb.g2})
-                if (std::abs(f(gamma)) <= 1e-7 * scale)
-                    gammas.push_back(gamma);
-            for (double gamma : gammas)
-            {
-                Plan plan;
-                plan.gamma = gamma;
-                plan.R = pb.rh;
-                plan.word = w;
-                keep(best, build(pb, plan));
-            }
-        }
-        // Low, climbing on the straight: the horizontal Dubins path between the configurations
-        // with its turns at the end pitches (no transition before or after a turn) and the rest
-        // of the climb on the straight segment. A path is at least as long as its plan view, so
-        // a word whose horizontal length is not below the best path so far is not tried.
-        for (DubinsWord w : kWords)
-        {
-            Turns t;
-            if (isCCC(w) || !dubins2D(pb.p0.head<2>(), pb.chi1, pb.pf.head<2>(), pb.chi2, pb.rh, w, t) ||
-                (best.ok() && horizontalLength(t, pb.rh, w) >= best.length()))
-                continue;
-            const double H = (pb.pf.z() - pb.p0.z()) - pb.rh * (t.a1 * pb.sinG1 / pb.cosG1 + t.a2 * pb.sinG2 / pb.cosG2);
-            auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, H, gamma); };
-            for (double gamma : roots(f, -gmax, gmax, pb.scan, 1e-7 * scale))
-                keep(best, buildStraightClimb(pb, w, t, gamma));
-        }
+        if (pb.g1 == 0.0 && pb.g2 == 0.0 && !options.scanLevelEnds)
+            levelLowCase(pb, scale, best);
+        else
+            scannedLowCase(pb, scale, best);
         // Medium and high: too steep for a word at gamma_max.
         keep(best, steepCase(pb, 1));
         keep(best, steepCase(pb, -1));

@@ -1,4 +1,4 @@
-// Internal to DubinsAirplaneSolver.cpp, which includes it once: the climb on the straight, and the steep cases: an enlarged radius, whole helix turns or an intermediate turn (docs/dubins-airplane.md sections 3 and 4).
+// Internal to DubinsAirplaneSolver.cpp, which includes it once: the climb on the straight, the low case by the scan, and the steep cases: an enlarged radius, whole helix turns or an intermediate turn (docs/dubins-airplane.md sections 3 and 4).
 // Its functions keep internal linkage (an unnamed namespace), so that the compiler treats them as
 // it did when they were one file with the solver; nothing else may include it.
 #ifndef CSC3D_SRC_CORE_DUBINS_AIRPLANE_STEEP_H
@@ -84,7 +84,7 @@ namespace csc3d
         {
             auto G = [&](double R) {
                 Turns t;
-                if (!dubins2D(e.P.head<2>(), pb.chi1, e.Q.head<2>(), pb.chi2, R, w, t))
+                if (!dubins2D(e.P.head<2>(), pb.head1, e.Q.head<2>(), pb.head2, R, w, t))
                     return std::numeric_limits<double>::quiet_NaN();
                 return horizontalLength(t, R, w) + twoPi * turns * R - Ln;
             };
@@ -169,10 +169,13 @@ namespace csc3d
         std::vector<WordLength> wordsShorterThanNeed(const Problem &pb, const SteepNeed &need)
         {
             std::vector<WordLength> order;
+            // no word is shorter than the distance between its ends
+            if ((need.e.Q.head<2>() - need.e.P.head<2>()).norm() >= need.Ln - need.tol)
+                return order;
             for (DubinsWord w : kWords)
             {
                 Turns t;
-                if (dubins2D(need.e.P.head<2>(), pb.chi1, need.e.Q.head<2>(), pb.chi2, pb.rh, w, t))
+                if (dubins2D(need.e.P.head<2>(), pb.head1, need.e.Q.head<2>(), pb.head2, pb.rh, w, t))
                 {
                     const double Lw = horizontalLength(t, pb.rh, w);
                     if (Lw < need.Ln - need.tol)
@@ -338,6 +341,50 @@ namespace csc3d
             if (!best.ok())
                 best = shallowerSteepCase(pb, need, order);
             return best;
+        }
+
+        /** The low case of any pair by the scan of section 3: every root of every word the scan
+            and its refinement find, and the climb on the straight. */
+        void scannedLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
+        {
+            const double gmax = pb.gmax;
+            // Low: gamma within the bound, found per word.
+            for (DubinsWord w : kWords)
+            {
+                auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
+                std::vector<double> gammas = roots(f, -gmax, gmax, pb.scan, 1e-7 * scale);
+                // The pitches of the ends, where a transition vanishes, are tried as roots
+                // themselves: there f may have an isolated root that no scan brackets. The rest of a
+                // path from a point of its turns is such a pair: at its own gamma the horizontal
+                // path is the rest of the turn, and at any other gamma the ends move and the turn
+                // wraps round a whole turn.
+                for (double gamma : {pb.g1, pb.g2})
+                    if (std::abs(f(gamma)) <= 1e-7 * scale)
+                        gammas.push_back(gamma);
+                for (double gamma : gammas)
+                {
+                    Plan plan;
+                    plan.gamma = gamma;
+                    plan.R = pb.rh;
+                    plan.word = w;
+                    keep(best, build(pb, plan));
+                }
+            }
+            // Low, climbing on the straight: the horizontal Dubins path between the configurations
+            // with its turns at the end pitches (no transition before or after a turn) and the rest
+            // of the climb on the straight segment. A path is at least as long as its plan view, so
+            // a word whose horizontal length is not below the best path so far is not tried.
+            for (DubinsWord w : kWords)
+            {
+                Turns t;
+                if (isCCC(w) || !dubins2D(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, t) ||
+                    (best.ok() && horizontalLength(t, pb.rh, w) >= best.length()))
+                    continue;
+                const double H = (pb.pf.z() - pb.p0.z()) - pb.rh * (t.a1 * pb.sinG1 / pb.cosG1 + t.a2 * pb.sinG2 / pb.cosG2);
+                auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, H, gamma); };
+                for (double gamma : roots(f, -gmax, gmax, pb.scan, 1e-7 * scale))
+                    keep(best, buildStraightClimb(pb, w, t, gamma));
+            }
         }
     }  // namespace
 }  // namespace csc3d

@@ -24,7 +24,12 @@ namespace csc3d
 
         double mod2pi(double a)
         {
-            a = std::fmod(a, twoPi);
+            // fmod is exact, and so is the one subtraction of 2 pi from a in [2 pi, 4 pi) (Sterbenz):
+            // the same result without the division for every angle the words give
+            if (a >= twoPi && a < 2.0 * twoPi)
+                a -= twoPi;
+            else if (!(a >= 0.0 && a < twoPi))
+                a = std::fmod(a, twoPi);
             if (a < 0.0)
                 a += twoPi;
             if (a >= twoPi - kAngleSnap)
@@ -75,13 +80,30 @@ namespace csc3d
         struct Turns
         {
             double a1{0.0}, mid{0.0}, a2{0.0};
+            /** The unit direction of the straight segment (a word with one). */
+            Eigen::Vector2d u{Eigen::Vector2d::UnitX()};
         };
 
-        /** Centre of the circle of sense \e s (+1 left) through \e p with heading \e chi:
+        /** A heading chi and its left normal (-sin chi, cos chi), computed once for every
+            circle through a point with that heading. */
+        struct Heading
+        {
+            double chi;
+            Eigen::Vector2d left;
+        };
+
+        Heading headingOf(double chi) { return {chi, Eigen::Vector2d(-std::sin(chi), std::cos(chi))}; }
+
+        /** Centre of the circle of sense \e s (+1 left) through \e p with heading \e h:
             p + s R (-sin chi, cos chi). */
+        Eigen::Vector2d centreOf(const Eigen::Vector2d &p, const Heading &h, int s, double R)
+        {
+            return p + s * R * h.left;
+        }
+
         Eigen::Vector2d centreOf(const Eigen::Vector2d &p, double chi, int s, double R)
         {
-            return p + s * R * Eigen::Vector2d(-std::sin(chi), std::cos(chi));
+            return centreOf(p, headingOf(chi), s, R);
         }
 
         /** Heading at point \e p of the circle of sense \e s about \e c:
@@ -95,11 +117,12 @@ namespace csc3d
         /** The horizontal Dubins path of word \e w from (p0, chi0) to (p1, chi1) at radius R,
             from the circles' centres (Owen, Beard and McLain 2014, section II); false when the
             word has no path. */
-        bool dubins2D(const Eigen::Vector2d &p0, double chi0, const Eigen::Vector2d &p1, double chi1, double R,
-                      DubinsWord w, Turns &t)
+        bool dubins2D(const Eigen::Vector2d &p0, const Heading &h0, const Eigen::Vector2d &p1, const Heading &h1,
+                      double R, DubinsWord w, Turns &t)
         {
+            const double chi0 = h0.chi, chi1 = h1.chi;
             const int s1 = firstSense(w), s2 = lastSense(w);
-            const Eigen::Vector2d c1 = centreOf(p0, chi0, s1, R), c2 = centreOf(p1, chi1, s2, R);
+            const Eigen::Vector2d c1 = centreOf(p0, h0, s1, R), c2 = centreOf(p1, h1, s2, R);
             const Eigen::Vector2d D = c2 - c1;
             const double d = D.norm();
             if (!std::isfinite(d))
@@ -111,15 +134,20 @@ namespace csc3d
                 {
                     // Outer tangent: the straight segment is parallel to c2 - c1.
                     straight = d;
-                    thetaU = d > 1e-12 * std::max(1.0, R) ? std::atan2(D.y(), D.x()) : chi0;
+                    const bool apart = d > 1e-12 * std::max(1.0, R);
+                    t.u = apart ? Eigen::Vector2d(D / d) : Eigen::Vector2d(h0.left.y(), -h0.left.x());
+                    thetaU = apart ? std::atan2(D.y(), D.x()) : chi0;
                 }
                 else
                 {
-                    // Inner tangent: c2 - c1 = S u + (s2 - s1) R n(u), n the left normal.
+                    // Inner tangent: c2 - c1 = S u + k n(u), n the left normal and k = (s2 - s1) R,
+                    // so u = (S (c2 - c1) - k n(c2 - c1)) / d^2, as S^2 + k^2 = d^2.
                     if (d < 2.0 * R * (1.0 - 1e-14))
                         return false;
                     straight = std::sqrt(std::max(0.0, (d - 2.0 * R) * (d + 2.0 * R)));
-                    thetaU = std::atan2(D.y(), D.x()) - std::atan2((s2 - s1) * R, straight);
+                    const double k = (s2 - s1) * R;
+                    t.u = (straight * D - k * Eigen::Vector2d(-D.y(), D.x())) / (d * d);
+                    thetaU = std::atan2(t.u.y(), t.u.x());
                 }
                 t.a1 = mod2pi(s1 * (thetaU - chi0));
                 t.mid = straight;
@@ -154,6 +182,12 @@ namespace csc3d
                 }
             }
             return found;
+        }
+
+        bool dubins2D(const Eigen::Vector2d &p0, double chi0, const Eigen::Vector2d &p1, double chi1, double R,
+                      DubinsWord w, Turns &t)
+        {
+            return dubins2D(p0, headingOf(chi0), p1, headingOf(chi1), R, w, t);
         }
 
         double horizontalLength(const Turns &t, double R, DubinsWord w)

@@ -4,5 +4,6 @@ csc3d_add_test(test_core
   LIBS csc3d::core)
 csc3d_add_test(test_dubins_airplane
   SOURCES test_dubins_airplane.cpp test_dubins_airplane_degenerate.cpp test_dubins_airplane_sampling.cpp
+    test_dubins_airplane_level.cpp
     test_flyability.cpp test_path_family.cpp
   LIBS csc3d::core)

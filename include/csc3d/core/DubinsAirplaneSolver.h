@@ -23,6 +23,11 @@ namespace csc3d
             intermediate turn's angle over [0, 2 pi]) in which sign changes are looked for
             before each is refined by bisection; clamped to [8, 100000]. */
         int scanPoints{128};
+        /** \brief Whether a pair whose ends are both level is solved by the scan as any other,
+            rather than by the pieces on which its height balance is monotone
+            (docs/dubins-airplane.md section 3): the same paths, found in a few evaluations
+            instead of hundreds; the scan is the reference the tests hold the pieces to. */
+        bool scanLevelEnds{false};
     };
 
     /** \brief The radius of the transition arc in the vertical plane that changes the

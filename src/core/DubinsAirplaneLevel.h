@@ -1,0 +1,353 @@
+// Internal to DubinsAirplaneSolver.cpp, which includes it once: the low case of a pair with level
+// ends solved piece by piece in closed-form brackets, without a scan (docs/dubins-airplane.md
+// section 3, "Level ends").
+// Its functions keep internal linkage (an unnamed namespace), so that the compiler treats them as
+// it did when they were one file with the solver; nothing else may include it.
+#ifndef CSC3D_SRC_CORE_DUBINS_AIRPLANE_LEVEL_H
+#define CSC3D_SRC_CORE_DUBINS_AIRPLANE_LEVEL_H
+
+#include "DubinsAirplaneBuild.h"
+#include "DubinsAirplaneSteep.h"
+#include "DubinsPlanView.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace csc3d
+{
+    namespace
+    {
+        /** Where a piece of the pitch range ends at a point where F_w may jump, it is evaluated
+            this far (in sigma = |sin gamma|) inside the piece: beyond where a turn angle within
+            kAngleSnap of a whole turn is taken as none. */
+        constexpr double kPieceInset = 1e-9;
+        /** Steps of the bracketed root search of a monotone piece (Newton's, kept in the
+            bracket). */
+        constexpr int kMonotoneRootSteps = 100;
+        /** The search of a monotone piece stops when |f| is this fraction of the tolerance at which
+            a root is accepted (or the bracket is a few ulps wide): as far as the bisection of the
+            scan goes. */
+        constexpr double kMonotoneRootAim = 1e-6;
+
+        double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
+
+        /** A value of a monotone function and its derivative. */
+        struct Slope
+        {
+            double f, df;
+        };
+
+        /** The root of a function \e f (returning its value and derivative) that is strictly
+            monotone on [a, b] with f(a) = fa and f(b) = fb of opposite signs (or one zero):
+            Newton's method from \e x0 (or the false position when x0 is outside), kept in the
+            bracket, which every step shrinks; a bisection when a step would leave it. Appends
+            the root to \e out when |f| there is at most \e tol (a sign change across a jump is
+            no root). */
+        template <class F>
+        void monotoneRoot(const F &f, double a, double b, double fa, double fb, double x0, double tol,
+                          std::vector<double> &out)
+        {
+            if (fa == 0.0 || fb == 0.0)
+            {
+                out.push_back(fa == 0.0 ? a : b);
+                return;
+            }
+            double bestX = std::abs(fa) <= std::abs(fb) ? a : b, bestF = std::min(std::abs(fa), std::abs(fb));
+            double x = x0 > a && x0 < b ? x0 : b - fb * (b - a) / (fb - fa);
+            for (int it = 0; it < kMonotoneRootSteps && bestF > kMonotoneRootAim * tol; ++it)
+            {
+                if (!(x > a && x < b))
+                    x = 0.5 * (a + b);
+                const Slope s = f(x);
+                if (!std::isfinite(s.f))
+                    return;
+                if (std::abs(s.f) < bestF)
+                {
+                    bestF = std::abs(s.f);
+                    bestX = x;
+                }
+                if (s.f == 0.0 || !(b - a > 1e-15 * std::max(1.0, std::abs(a))))
+                    break;
+                if ((s.f > 0.0) == (fa > 0.0))
+                    a = x;
+                else
+                    b = x;
+                const double step = s.f / s.df;
+                x = std::isfinite(step) ? x - step : 0.5 * (a + b);
+            }
+            if (bestF <= tol)
+                out.push_back(bestX);
+        }
+
+        /** The geometry of word \e w over the half of the pitch range on the side of the climb,
+            gamma = side asin(sigma), sigma in [0, sin gamma_max]: with level ends both
+            transitions move their ends forward along their headings, P = p0 + sigma r1 h1 and
+            Q = pf - sigma r2 h2, at radii r1, r2 fixed on the half (section 2), so the centres'
+            difference D = c2 - c1 is linear in sigma. */
+        struct LevelHalf
+        {
+            int side;
+            double r1, r2, sigmaMax;
+        };
+
+        LevelHalf levelHalf(const Problem &pb, int side)
+        {
+            const double g = 0.5 * side * pb.gmax;
+            return {side, transitionRadius(pb.vehicle, 0.0, g), transitionRadius(pb.vehicle, g, 0.0), std::sin(pb.gmax)};
+        }
+
+        /** The values of sigma in (0, sigmaMax) where F_w of a CSC word may jump or end: a turn
+            angle wraps (a1 = 0: the line from P along h1 touches the goal circle; a2 = 0: the line
+            into Q along h2 touches the start circle; both conditions linear in sigma), and for an
+            inner tangent the centres 2 rh apart (quadratic), where \e edge is set. Sorted; at most
+            four. */
+        int levelSplits(const Problem &pb, const LevelHalf &h, DubinsWord w, std::array<double, 4> &out, bool &edge)
+        {
+            edge = false;
+            const int s1 = firstSense(w), s2 = lastSense(w);
+            const double R = pb.rh;
+            const Eigen::Vector2d h1 = pb.h1.head<2>(), h2 = pb.h2.head<2>();
+            const Eigen::Vector2d p0 = pb.p0.head<2>(), pf = pb.pf.head<2>();
+            const Eigen::Vector2d c1 = p0 + s1 * R * Eigen::Vector2d(-h1.y(), h1.x());
+            const Eigen::Vector2d c2 = pf + s2 * R * Eigen::Vector2d(-h2.y(), h2.x());
+            int n = 0;
+            auto add = [&](double s) {
+                if (s > 0.0 && s < h.sigmaMax)
+                    out[n++] = s;
+            };
+            // cross(h1, c2(sigma) - P(sigma)) = s2 R, c2 - P = (c2 - p0) - sigma r2 h2
+            const double k12 = cross2(h1, h2);
+            if (k12 != 0.0)
+            {
+                add((cross2(h1, c2 - p0) - s2 * R) / (h.r2 * k12));
+                // cross(h2, c1(sigma) - Q(sigma)) = s1 R, c1 - Q = (c1 - pf) + sigma r1 h1
+                add((s1 * R - cross2(h2, c1 - pf)) / (h.r1 * -k12));
+            }
+            if (s1 != s2)
+            {
+                // |D0 - sigma m|^2 = 4 R^2, m = r1 h1 + r2 h2
+                const Eigen::Vector2d D0 = c2 - c1, m = h.r1 * h1 + h.r2 * h2;
+                const double qa = m.squaredNorm(), qb = -2.0 * D0.dot(m), qc = D0.squaredNorm() - 4.0 * R * R;
+                const double disc = qb * qb - 4.0 * qa * qc;
+                if (qa > 0.0 && disc >= 0.0)
+                {
+                    const double sq = std::sqrt(disc);
+                    const int before = n;
+                    add((-qb - sq) / (2.0 * qa));
+                    add((-qb + sq) / (2.0 * qa));
+                    edge = n > before;
+                }
+            }
+            for (int i = 1; i < n; ++i)
+                for (int j = i; j > 0 && out[j] < out[j - 1]; --j)
+                    std::swap(out[j], out[j - 1]);
+            return n;
+        }
+
+        /** The flight-path angles at which three-turn word \e w closes in height on the half
+            \e h, by the scan of section 3 over the part of the half where its circles come within
+            4 rh (|D0 - sigma m| <= 4 rh, an interval of sigma), at the scan's spacing over the
+            whole range or finer; and gamma = 0 when F_w vanishes there. */
+        std::vector<double> levelThreeTurnRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, double tol)
+        {
+            std::vector<double> out;
+            const int s1 = firstSense(w), s2 = lastSense(w);
+            const Eigen::Vector2d D0 = centreOf(pb.pf.head<2>(), pb.head2, s2, pb.rh) - centreOf(pb.p0.head<2>(), pb.head1, s1, pb.rh);
+            const Eigen::Vector2d m = h.r1 * pb.h1.head<2>() + h.r2 * pb.h2.head<2>();
+            const double qa = m.squaredNorm(), qb = -2.0 * D0.dot(m), qc = D0.squaredNorm() - 16.0 * pb.rh * pb.rh;
+            const double disc = qb * qb - 4.0 * qa * qc;
+            if (!(qa > 0.0) || disc < 0.0)
+                return out;
+            const double sq = std::sqrt(disc);
+            // inside the interval, so that the scan's first and last points have a path
+            const double sA = std::max(0.0, (-qb - sq) / (2.0 * qa) + kPieceInset);
+            const double sB = std::min(h.sigmaMax, (-qb + sq) / (2.0 * qa) - kPieceInset);
+            auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
+            if (sA == 0.0 && std::abs(f(0.0)) <= tol)
+                out.push_back(0.0);
+            if (!(sB > sA))
+                return out;
+            const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
+            const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
+            for (double gamma : roots(f, std::min(a, b), std::max(a, b), n, tol))
+                out.push_back(gamma);
+            return out;
+        }
+
+        /** The flight-path angles at which CSC word \e w closes in height on the half \e h: on each
+            piece between the splits F_w is continuous and strictly decreasing in gamma (the
+            length of a CSC word moves at most as fast as its ends, docs/dubins-airplane.md
+            section 3), so it has one root where its ends differ in sign. */
+        std::vector<double> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
+                                       const std::array<double, 4> &at, double L0, double tol)
+        {
+            auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
+            // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
+            // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
+            // along its heading (toward the other end), u the straight's direction: the costate
+            // of a word with a straight segment
+            auto slope = [&](double gamma) {
+                const Balance b = balanceOf(pb, w, 0, gamma);
+                const double sigma = std::abs(b.e.sin), c = b.e.cos;
+                const double dL = -(h.r1 * b.t.u.dot(pb.h1.head<2>()) + h.r2 * b.t.u.dot(pb.h2.head<2>()));
+                return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - horizontalLength(b.t, pb.rh, w) / (c * c)};
+            };
+            std::vector<double> out;
+            const double dz = pb.pf.z() - pb.p0.z();
+            // At gamma = 0 the transitions vanish, and F_w may have a root there that no bracket
+            // holds: the rest of a path from a point of a level turn is the rest of that turn,
+            // while at any other gamma the ends move and the turn wraps round a whole turn.
+            const double f0 = f(0.0);
+            const bool rootAtLevel = std::abs(f0) <= tol;
+            if (rootAtLevel)
+                out.push_back(0.0);
+            for (int k = rootAtLevel ? 1 : 0; k <= splits; ++k)
+            {
+                const double sA = k == 0 ? 0.0 : at[k - 1] + kPieceInset;
+                const double sB = k == splits ? h.sigmaMax : at[k] - kPieceInset;
+                if (!(sB > sA))
+                    continue;
+                const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
+                const double fa = k == 0 ? f0 : f(a), fb = f(b);
+                if (!std::isfinite(fa) || !std::isfinite(fb) || (fa > 0.0 && fb > 0.0) || (fa < 0.0 && fb < 0.0))
+                    continue;
+                // gamma increases with sigma on the climbing half, decreases on the other
+                const double x0 = h.side * std::atan(std::abs(dz) / std::max(L0, 1.0));
+                if (h.side > 0)
+                    monotoneRoot(slope, a, b, fa, fb, x0, tol, out);
+                else
+                    monotoneRoot(slope, b, a, fb, fa, x0, tol, out);
+            }
+            return out;
+        }
+
+        /** The climb on the straight of word \e w with level ends: G_w(gamma) (section 3) grows
+            with gamma wherever the transitions fit on the straight (its derivative is the straight's
+            length over cos^2 gamma), and G_w(0) = -dz: one root at most, on the side of the
+            climb, below the angle at which the transitions fill the straight. */
+        std::vector<double> levelStraightRoots(const Problem &pb, const LevelHalf &h, const Turns &t, double dz,
+                                               double tol)
+        {
+            std::vector<double> out;
+            auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, dz, gamma); };
+            // G_w' = the straight's length / cos^2 gamma
+            auto slope = [&](double gamma) {
+                const double c = std::cos(gamma);
+                return Slope{f(gamma), straightClimb(pb, t.mid, gamma).straight / (c * c)};
+            };
+            const double sigmaFit = t.mid / (h.r1 + h.r2);
+            const double b = h.side * std::asin(std::min(h.sigmaMax, sigmaFit * (1.0 - 1e-15)));
+            const double fb = f(b);
+            if (!std::isfinite(fb) || (fb > 0.0) == (-dz > 0.0))
+                return out;
+            const double x0 = std::atan(dz / std::max(t.mid, 1.0));
+            if (h.side > 0)
+                monotoneRoot(slope, 0.0, b, -dz, fb, x0, tol, out);
+            else
+                monotoneRoot(slope, b, 0.0, fb, -dz, x0, tol, out);
+            return out;
+        }
+
+        /** A path of the low case, not built yet: its length in closed form, and what builds it. */
+        struct LevelCandidate
+        {
+            double length;
+            DubinsWord word;
+            double gamma;
+            /** The climb on the straight, of the plan view \e t; else the whole path at gamma. */
+            bool onStraight;
+            Turns t;
+        };
+
+        /** The low case of a pair whose ends are both level, into \e best: every word by its
+            pieces (levelRoots()) unless its plan view from the configurations' own positions
+            (less a whole turn for each jump the half holds) is already no shorter than the
+            shortest path found (a path of the word is at least that long: section 3), a
+            three-turn word by levelThreeTurnRoots(), and the climb on the straight; the paths' lengths in closed form, and only the shortest built. When
+            it does not close, the scan decides (scannedLowCase()). */
+        void levelLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
+        {
+            const double dz = pb.pf.z() - pb.p0.z();
+            const double tol = 1e-7 * scale;
+            const LevelHalf h = levelHalf(pb, dz > 0.0 ? 1 : -1);
+            std::array<std::pair<double, DubinsWord>, 6> order;
+            std::array<Turns, 6> plan0;
+            for (int i = 0; i < 6; ++i)
+            {
+                const DubinsWord w = kWords[i];
+                Turns t;
+                const bool ok = dubins2D(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, t);
+                plan0[static_cast<int>(w)] = t;
+                order[i] = {ok ? horizontalLength(t, pb.rh, w) : std::numeric_limits<double>::quiet_NaN(), w};
+            }
+            // words without a path at the positions themselves last, the rest shortest first
+            std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
+                return std::isnan(b.first) ? !std::isnan(a.first) : a.first < b.first;
+            });
+            LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, Turns()};
+            auto consider = [&](const LevelCandidate &c) {
+                if (c.length < shortest.length)
+                    shortest = c;
+            };
+            auto wholeAt = [&](DubinsWord w, double gamma) {
+                const Balance b = balanceOf(pb, w, 0, gamma);
+                const double Lh = horizontalLength(b.t, pb.rh, w);
+                consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t});
+            };
+            for (const auto &[L0, w] : order)
+            {
+                if (isCCC(w))
+                {
+                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol))
+                        wholeAt(w, gamma);
+                    continue;
+                }
+                std::array<double, 4> at{};
+                bool edge = false;
+                const int splits = levelSplits(pb, h, w, at, edge);
+                // the plan view moves no faster than its ends, which the transitions outrun, and
+                // jumps by a whole turn at most at each split; past an edge of an inner tangent's
+                // existence nothing links it to L0
+                const double bound = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits
+                                                                : -std::numeric_limits<double>::infinity();
+                if (bound >= shortest.length)
+                    continue;
+                for (double gamma : levelRoots(pb, h, w, splits, at, std::isfinite(L0) ? L0 : 1.0, tol))
+                    wholeAt(w, gamma);
+            }
+            for (const auto &[L0, w] : order)
+            {
+                const Turns &t = plan0[static_cast<int>(w)];
+                if (isCCC(w) || !std::isfinite(L0) || L0 >= shortest.length)
+                    continue;
+                for (double gamma : levelStraightRoots(pb, h, t, dz, tol))
+                {
+                    const double straight = straightClimb(pb, t.mid, gamma).straight;
+                    consider({pb.rh * (t.a1 + t.a2) + (h.r1 + h.r2) * std::abs(gamma) + straight / std::cos(gamma), w,
+                              gamma, true, t});
+                }
+            }
+            if (!std::isfinite(shortest.length))
+                return scannedLowCase(pb, scale, best);
+            if (shortest.onStraight)
+                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma);
+            else
+            {
+                Plan plan;
+                plan.gamma = shortest.gamma;
+                plan.R = pb.rh;
+                plan.word = shortest.word;
+                best = build(pb, plan);
+            }
+            if (!best.ok())
+            {
+                best = DubinsAirplanePath();
+                scannedLowCase(pb, scale, best);
+            }
+        }
+    }  // namespace
+}  // namespace csc3d
+
+#endif

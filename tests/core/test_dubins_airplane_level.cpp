@@ -1,0 +1,71 @@
+// The low case of pairs with level ends, solved on the pieces where its height balance is
+// monotone (docs/dubins-airplane.md section 3, "Level ends"), against the scan that solves every
+// other pair: the same path or a shorter one the scan's spacing missed, never a longer one; and
+// every path with the properties of a solved path.
+#include "DubinsAirplaneTestUtil.h"
+#include "TestSeed.h"
+#include "csc3d/core/DubinsAirplaneSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace csc3d;
+using namespace csc3d_test;
+
+namespace
+{
+    /** Pair \e i of a set of level pairs a few turns to a few kilometres apart, some at one height,
+        some climbing steeply enough for the medium and high cases. */
+    std::pair<Configuration, Configuration> levelPair(std::mt19937_64 &rng, int i)
+    {
+        const double span = i % 4 == 0 ? 60.0 : i % 4 == 1 ? 300.0 : 2000.0;
+        const double climb = i % 3 == 0 ? 0.0 : i % 3 == 1 ? 0.3 * span : 1.5 * span;
+        std::uniform_real_distribution<double> xy(0.0, span), h(-pi, pi), z(-climb, climb);
+        const Eigen::Vector3d p0(xy(rng), xy(rng), 0.0), pf(xy(rng), xy(rng), i % 7 == 0 ? 0.0 : z(rng));
+        return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
+    }
+}  // namespace
+
+TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
+{
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(20261225));
+    DubinsAirplaneOptions scan;
+    scan.scanLevelEnds = true;
+    int same = 0, shorter = 0;
+    const int n = 3000;
+    for (int i = 0; i < n; ++i)
+    {
+        const auto [a, b] = levelPair(rng, i);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
+        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
+        if (!p.ok())
+            continue;
+        const double tol = 1e-9 * std::max(1.0, q.length());
+        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
+                                                << q.wordName();
+        (p.length() < q.length() - tol ? shorter : same) += 1;
+        if (i % 10 == 0)
+            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+    }
+    // the scan misses a root now and then; the pieces find them
+    EXPECT_GE(same, n * 97 / 100);
+    EXPECT_LE(shorter, n * 3 / 100);
+}
+
+TEST(DubinsAirplaneLevel, PiecesAgreeWithTheIndependentConstruction)
+{
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(20261226));
+    int fallbacks = 0;
+    for (int i = 0; i < 150; ++i)
+    {
+        const auto [a, b] = boxPair(rng, true, kGmax);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b);
+        ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+        fallbacks += compareWithReference(v, a, b, p, kGmax, i) ? 1 : 0;
+    }
+    EXPECT_LE(fallbacks, 3);
+}
