@@ -402,10 +402,13 @@ namespace csc3d
         }
         tryStart(d_ > 0.0 ? Eigen::Vector3d(D_ / d_) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
-        // directions over the whole sphere (beyond 4 rmax, over the cone of the roots)
-        if (close_)
+        // directions over the whole sphere (beyond 4 rmax, over the cone of the roots); the
+        // fast mode keeps the first accepted root
+        const bool enough = !o.exactShortest && best_.converged;
+        if (close_ && !enough)
             tryScreened(cosScreenCone_);
-        seedHalfTurns();
+        if (!enough)
+            seedHalfTurns();
         // With a filter and no accepted root: is the shortest root found refused? (Below the
         // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
         // sought, whatever the cutoff, so that a bounded search finds what an unbounded one

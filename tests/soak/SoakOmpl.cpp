@@ -201,7 +201,7 @@ namespace csc3d_soak
         }
     }  // namespace
 
-    OmplSoak::OmplSoak()
+    OmplSoak::OmplSoak(bool fast)
     {
         ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
         const Vehicle paper;
@@ -211,8 +211,11 @@ namespace csc3d_soak
         spaces_[1] = std::make_shared<CSCStateSpace>(RadiusModel::fixed(paper.rv()));
         spaces_[1]->setMaxPitch(csc3d::halfPi);
         spaces_[1]->setPitchLimitedPaths(false);
+        csc3d::SolverOptions options;
+        options.exactShortest = !fast;
         for (auto &s : spaces_)
         {
+            s->setSolverOptions(options);
             s->setBounds(Vector3d::Constant(-2e7), Vector3d::Constant(2e7));
             s->setup();
         }

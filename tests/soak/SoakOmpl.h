@@ -26,7 +26,8 @@ namespace csc3d_soak
     class OmplSoak
     {
     public:
-        OmplSoak();
+        /** The spaces, in the solver's fast mode when \e fast (SolverOptions::exactShortest). */
+        explicit OmplSoak(bool fast = false);
         ~OmplSoak();
         OmplSoak(const OmplSoak &) = delete;
         OmplSoak &operator=(const OmplSoak &) = delete;

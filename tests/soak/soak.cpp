@@ -18,8 +18,10 @@
 // through ScaledPairSolver, against a new solve of the pair scaled, and checked as a path of the
 // scaled radii.
 //
-//   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--examples K] [--tolerate NAME[,NAME]]
+//   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--fast] [--examples K] [--tolerate NAME[,NAME]]
 //
+// --fast solves with the solver's fast mode (SolverOptions::exactShortest false) and holds its
+// paths to the same checks.
 // Prints the counts (pairs, ok variants, refused variants by reason, pairs with no ok variant
 // by kind of pair, failures by kind, with the first K failures in full) and exits 1 when there
 // is any failure. --tolerate counts the failures of a named known bug (arc-plane-noise: see
@@ -53,6 +55,7 @@ namespace
         std::uint64_t pairs{1000000};
         std::uint64_t seed{20180};
         bool ompl{true};
+        bool fast{false};
         int examples{10};
         std::string tolerate;
     };
@@ -60,7 +63,7 @@ namespace
     [[noreturn]] void usage(const char *why)
     {
         std::fprintf(stderr,
-                     "csc3d_soak: %s\nusage: csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--examples K] "
+                     "csc3d_soak: %s\nusage: csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--fast] [--examples K] "
                      "[--tolerate NAME[,NAME]]\n",
                      why);
         std::exit(2);
@@ -93,6 +96,8 @@ namespace
                 o.seed = parseCount(value(), "--seed");
             else if (a == "--no-ompl")
                 o.ompl = false;
+            else if (a == "--fast")
+                o.fast = true;
             else if (a == "--examples")
                 o.examples = static_cast<int>(std::min<std::uint64_t>(parseCount(value(), "--examples"), 1000));
             else if (a == "--tolerate")
@@ -115,11 +120,13 @@ namespace
 
     /** Pair \e i of the soak: its model and its configurations from \e source, through the
         solver's checks and, when \e ompl is given, through the OMPL part's. */
-    void soakPair(std::uint64_t i, PairSource &source, Report &report, OmplPart *ompl)
+    void soakPair(std::uint64_t i, PairSource &source, Report &report, OmplPart *ompl, bool fast)
     {
         const PairKind kind = static_cast<PairKind>(i % kPairKinds);
         const ModelChoice mc = source.model();
-        const csc3d::CSCSolver solver(mc.model);
+        csc3d::SolverOptions options;
+        options.exactShortest = !fast;
+        const csc3d::CSCSolver solver(mc.model, options);
         const auto pr = source.pair(kind, mc.model.maxRadius());
         const csc3d::Configuration &a = pr.first, &b = pr.second;
         ++report.pairs;
@@ -149,21 +156,22 @@ int main(int argc, char **argv)
 #ifdef CSC3D_SOAK_WITH_OMPL
     std::unique_ptr<OmplSoak> ompl;
     if (opt.ompl)
-        ompl = std::make_unique<OmplSoak>();
+        ompl = std::make_unique<OmplSoak>(opt.fast);
     const bool withOmpl = opt.ompl;
     OmplPart *const omplPart = ompl.get();
 #else
     const bool withOmpl = false;
     OmplPart *const omplPart = nullptr;
 #endif
-    std::printf("csc3d soak: %llu pairs, seed %llu, OMPL space %s\n", static_cast<unsigned long long>(opt.pairs),
-                static_cast<unsigned long long>(opt.seed),
+    std::printf("csc3d soak: %llu pairs, seed %llu, %s mode, OMPL space %s\n",
+                static_cast<unsigned long long>(opt.pairs), static_cast<unsigned long long>(opt.seed),
+                opt.fast ? "fast" : "exact",
                 withOmpl ? "on" : (opt.ompl ? "off (not built with the OMPL plugin)" : "off (--no-ompl)"));
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
     for (std::uint64_t i = 0; i < opt.pairs; ++i)
-        soakPair(i, source, report, omplPart);
+        soakPair(i, source, report, omplPart, opt.fast);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     printSummary(report, seconds, withOmpl);

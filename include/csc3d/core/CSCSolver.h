@@ -29,6 +29,14 @@ namespace csc3d
             its roots is solved as a farther one. Farther pairs get seeds next to the half turns
             only (and the screening when those fail). 0 disables the screening. */
         double multiStartSeparation{5.0};
+        /** \brief True (the default): each variant's shortest root among every start the pair
+            calls for (the screen of a close pair, the seeds next to the half turns). False, the
+            fast mode: each variant's first root from the usual start toward the goal, the other
+            starts only when it finds none (or its root is refused by the caller's filter). A
+            root of the fast mode is exact, closed and flyable as any other, but a close pair's
+            shorter root can be missed: its excess over the exact mode is measured in
+            docs/method.md section 12. */
+        bool exactShortest{true};
     };
 
     /** \brief Whether docs/method.md section 7 assures a path of some variant from \e start to

@@ -1,0 +1,61 @@
+// The solver's fast mode (SolverOptions::exactShortest false): each variant's first root from the
+// usual start. Its paths have every property of a solved path (tests/PathProperties.h), exist
+// wherever the exact mode's do, are never shorter than the exact mode's shortest, and are longer
+// on few pairs; the measured excess is in docs/method.md section 12.
+#include "PathProperties.h"
+#include "RandomPairs.h"
+#include "TestSeed.h"
+#include "csc3d/core/CSCSolver.h"
+#include "csc3d/core/Vehicle.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace csc3d;
+
+namespace
+{
+    /** Pairs \e minSep to \e maxSep apart: the share of them on which the fast mode's shortest
+        path is longer than the exact one's, after checking each fast path. */
+    double longerShare(double minSep, double maxSep, int n, std::uint64_t seed)
+    {
+        const RadiusModel model = RadiusModel::planeDependent(Vehicle());
+        SolverOptions fastOptions;
+        fastOptions.exactShortest = false;
+        const CSCSolver exact(model), fast(model, fastOptions);
+        std::mt19937_64 rng(csc3d_test::seedFor(seed));
+        int longer = 0;
+        for (int i = 0; i < n; ++i)
+        {
+            const auto [a, b] = csc3d_test::randomPair(rng, minSep, maxSep, csc3d::degToRad(60.0));
+            const CSCPath e = exact.solveShortest(a, b), f = fast.solveShortest(a, b);
+            EXPECT_EQ(e.ok(), f.ok()) << "pair " << i;
+            if (!e.ok() || !f.ok())
+                continue;
+            const std::string why = csc3d_test::checkPath(f, model);
+            EXPECT_TRUE(why.empty()) << "pair " << i << ": " << why;
+            const double tol = 1e-9 * e.length();
+            EXPECT_GE(f.length(), e.length() - tol) << "pair " << i;
+            // every variant of the fast mode's solve is a root with the same properties
+            const CSCSolution all = fast.solve(a, b);
+            for (const CSCPath &p : all.variants)
+                if (p.ok())
+                    EXPECT_TRUE(csc3d_test::checkPath(p, model).empty()) << "pair " << i;
+            EXPECT_TRUE(all.ok());
+            EXPECT_LE(f.length(), all.shortest().length() + tol) << "pair " << i;
+            longer += f.length() > e.length() + tol ? 1 : 0;
+        }
+        return static_cast<double>(longer) / n;
+    }
+}  // namespace
+
+TEST(SolverFastMode, FarPairsKeepTheirShortestRootAlmostAlways)
+{
+    EXPECT_LE(longerShare(4.0 * Vehicle().rv(), 2000.0, 600, 77), 0.05);
+}
+
+TEST(SolverFastMode, ClosePairsAreSolvedAndCloseAsTheExactOnes)
+{
+    EXPECT_LE(longerShare(0.1 * Vehicle().rv(), 4.0 * Vehicle().rv(), 300, 78), 0.5);
+}
