@@ -196,7 +196,9 @@ namespace csc3d_bench
         FixedExactNN,
         Dubins2D,
         VariableBounded,
-        FixedBounded
+        FixedBounded,
+        /** VariableExactNN with the solver's fast mode (SolverOptions::exactShortest false). */
+        VariableFastExactNN
     };
 
     inline const char *kindName(SpaceKind k)
@@ -215,6 +217,8 @@ namespace csc3d_bench
                 return "CSC variable radius, BoundedRRTstar";
             case SpaceKind::FixedBounded:
                 return "CSC fixed rv, BoundedRRTstar";
+            case SpaceKind::VariableFastExactNN:
+                return "CSC variable radius, fast mode, NearestNeighborsCSC";
         }
         return "";
     }
@@ -306,6 +310,13 @@ namespace csc3d_bench
         }
         const bool fixed = kind == SpaceKind::FixedExactNN || kind == SpaceKind::FixedBounded;
         run.setup = cscSetup(problem, fixed ? fixedRadius() : variableRadius());
+        if (kind == SpaceKind::VariableFastExactNN)
+        {
+            auto &space = static_cast<csc3d::ompl::CSCStateSpace &>(*run.setup->getStateSpace());
+            csc3d::SolverOptions o = space.solver().options();
+            o.exactShortest = false;
+            space.setSolverOptions(o);
+        }
         if (kind == SpaceKind::VariableBounded || kind == SpaceKind::FixedBounded)
             run.planner = std::make_shared<csc3d::ompl::BoundedRRTstar>(run.setup->getSpaceInformation());
         else

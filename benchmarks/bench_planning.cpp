@@ -68,9 +68,19 @@ namespace
     /** The pairs of BM_Distance_Box and its bands in \e space. */
     using BoxPairs = StatePairs<CSCStateSpace>;
 
-    void distanceCold(benchmark::State &state, double minSep, double maxSep)
+    /** The box's space, in the solver's fast mode when \e fast (SolverOptions::exactShortest). */
+    std::shared_ptr<CSCStateSpace> boxSpaceIn(bool fast)
     {
-        const BoxPairs p(boxSpace(variableRadius()), uniformPairs(23, kPairs, minSep, maxSep));
+        auto space = boxSpace(variableRadius());
+        csc3d::SolverOptions o;
+        o.exactShortest = !fast;
+        space->setSolverOptions(o);
+        return space;
+    }
+
+    void distanceCold(benchmark::State &state, double minSep, double maxSep, bool fast = false)
+    {
+        const BoxPairs p(boxSpaceIn(fast), uniformPairs(23, kPairs, minSep, maxSep));
         std::size_t i = 0, connected = 0;
         for (auto _ : state)
         {
@@ -88,6 +98,43 @@ namespace
     void BM_Distance_Box_Close(benchmark::State &state)
     {
         distanceCold(state, 0.1 * vehicle().rv(), 4.0 * vehicle().rv());
+    }
+    void BM_Distance_Box_Fast(benchmark::State &state) { distanceCold(state, 0.0, 1e9, true); }
+    void BM_Distance_Box_Far_Fast(benchmark::State &state)
+    {
+        distanceCold(state, 4.0 * vehicle().rv(), 2000.0, true);
+    }
+    void BM_Distance_Box_Close_Fast(benchmark::State &state)
+    {
+        distanceCold(state, 0.1 * vehicle().rv(), 4.0 * vehicle().rv(), true);
+    }
+
+    /** The fast mode's distance over the exact one on the pairs of a band (those both join):
+        the share longer, median, 99th percentile and largest excess; and pairs only one joins. */
+    void printFastExcess(const char *band, double minSep, double maxSep)
+    {
+        const BoxPairs exact(boxSpaceIn(false), uniformPairs(23, kPairs, minSep, maxSep));
+        const BoxPairs fast(boxSpaceIn(true), uniformPairs(23, kPairs, minSep, maxSep));
+        std::vector<double> excess;
+        int onlyOne = 0;
+        for (std::size_t i = 0; i < exact.size(); ++i)
+        {
+            const double e = exact.space().distance(exact.from(i), exact.to(i));
+            const double f = fast.space().distance(fast.from(i), fast.to(i));
+            const bool je = e < exact.space().noPathDistance(), jf = f < fast.space().noPathDistance();
+            if (je && jf)
+                excess.push_back(f / e - 1.0);
+            else
+                onlyOne += je != jf ? 1 : 0;
+        }
+        std::sort(excess.begin(), excess.end());
+        const std::size_t n = excess.size();
+        const auto longer = std::count_if(excess.begin(), excess.end(), [](double x) { return x > 1e-9; });
+        std::printf("  %-34s %5zu pairs  longer %6.2f %%  excess median %.4f %%, 99th percentile %.4f %%, largest %.2f %%;"
+                    " joined by one mode only: %d\n",
+                    band, n, n ? 100.0 * static_cast<double>(longer) / static_cast<double>(n) : 0.0,
+                    n ? 100.0 * excess[n / 2] : 0.0, n ? 100.0 * excess[(99 * n) / 100] : 0.0,
+                    n ? 100.0 * excess.back() : 0.0, onlyOne);
     }
 
     double median(std::vector<double> v)
@@ -323,7 +370,8 @@ namespace
             std::cout << "  " << problem.description << "\n";
             double dubinsIterations = 0.0;
             for (SpaceKind kind : {SpaceKind::Dubins2D, SpaceKind::VariableExactNN, SpaceKind::VariableDefaultNN,
-                                   SpaceKind::FixedExactNN, SpaceKind::VariableBounded, SpaceKind::FixedBounded})
+                                   SpaceKind::FixedExactNN, SpaceKind::VariableBounded, SpaceKind::FixedBounded,
+                                   SpaceKind::VariableFastExactNN})
             {
                 std::vector<double> iterations, costs;
                 int aborted = 0;
@@ -341,7 +389,7 @@ namespace
                 const double it = median(iterations), cost = median(costs);
                 if (kind == SpaceKind::Dubins2D)
                     dubinsIterations = it;
-                std::cout << "    " << std::left << std::setw(44) << kindName(kind) << std::right << std::setw(9)
+                std::cout << "    " << std::left << std::setw(52) << kindName(kind) << std::right << std::setw(9)
                           << static_cast<long>(it) << " iterations (" << std::fixed << std::setprecision(2)
                           << (dubinsIterations > 0 ? it / dubinsIterations : 0.0) << "x Dubins), best cost "
                           << std::setprecision(1) << cost << " m" << std::defaultfloat;
@@ -358,6 +406,9 @@ BENCHMARK(BM_OMPL_Dubins_Distance);
 BENCHMARK(BM_Distance_Box);
 BENCHMARK(BM_Distance_Box_Far);
 BENCHMARK(BM_Distance_Box_Close);
+BENCHMARK(BM_Distance_Box_Fast);
+BENCHMARK(BM_Distance_Box_Far_Fast);
+BENCHMARK(BM_Distance_Box_Close_Fast);
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
 BENCHMARK(BM_OMPL_Owen_Distance);
 BENCHMARK(BM_OMPL_Vana_Distance);
@@ -387,11 +438,25 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const int rc = runMain(restc, rest.data(), [](const RatioReporter &r) {
         r.printRatiosTo("BM_OMPL_Dubins_Distance", "OMPL DubinsStateSpace::distance");
+        // the targets of issue #36
         r.printTargets({{"distance, cold pairs uniform in the box / Dubins distance", "BM_Distance_Box",
-                         "BM_OMPL_Dubins_Distance", 1.5},
-                        {"the same, pairs 4 rv to 2 km apart", "BM_Distance_Box_Far", "BM_OMPL_Dubins_Distance", 1.5},
+                         "BM_OMPL_Dubins_Distance", 10.0},
+                        {"the same, pairs 4 rv to 2 km apart", "BM_Distance_Box_Far", "BM_OMPL_Dubins_Distance", 8.0},
                         {"the same, close pairs 0.1 rv to 4 rv apart", "BM_Distance_Box_Close",
-                         "BM_OMPL_Dubins_Distance", 3.0}});
+                         "BM_OMPL_Dubins_Distance", 40.0},
+                        {"fast mode, cold pairs uniform in the box", "BM_Distance_Box_Fast", "BM_OMPL_Dubins_Distance",
+                         10.0},
+                        {"fast mode, pairs 4 rv to 2 km apart", "BM_Distance_Box_Far_Fast", "BM_OMPL_Dubins_Distance",
+                         8.0},
+                        {"fast mode, close pairs 0.1 rv to 4 rv apart", "BM_Distance_Box_Close_Fast",
+                         "BM_OMPL_Dubins_Distance", 40.0}});
+        if (r.has("BM_Distance_Box_Fast"))
+        {
+            std::printf("\nthe fast mode's distance over the exact mode's, the same pairs:\n");
+            printFastExcess("uniform in the box", 0.0, 1e9);
+            printFastExcess("4 rv to 2 km apart", 4.0 * vehicle().rv(), 2000.0);
+            printFastExcess("0.1 rv to 4 rv apart", 0.1 * vehicle().rv(), 4.0 * vehicle().rv());
+        }
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
         r.printRatios({{"BM_Distance_Box", "BM_OMPL_Owen_Distance"},
                        {"BM_Distance_Box", "BM_OMPL_Vana_Distance"},
