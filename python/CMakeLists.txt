@@ -60,6 +60,10 @@ if(CSC3D_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${_name} PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;CSC3D_CLI=$<TARGET_FILE:csc3d>")
+    # the flight tests start JSBSim, as the C++ ones that hold the same lock
+    if(_name STREQUAL "test_flight")
+      set_tests_properties(python.${_name} PROPERTIES RESOURCE_LOCK jsbsim)
+    endif()
   endforeach()
 endif()
 

@@ -15,8 +15,11 @@ endif()
 
 # csc3d_add_test(NAME [OMPL] SOURCES... LIBS ...): one GoogleTest binary, its tests registered with
 # CTest; OMPL: its tests draw with OMPL's generator, which the main seeds.
+# csc3d_add_test(NAME SOURCES ... LIBS ... [OMPL] [LOCK RESOURCE]): a GoogleTest program, each test
+# a CTest test; with LOCK, none of them runs beside another test holding the same resource
+# (RESOURCE_LOCK), as the tests that start JSBSim, each on a port of the loopback it probes first.
 function(csc3d_add_test name)
-  cmake_parse_arguments(T "OMPL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "OMPL" "LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   if(T_OMPL)
     set(main csc3d_test_main_ompl)
@@ -25,7 +28,11 @@ function(csc3d_add_test name)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} ${main})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK ${T_LOCK})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 foreach(layer IN LISTS CSC3D_LAYERS)

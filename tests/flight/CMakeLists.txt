@@ -14,7 +14,7 @@ target_compile_definitions(test_flight PRIVATE
 # "csc3d fly" end to end: the built program on the shipped missions and on bad arguments.
 if(TARGET csc3d)
   find_package(nlohmann_json 3 REQUIRED)
-  csc3d_add_test(test_fly_cli
+  csc3d_add_test(test_fly_cli LOCK jsbsim
     SOURCES test_fly_cli.cpp
     LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(test_fly_cli PRIVATE
