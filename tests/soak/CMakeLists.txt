@@ -1,6 +1,7 @@
 # The soak program csc3d_soak (see soak.cpp; scripts/soak.sh builds it in build-soak and runs it):
 # soak.cpp its options and its loop over the pairs, SoakPairs the pairs, SoakChecks the checks of
-# the solver, SoakReport the counts and the summary, SoakOmpl the OMPL part (with the plugin only).
+# the solver, SoakFamilies those of the flyable families, SoakReport the counts and the summary,
+# SoakOmpl the OMPL part (with the plugin only).
 #
 # Either a project of its own, built by scripts/soak.sh (cmake -S tests/soak -B build-soak), which
 # then builds the library from the repository root without tests, benchmarks or demos; or a
@@ -19,7 +20,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. csc3d)
 endif()
 
-add_executable(csc3d_soak soak.cpp SoakPairs.cpp SoakReport.cpp SoakChecks.cpp)
+add_executable(csc3d_soak soak.cpp SoakPairs.cpp SoakReport.cpp SoakChecks.cpp SoakFamilies.cpp)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(csc3d_soak PRIVATE -Wall -Wextra)
 endif()

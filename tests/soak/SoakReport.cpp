@@ -81,6 +81,10 @@ namespace csc3d_soak
                     static_cast<unsigned long long>(report.boundedSolves));
         std::printf("scaled pair solves (ScaledPairSolver) checked: %llu\n",
                     static_cast<unsigned long long>(report.scaledSolves));
+        std::printf("flyable families (Dubins airplane, shortest flyable) checked: %llu pairs, %llu with level ends "
+                    "against the scan\n",
+                    static_cast<unsigned long long>(report.familySolves),
+                    static_cast<unsigned long long>(report.levelScans));
         printFailures(report);
     }
 }  // namespace csc3d_soak

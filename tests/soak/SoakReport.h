@@ -27,6 +27,8 @@ namespace csc3d_soak
         std::map<std::string, std::uint64_t> failures, known;  // by kind
         std::uint64_t omplPairs{0}, omplPath{0}, omplIdentical{0}, omplNoPath{0}, omplInterpolations{0};
         std::uint64_t omplBounded{0}, boundedSolves{0}, scaledSolves{0}, nnQueries{0}, plannerRuns{0};
+        /** Pairs solved by the flyable families, and those of them with level ends held to the scan. */
+        std::uint64_t familySolves{0}, levelScans{0};
         int examplesShown{0}, examplesWanted{10};
         std::string tolerate;
         PairKind currentKind{WellSeparated};  // the kind of the pair being soaked

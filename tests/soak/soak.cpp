@@ -16,7 +16,9 @@
 // builds solving every pair in full, each edge a valid motion of its recorded length. Every
 // fourth pair also at two turn-radius scales
 // through ScaledPairSolver, against a new solve of the pair scaled, and checked as a path of the
-// scaled radii.
+// scaled radii. Every fourth pair of a plane-dependent model through the flyable families
+// (SoakFamilies.h): the Dubins-airplane and shortest flyable paths closed and flyable, and with
+// level ends the Dubins-airplane path against the scan.
 //
 //   csc3d_soak [--pairs N] [--seed S] [--no-ompl] [--fast] [--examples K] [--tolerate NAME[,NAME]]
 //
@@ -27,6 +29,7 @@
 // is any failure. --tolerate counts the failures of a named known bug (arc-plane-noise: see
 // tests/fuzz/regressions/README.md) apart, as known, instead of as failures.
 #include "SoakChecks.h"
+#include "SoakFamilies.h"
 #include "SoakPairs.h"
 #include "SoakReport.h"
 #ifdef CSC3D_SOAK_WITH_OMPL
@@ -133,6 +136,7 @@ namespace
         ++report.pairsByKind[kind];
         report.currentKind = kind;
         soakSolver({i, kind, a, b, mc}, solver, source, report);
+        soakFamilies({i, kind, a, b, mc}, report);
 #ifdef CSC3D_SOAK_WITH_OMPL
         if (ompl)
         {
