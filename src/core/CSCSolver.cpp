@@ -402,12 +402,14 @@ namespace csc3d
         }
         tryStart(d_ > 0.0 ? Eigen::Vector3d(D_ / d_) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
-        // directions over the whole sphere (beyond 4 rmax, over the cone of the roots); the
-        // fast mode keeps the first accepted root
-        const bool enough = !o.exactShortest && best_.converged;
-        if (close_ && !enough)
+        // directions over the whole sphere (beyond 4 rmax, over the cone of the roots). The fast
+        // mode screens nothing: it keeps the usual start's root, accepted or refused by the
+        // filter, and seeds the half turns only when that start finds none (the screens, which
+        // cost the most, rescued almost no pair: docs/method.md section 12)
+        const bool fast = !o.exactShortest;
+        if (close_ && !fast)
             tryScreened(cosScreenCone_);
-        if (!enough)
+        if (!(fast && shortestFound_.converged))
             seedHalfTurns();
         // With a filter and no accepted root: is the shortest root found refused? (Below the
         // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
@@ -419,7 +421,7 @@ namespace csc3d
             const CSCPath p = pathOf(shortestFound_);
             shortestRefused = p.ok() && (p.length() < cutoff_ || !(*accept_)(p));
         }
-        if (!close_ && !shortestFound_.converged)
+        if (!close_ && !shortestFound_.converged && !fast)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
             // turn, or the variant has no root): screen the cone where the roots lie; in a
@@ -438,7 +440,8 @@ namespace csc3d
             // longer root of a well-separated pair that search found lay within 0.62 rad of a
             // half turn (x next to -v_i, where the chord of arc i swings), with that half turn in
             // the cone (docs/method.md section 5): where neither is, the search is not asked.
-            filtered_->shortestRefused = shortestRefused && !best_.converged && !close_ && halfTurnInRootCone_;
+            filtered_->shortestRefused =
+                o.exactShortest && shortestRefused && !best_.converged && !close_ && halfTurnInRootCone_;
             filtered_->known = known_;
         }
         return finish(anyReversed_ ? CSCStatus::StraightReversed : CSCStatus::NotConverged);

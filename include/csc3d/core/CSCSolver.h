@@ -30,12 +30,13 @@ namespace csc3d
             only (and the screening when those fail). 0 disables the screening. */
         double multiStartSeparation{5.0};
         /** \brief True (the default): each variant's shortest root among every start the pair
-            calls for (the screen of a close pair, the seeds next to the half turns). False, the
-            fast mode: each variant's first root from the usual start toward the goal, the other
-            starts only when it finds none (or its root is refused by the caller's filter). A
-            root of the fast mode is exact, closed and flyable as any other, but a close pair's
-            shorter root can be missed: its excess over the exact mode is measured in
-            docs/method.md section 12. */
+            calls for (the screen of a close pair, the seeds next to the half turns, the cone of
+            the roots where they fail or the caller's filter refuses the shortest). False, the
+            fast mode: each variant's root from the usual start toward the goal, accepted or
+            refused by the caller's filter, and the half-turn seeds only where that start finds
+            none; nothing screened. A root of the fast mode is exact, closed and flyable as any
+            other, but a shorter root can be missed, and so can a pair's only root the filter
+            accepts (mostly a close pair's): docs/method.md section 12 measures both. */
         bool exactShortest{true};
     };
 
