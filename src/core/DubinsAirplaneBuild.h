@@ -236,6 +236,16 @@ namespace csc3d
         /** Appends pieces to a path in flight order, each from where the last one ended. */
         struct PieceWriter
         {
+            /** The most pieces a path has: two transitions, up to four turns (an intermediate
+                one among them) and a straight, reserved at once. */
+            static constexpr std::size_t kMostPieces = 8;
+
+            PieceWriter(DubinsAirplanePath &p, const Eigen::Vector3d &from, double heading)
+              : path(p), pos(from), chi(heading)
+            {
+                path.pieces.reserve(kMostPieces);
+            }
+
             DubinsAirplanePath &path;
             /** Where the next piece starts, and its heading. */
             Eigen::Vector3d pos;

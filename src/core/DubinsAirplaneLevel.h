@@ -33,52 +33,88 @@ namespace csc3d
 
         double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
 
-        /** A value of a monotone function and its derivative. */
+        /** A value of a monotone function, its derivative, and the length in closed form of the
+            path it closes where it vanishes. */
         struct Slope
         {
-            double f, df;
+            double f, df, length;
         };
 
-        /** The root of a function \e f (returning its value and derivative) that is strictly
-            monotone on [a, b] with f(a) = fa and f(b) = fb of opposite signs (or one zero):
-            Newton's method from \e x0 (or the false position when x0 is outside), kept in the
-            bracket, which every step shrinks; a bisection when a step would leave it. Appends
-            the root to \e out when |f| there is at most \e tol (a sign change across a jump is
-            no root). */
+        /** A root of a height balance: the flight-path angle, and the length of its path. */
+        struct LevelRoot
+        {
+            double gamma, length;
+        };
+
+        /** The root of a function \e f (returning a Slope) that is strictly monotone on [a, b], with
+            f(a) = fa and f(b) = fb, one of which may be NaN: not evaluated yet, and evaluated only
+            when a step would leave the bracket (no root there when f has the same sign at both
+            ends). Newton's method from \e x0 (or the midpoint when x0 is outside), kept in the
+            bracket, which every step shrinks; a bisection when a step would leave it, once the
+            unknown end is known. Appends the
+            root to \e out when |f| there is at most \e tol (a sign change across a jump is no
+            root). */
         template <class F>
         void monotoneRoot(const F &f, double a, double b, double fa, double fb, double x0, double tol,
-                          std::vector<double> &out)
+                          std::vector<LevelRoot> &out)
         {
-            if (fa == 0.0 || fb == 0.0)
-            {
-                out.push_back(fa == 0.0 ? a : b);
-                return;
-            }
-            double bestX = std::abs(fa) <= std::abs(fb) ? a : b, bestF = std::min(std::abs(fa), std::abs(fb));
-            double x = x0 > a && x0 < b ? x0 : b - fb * (b - a) / (fb - fa);
+            LevelRoot best{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+            double bestF = std::numeric_limits<double>::infinity();
+            auto visit = [&](double x, const Slope &v) {
+                if (std::abs(v.f) < bestF)
+                {
+                    bestF = std::abs(v.f);
+                    best = {x, v.length};
+                }
+            };
+            // the sign f takes at a, from the end that is known
+            const double signA = !std::isnan(fa) ? fa : -fb;
+            double x = x0 > a && x0 < b ? x0 : 0.5 * (a + b);
             for (int it = 0; it < kMonotoneRootSteps && bestF > kMonotoneRootAim * tol; ++it)
             {
                 if (!(x > a && x < b))
-                    x = 0.5 * (a + b);
-                const Slope s = f(x);
-                if (!std::isfinite(s.f))
-                    return;
-                if (std::abs(s.f) < bestF)
                 {
-                    bestF = std::abs(s.f);
-                    bestX = x;
+                    // a step out of the bracket: its unknown end first, then the midpoint
+                    const bool low = std::isnan(fa);
+                    double &fEnd = low ? fa : fb;
+                    if (std::isnan(fEnd))
+                    {
+                        const double e = low ? a : b;
+                        const Slope v = f(e);
+                        if (!std::isfinite(v.f))
+                            return;
+                        visit(e, v);
+                        fEnd = v.f;
+                        if (v.f != 0.0 && (v.f > 0.0) == ((low ? fb : fa) > 0.0))
+                            return;  // the same sign at both ends: no root on the piece
+                        if (v.f == 0.0)
+                            break;
+                    }
+                    x = 0.5 * (a + b);
                 }
-                if (s.f == 0.0 || !(b - a > 1e-15 * std::max(1.0, std::abs(a))))
+                const Slope v = f(x);
+                if (!std::isfinite(v.f))
+                    return;
+                visit(x, v);
+                if (v.f == 0.0 || !(b - a > 1e-15 * std::max(1.0, std::abs(a))))
                     break;
-                if ((s.f > 0.0) == (fa > 0.0))
+                if ((v.f > 0.0) == (signA > 0.0))
+                {
                     a = x;
+                    fa = v.f;
+                }
                 else
+                {
                     b = x;
-                const double step = s.f / s.df;
+                    fb = v.f;
+                }
+                const double step = v.f / v.df;
+                if (std::abs(step) <= 1e-15 * std::max(1.0, std::abs(x)) && bestF <= tol)
+                    break;  // Newton's step is below the rounding of x: as close as it gets
                 x = std::isfinite(step) ? x - step : 0.5 * (a + b);
             }
             if (bestF <= tol)
-                out.push_back(bestX);
+                out.push_back(best);
         }
 
         /** The geometry of word \e w over the half of the pitch range on the side of the climb,
@@ -176,33 +212,38 @@ namespace csc3d
             return out;
         }
 
-        /** The flight-path angles at which CSC word \e w closes in height on the half \e h: on each
-            piece between the splits F_w is continuous and strictly decreasing in gamma (the
-            length of a CSC word moves at most as fast as its ends, docs/dubins-airplane.md
-            section 3), so it has one root where its ends differ in sign. */
-        std::vector<double> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
-                                       const std::array<double, 4> &at, double L0, double tol)
+        /** The flight-path angles at which CSC word \e w closes in height on the half \e h, with
+            the lengths of their paths: on each piece between the splits F_w is continuous and
+            strictly decreasing in gamma (the length of a CSC word moves at most as fast as its
+            ends, docs/dubins-airplane.md section 3), so it has one root where its ends differ in
+            sign. \e L0 is the word's plan view from the configurations' own positions (NaN: none),
+            where F_w = dz. */
+        std::vector<LevelRoot> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
+                                          const std::array<double, 4> &at, double L0, double tol)
         {
-            auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
             // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
             // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
             // along its heading (toward the other end), u the straight's direction: the costate
             // of a word with a straight segment
             auto slope = [&](double gamma) {
                 const Balance b = balanceOf(pb, w, 0, gamma);
-                const double sigma = std::abs(b.e.sin), c = b.e.cos;
+                const double sigma = std::abs(b.e.sin), c = b.e.cos, Lh = horizontalLength(b.t, pb.rh, w);
                 const double dL = -(h.r1 * b.t.u.dot(pb.h1.head<2>()) + h.r2 * b.t.u.dot(pb.h2.head<2>()));
-                return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - horizontalLength(b.t, pb.rh, w) / (c * c)};
+                return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - Lh / (c * c),
+                             (h.r1 + h.r2) * std::abs(gamma) + Lh / c};
             };
-            std::vector<double> out;
+            std::vector<LevelRoot> out;
             const double dz = pb.pf.z() - pb.p0.z();
             // At gamma = 0 the transitions vanish, and F_w may have a root there that no bracket
             // holds: the rest of a path from a point of a level turn is the rest of that turn,
             // while at any other gamma the ends move and the turn wraps round a whole turn.
-            const double f0 = f(0.0);
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            const double f0 = std::isfinite(L0) ? dz : nan;
             const bool rootAtLevel = std::abs(f0) <= tol;
             if (rootAtLevel)
-                out.push_back(0.0);
+                out.push_back({0.0, L0});
+            // gamma increases with sigma on the climbing half, decreases on the other
+            const double x0 = h.side * std::atan(std::abs(dz) / std::max(std::isfinite(L0) ? L0 : 1.0, 1.0));
             for (int k = rootAtLevel ? 1 : 0; k <= splits; ++k)
             {
                 const double sA = k == 0 ? 0.0 : at[k - 1] + kPieceInset;
@@ -210,15 +251,14 @@ namespace csc3d
                 if (!(sB > sA))
                     continue;
                 const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
-                const double fa = k == 0 ? f0 : f(a), fb = f(b);
-                if (!std::isfinite(fa) || !std::isfinite(fb) || (fa > 0.0 && fb > 0.0) || (fa < 0.0 && fb < 0.0))
+                // the end at sigma = 0 is known; a piece after a split has its first end evaluated
+                const double fa = k == 0 ? f0 : slope(a).f;
+                if (!std::isfinite(fa))
                     continue;
-                // gamma increases with sigma on the climbing half, decreases on the other
-                const double x0 = h.side * std::atan(std::abs(dz) / std::max(L0, 1.0));
                 if (h.side > 0)
-                    monotoneRoot(slope, a, b, fa, fb, x0, tol, out);
+                    monotoneRoot(slope, a, b, fa, nan, x0, tol, out);
                 else
-                    monotoneRoot(slope, b, a, fb, fa, x0, tol, out);
+                    monotoneRoot(slope, b, a, nan, fa, x0, tol, out);
             }
             return out;
         }
@@ -227,26 +267,25 @@ namespace csc3d
             with gamma wherever the transitions fit on the straight (its derivative is the straight's
             length over cos^2 gamma), and G_w(0) = -dz: one root at most, on the side of the
             climb, below the angle at which the transitions fill the straight. */
-        std::vector<double> levelStraightRoots(const Problem &pb, const LevelHalf &h, const Turns &t, double dz,
-                                               double tol)
+        std::vector<LevelRoot> levelStraightRoots(const Problem &pb, const LevelHalf &h, const Turns &t, double dz,
+                                                  double tol)
         {
-            std::vector<double> out;
-            auto f = [&](double gamma) { return straightClimbMismatch(pb, t.mid, dz, gamma); };
+            std::vector<LevelRoot> out;
             // G_w' = the straight's length / cos^2 gamma
             auto slope = [&](double gamma) {
-                const double c = std::cos(gamma);
-                return Slope{f(gamma), straightClimb(pb, t.mid, gamma).straight / (c * c)};
+                const StraightClimb c = straightClimb(pb, t.mid, gamma);
+                const double cg = std::cos(gamma);
+                return Slope{straightClimbMismatch(c, dz, gamma), c.straight / (cg * cg),
+                             pb.rh * (t.a1 + t.a2) + (h.r1 + h.r2) * std::abs(gamma) + c.straight / cg};
             };
             const double sigmaFit = t.mid / (h.r1 + h.r2);
             const double b = h.side * std::asin(std::min(h.sigmaMax, sigmaFit * (1.0 - 1e-15)));
-            const double fb = f(b);
-            if (!std::isfinite(fb) || (fb > 0.0) == (-dz > 0.0))
-                return out;
             const double x0 = std::atan(dz / std::max(t.mid, 1.0));
+            const double nan = std::numeric_limits<double>::quiet_NaN();
             if (h.side > 0)
-                monotoneRoot(slope, 0.0, b, -dz, fb, x0, tol, out);
+                monotoneRoot(slope, 0.0, b, -dz, nan, x0, tol, out);
             else
-                monotoneRoot(slope, b, 0.0, fb, -dz, x0, tol, out);
+                monotoneRoot(slope, b, 0.0, nan, -dz, x0, tol, out);
             return out;
         }
 
@@ -296,6 +335,7 @@ namespace csc3d
                 const double Lh = horizontalLength(b.t, pb.rh, w);
                 consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t});
             };
+            auto rootOf = [&](DubinsWord w, const LevelRoot &r) { consider({r.length, w, r.gamma, false, Turns()}); };
             for (const auto &[L0, w] : order)
             {
                 if (isCCC(w))
@@ -314,20 +354,16 @@ namespace csc3d
                                                                 : -std::numeric_limits<double>::infinity();
                 if (bound >= shortest.length)
                     continue;
-                for (double gamma : levelRoots(pb, h, w, splits, at, std::isfinite(L0) ? L0 : 1.0, tol))
-                    wholeAt(w, gamma);
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, tol))
+                    rootOf(w, r);
             }
             for (const auto &[L0, w] : order)
             {
                 const Turns &t = plan0[static_cast<int>(w)];
                 if (isCCC(w) || !std::isfinite(L0) || L0 >= shortest.length)
                     continue;
-                for (double gamma : levelStraightRoots(pb, h, t, dz, tol))
-                {
-                    const double straight = straightClimb(pb, t.mid, gamma).straight;
-                    consider({pb.rh * (t.a1 + t.a2) + (h.r1 + h.r2) * std::abs(gamma) + straight / std::cos(gamma), w,
-                              gamma, true, t});
-                }
+                for (const LevelRoot &r : levelStraightRoots(pb, h, t, dz, tol))
+                    consider({r.length, w, r.gamma, true, t});
             }
             if (!std::isfinite(shortest.length))
                 return scannedLowCase(pb, scale, best);

@@ -39,12 +39,16 @@ namespace csc3d
 
         /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
             must climb; NaN when the two transitions do not fit in \e Ls. */
-        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        double straightClimbMismatch(const StraightClimb &c, double H, double gamma)
         {
-            const StraightClimb c = straightClimb(pb, Ls, gamma);
             if (c.straight < 0.0)
                 return std::numeric_limits<double>::quiet_NaN();
             return c.rise + c.straight * std::tan(gamma) - H;
+        }
+
+        double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
+        {
+            return straightClimbMismatch(straightClimb(pb, Ls, gamma), H, gamma);
         }
 
         /** The path of word \e w (turns \e t of the horizontal Dubins path between the
