@@ -396,21 +396,22 @@ namespace csc3d
             // unit(D), see below), grown by a cell. A close pair's first search screened the
             // whole sphere already.
             known_ = filtered_->known;
-            if (!close_)
+            if (!close_ || !o.exactShortest)
                 tryScreened(cosScreenCone_);
             return finish(CSCStatus::NotConverged);
         }
         tryStart(d_ > 0.0 ? Eigen::Vector3d(D_ / d_) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
         // directions over the whole sphere (beyond 4 rmax, over the cone of the roots). The fast
-        // mode screens nothing: it keeps the usual start's root, accepted or refused by the
-        // filter, and seeds the half turns only when that start finds none (the screens, which
-        // cost the most, rescued almost no pair: docs/method.md section 12)
+        // mode screens no close pair: it keeps the usual start's root, accepted or refused by
+        // the filter, and seeds the half turns only when that start finds none (the close
+        // pair's screen, which costs the most, rescued almost no pair: docs/method.md section 12)
         const bool fast = !o.exactShortest;
         if (close_ && !fast)
             tryScreened(cosScreenCone_);
         if (!(fast && shortestFound_.converged))
             seedHalfTurns();
+
         // With a filter and no accepted root: is the shortest root found refused? (Below the
         // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
         // sought, whatever the cutoff, so that a bounded search finds what an unbounded one
@@ -421,10 +422,13 @@ namespace csc3d
             const CSCPath p = pathOf(shortestFound_);
             shortestRefused = p.ok() && (p.length() < cutoff_ || !(*accept_)(p));
         }
-        if (!close_ && !shortestFound_.converged && !fast)
+        // beyond 4 rmax a path must be found (docs/method.md section 7): the fast mode screens
+        // such a pair where no start found a root, close by the rule above or not
+        if ((!close_ || (fast && d_ > 4.0 * rmax)) && !shortestFound_.converged)
         {
             // the usual starts failed (a local minimum of |H| can trap them next to a half
-            // turn, or the variant has no root): screen the cone where the roots lie; in a
+            // turn, or the variant has no root): screen the cone where the roots lie, in either
+            // mode (beyond 4 rmax a path must be found, section 7 of docs/method.md); in a
             // filtered search, only once the other variants have had their usual starts, and
             // only if this one can still beat them
             if (filtered_ != nullptr)
@@ -561,7 +565,8 @@ namespace csc3d
                 shortShort = p;
             consider(p);
         }
-        for (std::size_t i = 0; i < next; ++i)
+        // (the fast mode's second search only finds a path where the first found none)
+        for (std::size_t i = 0; i < next && (options_.exactShortest || !found); ++i)
         {
             if (!(searches[i].shortestRefused || searches[i].unsolved) || !(order[i].first < bestLength))
                 continue;

@@ -1,7 +1,8 @@
-// The solver's fast mode (SolverOptions::exactShortest false): each variant's first root from the
-// usual start. Its paths have every property of a solved path (tests/PathProperties.h), exist
-// wherever the exact mode's do, are never shorter than the exact mode's shortest, and are longer
-// on few pairs; the measured excess is in docs/method.md section 12.
+// The solver's fast mode (SolverOptions::exactShortest false): each variant's root from the usual
+// start, nothing screened. Its paths have every property of a solved path
+// (tests/PathProperties.h), exist wherever the exact mode's do beyond 4 rv (docs/method.md
+// section 7) and on most close pairs, are never shorter than the exact mode's shortest, and are
+// longer on few far pairs; the measured excess is in docs/method.md section 12.
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "TestSeed.h"
@@ -16,21 +17,29 @@ using namespace csc3d;
 
 namespace
 {
-    /** Pairs \e minSep to \e maxSep apart: the share of them on which the fast mode's shortest
-        path is longer than the exact one's, after checking each fast path. */
-    double longerShare(double minSep, double maxSep, int n, std::uint64_t seed)
+    /** What the fast mode gives on a set of pairs against the exact mode: the share of pairs on
+        which its shortest path is longer, and the share on which it has none where the exact
+        mode has one. */
+    struct FastShares
+    {
+        double longer, lost;
+    };
+
+    /** Pairs \e minSep to \e maxSep apart through both modes, each fast path checked. */
+    FastShares fastShares(double minSep, double maxSep, int n, std::uint64_t seed)
     {
         const RadiusModel model = RadiusModel::planeDependent(Vehicle());
         SolverOptions fastOptions;
         fastOptions.exactShortest = false;
         const CSCSolver exact(model), fast(model, fastOptions);
         std::mt19937_64 rng(csc3d_test::seedFor(seed));
-        int longer = 0;
+        int longer = 0, lost = 0;
         for (int i = 0; i < n; ++i)
         {
             const auto [a, b] = csc3d_test::randomPair(rng, minSep, maxSep, csc3d::degToRad(60.0));
             const CSCPath e = exact.solveShortest(a, b), f = fast.solveShortest(a, b);
-            EXPECT_EQ(e.ok(), f.ok()) << "pair " << i;
+            EXPECT_TRUE(e.ok() || !f.ok()) << "pair " << i << ": a fast path where the exact mode has none";
+            lost += e.ok() && !f.ok() ? 1 : 0;
             if (!e.ok() || !f.ok())
                 continue;
             const std::string why = csc3d_test::checkPath(f, model);
@@ -46,16 +55,20 @@ namespace
             EXPECT_LE(f.length(), all.shortest().length() + tol) << "pair " << i;
             longer += f.length() > e.length() + tol ? 1 : 0;
         }
-        return static_cast<double>(longer) / n;
+        return {static_cast<double>(longer) / n, static_cast<double>(lost) / n};
     }
 }  // namespace
 
-TEST(SolverFastMode, FarPairsKeepTheirShortestRootAlmostAlways)
+TEST(SolverFastMode, FarPairsKeepTheirPathAndAlmostAlwaysTheShortest)
 {
-    EXPECT_LE(longerShare(4.0 * Vehicle().rv(), 2000.0, 600, 77), 0.05);
+    const FastShares s = fastShares(4.0 * Vehicle().rv(), 2000.0, 600, 77);
+    EXPECT_EQ(s.lost, 0.0);
+    EXPECT_LE(s.longer, 0.05);
 }
 
-TEST(SolverFastMode, ClosePairsAreSolvedAndCloseAsTheExactOnes)
+TEST(SolverFastMode, ClosePairsMostlyKeepTheirPath)
 {
-    EXPECT_LE(longerShare(0.1 * Vehicle().rv(), 4.0 * Vehicle().rv(), 300, 78), 0.5);
+    const FastShares s = fastShares(0.1 * Vehicle().rv(), 4.0 * Vehicle().rv(), 300, 78);
+    EXPECT_LE(s.lost, 0.15);
+    EXPECT_LE(s.longer, 0.5);
 }

@@ -33,8 +33,9 @@ namespace csc3d
             calls for (the screen of a close pair, the seeds next to the half turns, the cone of
             the roots where they fail or the caller's filter refuses the shortest). False, the
             fast mode: each variant's root from the usual start toward the goal, accepted or
-            refused by the caller's filter, and the half-turn seeds only where that start finds
-            none; nothing screened. A root of the fast mode is exact, closed and flyable as any
+            refused by the caller's filter; the half-turn seeds only where that start finds
+            none, and the cone of the roots of a pair beyond the close range only where those
+            find none either (so that a path beyond 4 rmax is found); no close pair screened. A root of the fast mode is exact, closed and flyable as any
             other, but a shorter root can be missed, and so can a pair's only root the filter
             accepts (mostly a close pair's): docs/method.md section 12 measures both. */
         bool exactShortest{true};
