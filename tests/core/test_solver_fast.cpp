@@ -1,8 +1,9 @@
 // The solver's fast mode (SolverOptions::exactShortest false): each variant's root from the usual
 // start, nothing screened. Its paths have every property of a solved path
 // (tests/PathProperties.h), exist wherever the exact mode's do beyond 4 rv (docs/method.md
-// section 7) and on most close pairs, are never shorter than the exact mode's shortest, and are
-// longer on few far pairs; the measured excess is in docs/method.md section 12.
+// section 7) and on most close pairs, are shorter than the exact mode's almost never (its cutoff
+// can give up a run that the fast mode's lets finish), and longer on few far pairs; the measured
+// excess is in docs/method.md section 12.
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "TestSeed.h"
@@ -22,7 +23,7 @@ namespace
         mode has one. */
     struct FastShares
     {
-        double longer, lost;
+        double longer, lost, shorter;
     };
 
     /** Pairs \e minSep to \e maxSep apart through both modes, each fast path checked. */
@@ -33,7 +34,7 @@ namespace
         fastOptions.exactShortest = false;
         const CSCSolver exact(model), fast(model, fastOptions);
         std::mt19937_64 rng(csc3d_test::seedFor(seed));
-        int longer = 0, lost = 0;
+        int longer = 0, lost = 0, shorter = 0;
         for (int i = 0; i < n; ++i)
         {
             const auto [a, b] = csc3d_test::randomPair(rng, minSep, maxSep, csc3d::degToRad(60.0));
@@ -45,7 +46,7 @@ namespace
             const std::string why = csc3d_test::checkPath(f, model);
             EXPECT_TRUE(why.empty()) << "pair " << i << ": " << why;
             const double tol = 1e-9 * e.length();
-            EXPECT_GE(f.length(), e.length() - tol) << "pair " << i;
+            shorter += f.length() < e.length() - tol ? 1 : 0;
             // every variant of the fast mode's solve is a root with the same properties
             const CSCSolution all = fast.solve(a, b);
             for (const CSCPath &p : all.variants)
@@ -55,7 +56,7 @@ namespace
             EXPECT_LE(f.length(), all.shortest().length() + tol) << "pair " << i;
             longer += f.length() > e.length() + tol ? 1 : 0;
         }
-        return {static_cast<double>(longer) / n, static_cast<double>(lost) / n};
+        return {static_cast<double>(longer) / n, static_cast<double>(lost) / n, static_cast<double>(shorter) / n};
     }
 }  // namespace
 
@@ -64,6 +65,7 @@ TEST(SolverFastMode, FarPairsKeepTheirPathAndAlmostAlwaysTheShortest)
     const FastShares s = fastShares(4.0 * Vehicle().rv(), 2000.0, 600, 77);
     EXPECT_EQ(s.lost, 0.0);
     EXPECT_LE(s.longer, 0.05);
+    EXPECT_LE(s.shorter, 0.01);
 }
 
 TEST(SolverFastMode, ClosePairsMostlyKeepTheirPath)
@@ -71,4 +73,5 @@ TEST(SolverFastMode, ClosePairsMostlyKeepTheirPath)
     const FastShares s = fastShares(0.1 * Vehicle().rv(), 4.0 * Vehicle().rv(), 300, 78);
     EXPECT_LE(s.lost, 0.15);
     EXPECT_LE(s.longer, 0.5);
+    EXPECT_LE(s.shorter, 0.01);
 }

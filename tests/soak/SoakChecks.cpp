@@ -152,7 +152,10 @@ namespace csc3d_soak
                 const double bound = (pair.index % 2 ? 1.01 : 0.99) * best;
                 const CSCPath bounded = solver.solveShortest(pair.a, pair.b, CSCSolver::PathFilter(), bound);
                 ++report.boundedSolves;
-                if (best < bound && (!bounded.ok() || bounded.length() > best * (1.0 + 1e-9) + 1e-9))
+                // (the fast mode promises no such thing: a bound can cut off the usual start's root
+                // and leave a variant to starts that find another, or none)
+                if (solver.options().exactShortest && best < bound &&
+                    (!bounded.ok() || bounded.length() > best * (1.0 + 1e-9) + 1e-9))
                     report.fail("bounded solve misses the shortest variant below its bound", pair.describe());
                 if (!(best < bound) && bounded.ok() && !(bounded.length() < bound))
                     report.fail("bounded solve returns a path beyond its bound", pair.describe());

@@ -6,7 +6,6 @@
 #include "PathProperties.h"
 #include "SoakChecks.h"
 
-#include "csc3d/core/ArcGeometry.h"
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/PathFamily.h"
 #include "csc3d/core/Units.h"
@@ -96,8 +95,7 @@ namespace csc3d_soak
             const CSCStateSpace &space = pair.space;
             const Configuration &ca = pair.ca, &cb = pair.cb;
             const std::string &where = pair.where;
-            // the solver's own variants, for what the space must find; in the fast mode the exact
-            // mode's, which the space's distance may exceed but never undercut
+            // the solver's own variants, for what the space must find (the exact mode's space)
             const bool fast = !space.solver().options().exactShortest;
             const CSCSolver &solver = space.solver();
             const CSCSolution sol = solver.solve(ca, cb);
@@ -138,22 +136,8 @@ namespace csc3d_soak
                         report.fail("ompl: distance is not the path's length", where);
                     if (space.getPitchLimitedPaths() && CSCStateSpace::maxAbsSinPitch(path) > limit)
                         report.fail("ompl: path steeper than the pitch bound", where);
-                    if (fast)
-                    {
-                        // the exact mode's search tries the fast mode's start too, and keeps the
-                        // shortest root the space accepts
-                        const CSCSolver exact(space.radiusModel());
-                        const CSCPath e = exact.solveShortest(
-                            ca, cb, [&space](const CSCPath &q) { return space.accepts(q); });
-                        CSCPath arc;
-                        const bool haveArc = csc3d::singleArcPath(space.radiusModel(), ca, cb, arc) && space.accepts(arc);
-                        const double least = std::min(e.ok() ? e.length() : std::numeric_limits<double>::infinity(),
-                                                      haveArc ? arc.length() : std::numeric_limits<double>::infinity());
-                        if (!std::isfinite(least) || d < least - 1e-9 * scale)
-                            report.fail("ompl: fast distance shorter than the exact mode's, or where it has none",
-                                        where + "\n  distance " + std::to_string(d) + ", exact " +
-                                            std::to_string(least));
-                    }
+                    // (in the fast mode a distance is any accepted root's: the exact mode, whose
+                    // search gives up runs that cannot beat its cutoff, may even miss it)
                     if (!fast && d > bestFeasible + 1e-9 * scale)
                         report.fail("ompl: distance longer than the solver's shortest feasible variant",
                                     where + "\n  distance " + std::to_string(d) + ", solver " +
