@@ -304,8 +304,10 @@ namespace csc3d
             pieces (levelRoots()) unless its plan view from the configurations' own positions
             (less a whole turn for each jump the half holds) is already no shorter than the
             shortest path found (a path of the word is at least that long: section 3), a
-            three-turn word by levelThreeTurnRoots(), and the climb on the straight; the paths' lengths in closed form, and only the shortest built. When
-            it does not close, the scan decides (scannedLowCase()). */
+            three-turn word by levelThreeTurnRoots(), and the climb on the straight; the paths'
+            lengths in closed form, and only the shortest built. Where no word has a root the
+            pair is one of the steep cases; where the shortest does not close, the scan decides
+            (scannedLowCase()). */
         void levelLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
         {
             const double dz = pb.pf.z() - pb.p0.z();
@@ -366,7 +368,7 @@ namespace csc3d
                     consider({r.length, w, r.gamma, true, t});
             }
             if (!std::isfinite(shortest.length))
-                return scannedLowCase(pb, scale, best);
+                return;
             if (shortest.onStraight)
                 best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma);
             else
