@@ -403,15 +403,15 @@ namespace csc3d
         tryStart(d_ > 0.0 ? Eigen::Vector3d(D_ / d_) : v1, true);
         // several roots exist only for close pairs: there, Newton also starts from screened
         // directions over the whole sphere (beyond 4 rmax, over the cone of the roots). The fast
-        // mode screens no close pair: it keeps the usual start's root, accepted or refused by
-        // the filter, and seeds the half turns only when that start finds none (the close
-        // pair's screen, which costs the most, rescued almost no pair: docs/method.md section 12)
+        // mode keeps the usual start's root, accepted or refused by the filter, seeds the half
+        // turns only when that start finds none, and screens a close pair only beyond 4 rmax
+        // where no start found a root (below): the close pair's screen, which costs the most,
+        // rescued almost no pair (docs/method.md section 12)
         const bool fast = !o.exactShortest;
         if (close_ && !fast)
             tryScreened(cosScreenCone_);
         if (!(fast && shortestFound_.converged))
             seedHalfTurns();
-
         // With a filter and no accepted root: is the shortest root found refused? (Below the
         // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
         // sought, whatever the cutoff, so that a bounded search finds what an unbounded one
