@@ -258,10 +258,14 @@ namespace csc3d::python
             .def(
                 "plan",
                 [](const MissionPlanner &p, const std::vector<Waypoint> &waypoints) {
+                    // as plan_mission: runs repeat unless set_planner_seed() came first
+                    setPlannerSeed(defaultPlannerSeed);
                     py::gil_scoped_release release;
                     return p.plan(waypoints);
                 },
-                py::arg("waypoints"), "Plans every segment of the waypoints (at least two): a MissionReport.")
+                py::arg("waypoints"),
+                "Plans every segment of the waypoints (at least two): a MissionReport. The planner fallback is "
+                "seeded with the default seed unless set_planner_seed() came first, so that runs repeat.")
             .def("__repr__", [](const MissionPlanner &p) {
                 return std::string("MissionPlanner(") + RadiusModel::kindName(p.options().radii) + ", " +
                        std::to_string(p.world().size()) + " obstacles)";
