@@ -146,8 +146,7 @@ namespace csc3d
             const double R = pb.rh;
             const Eigen::Vector2d h1 = pb.h1.head<2>(), h2 = pb.h2.head<2>();
             const Eigen::Vector2d p0 = pb.p0.head<2>(), pf = pb.pf.head<2>();
-            const Eigen::Vector2d c1 = p0 + s1 * R * Eigen::Vector2d(-h1.y(), h1.x());
-            const Eigen::Vector2d c2 = pf + s2 * R * Eigen::Vector2d(-h2.y(), h2.x());
+            const Eigen::Vector2d c1 = centreOf(p0, pb.head1, s1, R), c2 = centreOf(pf, pb.head2, s2, R);
             int n = 0;
             auto add = [&](double s) {
                 if (s > 0.0 && s < h.sigmaMax)
