@@ -191,16 +191,24 @@ namespace csc3d
         return maxAbsSinusoid(arc.startTangent.z(), -arc.radial.z(), std::max(0.0, arc.angle));
     }
 
-    double maxAbsSinPitch(const CSCPath &path)
+    namespace
     {
-        double m = std::max(std::fabs(path.start.direction.z()), std::fabs(path.goal.direction.z()));
-        if (path.straight > 0.0)
-            m = std::max(m, std::fabs(path.direction.z()));
-        for (const CircularArc *arc : {&path.arc1, &path.arc2})
-            if (arc->radius > 0.0)
-                m = std::max(m, maxAbsTangentZ(*arc));
-        return std::min(1.0, m);
-    }
+        /** The largest |tangent.z| of \e path; with \e amplitudes, a bound on it without
+            trigonometry: each arc's tangent climbs no more steeply than its sinusoid's amplitude
+            (maxAbsTangentZ()), attained or not on the arc. */
+        double absSinPitchOf(const CSCPath &path, bool amplitudes)
+        {
+            double m = std::max(std::fabs(path.start.direction.z()), std::fabs(path.goal.direction.z()));
+            if (path.straight > 0.0)
+                m = std::max(m, std::fabs(path.direction.z()));
+            for (const CircularArc *arc : {&path.arc1, &path.arc2})
+                if (arc->radius > 0.0)
+                    m = std::max(m, amplitudes ? std::hypot(arc->startTangent.z(), arc->radial.z()) : maxAbsTangentZ(*arc));
+            return std::min(1.0, m);
+        }
+    }  // namespace
+
+    double maxAbsSinPitch(const CSCPath &path) { return absSinPitchOf(path, false); }
 
     double maxAbsPitch(const CSCPath &path)
     {
@@ -209,7 +217,11 @@ namespace csc3d
 
     bool withinPitch(const CSCPath &path, double maxPitch)
     {
-        return maxPitch >= halfPi || maxAbsSinPitch(path) <= std::sin(maxPitch) + kPitchTolerance;
+        if (maxPitch >= halfPi)
+            return true;
+        // the bound decides most paths, the exact value the rest
+        const double limit = std::sin(maxPitch) + kPitchTolerance;
+        return absSinPitchOf(path, true) <= limit || maxAbsSinPitch(path) <= limit;
     }
 
     std::pair<double, double> sinPitchRange(const CSCPath &path)
