@@ -96,6 +96,10 @@ namespace csc3d
             screens the cone where its roots lie in a second search, if the variant can still
             win then (solve() screens it at once). */
         bool unsolved{false};
+        /** Out, in the fast mode: the usual start found no root, and the half-turn seeds are
+            left to the second search, which is asked only where no variant has a path
+            (docs/method.md section 12). */
+        bool seedsDeferred{false};
         /** The roots found by the first search, which the second (secondSearch) does not
             repeat: it screens the sphere only, abandoning Newton runs that near these. */
         KnownRoots known;
@@ -120,6 +124,9 @@ namespace csc3d
             kHalfTurnConeMargin of the cone of the roots. */
         constexpr double kHalfTurnAngle = 0.6;
         constexpr double kHalfTurnConeMargin = 0.15;
+        /** A root whose straight direction x has |x . v_i| below this for both tangents has both
+            arcs' planes defined well beyond rounding (sin theta_i above 1e-3). */
+        constexpr double kDefinedPlaneCos = 1.0 - 5e-7;
     }  // namespace
 
     /** The search for the roots of one variant of one pair (docs/method.md section 5): the first
@@ -259,6 +266,14 @@ namespace csc3d
             return;
         if (accept_ != nullptr)
         {
+            // a root that cannot beat the caller's best is not built, where its arcs' planes are
+            // well defined: there the path's length and Newton's agree to within 1e-13 of the
+            // scale (measured, docs/method.md section 12); next to a tangent the plane, and so
+            // the radius of a whole loop, is rounding
+            const bool planesDefined = std::abs(r.x.dot(start_.direction)) < kDefinedPlaneCos &&
+                                       std::abs(r.x.dot(goal_.direction)) < kDefinedPlaneCos;
+            if (planesDefined && !(r.length < cutoff_ + kShorterRelative * scale_))
+                return;
             // the path's own length, not Newton's: where x is along the tangent (goal along
             // the separation, or straight behind) the two can differ by a loop's rounding
             CSCPath p = pathOf(r);
@@ -396,7 +411,10 @@ namespace csc3d
             // unit(D), see below), grown by a cell. A close pair's first search screened the
             // whole sphere already.
             known_ = filtered_->known;
-            if (!close_ || !o.exactShortest)
+            if (filtered_->seedsDeferred)
+                seedHalfTurns();
+            const bool screen = filtered_->shortestRefused || filtered_->unsolved;
+            if (screen && (!close_ || !o.exactShortest) && !(filtered_->seedsDeferred && shortestFound_.converged))
                 tryScreened(cosScreenCone_);
             return finish(CSCStatus::NotConverged);
         }
@@ -410,14 +428,23 @@ namespace csc3d
         const bool fast = !o.exactShortest;
         if (close_ && !fast)
             tryScreened(cosScreenCone_);
-        if (!(fast && shortestFound_.converged))
+        // (in the fast mode, a filtered search leaves them to its second search, which is asked
+        // only where no variant has a path: their roots rarely beat another variant's)
+        if (fast && filtered_ != nullptr && !shortestFound_.converged)
+            filtered_->seedsDeferred = true;
+        else if (!(fast && shortestFound_.converged))
             seedHalfTurns();
         // With a filter and no accepted root: is the shortest root found refused? (Below the
-        // cutoff it was asked, and refused; beyond it, it is asked now.) Then another root is
-        // sought, whatever the cutoff, so that a bounded search finds what an unbounded one
-        // finds below its bound.
+        // cutoff it was asked, and refused; beyond it, it is asked now.) Then the caller may
+        // screen the cone of the roots for another (a second search, with the cutoff of every
+        // variant's first), so that a bounded search finds what an unbounded one finds below
+        // its bound. Every longer root of a well-separated pair that search found lay within
+        // 0.62 rad of a half turn (x next to -v_i, where the chord of arc i swings), with that
+        // half turn in the cone (docs/method.md section 5): where neither is, neither the
+        // search nor the question is asked; nor in the fast mode, which keeps one root.
         bool shortestRefused = false;
-        if (accept_ != nullptr && !best_.converged && shortestFound_.converged)
+        if (filtered_ != nullptr && o.exactShortest && !close_ && halfTurnInRootCone_ && accept_ != nullptr &&
+            !best_.converged && shortestFound_.converged)
         {
             const CSCPath p = pathOf(shortestFound_);
             shortestRefused = p.ok() && (p.length() < cutoff_ || !(*accept_)(p));
@@ -439,13 +466,7 @@ namespace csc3d
         if (filtered_ != nullptr)
         {
             filtered_->refused = anyRefused_ && !best_.converged;
-            // the filter refused the shortest root: the caller may screen the cone of the roots
-            // for another (a second search, with the cutoff of every variant's first). Every
-            // longer root of a well-separated pair that search found lay within 0.62 rad of a
-            // half turn (x next to -v_i, where the chord of arc i swings), with that half turn in
-            // the cone (docs/method.md section 5): where neither is, the search is not asked.
-            filtered_->shortestRefused =
-                o.exactShortest && shortestRefused && !best_.converged && !close_ && halfTurnInRootCone_;
+            filtered_->shortestRefused = shortestRefused;
             filtered_->known = known_;
         }
         return finish(anyReversed_ ? CSCStatus::StraightReversed : CSCStatus::NotConverged);
@@ -468,17 +489,32 @@ namespace csc3d
         checkPairInRange(start, goal, "CSCSolver::solve");
         CSCSolution sol;
         PairScreen screen;
-        double best = std::numeric_limits<double>::infinity();
-        for (CSCVariant v : allVariants)
-        {
-            CSCPath &p = sol.variants[static_cast<int>(v)];
-            p = solveVariant(start, goal, v, screen, std::numeric_limits<double>::infinity(), nullptr);
-            if (p.ok() && p.length() < best)
+        // the fast mode leaves a variant's half-turn seeds, and a well-separated pair's screen, to
+        // a second pass taken only where no variant has a path, as solveShortest() does
+        const bool fast = !options_.exactShortest;
+        std::array<FilteredSearch, 4> searches;
+        const double unbounded = std::numeric_limits<double>::infinity();
+        bool found = false;
+        for (int pass = 0; pass < (fast ? 2 : 1); ++pass)
+            for (int i = 0; i < 4; ++i)
             {
-                best = p.length();
-                sol.shortestIndex = static_cast<int>(v);
+                FilteredSearch &search = searches[i];
+                if (pass == 1 && (found || !(search.seedsDeferred || search.unsolved)))
+                    continue;
+                search.secondSearch = pass == 1;
+                const CSCPath p = solveVariant(start, goal, allVariants[i], screen, unbounded, fast ? &search : nullptr);
+                const int k = static_cast<int>(allVariants[i]);
+                if (pass == 0 || p.ok())
+                    sol.variants[k] = p;
+                found = found || (pass == 0 && p.ok());
             }
-        }
+        double best = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 4; ++k)
+            if (sol.variants[k].ok() && sol.variants[k].length() < best)
+            {
+                best = sol.variants[k].length();
+                sol.shortestIndex = k;
+            }
         return sol;
     }
 
@@ -568,7 +604,8 @@ namespace csc3d
         // (the fast mode's second search only finds a path where the first found none)
         for (std::size_t i = 0; i < next && (options_.exactShortest || !found); ++i)
         {
-            if (!(searches[i].shortestRefused || searches[i].unsolved) || !(order[i].first < bestLength))
+            if (!(searches[i].shortestRefused || searches[i].unsolved || searches[i].seedsDeferred) ||
+                !(order[i].first < bestLength))
                 continue;
             searches[i].secondSearch = true;
             consider(solveVariant(start, goal, order[i].second, screen, bestLength, &searches[i]));

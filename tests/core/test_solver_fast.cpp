@@ -1,5 +1,6 @@
 // The solver's fast mode (SolverOptions::exactShortest false): each variant's root from the usual
-// start, nothing screened. Its paths have every property of a solved path
+// start; the half-turn seeds, and beyond 4 rv the cone of the roots, only where no variant has a
+// path; nothing else screened. Its paths have every property of a solved path
 // (tests/PathProperties.h), exist wherever the exact mode's do beyond 4 rv (docs/method.md
 // section 7) and on most close pairs, are shorter than the exact mode's almost never (its cutoff
 // can give up a run that the fast mode's lets finish), and longer on few far pairs; the measured

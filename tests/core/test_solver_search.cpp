@@ -429,6 +429,42 @@ TEST(Solver, SolveShortestTakesTheRootOfTheSecondPass)
     }
 }
 
+// A bound just above the unbounded solve's length keeps its path, in either mode, where the
+// straight runs along the tangents (the goal straight ahead or behind, the same direction): there
+// an arc's plane, and so the radius of a whole loop, is rounding, and Newton's length of a root
+// can differ from its path's by a loop's worth (docs/method.md section 12). Both solves ask the
+// pitch test, as the OMPL space does.
+TEST(Solver, BoundJustAboveTheLengthKeepsThePathAlongTheTangents)
+{
+    const Vehicle v;
+    const PitchLimits limits = v.pitchLimits(degToRad(60.0));
+    const CSCSolver::PathFilter withinLimits = [&limits](const CSCPath &p) { return withinPitch(p, limits); };
+    for (const bool exact : {true, false})
+    {
+        SolverOptions o;
+        o.exactShortest = exact;
+        const CSCSolver solver(RadiusModel::planeDependent(v), o);
+        std::mt19937_64 rng(csc3d_test::seedFor(91));
+        std::uniform_real_distribution<double> u(-1.0, 1.0), apart(1.0, 1500.0);
+        int solved = 0;
+        for (int i = 0; i < 800; ++i)
+        {
+            const Eigen::Vector3d t = Eigen::Vector3d(u(rng), u(rng), 0.6 * u(rng)).normalized();
+            const Eigen::Vector3d p0(500.0 * u(rng), 500.0 * u(rng), 500.0 + 100.0 * u(rng));
+            const Configuration a(p0, t), b(p0 + (i % 2 ? -1.0 : 1.0) * apart(rng) * t, t);
+            const CSCPath free = solver.solveShortest(a, b, withinLimits);
+            if (!free.ok())
+                continue;
+            ++solved;
+            const CSCPath bounded = solver.solveShortest(a, b, withinLimits, free.length() * (1.0 + 1e-9) + 1e-9);
+            ASSERT_TRUE(bounded.ok()) << "pair " << i << (exact ? ", exact" : ", fast") << ": "
+                                      << statusName(bounded.status);
+            EXPECT_NEAR(bounded.length(), free.length(), 1e-9 * free.length()) << "pair " << i;
+        }
+        EXPECT_GT(solved, 600);
+    }
+}
+
 // What lets the solver skip the screens for further roots (docs/method.md section 5): a pair
 // more than 4 rmax apart whose half turns x = -v_i both lie outside the cone of its roots (grown
 // by a lattice cell) has one root a variant, so a pair 4 to 5 rmax apart is then solved as a
