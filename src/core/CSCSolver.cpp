@@ -97,8 +97,8 @@ namespace csc3d
             win then (solve() screens it at once). */
         bool unsolved{false};
         /** Out, in the fast mode: the usual start found no root, and the half-turn seeds are
-            left to the second search, which is asked only where no variant has a path
-            (docs/method.md section 12). */
+            left to the second search, which is asked only where no variant has a root below
+            the cutoff, accepted or refused (docs/method.md section 12). */
         bool seedsDeferred{false};
         /** The roots found by the first search, which the second (secondSearch) does not
             repeat: it screens the sphere only, abandoning Newton runs that near these. */
@@ -429,7 +429,7 @@ namespace csc3d
         if (close_ && !fast)
             tryScreened(cosScreenCone_);
         // (in the fast mode, a filtered search leaves them to its second search, which is asked
-        // only where no variant has a path: their roots rarely beat another variant's)
+        // only where no variant has a root: their roots rarely beat another variant's)
         if (fast && filtered_ != nullptr && !shortestFound_.converged)
             filtered_->seedsDeferred = true;
         else if (!(fast && shortestFound_.converged))
@@ -601,8 +601,9 @@ namespace csc3d
                 shortShort = p;
             consider(p);
         }
-        // (the fast mode's second search only finds a path where the first found none)
-        for (std::size_t i = 0; i < next && (options_.exactShortest || !found); ++i)
+        // (the fast mode's second search is asked only where the first found no root at all:
+        // neither a path nor a root the filter refused; docs/method.md section 12)
+        for (std::size_t i = 0; i < next && (options_.exactShortest || (!found && !refused)); ++i)
         {
             if (!(searches[i].shortestRefused || searches[i].unsolved || searches[i].seedsDeferred) ||
                 !(order[i].first < bestLength))
