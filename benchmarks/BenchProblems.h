@@ -21,12 +21,16 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -252,28 +256,83 @@ namespace csc3d_bench
         /** OMPL's RRT*, or csc3d's BoundedRRTstar for the kinds that name it. */
         ompl::base::PlannerPtr planner;
 
-        /** The planner's iterations so far. */
+        /** The planner's iterations so far: OMPL's progress property "iterations INTEGER",
+            which the tree planners of TreePlanner have (and csc3d's BoundedRRTstar its own). */
         unsigned int iterations() const
         {
             if (const auto *b = dynamic_cast<const csc3d::ompl::BoundedRRTstar *>(planner.get()))
                 return b->numIterations();
-            return static_cast<const ompl::geometric::RRTstar &>(*planner).numIterations();
+            const auto &properties = planner->getPlannerProgressProperties();
+            const auto it = properties.find("iterations INTEGER");
+            return it == properties.end() ? 0u : static_cast<unsigned int>(std::stoul(it->second()));
         }
         /** The cost of its best path (infinite before the first). */
         double bestCost() const
         {
             if (const auto *b = dynamic_cast<const csc3d::ompl::BoundedRRTstar *>(planner.get()))
                 return b->bestCost().value();
-            return static_cast<const ompl::geometric::RRTstar &>(*planner).bestCost().value();
+            if (const auto *r = dynamic_cast<const ompl::geometric::RRTstar *>(planner.get()))
+                return r->bestCost().value();
+            // the other tree planners: the cost of the path they return
+            const ompl::base::PathPtr path = setup->getProblemDefinition()->getSolutionPath();
+            return path ? path->cost(setup->getOptimizationObjective()).value() : std::numeric_limits<double>::infinity();
         }
     };
 
-    /** RRT* on \e problem: in csc3d's space with its validity checker and csc3d::ompl::configure()
+    /** OMPL's tree planners that run for the whole time and count their iterations, for
+        bench_planning's measure beside RRT*. (BIT* is not among them: with OMPL 1.5.2's
+        DubinsStateSpace it counts one iteration in a whole second, so no ratio to it means
+        anything.) */
+    enum class TreePlanner
+    {
+        RRTstar,
+        InformedRRTstar,
+        SORRTstar,
+        AITstar
+    };
+
+    constexpr TreePlanner allTreePlanners[] = {TreePlanner::RRTstar, TreePlanner::InformedRRTstar,
+                                               TreePlanner::SORRTstar, TreePlanner::AITstar};
+
+    inline const char *treePlannerName(TreePlanner p)
+    {
+        switch (p)
+        {
+            case TreePlanner::RRTstar:
+                return "RRT*";
+            case TreePlanner::InformedRRTstar:
+                return "Informed RRT*";
+            case TreePlanner::SORRTstar:
+                return "SORRT*";
+            case TreePlanner::AITstar:
+                return "AIT*";
+        }
+        return "?";
+    }
+
+    inline ompl::base::PlannerPtr makeTreePlanner(TreePlanner p, const ompl::base::SpaceInformationPtr &si)
+    {
+        namespace og = ompl::geometric;
+        switch (p)
+        {
+            case TreePlanner::InformedRRTstar:
+                return std::make_shared<og::InformedRRTstar>(si);
+            case TreePlanner::SORRTstar:
+                return std::make_shared<og::SORRTstar>(si);
+            case TreePlanner::AITstar:
+                return std::make_shared<og::AITstar>(si);
+            case TreePlanner::RRTstar:
+                break;
+        }
+        return std::make_shared<og::RRTstar>(si);
+    }
+
+    /** RRT* (or another of TreePlanner, \e tree) on \e problem: in csc3d's space with its validity checker and csc3d::ompl::configure()
         (with the planner, which installs NearestNeighborsCSC, or without it for OMPL's default
         nearest neighbours; OMPL's RRT* or csc3d's BoundedRRTstar), or in OMPL's
         DubinsStateSpace(rh) in 2D (the world at the mean
         altitude of the two waypoints, OMPL's path-length objective). */
-    inline RrtStarRun rrtStarRun(const Problem &problem, SpaceKind kind)
+    inline RrtStarRun rrtStarRun(const Problem &problem, SpaceKind kind, TreePlanner tree = TreePlanner::RRTstar)
     {
         namespace ob = ompl::base;
         namespace og = ompl::geometric;
@@ -304,7 +363,7 @@ namespace csc3d_bench
             run.setup->setStartAndGoalStates(start, goal);
             run.setup->setOptimizationObjective(
                 std::make_shared<ob::PathLengthOptimizationObjective>(run.setup->getSpaceInformation()));
-            run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
+            run.planner = makeTreePlanner(tree, run.setup->getSpaceInformation());
             run.setup->setPlanner(run.planner);
             return run;
         }
@@ -320,7 +379,7 @@ namespace csc3d_bench
         if (kind == SpaceKind::VariableBounded || kind == SpaceKind::FixedBounded)
             run.planner = std::make_shared<csc3d::ompl::BoundedRRTstar>(run.setup->getSpaceInformation());
         else
-            run.planner = std::make_shared<og::RRTstar>(run.setup->getSpaceInformation());
+            run.planner = makeTreePlanner(tree, run.setup->getSpaceInformation());
         if (kind == SpaceKind::VariableDefaultNN)
         {
             run.setup->setPlanner(run.planner);

@@ -17,7 +17,9 @@
 //     pi/2 in the box: iterations and best cost with the variable-radius space (exact and OMPL's
 //     default nearest neighbours), the fixed-radius space, and DubinsStateSpace(rh) in 2D (the
 //     same problem without altitude), median of --rrt-runs runs (default 3), each run in a child
-//     process with its own OMPL seed.
+//     process with its own OMPL seed. Then OMPL's other tree planners that run for the whole
+//     time (Informed RRT*, SORRT*, AIT*): iterations with Dubins 2D and the variable-radius
+//     space, exact and fast.
 //
 //   bench_planning [--benchmark_filter=...] [--rrt-runs N] [--rrt-time SECONDS] [--no-rrt]
 #include "BenchCommon.h"
@@ -311,10 +313,11 @@ namespace
         double iterations, cost;
     };
 
-    /** One RRT* run of \e seconds; iterations and the best cost found (infinity if none). */
-    RrtResult rrtStar(const Problem &problem, SpaceKind kind, double seconds)
+    /** One RRT* run (or one of \e tree) of \e seconds; iterations and the best cost found
+        (infinity if none). */
+    RrtResult rrtStar(const Problem &problem, SpaceKind kind, double seconds, TreePlanner tree)
     {
-        RrtStarRun run = rrtStarRun(problem, kind);
+        RrtStarRun run = rrtStarRun(problem, kind, tree);
         run.setup->solve(seconds);
         const double cost =
             run.setup->haveExactSolutionPath() ? run.bestCost() : std::numeric_limits<double>::infinity();
@@ -324,7 +327,8 @@ namespace
     /** One run in a child process with its own OMPL seed: a run that aborts (Debian's OMPL 1.5
         keeps its assertions, and DubinsStateSpace's can fire on rounding) is reported, not fatal.
         False when the run did not finish. */
-    bool isolatedRun(const Problem &problem, SpaceKind kind, double seconds, unsigned seed, RrtResult &out)
+    bool isolatedRun(const Problem &problem, SpaceKind kind, double seconds, unsigned seed, RrtResult &out,
+                     TreePlanner tree = TreePlanner::RRTstar)
     {
         int fds[2];
         if (pipe(fds) != 0)
@@ -344,7 +348,7 @@ namespace
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(seed);
             ompl::msg::setLogLevel(level);
-            const RrtResult r = rrtStar(problem, kind, seconds);
+            const RrtResult r = rrtStar(problem, kind, seconds, tree);
             const ssize_t n = write(fds[1], &r, sizeof r);
             _exit(n == static_cast<ssize_t>(sizeof r) ? 0 : 1);
         }
@@ -399,6 +403,50 @@ namespace
             }
         }
         std::cout << "  (target: CSC variable radius with NearestNeighborsCSC >= 1x the Dubins iterations)\n";
+    }
+
+    /** OMPL's other tree planners that run for the whole time, through configure(), as RRT* above:
+        iterations in \e seconds with Dubins 2D and the variable-radius space, exact and fast
+        (median of \e runs, each in its own process and seed). */
+    void printTreePlanners(int runs, double seconds)
+    {
+        csc3d::Vehicle cityVehicle;
+        const std::vector<Problem> problems{rrtBox(), cityProblem(defaultMission(), 0, cityVehicle)};
+        const SpaceKind kinds[] = {SpaceKind::Dubins2D, SpaceKind::VariableExactNN, SpaceKind::VariableFastExactNN};
+        std::cout << "\nOther tree planners for " << seconds << " s, iterations (median of " << runs
+                  << " runs) and over Dubins 2D with the same planner: Dubins 2D, CSC exact, CSC fast\n";
+        for (const Problem &problem : problems)
+        {
+            std::cout << "  " << problem.description << "\n";
+            for (TreePlanner tree : allTreePlanners)
+            {
+                if (tree == TreePlanner::RRTstar)
+                    continue;
+                std::cout << "    " << std::left << std::setw(16) << treePlannerName(tree) << std::right;
+                double dubins = 0.0;
+                for (SpaceKind kind : kinds)
+                {
+                    std::vector<double> iterations;
+                    for (int r = 0; r < runs; ++r)
+                    {
+                        RrtResult res;
+                        if (isolatedRun(problem, kind, seconds, 20261216u + 7919u * static_cast<unsigned>(r), res, tree))
+                            iterations.push_back(res.iterations);
+                    }
+                    if (iterations.empty())
+                    {
+                        std::cout << std::setw(17) << "aborted";  // every run aborted inside OMPL
+                        continue;
+                    }
+                    const double it = median(iterations);
+                    if (kind == SpaceKind::Dubins2D)
+                        dubins = it;
+                    std::cout << std::setw(9) << static_cast<long>(it) << " (" << std::fixed << std::setprecision(2)
+                              << (dubins > 0 ? it / dubins : 0.0) << "x)" << std::defaultfloat;
+                }
+                std::cout << "\n";
+            }
+        }
     }
 }  // namespace
 
@@ -467,6 +515,9 @@ int main(int argc, char **argv)
 #endif
     });
     if (rc == 0 && rrt)
+    {
         printRrtStar(runs, seconds);
+        printTreePlanners(runs, seconds);
+    }
     return rc;
 }
