@@ -20,13 +20,22 @@ namespace csc3d
 
     namespace
     {
-        /** The positions of \e flight, thinned to at most about 4000, one a line; \e lo and \e hi
-            grown to hold them. */
+        /** A flown path is drawn with at most about this many of its samples. */
+        constexpr std::size_t kMaxPlotSamples = 4000;
+
+        /** Every how many samples of \e flight one is drawn. */
+        std::size_t thinning(const FlightReport &flight)
+        {
+            return std::max<std::size_t>(1, flight.samples.size() / kMaxPlotSamples);
+        }
+
+        /** The positions of \e flight, thinned (thinning()), one a line; \e lo and \e hi grown to
+            hold them. */
         std::string flownPoints(const FlightReport &flight, Eigen::Vector3d &lo, Eigen::Vector3d &hi)
         {
             std::ostringstream out;
             out << std::setprecision(8);
-            const std::size_t every = std::max<std::size_t>(1, flight.samples.size() / 4000);
+            const std::size_t every = thinning(flight);
             for (std::size_t i = 0; i < flight.samples.size(); i += every)
             {
                 const Eigen::Vector3d &p = flight.samples[i].state.position;
@@ -41,7 +50,7 @@ namespace csc3d
     std::string flightPlotScript(const World &world, const MissionReport &plan, const FlightReport &flight,
                                  const std::string &png, const PlotOptions &options, const FlightReport *pointMass)
     {
-        // Planned path (sampled) and flown path (thinned to at most about 4000 points).
+        // Planned path (sampled) and flown path (thinned).
         std::ostringstream planned, load;
         planned << std::setprecision(8);
         load << std::setprecision(8);
@@ -61,7 +70,7 @@ namespace csc3d
         }
         const std::string flown = flownPoints(flight, lo, hi);
         const std::string other = pointMass ? flownPoints(*pointMass, lo, hi) : std::string();
-        const std::size_t every = std::max<std::size_t>(1, flight.samples.size() / 4000);
+        const std::size_t every = thinning(flight);
         for (std::size_t i = 0; i < flight.samples.size(); i += every)
         {
             const FlightSample &s = flight.samples[i];
@@ -93,8 +102,12 @@ namespace csc3d
         if (pointMass)
             datablock(o, "$POINTMASS", other);
         const std::string flownTitle = pointMass ? "flown (6-DOF)" : "flown";
-        const std::string pointMassLine =
-            pointMass ? ", $POINTMASS using 1:2:3 with lines dt 3 lw 1 lc rgb \"#9467bd\" title \"point mass\"" : "";
+        // the point-mass curve, in the 3D view (x, y, z) and the top view (x, y)
+        auto pointMassLine = [pointMass](const char *columns) {
+            return pointMass ? std::string(", $POINTMASS using ") + columns +
+                                   " with lines dt 3 lw 1 lc rgb \"#9467bd\" title \"point mass\""
+                             : std::string();
+        };
         datablock(o, "$LOAD", load.str());
         datablock(o, "$DISCS", discs.str().empty() ? std::string("NaN NaN NaN\n") : discs.str());
         o << "set multiplot layout 2,2 title " << quoted(options.title) << "\n";
@@ -103,8 +116,8 @@ namespace csc3d
         o << "set title \"planned and flown path\"\nset view 58, 32\nset xlabel \"x (m)\"\nset ylabel \"y (m)\"\n"
           << "set zlabel \"z (m)\" rotate parallel\nset ticslevel 0\nset key top left\n";
         o << "splot $PLANNED using 1:2:3 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
-          << "$FLOWN using 1:2:3 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title " << quoted(flownTitle) << pointMassLine
-          << "\n";
+          << "$FLOWN using 1:2:3 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title " << quoted(flownTitle)
+          << pointMassLine("1:2:3") << "\n";
         o << "unset zlabel\n";
         // Top view.
         o << "set title \"top view\"\nset size ratio -1\nset xrange [" << lo.x() << ":" << hi.x() << "]\n"
@@ -112,8 +125,7 @@ namespace csc3d
         o << "plot $DISCS using 1:2:3 with circles lc rgb \"#8c8c8c\" title \"obstacles\", "
           << "$PLANNED using 1:2 with lines lw 2 lc rgb \"#1f77b4\" title \"planned\", "
           << "$FLOWN using 1:2 with lines dt 2 lw 1.5 lc rgb \"#d62728\" title " << quoted(flownTitle)
-          << (pointMass ? ", $POINTMASS using 1:2 with lines dt 3 lw 1 lc rgb \"#9467bd\" title \"point mass\"" : "")
-          << "\n";
+          << pointMassLine("1:2") << "\n";
         o << "set size noratio\nset autoscale x\nset autoscale y\n";
         // Load factor along the path.
         o << "set title \"load factor along the path\"\nset xlabel \"s (m)\"\nset ylabel \"n\"\n";
