@@ -255,14 +255,29 @@ namespace csc3d
             {
                 p.start = pos;
                 p.heading = chi;
-                pos = p.end().position;
+                add(p, p.end().position);
+            }
+            /** add() of a piece whose end, \e end, the caller knows in closed form. */
+            void add(DubinsAirplanePiece p, const Eigen::Vector3d &end)
+            {
+                p.start = pos;
+                p.heading = chi;
+                pos = end;
                 chi = headingAfter(p);
+                if (p.length > 0.0)
+                    path.pieces.push_back(p);
+            }
+            /** add() of the last piece: where it ends is for closeOnGoal() to sample. */
+            void addLast(DubinsAirplanePiece p)
+            {
+                p.start = pos;
+                p.heading = chi;
                 if (p.length > 0.0)
                     path.pieces.push_back(p);
             }
             /** A turn of horizontal radius \e R through \e turn radians at the flight-path angle
                 \e pitch. */
-            void helix(double R, double pitch, int sense, double turn)
+            static DubinsAirplanePiece helixPiece(double R, double pitch, int sense, double turn)
             {
                 DubinsAirplanePiece p;
                 p.kind = DubinsPieceKind::Helix;
@@ -271,17 +286,19 @@ namespace csc3d
                 p.sense = sense;
                 p.turn = turn;
                 p.length = R * turn / std::cos(pitch);
-                add(p);
+                return p;
             }
+            void helix(double R, double pitch, int sense, double turn) { add(helixPiece(R, pitch, sense, turn)); }
             /** A straight climb at \e pitch over the horizontal length \e horizontal. */
-            void straight(double pitch, double horizontal)
+            static DubinsAirplanePiece straightPiece(double pitch, double horizontal)
             {
                 DubinsAirplanePiece p;
                 p.kind = DubinsPieceKind::Straight;
                 p.startPitch = p.endPitch = pitch;
                 p.length = horizontal / std::cos(pitch);
-                add(p);
+                return p;
             }
+            void straight(double pitch, double horizontal) { add(straightPiece(pitch, horizontal)); }
             void transition(const Vehicle &v, double from, double to) { add(transitionPiece(v, pos, chi, from, to)); }
         };
 
@@ -296,8 +313,7 @@ namespace csc3d
                                                ? Eigen::Vector3d(std::cos(pb.g1) * std::cos(pb.chi1),
                                                                  std::cos(pb.g1) * std::sin(pb.chi1), std::sin(pb.g1))
                                                : end.tangent;
-            const Eigen::Vector3d goalDir(std::cos(pb.g2) * std::cos(pb.chi2), std::cos(pb.g2) * std::sin(pb.chi2),
-                                          std::sin(pb.g2));
+            const Eigen::Vector3d goalDir(pb.cosG2 * pb.h2.x(), pb.cosG2 * pb.h2.y(), pb.sinG2);
             double L = 0.0;
             for (const auto &p : path.pieces)
                 L += p.length;

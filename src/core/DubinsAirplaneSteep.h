@@ -22,10 +22,12 @@ namespace csc3d
             and 3), of horizontal length \e Ls: it pulls up or pushes over from the start pitch to
             \e gamma, flies straight at \e gamma, and turns to the goal pitch. \e straight is the
             horizontal length left between the two transitions (negative when they do not fit),
-            \e rise the height the transitions climb. */
+            \e rise the height the transitions climb; \e o1, \e o2 what each moves the position
+            by, forward (x) and up (z). */
         struct StraightClimb
         {
             double straight, rise;
+            Eigen::Vector3d o1, o2;
         };
 
         StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
@@ -34,7 +36,7 @@ namespace csc3d
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
             const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
             const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
-            return {Ls - o1.x() - o2.x(), o1.z() + o2.z()};
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2};
         }
 
         /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
@@ -63,12 +65,24 @@ namespace csc3d
             path.horizontalRadius = pb.rh;
             path.climbOnStraight = true;
             path.status = DubinsAirplaneStatus::NoPathWithinPitch;
+            // The pieces are chained in closed form: the first turn ends where the straight's
+            // direction u touches its circle, and the rest moves along u; closeOnGoal() samples
+            // the end of the last piece from there.
+            const int s1 = firstSense(w);
+            const double R = pb.rh;
+            const StraightClimb c = straightClimb(pb, t.mid, gamma);
+            const Eigen::Vector3d u(t.u.x(), t.u.y(), 0.0), ez = Eigen::Vector3d::UnitZ();
+            auto along = [&](const Eigen::Vector3d &o) -> Eigen::Vector3d { return o.x() * u + o.z() * ez; };
             PieceWriter out{path, pb.p0, pb.chi1};
-            out.helix(pb.rh, pb.g1, firstSense(w), t.a1);
-            out.transition(pb.vehicle, pb.g1, gamma);
-            out.straight(gamma, std::max(0.0, straightClimb(pb, t.mid, gamma).straight));
-            out.transition(pb.vehicle, gamma, pb.g2);
-            out.helix(pb.rh, pb.g2, lastSense(w), t.a2);
+            const DubinsAirplanePiece turn1 = PieceWriter::helixPiece(R, pb.g1, s1, t.a1);
+            const Eigen::Vector2d c1 = centreOf(pb.p0.head<2>(), pb.head1, s1, R);
+            out.add(turn1, Eigen::Vector3d(c1.x() + s1 * R * u.y(), c1.y() - s1 * R * u.x(),
+                                           pb.p0.z() + turn1.length * pb.sinG1));
+            out.add(transitionPiece(pb.vehicle, out.pos, out.chi, pb.g1, gamma), out.pos + along(c.o1));
+            const DubinsAirplanePiece straight = PieceWriter::straightPiece(gamma, std::max(0.0, c.straight));
+            out.add(straight, out.pos + straight.length * (std::cos(gamma) * u + std::sin(gamma) * ez));
+            out.add(transitionPiece(pb.vehicle, out.pos, out.chi, gamma, pb.g2), out.pos + along(c.o2));
+            out.addLast(PieceWriter::helixPiece(R, pb.g2, lastSense(w), t.a2));
             closeOnGoal(pb, path);
             return path;
         }
