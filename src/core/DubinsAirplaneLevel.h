@@ -211,14 +211,26 @@ namespace csc3d
             return out;
         }
 
+        /** A path that climbs |dz| over a horizontal length of at least \e B is at least
+            sqrt(B^2 + dz^2) long (the length of a curve is at least that of its chord in the
+            plane of horizontal and vertical arc length); for B <= 0, |dz|. */
+        double climbBound(double B, double dz) { return std::hypot(std::max(B, 0.0), dz); }
+
+        /** A bound prunes a word or a piece only when it exceeds the shortest path found by more than this
+            fraction: a path whose length equals the bound in exact arithmetic is still solved,
+            whatever the rounding of the two. */
+        constexpr double kBoundMargin = 1e-12;
+
         /** The flight-path angles at which CSC word \e w closes in height on the half \e h, with
             the lengths of their paths: on each piece between the splits F_w is continuous and
             strictly decreasing in gamma (the length of a CSC word moves at most as fast as its
             ends, docs/dubins-airplane.md section 3), so it has one root where its ends differ in
             sign. \e L0 is the word's plan view from the configurations' own positions (NaN: none),
-            where F_w = dz. */
+            where F_w = dz. A piece is not solved when climbBound() of the horizontal length its
+            paths have at least (what they have at its start: on it the plan view shrinks no
+            faster than the transitions grow) exceeds \e prune. */
         std::vector<LevelRoot> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
-                                          const std::array<double, 4> &at, double L0, double tol)
+                                          const std::array<double, 4> &at, double L0, double tol, double prune)
         {
             // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
             // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
@@ -251,8 +263,14 @@ namespace csc3d
                     continue;
                 const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
                 // the end at sigma = 0 is known; a piece after a split has its first end evaluated
-                const double fa = k == 0 ? f0 : slope(a).f;
-                if (!std::isfinite(fa))
+                double fa = f0, H = L0;
+                if (k > 0)
+                {
+                    const Balance e = balanceOf(pb, w, 0, a);
+                    fa = e.f;
+                    H = (h.r1 + h.r2) * sA + horizontalLength(e.t, pb.rh, w);
+                }
+                if (!std::isfinite(fa) || climbBound(H, dz) > prune)
                     continue;
                 if (h.side > 0)
                     monotoneRoot(slope, a, b, fa, nan, x0, tol, out);
@@ -297,15 +315,20 @@ namespace csc3d
             /** The climb on the straight, of the plan view \e t; else the whole path at gamma. */
             bool onStraight;
             Turns t;
+            /** Of two candidates of one length the one of lower rank is kept: the whole path
+                before the climb on the straight, each in the order of the words' plan views, so
+                that the order in which they are solved does not choose. */
+            int rank;
         };
 
-        /** The low case of a pair whose ends are both level, into \e best: every word by its
-            pieces (levelRoots()) unless its plan view from the configurations' own positions
-            (less a whole turn for each jump the half holds) is already no shorter than the
-            shortest path found (a path of the word is at least that long: section 3), a
-            three-turn word by levelThreeTurnRoots(), and the climb on the straight; the paths'
-            lengths in closed form, and only the shortest built. Where no word has a root the
-            pair is one of the steep cases; where the shortest does not close, the scan decides
+        /** The low case of a pair whose ends are both level, into \e best: first the climb on
+            the straight of each CSC word, in the order of the words' plan views from the
+            configurations' own positions, then the whole path of each CSC word by its pieces
+            (levelRoots()), then the three-turn words by levelThreeTurnRoots(). A word is not
+            solved where a bound on the length of its paths (climbBound() of the least horizontal
+            length they can have, section 3) exceeds the shortest path found. The paths' lengths
+            in closed form, and only the shortest built. Where no word has a root the pair is one
+            of the steep cases; where the shortest does not close, the scan decides
             (scannedLowCase()). */
         void levelLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
         {
@@ -326,45 +349,51 @@ namespace csc3d
             std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
                 return std::isnan(b.first) ? !std::isnan(a.first) : a.first < b.first;
             });
-            LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, Turns()};
+            LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, Turns(), 0};
             auto consider = [&](const LevelCandidate &c) {
-                if (c.length < shortest.length)
+                if (c.length < shortest.length || (c.length == shortest.length && c.rank < shortest.rank))
                     shortest = c;
             };
-            auto wholeAt = [&](DubinsWord w, double gamma) {
-                const Balance b = balanceOf(pb, w, 0, gamma);
-                const double Lh = horizontalLength(b.t, pb.rh, w);
-                consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t});
-            };
-            auto rootOf = [&](DubinsWord w, const LevelRoot &r) { consider({r.length, w, r.gamma, false, Turns()}); };
-            for (const auto &[L0, w] : order)
+            auto pruned = [&](double bound) { return bound > shortest.length * (1.0 + kBoundMargin); };
+            // the root at level of each CSC word (levelRoots() finds it too) before the climbs on
+            // the straight, which are then no shorter
+            for (int i = 0; i < 6 && std::abs(dz) <= tol; ++i)
+                if (!isCCC(order[i].second) && std::isfinite(order[i].first))
+                    consider({order[i].first, order[i].second, 0.0, false, Turns(), i});
+            // the climb on the straight flies the plan view at the positions: its horizontal length
+            for (int i = 0; i < 6; ++i)
             {
+                const auto &[L0, w] = order[i];
+                const Turns &t = plan0[static_cast<int>(w)];
+                if (isCCC(w) || !std::isfinite(L0) || climbBound(L0, dz) >= shortest.length)
+                    continue;
+                for (const LevelRoot &r : levelStraightRoots(pb, h, t, dz, tol))
+                    consider({r.length, w, r.gamma, true, t, 6 + i});
+            }
+            for (int i = 0; i < 6; ++i)
+            {
+                const auto &[L0, w] = order[i];
                 if (isCCC(w))
                 {
                     for (double gamma : levelThreeTurnRoots(pb, h, w, tol))
-                        wholeAt(w, gamma);
+                    {
+                        const Balance b = balanceOf(pb, w, 0, gamma);
+                        const double Lh = horizontalLength(b.t, pb.rh, w);
+                        consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t, i});
+                    }
                     continue;
                 }
                 std::array<double, 4> at{};
                 bool edge = false;
                 const int splits = levelSplits(pb, h, w, at, edge);
-                // the plan view moves no faster than its ends, which the transitions outrun, and
-                // jumps by a whole turn at most at each split; past an edge of an inner tangent's
-                // existence nothing links it to L0
-                const double bound = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits
-                                                                : -std::numeric_limits<double>::infinity();
-                if (bound >= shortest.length)
+                // the plan view moves no faster than its ends, which the transitions move by the
+                // horizontal length they fly, and jumps by a whole turn at most at each split;
+                // past an edge of an inner tangent's existence nothing links it to L0
+                const double B = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits : 0.0;
+                if (pruned(climbBound(B, dz)))
                     continue;
-                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, tol))
-                    rootOf(w, r);
-            }
-            for (const auto &[L0, w] : order)
-            {
-                const Turns &t = plan0[static_cast<int>(w)];
-                if (isCCC(w) || !std::isfinite(L0) || L0 >= shortest.length)
-                    continue;
-                for (const LevelRoot &r : levelStraightRoots(pb, h, t, dz, tol))
-                    consider({r.length, w, r.gamma, true, t});
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, tol, shortest.length * (1.0 + kBoundMargin)))
+                    consider({r.length, w, r.gamma, false, Turns(), i});
             }
             if (!std::isfinite(shortest.length))
                 return;
