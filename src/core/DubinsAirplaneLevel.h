@@ -280,29 +280,28 @@ namespace csc3d
             return out;
         }
 
-        /** The climb on the straight of word \e w with level ends: G_w(gamma) (section 3) grows
-            with gamma wherever the transitions fit on the straight (its derivative is the straight's
-            length over cos^2 gamma), and G_w(0) = -dz: one root at most, on the side of the
-            climb, below the angle at which the transitions fill the straight. */
+        /** The climb on the straight of word \e w with level ends, in closed form: with
+            g = |gamma|, D = |dz| and rho = r1 + r2, the transitions move forward rho sin g and
+            climb rho (1 - cos g), so cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with
+            t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
+            and G_w grows wherever the transitions fit on the straight (section 3), so the root
+            there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))); kept
+            when it is below the angle at which the transitions fill the straight (and
+            gamma_max), else that angle when G_w vanishes there to the tolerance. */
         std::vector<LevelRoot> levelStraightRoots(const Problem &pb, const LevelHalf &h, const Turns &t, double dz,
                                                   double tol)
         {
             std::vector<LevelRoot> out;
-            // G_w' = the straight's length / cos^2 gamma
-            auto slope = [&](double gamma) {
-                const StraightClimb c = straightClimb(pb, t.mid, gamma);
-                const double cg = std::cos(gamma);
-                return Slope{straightClimbMismatch(c, dz, gamma), c.straight / (cg * cg),
-                             pb.rh * (t.a1 + t.a2) + (h.r1 + h.r2) * std::abs(gamma) + c.straight / cg};
-            };
-            const double sigmaFit = t.mid / (h.r1 + h.r2);
-            const double b = h.side * std::asin(std::min(h.sigmaMax, sigmaFit * (1.0 - 1e-15)));
-            const double x0 = std::atan(dz / std::max(t.mid, 1.0));
-            const double nan = std::numeric_limits<double>::quiet_NaN();
-            if (h.side > 0)
-                monotoneRoot(slope, 0.0, b, -dz, nan, x0, tol, out);
-            else
-                monotoneRoot(slope, b, 0.0, nan, -dz, x0, tol, out);
+            const double rho = h.r1 + h.r2, D = std::abs(dz), Ls = t.mid;
+            const double gEnd = std::asin(std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15)));
+            if (!(gEnd > 0.0))
+                return out;
+            const double disc = Ls * Ls - D * (2.0 * rho - D);
+            const double g = disc >= 0.0 ? std::min(gEnd, 2.0 * std::atan(D / (Ls + std::sqrt(disc)))) : gEnd;
+            const double gamma = h.side * g;
+            const StraightClimb c = straightClimb(pb, Ls, gamma);
+            if (std::abs(straightClimbMismatch(c, dz, gamma)) <= tol)
+                out.push_back({gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / std::cos(gamma)});
             return out;
         }
 
