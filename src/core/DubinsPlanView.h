@@ -24,11 +24,12 @@ namespace csc3d
 
         double mod2pi(double a)
         {
-            // fmod is exact, and so is the one subtraction of 2 pi from a in [2 pi, 4 pi) (Sterbenz):
-            // the same result without the division for every angle the words give
+            // fmod is exact, and so is the one subtraction of 2 pi from a in [2 pi, 4 pi) (Sterbenz);
+            // on (-2 pi, 0) fmod is a itself: the same result without the division for every
+            // angle the words give
             if (a >= twoPi && a < 2.0 * twoPi)
                 a -= twoPi;
-            else if (!(a >= 0.0 && a < twoPi))
+            else if (!(a > -twoPi && a < twoPi))
                 a = std::fmod(a, twoPi);
             if (a < 0.0)
                 a += twoPi;
