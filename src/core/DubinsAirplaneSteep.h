@@ -344,6 +344,10 @@ namespace csc3d
             closes, k + 1 or k + 2 turns at rh and a shallower gamma (longer). */
         DubinsAirplanePath steepCase(const Problem &pb, int side)
         {
+            // with level ends the transitions to side gamma_max climb toward the side, so the
+            // ends between them are no further apart that way than the configurations
+            if (pb.g1 == 0.0 && pb.g2 == 0.0 && !(side * (pb.pf.z() - pb.p0.z()) > 0.0))
+                return {};
             SteepNeed need{side, side * pb.gmax, endsFor(pb, side * pb.gmax), 0.0, 0.0};
             const double dz = need.e.Q.z() - need.e.P.z();
             if (!(side * dz > 0.0))
