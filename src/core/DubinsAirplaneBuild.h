@@ -156,9 +156,9 @@ namespace csc3d
             |f| on the scan), the extremum between its neighbours found by golden-section
             search: when it reaches the other sign, the two roots on either side are bisected
             too (two roots closer than the scan's spacing). A root is kept when |f| there is at
-            most \e tol. */
-        template <class F>
-        std::vector<double> roots(const F &f, double lo, double hi, int n, double tol)
+            most \e tol. \e skip(a, b) true: no root in [a, b] is wanted (neither searched). */
+        template <class F, class Skip>
+        std::vector<double> roots(const F &f, double lo, double hi, int n, double tol, const Skip &skip)
         {
             std::vector<double> out;
             std::vector<double> x(n + 1), y(n + 1);
@@ -172,7 +172,7 @@ namespace csc3d
             for (int i = 0; i < n; ++i)
             {
                 if (!std::isfinite(y[i]) || !std::isfinite(y[i + 1]) || y[i] == 0.0 || y[i + 1] == 0.0 ||
-                    (y[i] > 0.0) == (y[i + 1] > 0.0))
+                    (y[i] > 0.0) == (y[i + 1] > 0.0) || skip(x[i], x[i + 1]))
                     continue;
                 bisect(f, x[i], x[i + 1], y[i], tol, out);
             }
@@ -183,7 +183,8 @@ namespace csc3d
                 if (!std::isfinite(y0) || !std::isfinite(y1) || !std::isfinite(y2) || y1 == 0.0)
                     continue;
                 const double sg = y1 > 0.0 ? 1.0 : -1.0;
-                if (!(sg * y0 > 0.0 && sg * y2 > 0.0 && sg * y1 <= sg * y0 && sg * y1 <= sg * y2))
+                if (!(sg * y0 > 0.0 && sg * y2 > 0.0 && sg * y1 <= sg * y0 && sg * y1 <= sg * y2) ||
+                    skip(x[i - 1], x[i + 1]))
                     continue;
                 // minimise g = sg f on [x[i-1], x[i+1]]
                 double a = x[i - 1], b = x[i + 1];
@@ -225,6 +226,12 @@ namespace csc3d
                 }
             }
             return out;
+        }
+
+        template <class F>
+        std::vector<double> roots(const F &f, double lo, double hi, int n, double tol)
+        {
+            return roots(f, lo, hi, n, tol, [](double, double) { return false; });
         }
 
         /** The heading after a piece. */

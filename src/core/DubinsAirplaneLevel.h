@@ -181,11 +181,91 @@ namespace csc3d
             return n;
         }
 
+        /** A path that climbs |dz| over a horizontal length of at least \e B is at least
+            sqrt(B^2 + dz^2) long (the length of a curve is at least that of its chord in the
+            plane of horizontal and vertical arc length); for B <= 0, |dz|. */
+        double climbBound(double B, double dz) { return std::hypot(std::max(B, 0.0), dz); }
+
+        /** A bound prunes a word or a piece only when it exceeds the shortest path found by more than this
+            fraction: a path whose length equals the bound in exact arithmetic is still solved,
+            whatever the rounding of the two. */
+        constexpr double kBoundMargin = 1e-12;
+
+        /** Newton and secant steps that wholeClimbBound() takes toward the largest angle a
+            root can have. */
+        constexpr int kBoundSteps = 2;
+
+        /** The length of a whole path (both transitions to gamma = side g and the word at gamma)
+            that climbs D = |dz| on the half \e h with its root at g (sin g = sg, cos g = cg):
+            with rho = r1 + r2 its plan view is Lh = (D - rho (1 - cos g)) / tan g, so its length
+            l(g) = rho g + (D - rho (1 - cos g)) / sin g, decreasing in g wherever Lh >= 0. */
+        double wholeLength(const LevelHalf &h, double D, double g, double sg, double cg)
+        {
+            // 1 - cos g = sin^2 g / (1 + cos g), without the cancellation
+            const double rho = h.r1 + h.r2;
+            return rho * g + (D - rho * sg * sg / (1.0 + cg)) / sg;
+        }
+
+        /** The angle beyond which the transitions alone climb more than D (Lh < 0: no root). */
+        double steepestWholeRoot(const LevelHalf &h, double D)
+        {
+            const double rho = h.r1 + h.r2;
+            return D < 2.0 * rho ? std::acos(1.0 - D / rho) : halfPi;
+        }
+
+        /** A lower bound on the length of a whole path that climbs D = |dz| > 0 on the half
+            \e h, at a root on the piece sigma in [sA, sB] where the horizontal length (the
+            transitions' and the plan view's) is at least B + kappa (sigma - sA), kappa >= 0. A
+            root at g has the horizontal length Hr(g) = (rho + (D - rho) cos g) / sin g
+            (wholeLength()), decreasing in g wherever Lh >= 0, so it lies where
+            Hr(g) >= B + kappa (sin g - sA), below the angle g* where they are equal, and its
+            length is at least l at any angle above g*: the closed-form g* of kappa = 0 (as
+            levelStraightRoots(), Ls = B), brought down by kBoundSteps steps that stay above g*,
+            or the piece's end. climbBound() where this does not apply. */
+        double wholeClimbBound(const LevelHalf &h, double D, double B, double kappa, double sA, double sB)
+        {
+            const double rho = h.r1 + h.r2, disc = B * B - D * (2.0 * rho - D);
+            const double gA = std::asin(sA), gHi = std::min(std::asin(sB), steepestWholeRoot(h, D));
+            if (!(D > 0.0) || !(disc >= 0.0) || !(gHi > gA))
+                return climbBound(B, D);
+            auto excess = [&](double sg, double cg) { return (rho + (D - rho) * cg) / sg - B - kappa * (sg - sA); };
+            double hi = 2.0 * std::atan(D / (B + std::sqrt(disc)));
+            if (!(hi > gA && hi < gHi))
+                return wholeLength(h, D, gHi, std::sin(gHi), std::cos(gHi));
+            double sh = std::sin(hi), ch = std::cos(hi), fh = excess(sh, ch);
+            double lo = gA, fl = std::numeric_limits<double>::quiet_NaN();
+            for (int i = 0; i < kBoundSteps && kappa > 0.0 && fh < 0.0; ++i)
+            {
+                // Hr' = -(D - rho (1 - cos g)) / sin^2 g
+                const double dfh = -(D - rho * sh * sh / (1.0 + ch)) / (sh * sh) - kappa * ch;
+                double g = std::isnan(fl) ? hi - fh / dfh : hi - fh * (hi - lo) / (fh - fl);
+                if (!(g > lo && g < hi))
+                    g = 0.5 * (lo + hi);
+                const double sg = std::sin(g), cg = std::cos(g), fg = excess(sg, cg);
+                if (fg <= 0.0)
+                {
+                    hi = g;
+                    sh = sg;
+                    ch = cg;
+                    fh = fg;
+                }
+                else
+                {
+                    lo = g;
+                    fl = fg;
+                }
+            }
+            return wholeLength(h, D, hi, sh, ch);
+        }
+
         /** The flight-path angles at which three-turn word \e w closes in height on the half
             \e h, by the scan of section 3 over the part of the half where its circles come within
             4 rh (|D0 - sigma m| <= 4 rh, an interval of sigma), at the scan's spacing over the
-            whole range or finer; and gamma = 0 when F_w vanishes there. */
-        std::vector<double> levelThreeTurnRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, double tol)
+            whole range or finer; and gamma = 0 when F_w vanishes there. A bracket of the scan is
+            not searched when a root in it, at an angle no steeper than its steeper end, would be
+            longer (wholeLength()) than \e prune. */
+        std::vector<double> levelThreeTurnRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, double tol,
+                                                double prune)
         {
             std::vector<double> out;
             const int s1 = firstSense(w), s2 = lastSense(w);
@@ -206,20 +286,15 @@ namespace csc3d
                 return out;
             const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
             const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
-            for (double gamma : roots(f, std::min(a, b), std::max(a, b), n, tol))
+            const double D = std::abs(pb.pf.z() - pb.p0.z()), gSteep = steepestWholeRoot(h, D);
+            auto longer = [&](double x0, double x1) {
+                const double g = std::min(std::max(std::abs(x0), std::abs(x1)), gSteep);
+                return g > 0.0 && wholeLength(h, D, g, std::sin(g), std::cos(g)) > prune;
+            };
+            for (double gamma : roots(f, std::min(a, b), std::max(a, b), n, tol, longer))
                 out.push_back(gamma);
             return out;
         }
-
-        /** A path that climbs |dz| over a horizontal length of at least \e B is at least
-            sqrt(B^2 + dz^2) long (the length of a curve is at least that of its chord in the
-            plane of horizontal and vertical arc length); for B <= 0, |dz|. */
-        double climbBound(double B, double dz) { return std::hypot(std::max(B, 0.0), dz); }
-
-        /** A bound prunes a word or a piece only when it exceeds the shortest path found by more than this
-            fraction: a path whose length equals the bound in exact arithmetic is still solved,
-            whatever the rounding of the two. */
-        constexpr double kBoundMargin = 1e-12;
 
         /** The flight-path angles at which CSC word \e w closes in height on the half \e h, with
             the lengths of their paths: on each piece between the splits F_w is continuous and
@@ -230,7 +305,8 @@ namespace csc3d
             paths have at least (what they have at its start: on it the plan view shrinks no
             faster than the transitions grow) exceeds \e prune. */
         std::vector<LevelRoot> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
-                                          const std::array<double, 4> &at, double L0, double tol, double prune)
+                                          const std::array<double, 4> &at, double L0, const Turns &t0, double tol,
+                                          double prune)
         {
             // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
             // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
@@ -264,13 +340,22 @@ namespace csc3d
                 const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
                 // the end at sigma = 0 is known; a piece after a split has its first end evaluated
                 double fa = f0, H = L0;
+                Eigen::Vector2d u = t0.u;
                 if (k > 0)
                 {
                     const Balance e = balanceOf(pb, w, 0, a);
                     fa = e.f;
                     H = (h.r1 + h.r2) * sA + horizontalLength(e.t, pb.rh, w);
+                    u = e.t.u;
                 }
                 if (!std::isfinite(fa) || climbBound(H, dz) > prune)
+                    continue;
+                // an outer tangent's plan view, a constant and |c2 - c1| on a piece, is convex in
+                // sigma: at least its tangent at sA, of slope -u.m (m = r1 h1 + r2 h2)
+                const double kappa = firstSense(w) == lastSense(w)
+                                         ? std::max(0.0, h.r1 + h.r2 - (h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>())))
+                                         : 0.0;
+                if (wholeClimbBound(h, std::abs(dz), H, kappa, sA, sB) > prune)
                     continue;
                 if (h.side > 0)
                     monotoneRoot(slope, a, b, fa, nan, x0, tol, out);
@@ -374,7 +459,7 @@ namespace csc3d
                 const auto &[L0, w] = order[i];
                 if (isCCC(w))
                 {
-                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol))
+                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol, shortest.length * (1.0 + kBoundMargin)))
                     {
                         const Balance b = balanceOf(pb, w, 0, gamma);
                         const double Lh = horizontalLength(b.t, pb.rh, w);
@@ -391,7 +476,7 @@ namespace csc3d
                 const double B = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits : 0.0;
                 if (pruned(climbBound(B, dz)))
                     continue;
-                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, tol, shortest.length * (1.0 + kBoundMargin)))
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, plan0[static_cast<int>(w)], tol, shortest.length * (1.0 + kBoundMargin)))
                     consider({r.length, w, r.gamma, false, Turns(), i});
             }
             if (!std::isfinite(shortest.length))
