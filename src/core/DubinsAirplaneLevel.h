@@ -46,6 +46,21 @@ namespace csc3d
             double gamma, length;
         };
 
+        /** The roots of one word on a half: at most one at level and one on each of the at most
+            five pieces between its splits (levelSplits()), so held without an allocation. */
+        struct LevelRoots
+        {
+            std::array<LevelRoot, 6> roots{};
+            int n{0};
+            void push_back(const LevelRoot &r)
+            {
+                if (n < static_cast<int>(roots.size()))
+                    roots[n++] = r;
+            }
+            const LevelRoot *begin() const { return roots.data(); }
+            const LevelRoot *end() const { return roots.data() + n; }
+        };
+
         /** The root of a function \e f (returning a Slope) that is strictly monotone on [a, b], with
             f(a) = fa and f(b) = fb, one of which may be NaN: not evaluated yet, and evaluated only
             when a step would leave the bracket (no root there when f has the same sign at both
@@ -56,7 +71,7 @@ namespace csc3d
             root). */
         template <class F>
         void monotoneRoot(const F &f, double a, double b, double fa, double fb, double x0, double tol,
-                          std::vector<LevelRoot> &out)
+                          LevelRoots &out)
         {
             LevelRoot best{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
             double bestF = std::numeric_limits<double>::infinity();
@@ -184,7 +199,11 @@ namespace csc3d
         /** A path that climbs |dz| over a horizontal length of at least \e B is at least
             sqrt(B^2 + dz^2) long (the length of a curve is at least that of its chord in the
             plane of horizontal and vertical arc length); for B <= 0, |dz|. */
-        double climbBound(double B, double dz) { return std::hypot(std::max(B, 0.0), dz); }
+        double climbBound(double B, double dz)
+        {
+            B = std::max(B, 0.0);
+            return std::sqrt(B * B + dz * dz);
+        }
 
         /** A bound prunes a word or a piece only when it exceeds the shortest path found by more than this
             fraction: a path whose length equals the bound in exact arithmetic is still solved,
@@ -220,52 +239,68 @@ namespace csc3d
             (wholeLength()), decreasing in g wherever Lh >= 0, so it lies where
             Hr(g) >= B + kappa (sin g - sA), below the angle g* where they are equal, and its
             length is at least l at any angle above g*: the closed-form g* of kappa = 0 (as
-            levelStraightRoots(), Ls = B), brought down by kBoundSteps steps that stay above g*,
-            or the piece's end. climbBound() where this does not apply. */
+            levelStraightRoot(), Ls = B), brought down by kBoundSteps steps that stay above g*,
+            or the piece's end. The steps are taken in t = tan(g / 2), whose sine and cosine are
+            rational. climbBound() where this does not apply. */
         double wholeClimbBound(const LevelHalf &h, double D, double B, double kappa, double sA, double sB)
         {
             const double rho = h.r1 + h.r2, disc = B * B - D * (2.0 * rho - D);
-            const double gA = std::asin(sA), gHi = std::min(std::asin(sB), steepestWholeRoot(h, D));
-            if (!(D > 0.0) || !(disc >= 0.0) || !(gHi > gA))
+            if (!(D > 0.0) || !(disc >= 0.0))
                 return climbBound(B, D);
+            // sin g and cos g of g = 2 atan(t); the root's excess of horizontal length over the
+            // bound, and its derivative in t (Hr' = -(D - rho (1 - cos g)) / sin^2 g, dg/dt =
+            // 2 / (1 + t^2))
+            auto sc = [](double t, double &sg, double &cg) {
+                const double q = 1.0 / (1.0 + t * t);
+                sg = 2.0 * t * q;
+                cg = (1.0 - t * t) * q;
+            };
             auto excess = [&](double sg, double cg) { return (rho + (D - rho) * cg) / sg - B - kappa * (sg - sA); };
-            double hi = 2.0 * std::atan(D / (B + std::sqrt(disc)));
-            if (!(hi > gA && hi < gHi))
-                return wholeLength(h, D, gHi, std::sin(gHi), std::cos(gHi));
-            double sh = std::sin(hi), ch = std::cos(hi), fh = excess(sh, ch);
-            double lo = gA, fl = std::numeric_limits<double>::quiet_NaN();
+            double hi = D / (B + std::sqrt(disc)), sh, ch;
+            sc(hi, sh, ch);
+            // beyond the piece, or where the transitions alone climb D: the piece's steeper end
+            if (!(sh > sA && sh < sB && ch > 1.0 - D / rho))
+            {
+                const double g = std::min(std::asin(sB), steepestWholeRoot(h, D));
+                return g > std::asin(sA) ? wholeLength(h, D, g, std::sin(g), std::cos(g)) : climbBound(B, D);
+            }
+            double fh = excess(sh, ch), lo = sA / (1.0 + std::sqrt(1.0 - sA * sA)), fl = std::numeric_limits<double>::quiet_NaN();
             for (int i = 0; i < kBoundSteps && kappa > 0.0 && fh < 0.0; ++i)
             {
-                // Hr' = -(D - rho (1 - cos g)) / sin^2 g
-                const double dfh = -(D - rho * sh * sh / (1.0 + ch)) / (sh * sh) - kappa * ch;
-                double g = std::isnan(fl) ? hi - fh / dfh : hi - fh * (hi - lo) / (fh - fl);
-                if (!(g > lo && g < hi))
-                    g = 0.5 * (lo + hi);
-                const double sg = std::sin(g), cg = std::cos(g), fg = excess(sg, cg);
-                if (fg <= 0.0)
+                const double dfh = (-(D - rho * sh * sh / (1.0 + ch)) / (sh * sh) - kappa * ch) * 2.0 / (1.0 + hi * hi);
+                double t = std::isnan(fl) ? hi - fh / dfh : hi - fh * (hi - lo) / (fh - fl);
+                if (!(t > lo && t < hi))
+                    t = 0.5 * (lo + hi);
+                double sg, cg;
+                sc(t, sg, cg);
+                const double ft = excess(sg, cg);
+                if (ft <= 0.0)
                 {
-                    hi = g;
+                    hi = t;
                     sh = sg;
                     ch = cg;
-                    fh = fg;
+                    fh = ft;
                 }
                 else
                 {
-                    lo = g;
-                    fl = fg;
+                    lo = t;
+                    fl = ft;
                 }
             }
-            return wholeLength(h, D, hi, sh, ch);
+            return wholeLength(h, D, 2.0 * std::atan(hi), sh, ch);
         }
 
         /** The flight-path angles at which three-turn word \e w closes in height on the half
             \e h, by the scan of section 3 over the part of the half where its circles come within
             4 rh (|D0 - sigma m| <= 4 rh, an interval of sigma), at the scan's spacing over the
-            whole range or finer; and gamma = 0 when F_w vanishes there. A bracket of the scan is
+            whole range or finer; and gamma = 0 when F_w vanishes there. The scan is not made when
+            wholeClimbBound() of the horizontal length \e dubins of the shortest Dubins path at the
+            configurations' positions (which bounds every path's, its plan view a curve of
+            curvature at most 1 / rh between them) exceeds \e prune, and a bracket of the scan is
             not searched when a root in it, at an angle no steeper than its steeper end, would be
             longer (wholeLength()) than \e prune. */
         std::vector<double> levelThreeTurnRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, double tol,
-                                                double prune)
+                                                double dubins, double prune)
         {
             std::vector<double> out;
             const int s1 = firstSense(w), s2 = lastSense(w);
@@ -280,13 +315,15 @@ namespace csc3d
             const double sA = std::max(0.0, (-qb - sq) / (2.0 * qa) + kPieceInset);
             const double sB = std::min(h.sigmaMax, (-qb + sq) / (2.0 * qa) - kPieceInset);
             auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
-            if (sA == 0.0 && std::abs(f(0.0)) <= tol)
+            const double D = std::abs(pb.pf.z() - pb.p0.z()), gSteep = steepestWholeRoot(h, D);
+            // F_w(0) = dz where the word has a path
+            if (sA == 0.0 && D <= tol && std::abs(f(0.0)) <= tol)
                 out.push_back(0.0);
-            if (!(sB > sA))
+            // every path is at least as long horizontally as the Dubins path at the positions
+            if (!(sB > sA) || wholeClimbBound(h, D, dubins, 0.0, sA, sB) > prune)
                 return out;
             const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
             const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
-            const double D = std::abs(pb.pf.z() - pb.p0.z()), gSteep = steepestWholeRoot(h, D);
             auto longer = [&](double x0, double x1) {
                 const double g = std::min(std::max(std::abs(x0), std::abs(x1)), gSteep);
                 return g > 0.0 && wholeLength(h, D, g, std::sin(g), std::cos(g)) > prune;
@@ -304,7 +341,7 @@ namespace csc3d
             where F_w = dz. A piece is not solved when climbBound() of the horizontal length its
             paths have at least (what they have at its start: on it the plan view shrinks no
             faster than the transitions grow) exceeds \e prune. */
-        std::vector<LevelRoot> levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
+        LevelRoots levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
                                           const std::array<double, 4> &at, double L0, const Turns &t0, double tol,
                                           double prune)
         {
@@ -319,7 +356,7 @@ namespace csc3d
                 return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - Lh / (c * c),
                              (h.r1 + h.r2) * std::abs(gamma) + Lh / c};
             };
-            std::vector<LevelRoot> out;
+            LevelRoots out;
             const double dz = pb.pf.z() - pb.p0.z();
             // At gamma = 0 the transitions vanish, and F_w may have a root there that no bracket
             // holds: the rest of a path from a point of a level turn is the rest of that turn,
@@ -370,24 +407,22 @@ namespace csc3d
             climb rho (1 - cos g), so cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with
             t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
             and G_w grows wherever the transitions fit on the straight (section 3), so the root
-            there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))); kept
-            when it is below the angle at which the transitions fill the straight (and
-            gamma_max), else that angle when G_w vanishes there to the tolerance. */
-        std::vector<LevelRoot> levelStraightRoots(const Problem &pb, const LevelHalf &h, const Turns &t, double dz,
-                                                  double tol)
+            there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))): into
+            \e out, and true, when it is below the angle at which the transitions fill the
+            straight (and gamma_max), else that angle when G_w vanishes there to the tolerance. */
+        bool levelStraightRoot(const Problem &pb, const LevelHalf &h, const Turns &t, double dz, double tol,
+                               LevelRoot &out)
         {
-            std::vector<LevelRoot> out;
             const double rho = h.r1 + h.r2, D = std::abs(dz), Ls = t.mid;
             const double gEnd = std::asin(std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15)));
             if (!(gEnd > 0.0))
-                return out;
+                return false;
             const double disc = Ls * Ls - D * (2.0 * rho - D);
             const double g = disc >= 0.0 ? std::min(gEnd, 2.0 * std::atan(D / (Ls + std::sqrt(disc)))) : gEnd;
             const double gamma = h.side * g;
             const StraightClimb c = straightClimb(pb, Ls, gamma);
-            if (std::abs(straightClimbMismatch(c, dz, gamma)) <= tol)
-                out.push_back({gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / std::cos(gamma)});
-            return out;
+            out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / std::cos(gamma)};
+            return std::abs(straightClimbMismatch(c, dz, gamma)) <= tol;
         }
 
         /** A path of the low case, not built yet: its length in closed form, and what builds it. */
@@ -451,7 +486,8 @@ namespace csc3d
                 const Turns &t = plan0[static_cast<int>(w)];
                 if (isCCC(w) || !std::isfinite(L0) || climbBound(L0, dz) >= shortest.length)
                     continue;
-                for (const LevelRoot &r : levelStraightRoots(pb, h, t, dz, tol))
+                LevelRoot r;
+                if (levelStraightRoot(pb, h, t, dz, tol, r))
                     consider({r.length, w, r.gamma, true, t, 6 + i});
             }
             for (int i = 0; i < 6; ++i)
@@ -459,7 +495,7 @@ namespace csc3d
                 const auto &[L0, w] = order[i];
                 if (isCCC(w))
                 {
-                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol, shortest.length * (1.0 + kBoundMargin)))
+                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol, order[0].first, shortest.length * (1.0 + kBoundMargin)))
                     {
                         const Balance b = balanceOf(pb, w, 0, gamma);
                         const double Lh = horizontalLength(b.t, pb.rh, w);
