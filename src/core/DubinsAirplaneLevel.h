@@ -387,11 +387,14 @@ namespace csc3d
                 }
                 if (!std::isfinite(fa) || climbBound(H, dz) > prune)
                     continue;
-                // an outer tangent's plan view, a constant and |c2 - c1| on a piece, is convex in
-                // sigma: at least its tangent at sA, of slope -u.m (m = r1 h1 + r2 h2)
-                const double kappa = firstSense(w) == lastSense(w)
-                                         ? std::max(0.0, h.r1 + h.r2 - (h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>())))
-                                         : 0.0;
+                // on a piece the plan view is a constant plus a convex function of D = c2 - c1,
+                // which is linear in sigma: |D| for an outer tangent, and for an inner one
+                // 2 rh (arg D +- asin(2 rh / |D|)) + S, S = sqrt(|D|^2 - 4 rh^2), whose Hessian is
+                // [[4 rh^2 / S, -+2 rh], [-+2 rh, S]] / |D|^2 in the radial and normal directions
+                // (positive semi-definite). So it is at least its tangent at sA, of slope -u.m
+                // (m = r1 h1 + r2 h2)
+                const double kappa =
+                    std::max(0.0, h.r1 + h.r2 - (h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>())));
                 if (wholeClimbBound(h, std::abs(dz), H, kappa, sA, sB) > prune)
                     continue;
                 if (h.side > 0)
