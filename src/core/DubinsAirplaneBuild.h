@@ -156,15 +156,28 @@ namespace csc3d
             |f| on the scan), the extremum between its neighbours found by golden-section
             search: when it reaches the other sign, the two roots on either side are bisected
             too (two roots closer than the scan's spacing). A root is kept when |f| there is at
-            most \e tol. \e skip(a, b) true: no root in [a, b] is wanted (neither searched). */
+            most \e tol. \e skip(a, b) true: no root in [a, b] is wanted (neither searched nor
+            sampled where nothing wanted needs it), and none in any interval that holds it. */
         template <class F, class Skip>
         std::vector<double> roots(const F &f, double lo, double hi, int n, double tol, const Skip &skip)
         {
             std::vector<double> out;
-            std::vector<double> x(n + 1), y(n + 1);
+            std::vector<double> x(n + 1), y(n + 1, std::numeric_limits<double>::quiet_NaN());
+            std::vector<char> wanted(n, 0);
+            for (int i = 0; i <= n; ++i)
+                x[i] = i == n ? hi : lo + (hi - lo) * static_cast<double>(i) / n;
+            for (int i = 0; i < n; ++i)
+                wanted[i] = !skip(x[i], x[i + 1]);
+            // a sample is taken where an interval that a bisection (its own two) or a
+            // golden-section search (the two either side of a sample beside it) may search is
+            // wanted; the rest stay NaN, which neither searches
             for (int i = 0; i <= n; ++i)
             {
-                x[i] = i == n ? hi : lo + (hi - lo) * static_cast<double>(i) / n;
+                bool need = false;
+                for (int j = std::max(0, i - 2); j <= std::min(n - 1, i + 1); ++j)
+                    need = need || wanted[j];
+                if (!need)
+                    continue;
                 y[i] = f(x[i]);
                 if (y[i] == 0.0)
                     out.push_back(x[i]);

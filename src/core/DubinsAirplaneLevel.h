@@ -296,9 +296,10 @@ namespace csc3d
             whole range or finer; and gamma = 0 when F_w vanishes there. The scan is not made when
             wholeClimbBound() of the horizontal length \e dubins of the shortest Dubins path at the
             configurations' positions (which bounds every path's, its plan view a curve of
-            curvature at most 1 / rh between them) exceeds \e prune, and a bracket of the scan is
-            not searched when a root in it, at an angle no steeper than its steeper end, would be
-            longer (wholeLength()) than \e prune. */
+            curvature at most 1 / rh between them) exceeds \e prune; a bracket of the scan is
+            neither sampled nor searched when a root in it, at an angle no steeper than its
+            steeper end, would be longer (wholeLength()) than \e prune, or when its shallower end
+            is steeper than where a root's horizontal length falls to \e dubins. */
         std::vector<double> levelThreeTurnRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, double tol,
                                                 double dubins, double prune)
         {
@@ -324,9 +325,13 @@ namespace csc3d
                 return out;
             const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
             const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
+            // a root is no steeper than where the horizontal length falls to the Dubins distance
+            const double rho = h.r1 + h.r2, discD = dubins * dubins - D * (2.0 * rho - D);
+            const double gDubins = discD >= 0.0 ? 2.0 * std::atan(D / (dubins + std::sqrt(discD))) : halfPi;
             auto longer = [&](double x0, double x1) {
                 const double g = std::min(std::max(std::abs(x0), std::abs(x1)), gSteep);
-                return g > 0.0 && wholeLength(h, D, g, std::sin(g), std::cos(g)) > prune;
+                return std::min(std::abs(x0), std::abs(x1)) > gDubins ||
+                       (g > 0.0 && wholeLength(h, D, g, std::sin(g), std::cos(g)) > prune);
             };
             for (double gamma : roots(f, std::min(a, b), std::max(a, b), n, tol, longer))
                 out.push_back(gamma);
