@@ -416,10 +416,10 @@ namespace csc3d
             t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
             and G_w grows wherever the transitions fit on the straight (section 3), so the root
             there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))): into
-            \e out, and true, when it is below the angle at which the transitions fill the
+            \e out (its straightClimb() into \e c), and true, when it is below the angle at which the transitions fill the
             straight (and gamma_max), else that angle when G_w vanishes there to the tolerance. */
         bool levelStraightRoot(const Problem &pb, const LevelHalf &h, const Turns &t, double dz, double tol,
-                               LevelRoot &out)
+                               LevelRoot &out, StraightClimb &c)
         {
             const double rho = h.r1 + h.r2, D = std::abs(dz), Ls = t.mid;
             const double gEnd = std::asin(std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15)));
@@ -428,7 +428,7 @@ namespace csc3d
             const double disc = Ls * Ls - D * (2.0 * rho - D);
             const double g = disc >= 0.0 ? std::min(gEnd, 2.0 * std::atan(D / (Ls + std::sqrt(disc)))) : gEnd;
             const double gamma = h.side * g;
-            const StraightClimb c = straightClimb(pb, Ls, gamma);
+            c = straightClimb(pb, Ls, gamma);
             out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / std::cos(gamma)};
             return std::abs(straightClimbMismatch(c, dz, gamma)) <= tol;
         }
@@ -464,6 +464,8 @@ namespace csc3d
             const LevelHalf h = levelHalf(pb, dz > 0.0 ? 1 : -1);
             std::array<std::pair<double, DubinsWord>, 6> order;
             std::array<Turns, 6> plan0;
+            // the climbs on the straight, by word, for the one built
+            std::array<StraightClimb, 6> climbs;
             for (int i = 0; i < 6; ++i)
             {
                 const DubinsWord w = kWords[i];
@@ -495,7 +497,7 @@ namespace csc3d
                 if (isCCC(w) || !std::isfinite(L0) || climbBound(L0, dz) >= shortest.length)
                     continue;
                 LevelRoot r;
-                if (levelStraightRoot(pb, h, t, dz, tol, r))
+                if (levelStraightRoot(pb, h, t, dz, tol, r, climbs[static_cast<int>(w)]))
                     consider({r.length, w, r.gamma, true, t, 6 + i});
             }
             for (int i = 0; i < 6; ++i)
@@ -526,7 +528,7 @@ namespace csc3d
             if (!std::isfinite(shortest.length))
                 return;
             if (shortest.onStraight)
-                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma);
+                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma, climbs[static_cast<int>(shortest.word)]);
             else
             {
                 Plan plan;

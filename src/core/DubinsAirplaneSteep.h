@@ -23,11 +23,12 @@ namespace csc3d
             \e gamma, flies straight at \e gamma, and turns to the goal pitch. \e straight is the
             horizontal length left between the two transitions (negative when they do not fit),
             \e rise the height the transitions climb; \e o1, \e o2 what each moves the position
-            by, forward (x) and up (z). */
+            by, forward (x) and up (z); \e sin and \e cos those of gamma. */
         struct StraightClimb
         {
             double straight, rise;
             Eigen::Vector3d o1, o2;
+            double sin, cos;
         };
 
         StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
@@ -36,7 +37,7 @@ namespace csc3d
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
             const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
             const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
-            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2};
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
         }
 
         /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
@@ -55,8 +56,10 @@ namespace csc3d
 
         /** The path of word \e w (turns \e t of the horizontal Dubins path between the
             configurations) with its turns flown at the end pitches and the straight segment at
-            \e gamma, joined to them by transitions on the straight. */
-        DubinsAirplanePath buildStraightClimb(const Problem &pb, DubinsWord w, const Turns &t, double gamma)
+            \e gamma, joined to them by transitions on the straight; \e c is straightClimb() of
+            its straight at gamma. */
+        DubinsAirplanePath buildStraightClimb(const Problem &pb, DubinsWord w, const Turns &t, double gamma,
+                                              const StraightClimb &c)
         {
             DubinsAirplanePath path;
             path.word = path.restWord = w;
@@ -70,7 +73,6 @@ namespace csc3d
             // the end of the last piece from there.
             const int s1 = firstSense(w);
             const double R = pb.rh;
-            const StraightClimb c = straightClimb(pb, t.mid, gamma);
             const Eigen::Vector3d u(t.u.x(), t.u.y(), 0.0), ez = Eigen::Vector3d::UnitZ();
             auto along = [&](const Eigen::Vector3d &o) -> Eigen::Vector3d { return o.x() * u + o.z() * ez; };
             PieceWriter out{path, pb.p0, pb.chi1};
@@ -80,11 +82,16 @@ namespace csc3d
                                            pb.p0.z() + turn1.length * pb.sinG1));
             out.add(transitionPiece(pb.vehicle, out.pos, out.chi, pb.g1, gamma), out.pos + along(c.o1));
             const DubinsAirplanePiece straight = PieceWriter::straightPiece(gamma, std::max(0.0, c.straight));
-            out.add(straight, out.pos + straight.length * (std::cos(gamma) * u + std::sin(gamma) * ez));
+            out.add(straight, out.pos + straight.length * (c.cos * u + c.sin * ez));
             out.add(transitionPiece(pb.vehicle, out.pos, out.chi, gamma, pb.g2), out.pos + along(c.o2));
             out.addLast(PieceWriter::helixPiece(R, pb.g2, lastSense(w), t.a2));
             closeOnGoal(pb, path);
             return path;
+        }
+
+        DubinsAirplanePath buildStraightClimb(const Problem &pb, DubinsWord w, const Turns &t, double gamma)
+        {
+            return buildStraightClimb(pb, w, t, gamma, straightClimb(pb, t.mid, gamma));
         }
 
         /** Keeps the shorter of \e best and \e p. */
