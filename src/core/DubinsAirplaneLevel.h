@@ -456,12 +456,18 @@ namespace csc3d
             length they can have, section 3) exceeds the shortest path found. The paths' lengths
             in closed form, and only the shortest built. Where no word has a root the pair is one
             of the steep cases; where the shortest does not close, the scan decides
-            (scannedLowCase()). */
-        void levelLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
+            (scannedLowCase()). False when neither steep case has a path: they need a word at
+            gamma_max shorter than the horizontal length its climb needs there, less than
+            |dz| / tan gamma_max, and no word is shorter than the distance between its ends,
+            which the transitions bring closer by at most (r1 + r2) sin gamma_max. */
+        bool levelLowCase(const Problem &pb, double scale, DubinsAirplanePath &best)
         {
             const double dz = pb.pf.z() - pb.p0.z();
             const double tol = 1e-7 * scale;
             const LevelHalf h = levelHalf(pb, dz > 0.0 ? 1 : -1);
+            const double reach = (pb.pf - pb.p0).head<2>().norm() - (h.r1 + h.r2) * h.sigmaMax;
+            const bool steep = !(reach >= std::abs(dz) * std::sqrt(1.0 - h.sigmaMax * h.sigmaMax) / h.sigmaMax *
+                                              (1.0 + kBoundMargin));
             std::array<std::pair<double, DubinsWord>, 6> order;
             std::array<Turns, 6> plan0;
             // the climbs on the straight, by word, for the one built
@@ -526,7 +532,7 @@ namespace csc3d
                     consider({r.length, w, r.gamma, false, Turns(), i});
             }
             if (!std::isfinite(shortest.length))
-                return;
+                return steep;
             if (shortest.onStraight)
                 best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma, climbs[static_cast<int>(shortest.word)]);
             else
@@ -542,6 +548,7 @@ namespace csc3d
                 best = DubinsAirplanePath();
                 scannedLowCase(pb, scale, best);
             }
+            return steep;
         }
     }  // namespace
 }  // namespace csc3d

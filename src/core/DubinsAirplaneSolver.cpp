@@ -83,13 +83,17 @@ namespace csc3d
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;
+        bool steep = true;
         if (pb.g1 == 0.0 && pb.g2 == 0.0 && !options.scanLevelEnds)
-            levelLowCase(pb, scale, best);
+            steep = levelLowCase(pb, scale, best);
         else
             scannedLowCase(pb, scale, best);
         // Medium and high: too steep for a word at gamma_max.
-        keep(best, steepCase(pb, 1));
-        keep(best, steepCase(pb, -1));
+        if (steep)
+        {
+            keep(best, steepCase(pb, 1));
+            keep(best, steepCase(pb, -1));
+        }
 
         if (!best.ok())
         {
