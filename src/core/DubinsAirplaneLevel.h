@@ -371,8 +371,9 @@ namespace csc3d
             const bool rootAtLevel = std::abs(f0) <= tol;
             if (rootAtLevel)
                 out.push_back({0.0, L0});
-            // gamma increases with sigma on the climbing half, decreases on the other
-            const double x0 = h.side * std::atan(std::abs(dz) / std::max(std::isfinite(L0) ? L0 : 1.0, 1.0));
+            // gamma increases with sigma on the climbing half, decreases on the other; Newton's
+            // start, for the pieces that are solved
+            double x0 = std::numeric_limits<double>::quiet_NaN();
             for (int k = rootAtLevel ? 1 : 0; k <= splits; ++k)
             {
                 const double sA = k == 0 ? 0.0 : at[k - 1] + kPieceInset;
@@ -402,6 +403,8 @@ namespace csc3d
                     std::max(0.0, h.r1 + h.r2 - (h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>())));
                 if (wholeClimbBound(h, std::abs(dz), H, kappa, sA, sB) > prune)
                     continue;
+                if (std::isnan(x0))
+                    x0 = h.side * std::atan(std::abs(dz) / std::max(std::isfinite(L0) ? L0 : 1.0, 1.0));
                 if (h.side > 0)
                     monotoneRoot(slope, a, b, fa, nan, x0, tol, out);
                 else
@@ -422,14 +425,17 @@ namespace csc3d
                                LevelRoot &out, StraightClimb &c)
         {
             const double rho = h.r1 + h.r2, D = std::abs(dz), Ls = t.mid;
-            const double gEnd = std::asin(std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15)));
-            if (!(gEnd > 0.0))
+            const double sEnd = std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15));
+            if (!(sEnd > 0.0))
                 return false;
+            // the root's sine 2 t / (1 + t^2) against the end's, so that one of atan and asin is
+            // taken
             const double disc = Ls * Ls - D * (2.0 * rho - D);
-            const double g = disc >= 0.0 ? std::min(gEnd, 2.0 * std::atan(D / (Ls + std::sqrt(disc)))) : gEnd;
+            const double tr = disc >= 0.0 ? D / (Ls + std::sqrt(disc)) : std::numeric_limits<double>::infinity();
+            const double g = 2.0 * tr / (1.0 + tr * tr) < sEnd && tr < 1.0 ? 2.0 * std::atan(tr) : std::asin(sEnd);
             const double gamma = h.side * g;
             c = straightClimb(pb, Ls, gamma);
-            out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / std::cos(gamma)};
+            out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / c.cos};
             return std::abs(straightClimbMismatch(c, dz, gamma)) <= tol;
         }
 

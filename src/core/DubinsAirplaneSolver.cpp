@@ -74,8 +74,9 @@ namespace csc3d
                    std::clamp(options.scanPoints, 8, 100000)};
         pb.h1 = Eigen::Vector3d(std::cos(pb.chi1), std::sin(pb.chi1), 0.0);
         pb.h2 = Eigen::Vector3d(std::cos(pb.chi2), std::sin(pb.chi2), 0.0);
-        pb.head1 = headingOf(pb.chi1);
-        pb.head2 = headingOf(pb.chi2);
+        // headingOf(), from the same sine and cosine
+        pb.head1 = {pb.chi1, Eigen::Vector2d(-pb.h1.y(), pb.h1.x())};
+        pb.head2 = {pb.chi2, Eigen::Vector2d(-pb.h2.y(), pb.h2.x())};
         pb.sinG1 = std::sin(pb.g1);
         pb.cosG1 = std::cos(pb.g1);
         pb.sinG2 = std::sin(pb.g2);
