@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace csc3d
 {
@@ -38,7 +39,9 @@ namespace csc3d
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal, const DubinsAirplaneOptions &options)
     {
-        checkPairInRange(start, goal, "solveDubinsAirplane");
+        // one string for every call: the name is longer than a short string holds in place
+        static const std::string kWhat = "solveDubinsAirplane";
+        checkPairInRange(start, goal, kWhat);
         DubinsAirplanePath out;
         out.start = start;
         out.goal = goal;
