@@ -26,6 +26,18 @@ namespace
         const Eigen::Vector3d p0(xy(rng), xy(rng), 0.0), pf(xy(rng), xy(rng), i % 7 == 0 ? 0.0 : z(rng));
         return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
     }
+
+    /** A level pair of the benchmark's set: in a 2000 x 2000 x 600 m box, at most 300 m apart in
+        height, where the climb on the straight is nearly always the shortest and the bounds of
+        the whole paths and of the three-turn words rule most of them out. */
+    std::pair<Configuration, Configuration> boxLevelPair(std::mt19937_64 &rng)
+    {
+        std::uniform_real_distribution<double> xy(0.0, 2000.0), z(0.0, 600.0), h(-pi, pi);
+        const double z0 = z(rng);
+        std::uniform_real_distribution<double> zf(std::max(0.0, z0 - 300.0), std::min(600.0, z0 + 300.0));
+        const Eigen::Vector3d p0(xy(rng), xy(rng), z0), pf(xy(rng), xy(rng), zf(rng));
+        return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
+    }
 }  // namespace
 
 TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
@@ -53,6 +65,38 @@ TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
     // the scan misses a root now and then; the pieces find them
     EXPECT_GE(same, n * 97 / 100);
     EXPECT_LE(shorter, n * 3 / 100);
+}
+
+TEST(DubinsAirplaneLevel, BoundsRuleOutNoShorterPathOfTheScan)
+{
+    // Every word, piece, three-turn bracket and steep case the bounds of section 3 skip: none of
+    // them held a path shorter than the one kept, and none the only path.
+    const Vehicle v;
+    std::mt19937_64 rng(csc3d_test::seedFor(20261227));
+    DubinsAirplaneOptions scan;
+    scan.scanLevelEnds = true;
+    int shorter = 0, wholeOrThreeTurns = 0;
+    const int n = 3000;
+    for (int i = 0; i < n; ++i)
+    {
+        const auto [a, b] = boxLevelPair(rng);
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
+        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
+        if (!p.ok())
+            continue;
+        const double tol = 1e-9 * std::max(1.0, q.length());
+        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
+                                                << q.wordName();
+        shorter += p.length() < q.length() - tol ? 1 : 0;
+        wholeOrThreeTurns += p.climbOnStraight ? 0 : 1;
+        if (i % 10 == 0)
+        {
+            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+        }
+    }
+    EXPECT_LE(shorter, n / 100);
+    // the set holds whole paths that win, so the bounds were put to the test where they fail
+    EXPECT_GE(wholeOrThreeTurns, n / 200);
 }
 
 TEST(DubinsAirplaneLevel, PiecesAgreeWithTheIndependentConstruction)
