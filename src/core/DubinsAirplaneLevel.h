@@ -429,14 +429,17 @@ namespace csc3d
             if (!(sEnd > 0.0))
                 return false;
             // the root's sine 2 t / (1 + t^2) against the end's, so that one of atan and asin is
-            // taken
+            // taken, and the sine and cosine are rational in t
             const double disc = Ls * Ls - D * (2.0 * rho - D);
             const double tr = disc >= 0.0 ? D / (Ls + std::sqrt(disc)) : std::numeric_limits<double>::infinity();
-            const double g = 2.0 * tr / (1.0 + tr * tr) < sEnd && tr < 1.0 ? 2.0 * std::atan(tr) : std::asin(sEnd);
+            const double q = 1.0 / (1.0 + tr * tr);
+            const bool inside = 2.0 * tr * q < sEnd && tr < 1.0;
+            const double g = inside ? 2.0 * std::atan(tr) : std::asin(sEnd);
+            const double sg = inside ? 2.0 * tr * q : sEnd, cg = inside ? (1.0 - tr * tr) * q : std::sqrt(1.0 - sEnd * sEnd);
             const double gamma = h.side * g;
-            c = straightClimb(pb, Ls, gamma);
+            c = straightClimb(pb, Ls, gamma, h.side * sg, cg);
             out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / c.cos};
-            return std::abs(straightClimbMismatch(c, dz, gamma)) <= tol;
+            return std::abs(straightClimbMismatch(c, dz)) <= tol;
         }
 
         /** A path of the low case, not built yet: its length in closed form, and what builds it. */

@@ -31,13 +31,18 @@ namespace csc3d
             double sin, cos;
         };
 
-        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
+        /** straightClimb() from the sine \e sg and cosine \e cg of gamma. */
+        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma, double sg, double cg)
         {
-            const double sg = std::sin(gamma), cg = std::cos(gamma);
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
             const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
             const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
             return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
+        }
+
+        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
+        {
+            return straightClimb(pb, Ls, gamma, std::sin(gamma), std::cos(gamma));
         }
 
         /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
@@ -47,6 +52,14 @@ namespace csc3d
             if (c.straight < 0.0)
                 return std::numeric_limits<double>::quiet_NaN();
             return c.rise + c.straight * std::tan(gamma) - H;
+        }
+
+        /** straightClimbMismatch() with tan gamma = sin gamma / cos gamma, those \e c holds. */
+        double straightClimbMismatch(const StraightClimb &c, double H)
+        {
+            if (c.straight < 0.0)
+                return std::numeric_limits<double>::quiet_NaN();
+            return c.rise + c.straight * (c.sin / c.cos) - H;
         }
 
         double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
