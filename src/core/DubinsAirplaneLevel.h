@@ -264,7 +264,8 @@ namespace csc3d
                 const double g = std::min(std::asin(sB), steepestWholeRoot(h, D));
                 return g > std::asin(sA) ? wholeLength(h, D, g, std::sin(g), std::cos(g)) : climbBound(B, D);
             }
-            double fh = excess(sh, ch), lo = sA / (1.0 + std::sqrt(1.0 - sA * sA)), fl = std::numeric_limits<double>::quiet_NaN();
+            double fh = excess(sh, ch), lo = sA / (1.0 + std::sqrt(1.0 - sA * sA));
+            double fl = std::numeric_limits<double>::quiet_NaN();
             for (int i = 0; i < kBoundSteps && kappa > 0.0 && fh < 0.0; ++i)
             {
                 const double dfh = (-(D - rho * sh * sh / (1.0 + ch)) / (sh * sh) - kappa * ch) * 2.0 / (1.0 + hi * hi);
@@ -419,8 +420,9 @@ namespace csc3d
             t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
             and G_w grows wherever the transitions fit on the straight (section 3), so the root
             there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))): into
-            \e out (its straightClimb() into \e c), and true, when it is below the angle at which the transitions fill the
-            straight (and gamma_max), else that angle when G_w vanishes there to the tolerance. */
+            \e out (its straightClimb() into \e c), and true, when it is below the angle at which
+            the transitions fill the straight (and gamma_max), else that angle when G_w vanishes
+            there to the tolerance. */
         bool levelStraightRoot(const Problem &pb, const LevelHalf &h, const Turns &t, double dz, double tol,
                                LevelRoot &out, StraightClimb &c)
         {
@@ -435,7 +437,8 @@ namespace csc3d
             const double q = 1.0 / (1.0 + tr * tr);
             const bool inside = 2.0 * tr * q < sEnd && tr < 1.0;
             const double g = inside ? 2.0 * std::atan(tr) : std::asin(sEnd);
-            const double sg = inside ? 2.0 * tr * q : sEnd, cg = inside ? (1.0 - tr * tr) * q : std::sqrt(1.0 - sEnd * sEnd);
+            const double sg = inside ? 2.0 * tr * q : sEnd;
+            const double cg = inside ? (1.0 - tr * tr) * q : std::sqrt(1.0 - sEnd * sEnd);
             const double gamma = h.side * g;
             c = straightClimb(pb, Ls, gamma, h.side * sg, cg);
             out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / c.cos};
@@ -460,9 +463,9 @@ namespace csc3d
         /** The low case of a pair whose ends are both level, into \e best: first the climb on
             the straight of each CSC word, in the order of the words' plan views from the
             configurations' own positions, then the whole path of each CSC word by its pieces
-            (levelRoots()), then the three-turn words by levelThreeTurnRoots(). A word is not
-            solved where a bound on the length of its paths (climbBound() of the least horizontal
-            length they can have, section 3) exceeds the shortest path found. The paths' lengths
+            (levelRoots()), then the three-turn words by levelThreeTurnRoots(). A word, a piece or
+            a bracket is not solved where a bound on the length of its paths (climbBound(),
+            wholeClimbBound(), wholeLength(): section 3) exceeds the shortest path found. The paths' lengths
             in closed form, and only the shortest built. Where no word has a root the pair is one
             of the steep cases; where the shortest does not close, the scan decides
             (scannedLowCase()). False when neither steep case has a path: they need a word at
@@ -498,7 +501,9 @@ namespace csc3d
                 if (c.length < shortest.length || (c.length == shortest.length && c.rank < shortest.rank))
                     shortest = c;
             };
-            auto pruned = [&](double bound) { return bound > shortest.length * (1.0 + kBoundMargin); };
+            // the length beyond which a bound prunes
+            auto prune = [&] { return shortest.length * (1.0 + kBoundMargin); };
+            auto pruned = [&](double bound) { return bound > prune(); };
             // the root at level of each CSC word (levelRoots() finds it too) before the climbs on
             // the straight, which are then no shorter
             for (int i = 0; i < 6 && std::abs(dz) <= tol; ++i)
@@ -520,7 +525,7 @@ namespace csc3d
                 const auto &[L0, w] = order[i];
                 if (isCCC(w))
                 {
-                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol, order[0].first, shortest.length * (1.0 + kBoundMargin)))
+                    for (double gamma : levelThreeTurnRoots(pb, h, w, tol, order[0].first, prune()))
                     {
                         const Balance b = balanceOf(pb, w, 0, gamma);
                         const double Lh = horizontalLength(b.t, pb.rh, w);
@@ -537,13 +542,17 @@ namespace csc3d
                 const double B = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits : 0.0;
                 if (pruned(climbBound(B, dz)))
                     continue;
-                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, plan0[static_cast<int>(w)], tol, shortest.length * (1.0 + kBoundMargin)))
+                const Turns &t0 = plan0[static_cast<int>(w)];
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, t0, tol, prune()))
                     consider({r.length, w, r.gamma, false, Turns(), i});
             }
             if (!std::isfinite(shortest.length))
                 return steep;
             if (shortest.onStraight)
-                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma, climbs[static_cast<int>(shortest.word)]);
+            {
+                const StraightClimb &c = climbs[static_cast<int>(shortest.word)];
+                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma, c);
+            }
             else
             {
                 Plan plan;
