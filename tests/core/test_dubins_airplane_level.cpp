@@ -60,7 +60,9 @@ TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
                                                 << q.wordName();
         (p.length() < q.length() - tol ? shorter : same) += 1;
         if (i % 10 == 0)
+        {
             ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+        }
     }
     // the scan misses a root now and then; the pieces find them
     EXPECT_GE(same, n * 97 / 100);

@@ -1,6 +1,6 @@
 // The solver's fast mode (SolverOptions::exactShortest false): each variant's root from the usual
 // start; the half-turn seeds, and beyond 4 rv the cone of the roots, only where no variant has a
-// path; nothing else screened. Its paths have every property of a solved path
+// root at all; nothing else screened. Its paths have every property of a solved path
 // (tests/PathProperties.h), exist wherever the exact mode's do beyond 4 rv (docs/method.md
 // section 7) and on most close pairs, are shorter than the exact mode's almost never (its cutoff
 // can give up a run that the fast mode's lets finish), and longer on few far pairs; the measured
@@ -51,8 +51,12 @@ namespace
             // every variant of the fast mode's solve is a root with the same properties
             const CSCSolution all = fast.solve(a, b);
             for (const CSCPath &p : all.variants)
+            {
                 if (p.ok())
+                {
                     EXPECT_TRUE(csc3d_test::checkPath(p, model).empty()) << "pair " << i;
+                }
+            }
             EXPECT_TRUE(all.ok());
             EXPECT_LE(f.length(), all.shortest().length() + tol) << "pair " << i;
             longer += f.length() > e.length() + tol ? 1 : 0;
