@@ -75,15 +75,25 @@ namespace csc3d
                    gmax,
                    vehicle.rh(),
                    std::clamp(options.scanPoints, 8, 100000)};
-        pb.h1 = Eigen::Vector3d(std::cos(pb.chi1), std::sin(pb.chi1), 0.0);
-        pb.h2 = Eigen::Vector3d(std::cos(pb.chi2), std::sin(pb.chi2), 0.0);
+        // (cos chi, sin chi) is the unit horizontal part of the direction (not vertical: its
+        // pitch is within gmax < pi / 2)
+        const Eigen::Vector2d u1 = v1.head<2>().normalized(), u2 = v2.head<2>().normalized();
+        pb.h1 = Eigen::Vector3d(u1.x(), u1.y(), 0.0);
+        pb.h2 = Eigen::Vector3d(u2.x(), u2.y(), 0.0);
         // headingOf(), from the same sine and cosine
         pb.head1 = {pb.chi1, Eigen::Vector2d(-pb.h1.y(), pb.h1.x())};
         pb.head2 = {pb.chi2, Eigen::Vector2d(-pb.h2.y(), pb.h2.x())};
-        pb.sinG1 = std::sin(pb.g1);
-        pb.cosG1 = std::cos(pb.g1);
-        pb.sinG2 = std::sin(pb.g2);
-        pb.cosG2 = std::cos(pb.g2);
+        // a level end's sine and cosine are 0 and 1 without a call
+        if (pb.g1 != 0.0)
+        {
+            pb.sinG1 = std::sin(pb.g1);
+            pb.cosG1 = std::cos(pb.g1);
+        }
+        if (pb.g2 != 0.0)
+        {
+            pb.sinG2 = std::sin(pb.g2);
+            pb.cosG2 = std::cos(pb.g2);
+        }
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;
