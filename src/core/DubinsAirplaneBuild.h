@@ -15,6 +15,9 @@ namespace csc3d
 {
     namespace
     {
+        /** cos(a), without the call for a = 0 (a level piece). */
+        double levelCos(double a) { return a == 0.0 ? 1.0 : std::cos(a); }
+
         DubinsAirplanePiece transitionPiece(const Vehicle &v, const Eigen::Vector3d &start, double heading,
                                             double from, double to)
         {
@@ -305,17 +308,22 @@ namespace csc3d
                 p.radius = R;
                 p.sense = sense;
                 p.turn = turn;
-                p.length = R * turn / std::cos(pitch);
+                p.length = R * turn / levelCos(pitch);
                 return p;
             }
             void helix(double R, double pitch, int sense, double turn) { add(helixPiece(R, pitch, sense, turn)); }
             /** A straight climb at \e pitch over the horizontal length \e horizontal. */
             static DubinsAirplanePiece straightPiece(double pitch, double horizontal)
             {
+                return straightPiece(pitch, horizontal, levelCos(pitch));
+            }
+            /** straightPiece() from the cosine \e cosPitch of the pitch. */
+            static DubinsAirplanePiece straightPiece(double pitch, double horizontal, double cosPitch)
+            {
                 DubinsAirplanePiece p;
                 p.kind = DubinsPieceKind::Straight;
                 p.startPitch = p.endPitch = pitch;
-                p.length = horizontal / std::cos(pitch);
+                p.length = horizontal / cosPitch;
                 return p;
             }
             void straight(double pitch, double horizontal) { add(straightPiece(pitch, horizontal)); }

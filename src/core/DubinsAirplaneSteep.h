@@ -94,7 +94,7 @@ namespace csc3d
             out.add(turn1, Eigen::Vector3d(c1.x() + s1 * R * u.y(), c1.y() - s1 * R * u.x(),
                                            pb.p0.z() + turn1.length * pb.sinG1));
             out.add(transitionPiece(pb.vehicle, out.pos, out.chi, pb.g1, gamma), out.pos + along(c.o1));
-            const DubinsAirplanePiece straight = PieceWriter::straightPiece(gamma, std::max(0.0, c.straight));
+            const DubinsAirplanePiece straight = PieceWriter::straightPiece(gamma, std::max(0.0, c.straight), c.cos);
             out.add(straight, out.pos + straight.length * (c.cos * u + c.sin * ez));
             out.add(transitionPiece(pb.vehicle, out.pos, out.chi, gamma, pb.g2), out.pos + along(c.o2));
             out.addLast(PieceWriter::helixPiece(R, pb.g2, lastSense(w), t.a2));
