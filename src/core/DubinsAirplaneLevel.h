@@ -481,21 +481,37 @@ namespace csc3d
             const bool steep = !(reach >= std::abs(dz) * std::sqrt(1.0 - h.sigmaMax * h.sigmaMax) / h.sigmaMax *
                                               (1.0 + kBoundMargin));
             std::array<std::pair<double, DubinsWord>, 6> order;
+            // the words' plan views at the positions, their turns found only for a word solved
+            // further (dubinsLength())
             std::array<Turns, 6> plan0;
+            std::array<bool, 6> turned{};
             // the climbs on the straight, by word, for the one built
             std::array<StraightClimb, 6> climbs;
             for (int i = 0; i < 6; ++i)
             {
                 const DubinsWord w = kWords[i];
-                Turns t;
-                const bool ok = dubins2D(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, t);
-                plan0[static_cast<int>(w)] = t;
-                order[i] = {ok ? horizontalLength(t, pb.rh, w) : std::numeric_limits<double>::quiet_NaN(), w};
+                const int k = static_cast<int>(w);
+                double L;
+                const bool ok = dubinsLength(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, L,
+                                             plan0[k], turned[k]);
+                order[i] = {ok ? L : std::numeric_limits<double>::quiet_NaN(), w};
             }
             // words without a path at the positions themselves last, the rest shortest first
             std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
                 return std::isnan(b.first) ? !std::isnan(a.first) : a.first < b.first;
             });
+            // the turns of the i-th word (one with a path), and its length from them
+            auto turnsOf = [&](int i) -> const Turns & {
+                const DubinsWord w = order[i].second;
+                const int k = static_cast<int>(w);
+                if (!turned[k])
+                {
+                    dubins2D(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, plan0[k]);
+                    turned[k] = true;
+                    order[i].first = horizontalLength(plan0[k], pb.rh, w);
+                }
+                return plan0[k];
+            };
             LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, Turns(), 0};
             auto consider = [&](const LevelCandidate &c) {
                 if (c.length < shortest.length || (c.length == shortest.length && c.rank < shortest.rank))
@@ -508,14 +524,17 @@ namespace csc3d
             // the straight, which are then no shorter
             for (int i = 0; i < 6 && std::abs(dz) <= tol; ++i)
                 if (!isCCC(order[i].second) && std::isfinite(order[i].first))
+                {
+                    turnsOf(i);
                     consider({order[i].first, order[i].second, 0.0, false, Turns(), i});
+                }
             // the climb on the straight flies the plan view at the positions: its horizontal length
             for (int i = 0; i < 6; ++i)
             {
                 const auto &[L0, w] = order[i];
-                const Turns &t = plan0[static_cast<int>(w)];
                 if (isCCC(w) || !std::isfinite(L0) || climbBound(L0, dz) >= shortest.length)
                     continue;
+                const Turns &t = turnsOf(i);
                 LevelRoot r;
                 if (levelStraightRoot(pb, h, t, dz, tol, r, climbs[static_cast<int>(w)]))
                     consider({r.length, w, r.gamma, true, t, 6 + i});
@@ -542,7 +561,7 @@ namespace csc3d
                 const double B = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits : 0.0;
                 if (pruned(climbBound(B, dz)))
                     continue;
-                const Turns &t0 = plan0[static_cast<int>(w)];
+                const Turns &t0 = std::isfinite(L0) ? turnsOf(i) : plan0[static_cast<int>(w)];
                 for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, t0, tol, prune()))
                     consider({r.length, w, r.gamma, false, Turns(), i});
             }

@@ -115,6 +115,32 @@ namespace csc3d
             return std::atan2(s * r.x(), -s * r.y());
         }
 
+        /** The straight segment of a CSC word of senses \e s1, \e s2 between circles of radius R
+            whose centres differ by \e D (|D| = \e d): its unit direction \e u and length; \e apart
+            false for an outer tangent between coincident circles, where u is the start heading
+            h0. False when the inner tangent does not exist. */
+        bool cscStraight(const Eigen::Vector2d &D, double d, int s1, int s2, double R, const Heading &h0,
+                         Eigen::Vector2d &u, double &straight, bool &apart)
+        {
+            apart = true;
+            if (s1 == s2)
+            {
+                // Outer tangent: the straight segment is parallel to c2 - c1.
+                straight = d;
+                apart = d > 1e-12 * std::max(1.0, R);
+                u = apart ? Eigen::Vector2d(D / d) : Eigen::Vector2d(h0.left.y(), -h0.left.x());
+                return true;
+            }
+            // Inner tangent: c2 - c1 = S u + k n(u), n the left normal and k = (s2 - s1) R,
+            // so u = (S (c2 - c1) - k n(c2 - c1)) / d^2, as S^2 + k^2 = d^2.
+            if (d < 2.0 * R * (1.0 - 1e-14))
+                return false;
+            straight = std::sqrt(std::max(0.0, (d - 2.0 * R) * (d + 2.0 * R)));
+            const double k = (s2 - s1) * R;
+            u = (straight * D - k * Eigen::Vector2d(-D.y(), D.x())) / (d * d);
+            return true;
+        }
+
         /** The horizontal Dubins path of word \e w from (p0, chi0) to (p1, chi1) at radius R,
             from the circles' centres (Owen, Beard and McLain 2014, section II); false when the
             word has no path. */
@@ -130,26 +156,12 @@ namespace csc3d
                 return false;
             if (!isCCC(w))
             {
-                double thetaU, straight;
-                if (s1 == s2)
-                {
-                    // Outer tangent: the straight segment is parallel to c2 - c1.
-                    straight = d;
-                    const bool apart = d > 1e-12 * std::max(1.0, R);
-                    t.u = apart ? Eigen::Vector2d(D / d) : Eigen::Vector2d(h0.left.y(), -h0.left.x());
-                    thetaU = apart ? std::atan2(D.y(), D.x()) : chi0;
-                }
-                else
-                {
-                    // Inner tangent: c2 - c1 = S u + k n(u), n the left normal and k = (s2 - s1) R,
-                    // so u = (S (c2 - c1) - k n(c2 - c1)) / d^2, as S^2 + k^2 = d^2.
-                    if (d < 2.0 * R * (1.0 - 1e-14))
-                        return false;
-                    straight = std::sqrt(std::max(0.0, (d - 2.0 * R) * (d + 2.0 * R)));
-                    const double k = (s2 - s1) * R;
-                    t.u = (straight * D - k * Eigen::Vector2d(-D.y(), D.x())) / (d * d);
-                    thetaU = std::atan2(t.u.y(), t.u.x());
-                }
+                double straight;
+                bool apart;
+                if (!cscStraight(D, d, s1, s2, R, h0, t.u, straight, apart))
+                    return false;
+                const double thetaU =
+                    s1 != s2 ? std::atan2(t.u.y(), t.u.x()) : (apart ? std::atan2(D.y(), D.x()) : chi0);
                 t.a1 = mod2pi(s1 * (thetaU - chi0));
                 t.mid = straight;
                 t.a2 = mod2pi(s2 * (chi1 - thetaU));
@@ -194,6 +206,55 @@ namespace csc3d
         double horizontalLength(const Turns &t, double R, DubinsWord w)
         {
             return R * (t.a1 + t.a2) + (isCCC(w) ? R * t.mid : t.mid);
+        }
+
+        /** Below this sine of the angle between two of h0, u and h1 (of positive cosine), the
+            turns of an outer word are not told apart from a whole turn without their angles. */
+        constexpr double kTurnSideSine = 1e-6;
+
+        /** horizontalLength() of dubins2D() for word \e w, into \e L (false: no path). For a word
+            of two turns of one sense s the turns sum to Delta = mod2pi(s (chi1 - chi0)), or
+            Delta + 2 pi when the straight's direction u is not on the arc swept from h0 to h1 in
+            that sense, which the signs of cross products tell: the length without an atan2, and
+            \e turned false. Otherwise (another word, or u, h0 and h1 too close to tell) dubins2D()
+            into \e t, \e turned true. */
+        bool dubinsLength(const Eigen::Vector2d &p0, const Heading &h0, const Eigen::Vector2d &p1, const Heading &h1,
+                          double R, DubinsWord w, double &L, Turns &t, bool &turned)
+        {
+            const int s = firstSense(w);
+            if (!isCCC(w) && s == lastSense(w))
+            {
+                const Eigen::Vector2d D = centreOf(p1, h1, s, R) - centreOf(p0, h0, s, R);
+                const double d = D.norm();
+                Eigen::Vector2d u;
+                double straight;
+                bool apart;
+                // the unit headings, and the sines (in sense s) and cosines between them and u
+                const Eigen::Vector2d e0(h0.left.y(), -h0.left.x()), e1(h1.left.y(), -h1.left.x());
+                if (std::isfinite(d) && cscStraight(D, d, s, s, R, h0, u, straight, apart) && apart)
+                {
+                    auto sine = [s](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+                        return s * (a.x() * b.y() - a.y() * b.x());
+                    };
+                    const double s0u = sine(e0, u), su1 = sine(u, e1), s01 = sine(e0, e1);
+                    auto near = [](double sn, double cs) { return std::abs(sn) < kTurnSideSine && cs > 0.0; };
+                    if (!near(s0u, e0.dot(u)) && !near(su1, u.dot(e1)) && !near(s01, e0.dot(e1)))
+                    {
+                        // on the arc: within its first half turn when it is at most half a turn,
+                        // else outside the other half turn that completes it
+                        const bool onArc = s01 >= 0.0 ? (s0u >= 0.0 && su1 >= 0.0) : !(s0u < 0.0 && su1 < 0.0);
+                        const double delta = mod2pi(s * (h1.chi - h0.chi));
+                        L = R * (delta + (onArc ? 0.0 : twoPi)) + straight;
+                        turned = false;
+                        return true;
+                    }
+                }
+            }
+            turned = true;
+            if (!dubins2D(p0, h0, p1, h1, R, w, t))
+                return false;
+            L = horizontalLength(t, R, w);
+            return true;
         }
     }  // namespace
 }  // namespace csc3d
