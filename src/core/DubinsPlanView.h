@@ -107,14 +107,6 @@ namespace csc3d
             return centreOf(p, headingOf(chi), s, R);
         }
 
-        /** Heading at point \e p of the circle of sense \e s about \e c:
-            p = c + s R (sin chi, -cos chi). */
-        double headingOnCircle(const Eigen::Vector2d &c, const Eigen::Vector2d &p, int s)
-        {
-            const Eigen::Vector2d r = p - c;
-            return std::atan2(s * r.x(), -s * r.y());
-        }
-
         /** The straight segment of a CSC word of senses \e s1, \e s2 between circles of radius R
             whose centres differ by \e D (|D| = \e d): its unit direction \e u and length; \e apart
             false for an outer tangent between coincident circles, where u is the start heading
@@ -172,17 +164,19 @@ namespace csc3d
             // taken: the only CCC path that can be a shortest Dubins path (Dubins 1957).
             if (d > 4.0 * R)
                 return false;
-            const Eigen::Vector2d u = d > 1e-12 * std::max(1.0, R) ? Eigen::Vector2d(D / d)
-                                                                   : Eigen::Vector2d(std::cos(chi0), std::sin(chi0));
-            const Eigen::Vector2d n(-u.y(), u.x());
+            // the middle circle's centre c3 = (c1 + c2) / 2 + side h n (n the left normal of
+            // D), and the joins halfway to it: m1 - c1 = (D / 2 + side h n) / 2 at the angle
+            // phi + side beta, m2 - c2 = (-D / 2 + side h n) / 2 at phi + pi - side beta, with
+            // phi the angle of D and beta = atan2(h, d / 2); the heading at a point of a circle
+            // of sense s is the angle of its radius there plus s pi / 2
+            const double phi = d > 1e-12 * std::max(1.0, R) ? std::atan2(D.y(), D.x()) : chi0;
             const double h = std::sqrt(std::max(0.0, 4.0 * R * R - 0.25 * d * d));
+            const double beta = std::atan2(h, 0.5 * d);
             bool found = false;
             double best = -1.0;
             for (int side = -1; side <= 1; side += 2)
             {
-                const Eigen::Vector2d c3 = 0.5 * (c1 + c2) + side * h * n;
-                const Eigen::Vector2d m1 = 0.5 * (c1 + c3), m2 = 0.5 * (c2 + c3);
-                const double chiA = headingOnCircle(c1, m1, s1), chiB = headingOnCircle(c2, m2, s2);
+                const double chiA = phi + side * beta + s1 * halfPi, chiB = phi + pi - side * beta + s2 * halfPi;
                 Turns c;
                 c.a1 = mod2pi(s1 * (chiA - chi0));
                 c.mid = mod2pi(-s1 * (chiB - chiA));
