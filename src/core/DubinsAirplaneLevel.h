@@ -291,13 +291,31 @@ namespace csc3d
             return wholeLength(h, D, 2.0 * std::atan(hi), sh, ch);
         }
 
+        /** Where the centres of a three-turn word's outer circles come within this times rh, its
+            plan view is not bounded by threeTurnPlanBound(): at 0 both places of the middle
+            circle give it no turn. */
+        constexpr double kThreeTurnApart = 1e-6;
+
+        /** A lower bound on the plan view of a three-turn word with level ends, whose outer circles'
+            centres are apart: its middle turn mid is at least half a turn, and its turns
+            a1 - mid + a2 (LRL; the opposite for RLR) add up to the heading change chi2 - chi1
+            modulo a whole turn, so a1 + mid + a2 >= 2 pi - theta, theta in [0, pi] the angle
+            between the headings; less the turns' snapping to none (kAngleSnap each). */
+        double threeTurnPlanBound(const Problem &pb)
+        {
+            const Eigen::Vector2d h1 = pb.h1.head<2>(), h2 = pb.h2.head<2>();
+            const double theta = std::atan2(std::abs(cross2(h1, h2)), h1.dot(h2));
+            return pb.rh * (twoPi - theta - 3.0 * kAngleSnap);
+        }
+
         /** The flight-path angles at which three-turn word \e w closes in height on the half
             \e h, by the scan of section 3 over the part of the half where its circles come within
             4 rh (|D0 - sigma m| <= 4 rh, an interval of sigma), at the scan's spacing over the
             whole range or finer; and gamma = 0 when F_w vanishes there. The scan is not made when
             wholeClimbBound() of the horizontal length \e dubins of the shortest Dubins path at the
             configurations' positions (which bounds every path's, its plan view a curve of
-            curvature at most 1 / rh between them) exceeds \e prune; a bracket of the scan is
+            curvature at most 1 / rh between them), or of threeTurnPlanBound() with the
+            transitions', exceeds \e prune; a bracket of the scan is
             neither sampled nor searched when a root in it, at an angle no steeper than its
             steeper end, would be longer (wholeLength()) than \e prune, or when its shallower end
             is steeper than where a root's horizontal length falls to \e dubins. */
@@ -324,10 +342,21 @@ namespace csc3d
             // every path is at least as long horizontally as the Dubins path at the positions
             if (!(sB > sA) || wholeClimbBound(h, D, dubins, 0.0, sA, sB) > prune)
                 return out;
+            // and its plan view at least threeTurnPlanBound() where the centres stay apart (their
+            // difference D0 - sigma m is nearest 0 at sigma = D0.m / m.m), with the transitions'
+            // (r1 + r2) sigma besides
+            const double rho = h.r1 + h.r2, sNear = std::clamp(D0.dot(m) / qa, sA, sB);
+            if ((D0 - sNear * m).norm() >= kThreeTurnApart * pb.rh)
+            {
+                const double Bc = threeTurnPlanBound(pb);
+                if (wholeClimbBound(h, D, Bc + rho * sA, rho, sA, sB) > prune)
+                    return out;
+                dubins = std::max(dubins, Bc);
+            }
             const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
             const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
-            // a root is no steeper than where the horizontal length falls to the Dubins distance
-            const double rho = h.r1 + h.r2, discD = dubins * dubins - D * (2.0 * rho - D);
+            // a root is no steeper than where the horizontal length falls to that bound
+            const double discD = dubins * dubins - D * (2.0 * rho - D);
             const double gDubins = discD >= 0.0 ? 2.0 * std::atan(D / (dubins + std::sqrt(discD))) : halfPi;
             auto longer = [&](double x0, double x1) {
                 const double g = std::min(std::max(std::abs(x0), std::abs(x1)), gSteep);

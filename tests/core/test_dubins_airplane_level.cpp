@@ -115,3 +115,39 @@ TEST(DubinsAirplaneLevel, PiecesAgreeWithTheIndependentConstruction)
     }
     EXPECT_LE(fallbacks, 3);
 }
+
+TEST(DubinsAirplaneLevel, ThreeTurnBoundRulesOutNoShorterPathOfTheScan)
+{
+    // Goals within a few turns of the start, heading within 1.5 rad of the same way: where a three-turn word
+    // often wins, and where its plan view's bound (at least a whole turn less the angle between
+    // the headings) rules out many of its scans.
+    const Vehicle v;
+    const double R = v.rh();
+    std::mt19937_64 rng(csc3d_test::seedFor(20261228));
+    DubinsAirplaneOptions scan;
+    scan.scanLevelEnds = true;
+    std::uniform_real_distribution<double> xy(-3.0 * R, 3.0 * R), h(-pi, pi), dh(-1.5, 1.5), z(-2.0 * R, 2.0 * R);
+    int threeTurns = 0;
+    const int n = 2000;
+    for (int i = 0; i < n; ++i)
+    {
+        const double chi = h(rng);
+        const Configuration a(Eigen::Vector3d::Zero(), dirOf(chi, 0.0));
+        const Eigen::Vector3d pf(xy(rng), xy(rng), z(rng));
+        const Configuration b(pf, dirOf(chi + dh(rng), 0.0));
+        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
+        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
+        if (!p.ok())
+            continue;
+        const double tol = 1e-9 * std::max(1.0, q.length());
+        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
+                                                << q.wordName();
+        threeTurns += p.word == DubinsWord::RLR || p.word == DubinsWord::LRL ? 1 : 0;
+        if (i % 10 == 0)
+        {
+            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+        }
+    }
+    // the three-turn words win often enough that a bound too strong would show
+    EXPECT_GE(threeTurns, n / 40);
+}
