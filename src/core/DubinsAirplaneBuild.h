@@ -58,6 +58,15 @@ namespace csc3d
             double sin, cos;
         };
 
+        /** What a transition of signed radius \e r (positive: a pull-up) from the pitch of sine
+            \e sinFrom and cosine \e cosFrom to that of \e sinTo and \e cosTo moves the position by,
+            along the heading \e h and up. */
+        Eigen::Vector3d transitionOffset(double r, const Eigen::Vector3d &h, double sinFrom, double cosFrom, double sinTo,
+                                         double cosTo)
+        {
+            return r * (sinTo - sinFrom) * h + r * (cosFrom - cosTo) * Eigen::Vector3d::UnitZ();
+        }
+
         /** What a transition from pitch \e from to \e to along the heading \e h moves the
             position by: the end of transitionPiece() in closed form, from the sines and cosines of
             its pitches (DubinsAirplanePiece::at() with s = length). */
@@ -66,8 +75,8 @@ namespace csc3d
         {
             if (to == from)
                 return Eigen::Vector3d::Zero();
-            const double r = (to >= from ? 1.0 : -1.0) * transitionRadius(v, from, to);
-            return r * (sinTo - sinFrom) * h + r * (cosFrom - cosTo) * Eigen::Vector3d::UnitZ();
+            return transitionOffset((to >= from ? 1.0 : -1.0) * transitionRadius(v, from, to), h, sinFrom, cosFrom,
+                                    sinTo, cosTo);
         }
 
         Ends endsFor(const Problem &pb, double gamma)

@@ -469,7 +469,8 @@ namespace csc3d
             const double sg = inside ? 2.0 * tr * q : sEnd;
             const double cg = inside ? (1.0 - tr * tr) * q : std::sqrt(1.0 - sEnd * sEnd);
             const double gamma = h.side * g;
-            c = straightClimb(pb, Ls, gamma, h.side * sg, cg);
+            // the transitions of the half: a pull-up and a push-over climbing, the reverse descending
+            c = straightClimb(pb, Ls, h.side * sg, cg, h.side * h.r1, -h.side * h.r2);
             out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / c.cos};
             return std::abs(straightClimbMismatch(c, dz)) <= tol;
         }

@@ -40,6 +40,16 @@ namespace csc3d
             return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
         }
 
+        /** straightClimb() from the sine \e sg and cosine \e cg of gamma and the transitions'
+            signed radii \e r1 and \e r2 (positive: a pull-up), where those are known. */
+        StraightClimb straightClimb(const Problem &pb, double Ls, double sg, double cg, double r1, double r2)
+        {
+            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+            const Eigen::Vector3d o1 = transitionOffset(r1, ex, pb.sinG1, pb.cosG1, sg, cg);
+            const Eigen::Vector3d o2 = transitionOffset(r2, ex, sg, cg, pb.sinG2, pb.cosG2);
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
+        }
+
         StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
         {
             return straightClimb(pb, Ls, gamma, std::sin(gamma), std::cos(gamma));
