@@ -90,6 +90,19 @@ namespace csc3d
             return e;
         }
 
+        /** endsFor() with the transitions' signed radii \e r1 and \e r2 (positive: a pull-up)
+            known, as they are on a half of the pitch range with level ends. */
+        Ends endsFor(const Problem &pb, double gamma, double r1, double r2)
+        {
+            const double sg = std::sin(gamma), cg = std::cos(gamma);
+            Ends e;
+            e.sin = sg;
+            e.cos = cg;
+            e.P = pb.p0 + transitionOffset(r1, pb.h1, pb.sinG1, pb.cosG1, sg, cg);
+            e.Q = pb.pf - transitionOffset(r2, pb.h2, sg, cg, pb.sinG2, pb.cosG2);
+            return e;
+        }
+
         /** One way to build a path: the flight-path angle, the horizontal radius, the word,
             whole helix turns and where, an intermediate turn through psi. */
         struct Plan
@@ -117,15 +130,21 @@ namespace csc3d
             Ends e;
         };
 
-        Balance balanceOf(const Problem &pb, DubinsWord w, int turns, double gamma)
+        /** balanceOf() between the ends \e e. */
+        Balance balanceOf(const Problem &pb, DubinsWord w, int turns, const Ends &e)
         {
-            Balance b{std::numeric_limits<double>::quiet_NaN(), Turns(), endsFor(pb, gamma)};
+            Balance b{std::numeric_limits<double>::quiet_NaN(), Turns(), e};
             if (dubins2D(b.e.P.head<2>(), pb.head1, b.e.Q.head<2>(), pb.head2, pb.rh, w, b.t))
             {
                 const double Lh = horizontalLength(b.t, pb.rh, w) + twoPi * turns * pb.rh;
                 b.f = (b.e.Q.z() - b.e.P.z()) - Lh * (b.e.sin / b.e.cos);
             }
             return b;
+        }
+
+        Balance balanceOf(const Problem &pb, DubinsWord w, int turns, double gamma)
+        {
+            return balanceOf(pb, w, turns, endsFor(pb, gamma));
         }
 
         /** balanceOf(pb, w, turns, gamma).f: the function whose root is gamma. */

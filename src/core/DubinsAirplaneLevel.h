@@ -149,6 +149,13 @@ namespace csc3d
             return {side, transitionRadius(pb.vehicle, 0.0, g), transitionRadius(pb.vehicle, g, 0.0), std::sin(pb.gmax)};
         }
 
+        /** balanceOf() of word \e w at \e gamma on the half \e h: its transitions a pull-up and a
+            push-over climbing, the reverse descending. */
+        Balance levelBalance(const Problem &pb, const LevelHalf &h, DubinsWord w, double gamma)
+        {
+            return balanceOf(pb, w, 0, endsFor(pb, gamma, h.side * h.r1, -h.side * h.r2));
+        }
+
         /** The values of sigma in (0, sigmaMax) where F_w of a CSC word may jump or end: a turn
             angle wraps (a1 = 0: the line from P along h1 touches the goal circle; a2 = 0: the line
             into Q along h2 touches the start circle; both conditions linear in sigma), and for an
@@ -334,7 +341,7 @@ namespace csc3d
             // inside the interval, so that the scan's first and last points have a path
             const double sA = std::max(0.0, (-qb - sq) / (2.0 * qa) + kPieceInset);
             const double sB = std::min(h.sigmaMax, (-qb + sq) / (2.0 * qa) - kPieceInset);
-            auto f = [&](double gamma) { return heightMismatch(pb, w, 0, gamma); };
+            auto f = [&](double gamma) { return levelBalance(pb, h, w, gamma).f; };
             const double D = std::abs(pb.pf.z() - pb.p0.z()), gSteep = steepestWholeRoot(h, D);
             // F_w(0) = dz where the word has a path
             if (sA == 0.0 && D <= tol && std::abs(f(0.0)) <= tol)
@@ -385,7 +392,7 @@ namespace csc3d
             // along its heading (toward the other end), u the straight's direction: the costate
             // of a word with a straight segment
             auto slope = [&](double gamma) {
-                const Balance b = balanceOf(pb, w, 0, gamma);
+                const Balance b = levelBalance(pb, h, w, gamma);
                 const double sigma = std::abs(b.e.sin), c = b.e.cos, Lh = horizontalLength(b.t, pb.rh, w);
                 const double dL = -(h.r1 * b.t.u.dot(pb.h1.head<2>()) + h.r2 * b.t.u.dot(pb.h2.head<2>()));
                 return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - Lh / (c * c),
@@ -416,7 +423,7 @@ namespace csc3d
                 Eigen::Vector2d u = t0.u;
                 if (k > 0)
                 {
-                    const Balance e = balanceOf(pb, w, 0, a);
+                    const Balance e = levelBalance(pb, h, w, a);
                     fa = e.f;
                     H = (h.r1 + h.r2) * sA + horizontalLength(e.t, pb.rh, w);
                     u = e.t.u;
@@ -576,7 +583,7 @@ namespace csc3d
                 {
                     for (double gamma : levelThreeTurnRoots(pb, h, w, tol, order[0].first, prune()))
                     {
-                        const Balance b = balanceOf(pb, w, 0, gamma);
+                        const Balance b = levelBalance(pb, h, w, gamma);
                         const double Lh = horizontalLength(b.t, pb.rh, w);
                         consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t, i});
                     }
