@@ -379,7 +379,7 @@ namespace csc3d
             the lengths of their paths: on each piece between the splits F_w is continuous and
             strictly decreasing in gamma (the length of a CSC word moves at most as fast as its
             ends, docs/dubins-airplane.md section 3), so it has one root where its ends differ in
-            sign. \e L0 is the word's plan view from the configurations' own positions (NaN: none),
+            sign. \e L0 is the word's plan view from the configurations' own positions (infinite: none),
             where F_w = dz. A piece is not solved when climbBound() of the horizontal length its
             paths have at least (what they have at its start: on it the plan view shrinks no
             faster than the transitions grow) exceeds \e prune. */
@@ -531,12 +531,10 @@ namespace csc3d
                 double L;
                 const bool ok = dubinsLength(pb.p0.head<2>(), pb.head1, pb.pf.head<2>(), pb.head2, pb.rh, w, L,
                                              plan0[k], turned[k]);
-                order[i] = {ok ? L : std::numeric_limits<double>::quiet_NaN(), w};
+                order[i] = {ok ? L : std::numeric_limits<double>::infinity(), w};
             }
-            // words without a path at the positions themselves last, the rest shortest first
-            std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) {
-                return std::isnan(b.first) ? !std::isnan(a.first) : a.first < b.first;
-            });
+            // shortest first, words without a path at the positions themselves (infinite) last
+            std::sort(order.begin(), order.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
             // the turns of the i-th word (one with a path), and its length from them
             auto turnsOf = [&](int i) -> const Turns & {
                 const DubinsWord w = order[i].second;
