@@ -58,8 +58,9 @@ namespace csc3d
         // The path keeps the configurations as given (as a CSCPath does): the construction works
         // on unit copies of their directions.
         const Eigen::Vector3d v1 = start.direction / n1, v2 = goal.direction / n2;
-        const double g1 = std::asin(std::clamp(v1.z(), -1.0, 1.0));
-        const double g2 = std::asin(std::clamp(v2.z(), -1.0, 1.0));
+        // a level direction's pitch without the call
+        auto pitchOf = [](double z) { return z == 0.0 ? 0.0 : std::asin(std::clamp(z, -1.0, 1.0)); };
+        const double g1 = pitchOf(v1.z()), g2 = pitchOf(v2.z());
         if (std::abs(g1) > gmax + 1e-12 || std::abs(g2) > gmax + 1e-12)
         {
             out.status = DubinsAirplaneStatus::EndPitchBeyondBound;
