@@ -217,6 +217,10 @@ namespace csc3d
             whatever the rounding of the two. */
         constexpr double kBoundMargin = 1e-12;
 
+        /** Up to this tan(g / 2) wholeClimbBound() takes g from below by a series (within 3e-5 of
+            it), beyond it by atan. */
+        constexpr double kBoundSeriesMax = 0.5;
+
         /** Newton and secant steps that wholeClimbBound() takes toward the largest angle a
             root can have. */
         constexpr int kBoundSteps = 2;
@@ -295,7 +299,13 @@ namespace csc3d
                     fl = ft;
                 }
             }
-            return wholeLength(h, D, 2.0 * std::atan(hi), sh, ch);
+            // 2 atan(hi) from below where its alternating series cut after a negative term is within
+            // 2 hi^13 / 13 of it: a bound no less valid, without the call
+            const double t2 = hi * hi;
+            const double odd = 1.0 / 7.0 - t2 * (1.0 / 9.0 - t2 / 11.0);
+            const double g = hi <= kBoundSeriesMax ? 2.0 * hi * (1.0 - t2 * (1.0 / 3.0 - t2 * (0.2 - t2 * odd)))
+                                                   : 2.0 * std::atan(hi);
+            return wholeLength(h, D, g, sh, ch);
         }
 
         /** Where the centres of a three-turn word's outer circles come within this times rh, its
