@@ -8,8 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <utility>
 
 using namespace csc3d;
 using namespace csc3d_test;
@@ -38,67 +41,65 @@ namespace
         const Eigen::Vector3d p0(xy(rng), xy(rng), z0), pf(xy(rng), xy(rng), zf(rng));
         return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
     }
+
+    /** The level solver against the scan (DubinsAirplaneOptions::scanLevelEnds) on \e n pairs
+        that \e draw (rng, i) makes: every pair the same answer (a path or none), no path
+        longer, every tenth path with the properties of a solved path. Counts the pairs on
+        which it is the same or shorter, and its paths of which \e counted holds. */
+    struct AgainstTheScan
+    {
+        int same{0}, shorter{0}, counted{0};
+    };
+
+    template <class Draw, class Counted>
+    void compareWithTheScan(std::uint64_t seed, int n, const Draw &draw, const Counted &counted, AgainstTheScan &out)
+    {
+        const Vehicle v;
+        std::mt19937_64 rng(csc3d_test::seedFor(seed));
+        DubinsAirplaneOptions scan;
+        scan.scanLevelEnds = true;
+        for (int i = 0; i < n; ++i)
+        {
+            const auto [a, b] = draw(rng, i);
+            const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
+            ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
+            if (!p.ok())
+                continue;
+            const double tol = 1e-9 * std::max(1.0, q.length());
+            ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
+                                                    << q.wordName();
+            (p.length() < q.length() - tol ? out.shorter : out.same) += 1;
+            out.counted += counted(p) ? 1 : 0;
+            if (i % 10 == 0)
+            {
+                ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
+            }
+        }
+    }
 }  // namespace
 
 TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
 {
-    const Vehicle v;
-    std::mt19937_64 rng(csc3d_test::seedFor(20261225));
-    DubinsAirplaneOptions scan;
-    scan.scanLevelEnds = true;
-    int same = 0, shorter = 0;
     const int n = 3000;
-    for (int i = 0; i < n; ++i)
-    {
-        const auto [a, b] = levelPair(rng, i);
-        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
-        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
-        if (!p.ok())
-            continue;
-        const double tol = 1e-9 * std::max(1.0, q.length());
-        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
-                                                << q.wordName();
-        (p.length() < q.length() - tol ? shorter : same) += 1;
-        if (i % 10 == 0)
-        {
-            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
-        }
-    }
+    AgainstTheScan c;
+    compareWithTheScan(20261225, n, levelPair, [](const DubinsAirplanePath &) { return false; }, c);
     // the scan misses a root now and then; the pieces find them
-    EXPECT_GE(same, n * 97 / 100);
-    EXPECT_LE(shorter, n * 3 / 100);
+    EXPECT_GE(c.same, n * 97 / 100);
+    EXPECT_LE(c.shorter, n * 3 / 100);
 }
 
 TEST(DubinsAirplaneLevel, BoundsRuleOutNoShorterPathOfTheScan)
 {
     // Every word, piece, three-turn bracket and steep case the bounds of section 3 skip: none of
     // them held a path shorter than the one kept, and none the only path.
-    const Vehicle v;
-    std::mt19937_64 rng(csc3d_test::seedFor(20261227));
-    DubinsAirplaneOptions scan;
-    scan.scanLevelEnds = true;
-    int shorter = 0, wholeOrThreeTurns = 0;
     const int n = 3000;
-    for (int i = 0; i < n; ++i)
-    {
-        const auto [a, b] = boxLevelPair(rng);
-        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
-        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
-        if (!p.ok())
-            continue;
-        const double tol = 1e-9 * std::max(1.0, q.length());
-        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
-                                                << q.wordName();
-        shorter += p.length() < q.length() - tol ? 1 : 0;
-        wholeOrThreeTurns += p.climbOnStraight ? 0 : 1;
-        if (i % 10 == 0)
-        {
-            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
-        }
-    }
-    EXPECT_LE(shorter, n / 100);
+    AgainstTheScan c;
+    compareWithTheScan(
+        20261227, n, [](std::mt19937_64 &rng, int) { return boxLevelPair(rng); },
+        [](const DubinsAirplanePath &p) { return !p.climbOnStraight; }, c);
+    EXPECT_LE(c.shorter, n / 100);
     // the set holds whole paths that win, so the bounds were put to the test where they fail
-    EXPECT_GE(wholeOrThreeTurns, n / 200);
+    EXPECT_GE(c.counted, n / 200);
 }
 
 TEST(DubinsAirplaneLevel, PiecesAgreeWithTheIndependentConstruction)
@@ -118,36 +119,22 @@ TEST(DubinsAirplaneLevel, PiecesAgreeWithTheIndependentConstruction)
 
 TEST(DubinsAirplaneLevel, ThreeTurnBoundRulesOutNoShorterPathOfTheScan)
 {
-    // Goals within a few turns of the start, heading within 1.5 rad of the same way: where a three-turn word
-    // often wins, and where its plan view's bound (at least a whole turn less the angle between
-    // the headings) rules out many of its scans.
-    const Vehicle v;
-    const double R = v.rh();
-    std::mt19937_64 rng(csc3d_test::seedFor(20261228));
-    DubinsAirplaneOptions scan;
-    scan.scanLevelEnds = true;
+    // Goals within a few turns of the start, heading within 1.5 rad of the same way: where a
+    // three-turn word often wins, and where its plan view's bound (at least a whole turn less the
+    // angle between the headings) rules out many of its scans.
+    const double R = Vehicle().rh();
     std::uniform_real_distribution<double> xy(-3.0 * R, 3.0 * R), h(-pi, pi), dh(-1.5, 1.5), z(-2.0 * R, 2.0 * R);
-    int threeTurns = 0;
-    const int n = 2000;
-    for (int i = 0; i < n; ++i)
-    {
+    auto draw = [&](std::mt19937_64 &rng, int) {
         const double chi = h(rng);
-        const Configuration a(Eigen::Vector3d::Zero(), dirOf(chi, 0.0));
         const Eigen::Vector3d pf(xy(rng), xy(rng), z(rng));
-        const Configuration b(pf, dirOf(chi + dh(rng), 0.0));
-        const DubinsAirplanePath p = solveDubinsAirplane(v, a, b), q = solveDubinsAirplane(v, a, b, scan);
-        ASSERT_EQ(p.ok(), q.ok()) << "pair " << i;
-        if (!p.ok())
-            continue;
-        const double tol = 1e-9 * std::max(1.0, q.length());
-        ASSERT_LE(p.length(), q.length() + tol) << "pair " << i << ": " << p.wordName() << " against the scan's "
-                                                << q.wordName();
-        threeTurns += p.word == DubinsWord::RLR || p.word == DubinsWord::LRL ? 1 : 0;
-        if (i % 10 == 0)
-        {
-            ASSERT_EQ(checkPathProperties(v, a, b, p, kGmax), 0) << "pair " << i;
-        }
-    }
+        return std::make_pair(Configuration(Eigen::Vector3d::Zero(), dirOf(chi, 0.0)),
+                              Configuration(pf, dirOf(chi + dh(rng), 0.0)));
+    };
+    const int n = 2000;
+    AgainstTheScan c;
+    compareWithTheScan(
+        20261228, n, draw, [](const DubinsAirplanePath &p) { return p.word == DubinsWord::RLR || p.word == DubinsWord::LRL; },
+        c);
     // the three-turn words win often enough that a bound too strong would show
-    EXPECT_GE(threeTurns, n / 40);
+    EXPECT_GE(c.counted, n / 40);
 }
