@@ -67,31 +67,17 @@ namespace csc3d
             return r * (sinTo - sinFrom) * h + r * (cosFrom - cosTo) * Eigen::Vector3d::UnitZ();
         }
 
-        /** What a transition from pitch \e from to \e to along the heading \e h moves the
-            position by: the end of transitionPiece() in closed form, from the sines and cosines of
-            its pitches (DubinsAirplanePiece::at() with s = length). */
-        Eigen::Vector3d transitionOffset(const Vehicle &v, const Eigen::Vector3d &h, double from, double sinFrom,
-                                         double cosFrom, double to, double sinTo, double cosTo)
+        /** The radius of a transition from pitch \e from to \e to (transitionRadius()), signed
+            positive for a pull-up: the sense of transitionPiece(). */
+        double signedTransitionRadius(const Vehicle &v, double from, double to)
         {
-            if (to == from)
-                return Eigen::Vector3d::Zero();
-            return transitionOffset((to >= from ? 1.0 : -1.0) * transitionRadius(v, from, to), h, sinFrom, cosFrom,
-                                    sinTo, cosTo);
+            return (to >= from ? 1.0 : -1.0) * transitionRadius(v, from, to);
         }
 
-        Ends endsFor(const Problem &pb, double gamma)
-        {
-            const double sg = std::sin(gamma), cg = std::cos(gamma);
-            Ends e;
-            e.sin = sg;
-            e.cos = cg;
-            e.P = pb.p0 + transitionOffset(pb.vehicle, pb.h1, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
-            e.Q = pb.pf - transitionOffset(pb.vehicle, pb.h2, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
-            return e;
-        }
-
-        /** endsFor() with the transitions' signed radii \e r1 and \e r2 (positive: a pull-up)
-            known, as they are on a half of the pitch range with level ends. */
+        /** The ends for the flight-path angle \e gamma, the transitions' signed radii \e r1 and
+            \e r2 given (signedTransitionRadius()): the ends of transitionPiece() in closed form,
+            from the sines and cosines of their pitches (DubinsAirplanePiece::at() with
+            s = length). */
         Ends endsFor(const Problem &pb, double gamma, double r1, double r2)
         {
             const double sg = std::sin(gamma), cg = std::cos(gamma);
@@ -101,6 +87,12 @@ namespace csc3d
             e.P = pb.p0 + transitionOffset(r1, pb.h1, pb.sinG1, pb.cosG1, sg, cg);
             e.Q = pb.pf - transitionOffset(r2, pb.h2, sg, cg, pb.sinG2, pb.cosG2);
             return e;
+        }
+
+        Ends endsFor(const Problem &pb, double gamma)
+        {
+            return endsFor(pb, gamma, signedTransitionRadius(pb.vehicle, pb.g1, gamma),
+                           signedTransitionRadius(pb.vehicle, gamma, pb.g2));
         }
 
         /** One way to build a path: the flight-path angle, the horizontal radius, the word,

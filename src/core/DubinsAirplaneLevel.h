@@ -31,8 +31,6 @@ namespace csc3d
             scan goes. */
         constexpr double kMonotoneRootAim = 1e-6;
 
-        double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
-
         /** A value of a monotone function, its derivative, and the length in closed form of the
             path it closes where it vanishes. */
         struct Slope

@@ -31,17 +31,8 @@ namespace csc3d
             double sin, cos;
         };
 
-        /** straightClimb() from the sine \e sg and cosine \e cg of gamma. */
-        StraightClimb straightClimb(const Problem &pb, double Ls, double gamma, double sg, double cg)
-        {
-            const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
-            const Eigen::Vector3d o1 = transitionOffset(pb.vehicle, ex, pb.g1, pb.sinG1, pb.cosG1, gamma, sg, cg);
-            const Eigen::Vector3d o2 = transitionOffset(pb.vehicle, ex, gamma, sg, cg, pb.g2, pb.sinG2, pb.cosG2);
-            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
-        }
-
-        /** straightClimb() from the sine \e sg and cosine \e cg of gamma and the transitions'
-            signed radii \e r1 and \e r2 (positive: a pull-up), where those are known. */
+        /** The straight climb from the sine \e sg and cosine \e cg of gamma and the transitions'
+            signed radii \e r1 and \e r2 (signedTransitionRadius()). */
         StraightClimb straightClimb(const Problem &pb, double Ls, double sg, double cg, double r1, double r2)
         {
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
@@ -52,19 +43,13 @@ namespace csc3d
 
         StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
         {
-            return straightClimb(pb, Ls, gamma, std::sin(gamma), std::cos(gamma));
+            return straightClimb(pb, Ls, std::sin(gamma), std::cos(gamma),
+                                 signedTransitionRadius(pb.vehicle, pb.g1, gamma),
+                                 signedTransitionRadius(pb.vehicle, gamma, pb.g2));
         }
 
-        /** The height the straight of straightClimb() climbs at \e gamma minus the height \e H it
-            must climb; NaN when the two transitions do not fit in \e Ls. */
-        double straightClimbMismatch(const StraightClimb &c, double H, double gamma)
-        {
-            if (c.straight < 0.0)
-                return std::numeric_limits<double>::quiet_NaN();
-            return c.rise + c.straight * std::tan(gamma) - H;
-        }
-
-        /** straightClimbMismatch() with tan gamma = sin gamma / cos gamma, those \e c holds. */
+        /** The height the straight of \e c climbs (tan gamma from the sine and cosine it holds)
+            minus the height \e H it must climb; NaN when the two transitions do not fit. */
         double straightClimbMismatch(const StraightClimb &c, double H)
         {
             if (c.straight < 0.0)
@@ -74,7 +59,7 @@ namespace csc3d
 
         double straightClimbMismatch(const Problem &pb, double Ls, double H, double gamma)
         {
-            return straightClimbMismatch(straightClimb(pb, Ls, gamma), H, gamma);
+            return straightClimbMismatch(straightClimb(pb, Ls, gamma), H);
         }
 
         /** The path of word \e w (turns \e t of the horizontal Dubins path between the

@@ -95,6 +95,9 @@ namespace csc3d
 
         Heading headingOf(double chi) { return {chi, Eigen::Vector2d(-std::sin(chi), std::cos(chi))}; }
 
+        /** The z component of the cross product of two plane vectors. */
+        double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
+
         /** Centre of the circle of sense \e s (+1 left) through \e p with heading \e h:
             p + s R (-sin chi, cos chi). */
         Eigen::Vector2d centreOf(const Eigen::Vector2d &p, const Heading &h, int s, double R)
@@ -227,9 +230,7 @@ namespace csc3d
                 const Eigen::Vector2d e0(h0.left.y(), -h0.left.x()), e1(h1.left.y(), -h1.left.x());
                 if (std::isfinite(d) && cscStraight(D, d, s, s, R, h0, u, straight, apart) && apart)
                 {
-                    auto sine = [s](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-                        return s * (a.x() * b.y() - a.y() * b.x());
-                    };
+                    auto sine = [s](const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return s * cross2(a, b); };
                     const double s0u = sine(e0, u), su1 = sine(u, e1), s01 = sine(e0, e1);
                     auto near = [](double sn, double cs) { return std::abs(sn) < kTurnSideSine && cs > 0.0; };
                     if (!near(s0u, e0.dot(u)) && !near(su1, u.dot(e1)) && !near(s01, e0.dot(e1)))
