@@ -100,6 +100,8 @@ namespace csc3d
             left to the second search, which is asked only where no variant has a root below
             the cutoff, accepted or refused (docs/method.md section 12). */
         bool seedsDeferred{false};
+        /** Whether the first search asks for a second. */
+        bool wantsSecondSearch() const { return shortestRefused || unsolved || seedsDeferred; }
         /** The roots found by the first search, which the second (secondSearch) does not
             repeat: it screens the sphere only, abandoning Newton runs that near these. */
         KnownRoots known;
@@ -499,7 +501,7 @@ namespace csc3d
             for (int i = 0; i < 4; ++i)
             {
                 FilteredSearch &search = searches[i];
-                if (pass == 1 && (found || !(search.seedsDeferred || search.unsolved)))
+                if (pass == 1 && (found || !search.wantsSecondSearch()))
                     continue;
                 search.secondSearch = pass == 1;
                 const CSCPath p = solveVariant(start, goal, allVariants[i], screen, unbounded, fast ? &search : nullptr);
@@ -605,8 +607,7 @@ namespace csc3d
         // neither a path nor a root the filter refused; docs/method.md section 12)
         for (std::size_t i = 0; i < next && (options_.exactShortest || (!found && !refused)); ++i)
         {
-            if (!(searches[i].shortestRefused || searches[i].unsolved || searches[i].seedsDeferred) ||
-                !(order[i].first < bestLength))
+            if (!searches[i].wantsSecondSearch() || !(order[i].first < bestLength))
                 continue;
             searches[i].secondSearch = true;
             consider(solveVariant(start, goal, order[i].second, screen, bestLength, &searches[i]));
