@@ -249,46 +249,47 @@ namespace csc3d
             Hr(g) >= B + kappa (sin g - sA), below the angle g* where they are equal, and its
             length is at least l at any angle above g*: the closed-form g* of kappa = 0 (as
             levelStraightRoot(), Ls = B), brought down by kBoundSteps steps that stay above g*,
-            or the piece's end. The steps are taken in t = tan(g / 2), whose sine and cosine are
-            rational. climbBound() where this does not apply. */
+            or the piece's end. The steps are taken in t = tan(g / 2), in which
+            sin g = 2 t / (1 + t^2) and cos g = (1 - t^2) / (1 + t^2): the excess
+            Hr - B - kappa (sin g - sA) times 2 t (1 + t^2) > 0 is the polynomial
+            P(t) = (D + (2 rho - D) t^2) (1 + t^2) - 2 B t (1 + t^2) - 2 kappa t (2 t - sA (1 + t^2)),
+            of the excess's sign, and l = rho g + (D (1 + t^2) - 2 rho t^2) / (2 t): one division a
+            step, not a chain of them. climbBound() where this does not apply. */
         double wholeClimbBound(const LevelHalf &h, double D, double B, double kappa, double sA, double sB)
         {
             const double rho = h.r1 + h.r2, disc = B * B - D * (2.0 * rho - D);
             if (!(D > 0.0) || !(disc >= 0.0))
                 return climbBound(B, D);
-            // sin g and cos g of g = 2 atan(t); the root's excess of horizontal length over the
-            // bound, and its derivative in t (Hr' = -(D - rho (1 - cos g)) / sin^2 g, dg/dt =
-            // 2 / (1 + t^2))
-            auto sc = [](double t, double &sg, double &cg) {
-                const double q = 1.0 / (1.0 + t * t);
-                sg = 2.0 * t * q;
-                cg = (1.0 - t * t) * q;
+            const double k = 2.0 * rho - D;
+            auto P = [&](double t) {
+                const double u = 1.0 + t * t;
+                return (D + k * t * t) * u - 2.0 * B * t * u - 2.0 * kappa * t * (2.0 * t - sA * u);
             };
-            auto excess = [&](double sg, double cg) { return (rho + (D - rho) * cg) / sg - B - kappa * (sg - sA); };
-            double hi = D / (B + std::sqrt(disc)), sh, ch;
-            sc(hi, sh, ch);
-            // beyond the piece, or where the transitions alone climb D: the piece's steeper end
-            if (!(sh > sA && sh < sB && ch > 1.0 - D / rho))
+            auto dP = [&](double t) {
+                const double t2 = t * t;
+                return 2.0 * k * t * (1.0 + t2) + 2.0 * t * (D + k * t2) - 2.0 * B * (1.0 + 3.0 * t2) -
+                       2.0 * kappa * (4.0 * t - sA * (1.0 + 3.0 * t2));
+            };
+            double hi = D / (B + std::sqrt(disc));
+            const double uh = 1.0 + hi * hi;
+            // beyond the piece (sin g outside (sA, sB)), or where the transitions alone climb D
+            // (cos g <= 1 - D / rho): the piece's steeper end
+            if (!(2.0 * hi > sA * uh && 2.0 * hi < sB * uh && D - k * hi * hi > 0.0))
             {
                 const double g = std::min(std::asin(sB), steepestWholeRoot(h, D));
                 return g > std::asin(sA) ? wholeLength(h, D, g, std::sin(g), std::cos(g)) : climbBound(B, D);
             }
-            double fh = excess(sh, ch), lo = sA / (1.0 + std::sqrt(1.0 - sA * sA));
+            double fh = P(hi), lo = sA / (1.0 + std::sqrt(1.0 - sA * sA));
             double fl = std::numeric_limits<double>::quiet_NaN();
             for (int i = 0; i < kBoundSteps && kappa > 0.0 && fh < 0.0; ++i)
             {
-                const double dfh = (-(D - rho * sh * sh / (1.0 + ch)) / (sh * sh) - kappa * ch) * 2.0 / (1.0 + hi * hi);
-                double t = std::isnan(fl) ? hi - fh / dfh : hi - fh * (hi - lo) / (fh - fl);
+                double t = std::isnan(fl) ? hi - fh / dP(hi) : hi - fh * (hi - lo) / (fh - fl);
                 if (!(t > lo && t < hi))
                     t = 0.5 * (lo + hi);
-                double sg, cg;
-                sc(t, sg, cg);
-                const double ft = excess(sg, cg);
+                const double ft = P(t);
                 if (ft <= 0.0)
                 {
                     hi = t;
-                    sh = sg;
-                    ch = cg;
                     fh = ft;
                 }
                 else
@@ -303,7 +304,7 @@ namespace csc3d
             const double odd = 1.0 / 7.0 - t2 * (1.0 / 9.0 - t2 / 11.0);
             const double g = hi <= kBoundSeriesMax ? 2.0 * hi * (1.0 - t2 * (1.0 / 3.0 - t2 * (0.2 - t2 * odd)))
                                                    : 2.0 * std::atan(hi);
-            return wholeLength(h, D, g, sh, ch);
+            return rho * g + (D * (1.0 + t2) - 2.0 * rho * t2) / (2.0 * hi);
         }
 
         /** Where the centres of a three-turn word's outer circles come within this times rh, its
