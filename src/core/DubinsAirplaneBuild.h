@@ -18,8 +18,10 @@ namespace csc3d
         /** cos(a), without the call for a = 0 (a level piece). */
         double levelCos(double a) { return a == 0.0 ? 1.0 : std::cos(a); }
 
-        DubinsAirplanePiece transitionPiece(const Vehicle &v, const Eigen::Vector3d &start, double heading,
-                                            double from, double to)
+        /** The transition from pitch \e from to \e to at the radius |r| (\e r signed as by
+            signedTransitionRadius(), or not). */
+        DubinsAirplanePiece transitionPiece(const Eigen::Vector3d &start, double heading, double from, double to,
+                                            double r)
         {
             DubinsAirplanePiece p;
             p.kind = DubinsPieceKind::Transition;
@@ -27,10 +29,16 @@ namespace csc3d
             p.heading = heading;
             p.startPitch = from;
             p.endPitch = to;
-            p.radius = transitionRadius(v, from, to);
+            p.radius = std::abs(r);
             p.sense = to >= from ? 1 : -1;
             p.length = p.radius * std::abs(to - from);
             return p;
+        }
+
+        DubinsAirplanePiece transitionPiece(const Vehicle &v, const Eigen::Vector3d &start, double heading,
+                                            double from, double to)
+        {
+            return transitionPiece(start, heading, from, to, transitionRadius(v, from, to));
         }
 
         /** What one solve works on. */

@@ -147,11 +147,32 @@ namespace csc3d
             return {side, transitionRadius(pb.vehicle, 0.0, g), transitionRadius(pb.vehicle, g, 0.0), std::sin(pb.gmax)};
         }
 
-        /** balanceOf() of word \e w at \e gamma on the half \e h: its transitions a pull-up and a
-            push-over climbing, the reverse descending. */
-        Balance levelBalance(const Problem &pb, const LevelHalf &h, DubinsWord w, double gamma)
+        /** The height balance of a word at one flight-path angle with level ends: f as
+            balanceOf()'s, the plan view's length \e Lh and its straight's direction \e u (of a
+            word with one), between the ends \e e. */
+        struct LevelBalance
         {
-            return balanceOf(pb, w, 0, endsFor(pb, gamma, h.side * h.r1, -h.side * h.r2));
+            double f, Lh;
+            Eigen::Vector2d u;
+            Ends e;
+        };
+
+        /** The balance of word \e w at \e gamma on the half \e h (its transitions a pull-up and a
+            push-over climbing, the reverse descending): balanceOf(), the plan view's length by
+            dubinsLength(), which finds a word of two turns of one sense without an atan2. */
+        LevelBalance levelBalance(const Problem &pb, const LevelHalf &h, DubinsWord w, double gamma)
+        {
+            const Ends e = endsFor(pb, gamma, h.side * h.r1, -h.side * h.r2);
+            LevelBalance b{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                           Eigen::Vector2d::UnitX(), e};
+            Turns t;
+            bool turned;
+            if (dubinsLength(e.P.head<2>(), pb.head1, e.Q.head<2>(), pb.head2, pb.rh, w, b.Lh, t, turned))
+            {
+                b.u = t.u;
+                b.f = (e.Q.z() - e.P.z()) - b.Lh * (e.sin / e.cos);
+            }
+            return b;
         }
 
         /** The values of sigma in (0, sigmaMax) where F_w of a CSC word may jump or end: a turn
@@ -389,7 +410,7 @@ namespace csc3d
             strictly decreasing in gamma (the length of a CSC word moves at most as fast as its
             ends, docs/dubins-airplane.md section 3), so it has one root where its ends differ in
             sign. \e L0 is the word's plan view from the configurations' own positions (infinite: none),
-            where F_w = dz. A piece is not solved when climbBound() of the horizontal length its
+            where F_w = dz, and \e t0 its straight's direction there (t0.u). A piece is not solved when climbBound() of the horizontal length its
             paths have at least (what they have at its start: on it the plan view shrinks no
             faster than the transitions grow) exceeds \e prune. */
         LevelRoots levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
@@ -401,9 +422,9 @@ namespace csc3d
             // along its heading (toward the other end), u the straight's direction: the costate
             // of a word with a straight segment
             auto slope = [&](double gamma) {
-                const Balance b = levelBalance(pb, h, w, gamma);
-                const double sigma = std::abs(b.e.sin), c = b.e.cos, Lh = horizontalLength(b.t, pb.rh, w);
-                const double dL = -(h.r1 * b.t.u.dot(pb.h1.head<2>()) + h.r2 * b.t.u.dot(pb.h2.head<2>()));
+                const LevelBalance b = levelBalance(pb, h, w, gamma);
+                const double sigma = std::abs(b.e.sin), c = b.e.cos, Lh = b.Lh;
+                const double dL = -(h.r1 * b.u.dot(pb.h1.head<2>()) + h.r2 * b.u.dot(pb.h2.head<2>()));
                 return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - Lh / (c * c),
                              (h.r1 + h.r2) * std::abs(gamma) + Lh / c};
             };
@@ -432,10 +453,10 @@ namespace csc3d
                 Eigen::Vector2d u = t0.u;
                 if (k > 0)
                 {
-                    const Balance e = levelBalance(pb, h, w, a);
+                    const LevelBalance e = levelBalance(pb, h, w, a);
                     fa = e.f;
-                    H = (h.r1 + h.r2) * sA + horizontalLength(e.t, pb.rh, w);
-                    u = e.t.u;
+                    H = (h.r1 + h.r2) * sA + e.Lh;
+                    u = e.u;
                 }
                 if (!std::isfinite(fa) || climbBound(H, dz) > prune)
                     continue;
@@ -459,8 +480,8 @@ namespace csc3d
             return out;
         }
 
-        /** The climb on the straight of word \e w with level ends, in closed form: with
-            g = |gamma|, D = |dz| and rho = r1 + r2, the transitions move forward rho sin g and
+        /** The climb on the straight of a word with level ends, its turns \e turns long and its
+            straight \e Ls, in closed form: with g = |gamma|, D = |dz| and rho = r1 + r2, the transitions move forward rho sin g and
             climb rho (1 - cos g), so cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with
             t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
             and G_w grows wherever the transitions fit on the straight (section 3), so the root
@@ -468,10 +489,10 @@ namespace csc3d
             \e out (its straightClimb() into \e c), and true, when it is below the angle at which
             the transitions fill the straight (and gamma_max), else that angle when G_w vanishes
             there to the tolerance. */
-        bool levelStraightRoot(const Problem &pb, const LevelHalf &h, const Turns &t, double dz, double tol,
+        bool levelStraightRoot(const Problem &pb, const LevelHalf &h, double turns, double Ls, double dz, double tol,
                                LevelRoot &out, StraightClimb &c)
         {
-            const double rho = h.r1 + h.r2, D = std::abs(dz), Ls = t.mid;
+            const double rho = h.r1 + h.r2, D = std::abs(dz);
             const double sEnd = std::min(h.sigmaMax, Ls / rho * (1.0 - 1e-15));
             if (!(sEnd > 0.0))
                 return false;
@@ -487,7 +508,7 @@ namespace csc3d
             const double gamma = h.side * g;
             // the transitions of the half: a pull-up and a push-over climbing, the reverse descending
             c = straightClimb(pb, Ls, h.side * sg, cg, h.side * h.r1, -h.side * h.r2);
-            out = {gamma, pb.rh * (t.a1 + t.a2) + rho * g + c.straight / c.cos};
+            out = {gamma, turns + rho * g + c.straight / c.cos};
             return std::abs(straightClimbMismatch(c, dz)) <= tol;
         }
 
@@ -497,9 +518,10 @@ namespace csc3d
             double length;
             DubinsWord word;
             double gamma;
-            /** The climb on the straight, of the plan view \e t; else the whole path at gamma. */
+            /** The climb on the straight; else the whole path at gamma. */
             bool onStraight;
-            Turns t;
+            /** The word's place in the order of the plan views. */
+            int index;
             /** Of two candidates of one length the one of lower rank is kept: the whole path
                 before the climb on the straight, each in the order of the words' plan views, so
                 that the order in which they are solved does not choose. */
@@ -556,7 +578,7 @@ namespace csc3d
                 }
                 return plan0[k];
             };
-            LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, Turns(), 0};
+            LevelCandidate shortest{std::numeric_limits<double>::infinity(), DubinsWord::LSL, 0.0, false, 0, 0};
             auto consider = [&](const LevelCandidate &c) {
                 if (c.length < shortest.length || (c.length == shortest.length && c.rank < shortest.rank))
                     shortest = c;
@@ -570,7 +592,7 @@ namespace csc3d
                 if (!isCCC(order[i].second) && std::isfinite(order[i].first))
                 {
                     turnsOf(i);
-                    consider({order[i].first, order[i].second, 0.0, false, Turns(), i});
+                    consider({order[i].first, order[i].second, 0.0, false, i, i});
                 }
             // the climb on the straight flies the plan view at the positions: its horizontal length
             for (int i = 0; i < 6; ++i)
@@ -578,10 +600,11 @@ namespace csc3d
                 const auto &[L0, w] = order[i];
                 if (isCCC(w) || !std::isfinite(L0) || climbBound(L0, dz) >= shortest.length)
                     continue;
-                const Turns &t = turnsOf(i);
+                // its straight (the turns' angles are found for the path built)
+                const Turns &t = plan0[static_cast<int>(w)];
                 LevelRoot r;
-                if (levelStraightRoot(pb, h, t, dz, tol, r, climbs[static_cast<int>(w)]))
-                    consider({r.length, w, r.gamma, true, t, 6 + i});
+                if (levelStraightRoot(pb, h, L0 - t.mid, t.mid, dz, tol, r, climbs[static_cast<int>(w)]))
+                    consider({r.length, w, r.gamma, true, i, 6 + i});
             }
             for (int i = 0; i < 6; ++i)
             {
@@ -590,9 +613,8 @@ namespace csc3d
                 {
                     for (double gamma : levelThreeTurnRoots(pb, h, w, tol, order[0].first, prune()))
                     {
-                        const Balance b = levelBalance(pb, h, w, gamma);
-                        const double Lh = horizontalLength(b.t, pb.rh, w);
-                        consider({(h.r1 + h.r2) * std::abs(gamma) + Lh / b.e.cos, w, gamma, false, b.t, i});
+                        const LevelBalance b = levelBalance(pb, h, w, gamma);
+                        consider({(h.r1 + h.r2) * std::abs(gamma) + b.Lh / b.e.cos, w, gamma, false, i, i});
                     }
                     continue;
                 }
@@ -605,16 +627,16 @@ namespace csc3d
                 const double B = std::isfinite(L0) && !edge ? L0 - twoPi * pb.rh * splits : 0.0;
                 if (pruned(climbBound(B, dz)))
                     continue;
-                const Turns &t0 = std::isfinite(L0) ? turnsOf(i) : plan0[static_cast<int>(w)];
-                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, t0, tol, prune()))
-                    consider({r.length, w, r.gamma, false, Turns(), i});
+                // the straight's direction at the positions is all levelRoots() takes of the turns
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, plan0[static_cast<int>(w)], tol, prune()))
+                    consider({r.length, w, r.gamma, false, i, i});
             }
             if (!std::isfinite(shortest.length))
                 return steep;
             if (shortest.onStraight)
             {
                 const StraightClimb &c = climbs[static_cast<int>(shortest.word)];
-                best = buildStraightClimb(pb, shortest.word, shortest.t, shortest.gamma, c);
+                best = buildStraightClimb(pb, shortest.word, turnsOf(shortest.index), shortest.gamma, c);
             }
             else
             {

@@ -30,7 +30,7 @@ namespace csc3d
             const double nearest = (fromPitch <= 0.0 && toPitch >= 0.0)
                                        ? 0.0
                                        : std::min(std::abs(fromPitch), std::abs(toPitch));
-            return vehicle.turnRadiusFromSinPsi(std::cos(nearest));
+            return vehicle.turnRadiusFromSinPsi(levelCos(nearest));
         }
         // Push-over: the principal normal points below the horizontal.
         return vehicle.turnRadiusFromSinPsi(0.0);

@@ -29,6 +29,8 @@ namespace csc3d
             double straight, rise;
             Eigen::Vector3d o1, o2;
             double sin, cos;
+            /** The transitions' signed radii (signedTransitionRadius()). */
+            double r1, r2;
         };
 
         /** The straight climb from the sine \e sg and cosine \e cg of gamma and the transitions'
@@ -38,7 +40,7 @@ namespace csc3d
             const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
             const Eigen::Vector3d o1 = transitionOffset(r1, ex, pb.sinG1, pb.cosG1, sg, cg);
             const Eigen::Vector3d o2 = transitionOffset(r2, ex, sg, cg, pb.sinG2, pb.cosG2);
-            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg};
+            return {Ls - o1.x() - o2.x(), o1.z() + o2.z(), o1, o2, sg, cg, r1, r2};
         }
 
         StraightClimb straightClimb(const Problem &pb, double Ls, double gamma)
@@ -88,10 +90,10 @@ namespace csc3d
             const Eigen::Vector2d c1 = centreOf(pb.p0.head<2>(), pb.head1, s1, R);
             out.add(turn1, Eigen::Vector3d(c1.x() + s1 * R * u.y(), c1.y() - s1 * R * u.x(),
                                            pb.p0.z() + turn1.length * pb.sinG1));
-            out.add(transitionPiece(pb.vehicle, out.pos, out.chi, pb.g1, gamma), out.pos + along(c.o1));
+            out.add(transitionPiece(out.pos, out.chi, pb.g1, gamma, c.r1), out.pos + along(c.o1));
             const DubinsAirplanePiece straight = PieceWriter::straightPiece(gamma, std::max(0.0, c.straight), c.cos);
             out.add(straight, out.pos + straight.length * (c.cos * u + c.sin * ez));
-            out.add(transitionPiece(pb.vehicle, out.pos, out.chi, gamma, pb.g2), out.pos + along(c.o2));
+            out.add(transitionPiece(out.pos, out.chi, gamma, pb.g2, c.r2), out.pos + along(c.o2));
             out.addLast(PieceWriter::helixPiece(R, pb.g2, lastSense(w), t.a2));
             closeOnGoal(pb, path);
             return path;

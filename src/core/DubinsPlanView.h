@@ -110,6 +110,14 @@ namespace csc3d
             return centreOf(p, headingOf(chi), s, R);
         }
 
+        /** Circles of one sense whose centres are closer than this times R are one circle: the
+            direction between them is rounding, so the outer tangent is taken along the start
+            heading (the path closes to within twice the distance, well inside closeOnGoal()'s
+            tolerance). At 1e-12 a point sampled on a turn, whose rounding puts the centres about
+            1e-11 R apart, drew a direction at random, and a path a whole turn too long when it
+            fell off the arc. */
+        constexpr double kCoincidentCentres = 1e-9;
+
         /** The straight segment of a CSC word of senses \e s1, \e s2 between circles of radius R
             whose centres differ by \e D (|D| = \e d): its unit direction \e u and length; \e apart
             false for an outer tangent between coincident circles, where u is the start heading
@@ -122,7 +130,7 @@ namespace csc3d
             {
                 // Outer tangent: the straight segment is parallel to c2 - c1.
                 straight = d;
-                apart = d > 1e-12 * std::max(1.0, R);
+                apart = d > kCoincidentCentres * std::max(1.0, R);
                 u = apart ? Eigen::Vector2d(D / d) : Eigen::Vector2d(h0.left.y(), -h0.left.x());
                 return true;
             }
@@ -164,15 +172,17 @@ namespace csc3d
             }
             // CCC: a middle circle of the opposite sense touching both (centres 2R apart). Of
             // its two places the one whose middle turn is the longer (at least half a turn) is
-            // taken: the only CCC path that can be a shortest Dubins path (Dubins 1957).
-            if (d > 4.0 * R)
+            // taken: the only CCC path that can be a shortest Dubins path (Dubins 1957). Where the
+            // outer circles are one (kCoincidentCentres), the middle turn is none or a whole turn
+            // as rounding falls, and the path at best the CSC word's on that circle: none.
+            if (d > 4.0 * R || !(d > kCoincidentCentres * std::max(1.0, R)))
                 return false;
             // the middle circle's centre c3 = (c1 + c2) / 2 + side h n (n the left normal of
             // D), and the joins halfway to it: m1 - c1 = (D / 2 + side h n) / 2 at the angle
             // phi + side beta, m2 - c2 = (-D / 2 + side h n) / 2 at phi + pi - side beta, with
             // phi the angle of D and beta = atan2(h, d / 2); the heading at a point of a circle
             // of sense s is the angle of its radius there plus s pi / 2
-            const double phi = d > 1e-12 * std::max(1.0, R) ? std::atan2(D.y(), D.x()) : chi0;
+            const double phi = std::atan2(D.y(), D.x());
             const double h = std::sqrt(std::max(0.0, 4.0 * R * R - 0.25 * d * d));
             const double beta = std::atan2(h, 0.5 * d);
             bool found = false;
@@ -212,8 +222,8 @@ namespace csc3d
         /** horizontalLength() of dubins2D() for word \e w, into \e L (false: no path). For a word
             of two turns of one sense s the turns sum to Delta = mod2pi(s (chi1 - chi0)), or
             Delta + 2 pi when the straight's direction u is not on the arc swept from h0 to h1 in
-            that sense, which the signs of cross products tell: the length without an atan2, and
-            \e turned false. Otherwise (another word, or u, h0 and h1 too close to tell) dubins2D()
+            that sense, which the signs of cross products tell: the length without an atan2, the
+            straight alone (t.mid, t.u) into \e t, and \e turned false. Otherwise (another word, or u, h0 and h1 too close to tell) dubins2D()
             into \e t, \e turned true. */
         bool dubinsLength(const Eigen::Vector2d &p0, const Heading &h0, const Eigen::Vector2d &p1, const Heading &h1,
                           double R, DubinsWord w, double &L, Turns &t, bool &turned)
@@ -240,6 +250,8 @@ namespace csc3d
                         const bool onArc = s01 >= 0.0 ? (s0u >= 0.0 && su1 >= 0.0) : !(s0u < 0.0 && su1 < 0.0);
                         const double delta = mod2pi(s * (h1.chi - h0.chi));
                         L = R * (delta + (onArc ? 0.0 : twoPi)) + straight;
+                        t.mid = straight;
+                        t.u = u;
                         turned = false;
                         return true;
                     }
