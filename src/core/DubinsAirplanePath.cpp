@@ -78,10 +78,21 @@ namespace csc3d
 
     namespace
     {
+        /** The sine and cosine of an angle, without the call for 0 (a level pitch): the same
+            values. */
+        struct SinCos
+        {
+            double sin, cos;
+        };
+
+        SinCos sinCosOf(double a) { return a == 0.0 ? SinCos{0.0, 1.0} : SinCos{std::sin(a), std::cos(a)}; }
+
+        /** The unit direction of heading \e heading (its sine and cosine \e h) at pitch \e p. */
+        Eigen::Vector3d directionOf(const SinCos &h, const SinCos &p) { return {p.cos * h.cos, p.cos * h.sin, p.sin}; }
+
         Eigen::Vector3d directionOf(double heading, double pitch)
         {
-            const double c = std::cos(pitch);
-            return {c * std::cos(heading), c * std::sin(heading), std::sin(pitch)};
+            return directionOf(sinCosOf(heading), sinCosOf(pitch));
         }
     }  // namespace
 
@@ -93,23 +104,25 @@ namespace csc3d
             case DubinsPieceKind::Transition:
             {
                 // gamma(s) = gamma0 + sense s / r; the position integrates (cos gamma h, sin gamma).
-                const Eigen::Vector3d h(std::cos(heading), std::sin(heading), 0.0);
+                const SinCos h = sinCosOf(heading), p0 = sinCosOf(startPitch);
                 const double g = startPitch + sense * s / radius;
-                const double horizontal = sense * radius * (std::sin(g) - std::sin(startPitch));
-                const double vertical = sense * radius * (std::cos(startPitch) - std::cos(g));
-                return {start + horizontal * h + vertical * Eigen::Vector3d::UnitZ(), directionOf(heading, g)};
+                const SinCos p = sinCosOf(g);
+                const double horizontal = sense * radius * (p.sin - p0.sin);
+                const double vertical = sense * radius * (p0.cos - p.cos);
+                return {start + horizontal * Eigen::Vector3d(h.cos, h.sin, 0.0) + vertical * Eigen::Vector3d::UnitZ(),
+                        directionOf(h, p)};
             }
             case DubinsPieceKind::Helix:
             {
                 // Horizontal position c + sense R (sin chi, -cos chi), chi = chi0 + sense phi,
                 // phi = s cos(gamma) / R; height grows by s sin(gamma).
-                const double cg = std::cos(startPitch);
-                const double chi = heading + sense * (s * cg / radius);
+                const SinCos p = sinCosOf(startPitch), h = sinCosOf(heading);
+                const double chi = heading + sense * (s * p.cos / radius);
+                const SinCos c = sinCosOf(chi);
                 const double sr = sense * radius;
-                const Eigen::Vector3d p(start.x() + sr * (std::sin(chi) - std::sin(heading)),
-                                        start.y() - sr * (std::cos(chi) - std::cos(heading)),
-                                        start.z() + s * std::sin(startPitch));
-                return {p, directionOf(chi, startPitch)};
+                const Eigen::Vector3d q(start.x() + sr * (c.sin - h.sin), start.y() - sr * (c.cos - h.cos),
+                                        start.z() + s * p.sin);
+                return {q, directionOf(c, p)};
             }
             case DubinsPieceKind::Straight:
             default:
