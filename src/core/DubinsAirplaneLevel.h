@@ -447,8 +447,8 @@ namespace csc3d
                 const double sB = k == splits ? h.sigmaMax : at[k] - kPieceInset;
                 if (!(sB > sA))
                     continue;
-                const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
                 // the end at sigma = 0 is known; a piece after a split has its first end evaluated
+                const double a = h.side * (k == 0 ? 0.0 : std::asin(sA));
                 double fa = f0, H = L0;
                 Eigen::Vector2d u = t0.u;
                 if (k > 0)
@@ -472,6 +472,7 @@ namespace csc3d
                     continue;
                 if (std::isnan(x0))
                     x0 = h.side * std::atan(std::abs(dz) / std::max(std::isfinite(L0) ? L0 : 1.0, 1.0));
+                const double b = h.side * std::asin(sB);
                 if (h.side > 0)
                     monotoneRoot(slope, a, b, fa, nan, x0, tol, out);
                 else
@@ -481,9 +482,10 @@ namespace csc3d
         }
 
         /** The climb on the straight of a word with level ends, its turns \e turns long and its
-            straight \e Ls, in closed form: with g = |gamma|, D = |dz| and rho = r1 + r2, the transitions move forward rho sin g and
-            climb rho (1 - cos g), so cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with
-            t = tan(g / 2) its roots are those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
+            straight \e Ls, in closed form: with g = |gamma|, D = |dz| and rho = r1 + r2, the
+            transitions move forward rho sin g and climb rho (1 - cos g), so
+            cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with t = tan(g / 2) its roots are
+            those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
             and G_w grows wherever the transitions fit on the straight (section 3), so the root
             there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))): into
             \e out (its straightClimb() into \e c), and true, when it is below the angle at which
