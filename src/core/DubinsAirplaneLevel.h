@@ -341,7 +341,7 @@ namespace csc3d
         double threeTurnPlanBound(const Problem &pb)
         {
             const Eigen::Vector2d h1 = pb.h1.head<2>(), h2 = pb.h2.head<2>();
-            const double theta = std::atan2(std::abs(cross2(h1, h2)), h1.dot(h2));
+            const double theta = fastAtan2(std::abs(cross2(h1, h2)), h1.dot(h2));
             return pb.rh * (twoPi - theta - 3.0 * kAngleSnap);
         }
 

@@ -5,6 +5,7 @@
 #define CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
 
 #include "csc3d/core/DubinsAirplanePath.h"
+#include "FastAtan2.h"
 #include "csc3d/core/Units.h"
 
 #include <Eigen/Core>
@@ -164,7 +165,7 @@ namespace csc3d
                 if (!cscStraight(D, d, s1, s2, R, h0, t.u, straight, apart))
                     return false;
                 const double thetaU =
-                    s1 != s2 ? std::atan2(t.u.y(), t.u.x()) : (apart ? std::atan2(D.y(), D.x()) : chi0);
+                    s1 != s2 ? fastAtan2(t.u.y(), t.u.x()) : (apart ? fastAtan2(D.y(), D.x()) : chi0);
                 t.a1 = mod2pi(s1 * (thetaU - chi0));
                 t.mid = straight;
                 t.a2 = mod2pi(s2 * (chi1 - thetaU));
@@ -182,9 +183,9 @@ namespace csc3d
             // phi + side beta, m2 - c2 = (-D / 2 + side h n) / 2 at phi + pi - side beta, with
             // phi the angle of D and beta = atan2(h, d / 2); the heading at a point of a circle
             // of sense s is the angle of its radius there plus s pi / 2
-            const double phi = std::atan2(D.y(), D.x());
+            const double phi = fastAtan2(D.y(), D.x());
             const double h = std::sqrt(std::max(0.0, 4.0 * R * R - 0.25 * d * d));
-            const double beta = std::atan2(h, 0.5 * d);
+            const double beta = fastAtan2(h, 0.5 * d);
             bool found = false;
             double best = -1.0;
             for (int side = -1; side <= 1; side += 2)
