@@ -122,7 +122,9 @@ TEST(PathFamily, AStraightAheadTieStillTakesTheCSCPath)
     ASSERT_TRUE(s.ok());
     EXPECT_NEAR(s.length(), 500.0, 1e-9);
     if (d.length() >= s.length())
+    {
         EXPECT_EQ(s.family, PathFamily::CSC);
+    }
 }
 
 TEST(PathFamily, NoPathAtAllIsReported)
@@ -207,7 +209,9 @@ TEST(PathFamily, ClimbAndDescentLimitsApartAreKept)
             {
                 const FlyablePath q = solveFlyable(both12, RadiusModel::planeDependent(both12), a, b, f, o);
                 if (q.ok())
+                {
                     EXPECT_LE(p.length(), q.length() * (1.0 + 1e-9));
+                }
             }
         }
         // no limits: the default's paths, bit for bit
@@ -218,7 +222,9 @@ TEST(PathFamily, ClimbAndDescentLimitsApartAreKept)
             const FlyablePath y = solveFlyable(none, RadiusModel::planeDependent(none), a, b, f);
             ASSERT_EQ(x.ok(), y.ok());
             if (x.ok())
+            {
                 ASSERT_EQ(x.length(), y.length());
+            }
         }
     }
     EXPECT_GT(solved, 150);

@@ -159,7 +159,7 @@ TEST(Mission, ClimbAndDescentLimits)
     EXPECT_NEAR(m.vehicle.pitchLimits().descent, csc3d::degToRad(35.0), 1e-15);
     const Mission plain = Mission::parse("vehicle: {airspeed: 15, load_factor: 1.2002}\n" + w, "plain.yaml");
     EXPECT_EQ(plain.vehicle.pitchLimits().climb, csc3d::halfPi);
-    for (const std::string &bad : {"max_climb: 0", "max_descent: 95", "max_climb: x"})
+    for (const std::string bad : {"max_climb: 0", "max_descent: 95", "max_climb: x"})
     {
         try
         {

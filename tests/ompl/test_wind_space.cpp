@@ -71,7 +71,6 @@ TEST(WindSpace, ReferenceLevelPairs)
     std::vector<std::shared_ptr<CSCStateSpace>> spaces{familySpace(PathFamily::CSC),
                                                        familySpace(PathFamily::DubinsAirplane),
                                                        makeSpace(csc3d::RadiusModel::fixed(v.rh()))};
-    const double deg = csc3d::pi / 180.0;
     for (auto &space : spaces)
     {
         space->setBounds(Eigen::Vector3d(-3000, -3000, -100), Eigen::Vector3d(3000, 3000, 100));

@@ -14,6 +14,7 @@
 #include "csc3d/core/Vehicle.h"
 
 #include <array>
+#include <utility>
 #include <vector>
 #include <string>
 
@@ -55,6 +56,10 @@ namespace csc3d
         FlyablePath(const CSCPath &path) : family(PathFamily::CSC), csc(path) {}
         /** \brief The Dubins-airplane path \e path (implicit, likewise). */
         FlyablePath(const DubinsAirplanePath &path) : family(PathFamily::DubinsAirplane), dubinsAirplane(path) {}
+        /** \brief The CSC path \e path, moved in. */
+        FlyablePath(CSCPath &&path) : family(PathFamily::CSC), csc(std::move(path)) {}
+        /** \brief The Dubins-airplane path \e path, moved in (its pieces not copied). */
+        FlyablePath(DubinsAirplanePath &&path) : family(PathFamily::DubinsAirplane), dubinsAirplane(std::move(path)) {}
 
         /** \brief The family of the path held: PathFamily::CSC or PathFamily::DubinsAirplane. */
         PathFamily family{PathFamily::CSC};
