@@ -139,12 +139,41 @@ namespace csc3d
         {
             int side;
             double r1, r2, sigmaMax;
+            /** cos gamma_max / sin gamma_max. */
+            double cotMax;
         };
 
+        /** What the halves take of the vehicle and the pitch bound alone: sin and cot gamma_max,
+            and the radii of a pull-up and a push-over from or to level (transitionRadius()). */
+        struct LevelConstants
+        {
+            double airspeed, loadFactor, gravity, gmax;
+            double sigmaMax, cotMax, pullUp, pushOver;
+        };
+
+        /** The LevelConstants of the problem's vehicle and bound, remembered for the last ones a
+            thread asked: the solves of one state space, mission or benchmark ask the same, and
+            their sine and square roots were 3 % of a level pair's time. */
+        const LevelConstants &levelConstants(const Problem &pb)
+        {
+            const Vehicle &v = pb.vehicle;
+            thread_local LevelConstants c{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+            if (!(c.airspeed == v.airspeed() && c.loadFactor == v.loadFactor() && c.gravity == v.gravity() &&
+                  c.gmax == pb.gmax))
+            {
+                const double s = std::sin(pb.gmax), g = 0.5 * pb.gmax;
+                c = {v.airspeed(), v.loadFactor(), v.gravity(), pb.gmax, s, std::sqrt(1.0 - s * s) / s,
+                     transitionRadius(v, 0.0, g), transitionRadius(v, g, 0.0)};
+            }
+            return c;
+        }
+
+        /** The half of side \e side: climbing, a pull-up from level and a push-over to it; the
+            reverse descending. */
         LevelHalf levelHalf(const Problem &pb, int side)
         {
-            const double g = 0.5 * side * pb.gmax;
-            return {side, transitionRadius(pb.vehicle, 0.0, g), transitionRadius(pb.vehicle, g, 0.0), std::sin(pb.gmax)};
+            const LevelConstants &c = levelConstants(pb);
+            return {side, side > 0 ? c.pullUp : c.pushOver, side > 0 ? c.pushOver : c.pullUp, c.sigmaMax, c.cotMax};
         }
 
         /** The height balance of a word at one flight-path angle with level ends: f as
@@ -548,8 +577,7 @@ namespace csc3d
             const double tol = 1e-7 * scale;
             const LevelHalf h = levelHalf(pb, dz > 0.0 ? 1 : -1);
             const double reach = (pb.pf - pb.p0).head<2>().norm() - (h.r1 + h.r2) * h.sigmaMax;
-            const bool steep = !(reach >= std::abs(dz) * std::sqrt(1.0 - h.sigmaMax * h.sigmaMax) / h.sigmaMax *
-                                              (1.0 + kBoundMargin));
+            const bool steep = !(reach >= std::abs(dz) * h.cotMax * (1.0 + kBoundMargin));
             std::array<std::pair<double, DubinsWord>, 6> order;
             // the words' plan views at the positions, their turns found only for a word solved
             // further (dubinsLength())
