@@ -13,9 +13,9 @@ namespace csc3d
 {
     /** atan2(y, x) in [-pi, pi], within 2 ulp of std::atan2 (1 ulp on 2 10^7 random
         arguments): std::atan of the smaller of |x| and |y| over the larger, a ratio in [0, 1],
-        brought to its octant. glibc's atan2 is correctly rounded and, on a level pair, took a
-        fifth of the Dubins-airplane solver's time, half again as much as this
-        (docs/dubins-airplane.md section 3). Zeros, infinities and NaNs are std::atan2's. */
+        brought to its octant. glibc's atan2 is correctly rounded and, on a level pair, took 21 %
+        of the Dubins-airplane solver's time, this 17 % (docs/dubins-airplane.md section 3).
+        Zeros, infinities and NaNs are std::atan2's. */
     inline double fastAtan2(double y, double x)
     {
         const double ax = std::abs(x), ay = std::abs(y), inf = std::numeric_limits<double>::infinity();
