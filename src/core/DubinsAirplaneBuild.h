@@ -130,15 +130,16 @@ namespace csc3d
             Ends e;
         };
 
+        /** The height a path between the ends \e e climbs beyond what a plan view \e Lh long
+            climbs at their flight-path angle: the function whose root is gamma. */
+        double heightBalance(const Ends &e, double Lh) { return (e.Q.z() - e.P.z()) - Lh * (e.sin / e.cos); }
+
         /** balanceOf() between the ends \e e. */
         Balance balanceOf(const Problem &pb, DubinsWord w, int turns, const Ends &e)
         {
             Balance b{std::numeric_limits<double>::quiet_NaN(), Turns(), e};
             if (dubins2D(b.e.P.head<2>(), pb.head1, b.e.Q.head<2>(), pb.head2, pb.rh, w, b.t))
-            {
-                const double Lh = horizontalLength(b.t, pb.rh, w) + twoPi * turns * pb.rh;
-                b.f = (b.e.Q.z() - b.e.P.z()) - Lh * (b.e.sin / b.e.cos);
-            }
+                b.f = heightBalance(b.e, horizontalLength(b.t, pb.rh, w) + twoPi * turns * pb.rh);
             return b;
         }
 

@@ -199,7 +199,7 @@ namespace csc3d
             if (dubinsLength(e.P.head<2>(), pb.head1, e.Q.head<2>(), pb.head2, pb.rh, w, b.Lh, t, turned))
             {
                 b.u = t.u;
-                b.f = (e.Q.z() - e.P.z()) - b.Lh * (e.sin / e.cos);
+                b.f = heightBalance(e, b.Lh);
             }
             return b;
         }
