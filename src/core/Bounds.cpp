@@ -8,7 +8,7 @@ namespace csc3d
 {
     namespace
     {
-        std::string prefix(const std::string &what) { return what.empty() ? what : what + ": "; }
+        std::string prefix(std::string_view what) { return what.empty() ? std::string() : std::string(what) + ": "; }
     }  // namespace
 
     void checkSampleCount(double points, const std::string &argument, const std::string &value)
@@ -23,17 +23,23 @@ namespace csc3d
 
     void checkSpacing(double spacing, double length, const std::string &argument)
     {
-        std::ostringstream value;
-        value << spacing << " m";
+        // the text only where it is thrown
         if (!(spacing > 0.0) || !std::isfinite(spacing))
-            throw std::invalid_argument(argument + " = " + value.str() + ": the spacing must be finite and positive");
+        {
+            std::ostringstream o;
+            o << argument << " = " << spacing << " m: the spacing must be finite and positive";
+            throw std::invalid_argument(o.str());
+        }
         if (!(length >= 0.0) || !std::isfinite(length))
             throw std::invalid_argument(argument + ": the length to sample is not finite");
-        value << " over " << length << " m";
+        if (length / spacing <= static_cast<double>(PathBounds::maxSamples))
+            return;
+        std::ostringstream value;
+        value << spacing << " m over " << length << " m";
         checkSampleCount(length / spacing, argument, value.str());
     }
 
-    void checkPairInRange(const Configuration &start, const Configuration &goal, const std::string &what)
+    void checkPairInRange(const Configuration &start, const Configuration &goal, std::string_view what)
     {
         for (const Configuration *c : {&start, &goal})
             for (int i = 0; i < 3; ++i)

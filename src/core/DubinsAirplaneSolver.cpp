@@ -39,9 +39,7 @@ namespace csc3d
     DubinsAirplanePath solveDubinsAirplane(const Vehicle &vehicle, const Configuration &start,
                                            const Configuration &goal, const DubinsAirplaneOptions &options)
     {
-        // one string for every call: the name is longer than a short string holds in place
-        static const std::string kWhat = "solveDubinsAirplane";
-        checkPairInRange(start, goal, kWhat);
+        checkPairInRange(start, goal, "solveDubinsAirplane");
         DubinsAirplanePath out;
         out.start = start;
         out.goal = goal;

@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace csc3d
 {
@@ -53,7 +54,7 @@ namespace csc3d
         \throws std::invalid_argument "<what>: start and goal are 1e+300 m apart, more than the
         PathBounds::maxSeparation = 500000 m the solvers serve" (or the coordinate's; no
         "<what>: " when \e what is empty). The same object as both ends checks its position. */
-    void checkPairInRange(const Configuration &start, const Configuration &goal, const std::string &what);
+    void checkPairInRange(const Configuration &start, const Configuration &goal, std::string_view what);
 }  // namespace csc3d
 
 #endif
