@@ -141,6 +141,10 @@ namespace csc3d
             double r1, r2, sigmaMax;
             /** cos gamma_max / sin gamma_max. */
             double cotMax;
+            /** The transitions' radii signed as signedTransitionRadius() signs them: the start's
+                a pull-up climbing, the goal's a push-over. */
+            double signedR1() const { return side * r1; }
+            double signedR2() const { return -side * r2; }
         };
 
         /** What the halves take of the vehicle and the pitch bound alone: sin and cot gamma_max,
@@ -191,7 +195,7 @@ namespace csc3d
             dubinsLength(), which finds a word of two turns of one sense without an atan2. */
         LevelBalance levelBalance(const Problem &pb, const LevelHalf &h, DubinsWord w, double gamma)
         {
-            const Ends e = endsFor(pb, gamma, h.side * h.r1, -h.side * h.r2);
+            const Ends e = endsFor(pb, gamma, h.signedR1(), h.signedR2());
             LevelBalance b{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                            Eigen::Vector2d::UnitX(), e};
             Turns t;
@@ -538,7 +542,7 @@ namespace csc3d
             const double cg = inside ? (1.0 - tr * tr) * q : std::sqrt(1.0 - sEnd * sEnd);
             const double gamma = h.side * g;
             // the transitions of the half: a pull-up and a push-over climbing, the reverse descending
-            c = straightClimb(pb, Ls, h.side * sg, cg, h.side * h.r1, -h.side * h.r2);
+            c = straightClimb(pb, Ls, h.side * sg, cg, h.signedR1(), h.signedR2());
             out = {gamma, turns + rho * g + c.straight / c.cos};
             return std::abs(straightClimbMismatch(c, dz)) <= tol;
         }
