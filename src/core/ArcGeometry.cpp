@@ -193,22 +193,23 @@ namespace csc3d
 
     namespace
     {
-        /** The largest |tangent.z| of \e path; with \e amplitudes, a bound on it without
-            trigonometry: each arc's tangent climbs no more steeply than its sinusoid's amplitude
-            (maxAbsTangentZ()), attained or not on the arc. */
-        double absSinPitchOf(const CSCPath &path, bool amplitudes)
+        /** The largest |tangent.z| of \e path's ends and straight (the straight's where it has
+            length). */
+        double endsAbsSinPitch(const CSCPath &path)
         {
-            double m = std::max(std::fabs(path.start.direction.z()), std::fabs(path.goal.direction.z()));
-            if (path.straight > 0.0)
-                m = std::max(m, std::fabs(path.direction.z()));
-            for (const CircularArc *arc : {&path.arc1, &path.arc2})
-                if (arc->radius > 0.0)
-                    m = std::max(m, amplitudes ? std::hypot(arc->startTangent.z(), arc->radial.z()) : maxAbsTangentZ(*arc));
-            return std::min(1.0, m);
+            const double m = std::max(std::fabs(path.start.direction.z()), std::fabs(path.goal.direction.z()));
+            return path.straight > 0.0 ? std::max(m, std::fabs(path.direction.z())) : m;
         }
     }  // namespace
 
-    double maxAbsSinPitch(const CSCPath &path) { return absSinPitchOf(path, false); }
+    double maxAbsSinPitch(const CSCPath &path)
+    {
+        double m = endsAbsSinPitch(path);
+        for (const CircularArc *arc : {&path.arc1, &path.arc2})
+            if (arc->radius > 0.0)
+                m = std::max(m, maxAbsTangentZ(*arc));
+        return std::min(1.0, m);
+    }
 
     double maxAbsPitch(const CSCPath &path)
     {
@@ -219,9 +220,16 @@ namespace csc3d
     {
         if (maxPitch >= halfPi)
             return true;
-        // the bound decides most paths, the exact value the rest
         const double limit = std::sin(maxPitch) + kPitchTolerance;
-        return absSinPitchOf(path, true) <= limit || maxAbsSinPitch(path) <= limit;
+        if (std::min(1.0, endsAbsSinPitch(path)) > limit)
+            return false;
+        // an arc's tangent climbs no more steeply than its sinusoid's amplitude, without
+        // trigonometry: that decides most arcs, maxAbsTangentZ() the rest
+        for (const CircularArc *arc : {&path.arc1, &path.arc2})
+            if (arc->radius > 0.0 && std::min(1.0, std::hypot(arc->startTangent.z(), arc->radial.z())) > limit &&
+                std::min(1.0, maxAbsTangentZ(*arc)) > limit)
+                return false;
+        return true;
     }
 
     std::pair<double, double> sinPitchRange(const CSCPath &path)
