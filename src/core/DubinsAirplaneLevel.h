@@ -442,13 +442,13 @@ namespace csc3d
             the lengths of their paths: on each piece between the splits F_w is continuous and
             strictly decreasing in gamma (the length of a CSC word moves at most as fast as its
             ends, docs/dubins-airplane.md section 3), so it has one root where its ends differ in
-            sign. \e L0 is the word's plan view from the configurations' own positions (infinite: none),
-            where F_w = dz, and \e t0 its straight's direction there (t0.u). A piece is not solved when climbBound() of the horizontal length its
-            paths have at least (what they have at its start: on it the plan view shrinks no
-            faster than the transitions grow) exceeds \e prune. */
+            sign. \e L0 is the word's plan view from the configurations' own positions (infinite:
+            none), where F_w = dz, and \e t0 its straight's direction there (t0.u). A piece is not
+            solved when climbBound() of the horizontal length its paths have at least (what they
+            have at its start: on it the plan view shrinks no faster than the transitions grow)
+            exceeds \e prune. */
         LevelRoots levelRoots(const Problem &pb, const LevelHalf &h, DubinsWord w, int splits,
-                                          const std::array<double, 4> &at, double L0, const Turns &t0, double tol,
-                                          double prune)
+                              const std::array<double, 4> &at, double L0, const Turns &t0, double tol, double prune)
         {
             // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
             // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
@@ -662,7 +662,8 @@ namespace csc3d
                 if (pruned(climbBound(B, dz)))
                     continue;
                 // the straight's direction at the positions is all levelRoots() takes of the turns
-                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, plan0[static_cast<int>(w)], tol, prune()))
+                const Turns &t0 = plan0[static_cast<int>(w)];
+                for (const LevelRoot &r : levelRoots(pb, h, w, splits, at, L0, t0, tol, prune()))
                     consider({r.length, w, r.gamma, false, i, i});
             }
             if (!std::isfinite(shortest.length))

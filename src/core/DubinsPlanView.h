@@ -4,8 +4,8 @@
 #ifndef CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
 #define CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
 
-#include "csc3d/core/DubinsAirplanePath.h"
 #include "FastAtan2.h"
+#include "csc3d/core/DubinsAirplanePath.h"
 #include "csc3d/core/Units.h"
 
 #include <Eigen/Core>
@@ -224,8 +224,8 @@ namespace csc3d
             of two turns of one sense s the turns sum to Delta = mod2pi(s (chi1 - chi0)), or
             Delta + 2 pi when the straight's direction u is not on the arc swept from h0 to h1 in
             that sense, which the signs of cross products tell: the length without an atan2, the
-            straight alone (t.mid, t.u) into \e t, and \e turned false. Otherwise (another word, or u, h0 and h1 too close to tell) dubins2D()
-            into \e t, \e turned true. */
+            straight alone (t.mid, t.u) into \e t, and \e turned false. Otherwise (another word,
+            or u, h0 and h1 too close to tell) dubins2D() into \e t, \e turned true. */
         bool dubinsLength(const Eigen::Vector2d &p0, const Heading &h0, const Eigen::Vector2d &p1, const Heading &h1,
                           double R, DubinsWord w, double &L, Turns &t, bool &turned)
         {
