@@ -105,6 +105,10 @@ namespace csc3d
         {
             return s > 0 ? std::max(0.0, thetaLow) : 2.0 * pi - std::min(pi, thetaHigh);
         }
+    }  // namespace
+
+    namespace internal
+    {
         /** What the pair alone says of every path between it (docs/method.md section 11),
             whatever the variant: the straight direction lies within beta of unit(D); the angles
             alpha_i between v_i and D; the least radius of each arc; the angle between v1 and v2. */
@@ -116,6 +120,11 @@ namespace csc3d
                 of solveVariant() keep (docs/method.md section 5). */
             double chordSine;
         };
+    }  // namespace internal
+
+    namespace
+    {
+        using internal::PairBounds;
 
         PairBounds pairBounds(const RadiusModel &model, const Eigen::Vector3d &D, const Eigen::Vector3d &v1,
                               const Eigen::Vector3d &v2)

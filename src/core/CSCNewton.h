@@ -28,7 +28,12 @@ namespace csc3d
                 return Eigen::Vector3d::UnitX();
             return e / n;
         }
+    }  // namespace
 
+    /** Types of the solver's internals that CSCSolver::PairScreen holds, which has external
+        linkage: named, so that they are not in the unnamed namespace (-Wsubobject-linkage). */
+    namespace internal
+    {
         /** Geometry of one arc for a given straight direction x: everything X(x) needs, and
             what its derivative needs. */
         struct ArcTerm
@@ -43,6 +48,11 @@ namespace csc3d
             bool planeDefined;  // false at theta = 0 or pi exactly
             Eigen::Vector3d e;  // unit (x - c v) / sn: in-plane perpendicular to v, toward x
         };
+    }  // namespace internal
+
+    namespace
+    {
+        using internal::ArcTerm;
 
         /** The fixed data of one variant's equation. */
         struct Problem
