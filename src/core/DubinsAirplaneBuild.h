@@ -15,9 +15,6 @@ namespace csc3d
 {
     namespace
     {
-        /** cos(a), without the call for a = 0 (a level piece). */
-        double levelCos(double a) { return a == 0.0 ? 1.0 : std::cos(a); }
-
         /** The transition from pitch \e from to \e to at the radius |r| (\e r signed as by
             signedTransitionRadius(), or not). */
         DubinsAirplanePiece transitionPiece(const Eigen::Vector3d &start, double heading, double from, double to,
@@ -367,8 +364,7 @@ namespace csc3d
             const PathPoint end = path.pieces.empty() ? PathPoint{pb.p0, Eigen::Vector3d::Zero()}
                                                       : path.pieces.back().end();
             const Eigen::Vector3d endDir = path.pieces.empty()
-                                               ? Eigen::Vector3d(std::cos(pb.g1) * std::cos(pb.chi1),
-                                                                 std::cos(pb.g1) * std::sin(pb.chi1), std::sin(pb.g1))
+                                               ? Eigen::Vector3d(pb.cosG1 * pb.h1.x(), pb.cosG1 * pb.h1.y(), pb.sinG1)
                                                : end.tangent;
             const Eigen::Vector3d goalDir(pb.cosG2 * pb.h2.x(), pb.cosG2 * pb.h2.y(), pb.sinG2);
             double L = 0.0;

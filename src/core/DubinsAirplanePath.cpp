@@ -1,5 +1,6 @@
 #include "csc3d/core/DubinsAirplanePath.h"
 
+#include "Trigonometry.h"
 #include "csc3d/core/ArcGeometry.h"
 #include "csc3d/core/Bounds.h"
 #include "csc3d/core/Units.h"
@@ -78,15 +79,6 @@ namespace csc3d
 
     namespace
     {
-        /** The sine and cosine of an angle, without the call for 0 (a level pitch): the same
-            values. */
-        struct SinCos
-        {
-            double sin, cos;
-        };
-
-        SinCos sinCosOf(double a) { return a == 0.0 ? SinCos{0.0, 1.0} : SinCos{std::sin(a), std::cos(a)}; }
-
         /** The unit direction of heading \e heading (its sine and cosine \e h) at pitch \e p. */
         Eigen::Vector3d directionOf(const SinCos &h, const SinCos &p) { return {p.cos * h.cos, p.cos * h.sin, p.sin}; }
 

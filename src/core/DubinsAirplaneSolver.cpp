@@ -82,17 +82,11 @@ namespace csc3d
         // headingOf(), from the same sine and cosine
         pb.head1 = {pb.chi1, Eigen::Vector2d(-pb.h1.y(), pb.h1.x())};
         pb.head2 = {pb.chi2, Eigen::Vector2d(-pb.h2.y(), pb.h2.x())};
-        // a level end's sine and cosine are 0 and 1 without a call
-        if (pb.g1 != 0.0)
-        {
-            pb.sinG1 = std::sin(pb.g1);
-            pb.cosG1 = std::cos(pb.g1);
-        }
-        if (pb.g2 != 0.0)
-        {
-            pb.sinG2 = std::sin(pb.g2);
-            pb.cosG2 = std::cos(pb.g2);
-        }
+        const SinCos e1 = sinCosOf(pb.g1), e2 = sinCosOf(pb.g2);
+        pb.sinG1 = e1.sin;
+        pb.cosG1 = e1.cos;
+        pb.sinG2 = e2.sin;
+        pb.cosG2 = e2.cos;
         const double scale = std::max(1.0, (pb.pf - pb.p0).norm());
 
         DubinsAirplanePath best;

@@ -4,7 +4,7 @@
 #ifndef CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
 #define CSC3D_SRC_CORE_DUBINS_PLAN_VIEW_H
 
-#include "FastAtan2.h"
+#include "Trigonometry.h"
 #include "csc3d/core/DubinsAirplanePath.h"
 #include "csc3d/core/Units.h"
 

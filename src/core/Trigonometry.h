@@ -1,8 +1,9 @@
-// Internal to csc3d_core: atan2 from atan, for the plan views the Dubins-airplane solver takes by
-// the thousand (docs/dubins-airplane.md section 3). tests/core/test_fast_atan2.cpp holds it to
+// Internal to csc3d_core: the Dubins-airplane solver's trigonometry where a call can be skipped
+// or made cheaper: sines and cosines of a level (zero) angle without the call, and atan2 from atan
+// (docs/dubins-airplane.md section 3). tests/core/test_trigonometry.cpp holds fastAtan2() to
 // std::atan2.
-#ifndef CSC3D_SRC_CORE_FAST_ATAN2_H
-#define CSC3D_SRC_CORE_FAST_ATAN2_H
+#ifndef CSC3D_SRC_CORE_TRIGONOMETRY_H
+#define CSC3D_SRC_CORE_TRIGONOMETRY_H
 
 #include "csc3d/core/Units.h"
 
@@ -11,6 +12,19 @@
 
 namespace csc3d
 {
+    /** The sine and cosine of one angle. */
+    struct SinCos
+    {
+        double sin, cos;
+    };
+
+    /** sin(a) and cos(a), without the calls for a = 0 (a level pitch, a heading of 0): the
+        values they give. */
+    inline SinCos sinCosOf(double a) { return a == 0.0 ? SinCos{0.0, 1.0} : SinCos{std::sin(a), std::cos(a)}; }
+
+    /** cos(a), without the call for a = 0, where the sine is not wanted. */
+    inline double levelCos(double a) { return a == 0.0 ? 1.0 : std::cos(a); }
+
     /** atan2(y, x) in [-pi, pi], within 2 ulp of std::atan2 (1 ulp on 2 10^7 random
         arguments): std::atan of the smaller of |x| and |y| over the larger, a ratio in [0, 1],
         brought to its octant. glibc's atan2 is correctly rounded and, on a level pair, took 21 %

@@ -1,7 +1,7 @@
-// fastAtan2 (src/core/FastAtan2.h) against std::atan2: within 2 ulp on random arguments over
+// fastAtan2 (src/core/Trigonometry.h) against std::atan2: within 2 ulp on random arguments over
 // every octant and a wide range of magnitudes, and std::atan2's own result at zeros, infinities
 // and NaNs.
-#include "../../src/core/FastAtan2.h"
+#include "../../src/core/Trigonometry.h"
 #include "TestSeed.h"
 
 #include <gtest/gtest.h>
