@@ -288,6 +288,18 @@ namespace csc3d
             return rho * g + (D - rho * sg * sg / (1.0 + cg)) / sg;
         }
 
+        /** t = tan(g / 2) of the least angle g > 0 at which the two transitions (radii adding up to
+            \e rho) and a horizontal length \e L flown at g between them climb D = |dz|: with
+            cos(g) G = L sin g + (rho - D) cos g - rho, the smallest positive root of
+            (2 rho - D) t^2 - 2 L t + D = 0, t = D / (L + sqrt(L^2 - D (2 rho - D))); NaN where
+            there is none. The climb on the straight (levelStraightRoot()), and the bounds of a
+            whole path of horizontal length at least L (wholeClimbBound(), levelThreeTurnRoots()). */
+        double levelClimbTan(double rho, double D, double L)
+        {
+            const double disc = L * L - D * (2.0 * rho - D);
+            return disc >= 0.0 ? D / (L + std::sqrt(disc)) : std::numeric_limits<double>::quiet_NaN();
+        }
+
         /** The angle beyond which the transitions alone climb more than D (Lh < 0: no root). */
         double steepestWholeRoot(const LevelHalf &h, double D)
         {
@@ -311,8 +323,9 @@ namespace csc3d
             step, not a chain of them. climbBound() where this does not apply. */
         double wholeClimbBound(const LevelHalf &h, double D, double B, double kappa, double sA, double sB)
         {
-            const double rho = h.r1 + h.r2, disc = B * B - D * (2.0 * rho - D);
-            if (!(D > 0.0) || !(disc >= 0.0))
+            const double rho = h.r1 + h.r2;
+            double hi = levelClimbTan(rho, D, B);
+            if (!(D > 0.0) || std::isnan(hi))
                 return climbBound(B, D);
             const double k = 2.0 * rho - D;
             auto P = [&](double t) {
@@ -324,7 +337,6 @@ namespace csc3d
                 return 2.0 * k * t * (1.0 + t2) + 2.0 * t * (D + k * t2) - 2.0 * B * (1.0 + 3.0 * t2) -
                        2.0 * kappa * (4.0 * t - sA * (1.0 + 3.0 * t2));
             };
-            double hi = D / (B + std::sqrt(disc));
             const double uh = 1.0 + hi * hi;
             // beyond the piece (sin g outside (sA, sB)), or where the transitions alone climb D
             // (cos g <= 1 - D / rho): the piece's steeper end
@@ -426,8 +438,8 @@ namespace csc3d
             const double a = h.side * std::asin(sA), b = h.side * std::asin(sB);
             const int n = std::max(8, static_cast<int>(std::ceil(pb.scan * std::abs(b - a) / (2.0 * pb.gmax))));
             // a root is no steeper than where the horizontal length falls to that bound
-            const double discD = dubins * dubins - D * (2.0 * rho - D);
-            const double gDubins = discD >= 0.0 ? 2.0 * std::atan(D / (dubins + std::sqrt(discD))) : halfPi;
+            const double tDubins = levelClimbTan(rho, D, dubins);
+            const double gDubins = std::isnan(tDubins) ? halfPi : 2.0 * std::atan(tDubins);
             auto longer = [&](double x0, double x1) {
                 const double g = std::min(std::max(std::abs(x0), std::abs(x1)), gSteep);
                 return std::min(std::abs(x0), std::abs(x1)) > gDubins ||
@@ -453,11 +465,15 @@ namespace csc3d
             // F_w' = -(r1 + r2) sigma + sigma (r1 cos a1 + r2 cos a2) - Lh / cos^2 gamma: the
             // plan view shortens by cos a1 = u.h1 (cos a2 = u.h2) a metre its start (goal) moves
             // along its heading (toward the other end), u the straight's direction: the costate
-            // of a word with a straight segment
+            // of a word with a straight segment; u.m, m = r1 h1 + r2 h2, is how fast it shortens
+            // as sigma grows
+            auto shortening = [&](const Eigen::Vector2d &u) {
+                return h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>());
+            };
             auto slope = [&](double gamma) {
                 const LevelBalance b = levelBalance(pb, h, w, gamma);
                 const double sigma = std::abs(b.e.sin), c = b.e.cos, Lh = b.Lh;
-                const double dL = -(h.r1 * b.u.dot(pb.h1.head<2>()) + h.r2 * b.u.dot(pb.h2.head<2>()));
+                const double dL = -shortening(b.u);
                 return Slope{b.f, -(h.r1 + h.r2) * sigma - sigma * dL - Lh / (c * c),
                              (h.r1 + h.r2) * std::abs(gamma) + Lh / c};
             };
@@ -498,9 +514,7 @@ namespace csc3d
                 // 2 rh (arg D +- asin(2 rh / |D|)) + S, S = sqrt(|D|^2 - 4 rh^2), whose Hessian is
                 // [[4 rh^2 / S, -+2 rh], [-+2 rh, S]] / |D|^2 in the radial and normal directions
                 // (positive semi-definite). So it is at least its tangent at sA, of slope -u.m
-                // (m = r1 h1 + r2 h2)
-                const double kappa =
-                    std::max(0.0, h.r1 + h.r2 - (h.r1 * u.dot(pb.h1.head<2>()) + h.r2 * u.dot(pb.h2.head<2>())));
+                const double kappa = std::max(0.0, h.r1 + h.r2 - shortening(u));
                 if (wholeClimbBound(h, std::abs(dz), H, kappa, sA, sB) > prune)
                     continue;
                 if (std::isnan(x0))
@@ -516,14 +530,11 @@ namespace csc3d
 
         /** The climb on the straight of a word with level ends, its turns \e turns long and its
             straight \e Ls, in closed form: with g = |gamma|, D = |dz| and rho = r1 + r2, the
-            transitions move forward rho sin g and climb rho (1 - cos g), so
-            cos(g) G_w = Ls sin g + (rho - D) cos g - rho, and with t = tan(g / 2) its roots are
-            those of (2 rho - D) t^2 - 2 Ls t + D = 0. G_w(0) = -D
-            and G_w grows wherever the transitions fit on the straight (section 3), so the root
-            there is the smallest positive one, t = D / (Ls + sqrt(Ls^2 - D (2 rho - D))): into
-            \e out (its straightClimb() into \e c), and true, when it is below the angle at which
-            the transitions fill the straight (and gamma_max), else that angle when G_w vanishes
-            there to the tolerance. */
+            transitions move forward rho sin g and climb rho (1 - cos g). G_w(0) = -D and G_w
+            grows wherever the transitions fit on the straight (section 3), so the root there is
+            levelClimbTan() of Ls: into \e out (its straightClimb() into \e c), and true, when it
+            is below the angle at which the transitions fill the straight (and gamma_max), else
+            that angle when G_w vanishes there to the tolerance. */
         bool levelStraightRoot(const Problem &pb, const LevelHalf &h, double turns, double Ls, double dz, double tol,
                                LevelRoot &out, StraightClimb &c)
         {
@@ -533,8 +544,7 @@ namespace csc3d
                 return false;
             // the root's sine 2 t / (1 + t^2) against the end's, so that one of atan and asin is
             // taken, and the sine and cosine are rational in t
-            const double disc = Ls * Ls - D * (2.0 * rho - D);
-            const double tr = disc >= 0.0 ? D / (Ls + std::sqrt(disc)) : std::numeric_limits<double>::infinity();
+            const double tr = levelClimbTan(rho, D, Ls);
             const double q = 1.0 / (1.0 + tr * tr);
             const bool inside = 2.0 * tr * q < sEnd && tr < 1.0;
             const double g = inside ? 2.0 * std::atan(tr) : std::asin(sEnd);
