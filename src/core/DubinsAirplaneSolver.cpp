@@ -79,9 +79,8 @@ namespace csc3d
         const Eigen::Vector2d u1 = v1.head<2>().normalized(), u2 = v2.head<2>().normalized();
         pb.h1 = Eigen::Vector3d(u1.x(), u1.y(), 0.0);
         pb.h2 = Eigen::Vector3d(u2.x(), u2.y(), 0.0);
-        // headingOf(), from the same sine and cosine
-        pb.head1 = {pb.chi1, Eigen::Vector2d(-pb.h1.y(), pb.h1.x())};
-        pb.head2 = {pb.chi2, Eigen::Vector2d(-pb.h2.y(), pb.h2.x())};
+        pb.head1 = headingOf(pb.chi1, u1);
+        pb.head2 = headingOf(pb.chi2, u2);
         const SinCos e1 = sinCosOf(pb.g1), e2 = sinCosOf(pb.g2);
         pb.sinG1 = e1.sin;
         pb.cosG1 = e1.cos;

@@ -92,9 +92,14 @@ namespace csc3d
         {
             double chi;
             Eigen::Vector2d left;
+            /** (cos chi, sin chi). */
+            Eigen::Vector2d unit() const { return {left.y(), -left.x()}; }
         };
 
-        Heading headingOf(double chi) { return {chi, Eigen::Vector2d(-std::sin(chi), std::cos(chi))}; }
+        /** The heading \e chi whose (cos chi, sin chi) is \e unit. */
+        Heading headingOf(double chi, const Eigen::Vector2d &unit) { return {chi, Eigen::Vector2d(-unit.y(), unit.x())}; }
+
+        Heading headingOf(double chi) { return headingOf(chi, Eigen::Vector2d(std::cos(chi), std::sin(chi))); }
 
         /** The z component of the cross product of two plane vectors. */
         double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -132,7 +137,7 @@ namespace csc3d
                 // Outer tangent: the straight segment is parallel to c2 - c1.
                 straight = d;
                 apart = d > kCoincidentCentres * std::max(1.0, R);
-                u = apart ? Eigen::Vector2d(D / d) : Eigen::Vector2d(h0.left.y(), -h0.left.x());
+                u = apart ? Eigen::Vector2d(D / d) : h0.unit();
                 return true;
             }
             // Inner tangent: c2 - c1 = S u + k n(u), n the left normal and k = (s2 - s1) R,
@@ -238,7 +243,7 @@ namespace csc3d
                 double straight;
                 bool apart;
                 // the unit headings, and the sines (in sense s) and cosines between them and u
-                const Eigen::Vector2d e0(h0.left.y(), -h0.left.x()), e1(h1.left.y(), -h1.left.x());
+                const Eigen::Vector2d e0 = h0.unit(), e1 = h1.unit();
                 if (std::isfinite(d) && cscStraight(D, d, s, s, R, h0, u, straight, apart) && apart)
                 {
                     auto sine = [s](const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return s * cross2(a, b); };
