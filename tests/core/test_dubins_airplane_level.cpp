@@ -30,18 +30,6 @@ namespace
         return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
     }
 
-    /** A level pair of the benchmark's set: in a 2000 x 2000 x 600 m box, at most 300 m apart in
-        height, where the climb on the straight is nearly always the shortest and the bounds of
-        the whole paths and of the three-turn words rule most of them out. */
-    std::pair<Configuration, Configuration> boxLevelPair(std::mt19937_64 &rng)
-    {
-        std::uniform_real_distribution<double> xy(0.0, 2000.0), z(0.0, 600.0), h(-pi, pi);
-        const double z0 = z(rng);
-        std::uniform_real_distribution<double> zf(std::max(0.0, z0 - 300.0), std::min(600.0, z0 + 300.0));
-        const Eigen::Vector3d p0(xy(rng), xy(rng), z0), pf(xy(rng), xy(rng), zf(rng));
-        return {Configuration(p0, dirOf(h(rng), 0.0)), Configuration(pf, dirOf(h(rng), 0.0))};
-    }
-
     /** The level solver against the scan (DubinsAirplaneOptions::scanLevelEnds) on \e n pairs
         that \e draw (rng, i) makes: every pair the same answer (a path or none), no path
         longer, every tenth path with the properties of a solved path. Counts the pairs on
@@ -91,11 +79,13 @@ TEST(DubinsAirplaneLevel, PiecesGiveTheScansPathOrAShorterOne)
 TEST(DubinsAirplaneLevel, BoundsRuleOutNoShorterPathOfTheScan)
 {
     // Every word, piece, three-turn bracket and steep case the bounds of section 3 skip: none of
-    // them held a path shorter than the one kept, and none the only path.
+    // them held a path shorter than the one kept, and none the only path. On level pairs of the
+    // benchmark's box (boxPair()), where the climb on the straight nearly always wins and the
+    // bounds rule most whole paths and three-turn words out.
     const int n = 3000;
     AgainstTheScan c;
     compareWithTheScan(
-        20261227, n, [](std::mt19937_64 &rng, int) { return boxLevelPair(rng); },
+        20261227, n, [](std::mt19937_64 &rng, int) { return boxPair(rng, true, kGmax); },
         [](const DubinsAirplanePath &p) { return !p.climbOnStraight; }, c);
     EXPECT_LE(c.shorter, n / 100);
     // the set holds whole paths that win, so the bounds were put to the test where they fail
