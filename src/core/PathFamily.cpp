@@ -122,7 +122,7 @@ namespace csc3d
         const PitchLimits limits = vehicle.pitchLimits(options.maxPitch);
         auto cscWithin = [&](double bound) {
             FlyablePath csc;
-            csc.csc = CSCSolver(model).solveShortest(
+            csc.csc = CSCSolver(model, options.solver).solveShortest(
                 start, goal, [&limits](const CSCPath &p) { return withinPitch(p, limits); }, bound);
             return csc;
         };

@@ -433,7 +433,7 @@ namespace csc3d
         {
             // each variant on its own: the shortest variant changes (or leaves the pitch bound)
             // as the goal moves
-            const CSCSolver solver(model, options.solver);
+            const CSCSolver solver(model, options.flyable.solver);
             const PitchLimits limits = vehicle.pitchLimits(options.flyable.maxPitch);
             for (CSCVariant variant : allVariants)
                 out.push_back(leastTime([&](const Configuration &g) -> FlyablePath {

@@ -181,12 +181,14 @@ namespace csc3d
             return w;
         }
 
-        /** The options of the wind solver: the mission's directions and pitch bound. */
+        /** The options of the wind solver: the mission's directions, pitch bound and CSC solver
+            options, as in still air. */
         WindOptions windOptions() const
         {
             WindOptions o;
             o.directions = mp_.directions_;
             o.flyable.maxPitch = mp_.pitchBound();
+            o.flyable.solver = mp_.options_.solver;
             return o;
         }
 

@@ -361,7 +361,7 @@ namespace csc3d
             WindOptions options;
             options.directions = windDirections_;
             options.flyable.maxPitch = pitchLimited_ ? maxPitch_ : halfPi;
-            options.solver = solver_->options();
+            options.flyable.solver = solver_->options();
             options.radiusScale = model.scale();
             // a fixed-radius model's paths are CSC paths, which take the airspeed alone of the vehicle
             const Vehicle vehicle = model.kind() == RadiusModel::Kind::PlaneDependent ? model.vehicle() : Vehicle(airspeed_);

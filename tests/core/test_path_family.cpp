@@ -108,6 +108,59 @@ TEST(PathFamily, EachFamilyIsItsSolversAndTheShortestIsTheShorter)
     EXPECT_GT(cscNone, 0);
 }
 
+// FlyableOptions::solver reaches the CSC solve: the fast mode's CSC path is the fast solver's,
+// bit for bit, and somewhere longer than the exact one; shortest-flyable in the fast mode is never
+// shorter than in the exact mode nor longer than the Dubins-airplane path, and closes and flies.
+TEST(PathFamily, TheSolverOptionsChooseTheFastMode)
+{
+    const Vehicle v;
+    const RadiusModel model = RadiusModel::planeDependent(v);
+    FlyableOptions fast;
+    fast.solver.exactShortest = false;
+    const CSCSolver fastSolver(model, fast.solver);
+    const PitchLimits limits = v.pitchLimits(fast.maxPitch);
+    std::mt19937_64 rng(csc3d_test::seedFor(1717));
+    std::uniform_real_distribution<double> near(-300.0, 300.0), h(-pi, pi), g(-pi / 6, pi / 6);
+    int longer = 0, solved = 0;
+    for (int k = 0; k < 300; ++k)
+    {
+        // close pairs, where the fast mode misses shorter roots most often
+        const Configuration a(Eigen::Vector3d(0, 0, 300), dir(h(rng), g(rng)));
+        const Configuration b(Eigen::Vector3d(near(rng), near(rng), 300 + 0.5 * near(rng)), dir(h(rng), g(rng)));
+        SCOPED_TRACE("pair " + std::to_string(k));
+        const FlyablePath c = solveFlyable(v, model, a, b, PathFamily::CSC, fast);
+        const CSCPath ref = fastSolver.solveShortest(a, b, [&](const CSCPath &p) { return withinPitch(p, limits); });
+        ASSERT_EQ(c.ok(), ref.ok());
+        const FlyablePath exact = solveFlyable(v, model, a, b, PathFamily::CSC);
+        if (c.ok())
+        {
+            ASSERT_EQ(c.length(), ref.length());
+            ASSERT_TRUE(exact.ok());
+            ASSERT_LE(exact.length(), c.length() * (1.0 + 1e-12));
+            longer += c.length() > exact.length() * (1.0 + 1e-9);
+        }
+        const FlyablePath s = solveFlyable(v, model, a, b, PathFamily::ShortestFlyable, fast);
+        const FlyablePath se = solveFlyable(v, model, a, b, PathFamily::ShortestFlyable);
+        const FlyablePath d = solveFlyable(v, model, a, b, PathFamily::DubinsAirplane, fast);
+        ASSERT_EQ(s.ok(), se.ok());
+        if (!s.ok())
+            continue;
+        ++solved;
+        ASSERT_LE(se.length(), s.length() * (1.0 + 1e-12));
+        if (d.ok())
+        {
+            ASSERT_LE(s.length(), d.length());
+        }
+        const PathPoint end = s.sample(s.length());
+        ASSERT_LT((end.position - b.position).norm(), 1e-6);
+        ASSERT_LT((end.tangent - b.direction).norm(), 1e-6);
+        ASSERT_TRUE(checkFlyability(v, s).flyable()) << flyabilityViolationName(checkFlyability(v, s).violation);
+    }
+    EXPECT_GT(longer, 0);
+    EXPECT_GT(solved, 250);
+    std::printf("[ measure ] fast mode: the CSC path longer than the exact one on %d of 300 close pairs\n", longer);
+}
+
 // shortest-flyable solves the CSC path only as far as it can beat or tie the Dubins-airplane
 // path: a straight-ahead pair, where both are the same straight line, still takes the CSC path.
 TEST(PathFamily, AStraightAheadTieStillTakesTheCSCPath)

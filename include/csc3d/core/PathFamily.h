@@ -7,6 +7,7 @@
     flight-path angle (docs/dubins-airplane.md), and the shorter of the two. Part of csc3d::core. */
 
 #include "csc3d/core/CSCPath.h"
+#include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/Configuration.h"
 #include "csc3d/core/DubinsAirplanePath.h"
 #include "csc3d/core/RadiusModel.h"
@@ -113,6 +114,10 @@ namespace csc3d
             CSC path is the shortest variant within it, CSCStateSpace's pitch-limited
             distance). */
         double maxPitch{defaultMaxPitch};
+        /** \brief The CSC solver's options: SolverOptions::exactShortest false is the fast mode
+            (docs/method.md section 12), for the CSC path and the CSC half of
+            PathFamily::ShortestFlyable alike. */
+        SolverOptions solver;
     };
 
     /** \brief The path PathFamily::ShortestFlyable takes of the two families' answers to one

@@ -135,10 +135,9 @@ namespace csc3d
         /** \brief What the configurations' directions mean: ground courses (the default) or air
             headings. */
         DirectionKind directions{DirectionKind::GroundCourse};
-        /** \brief The family's options (the pitch bound applies to the air-relative path). */
+        /** \brief The family's options (the pitch bound applies to the air-relative path) and
+            the CSC solver's. */
         FlyableOptions flyable;
-        /** \brief The CSC solver's options. */
-        SolverOptions solver;
         /** \brief The Dubins-airplane path turns this many times wider than the vehicle
             (RadiusModel::turningVehicle() of the scale), still flown at the vehicle's airspeed;
             a wider turn's CSC paths come from the model given. At least 1. */
