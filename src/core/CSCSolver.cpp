@@ -97,9 +97,11 @@ namespace csc3d
             win then (solve() screens it at once). */
         bool unsolved{false};
         /** Out, in the fast mode: the usual start found no root, and the half-turn seeds are
-            left to the second search, which is asked only where no variant has a root below
-            the cutoff, accepted or refused (docs/method.md section 12). */
+            left to the second search, which is asked only where no variant has a root at all,
+            below the cutoff or beyond it, accepted or refused (docs/method.md section 12). */
         bool seedsDeferred{false};
+        /** Out: the search found a root, below the cutoff or beyond it. */
+        bool rootFound{false};
         /** Whether the first search asks for a second. */
         bool wantsSecondSearch() const { return shortestRefused || unsolved || seedsDeferred; }
         /** The roots found by the first search, which the second (secondSearch) does not
@@ -468,6 +470,7 @@ namespace csc3d
         if (filtered_ != nullptr)
         {
             filtered_->refused = anyRefused_ && !best_.converged;
+            filtered_->rootFound = shortestFound_.converged;
             filtered_->shortestRefused = shortestRefused;
             filtered_->known = known_;
         }
@@ -604,8 +607,12 @@ namespace csc3d
             consider(p);
         }
         // (the fast mode's second search is asked only where the first found no root at all:
-        // neither a path nor a root the filter refused; docs/method.md section 12)
-        for (std::size_t i = 0; i < next && (options_.exactShortest || (!found && !refused)); ++i)
+        // neither a path nor a root the filter refused nor one beyond the cutoff, so that a
+        // bounded solve searches no further than the unbounded one; docs/method.md section 12)
+        const bool anyRoot = found || refused ||
+                             std::any_of(searches.begin(), searches.begin() + static_cast<std::ptrdiff_t>(next),
+                                         [](const FilteredSearch &f) { return f.rootFound; });
+        for (std::size_t i = 0; i < next && (options_.exactShortest || !anyRoot); ++i)
         {
             if (!searches[i].wantsSecondSearch() || !(order[i].first < bestLength))
                 continue;

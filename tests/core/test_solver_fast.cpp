@@ -8,11 +8,14 @@
 #include "PathProperties.h"
 #include "RandomPairs.h"
 #include "TestSeed.h"
+#include "csc3d/core/ArcGeometry.h"
 #include "csc3d/core/CSCSolver.h"
 #include "csc3d/core/Vehicle.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 using namespace csc3d;
@@ -79,4 +82,38 @@ TEST(SolverFastMode, ClosePairsMostlyKeepTheirPath)
     EXPECT_LE(s.lost, 0.15);
     EXPECT_LE(s.longer, 0.5);
     EXPECT_LE(s.shorter, 0.01);
+}
+
+// A bounded solve of the fast mode searches no further than the unbounded one: asked for a path
+// shorter than the unbounded one's it finds none, with or without a filter, and given a bound
+// just beyond it, that path (the second pass is taken only where no variant has a root at all,
+// beyond the cutoff too: docs/method.md section 12).
+TEST(SolverFastMode, ABoundedSolveFindsNothingTheUnboundedOneMisses)
+{
+    const RadiusModel model = RadiusModel::planeDependent(Vehicle());
+    SolverOptions options;
+    options.exactShortest = false;
+    const CSCSolver fast(model, options);
+    const CSCSolver::PathFilter all;
+    const CSCSolver::PathFilter pitch = [](const CSCPath &p) { return withinPitch(p, csc3d::degToRad(30.0)); };
+    std::mt19937_64 rng(csc3d_test::seedFor(79));
+    int checked = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const auto [a, b] = csc3d_test::randomPair(rng, 0.1 * Vehicle().rv(), 2000.0, csc3d::degToRad(60.0));
+        for (const CSCSolver::PathFilter *filter : {&all, &pitch})
+        {
+            const CSCPath u = fast.solveShortest(a, b, *filter);
+            if (!u.ok())
+                continue;
+            ++checked;
+            const CSCPath below = fast.solveShortest(a, b, *filter, u.length());
+            EXPECT_FALSE(below.ok()) << "pair " << i << ": " << below.length() << " below the unbounded " << u.length();
+            const CSCPath above =
+                fast.solveShortest(a, b, *filter, std::nextafter(u.length(), std::numeric_limits<double>::infinity()));
+            ASSERT_TRUE(above.ok()) << "pair " << i;
+            EXPECT_EQ(above.length(), u.length()) << "pair " << i;
+        }
+    }
+    EXPECT_GT(checked, 1500);
 }

@@ -37,8 +37,10 @@ namespace csc3d
             none, and the cone of the roots of a pair beyond the close range only where those
             find none either (so that a path beyond 4 rmax is found); no close pair screened. A root of the fast mode is exact, closed and flyable as any
             other, but a shorter root can be missed, and so can a pair's only root the filter
-            accepts (mostly a close pair's): docs/method.md section 12 measures both. Nor does a
-            bounded solveShortest() promise what the unbounded one finds below the bound. */
+            accepts (mostly a close pair's): docs/method.md section 12 measures both. A bounded
+            solveShortest() of the fast mode searches no further than the unbounded one: with a
+            bound at or beyond the unbounded one's length it finds that path where it is shorter
+            than the bound and none otherwise. */
         bool exactShortest{true};
     };
 
