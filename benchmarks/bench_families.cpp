@@ -6,7 +6,8 @@
 //     solveFlyable() of the fixed-rv CSC path, the paper's CSC path (r(psi)), the
 //     Dubins-airplane path and shortest-flyable; OwenStateSpace(rh, 60 degrees)::distance on the
 //     same pairs where OMPL has it (1.7 and later, CSC3D_OMPL_HAS_AIRPLANE_SPACES); the
-//     baseline, OMPL's 2D DubinsStateSpace(rh)::distance (BenchDubins.h), measured in the same run.
+//     baseline, OMPL's 2D DubinsStateSpace(rh)::distance (BenchDubins.h), measured in the same run;
+//     the CSC path and shortest-flyable again in the CSC solver's fast mode (the _Fast rows).
 //  2. After them, the table: per row the no-path share, the median length, the per-pair ratio
 //     row / Owen (median, 5th, 95th percentile) and the ratio of the median lengths, the saving
 //     over the fixed-rv CSC path, the flyable share (every path of csc3d sampled every 0.5 m and
@@ -15,6 +16,8 @@
 //  3. The targets of issue #15 for shortest-flyable, read and printed as met or missed, never
 //     asserted: no pair without a path, the median length within 1 % of Owen's (both readings),
 //     every path flyable.
+//  4. What a bound on the CSC path must see for shortest-flyable to leave its solve out
+//     (FamilyBounds.h), and what 5x Owen's time leaves for that solve.
 //
 //   bench_families [--pairs N] [--seed S] [Google Benchmark flags, e.g. --benchmark_repetitions=5]
 //
@@ -23,6 +26,7 @@
 #include "BenchCommon.h"
 #include "BenchDubins.h"
 #include "BenchProblems.h"
+#include "FamilyBounds.h"
 #include "FamilyComparison.h"
 
 #include "csc3d/ompl/Compat.h"
@@ -63,8 +67,8 @@ namespace
     const char *const kOwenRow = "BM_OMPL_Owen_Distance_Level";
     const char *const kBaseline = "BM_OMPL_Dubins_Distance";
 
-    /** solveFlyable() of row \e row on the pairs in turn. */
-    void familyTime(benchmark::State &state, std::size_t row)
+    /** solveFlyable() of row \e row on the pairs in turn, the CSC solver's options \e solver. */
+    void familyTime(benchmark::State &state, std::size_t row, const csc3d::SolverOptions &solver = {})
     {
         const fam::FamilySpec spec = fam::familySpecs()[row];
         const csc3d::RadiusModel model = fam::radiusModel(vehicle(), spec);
@@ -72,7 +76,7 @@ namespace
         std::size_t i = 0;
         for (auto _ : state)
         {
-            benchmark::DoNotOptimize(fam::solveRow(vehicle(), model, spec, pairs[i]).length());
+            benchmark::DoNotOptimize(fam::solveRow(vehicle(), model, spec, pairs[i], solver).length());
             i = (i + 1) % pairs.size();
         }
     }
@@ -81,6 +85,8 @@ namespace
     void BM_Family_CSC(benchmark::State &state) { familyTime(state, 1); }
     void BM_Family_DubinsAirplane(benchmark::State &state) { familyTime(state, 2); }
     void BM_Family_ShortestFlyable(benchmark::State &state) { familyTime(state, 3); }
+    void BM_Family_CSC_Fast(benchmark::State &state) { familyTime(state, 1, fastMode()); }
+    void BM_Family_ShortestFlyable_Fast(benchmark::State &state) { familyTime(state, 3, fastMode()); }
 
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
     namespace ob = ompl::base;
@@ -252,6 +258,8 @@ namespace
 #if !CSC3D_OMPL_HAS_AIRPLANE_SPACES
         std::printf("  %-56s %-6s (needs OMPL 1.7 or later)\n", "length within 1 % of Owen's", "NOT RUN");
 #endif
+        auto timeOf = [&reporter](const char *row) { return reporter.has(row) ? reporter.at(row) : 0.0; };
+        printFamilyBounds(measureFamilyBounds(pairSet()), timeOf(kOwenRow), timeOf("BM_Family_DubinsAirplane"));
     }
 }  // namespace
 
@@ -260,6 +268,8 @@ BENCHMARK(BM_Family_CSC_FixedRv);
 BENCHMARK(BM_Family_CSC);
 BENCHMARK(BM_Family_DubinsAirplane);
 BENCHMARK(BM_Family_ShortestFlyable);
+BENCHMARK(BM_Family_CSC_Fast);
+BENCHMARK(BM_Family_ShortestFlyable_Fast);
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
 BENCHMARK(BM_OMPL_Owen_Distance_Level);
 #endif

@@ -114,12 +114,15 @@ namespace csc3d_families
         return spec.fixedRadius ? csc3d::RadiusModel::fixed(vehicle.rv()) : csc3d::RadiusModel::planeDependent(vehicle);
     }
 
-    /** The path of a row on a pair: solveFlyable() within kMaxPitch. */
+    /** The path of a row on a pair: solveFlyable() within kMaxPitch, the CSC solver's options
+        \e solver (the exact mode by default). */
     inline csc3d::FlyablePath solveRow(const csc3d::Vehicle &vehicle, const csc3d::RadiusModel &model,
-                                       const FamilySpec &spec, const LevelPair &pair)
+                                       const FamilySpec &spec, const LevelPair &pair,
+                                       const csc3d::SolverOptions &solver = csc3d::SolverOptions())
     {
         csc3d::FlyableOptions options;
         options.maxPitch = kMaxPitch;
+        options.solver = solver;
         return csc3d::solveFlyable(vehicle, model, pair.start, pair.goal, spec.family, options);
     }
 

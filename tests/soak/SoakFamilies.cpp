@@ -43,7 +43,7 @@ namespace csc3d_soak
         }
     }  // namespace
 
-    void soakFamilies(const SoakedPair &pair, Report &report)
+    void soakFamilies(const SoakedPair &pair, const csc3d::SolverOptions &solver, Report &report)
     {
         const csc3d::RadiusModel &model = pair.model.model;
         if (pair.index % 4 != 2 || model.kind() != csc3d::RadiusModel::Kind::PlaneDependent)
@@ -54,7 +54,9 @@ namespace csc3d_soak
         try
         {
             airplane = csc3d::solveFlyable(v, model, a, b, csc3d::PathFamily::DubinsAirplane);
-            shortest = csc3d::solveFlyable(v, model, a, b, csc3d::PathFamily::ShortestFlyable);
+            csc3d::FlyableOptions options;
+            options.solver = solver;
+            shortest = csc3d::solveFlyable(v, model, a, b, csc3d::PathFamily::ShortestFlyable, options);
         }
         catch (const std::invalid_argument &)
         {

@@ -136,7 +136,7 @@ namespace
         ++report.pairsByKind[kind];
         report.currentKind = kind;
         soakSolver({i, kind, a, b, mc}, solver, source, report);
-        soakFamilies({i, kind, a, b, mc}, report);
+        soakFamilies({i, kind, a, b, mc}, options, report);
 #ifdef CSC3D_SOAK_WITH_OMPL
         if (ompl)
         {
