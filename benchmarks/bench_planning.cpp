@@ -424,6 +424,7 @@ namespace
                     continue;
                 std::cout << "    " << std::left << std::setw(16) << treePlannerName(tree) << std::right;
                 double dubins = 0.0;
+                int aborted = 0;
                 for (SpaceKind kind : kinds)
                 {
                     std::vector<double> iterations;
@@ -432,6 +433,8 @@ namespace
                         RrtResult res;
                         if (isolatedRun(problem, kind, seconds, 20261216u + 7919u * static_cast<unsigned>(r), res, tree))
                             iterations.push_back(res.iterations);
+                        else
+                            ++aborted;
                     }
                     if (iterations.empty())
                     {
@@ -444,6 +447,8 @@ namespace
                     std::cout << std::setw(9) << static_cast<long>(it) << " (" << std::fixed << std::setprecision(2)
                               << (dubins > 0 ? it / dubins : 0.0) << "x)" << std::defaultfloat;
                 }
+                if (aborted > 0)
+                    std::cout << "  (" << aborted << " run(s) aborted inside OMPL, left out)";
                 std::cout << "\n";
             }
         }
