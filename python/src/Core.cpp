@@ -250,18 +250,21 @@ namespace csc3d::python
 
         py::class_<CSCSolver>(m, "Solver", "The variable-radius 3D CSC solver of a radius model.")
             .def(py::init([](const RadiusModel &model, double relativeTolerance, int maxIterations,
-                             double multiStartSeparation) {
+                             double multiStartSeparation, bool exactShortest) {
                      SolverOptions o;
                      o.relativeTolerance = relativeTolerance;
                      o.maxIterations = maxIterations;
                      o.multiStartSeparation = multiStartSeparation;
+                     o.exactShortest = exactShortest;
                      return CSCSolver(model, o);
                  }),
                  py::arg("model") = RadiusModel::planeDependent(Vehicle()), py::kw_only(),
                  py::arg("relative_tolerance") = SolverOptions().relativeTolerance,
                  py::arg("max_iterations") = SolverOptions().maxIterations,
                  py::arg("multi_start_separation") = SolverOptions().multiStartSeparation,
-                 "A solver of the model (default: r(psi) of the paper's vehicle).")
+                 py::arg("exact_shortest") = SolverOptions().exactShortest,
+                 "A solver of the model (default: r(psi) of the paper's vehicle); exact_shortest=False is "
+                 "the fast mode (docs/method.md section 12).")
             .def_property_readonly("model", &CSCSolver::radiusModel, "The radius model.")
             .def("solve", py::overload_cast<const Configuration &, const Configuration &>(&CSCSolver::solve, py::const_),
                  py::arg("start"), py::arg("goal"), "All four variants: a Solution.")

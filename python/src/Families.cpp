@@ -116,16 +116,19 @@ namespace csc3d::python
         m.def(
             "solve_flyable",
             [](const Configuration &a, const Configuration &b, const std::string &family, const Vehicle &vehicle,
-               const std::optional<RadiusModel> &model, double maxPitch) {
+               const std::optional<RadiusModel> &model, double maxPitch, bool exactShortest) {
                 FlyableOptions o;
                 o.maxPitch = maxPitch;
+                o.solver.exactShortest = exactShortest;
                 const PathFamily f = pathFamilyFromName(family);
                 return solveFlyable(vehicle, model ? *model : RadiusModel::planeDependent(vehicle), a, b, f, o);
             },
             py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("family") = "csc",
             py::arg("vehicle") = Vehicle(), py::arg("model") = py::none(), py::arg("max_pitch") = defaultMaxPitch,
+            py::arg("exact_shortest") = SolverOptions().exactShortest,
             "The shortest path of the family ('csc', 'dubins-airplane' or 'shortest-flyable') within the pitch "
-            "bound: a FlyablePath. The CSC paths use model (default: the vehicle's r(psi)).");
+            "bound: a FlyablePath. The CSC paths use model (default: the vehicle's r(psi)); exact_shortest=False "
+            "solves them in the fast mode (docs/method.md section 12).");
 
         py::class_<FlyabilityReport>(m, "FlyabilityReport", "What the flyability check found.")
             .def_property_readonly("flyable", &FlyabilityReport::flyable, "True when no violation was found.")

@@ -71,3 +71,23 @@ def test_bad_input_raises_value_error():
     for family in csc3d.FAMILIES:
         with pytest.raises(ValueError, match=r"samples: spacing = .*PathBounds::maxSamples = 1000000"):
             csc3d.solve_flyable(START, GOAL, family=family).samples(spacing=1e-12)
+
+
+def test_the_fast_mode_reaches_the_csc_solve():
+    # close pairs, where the fast mode's root is sometimes not the shortest
+    rng = np.random.default_rng(1717)
+    longer = 0
+    for _ in range(200):
+        h1, h2 = rng.uniform(-math.pi, math.pi, 2)
+        a = csc3d.Configuration(position=(0, 0, 300), direction=(math.cos(h1), math.sin(h1), 0))
+        goal = (rng.uniform(-300, 300), rng.uniform(-300, 300), 300 + rng.uniform(-150, 150))
+        b = csc3d.Configuration(position=goal, direction=(math.cos(h2), math.sin(h2), 0))
+        f = csc3d.solve_flyable(a, b, exact_shortest=False)
+        e = csc3d.solve_flyable(a, b)
+        if f.ok:
+            assert e.ok and e.length <= f.length * (1 + 1e-12)
+            np.testing.assert_allclose(f.sample(f.length)[:3], goal, atol=1e-6)
+            longer += f.length > e.length * (1 + 1e-9)
+        s = csc3d.solve_flyable(a, b, family="shortest-flyable", exact_shortest=False)
+        assert s.ok and s.length >= csc3d.solve_flyable(a, b, family="shortest-flyable").length * (1 - 1e-12)
+    assert longer > 0
