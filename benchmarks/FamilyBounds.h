@@ -86,7 +86,8 @@ namespace csc3d_bench
             const bool close = D.norm() < 4.0 * vehicle().rv();
             const auto t0 = std::chrono::steady_clock::now();
             const double exact = fam::solveRow(vehicle(), model, shortest, pair).length();
-            (close ? closeNs : farNs) += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+            const std::chrono::duration<double, std::nano> took = std::chrono::steady_clock::now() - t0;
+            (close ? closeNs : farNs) += took.count();
             v.fastSame += fam::solveRow(vehicle(), model, shortest, pair, fastMode()).length() == exact;
             ++v.pairs;
             v.close += close;
@@ -134,10 +135,12 @@ namespace csc3d_bench
         std::printf("  shortest-flyable timed pair by pair: %.1f %% of the pairs closer than 4 rv, %.1f us each; the "
                     "rest %.1f us each\n",
                     100.0 * v.close / std::max(1, v.pairs), 1e-3 * v.closeNs, 1e-3 * v.farNs);
-        std::printf("  shortest-flyable in the fast mode: the exact mode's length on %d of %d pairs\n", v.fastSame, v.pairs);
+        std::printf("  shortest-flyable in the fast mode: the exact mode's length on %d of %d pairs\n", v.fastSame,
+                    v.pairs);
         if (owenNs > 0.0 && airplaneNs > 0.0)
         {
-            const double cscNs = (v.close * v.closeNs + (v.pairs - v.close) * v.farNs) / std::max(1, v.pairs) - airplaneNs;
+            const double pairNs = (v.close * v.closeNs + (v.pairs - v.close) * v.farNs) / std::max(1, v.pairs);
+            const double cscNs = pairNs - airplaneNs;
             const double left = 5.0 * owenNs - airplaneNs;
             std::printf("  5x Owen (%.0f ns) leaves %.0f ns beyond the Dubins-airplane path: the CSC solve "
                         "(%.1f us a pair) on at most %.1f %% of the pairs\n",
