@@ -10,8 +10,8 @@
 // Fixed (rv in every plane), Given (rh, rv). Pairs 4 rv to 2 km apart (the paper's assumption),
 // except: _Far, pairs beyond the solver's multi-start range (SolverOptions::multiStartSeparation
 // times the largest radius, 5 rv by default; closer pairs get several starts per variant);
-// _Close, pairs 0.5 rv to 4 rv apart. Counters: found (share of pairs with a path), iters (Newton iterations
-// per variant, all starts).
+// _Close, pairs 0.5 rv to 4 rv apart; _Fast, the solver's fast mode. Counters: found (share of
+// pairs with a path), iters (Newton iterations per variant, all starts).
 #include "BenchCommon.h"
 #include "BenchDubins.h"
 
@@ -39,9 +39,10 @@ namespace
         state.counters["found"] = benchmark::Counter(static_cast<double>(ok) / state.iterations());
     }
 
-    void solveLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep)
+    void solveLoop(benchmark::State &state, const csc3d::RadiusModel &model, double minSep, double maxSep,
+                   const csc3d::SolverOptions &options = csc3d::SolverOptions())
     {
-        const csc3d::CSCSolver solver(model);
+        const csc3d::CSCSolver solver(model, options);
         const std::vector<csc3d::Configuration> c = configs(poses(7, csc3d::degToRad(60.0), minSep, maxSep));
         std::size_t i = 0, ok = 0, iterations = 0;
         for (auto _ : state)
@@ -78,6 +79,14 @@ namespace
     {
         solveLoop(state, variableRadius(), farSeparation(), 2000.0);
     }
+    // the same in the fast mode: each variant's one Newton run from unit(D), what a root costs
+    // with no search at all
+    void BM_Solve_PlaneDependent_Far_Fast(benchmark::State &state)
+    {
+        csc3d::SolverOptions fast;
+        fast.exactShortest = false;
+        solveLoop(state, variableRadius(), farSeparation(), 2000.0, fast);
+    }
     void BM_SolveShortest_PlaneDependent_Far(benchmark::State &state)
     {
         shortestLoop(state, variableRadius(), farSeparation(), 2000.0);
@@ -108,6 +117,7 @@ BENCHMARK(BM_Solve_PlaneDependent);
 BENCHMARK(BM_Solve_Fixed);
 BENCHMARK(BM_Solve_Given);
 BENCHMARK(BM_Solve_PlaneDependent_Far);
+BENCHMARK(BM_Solve_PlaneDependent_Far_Fast);
 BENCHMARK(BM_Solve_PlaneDependent_Close);
 BENCHMARK(BM_SolveShortest_PlaneDependent);
 BENCHMARK(BM_SolveShortest_Fixed);
