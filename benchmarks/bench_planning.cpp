@@ -26,6 +26,7 @@
 #include "BenchDubins.h"
 #include "BenchProblems.h"
 
+#include "csc3d/core/PathFamily.h"
 #include "csc3d/ompl/CSCStateSpace.h"
 #include "csc3d/ompl/Compat.h"
 #include "csc3d/world_ompl/FCLValidityChecker.h"
@@ -195,6 +196,35 @@ namespace
     }
 
     void BM_OMPL_Owen_Distance(benchmark::State &state) { airplaneDistance<ob::OwenStateSpace>(state); }
+
+    /** csc3d's path of \e family (solveFlyable() within the same 60 degree bound) on the pairs of
+        BM_OMPL_Owen_Distance, level as Owen's states are: the level pairs of issue #36's
+        Dubins-airplane and shortest-flyable rows other than bench_families' (|dz| up to 1000 m
+        here, 300 m there). */
+    void familyDistanceLevel(benchmark::State &state, csc3d::PathFamily family)
+    {
+        const csc3d::RadiusModel model = variableRadius();
+        std::vector<csc3d::Configuration> c;
+        for (const Pose &q : uniformPairs(23, kPairs, 0.0, 1e9))
+            c.push_back(csc3d::Configuration::fromHeadingPitch({q.x, q.y, q.z}, q.heading, 0.0));
+        csc3d::FlyableOptions options;
+        options.maxPitch = CSCStateSpace::defaultMaxPitch;
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const csc3d::FlyablePath p = csc3d::solveFlyable(vehicle(), model, c[2 * i], c[2 * i + 1], family, options);
+            benchmark::DoNotOptimize(p.length());
+            i = (i + 1) % kPairs;
+        }
+    }
+    void BM_DubinsAirplane_Distance_Level(benchmark::State &state)
+    {
+        familyDistanceLevel(state, csc3d::PathFamily::DubinsAirplane);
+    }
+    void BM_ShortestFlyable_Distance_Level(benchmark::State &state)
+    {
+        familyDistanceLevel(state, csc3d::PathFamily::ShortestFlyable);
+    }
     void BM_OMPL_Vana_Distance(benchmark::State &state) { airplaneDistance<ob::VanaStateSpace>(state); }
     void BM_OMPL_VanaOwen_Distance(benchmark::State &state) { airplaneDistance<ob::VanaOwenStateSpace>(state); }
 
@@ -464,6 +494,8 @@ BENCHMARK(BM_Distance_Box_Far_Fast);
 BENCHMARK(BM_Distance_Box_Close_Fast);
 #if CSC3D_OMPL_HAS_AIRPLANE_SPACES
 BENCHMARK(BM_OMPL_Owen_Distance);
+BENCHMARK(BM_DubinsAirplane_Distance_Level);
+BENCHMARK(BM_ShortestFlyable_Distance_Level);
 BENCHMARK(BM_OMPL_Vana_Distance);
 BENCHMARK(BM_OMPL_VanaOwen_Distance);
 #endif
@@ -515,6 +547,10 @@ int main(int argc, char **argv)
                        {"BM_Distance_Box", "BM_OMPL_Vana_Distance"},
                        {"BM_Distance_Box", "BM_OMPL_VanaOwen_Distance"}},
                       "CSCStateSpace::distance / OMPL's 3D Dubins airplane spaces, the same pairs");
+        r.printTargets({{"dubins-airplane, the pairs of BM_OMPL_Owen_Distance (level) / Owen",
+                         "BM_DubinsAirplane_Distance_Level", "BM_OMPL_Owen_Distance", 3.0},
+                        {"shortest-flyable, the same pairs / Owen", "BM_ShortestFlyable_Distance_Level",
+                         "BM_OMPL_Owen_Distance", 5.0}});
         if (r.has("BM_OMPL_Owen_Distance") || r.has("BM_OMPL_Vana_Distance") || r.has("BM_OMPL_VanaOwen_Distance"))
             printAirplaneLengths();
 #endif
