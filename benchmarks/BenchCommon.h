@@ -56,6 +56,14 @@ namespace csc3d_bench
     /** The conventional model: vehicle()'s rv in every plane. */
     inline csc3d::RadiusModel fixedRadius() { return csc3d::RadiusModel::fixed(vehicle().rv()); }
 
+    /** The CSC solver's fast mode (SolverOptions::exactShortest false, docs/method.md section 12). */
+    inline csc3d::SolverOptions fastMode()
+    {
+        csc3d::SolverOptions o;
+        o.exactShortest = false;
+        return o;
+    }
+
     /** \e n random pairs (2 n poses, consecutive poses form a pair): starts uniform in
         the cube [-1000, 1000]^3, goals at a separation uniform in [minSep, maxSep] in a
         direction uniform on the sphere, headings uniform, pitch uniform in +-maxPitch. The

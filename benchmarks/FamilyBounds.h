@@ -47,14 +47,6 @@ namespace csc3d_bench
         int fastSame{0};
     };
 
-    /** The CSC solver's fast mode (docs/method.md section 12). */
-    inline csc3d::SolverOptions fastMode()
-    {
-        csc3d::SolverOptions o;
-        o.exactShortest = false;
-        return o;
-    }
-
     /** OMPL's 2D Dubins distance at rh between the positions and headings of \e pair. */
     inline double planViewDistance(const ompl::base::DubinsStateSpace &space, ompl::base::State *a,
                                    ompl::base::State *b, const csc3d_families::LevelPair &pair)
@@ -69,19 +61,22 @@ namespace csc3d_bench
         return space.distance(a, b);
     }
 
-    inline FamilyBoundView measureFamilyBounds(const std::vector<csc3d_families::LevelPair> &pairs)
+    /** The view on \e pairs, whose CSC and Dubins-airplane lengths the table solved already
+        (\e csc and \e airplane, infinite without a path). */
+    inline FamilyBoundView measureFamilyBounds(const std::vector<csc3d_families::LevelPair> &pairs,
+                                               const std::vector<double> &csc, const std::vector<double> &airplane)
     {
         namespace fam = csc3d_families;
-        const std::vector<fam::FamilySpec> specs = fam::familySpecs();
-        const fam::FamilySpec &csc = specs[1], &airplane = specs[2], &shortest = specs[3];
+        const fam::FamilySpec shortest = fam::familySpecs()[3];
         const csc3d::RadiusModel model = variableRadius();
         const csc3d::CSCSolver solver(model);
         auto dubins = std::make_shared<ompl::base::DubinsStateSpace>(vehicle().rh());
         ompl::base::State *a = dubins->allocState(), *b = dubins->allocState();
         FamilyBoundView v;
         double closeNs = 0.0, farNs = 0.0;
-        for (const fam::LevelPair &pair : pairs)
+        for (std::size_t i = 0; i < pairs.size(); ++i)
         {
+            const fam::LevelPair &pair = pairs[i];
             const Eigen::Vector3d D = pair.goal.position - pair.start.position;
             const bool close = D.norm() < 4.0 * vehicle().rv();
             const auto t0 = std::chrono::steady_clock::now();
@@ -91,22 +86,21 @@ namespace csc3d_bench
             v.fastSame += fam::solveRow(vehicle(), model, shortest, pair, fastMode()).length() == exact;
             ++v.pairs;
             v.close += close;
-            const csc3d::FlyablePath c = fam::solveRow(vehicle(), model, csc, pair);
-            const csc3d::FlyablePath d = fam::solveRow(vehicle(), model, airplane, pair);
-            if (!c.ok() || !d.ok())
+            const double c = csc[i], d = airplane[i];
+            if (!std::isfinite(c) || !std::isfinite(d))
                 continue;
             ++v.both;
-            if (c.length() < d.length())
+            if (c < d)
             {
                 ++v.cscShorter;
                 v.largestWin = std::max(v.largestWin, D.norm() / vehicle().rv());
             }
-            v.excess.push_back(c.length() - d.length());
+            v.excess.push_back(c - d);
             const double plan = planViewDistance(*dubins, a, b, pair);
-            v.planViewReaches += std::sqrt(plan * plan + D.z() * D.z()) >= d.length();
+            v.planViewReaches += std::sqrt(plan * plan + D.z() * D.z()) >= d;
             const double bound = solver.lengthLowerBound(pair.start, pair.goal);
-            v.solverBoundReaches += bound >= d.length();
-            v.solverShortfall.push_back(c.length() - bound);
+            v.solverBoundReaches += bound >= d;
+            v.solverShortfall.push_back(c - bound);
         }
         dubins->freeState(a);
         dubins->freeState(b);

@@ -259,7 +259,8 @@ namespace
         std::printf("  %-56s %-6s (needs OMPL 1.7 or later)\n", "length within 1 % of Owen's", "NOT RUN");
 #endif
         auto timeOf = [&reporter](const char *row) { return reporter.has(row) ? reporter.at(row) : 0.0; };
-        printFamilyBounds(measureFamilyBounds(pairSet()), timeOf(kOwenRow), timeOf("BM_Family_DubinsAirplane"));
+        printFamilyBounds(measureFamilyBounds(pairSet(), rows[1].length, rows[2].length), timeOf(kOwenRow),
+                          timeOf("BM_Family_DubinsAirplane"));
     }
 }  // namespace
 

@@ -83,9 +83,7 @@ namespace
     // with no search at all
     void BM_Solve_PlaneDependent_Far_Fast(benchmark::State &state)
     {
-        csc3d::SolverOptions fast;
-        fast.exactShortest = false;
-        solveLoop(state, variableRadius(), farSeparation(), 2000.0, fast);
+        solveLoop(state, variableRadius(), farSeparation(), 2000.0, fastMode());
     }
     void BM_SolveShortest_PlaneDependent_Far(benchmark::State &state)
     {
